@@ -1,0 +1,1 @@
+"""intent: open-set intention prediction (the MAAM model, baselines, training and evaluation)."""

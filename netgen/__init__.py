@@ -1,0 +1,21 @@
+"""netgen: SUMO intersection networks (synthetic and imported) and the open-set map model."""
+
+from netgen.intersection import (
+    ControlType,
+    DrivingSide,
+    Entrance,
+    ExitGoal,
+    Intersection,
+    VirtualLane,
+    intersections_equal,
+)
+
+__all__ = [
+    "ControlType",
+    "DrivingSide",
+    "Entrance",
+    "ExitGoal",
+    "Intersection",
+    "VirtualLane",
+    "intersections_equal",
+]

@@ -1,0 +1,1 @@
+"""simgen: randomized libsumo traffic over intersection networks, written as labelled trajectory datasets."""

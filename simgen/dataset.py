@@ -1,0 +1,210 @@
+"""The trajectory dataset layout shared by `simgen run`, the real-data importers and `intent`.
+
+    DATA/manifest.json                    schema version, generator, config, seeds, splits, counts
+    DATA/maps/<intersection_id>.json      the map model (netgen.Intersection JSON)
+    DATA/frames/<intersection_id>.parquet one row per vehicle per frame (FRAME_SCHEMA)
+
+Shards are written under a temporary name and renamed, so a reader never sees half a shard; the
+manifest is rewritten (atomically) after every shard, so an interrupted run can be resumed.
+See docs/dataset.md for the column reference.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from netgen.errors import InputError
+from netgen.intersection import Intersection
+from netgen.io import atomic_path, atomic_write_text
+
+DATASET_SCHEMA_VERSION = 1
+SPLITS = ("train", "val", "test")
+# `intent eval --split` names: unseen = intersections never used in training.
+SPLIT_ALIASES = {"unseen": ("test",), "seen": ("train",), "val": ("val",), "test": ("test",),
+                 "train": ("train",), "all": ("train", "val", "test", "all")}
+CURVED_THRESHOLD_DEG = 30.0  # a trajectory is "curved" when its two ends differ by more than this
+
+FRAME_SCHEMA = pa.schema([
+    pa.field("intersection_id", pa.string(), nullable=False),
+    pa.field("trajectory_id", pa.string(), nullable=False),   # unique in the dataset
+    pa.field("frame", pa.int32(), nullable=False),            # 0.. within the trajectory
+    pa.field("timestamp_s", pa.float64(), nullable=False),    # source clock (simulation time)
+    pa.field("x_m", pa.float64(), nullable=False),            # vehicle centre, as recorded (noisy if enabled)
+    pa.field("y_m", pa.float64(), nullable=False),
+    pa.field("heading_rad", pa.float64(), nullable=False),    # ccw from +x
+    pa.field("speed_mps", pa.float32(), nullable=False),
+    pa.field("accel_mps2", pa.float32(), nullable=False),
+    pa.field("x_true_m", pa.float64(), nullable=False),       # clean ground truth
+    pa.field("y_true_m", pa.float64(), nullable=False),
+    pa.field("heading_true_rad", pa.float64(), nullable=False),
+    pa.field("source_lane_id", pa.string()),                  # SUMO lane / internal lane; null if unknown
+    pa.field("dist_to_entry_m", pa.float32(), nullable=False),  # along the path; > 0 before the junction
+    pa.field("time_to_entry_s", pa.float32(), nullable=False),  # > 0 before the junction
+    pa.field("goal_id", pa.string(), nullable=False),         # label: the exit it took
+    pa.field("lane_label_id", pa.string()),                   # label: the virtual lane; null if unknown
+    pa.field("vehicle_class", pa.string(), nullable=False),
+    pa.field("is_curved", pa.bool_(), nullable=False),
+])
+
+_SAFE_ID = re.compile(r"^[A-Za-z0-9_.\-]+$")
+
+
+@dataclass
+class Manifest:
+    """What a dataset is and how it was made; `intersections[id]` holds split and counts."""
+
+    generator: str
+    generator_version: str
+    config: dict
+    seed: int | None
+    step_length_s: float
+    sumo_version: str | None = None
+    intersections: dict[str, dict] = field(default_factory=dict)
+    dropped: dict[str, int] = field(default_factory=dict)
+    curved_threshold_deg: float = CURVED_THRESHOLD_DEG
+    schema_version: int = DATASET_SCHEMA_VERSION
+
+    def ids_in(self, split: str) -> list[str]:
+        """Intersection ids in a split (train/val/test, unseen/seen, or all), sorted."""
+        if split not in SPLIT_ALIASES:
+            raise InputError(f"unknown split {split!r}; choose from {', '.join(SPLIT_ALIASES)}")
+        wanted = SPLIT_ALIASES[split]
+        return sorted(i for i, info in self.intersections.items() if info["split"] in wanted)
+
+    def to_json(self) -> str:
+        return json.dumps(self.__dict__, indent=1, sort_keys=True)
+
+
+def check_id(intersection_id: str) -> str:
+    if not _SAFE_ID.match(intersection_id):
+        raise ValueError(f"intersection id {intersection_id!r} is not file-name safe")
+    return intersection_id
+
+
+def shard_path(data_dir: Path, intersection_id: str) -> Path:
+    return Path(data_dir) / "frames" / f"{check_id(intersection_id)}.parquet"
+
+
+def map_path(data_dir: Path, intersection_id: str) -> Path:
+    return Path(data_dir) / "maps" / f"{check_id(intersection_id)}.json"
+
+
+def write_manifest(data_dir: Path, manifest: Manifest) -> None:
+    atomic_write_text(Path(data_dir) / "manifest.json", manifest.to_json())
+
+
+def read_manifest(data_dir: Path) -> Manifest:
+    path = Path(data_dir) / "manifest.json"
+    if not path.is_file():
+        raise InputError(f"{path}: no manifest.json: not a dataset folder")
+    try:
+        data = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+    version = data.get("schema_version")
+    if version != DATASET_SCHEMA_VERSION:
+        raise InputError(f"{path}: dataset schema version {version!r}, this version reads {DATASET_SCHEMA_VERSION}")
+    try:
+        return Manifest(**data)
+    except TypeError as exc:
+        raise InputError(f"{path}: malformed manifest ({exc})") from None
+
+
+def write_shard(data_dir: Path, intersection: Intersection, table: pa.Table) -> None:
+    """Write one intersection's map and frames; the frame shard appears atomically, last."""
+    intersection.save(map_path(data_dir, intersection.intersection_id))
+    table = table.select(FRAME_SCHEMA.names).cast(FRAME_SCHEMA)
+    path = shard_path(data_dir, intersection.intersection_id)
+    with atomic_path(path) as tmp:
+        pq.write_table(table, tmp, compression="zstd")
+
+
+def frames_table(columns: dict[str, np.ndarray | list]) -> pa.Table:
+    """Build a FRAME_SCHEMA table from column arrays (missing nullable columns become null)."""
+    n = len(next(iter(columns.values())))
+    arrays = []
+    for f in FRAME_SCHEMA:
+        if f.name in columns:
+            arrays.append(pa.array(columns[f.name], type=f.type))
+        elif f.nullable:
+            arrays.append(pa.nulls(n, type=f.type))
+        else:
+            raise ValueError(f"frames table lacks required column {f.name!r}")
+    return pa.Table.from_arrays(arrays, schema=FRAME_SCHEMA)
+
+
+def read_frames(data_dir: Path, intersection_id: str) -> pa.Table:
+    path = shard_path(data_dir, intersection_id)
+    if not path.is_file():
+        raise InputError(f"{path}: shard missing")
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:  # pyarrow raises several types for corrupt files
+        raise InputError(f"{path}: unreadable Parquet shard ({exc})") from None
+    missing = set(FRAME_SCHEMA.names) - set(table.column_names)
+    if missing:
+        raise InputError(f"{path}: missing columns {sorted(missing)}")
+    return table.select(FRAME_SCHEMA.names)
+
+
+def read_map(data_dir: Path, intersection_id: str) -> Intersection:
+    path = map_path(data_dir, intersection_id)
+    try:
+        return Intersection.load(path)
+    except FileNotFoundError:
+        raise InputError(f"{path}: map missing") from None
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"{path}: malformed map ({exc})") from None
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """One vehicle's pass through one intersection; arrays are (T,) or (T, 2) over frames."""
+
+    trajectory_id: str
+    intersection_id: str
+    timestamp_s: np.ndarray
+    xy_m: np.ndarray
+    heading_rad: np.ndarray
+    speed_mps: np.ndarray
+    dist_to_entry_m: np.ndarray
+    time_to_entry_s: np.ndarray
+    goal_id: str
+    lane_label_id: str | None
+    vehicle_class: str
+    is_curved: bool
+
+
+def trajectories(table: pa.Table) -> list[Trajectory]:
+    """Split a frames table into trajectories, ordered by trajectory id and frame."""
+    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
+    cols = {name: table.column(name).to_numpy(zero_copy_only=False) for name in table.column_names}
+    ids = cols["trajectory_id"]
+    if len(ids) == 0:
+        return []
+    starts = np.flatnonzero(np.concatenate([[True], ids[1:] != ids[:-1]]))
+    ends = np.concatenate([starts[1:], [len(ids)]])
+    out = []
+    for a, b in zip(starts, ends):
+        out.append(Trajectory(
+            trajectory_id=str(ids[a]),
+            intersection_id=str(cols["intersection_id"][a]),
+            timestamp_s=cols["timestamp_s"][a:b].astype(float),
+            xy_m=np.stack([cols["x_m"][a:b], cols["y_m"][a:b]], axis=1).astype(float),
+            heading_rad=cols["heading_rad"][a:b].astype(float),
+            speed_mps=cols["speed_mps"][a:b].astype(float),
+            dist_to_entry_m=cols["dist_to_entry_m"][a:b].astype(float),
+            time_to_entry_s=cols["time_to_entry_s"][a:b].astype(float),
+            goal_id=str(cols["goal_id"][a]),
+            lane_label_id=None if cols["lane_label_id"][a] is None else str(cols["lane_label_id"][a]),
+            vehicle_class=str(cols["vehicle_class"][a]),
+            is_curved=bool(cols["is_curved"][a]),
+        ))
+    return out
