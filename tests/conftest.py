@@ -1,0 +1,67 @@
+"""Shared fixtures: tiny hand-built SUMO junctions made with the real netconvert."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+REALDATA = REPO.parent / "shared" / "realdata"
+
+
+def netconvert_binary() -> str:
+    found = shutil.which("netconvert")
+    if found:
+        return found
+    import sumo
+
+    return str(Path(sumo.SUMO_HOME) / "bin" / "netconvert")
+
+
+def build_net(tmp: Path, name: str, nodes: str, edges: str, extra: list[str] | None = None) -> Path:
+    """Write plain-XML nodes/edges and build `<name>.net.xml` with netconvert (source coordinates kept)."""
+    tmp.mkdir(parents=True, exist_ok=True)
+    nod, edg, net = tmp / f"{name}.nod.xml", tmp / f"{name}.edg.xml", tmp / f"{name}.net.xml"
+    nod.write_text(f"<nodes>\n{nodes}\n</nodes>\n")
+    edg.write_text(f"<edges>\n{edges}\n</edges>\n")
+    subprocess.run(
+        [netconvert_binary(), "-n", str(nod), "-e", str(edg), "-o", str(net),
+         "--offset.disable-normalization", "true", "--no-warnings", *(extra or [])],
+        check=True, capture_output=True,
+    )
+    return net
+
+
+def _arm(name: str, x: float, y: float, lanes_in: int, lanes_out: int) -> tuple[str, str]:
+    node = f'<node id="{name}" x="{x}" y="{y}" type="dead_end"/>'
+    edges = (f'<edge id="{name}2C" from="{name}" to="C" numLanes="{lanes_in}" speed="13.9"/>\n'
+             f'<edge id="C2{name}" from="C" to="{name}" numLanes="{lanes_out}" speed="13.9"/>')
+    return node, edges
+
+
+def junction(tmp: Path, name: str, arms: list[tuple[str, float, float, int, int]], control: str = "priority",
+             extra: list[str] | None = None) -> Path:
+    nodes, edges = [f'<node id="C" x="0" y="0" type="{control}"/>'], []
+    for arm in arms:
+        n, e = _arm(*arm)
+        nodes.append(n)
+        edges.append(e)
+    return build_net(tmp, name, "\n".join(nodes), "\n".join(edges), extra)
+
+
+FOUR_ARM = [("E", 200, 0, 2, 2), ("N", 0, 200, 1, 1), ("W", -200, 0, 2, 2), ("S", 0, -200, 1, 1)]
+# A skewed T: the stem meets the through road at 60 degrees, not 90.
+SKEWED_T = [("E", 200, 0, 1, 1), ("W", -200, 0, 1, 1), ("S", -100, -173.2, 1, 1)]
+
+
+@pytest.fixture(scope="session")
+def four_arm_net(tmp_path_factory) -> Path:
+    return junction(tmp_path_factory.mktemp("four"), "four", FOUR_ARM)
+
+
+@pytest.fixture(scope="session")
+def skewed_t_net(tmp_path_factory) -> Path:
+    return junction(tmp_path_factory.mktemp("skewt"), "skewt", SKEWED_T, control="traffic_light")
