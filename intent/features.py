@@ -52,27 +52,34 @@ def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np
     netgen.geometry.project_to_polyline, each line's first and last real segments extend to
     infinity. Returns three (T, L) arrays.
     """
-    a = lines_xy_m[:, :-1]  # [L, S, 2]
-    seg = np.diff(lines_xy_m, axis=1)  # [L, S, 2]
-    seg_len = np.linalg.norm(seg, axis=2)  # [L, S]
-    seg_len_safe = np.where(seg_len > 0, seg_len, 1.0)
-    s0 = np.concatenate([np.zeros((len(a), 1)), np.cumsum(seg_len, axis=1)[:, :-1]], axis=1)  # [L, S]
-    n_real = seg_valid.sum(axis=1)  # [L]
-    lo = np.zeros_like(seg_len)
-    hi = np.ones_like(seg_len)
+    n_lines, n_seg = seg_valid.shape
+    ref = lines_xy_m[:, 0].mean(axis=0)  # centre coordinates: map frames can be UTM (1e6 m)
+    x = xy_m - ref  # [T, 2]
+    a = (lines_xy_m[:, :-1] - ref).reshape(-1, 2)  # [M = L*S, 2] segment starts
+    seg = np.diff(lines_xy_m, axis=1).reshape(-1, 2)  # [M, 2]
+    seg_len2 = np.sum(seg**2, axis=1)
+    seg_len2_safe = np.where(seg_len2 > 0, seg_len2, 1.0)
+    # |x - a - t*seg|^2 expanded into matrix products, so no [T, L, S, 2] temporaries
+    x_seg = x @ seg.T - np.sum(a * seg, axis=1)  # [T, M] = (x - a) . seg
+    t = x_seg / seg_len2_safe
+    lo = np.zeros((n_lines, n_seg))
+    hi = np.ones((n_lines, n_seg))
     lo[:, 0] = -np.inf
-    hi[np.arange(len(a)), n_real - 1] = np.inf
-    rel = xy_m[:, None, None, :] - a[None]  # [T, L, S, 2]
-    t = np.einsum("tlsk,lsk->tls", rel, seg) / seg_len_safe[None] ** 2
-    t = np.clip(t, lo[None], hi[None])
-    foot = a[None] + t[..., None] * seg[None]  # [T, L, S, 2]
-    dist2 = np.sum((xy_m[:, None, None, :] - foot) ** 2, axis=3)
-    dist2 = np.where(seg_valid[None], dist2, np.inf)
+    hi[np.arange(n_lines), seg_valid.sum(axis=1) - 1] = np.inf
+    t = np.clip(t, lo.reshape(-1), hi.reshape(-1))
+    rel2 = np.sum(x**2, axis=1)[:, None] - 2.0 * (x @ a.T) + np.sum(a**2, axis=1)  # [T, M]
+    dist2 = rel2 - 2.0 * t * x_seg + t**2 * seg_len2
+    dist2 = np.where(seg_valid.reshape(-1), dist2, np.inf).reshape(len(x), n_lines, n_seg)
     k = np.argmin(dist2, axis=2)  # [T, L]
-    ti, li = np.indices(k.shape)
-    s_m = s0[li, k] + t[ti, li, k] * seg_len[li, k]
-    tangent = seg[li, k] / seg_len_safe[li, k][..., None]  # [T, L, 2]
-    r = xy_m[:, None, :] - foot[ti, li, k]
+    m = np.arange(n_lines)[None, :] * n_seg + k  # [T, L] flat segment index
+    tk = np.take_along_axis(t, m, axis=1)  # [T, L]
+    seg_len = np.sqrt(seg_len2)
+    s0 = np.concatenate([np.zeros((n_lines, 1)), np.cumsum(seg_len.reshape(n_lines, n_seg), axis=1)[:, :-1]],
+                        axis=1).reshape(-1)
+    s_m = s0[m] + tk * seg_len[m]
+    tangent = seg[m] / np.sqrt(seg_len2_safe[m])[..., None]  # [T, L, 2]
+    foot = a[m] + tk[..., None] * seg[m]
+    r = x[:, None, :] - foot
     d_m = tangent[..., 0] * r[..., 1] - tangent[..., 1] * r[..., 0]
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
@@ -89,22 +96,36 @@ def _padded_centerlines(intersection: Intersection) -> tuple[np.ndarray, np.ndar
     return out, seg_valid
 
 
-def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, angle: np.ndarray | None = None
-                   ) -> np.ndarray:
-    """(v[t] - v[t-lag]) / (ts[t] - ts[t-lag]) along axis 0; 0 for the first `lag` frames."""
+def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, traj_key: np.ndarray,
+                   angle: bool = False) -> np.ndarray:
+    """(v[t] - v[t-lag]) / (ts[t] - ts[t-lag]) along axis 0; 0 where t-lag is in another trajectory."""
     out = np.zeros_like(values)
     if len(values) > lag:
         dv = values[lag:] - values[:-lag]
-        if angle is not None:
+        if angle:
             dv = wrap_angle(dv)
-        dt = (timestamp_s[lag:] - timestamp_s[:-lag]).reshape((-1,) + (1,) * (values.ndim - 1))
-        out[lag:] = dv / dt
+        same = (traj_key[lag:] == traj_key[:-lag]).reshape((-1,) + (1,) * (values.ndim - 1))
+        dt = (timestamp_s[lag:] - timestamp_s[:-lag]).reshape(same.shape)
+        out[lag:] = np.where(same, dv / np.where(same, dt, 1.0), 0.0)
     return out
 
 
+def _trajectory_key(n: int, trajectory_start: np.ndarray | None) -> np.ndarray:
+    """(T,) index of the trajectory each frame belongs to (frames of several trajectories may be stacked)."""
+    if trajectory_start is None:
+        return np.zeros(n, dtype=np.int64)
+    key = np.zeros(n, dtype=np.int64)
+    key[np.asarray(trajectory_start)[1:-1]] = 1
+    return np.cumsum(key)
+
+
 def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
-                  timestamp_s: np.ndarray, lag: int) -> np.ndarray:
-    """Lane interaction features [T, L, 7] (LANE_FEATURES) of one trajectory."""
+                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None) -> np.ndarray:
+    """Lane interaction features [T, L, 7] (LANE_FEATURES) of one trajectory.
+
+    Frames of several trajectories may be stacked: `trajectory_start` (n+1,) are their offsets.
+    """
+    traj_key = _trajectory_key(len(xy_m), trajectory_start)
     lines, seg_valid = _padded_centerlines(intersection)
     exit_s = np.array([v.exit_s_m for v in intersection.lanes])  # [L]
     parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], lines, seg_valid)
@@ -112,15 +133,16 @@ def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.
     s_m = np.concatenate([p[0] for p in parts]) - exit_s[None]  # [T, L]
     d_m = np.concatenate([p[1] for p in parts])
     rel = wrap_angle(heading_rad[:, None] - np.concatenate([p[2] for p in parts]))  # [T, L]
-    ds = _changes_per_s(s_m, timestamp_s, lag)
-    dd = _changes_per_s(d_m, timestamp_s, lag)
-    dh = _changes_per_s(rel, timestamp_s, lag, angle=rel)
+    ds = _changes_per_s(s_m, timestamp_s, lag, traj_key)
+    dd = _changes_per_s(d_m, timestamp_s, lag, traj_key)
+    dh = _changes_per_s(rel, timestamp_s, lag, traj_key, angle=True)
     return np.stack([s_m, d_m, np.sin(rel), np.cos(rel), ds, dd, dh], axis=-1)
 
 
 def goal_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
-                  timestamp_s: np.ndarray, lag: int) -> np.ndarray:
-    """Goal interaction features [T, G, 9] (GOAL_FEATURES) of one trajectory."""
+                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None) -> np.ndarray:
+    """Goal interaction features [T, G, 9] (GOAL_FEATURES) of one trajectory (or stacked ones)."""
+    traj_key = _trajectory_key(len(xy_m), trajectory_start)
     origin = np.stack([g.origin_xy_m for g in intersection.goals])  # [G, 2]
     goal_heading = np.array([g.heading_rad for g in intersection.goals])  # [G]
     cos_g, sin_g = np.cos(goal_heading), np.sin(goal_heading)
@@ -129,7 +151,7 @@ def goal_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.
     y_m = -rel_xy[..., 0] * sin_g + rel_xy[..., 1] * cos_g
     rel = wrap_angle(heading_rad[:, None] - goal_heading[None])
     dist = np.hypot(x_m, y_m)
-    changes = [_changes_per_s(v, timestamp_s, lag) for v in (x_m, y_m)]
-    changes.append(_changes_per_s(rel, timestamp_s, lag, angle=rel))
-    changes.append(_changes_per_s(dist, timestamp_s, lag))
+    changes = [_changes_per_s(v, timestamp_s, lag, traj_key) for v in (x_m, y_m)]
+    changes.append(_changes_per_s(rel, timestamp_s, lag, traj_key, angle=True))
+    changes.append(_changes_per_s(dist, timestamp_s, lag, traj_key))
     return np.stack([x_m, y_m, np.sin(rel), np.cos(rel), dist, *changes], axis=-1)

@@ -1,0 +1,67 @@
+"""Throughput of the intent models on CPU: training steps and inference on synthetic batches.
+
+    python benchmarks/bench_intent.py [--threads 2] [--batch 512] [--steps 20] [--lanes 16] [--goals 4]
+
+Prints the best-of-N seconds per training step (forward + backward + Adam) and per forward pass,
+and the implied windows per second; real features are not needed (shapes are what costs).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import torch
+
+from intent.batch import Batch
+from intent.config import resolve
+from intent.model import build_model
+from intent.train import intent_loss
+
+
+def synthetic_batch(b: int, t: int, n_lanes: int, n_goals: int, seed: int = 0) -> Batch:
+    g = torch.Generator().manual_seed(seed)
+    return Batch(
+        lane_x=torch.randn(b, t, n_lanes, 7, generator=g), goal_x=torch.randn(b, t, n_goals, 9, generator=g),
+        lane_valid=torch.ones(b, n_lanes, dtype=torch.bool), goal_valid=torch.ones(b, n_goals, dtype=torch.bool),
+        lane_goal_index=torch.randint(0, n_goals, (b, n_lanes), generator=g),
+        time_valid=torch.ones(b, t, dtype=torch.bool), goal_label=torch.randint(0, n_goals, (b,), generator=g),
+        lane_label=torch.randint(0, n_lanes, (b, t), generator=g))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--batch", type=int, default=512)
+    p.add_argument("--steps", type=int, default=20, help="model steps per window (T)")
+    p.add_argument("--lanes", type=int, default=16)
+    p.add_argument("--goals", type=int, default=4)
+    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--models", default="maam,mlp,goal-only")
+    args = p.parse_args()
+    torch.set_num_threads(args.threads)
+    batch = synthetic_batch(args.batch, args.steps, args.lanes, args.goals)
+    for name in args.models.split(","):
+        config = resolve(name, None)
+        model = build_model(config.model)
+        opt = torch.optim.Adam(model.parameters(), lr=1e-3)
+        train_s, fwd_s = [], []
+        for _ in range(args.repeats):
+            t0 = time.perf_counter()
+            loss, _ = intent_loss(model(batch), batch, config)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            train_s.append(time.perf_counter() - t0)
+            with torch.no_grad():
+                t0 = time.perf_counter()
+                model(batch)
+                fwd_s.append(time.perf_counter() - t0)
+        best = min(train_s)
+        print(f"{name:10s} B={args.batch} T={args.steps} L={args.lanes} G={args.goals} threads={args.threads}: "
+              f"train step {best:.3f} s (median {sorted(train_s)[len(train_s) // 2]:.3f}), "
+              f"forward {min(fwd_s):.3f} s, {args.batch / best:.0f} windows/s")
+
+
+if __name__ == "__main__":
+    main()

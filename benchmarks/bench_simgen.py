@@ -1,0 +1,134 @@
+"""simgen's cost over a bare libsumo run of the same demand, and trajectories per second per core.
+
+    python benchmarks/bench_simgen.py                       # overhead ratio on a built-in 4-arm junction
+    python benchmarks/bench_simgen.py --networks networks/  # ... on the library's first intersection
+    python benchmarks/bench_simgen.py --networks networks/ --throughput 8   # + paper preset on 8 of them
+
+The ratio compares, on the same network, seed and demand: simgen's whole per-intersection work
+(read the map, plan and add the demand, simulate with subscriptions, label, write the shard)
+against the same simulation stepped for as long with nothing recorded. Runs alternate and the
+fastest of `--repeat` is kept for each, as the machine may be shared.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from simgen.config import preset  # noqa: E402
+from simgen.demand import plan_demand  # noqa: E402
+from simgen.generate import generate_intersection  # noqa: E402
+from simgen.library import IntersectionJob, read_library, stable_seed  # noqa: E402
+from simgen.simulate import add_demand, bare_run, intersection_lane_ids, lane_infos, sumo_session  # noqa: E402
+
+
+def builtin_net(folder: Path) -> Path:
+    """A signalised 4-arm junction, two lanes each way, 150 m arms (plain XML through netconvert)."""
+    arms = [("E", 150, 0), ("N", 0, 150), ("W", -150, 0), ("S", 0, -150)]
+    nodes = ['<node id="C" x="0" y="0" type="traffic_light"/>'] + [
+        f'<node id="{a}" x="{x}" y="{y}" type="dead_end"/>' for a, x, y in arms]
+    edges = [f'<edge id="{a}2C" from="{a}" to="C" numLanes="2" speed="13.9"/><edge id="C2{a}" from="C" to="{a}" '
+             f'numLanes="2" speed="13.9"/>' for a, _, _ in arms]
+    (folder / "b.nod.xml").write_text("<nodes>" + "".join(nodes) + "</nodes>")
+    (folder / "b.edg.xml").write_text("<edges>" + "".join(edges) + "</edges>")
+    netconvert = shutil.which("netconvert") or str(Path(sys.executable).parent / "netconvert")
+    net = folder / "b.net.xml"
+    subprocess.run([netconvert, "-n", str(folder / "b.nod.xml"), "-e", str(folder / "b.edg.xml"), "-o", str(net),
+                    "--no-warnings"], check=True, capture_output=True)
+    return net
+
+
+def time_simgen(job: IntersectionJob, cfg, target: int, out: Path) -> tuple[float, dict]:
+    t0 = time.perf_counter()
+    result = generate_intersection(job, cfg, target, out)
+    wall = time.perf_counter() - t0
+    if result.error:
+        raise SystemExit(f"bench_simgen: simgen failed on {job.intersection_id}: {result.error}")
+    return wall, result.info
+
+
+def time_bare(job: IntersectionJob, cfg, target: int, steps: int) -> float:
+    """The same demand (same seed, same plan) stepped `steps` times with nothing subscribed."""
+    from netgen.sumo_net import read_intersection
+
+    intersection = read_intersection(job.net_path, job.junction_id, intersection_id=job.intersection_id,
+                                     include_uturns=cfg.include_uturns)
+    seed = stable_seed(cfg.seed, job.intersection_id)
+    t0 = time.perf_counter()
+    with sumo_session(job.net_path, seed, cfg) as sumo:
+        lanes = lane_infos(sumo, intersection_lane_ids(intersection))
+        plans = plan_demand(intersection, lanes, cfg.traffic, np.random.default_rng(seed), cfg.sim_time_cap_s,
+                            max_vehicles=3 * max(target, len(intersection.lanes)) + 20)
+        add_demand(sumo, plans)
+        bare_run(sumo, steps)
+    return time.perf_counter() - t0
+
+
+def overhead(job: IntersectionJob, target: int, repeat: int) -> None:
+    cfg = preset("paper")
+    simgen_s, bare_s = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(repeat):
+            wall, info = time_simgen(job, cfg, target, Path(tmp))
+            simgen_s.append(wall)
+            steps = int(round(info["sim_time_s"] / cfg.step_length_s))
+            bare_s.append(time_bare(job, cfg, target, steps))
+    best_sim, best_bare = min(simgen_s), min(bare_s)
+    print(f"intersection {job.intersection_id}: {info['trajectories']} trajectories, {info['frames']} frames, "
+          f"{info['sim_time_s']:.1f} s simulated ({steps} steps), {info['vehicles_planned']} vehicles planned")
+    print(f"simgen   : {best_sim:.3f} s  (runs: {', '.join(f'{t:.3f}' for t in simgen_s)})")
+    print(f"bare     : {best_bare:.3f} s  (runs: {', '.join(f'{t:.3f}' for t in bare_s)})")
+    print(f"ratio    : {best_sim / best_bare:.2f}  (target <= 1.5)")
+    print(f"one core : {info['trajectories'] / best_sim:.1f} trajectories/s on this intersection")
+
+
+def throughput(networks: Path, n: int, workers: int) -> None:
+    from simgen.run import run
+
+    cfg = preset("paper")
+    from dataclasses import replace
+
+    cfg = replace(cfg, max_intersections=n)
+    with tempfile.TemporaryDirectory() as tmp:
+        summary = run(networks, Path(tmp) / "data", cfg, workers=workers)
+    per_core = summary.trajectories / summary.wall_s / workers
+    print(f"paper preset on {summary.done} intersections ({len(summary.failed)} failed), {workers} worker(s): "
+          f"{summary.trajectories} trajectories, {summary.frames} frames in {summary.wall_s:.1f} s "
+          f"-> {per_core:.2f} trajectories/s/core")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--networks", type=Path, help="network library (default: a built-in 4-arm junction)")
+    parser.add_argument("--intersection", help="intersection id for the ratio (default: the library's first)")
+    parser.add_argument("--trajectories", type=int, default=76, help="per intersection (paper: 5800 / 77)")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--throughput", type=int, default=0, metavar="N",
+                        help="also run the paper preset on N library intersections and report trajectories/s/core")
+    parser.add_argument("--workers", type=int, default=1)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        if args.networks is None:
+            job = IntersectionJob("builtin_4arm", builtin_net(Path(tmp)), "C", "train")
+        else:
+            jobs = read_library(args.networks)
+            job = next((j for j in jobs if j.intersection_id == args.intersection), jobs[0])
+        overhead(job, args.trajectories, args.repeat)
+    if args.throughput:
+        if args.networks is None:
+            raise SystemExit("bench_simgen: --throughput needs --networks")
+        throughput(args.networks, args.throughput, args.workers)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,110 @@
+"""The typed batch the models eat, and the one collate that pads lanes, goals and time.
+
+A batch item is one sequence of model steps: frames `frames` (indices into one intersection's
+stacked frames, every `lag`-th frame of one trajectory) of trajectory `traj` of `feats`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+import torch
+
+from intent.data import IntersectionFeatures
+
+
+@dataclass
+class Batch:
+    """Padded tensors; `*_valid` are True on real elements. Dimensions as in intent.model."""
+
+    lane_x: torch.Tensor  # [B, T, L, F] float
+    goal_x: torch.Tensor  # [B, T, G, F] float
+    lane_valid: torch.Tensor  # [B, L] bool
+    goal_valid: torch.Tensor  # [B, G] bool
+    lane_goal_index: torch.Tensor  # [B, L] long: goal slot of each lane (0 on padding)
+    time_valid: torch.Tensor  # [B, T] bool
+    goal_label: torch.Tensor  # [B] long
+    lane_label: torch.Tensor  # [B, T] long, -1 where unknown or padding
+
+    def to(self, device: torch.device | str) -> "Batch":
+        return Batch(**{f.name: getattr(self, f.name).to(device) for f in fields(self)})
+
+    @property
+    def size(self) -> int:
+        return self.lane_x.shape[0]
+
+
+@dataclass(frozen=True, eq=False)
+class SequenceRef:
+    feats: IntersectionFeatures
+    traj: int
+    frames: np.ndarray  # [T] frame indices into feats' stacked arrays
+
+
+def collate(items: list[SequenceRef]) -> Batch:
+    """Pad a list of sequences (from any intersections) into one Batch."""
+    b = len(items)
+    t = max(len(it.frames) for it in items)
+    n_l = max(it.feats.lane_x.shape[1] for it in items)
+    n_g = max(it.feats.goal_x.shape[1] for it in items)
+    f_l = items[0].feats.lane_x.shape[2]
+    f_g = items[0].feats.goal_x.shape[2]
+    lane_x = np.zeros((b, t, n_l, f_l), dtype=np.float32)
+    goal_x = np.zeros((b, t, n_g, f_g), dtype=np.float32)
+    lane_valid = np.zeros((b, n_l), dtype=bool)
+    goal_valid = np.zeros((b, n_g), dtype=bool)
+    lane_goal_index = np.zeros((b, n_l), dtype=np.int64)
+    time_valid = np.zeros((b, t), dtype=bool)
+    goal_label = np.zeros(b, dtype=np.int64)
+    lane_label = np.full((b, t), -1, dtype=np.int64)
+    for i, it in enumerate(items):
+        f = it.feats
+        k, L, G = len(it.frames), f.lane_x.shape[1], f.goal_x.shape[1]
+        lane_x[i, :k, :L] = f.lane_x[it.frames]
+        goal_x[i, :k, :G] = f.goal_x[it.frames]
+        lane_valid[i, :L] = True
+        goal_valid[i, :G] = True
+        lane_goal_index[i, :L] = f.lane_goal_index
+        time_valid[i, :k] = True
+        goal_label[i] = f.goal_label[it.traj]
+        lane_label[i, :k] = f.lane_label[it.frames]
+    return Batch(*(torch.from_numpy(a) for a in (lane_x, goal_x, lane_valid, goal_valid, lane_goal_index,
+                                                 time_valid, goal_label, lane_label)))
+
+
+def training_windows(feats: list[IntersectionFeatures], window_steps: int, stride_steps: int
+                     ) -> np.ndarray:
+    """(W, 3) rows (junction index, trajectory index, first frame) of windows at phase 0.
+
+    Windows of `window_steps` model steps every `stride_steps` steps; the last one ends at the
+    trajectory's end, and a trajectory shorter than a window gives one shorter window.
+    """
+    rows = []
+    for j, f in enumerate(feats):
+        lengths = np.diff(f.traj_start)
+        steps = (lengths + f.lag - 1) // f.lag  # model steps at phase 0
+        for tr, (start, m) in enumerate(zip(f.traj_start[:-1], steps)):
+            firsts = list(range(0, max(1, m - window_steps + 1), stride_steps))
+            if m > window_steps and firsts[-1] != m - window_steps:
+                firsts.append(m - window_steps)
+            rows.extend((j, tr, start + s * f.lag) for s in firsts)
+    return np.asarray(rows, dtype=np.int64).reshape(-1, 3)
+
+
+def window_ref(feats: list[IntersectionFeatures], row: np.ndarray, window_steps: int, phase: int) -> SequenceRef:
+    """One training window, shifted by `phase` frames (0 <= phase < lag) where the trajectory allows."""
+    f = feats[row[0]]
+    end = f.traj_start[row[1] + 1]
+    first = row[2] + phase if row[2] + phase < end else row[2]
+    frames = np.arange(first, min(end, first + window_steps * f.lag), f.lag)
+    return SequenceRef(f, int(row[1]), frames)
+
+
+def trajectory_refs(f: IntersectionFeatures) -> list[SequenceRef]:
+    """Every trajectory of an intersection at every phase, so that each frame is predicted once."""
+    refs = []
+    for tr in range(f.n_trajectories):
+        a, b = f.traj_start[tr], f.traj_start[tr + 1]
+        refs.extend(SequenceRef(f, tr, np.arange(a + p, b, f.lag)) for p in range(min(f.lag, b - a)))
+    return refs

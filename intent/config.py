@@ -1,0 +1,140 @@
+"""Run configuration: frozen dataclasses with the paper's defaults, a TOML file, command-line flags.
+
+TOML layout: TrainConfig keys at the top level, `[model]` for ModelConfig and `[features]` for
+FeatureConfig overrides; unknown keys are refused. On the command line every TrainConfig field is a
+flag (`--lr`), every ModelConfig field `--arch-<field>` and every FeatureConfig field
+`--feat-<field>` (tuples as comma-separated lists). Precedence: flags > file > --model variant.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tomllib
+import typing
+from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
+
+from netgen.errors import InputError
+from intent.features import FeatureConfig
+from intent.model import VARIANTS, ModelConfig
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Training (paper Sec. III-G, III-H defaults) and the windows it cuts from trajectories."""
+
+    epochs: int = 50
+    batch_size: int = 512
+    lr: float = 0.001
+    lr_decay: float = 0.9  # multiplied in every lr_decay_every epochs
+    lr_decay_every: int = 10
+    lane_loss_weight: float = 1.0
+    goal_loss_weight: float = 1.0
+    goal_pos_weight: float = 4.0  # BCE weight of the true goal
+    window_steps: int = 20  # model steps per training window (1.6 s at 12.5 Hz): the GRU's history
+    window_stride_steps: int = 10
+    max_windows_per_epoch: int = 0  # 0: all windows; else a fresh random subset each epoch
+    val_max_trajectories: int = 1000  # validation each epoch on at most this many trajectories
+    seed: int = 0
+    threads: int = 2
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    model: ModelConfig
+    train: TrainConfig
+    features: FeatureConfig
+
+    def to_dict(self) -> dict:
+        return {"model": asdict(self.model), "train": asdict(self.train), "features": asdict(self.features)}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "RunConfig":
+        return cls(model=_build(ModelConfig, data["model"]), train=_build(TrainConfig, data["train"]),
+                   features=_build(FeatureConfig, data["features"]))
+
+
+_SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}
+
+
+def _build(cls, values: dict):
+    names = {f.name for f in fields(cls)}
+    unknown = set(values) - names
+    if unknown:
+        raise InputError(f"unknown {cls.__name__} keys {sorted(unknown)}")
+    hints = typing.get_type_hints(cls)
+    kwargs = {k: tuple(v) if typing.get_origin(hints[k]) is tuple else v for k, v in values.items()}
+    try:
+        return cls(**kwargs)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{cls.__name__}: {exc}") from None
+
+
+def add_config_flags(parser: argparse.ArgumentParser) -> None:
+    """One flag per config field, generated from the dataclasses (no hand-kept lists)."""
+    for section, (cls, prefix) in _SECTIONS.items():
+        group = parser.add_argument_group(f"{section} overrides ({cls.__name__})")
+        hints = typing.get_type_hints(cls)
+        for f in fields(cls):
+            if section == "model" and f.name == "name":
+                continue  # chosen by --model
+            flag = "--" + prefix + f.name.replace("_", "-")
+            default = f.default
+            kind = hints[f.name]
+            dest = f"cfg__{section}__{f.name}"
+            if kind is bool:
+                group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None,
+                                   help=f"(default {default})")
+            elif typing.get_origin(kind) is tuple:
+                inner = typing.get_args(kind)[0]
+                group.add_argument(flag, dest=dest, default=None, metavar="A,B,..",
+                                   type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x),
+                                   help=f"(default {','.join(map(str, default))})")
+            else:
+                group.add_argument(flag, dest=dest, type=kind, default=None, help=f"(default {default})")
+
+
+def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace | None = None) -> RunConfig:
+    """The --model variant, then the TOML file, then the flags."""
+    if model_name not in VARIANTS:
+        raise InputError(f"unknown model {model_name!r}; choose from {', '.join(VARIANTS)}")
+    values: dict[str, dict] = {"model": asdict(VARIANTS[model_name]), "train": {}, "features": {}}
+    if config_file is not None:
+        try:
+            data = tomllib.loads(Path(config_file).read_text())
+        except FileNotFoundError:
+            raise InputError(f"{config_file}: config file missing") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise InputError(f"{config_file}: not valid TOML ({exc})") from None
+        for section in ("model", "features"):
+            sub = data.pop(section, {})
+            if not isinstance(sub, dict):
+                raise InputError(f"{config_file}: [{section}] must be a table")
+            if "name" in sub:
+                raise InputError(f"{config_file}: choose the model with --model, not [model] name")
+            _check_keys(config_file, section, sub)
+            values[section].update(sub)
+        _check_keys(config_file, "train", data)
+        values["train"].update(data)
+    if args is not None:
+        for key, value in vars(args).items():
+            if key.startswith("cfg__") and value is not None:
+                _, section, name = key.split("__")
+                values[section][name] = value
+    try:
+        return RunConfig.from_dict(values)
+    except InputError as exc:
+        raise InputError(f"{config_file or 'flags'}: {exc}") from None
+
+
+def _check_keys(path: Path, section: str, values: dict) -> None:
+    cls = _SECTIONS[section][0]
+    unknown = set(values) - {f.name for f in fields(cls)}
+    if unknown:
+        where = "top level" if section == "train" else f"[{section}]"
+        raise InputError(f"{path}: unknown keys {sorted(unknown)} at {where}")
+
+
+def with_train(config: RunConfig, **changes) -> RunConfig:
+    return replace(config, train=replace(config.train, **changes))
+

@@ -1,0 +1,124 @@
+"""Run a model over whole trajectories and score every frame.
+
+The GRU runs over each trajectory from its first frame, at the model rate: with `lag` frames per
+model step a trajectory is run `lag` times (phases 0..lag-1), so every recorded frame gets a
+prediction made from its own causal history.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from intent.batch import collate, trajectory_refs
+from intent.data import IntersectionFeatures, load_split
+from intent.metrics import summarize
+
+EVAL_SEQUENCES_PER_BATCH = 256
+
+
+@dataclass(frozen=True, eq=False)
+class FramePredictions:
+    feats: IntersectionFeatures
+    goal_prob: np.ndarray  # [N, G]
+    lane_prob: np.ndarray | None  # [N, L]
+
+
+@torch.no_grad()
+def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, progress: bool = True
+            ) -> list[FramePredictions]:
+    from tqdm import tqdm
+
+    model.eval()
+    out = []
+    for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
+        refs = sorted(trajectory_refs(f), key=lambda r: len(r.frames))  # similar lengths: little padding
+        goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
+        lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
+        has_lane = True
+        for i in range(0, len(refs), EVAL_SEQUENCES_PER_BATCH):
+            chunk = refs[i:i + EVAL_SEQUENCES_PER_BATCH]
+            result = model(collate(chunk))
+            g = result.goal_logp.exp().numpy()  # [B, T, G]
+            lp = None if result.lane_logp is None else result.lane_logp.exp().numpy()  # [B, T, L]
+            has_lane = lp is not None
+            for b, r in enumerate(chunk):
+                goal_prob[r.frames] = g[b, :len(r.frames)]
+                if lp is not None:
+                    lane_prob[r.frames] = lp[b, :len(r.frames)]
+        out.append(FramePredictions(f, goal_prob, lane_prob if has_lane else None))
+    return out
+
+
+def subset(feats: list[IntersectionFeatures], max_trajectories: int, seed: int) -> list[IntersectionFeatures]:
+    """A fixed random subset of at most max_trajectories trajectories (for quick validation)."""
+    total = sum(f.n_trajectories for f in feats)
+    if max_trajectories <= 0 or total <= max_trajectories:
+        return feats
+    rng = np.random.default_rng(seed)
+    chosen = np.zeros(total, dtype=bool)
+    chosen[rng.choice(total, max_trajectories, replace=False)] = True
+    out, k = [], 0
+    for f in feats:
+        keep = np.flatnonzero(chosen[k:k + f.n_trajectories])
+        k += f.n_trajectories
+        if len(keep):
+            out.append(select_trajectories(f, keep))
+    return out
+
+
+def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> IntersectionFeatures:
+    frames = np.concatenate([np.arange(f.traj_start[t], f.traj_start[t + 1]) for t in keep])
+    lengths = np.diff(f.traj_start)[keep]
+    return replace(f, lane_x=f.lane_x[frames], goal_x=f.goal_x[frames],
+                   traj_start=np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64),
+                   trajectory_ids=f.trajectory_ids[keep], goal_label=f.goal_label[keep],
+                   lane_label=f.lane_label[frames], is_curved=f.is_curved[keep],
+                   dist_to_entry_m=f.dist_to_entry_m[frames], time_to_entry_s=f.time_to_entry_s[frames])
+
+
+def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True
+                        ) -> tuple[dict, list[FramePredictions]]:
+    from intent.checkpoint import load_model
+
+    model, config, _ = load_model(checkpoint)
+    torch.set_num_threads(config.train.threads)
+    feats = load_split(data_dir, split, config.features, progress=progress)
+    preds = predict(model, feats, progress=progress)
+    return summarize(preds, split=split, model=config.model.name), preds
+
+
+def plot_recall_vs_entry(result: dict, path: Path) -> None:
+    """Goal and lane recall against distance and time to the junction entry (two panels)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from netgen.io import atomic_path
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for ax, key, unit in ((axes[0], "by_dist_to_entry_m", "distance to junction entry [m]"),
+                          (axes[1], "by_time_to_entry_s", "time to junction entry [s]")):
+        rows = [r for r in result[key] if r["frames"]]
+        labels = [f"{'<' if r['from'] is None else ''}{r['to'] if r['from'] is None else r['from']:g}"
+                  + ("+" if r["to"] is None else "") for r in rows]
+        x = np.arange(len(rows))
+        for name, style in (("goal_recall", "o-"), ("lane_recall", "s--")):
+            y = [np.nan if r[name] is None else r[name] for r in rows]
+            ax.plot(x, y, style, label=name.replace("_", " "))
+        ax.set_xticks(x, labels)
+        ax.set_xlabel(unit + " (bin start; > 0 before entry)")
+        ax.set_ylabel("top-1 recall")
+        ax.grid(alpha=0.3)
+        ax.invert_xaxis()  # time runs left to right: far before the junction on the left
+        ax.legend(loc="lower right")
+    fig.suptitle(f"{result['model']} on {result['split']}: per-frame recall vs. approach")
+    fig.tight_layout()
+    with atomic_path(Path(path)) as tmp:
+        fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
+    plt.close(fig)

@@ -1,0 +1,119 @@
+"""`intent import interaction|av2`: real-world data into the dataset layout (every intent command reads it)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import typing
+from collections.abc import Sequence
+from pathlib import Path
+
+from intent.importers.config import Av2ImportConfig, InteractionImportConfig
+from netgen.cli_util import run_cli
+
+
+def register(subparsers) -> None:
+    """Add `import` with its `interaction` and `av2` subcommands to an argparse subparsers object."""
+    p = subparsers.add_parser("import", help="import real-world tracks and maps (INTERACTION/Lanelet2, Argoverse 2)",
+                              description="Import real-world data into the dataset layout of `simgen run` "
+                              "(map-model JSON, Parquet frames, manifest with split 'all').")
+    sub = p.add_subparsers(title="sources", metavar="SOURCE")
+    pi = sub.add_parser("interaction", help="Lanelet2 maps + INTERACTION-format track CSVs",
+                        description="maps/<scenario>.osm (Lanelet2) + recorded_trackfiles/<scenario>/vehicle_tracks_NNN.csv.")
+    pi.add_argument("--maps", type=Path, required=True, help="folder of <scenario>.osm Lanelet2 maps")
+    pi.add_argument("--tracks", type=Path, required=True,
+                    help="folder of <scenario>/ track folders (recorded_trackfiles), or one scenario's folder")
+    _common(pi)
+    _add_config_args(pi, InteractionImportConfig)
+    pi.set_defaults(func=_run_interaction)
+    pa = sub.add_parser("av2", help="Argoverse 2 sensor logs and motion-forecasting scenarios",
+                        description="Every log folder (annotations*.feather, city_SE3_egovehicle.feather, "
+                        "map/log_map_archive_*.json) and scenario (scenario_*.parquet + map JSON) under --logs.")
+    pa.add_argument("--logs", type=Path, required=True, help="folder holding AV2 log and/or scenario folders")
+    _common(pa)
+    _add_config_args(pa, Av2ImportConfig)
+    pa.set_defaults(func=_run_av2)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
+    p.add_argument("--overwrite", action=argparse.BooleanOptionalAction, default=False,
+                   help="replace a dataset already in --out")
+
+
+def _flat_fields(cls) -> list[tuple[tuple[str, ...], dataclasses.Field, type]]:
+    """(path, field, type) of every leaf field; nested config dataclasses are flattened."""
+    hints = typing.get_type_hints(cls)
+    out = []
+    for f in dataclasses.fields(cls):
+        t = hints[f.name]
+        if dataclasses.is_dataclass(t):
+            out += [((f.name, *path), g, gt) for path, g, gt in _flat_fields(t)]
+        else:
+            out.append(((f.name,), f, t))
+    return out
+
+
+def _add_config_args(p: argparse.ArgumentParser, cls) -> None:
+    defaults = cls()
+    group = p.add_argument_group("configuration (defaults shown; saved in the manifest)")
+    for path, f, t in _flat_fields(cls):
+        default = defaults
+        for name in path:
+            default = getattr(default, name)
+        flag = "--" + path[-1].replace("_", "-")
+        dest = "cfg__" + "__".join(path)
+        if t is bool:
+            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=default)
+        else:
+            group.add_argument(flag, dest=dest, type=t, default=default, metavar=t.__name__.upper(),
+                               help=f"default {default}")
+
+
+def _config_from_args(cls, args: argparse.Namespace, prefix: tuple[str, ...] = ()):
+    hints = typing.get_type_hints(cls)
+    kwargs = {}
+    for f in dataclasses.fields(cls):
+        t = hints[f.name]
+        if dataclasses.is_dataclass(t):
+            kwargs[f.name] = _config_from_args(t, args, (*prefix, f.name))
+        else:
+            kwargs[f.name] = getattr(args, "cfg__" + "__".join((*prefix, f.name)))
+    return cls(**kwargs)
+
+
+def _report(manifest, out: Path) -> None:
+    n_traj = sum(v["trajectories"] for v in manifest.intersections.values())
+    dropped = ", ".join(f"{k} {v}" for k, v in sorted(manifest.dropped.items())) or "none"
+    print(f"{out}: {len(manifest.intersections)} intersections, {n_traj} trajectories; dropped: {dropped}")
+
+
+def _run_interaction(args) -> int:
+    from intent.importers.interaction import import_interaction
+
+    cfg = _config_from_args(InteractionImportConfig, args)
+    _report(import_interaction(args.maps, args.tracks, args.out, cfg, overwrite=args.overwrite), args.out)
+    return 0
+
+
+def _run_av2(args) -> int:
+    from intent.importers.av2 import import_av2
+
+    cfg = _config_from_args(Av2ImportConfig, args)
+    _report(import_av2(args.logs, args.out, cfg, overwrite=args.overwrite), args.out)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="intent", description="intent import: real-world data importers")
+    register(parser.add_subparsers(title="commands", metavar="COMMAND"))
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Standalone entry (`python -m intent.importers.cli import ...`); `intent` itself calls register()."""
+    return run_cli(build_parser(), argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,461 @@
+"""A source-neutral lane graph (Lanelet2 lanelets, Argoverse 2 lane segments) and the map model built from it.
+
+A junction is a cluster of connector lanes. Every path entrance lane -> connector lanes -> exit lane
+becomes a virtual lane, chained `extend_m` upstream and downstream through predecessors/successors
+(straight beyond the map's end) and resampled by arc length. Exit lanes that leave the junction side
+by side in the same direction form one exit road and one goal, whose line runs from the road boundary
+(the right bound of the outermost lane, right-hand traffic) to the direction separator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from netgen.geometry import arc_length_m, dedupe_polyline, polyline_heading_rad, project_to_polyline, resample_polyline, wrap_angle
+from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+
+
+@dataclass(frozen=True, eq=False)
+class MapLane:
+    """One directed lane piece; polylines (P, 2) in metres, all oriented along travel."""
+
+    lane_id: str
+    centerline_xy_m: np.ndarray
+    left_xy_m: np.ndarray
+    right_xy_m: np.ndarray
+    successors: tuple[str, ...]
+    predecessors: tuple[str, ...]
+    is_connector: bool | None = None  # None: the source does not say (derive it from the geometry)
+    control: ControlType | None = None
+
+    @property
+    def length_m(self) -> float:
+        return float(arc_length_m(self.centerline_xy_m)[-1])
+
+    def polygon(self) -> Polygon:
+        return shapely.make_valid(Polygon(np.concatenate([self.left_xy_m, self.right_xy_m[::-1]])))
+
+
+@dataclass(frozen=True)
+class BuildConfig:
+    """How virtual lanes and goals are made from a lane graph."""
+
+    extend_m: float = 50.0           # virtual lanes reach this far up- and downstream of the connector
+    step_m: float = 0.5              # arc-length resampling step of virtual lane centerlines
+    same_road_heading_deg: float = 30.0  # exit lanes closer than this in heading may share a road
+    same_road_gap_m: float = 8.0     # ... if their facing bounds are at most this far apart (islands)
+    min_goals_per_entrance: int = 2  # a junction needs an entrance that reaches this many exits
+    uturn_heading_deg: float = 150.0
+    fill_gaps_m: float = 20.0        # derived connectors only: short lanes between connectors join them
+
+
+@dataclass
+class LaneGraph:
+    lanes: dict[str, MapLane]
+    driving_side: DrivingSide = DrivingSide.RIGHT
+    meta: dict = field(default_factory=dict)
+
+
+def centerline_from_bounds(left_xy_m: np.ndarray, right_xy_m: np.ndarray, step_m: float = 0.5) -> np.ndarray:
+    """Mid-line of two oriented bounds, paired by normalised arc length; (P, 2)."""
+    n = max(2, int(np.ceil(max(arc_length_m(left_xy_m)[-1], arc_length_m(right_xy_m)[-1]) / step_m)) + 1)
+    return 0.5 * (_at_fraction(left_xy_m, n) + _at_fraction(right_xy_m, n))
+
+
+def _at_fraction(xy_m: np.ndarray, n: int) -> np.ndarray:
+    xy_m = dedupe_polyline(xy_m)
+    s = arc_length_m(xy_m)
+    q = np.linspace(0.0, s[-1], n)
+    return np.stack([np.interp(q, s, xy_m[:, 0]), np.interp(q, s, xy_m[:, 1])], axis=1)
+
+
+def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]:
+    """Lanes inside a junction, for sources that do not flag them: lanes that diverge from or merge into a
+    sibling (shared predecessor / successor), or whose area crosses a lane they are not linked to."""
+    lanes = graph.lanes
+    out: set[str] = set()
+    for lane in lanes.values():
+        siblings = {s for p in lane.predecessors if p in lanes for s in lanes[p].successors} - {lane.lane_id}
+        siblings |= {p for s in lane.successors if s in lanes for p in lanes[s].predecessors} - {lane.lane_id}
+        if siblings:
+            out.add(lane.lane_id)
+    ids = list(lanes)
+    polys = [lanes[i].polygon() for i in ids]
+    tree = shapely.STRtree(polys)
+    a_idx, b_idx = tree.query(polys, predicate="intersects")
+    for a, b in zip(a_idx, b_idx):
+        if a >= b:
+            continue
+        la, lb = lanes[ids[a]], lanes[ids[b]]
+        if _linked(la, lb) or _side_by_side(la, lb):
+            continue
+        if polys[a].intersection(polys[b]).area >= min_overlap_m2:
+            out.update((ids[a], ids[b]))
+    return out
+
+
+def _linked(a: MapLane, b: MapLane) -> bool:
+    return b.lane_id in a.successors or b.lane_id in a.predecessors or a.lane_id in b.successors or a.lane_id in b.predecessors
+
+
+def _side_by_side(a: MapLane, b: MapLane, tol_m: float = 0.3) -> bool:
+    """Neighbours sharing a bound touch along it without crossing (either direction of travel)."""
+    for pa in (a.left_xy_m, a.right_xy_m):
+        for pb in (b.left_xy_m, b.right_xy_m, b.left_xy_m[::-1], b.right_xy_m[::-1]):
+            if np.linalg.norm(pa[0] - pb[0]) < tol_m and np.linalg.norm(pa[-1] - pb[-1]) < tol_m:
+                return True
+    return False
+
+
+class _UnionFind:
+    def __init__(self, items):
+        self.parent = {i: i for i in items}
+
+    def find(self, i):
+        while self.parent[i] != i:
+            self.parent[i] = self.parent[self.parent[i]]
+            i = self.parent[i]
+        return i
+
+    def union(self, a, b):
+        ra, rb = self.find(a), self.find(b)
+        if ra != rb:
+            self.parent[max(ra, rb)] = min(ra, rb)
+
+    def groups(self) -> list[list]:
+        out: dict = {}
+        for i in self.parent:
+            out.setdefault(self.find(i), []).append(i)
+        return sorted((sorted(g) for g in out.values()), key=lambda g: g[0])
+
+
+def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: float = 0.0) -> list[list[str]]:
+    """Group connector lanes into junctions: linked, sharing an entrance or exit lane, or overlapping.
+
+    With fill_gaps_m > 0 (connectors derived from geometry), lanes shorter than that with every
+    predecessor and successor a connector are connector pieces too.
+    """
+    lanes = graph.lanes
+    connectors = set(connectors)
+    changed = fill_gaps_m > 0
+    while changed:
+        changed = False
+        for lane in lanes.values():
+            if lane.lane_id in connectors or not lane.predecessors or not lane.successors or lane.length_m > fill_gaps_m:
+                continue
+            if all(p in connectors for p in lane.predecessors) and all(s in connectors for s in lane.successors):
+                connectors.add(lane.lane_id)
+                changed = True
+    ids = sorted(connectors)
+    if not ids:
+        return []
+    uf = _UnionFind(ids)
+    for i in ids:
+        lane = lanes[i]
+        for j in (*lane.successors, *lane.predecessors):
+            if j in connectors:
+                uf.union(i, j)
+        for p in lane.predecessors:
+            for j in lanes[p].successors if p in lanes else ():
+                if j in connectors:
+                    uf.union(i, j)
+        for s in lane.successors:
+            for j in lanes[s].predecessors if s in lanes else ():
+                if j in connectors:
+                    uf.union(i, j)
+    polys = [lanes[i].polygon() for i in ids]
+    tree = shapely.STRtree(polys)
+    a_idx, b_idx = tree.query(polys, predicate="intersects")
+    for a, b in zip(a_idx, b_idx):
+        if a < b and polys[a].intersection(polys[b]).area > 0.5:
+            uf.union(ids[a], ids[b])
+    return uf.groups()
+
+
+@dataclass(frozen=True)
+class _Path:
+    entry: str
+    via: tuple[str, ...]
+    exit: str
+
+
+def _paths(graph: LaneGraph, cluster: set[str], max_depth: int = 12) -> list[_Path]:
+    lanes = graph.lanes
+    entries = sorted({p for c in cluster for p in lanes[c].predecessors if p in lanes and p not in cluster})
+    out: list[_Path] = []
+
+    def walk(entry: str, via: tuple[str, ...]) -> None:
+        if len(via) > max_depth:
+            return
+        for s in lanes[via[-1]].successors:
+            if s not in lanes or s in via:
+                continue
+            if s in cluster:
+                walk(entry, (*via, s))
+            else:
+                out.append(_Path(entry, via, s))
+
+    for e in entries:
+        for c in lanes[e].successors:
+            if c in cluster:
+                walk(e, (c,))
+    return out
+
+
+def _group_side_by_side(graph: LaneGraph, lane_ids: list[str], at: str, cfg: BuildConfig) -> list[list[str]]:
+    """Lanes that start (at="start") or end side by side in the same direction: one road each group."""
+    lanes = graph.lanes
+    idx = 0 if at == "start" else -1
+    uf = _UnionFind(lane_ids)
+    for i, a in enumerate(lane_ids):
+        for b in lane_ids[i + 1:]:
+            la, lb = lanes[a], lanes[b]
+            ha = polyline_heading_rad(la.centerline_xy_m, at)
+            hb = polyline_heading_rad(lb.centerline_xy_m, at)
+            if abs(wrap_angle(ha - hb)) > np.radians(cfg.same_road_heading_deg):
+                continue
+            gap = min(np.linalg.norm(la.left_xy_m[idx] - lb.right_xy_m[idx]),
+                      np.linalg.norm(la.right_xy_m[idx] - lb.left_xy_m[idx]))
+            if gap <= cfg.same_road_gap_m:
+                uf.union(a, b)
+    return uf.groups()
+
+
+def _order_right_to_left(graph: LaneGraph, lane_ids: list[str], at: str) -> list[str]:
+    lanes = graph.lanes
+    idx = 0 if at == "start" else -1
+    h = _mean_heading([polyline_heading_rad(lanes[i].centerline_xy_m, at) for i in lane_ids])
+    left = np.array([-np.sin(h), np.cos(h)])
+    return sorted(lane_ids, key=lambda i: float(lanes[i].centerline_xy_m[idx] @ left))
+
+
+def _road_cross_section(graph: LaneGraph, road: list[str], heading_rad: float, cluster: set[str],
+                        half_width_m: float = 30.0, join_gap_m: float = 1.0) -> np.ndarray:
+    """Goal line (2, 2) across an exit road where it leaves the junction: from the road boundary to the
+    direction separator, over the exit lanes and every same-direction lane side by side with them
+    (lanes no connector leads into still belong to the road's width)."""
+    lanes = graph.lanes
+    p0 = np.mean([lanes[i].centerline_xy_m[0] for i in road], axis=0)
+    n = np.array([-np.sin(heading_rad), np.cos(heading_rad)])  # left normal
+    # Cut a little downstream: exactly at the start the exit lanes' polygons only touch the cut.
+    pc = p0 + 1.0 * np.array([np.cos(heading_rad), np.sin(heading_rad)])
+    cut = shapely.LineString([pc - half_width_m * n, pc + half_width_m * n])
+    intervals = {}
+    for lane_id, lane in lanes.items():
+        if lane_id in cluster:
+            continue
+        poly = lane.polygon()
+        if not poly.intersects(cut):
+            continue
+        piece = poly.intersection(cut)
+        if piece.is_empty:
+            continue
+        pts = np.asarray(shapely.get_coordinates(piece))
+        off = (pts - pc) @ n
+        mid = pc + 0.5 * (off.min() + off.max()) * n
+        _, _, tangent = project_to_polyline(mid[None], lane.centerline_xy_m)
+        if abs(wrap_angle(tangent[0] - heading_rad)) <= np.radians(45.0):
+            intervals[lane_id] = (float(off.min()), float(off.max()))
+    seeds = [intervals[i] for i in road if i in intervals]
+    if not seeds:  # the cut misses the lanes' own polygons (degenerate geometry): use their start bounds
+        lo = min(float((lanes[i].right_xy_m[0] - p0) @ n) for i in road)
+        hi = max(float((lanes[i].left_xy_m[0] - p0) @ n) for i in road)
+    else:
+        lo, hi = min(a for a, _ in seeds), max(b for _, b in seeds)
+        grown = True
+        while grown:
+            grown = False
+            for a, b in intervals.values():
+                if (a < lo and b >= lo - join_gap_m) or (b > hi and a <= hi + join_gap_m):
+                    lo, hi, grown = min(lo, a), max(hi, b), True
+    right, left = p0 + lo * n, p0 + hi * n
+    return np.stack([right, left]) if graph.driving_side == DrivingSide.RIGHT else np.stack([left, right])
+
+
+def _mean_heading(headings: list[float]) -> float:
+    return float(np.arctan2(np.mean(np.sin(headings)), np.mean(np.cos(headings))))
+
+
+def _chain(graph: LaneGraph, start: str, length_m: float, direction: str, avoid: set[str]) -> np.ndarray:
+    """Centerline from `start` onward (direction="down") or backward ("up") until length_m is covered."""
+    lanes = graph.lanes
+    pieces = [lanes[start].centerline_xy_m]
+    total = lanes[start].length_m
+    current, seen = start, {start}
+    while total < length_m:
+        nxt = lanes[current].successors if direction == "down" else lanes[current].predecessors
+        cands = [n for n in nxt if n in lanes and n not in seen and n not in avoid]
+        if not cands:
+            break
+        # Keep going as straight as the map allows.
+        here = polyline_heading_rad(lanes[current].centerline_xy_m, "end" if direction == "down" else "start")
+        cur = min(cands, key=lambda n: (abs(wrap_angle(polyline_heading_rad(
+            lanes[n].centerline_xy_m, "start" if direction == "down" else "end") - here)), n))
+        pieces.append(lanes[cur].centerline_xy_m)
+        total += lanes[cur].length_m
+        seen.add(cur)
+        current = cur
+    if direction == "up":
+        pieces = pieces[::-1]
+    return dedupe_polyline(np.concatenate(pieces, axis=0), tol_m=1e-3)
+
+
+def _trim(xy_m: np.ndarray, s_from_m: float, s_to_m: float) -> np.ndarray:
+    """The piece of a polyline between two arc lengths."""
+    s = arc_length_m(xy_m)
+    inner = xy_m[(s > s_from_m) & (s < s_to_m)]
+    ends = np.stack([np.interp([s_from_m, s_to_m], s, xy_m[:, 0]), np.interp([s_from_m, s_to_m], s, xy_m[:, 1])], axis=1)
+    return np.concatenate([ends[:1], inner, ends[1:]], axis=0)
+
+
+def _virtual_lane_line(graph: LaneGraph, path: _Path, cluster: set[str], cfg: BuildConfig) -> tuple[np.ndarray, float, float]:
+    lanes = graph.lanes
+    up = _chain(graph, path.entry, cfg.extend_m, "up", cluster)
+    down = _chain(graph, path.exit, cfg.extend_m, "down", cluster)
+    mid = dedupe_polyline(np.concatenate([lanes[v].centerline_xy_m for v in path.via], axis=0), tol_m=1e-3)
+    up_len = float(arc_length_m(up)[-1])
+    mid_len = float(arc_length_m(mid)[-1])
+    down_len = float(arc_length_m(down)[-1])
+    line = dedupe_polyline(np.concatenate([up, mid, down], axis=0), tol_m=1e-3)
+    line = _extend(line, max(0.0, cfg.extend_m - up_len), max(0.0, cfg.extend_m - down_len))
+    entry_raw = max(cfg.extend_m, up_len) + _gap(up[-1], mid[0])
+    exit_raw = entry_raw + mid_len + _gap(mid[-1], down[0])
+    line = _trim(line, entry_raw - cfg.extend_m, exit_raw + cfg.extend_m)
+    line = resample_polyline(line, cfg.step_m)
+    # Resampling shortens corners a little: map raw arc lengths onto the resampled line by ratio.
+    ratio = float(arc_length_m(line)[-1]) / (exit_raw - entry_raw + 2 * cfg.extend_m)
+    return line, cfg.extend_m * ratio, (exit_raw - entry_raw + cfg.extend_m) * ratio
+
+
+def _extend(xy_m: np.ndarray, before_m: float, after_m: float, span_m: float = 5.0) -> np.ndarray:
+    """Prolong straight along the chord of the last span_m at each end (a lanelet's final centerline
+    segment can be skewed where its two bounds end at different places)."""
+    s = arc_length_m(xy_m)
+    span = min(span_m, s[-1])
+    a = np.array([np.interp(span, s, xy_m[:, 0]), np.interp(span, s, xy_m[:, 1])])
+    b = np.array([np.interp(s[-1] - span, s, xy_m[:, 0]), np.interp(s[-1] - span, s, xy_m[:, 1])])
+    out = [xy_m]
+    if before_m > 0:
+        d = (a - xy_m[0]) / np.linalg.norm(a - xy_m[0])
+        out.insert(0, xy_m[:1] - before_m * d[None])
+    if after_m > 0:
+        d = (xy_m[-1] - b) / np.linalg.norm(xy_m[-1] - b)
+        out.append(xy_m[-1:] + after_m * d[None])
+    return np.concatenate(out, axis=0)
+
+
+def _gap(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.linalg.norm(b - a))
+
+
+STUB_LENGTH_M = 1.0
+
+
+def _with_stubs(graph: LaneGraph, connectors: set[str]) -> LaneGraph:
+    """Maps cropped around a route (AV2 log maps) lose some connectors' incoming or outgoing lanes: give
+    those connectors a short straight stub lane ("<id>^" before, "<id>$" after) to stand for the cut lane."""
+    lanes = dict(graph.lanes)
+    for c in sorted(connectors):
+        lane = lanes[c]
+        if not lane.predecessors:
+            h = polyline_heading_rad(lane.centerline_xy_m, "start")
+            back = -STUB_LENGTH_M * np.array([np.cos(h), np.sin(h)])
+            stub = f"{c}^"
+            lanes[stub] = MapLane(stub, np.stack([lane.centerline_xy_m[0] + back, lane.centerline_xy_m[0]]),
+                                  np.stack([lane.left_xy_m[0] + back, lane.left_xy_m[0]]),
+                                  np.stack([lane.right_xy_m[0] + back, lane.right_xy_m[0]]), (c,), (), False, lane.control)
+            lane = lanes[c] = replace(lane, predecessors=(stub,))
+        if not lane.successors:
+            h = polyline_heading_rad(lane.centerline_xy_m, "end")
+            ahead = STUB_LENGTH_M * np.array([np.cos(h), np.sin(h)])
+            stub = f"{c}$"
+            lanes[stub] = MapLane(stub, np.stack([lane.centerline_xy_m[-1], lane.centerline_xy_m[-1] + ahead]),
+                                  np.stack([lane.left_xy_m[-1], lane.left_xy_m[-1] + ahead]),
+                                  np.stack([lane.right_xy_m[-1], lane.right_xy_m[-1] + ahead]), (), (c,), False, lane.control)
+            lanes[c] = replace(lane, successors=(stub,))
+    return LaneGraph(lanes=lanes, driving_side=graph.driving_side, meta=graph.meta)
+
+
+def build_intersections(graph: LaneGraph, *, source: str, id_prefix: str, cfg: BuildConfig = BuildConfig(),
+                        connectors: set[str] | None = None) -> list[Intersection]:
+    """All junctions of a lane graph as map-model intersections (those with an entrance reaching >= 2 exits)."""
+    lanes = graph.lanes
+    fill_gaps_m = 0.0
+    if connectors is None:
+        if any(v.is_connector is not None for v in lanes.values()):
+            connectors = {i for i, v in lanes.items() if v.is_connector}
+        else:
+            connectors, fill_gaps_m = derive_connectors(graph), cfg.fill_gaps_m
+    groups = cluster_connectors(graph, connectors, fill_gaps_m)
+    if fill_gaps_m == 0.0:  # flagged connectors (cropped AV2 maps); derived ones are never cut off
+        graph = _with_stubs(graph, {c for g in groups for c in g})
+    out: list[Intersection] = []
+    for group in groups:
+        inter = _build_one(graph, set(group), source=source, intersection_id=f"{id_prefix}_j{len(out)}", cfg=cfg)
+        if inter is not None:
+            out.append(inter)
+    return out
+
+
+def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str, cfg: BuildConfig) -> Intersection | None:
+    lanes = graph.lanes
+    paths = _paths(graph, cluster)
+    if not paths:
+        return None
+    exit_lanes = sorted({p.exit for p in paths})
+    entry_lanes = sorted({p.entry for p in paths})
+    goal_of_lane: dict[str, str] = {}
+    goals: list[ExitGoal] = []
+    for road in _group_side_by_side(graph, exit_lanes, "start", cfg):
+        order = _order_right_to_left(graph, road, "start")
+        heading = _mean_heading([polyline_heading_rad(lanes[i].centerline_xy_m, "start") for i in order])
+        line = _road_cross_section(graph, order, heading, cluster)
+        goal_id = f"x{order[0]}"
+        goals.append(ExitGoal(goal_id=goal_id, road_id=",".join(order), line_xy_m=line, heading_rad=heading, lane_count=len(order)))
+        goal_of_lane.update({i: goal_id for i in order})
+    entrance_of_lane: dict[str, str] = {}
+    entrances: list[Entrance] = []
+    for road in _group_side_by_side(graph, entry_lanes, "end", cfg):
+        order = _order_right_to_left(graph, road, "end")
+        line = np.stack([lanes[order[0]].right_xy_m[-1], lanes[order[-1]].left_xy_m[-1]])
+        heading = _mean_heading([polyline_heading_rad(lanes[i].centerline_xy_m, "end") for i in order])
+        entrance_id = f"e{order[0]}"
+        entrances.append(Entrance(entrance_id=entrance_id, road_id=",".join(order), line_xy_m=line, heading_rad=heading,
+                                  lane_ids=tuple(order)))
+        entrance_of_lane.update({i: entrance_id for i in order})
+    reach: dict[str, set[str]] = {}
+    for p in paths:
+        reach.setdefault(entrance_of_lane[p.entry], set()).add(goal_of_lane[p.exit])
+    if max(len(v) for v in reach.values()) < cfg.min_goals_per_entrance:
+        return None
+    vlanes: list[VirtualLane] = []
+    seen_ids: set[str] = set()
+    for p in sorted(paths, key=lambda p: (p.entry, p.exit, p.via)):
+        line, entry_s, exit_s = _virtual_lane_line(graph, p, cluster, cfg)
+        lane_id = f"{p.entry}>{p.exit}"
+        if lane_id in seen_ids:
+            lane_id = f"{lane_id}~{'+'.join(p.via)}"
+        seen_ids.add(lane_id)
+        turn = wrap_angle(polyline_heading_rad(lanes[p.exit].centerline_xy_m, "start")
+                          - polyline_heading_rad(lanes[p.entry].centerline_xy_m, "end"))
+        vlanes.append(VirtualLane(lane_id=lane_id, goal_id=goal_of_lane[p.exit], entrance_id=entrance_of_lane[p.entry],
+                                  from_lane_id=p.entry, to_lane_id=p.exit, via_ids=p.via, centerline_xy_m=line,
+                                  entry_s_m=float(entry_s), exit_s_m=float(exit_s),
+                                  is_uturn=bool(abs(turn) > np.radians(cfg.uturn_heading_deg))))
+    used = {v.goal_id for v in vlanes}
+    area = shapely.union_all([lanes[c].polygon() for c in sorted(cluster)])
+    hull = area.convex_hull
+    controls = {lanes[c].control for c in cluster} | {lanes[e].control for e in entry_lanes}
+    controls.discard(None)
+    control = ControlType.TRAFFIC_LIGHT if ControlType.TRAFFIC_LIGHT in controls else (
+        next(iter(controls)) if len(controls) == 1 else ControlType.OTHER)
+    return Intersection(
+        intersection_id=intersection_id, source=source, junction_ids=tuple(sorted(cluster)), control=control,
+        driving_side=graph.driving_side, center_xy_m=np.array([hull.centroid.x, hull.centroid.y]),
+        outline_xy_m=np.asarray(hull.exterior.coords)[:-1] if hull.geom_type == "Polygon" else np.asarray(hull.coords),
+        entrances=tuple(entrances), goals=tuple(g for g in goals if g.goal_id in used), lanes=tuple(vlanes),
+        meta={"connector_count": len(cluster)})

@@ -1,0 +1,47 @@
+"""The importers' common track type: one agent's recorded states in the map frame, and its sanity checks."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# Our vehicle classes are SUMO vClass names, as written by `simgen run`.
+VEHICLE_CLASSES = ("passenger", "truck", "bus", "motorcycle", "delivery")
+MAX_GAP_FACTOR = 1.5  # a step longer than this many nominal steps splits a track
+
+
+@dataclass(frozen=True, eq=False)
+class Track:
+    """One agent's states; arrays (T,) or (T, 2), sorted by time. `vehicle_class` None: not a vehicle."""
+
+    track_id: str
+    agent_type: str
+    vehicle_class: str | None
+    timestamp_s: np.ndarray
+    xy_m: np.ndarray
+    heading_rad: np.ndarray
+    speed_mps: np.ndarray
+
+
+def speed_from_positions(timestamp_s: np.ndarray, xy_m: np.ndarray) -> np.ndarray:
+    """Speed (T,) by central differences where the source gives no velocity."""
+    if len(timestamp_s) < 2:
+        return np.zeros(len(timestamp_s))
+    v = np.gradient(xy_m, timestamp_s, axis=0)  # [T, 2]
+    return np.linalg.norm(v, axis=1)
+
+
+def split_at_gaps(track: Track, step_s: float) -> list[Track]:
+    """Split a track where frames are missing (occlusions), so every piece is evenly sampled."""
+    dt = np.diff(track.timestamp_s)
+    cuts = np.flatnonzero(dt > MAX_GAP_FACTOR * step_s) + 1
+    if len(cuts) == 0:
+        return [track]
+    bounds = np.concatenate([[0], cuts, [len(track.timestamp_s)]])
+    out = []
+    for k, (a, b) in enumerate(zip(bounds[:-1], bounds[1:])):
+        out.append(Track(track_id=f"{track.track_id}#{k}", agent_type=track.agent_type, vehicle_class=track.vehicle_class,
+                         timestamp_s=track.timestamp_s[a:b], xy_m=track.xy_m[a:b], heading_rad=track.heading_rad[a:b],
+                         speed_mps=track.speed_mps[a:b]))
+    return out

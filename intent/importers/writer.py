@@ -1,0 +1,82 @@
+"""Matched tracks -> the shared dataset layout (simgen.dataset): one shard per intersection, split "all"."""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from intent.importers.matching import Match
+from netgen.errors import InputError
+from netgen.geometry import wrap_angle
+from netgen.intersection import Intersection
+from simgen.dataset import CURVED_THRESHOLD_DEG, Manifest, frames_table, write_manifest, write_shard
+
+IMPORTER_VERSION = "0.1.0"
+
+
+END_FRAMES = 5  # the heading at each end is averaged over this many frames (recorded headings jitter)
+
+
+def _end_heading(h: np.ndarray) -> float:
+    return float(np.arctan2(np.mean(np.sin(h)), np.mean(np.cos(h))))
+
+
+def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
+    """FRAME_SCHEMA columns of one matched trajectory (real data: recorded = true state)."""
+    t = m.track
+    n = len(t.timestamp_s)
+    accel = np.gradient(t.speed_mps, t.timestamp_s) if n > 1 else np.zeros(n)
+    curved = abs(float(wrap_angle(_end_heading(t.heading_rad[-END_FRAMES:]) - _end_heading(t.heading_rad[:END_FRAMES])))) \
+        > np.radians(CURVED_THRESHOLD_DEG)
+    return {
+        "intersection_id": [m.intersection_id] * n,
+        "trajectory_id": [f"{m.intersection_id}/{t.track_id}"] * n,
+        "frame": np.arange(n, dtype=np.int32),
+        "timestamp_s": t.timestamp_s,
+        "x_m": t.xy_m[:, 0], "y_m": t.xy_m[:, 1], "heading_rad": t.heading_rad,
+        "speed_mps": t.speed_mps, "accel_mps2": accel,
+        "x_true_m": t.xy_m[:, 0], "y_true_m": t.xy_m[:, 1], "heading_true_rad": t.heading_rad,
+        "dist_to_entry_m": m.dist_to_entry_m, "time_to_entry_s": m.time_to_entry_s,
+        "goal_id": [m.goal_id] * n, "lane_label_id": [m.lane_id] * n,
+        "vehicle_class": [t.vehicle_class] * n, "is_curved": np.full(n, curved),
+    }
+
+
+def write_import(out_dir: Path, *, generator: str, config, step_length_s: float,
+                 sources: dict[str, str], intersections: list[Intersection], matches: list[Match],
+                 dropped: dict[str, int], overwrite: bool = False) -> Manifest:
+    """Write maps, frames and manifest; every intersection gets split "all" and its counts."""
+    out_dir = Path(out_dir)
+    if (out_dir / "manifest.json").exists() and not overwrite:
+        raise InputError(f"{out_dir}: already holds a dataset (pass --overwrite to replace it)")
+    if not matches:
+        reasons = ", ".join(f"{k} {v}" for k, v in sorted(dropped.items())) or "no tracks"
+        raise InputError(f"{out_dir}: no track could be matched to any intersection ({reasons}); nothing written")
+    if overwrite and out_dir.exists():
+        for sub in ("frames", "maps"):
+            shutil.rmtree(out_dir / sub, ignore_errors=True)
+    manifest = Manifest(generator=generator, generator_version=IMPORTER_VERSION, config=asdict(config), seed=None,
+                        step_length_s=step_length_s, dropped=dict(sorted(dropped.items())))
+    by_inter: dict[str, list[Match]] = {}
+    for m in matches:
+        by_inter.setdefault(m.intersection_id, []).append(m)
+    # Intersections no track passed are listed, not written: a shard without trajectories evaluates nothing.
+    manifest.config["intersections_without_tracks"] = sorted(i.intersection_id for i in intersections
+                                                             if i.intersection_id not in by_inter)
+    for inter in intersections:
+        ms = sorted(by_inter.get(inter.intersection_id, []), key=lambda m: m.track.track_id)
+        if not ms:
+            continue
+        cols = [trajectory_columns(m) for m in ms]
+        table = frames_table({k: np.concatenate([np.asarray(c[k]) for c in cols]) for k in cols[0]})
+        write_shard(out_dir, inter, table)
+        manifest.intersections[inter.intersection_id] = {
+            "split": "all", "source": sources.get(inter.intersection_id, inter.source),
+            "trajectories": len(ms), "frames": int(table.num_rows),
+            "curved": int(sum(bool(c["is_curved"][0]) for c in cols)),
+            "goals": len(inter.goals), "lanes": len(inter.lanes)}
+        write_manifest(out_dir, manifest)
+    return manifest

@@ -1,0 +1,117 @@
+"""Per-frame top-1 recall (the paper's metric: every frame counts) and its breakdowns.
+
+Frame window of the headline figures: every frame of every trajectory as stored in the dataset
+(however the data source cropped them; report it with the figure). `goal_recall_before_entry` counts only frames before the vehicle
+enters the junction (dist_to_entry_m > 0), where the choice is still open. Lane recall counts only
+frames with a lane label; it is None where a dataset has none. In a matching problem a false
+positive is a false negative elsewhere, so recall equals precision.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, np.inf)
+TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
+
+
+def _recall(correct: np.ndarray) -> float | None:
+    return float(correct.mean()) if len(correct) else None
+
+
+def frame_outcomes(predictions) -> dict[str, np.ndarray]:
+    """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
+    cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
+                                              "junction", "traj")}
+    for p in predictions:
+        f = p.feats
+        per_frame = np.diff(f.traj_start)
+        goal_label = np.repeat(f.goal_label, per_frame)
+        cols["goal_ok"].append(p.goal_prob.argmax(1) == goal_label)
+        labelled = f.lane_label >= 0
+        lane_ok = np.zeros(len(labelled), dtype=bool)
+        if p.lane_prob is not None:
+            lane_ok = p.lane_prob.argmax(1) == f.lane_label
+        cols["lane_ok"].append(lane_ok)
+        cols["lane_labelled"].append(labelled)
+        cols["curved"].append(np.repeat(f.is_curved, per_frame))
+        cols["dist"].append(f.dist_to_entry_m)
+        cols["time"].append(f.time_to_entry_s)
+        cols["junction"].append(np.full(len(labelled), f.intersection_id, dtype=object))
+        cols["traj"].append(np.repeat(np.arange(f.n_trajectories), per_frame))
+    return {k: np.concatenate(v) for k, v in cols.items()}
+
+
+def _pair(o: dict, sel: np.ndarray, has_lane: bool) -> dict:
+    lane_sel = sel & o["lane_labelled"]
+    return {"goal_recall": _recall(o["goal_ok"][sel]),
+            "lane_recall": _recall(o["lane_ok"][lane_sel]) if has_lane else None,
+            "frames": int(sel.sum())}
+
+
+def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
+    rows = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        sel = (o[key] >= lo) & (o[key] < hi)
+        rows.append({"from": None if np.isinf(lo) else lo, "to": None if np.isinf(hi) else hi,
+                     **_pair(o, sel, has_lane)})
+    return rows
+
+
+def summarize(predictions, *, split: str, model: str) -> dict:
+    """The evaluation result (the --json content)."""
+    o = frame_outcomes(predictions)
+    has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
+    every = np.ones(len(o["goal_ok"]), dtype=bool)
+    head = _pair(o, every, has_lane)
+    straight = _pair(o, ~o["curved"], has_lane)
+    curved = _pair(o, o["curved"], has_lane)
+    before = _pair(o, o["dist"] > 0, has_lane)
+    per_junction = {}
+    for jid in sorted(set(o["junction"])):
+        per_junction[jid] = _pair(o, o["junction"] == jid, has_lane)
+    return {
+        "split": split, "model": model,
+        "goal_recall": head["goal_recall"], "lane_recall": head["lane_recall"],
+        "goal_recall_straight": straight["goal_recall"], "goal_recall_curved": curved["goal_recall"],
+        "lane_recall_straight": straight["lane_recall"], "lane_recall_curved": curved["lane_recall"],
+        "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
+        "frames": head["frames"], "frames_straight": straight["frames"], "frames_curved": curved["frames"],
+        "frames_lane_labelled": int(o["lane_labelled"].sum()),
+        "trajectories": int(sum(p.feats.n_trajectories for p in predictions)),
+        "intersections": len(predictions),
+        "frame_window": "every stored frame of every trajectory (before_entry: dist_to_entry_m > 0)",
+        "per_intersection": per_junction,
+        "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
+        "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
+    }
+
+
+def _fmt(v) -> str:
+    return "   -  " if v is None else f"{v:.4f}"
+
+
+def format_summary(r: dict) -> str:
+    """A plain-text table of an evaluation result."""
+    lines = [f"model {r['model']}  split {r['split']}  intersections {r['intersections']}  "
+             f"trajectories {r['trajectories']}  frames {r['frames']}",
+             f"{'':24s} {'goal':>7s} {'lane':>7s} {'frames':>9s}",
+             f"{'all frames':24s} {_fmt(r['goal_recall']):>7s} {_fmt(r['lane_recall']):>7s} {r['frames']:>9d}",
+             f"{'straight':24s} {_fmt(r['goal_recall_straight']):>7s} {_fmt(r['lane_recall_straight']):>7s} "
+             f"{r['frames_straight']:>9d}",
+             f"{'curved':24s} {_fmt(r['goal_recall_curved']):>7s} {_fmt(r['lane_recall_curved']):>7s} "
+             f"{r['frames_curved']:>9d}",
+             f"{'before junction entry':24s} {_fmt(r['goal_recall_before_entry']):>7s} "
+             f"{_fmt(r['lane_recall_before_entry']):>7s}", ""]
+    for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):
+        lines.append(f"{key.replace('_', ' ')} (> 0: before entry)")
+        for row in r[key]:
+            lo = "-inf" if row["from"] is None else f"{row['from']:g}"
+            hi = "inf" if row["to"] is None else f"{row['to']:g}"
+            lines.append(f"  [{lo:>5s}, {hi:>4s}) {unit}        {_fmt(row['goal_recall']):>7s} "
+                         f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")
+        lines.append("")
+    lines.append("per intersection")
+    for jid, row in r["per_intersection"].items():
+        lines.append(f"  {jid:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")
+    return "\n".join(lines)

@@ -1,0 +1,183 @@
+"""The MAAM model (paper Sec. III-E, III-F) and its neural baselines/ablations as configurations.
+
+Dimension legend (shape comments use only these letters):
+    B batch (sequences)   T model steps   L virtual lanes   G exit goals
+    F features            H hidden units  N packed real elements (lanes or goals of the whole batch)
+
+Lanes and goals are packed (only real elements go through the encoders), so padding costs nothing
+and cannot change a result. Per element: e = MLP(x) (eq. 1, 2), h = GRU(e) (eq. 3, 4). Lane
+attention (eq. 5) scores every lane from the inputs named in `lane_inputs` and normalises across
+all lanes of the intersection; goal attention (eq. 6, 7) scores every goal from `goal_inputs`,
+where "P" is the alpha-weighted sum of that exit's lane hidden states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import torch
+from torch import nn
+
+from intent.batch import Batch
+from intent.features import GOAL_FEATURES, LANE_FEATURES
+
+_INPUTS = ("h_g", "e_g", "h_l", "e_l", "P")
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    """One model variant; defaults are the paper's full model (Sec. III-H)."""
+
+    name: str = "maam"
+    embed_units: tuple[int, ...] = (64, 64)  # MLP_l / MLP_g layers; the last is the embedding size
+    embed_norm: bool = False  # batch norm after every embedding layer (the MLP baseline)
+    temporal: bool = True  # GRU over time; False: h = e, no history
+    hidden: int = 128  # GRU_l / GRU_g units
+    head_units: tuple[int, ...] = (64,)  # hidden layers of the attention scoring MLPs
+    lane_inputs: tuple[str, ...] = ("h_g", "h_l", "e_l")  # eq. 5; () = no lane branch
+    goal_inputs: tuple[str, ...] = ("h_g", "P")  # eq. 7
+    lane_loss: bool = True  # False: trained on the goal task only (STL)
+    knn_k: int = 9  # the kNN baseline only
+    knn_max_samples: int = 50000  # the kNN baseline only: training (frame, element) samples kept
+
+    def __post_init__(self) -> None:
+        for name in (*self.lane_inputs, *self.goal_inputs):
+            if name not in _INPUTS:
+                raise ValueError(f"model input {name!r}: choose from {', '.join(_INPUTS)}")
+        if "P" in self.lane_inputs or ("P" in self.goal_inputs and not self.lane_inputs):
+            raise ValueError("goal input 'P' needs a lane branch, and lanes cannot use 'P'")
+        if not self.goal_inputs:
+            raise ValueError("goal attention needs at least one input")
+
+    @property
+    def uses_lanes(self) -> bool:
+        return bool(self.lane_inputs)
+
+    @property
+    def uses_goal_encoder(self) -> bool:
+        return any(n in ("h_g", "e_g") for n in (*self.lane_inputs, *self.goal_inputs))
+
+
+_MAAM = ModelConfig()
+VARIANTS: dict[str, ModelConfig] = {
+    "maam": _MAAM,
+    "stl": replace(_MAAM, name="stl", lane_loss=False),
+    "goal-only": replace(_MAAM, name="goal-only", lane_inputs=(), goal_inputs=("h_g",)),
+    "lane-only": replace(_MAAM, name="lane-only", lane_inputs=("h_l", "e_l"), goal_inputs=("P",)),
+    "l-gl": replace(_MAAM, name="l-gl", lane_inputs=("h_g", "h_l", "e_l"), goal_inputs=("P",)),
+    "gl-l": replace(_MAAM, name="gl-l", lane_inputs=("h_l", "e_l"), goal_inputs=("h_g", "P")),
+    "mlp": replace(_MAAM, name="mlp", embed_units=(128, 128), embed_norm=True, temporal=False, head_units=(),
+                   lane_inputs=("e_l",), goal_inputs=("e_g",)),
+    "knn": replace(_MAAM, name="knn", temporal=False, lane_inputs=("e_l",), goal_inputs=("e_g",)),
+}
+
+
+def mlp(in_dim: int, units: tuple[int, ...], norm: bool, out_dim: int | None = None) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for u in units:
+        layers += [nn.Linear(in_dim, u)] + ([nn.BatchNorm1d(u)] if norm else []) + [nn.ReLU()]
+        in_dim = u
+    if out_dim is not None:
+        layers.append(nn.Linear(in_dim, out_dim))
+    return nn.Sequential(*layers)
+
+
+class ElementEncoder(nn.Module):
+    """Shared MLP + GRU over every lane (or every goal): eq. (1)-(4)."""
+
+    def __init__(self, in_features: int, config: ModelConfig):
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(in_features))
+        self.register_buffer("std", torch.ones(in_features))
+        self.embed = mlp(in_features, config.embed_units, config.embed_norm)
+        self.embed_dim = config.embed_units[-1]
+        self.gru = nn.GRU(self.embed_dim, config.hidden, batch_first=True) if config.temporal else None
+        self.hidden_dim = config.hidden if config.temporal else self.embed_dim
+
+    def forward(self, x: torch.Tensor, time_valid: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """x [N, T, F], time_valid [N, T] -> e [N, T, H_e], h [N, T, H]."""
+        N, T, _ = x.shape
+        x = (x - self.mean) / self.std
+        e = x.new_zeros(N, T, self.embed_dim)
+        e[time_valid] = self.embed(x[time_valid])  # only real steps: batch norm never sees padding
+        if self.gru is None:
+            return e, e
+        h, _ = self.gru(e)  # causal: trailing padding cannot reach real steps
+        return e, h
+
+
+class ScoreHead(nn.Module):
+    """The attention scoring MLP: concatenated inputs -> one logit per element."""
+
+    def __init__(self, in_dim: int, units: tuple[int, ...]):
+        super().__init__()
+        self.net = mlp(in_dim, units, norm=False, out_dim=1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.net(x).squeeze(-1)
+
+
+@dataclass
+class Output:
+    goal_logp: torch.Tensor  # [B, T, G] log beta; -inf on padded goals
+    lane_logp: torch.Tensor | None  # [B, T, L] log alpha; None without a lane branch
+
+
+class IntentModel(nn.Module):
+    """MAAM and its variants; which inputs feed which attention is set by ModelConfig."""
+
+    def __init__(self, config: ModelConfig):
+        super().__init__()
+        self.config = config
+        self.lane_encoder = ElementEncoder(len(LANE_FEATURES), config) if config.uses_lanes else None
+        self.goal_encoder = ElementEncoder(len(GOAL_FEATURES), config) if config.uses_goal_encoder else None
+        dims = {}
+        if self.lane_encoder is not None:
+            dims |= {"h_l": self.lane_encoder.hidden_dim, "e_l": self.lane_encoder.embed_dim,
+                     "P": self.lane_encoder.hidden_dim}
+        if self.goal_encoder is not None:
+            dims |= {"h_g": self.goal_encoder.hidden_dim, "e_g": self.goal_encoder.embed_dim}
+        self.lane_head = (ScoreHead(sum(dims[n] for n in config.lane_inputs), config.head_units)
+                          if config.uses_lanes else None)
+        self.goal_head = ScoreHead(sum(dims[n] for n in config.goal_inputs), config.head_units)
+
+    def set_normalization(self, lane_mean, lane_std, goal_mean, goal_std) -> None:
+        """Feature standardisation from the training set (saved in the state dict)."""
+        for enc, mean, std in ((self.lane_encoder, lane_mean, lane_std), (self.goal_encoder, goal_mean, goal_std)):
+            if enc is not None:
+                enc.mean.copy_(torch.as_tensor(mean))
+                enc.std.copy_(torch.as_tensor(std).clamp_min(1e-3))
+
+    def forward(self, batch: Batch) -> Output:
+        B, T, L, _ = batch.lane_x.shape
+        G = batch.goal_x.shape[2]
+        cfg = self.config
+        bg, ig = batch.goal_valid.nonzero(as_tuple=True)  # [N] packed goals
+        parts_g: dict[str, torch.Tensor] = {}
+        if self.goal_encoder is not None:
+            e_g, h_g = self.goal_encoder(batch.goal_x[bg, :, ig], batch.time_valid[bg])  # [N, T, H]
+            parts_g = {"e_g": e_g, "h_g": h_g}
+        lane_logp = None
+        if self.lane_encoder is not None:
+            bl, il = batch.lane_valid.nonzero(as_tuple=True)  # [N] packed lanes
+            slot = torch.full((B, G), -1, dtype=torch.long, device=bg.device)
+            slot[bg, ig] = torch.arange(len(bg), device=bg.device)
+            lane_goal = slot[bl, batch.lane_goal_index[bl, il]]  # [N] packed goal of each lane
+            e_l, h_l = self.lane_encoder(batch.lane_x[bl, :, il], batch.time_valid[bl])  # [N, T, H]
+            parts_l = {"e_l": e_l, "h_l": h_l, **{k: v[lane_goal] for k, v in parts_g.items()}}
+            score_l = self.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [N, T]
+            dense = score_l.new_full((B, T, L), float("-inf"))
+            dense[bl, :, il] = score_l
+            lane_logp = torch.log_softmax(dense, dim=-1)  # [B, T, L], eq. (5): across all lanes
+            alpha = lane_logp[bl, :, il].exp()  # [N, T]
+            parts_g["P"] = h_l.new_zeros(len(bg), T, h_l.shape[-1]).index_add_(0, lane_goal, alpha[..., None] * h_l)
+        score_g = self.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1))  # [N, T]
+        dense_g = score_g.new_full((B, T, G), float("-inf"))
+        dense_g[bg, :, ig] = score_g
+        return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp)
+
+
+def build_model(config: ModelConfig) -> IntentModel:
+    if config.name == "knn":
+        raise ValueError("knn is not a neural model; see intent.baselines")
+    return IntentModel(config)

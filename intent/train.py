@@ -1,0 +1,174 @@
+"""Training (paper Sec. III-G, III-H): lane CE + weighted goal BCE, Adam, step decay, checkpoints.
+
+OUT/config.json      the resolved RunConfig (also inside every checkpoint)
+OUT/metrics.jsonl    one line per epoch: losses, validation recalls, learning rate, seconds
+OUT/last.pt          after every epoch (resume point); OUT/best.pt: best validation score so far
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from netgen.errors import InputError
+from netgen.io import atomic_write_text
+from intent.baselines import KNNBaseline
+from intent.batch import Batch, collate, training_windows, window_ref
+from intent.checkpoint import read_checkpoint, save_checkpoint
+from intent.config import RunConfig
+from intent.data import IntersectionFeatures, load_split
+from intent.evaluate import predict, subset
+from intent.metrics import summarize
+from intent.model import IntentModel, Output, build_model
+
+
+def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Tensor, dict]:
+    """w_lane * CE(lanes) + w_goal * BCE(goals, positive weight); means over real frames/elements."""
+    tc = config.train
+    real = batch.time_valid  # [B, T]
+    y = torch.nn.functional.one_hot(batch.goal_label, batch.goal_x.shape[2]).bool()[:, None, :]  # [B, 1, G]
+    goal_real = real[:, :, None] & batch.goal_valid[:, None, :]  # [B, T, G]
+    logp = out.goal_logp.clamp_min(-30.0)  # -inf on padding would give NaN gradients
+    log_not = torch.log1p(-logp.exp().clamp_max(1.0 - 1e-6))
+    bce = -(tc.goal_pos_weight * y * logp + (~y) * log_not)
+    goal_loss = bce[goal_real].mean()
+    parts = {"goal_loss": goal_loss.item()}
+    loss = tc.goal_loss_weight * goal_loss
+    if out.lane_logp is not None:
+        labelled = real & (batch.lane_label >= 0)  # [B, T]
+        if labelled.any():
+            nll = -out.lane_logp.gather(2, batch.lane_label.clamp_min(0)[..., None]).squeeze(-1)  # [B, T]
+            lane_loss = nll[labelled].mean()
+            parts["lane_loss"] = lane_loss.item()
+            if config.model.lane_loss:
+                loss = loss + tc.lane_loss_weight * lane_loss
+    return loss, parts
+
+
+def _normalization(model: IntentModel, feats: list[IntersectionFeatures], seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    lanes, goals = [], []
+    for f in feats:
+        idx = rng.choice(len(f.lane_x), min(len(f.lane_x), 5000), replace=False)
+        lanes.append(f.lane_x[idx].reshape(-1, f.lane_x.shape[2]))
+        goals.append(f.goal_x[idx].reshape(-1, f.goal_x.shape[2]))
+    lanes, goals = np.concatenate(lanes), np.concatenate(goals)
+    model.set_normalization(lanes.mean(0), lanes.std(0), goals.mean(0), goals.std(0))
+
+
+def validation_score(result: dict) -> float:
+    lane = result["lane_recall"]
+    return result["goal_recall"] if lane is None else 0.5 * (result["goal_recall"] + lane)
+
+
+def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = False, progress: bool = True) -> dict:
+    """Train one model; returns the last epoch's log row."""
+    out_dir = Path(out_dir)
+    last_path, best_path = out_dir / "last.pt", out_dir / "best.pt"
+    start_epoch, best_score, payload = 1, -1.0, None
+    if resume:
+        if not last_path.is_file():
+            raise InputError(f"{last_path}: nothing to resume")
+        payload = read_checkpoint(last_path)
+        saved = RunConfig.from_dict(payload["config"])
+        if saved.model != config.model or saved.features != config.features or \
+                {**saved.to_dict()["train"], "epochs": 0} != {**config.to_dict()["train"], "epochs": 0}:
+            raise InputError(f"{last_path}: --resume with a different configuration (only --epochs may change)")
+        start_epoch, best_score = int(payload["epoch"]) + 1, float(payload["best_score"])
+    elif last_path.exists() or best_path.exists():
+        raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
+
+    tc = config.train
+    torch.set_num_threads(tc.threads)
+    torch.manual_seed(tc.seed)
+    train_feats = load_split(data_dir, "train", config.features, progress=progress)
+    val_feats = subset(load_split(data_dir, "val", config.features, progress=progress), tc.val_max_trajectories,
+                       tc.seed)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out_dir / "config.json", json.dumps(config.to_dict(), indent=1))
+    log_path = out_dir / "metrics.jsonl"
+
+    if config.model.name == "knn":
+        t0 = time.time()
+        model = KNNBaseline.fit(config.model, train_feats, tc.seed)
+        result = summarize(predict(model, val_feats, progress=progress), split="val", model="knn")
+        row = {"epoch": 1, "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
+               "seconds": round(time.time() - t0, 2)}
+        for path in (last_path, best_path):
+            save_checkpoint(path, model, config, epoch=1, best_score=validation_score(result), val=row)
+        atomic_write_text(log_path, json.dumps(row) + "\n")
+        return row
+
+    model = build_model(config.model)
+    _normalization(model, train_feats, tc.seed)
+    optimizer = torch.optim.Adam(model.parameters(), lr=tc.lr)
+    scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=tc.lr_decay_every, gamma=tc.lr_decay)
+    if payload is not None:
+        model.load_state_dict(payload["state_dict"])
+        optimizer.load_state_dict(payload["optimizer"])
+        scheduler.load_state_dict(payload["scheduler"])
+        kept = [l for l in log_path.read_text().splitlines() if l and json.loads(l)["epoch"] < start_epoch] \
+            if log_path.is_file() else []
+        atomic_write_text(log_path, "".join(l + "\n" for l in kept))
+    elif log_path.exists():
+        log_path.unlink()
+
+    windows = training_windows(train_feats, tc.window_steps, tc.window_stride_steps)
+    max_lag = max(f.lag for f in train_feats)
+    from tqdm import tqdm
+
+    row: dict = {}
+    for epoch in range(start_epoch, tc.epochs + 1):
+        t0 = time.time()
+        rng = np.random.default_rng([tc.seed, epoch])  # per-epoch stream: a resumed run repeats it
+        torch.manual_seed(tc.seed * 100003 + epoch)
+        order = rng.permutation(len(windows))
+        if tc.max_windows_per_epoch > 0:
+            order = order[:tc.max_windows_per_epoch]
+        phases = rng.integers(0, max_lag, size=len(order))
+        model.train()
+        sums: dict[str, float] = {}
+        n_batches = (len(order) + tc.batch_size - 1) // tc.batch_size
+        bar = tqdm(range(n_batches), desc=f"epoch {epoch}/{tc.epochs}", unit="batch", disable=not progress,
+                   file=sys.stderr, leave=False)
+        for i in bar:
+            sel = slice(i * tc.batch_size, (i + 1) * tc.batch_size)
+            batch = collate([window_ref(train_feats, windows[w], tc.window_steps, int(p) % train_feats[windows[w][0]].lag)
+                             for w, p in zip(order[sel], phases[sel])])
+            loss, parts = intent_loss(model(batch), batch, config)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            parts["loss"] = loss.item()
+            for k, v in parts.items():
+                sums[k] = sums.get(k, 0.0) + v
+            bar.set_postfix(loss=f"{parts['loss']:.4f}")
+        scheduler.step()
+        result = summarize(predict(model, val_feats, progress=False), split="val", model=config.model.name)
+        score = validation_score(result)
+        row = {"epoch": epoch, **{k: round(v / max(n_batches, 1), 5) for k, v in sums.items()},
+               "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
+               "lr": optimizer.param_groups[0]["lr"], "windows": len(order), "seconds": round(time.time() - t0, 2)}
+        best_score_now = max(best_score, score)
+        extra = {"epoch": epoch, "best_score": best_score_now, "val": row,
+                 "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
+        if score > best_score:
+            save_checkpoint(best_path, model, config, **extra)
+        best_score = best_score_now
+        save_checkpoint(last_path, model, config, **extra)
+        with log_path.open("a") as fh:
+            fh.write(json.dumps(row) + "\n")
+        if progress:
+            print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
+                  f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
+    return row
+
+
+def _f(v) -> str:
+    return "-" if v is None else f"{v:.4f}"
+

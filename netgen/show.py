@@ -1,0 +1,230 @@
+"""`netgen show`: a junction drawn as the paper's Figure 1 (exit goals, goal lines, virtual lanes).
+
+`draw_intersection(ax, intersection, road_polygons)` draws onto any matplotlib Axes and is what
+other commands reuse; matplotlib is imported lazily and pyplot never, so importing this module
+changes no global state.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from netgen.errors import InputError
+from netgen.geometry import arc_length_m
+from netgen.intersection import Intersection
+from netgen.io import atomic_path
+
+ROAD_FACE = "#dcdcdc"
+JUNCTION_FACE = "#c9c9c9"
+BOUNDARY_COLOR = "black"  # goal line end on the road boundary (paper Fig. 1: black)
+SEPARATOR_COLOR = "#1f4fd1"  # goal line end on the direction separator (paper Fig. 1: blue)
+TITLE_ID_CHARS = 40
+CONNECTOR_MARGIN_M = 12.0  # how much of the approach and exit to draw around each connector
+
+
+def goal_colors(count: int) -> list:
+    """One distinct colour per exit goal (tab10, then tab20 for busier junctions)."""
+    from matplotlib import colormaps
+
+    cmap = colormaps["tab10" if count <= 10 else "tab20"]
+    return [cmap(j % cmap.N) for j in range(count)]
+
+
+def road_polygons(lane_shapes: Sequence[tuple[np.ndarray, float]]) -> list[np.ndarray]:
+    """Lane centre lines with widths -> (P, 2) outlines of the lane surfaces (flat ends)."""
+    from shapely.geometry import LineString
+
+    polys = []
+    for shape, width_m in lane_shapes:
+        shape = np.asarray(shape, dtype=float)[:, :2]
+        if len(shape) < 2 or arc_length_m(shape)[-1] <= 0:
+            continue
+        area = LineString(shape).buffer(width_m / 2.0, cap_style="flat")
+        for part in getattr(area, "geoms", [area]):
+            if not part.is_empty:
+                polys.append(np.asarray(part.exterior.coords))
+    return polys
+
+
+def _slice_by_arc(xy_m: np.ndarray, s_from_m: float, s_to_m: float) -> np.ndarray:
+    s = arc_length_m(xy_m)
+    keep = (s >= s_from_m) & (s <= s_to_m)
+    return xy_m[keep] if keep.sum() >= 2 else xy_m
+
+
+def _point_at(xy_m: np.ndarray, s_m: float) -> np.ndarray:
+    s = arc_length_m(xy_m)
+    return np.array([np.interp(s_m, s, xy_m[:, 0]), np.interp(s_m, s, xy_m[:, 1])])
+
+
+def view_bounds(intersection: Intersection, margin_m: float = 20.0) -> tuple[float, float, float, float]:
+    """(xmin, xmax, ymin, ymax) framing the connectors, goal lines and entrances."""
+    pts = [intersection.outline_xy_m.reshape(-1, 2), intersection.center_xy_m.reshape(1, 2)]
+    pts += [g.line_xy_m for g in intersection.goals] + [e.line_xy_m for e in intersection.entrances]
+    for v in intersection.lanes:
+        pts.append(_slice_by_arc(v.centerline_xy_m, v.entry_s_m - CONNECTOR_MARGIN_M, v.exit_s_m + CONNECTOR_MARGIN_M))
+    xy = np.concatenate(pts, axis=0)
+    lo, hi = xy.min(axis=0) - margin_m, xy.max(axis=0) + margin_m
+    return float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1])
+
+
+def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np.ndarray] | None = None,
+                      *, label_lanes: bool = True, title: bool = True) -> list:
+    """Draw one junction on `ax` (paper Fig. 1 style); returns the goal colours, indexed like `goals`."""
+    from matplotlib.patches import FancyArrow, Polygon
+
+    colors = goal_colors(len(intersection.goals))
+    for poly in road_polygons or ():
+        ax.add_patch(Polygon(poly, closed=True, facecolor=ROAD_FACE, edgecolor="none", zorder=0))
+    outline = intersection.outline_xy_m.reshape(-1, 2)
+    if len(outline) >= 3:
+        ax.add_patch(Polygon(outline, closed=True, facecolor=JUNCTION_FACE, edgecolor="#555555",
+                             linewidth=0.8, zorder=1))
+
+    goal_of = intersection.lane_goal_index
+    for i, (v, j) in enumerate(zip(intersection.lanes, goal_of)):
+        part = _slice_by_arc(v.centerline_xy_m, v.entry_s_m - CONNECTOR_MARGIN_M, v.exit_s_m + CONNECTOR_MARGIN_M)
+        ax.plot(part[:, 0], part[:, 1], linestyle=(0, (1.5, 1.5)), color=colors[j], linewidth=1.4, zorder=3)
+        if label_lanes:
+            # Stagger labels along the connector so lanes sharing a path do not print on top of each other.
+            frac = (0.5, 0.3, 0.7)[i % 3]
+            p = _point_at(v.centerline_xy_m, v.entry_s_m + frac * (v.exit_s_m - v.entry_s_m))
+            ax.text(p[0], p[1], str(i), fontsize=6, color=colors[j], ha="center", va="center", zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.12", facecolor="white", edgecolor="none", alpha=0.8))
+
+    for j, (g, c) in enumerate(zip(intersection.goals, colors)):
+        line = g.line_xy_m
+        ax.plot(line[:, 0], line[:, 1], color=c, linewidth=3.0, solid_capstyle="butt", zorder=4)
+        ax.plot(*line[0], marker="o", markersize=3, color=BOUNDARY_COLOR, zorder=5)
+        ax.plot(*line[1], marker="o", markersize=3, color=SEPARATOR_COLOR, zorder=5)
+        direction = np.array([np.cos(g.heading_rad), np.sin(g.heading_rad)])
+        p = g.origin_xy_m + 7.0 * direction
+        ax.text(p[0], p[1], f"g{j}", fontsize=9, fontweight="bold", color="white", ha="center", va="center",
+                zorder=7, bbox=dict(boxstyle="round,pad=0.25", facecolor=c, edgecolor="none"))
+
+    for e in intersection.entrances:
+        direction = np.array([np.cos(e.heading_rad), np.sin(e.heading_rad)])
+        tip = e.line_xy_m.mean(axis=0) - 1.0 * direction
+        tail = tip - 9.0 * direction
+        ax.add_patch(FancyArrow(tail[0], tail[1], *(tip - tail), width=0.5, head_width=2.2, head_length=2.5,
+                                length_includes_head=True, color="#333333", zorder=5))
+
+    xmin, xmax, ymin, ymax = view_bounds(intersection)
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    if title:
+        name = intersection.intersection_id
+        name = name if len(name) <= TITLE_ID_CHARS else name[: TITLE_ID_CHARS - 3] + "..."  # SUMO cluster ids run long
+        ax.set_title(f"{name}: {intersection.control.value}, "
+                     f"{len(intersection.goals)} exits, {len(intersection.lanes)} virtual lanes", fontsize=10)
+    return colors
+
+
+@dataclass(frozen=True)
+class ShowConfig:
+    context_radius_m: float = 150.0  # road surface drawn within this distance of the junction
+    dpi: int = 150
+    width_in: float = 7.0
+
+
+def catalogue_junction(net_path: Path) -> str | None:
+    """The junction a library catalogue (catalogue.json up to three folders above the net) lists for this net."""
+    item = catalogue_item(net_path)
+    return None if item is None or item.get("junction") is None else str(item["junction"])
+
+
+def catalogue_item(net_path: Path) -> dict | None:
+    """The library catalogue's entry for this net, if a catalogue.json up to three folders above lists it."""
+    import json
+
+    target = Path(net_path).resolve()
+    for folder in list(target.parents)[:3]:
+        catalogue = folder / "catalogue.json"
+        if not catalogue.is_file():
+            continue
+        try:
+            data = json.loads(catalogue.read_text())
+        except (OSError, ValueError):
+            return None
+        items = data.get("intersections", []) if isinstance(data, dict) else data
+        for item in items if isinstance(items, list) else []:
+            if isinstance(item, dict) and "net" in item and (folder / str(item["net"])).resolve() == target:
+                return item
+    return None
+
+
+def pick_junction(net_path: Path, junction_id: str | None) -> str:
+    """The junction to draw: the given one, else the library catalogue's, else `C`, else the only intersection."""
+    from netgen.sumo_net import discover_intersections
+
+    if junction_id is not None:
+        return junction_id
+    listed = catalogue_junction(net_path)
+    if listed is not None:
+        return listed
+    found = discover_intersections(net_path)
+    if "C" in found:
+        return "C"
+    if len(found) == 1:
+        return found[0]
+    if not found:
+        raise InputError(f"{net_path}: no junction where a vehicle has a choice")
+    raise InputError(f"{net_path}: {len(found)} intersections; pick one with --junction "
+                     f"(e.g. {', '.join(found[:5])})")
+
+
+def render(net_path: Path, out_path: Path, junction_id: str | None = None, config: ShowConfig = ShowConfig()) -> Path:
+    """Draw one junction of a SUMO network into an image file (format from its suffix)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from netgen.sumo_net import lane_shapes, read_intersection
+
+    fmt = Path(out_path).suffix.lstrip(".").lower() or "png"
+    if fmt not in ("png", "pdf", "svg"):
+        raise InputError(f"{out_path}: unsupported image format {fmt!r} (png, pdf or svg)")
+    junction = pick_junction(Path(net_path), junction_id)
+    item = catalogue_item(Path(net_path)) or {}
+    name = str(item["id"]) if "id" in item and str(item.get("junction")) == junction else None
+    intersection = read_intersection(Path(net_path), junction, intersection_id=name)
+    polys = road_polygons(lane_shapes(Path(net_path), intersection.center_xy_m, config.context_radius_m))
+
+    fig = Figure(figsize=(config.width_in, config.width_in * 0.85))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    draw_intersection(ax, intersection, polys)
+    fig.tight_layout()
+    with atomic_path(Path(out_path)) as tmp:
+        fig.savefig(tmp, format=fmt, dpi=config.dpi)
+    return Path(out_path)
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "show", help="draw a junction: exit goals per colour, goal lines, virtual lanes (paper Fig. 1)",
+        description="Draw one junction of a SUMO network: goal lines in one colour per exit, virtual lanes "
+        "dotted in their goal's colour and labelled with their index, entrance arrows.")
+    p.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
+    p.add_argument("--junction", metavar="ID", default=None,
+                   help="SUMO junction id (default: the library catalogue's, else C, else the network's only intersection)")
+    p.add_argument("-o", "--out", type=Path, required=True, metavar="FIG", help="image file (.png, .pdf, .svg)")
+    d = ShowConfig()
+    p.add_argument("--context-radius-m", type=float, default=d.context_radius_m, help="road surface drawn around it")
+    p.add_argument("--dpi", type=int, default=d.dpi)
+    p.add_argument("--width-in", type=float, default=d.width_in, help="figure width in inches")
+    p.set_defaults(func=_cmd_show)
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    config = ShowConfig(context_radius_m=args.context_radius_m, dpi=args.dpi, width_in=args.width_in)
+    out = render(args.net, args.out, args.junction, config)
+    print(f"wrote {out}")
+    return 0

@@ -1,0 +1,12 @@
+<!-- netgen synth synth_0_021: layout y, control priority -->
+<connections>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0"/>
+    <connection from="A0_in" to="A1_out" fromLane="1" toLane="1"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0"/>
+    <connection from="A0_in" to="A0_out" fromLane="1" toLane="0"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0"/>
+    <connection from="A1_in" to="A0_out" fromLane="0" toLane="0"/>
+    <connection from="A1_in" to="A1_out" fromLane="0" toLane="1"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1"/>
+</connections>

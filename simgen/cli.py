@@ -1,0 +1,87 @@
+"""`simgen`: labelled trajectory datasets from randomized libsumo traffic (run, validate, stats)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from netgen.cli_util import run_cli
+from simgen.config import PRESETS, add_config_arguments, config_from_args
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from simgen.run import run
+
+    cfg = config_from_args(args)
+    if args.workers < 1:
+        from netgen.errors import InputError
+
+        raise InputError(f"--workers must be >= 1, got {args.workers}")
+    summary = run(args.networks, args.out, cfg, workers=args.workers)
+    print(f"simgen run: {summary.done} intersections written ({summary.resumed} already there), "
+          f"{len(summary.failed)} failed; {summary.trajectories} trajectories, {summary.frames} frames; "
+          f"{summary.wall_s:.1f} s -> {args.out}")
+    for iid, error in sorted(summary.failed.items()):
+        print(f"simgen run: FAILED {iid}: {error}", file=sys.stderr)
+    return 0 if summary.ok else 1
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from simgen.validate import validate
+
+    report = validate(args.data)
+    for split, c in sorted(report.counts.items()):
+        print(f"{split}: {c['intersections']} intersections, {c['trajectories']} trajectories, {c['frames']} frames")
+    for problem in report.problems:
+        print(f"simgen validate: FAIL {problem}", file=sys.stderr)
+    print(f"simgen validate: {'OK' if report.ok else f'{len(report.problems)} problem(s)'}: {args.data}")
+    return 0 if report.ok else 1
+
+
+def _cmd_stats(args: argparse.Namespace) -> int:
+    from simgen.stats import dataset_stats, format_table
+
+    rows = dataset_stats(args.data, args.seq_len_s, args.seq_stride_s)
+    print(format_table(rows, args.seq_len_s, args.seq_stride_s))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="simgen",
+        description="Randomized libsumo traffic over intersection networks, recorded at 25 Hz and written "
+        "as a labelled trajectory dataset (Parquet shards, map JSON, manifest; see docs/dataset.md).")
+    sub = parser.add_subparsers(title="commands", metavar="COMMAND")
+
+    p = sub.add_parser("run", help="simulate every intersection of a network library into a dataset",
+                       description="Simulate every intersection of NETWORKS (its catalogue.json, or every "
+                       "*.net.xml below it) and write the dataset to OUT. Re-running finishes what is missing.")
+    p.add_argument("--networks", type=Path, required=True, help="network library folder")
+    p.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
+    p.add_argument("--preset", default="paper",
+                   help=f"size of the dataset: {', '.join(PRESETS)} (default: paper, as the paper's Table I)")
+    p.add_argument("--workers", type=int, default=1,
+                   help="worker processes, one simulation each (the output does not depend on it)")
+    add_config_arguments(p)
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("validate", help="check a dataset: schema, labels against the map, physics, counts")
+    p.add_argument("data", type=Path, help="dataset folder")
+    p.set_defaults(func=_cmd_validate)
+
+    p = sub.add_parser("stats", help="a table like the paper's Table I")
+    p.add_argument("data", type=Path, help="dataset folder")
+    p.add_argument("--seq-len-s", type=float, default=2.0, help="length of one sequence (sample) in seconds")
+    p.add_argument("--seq-stride-s", type=float, default=1.0, help="time between sequence starts in seconds")
+    p.set_defaults(func=_cmd_stats)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return run_cli(build_parser(), argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

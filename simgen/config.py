@@ -1,0 +1,200 @@
+"""What a `simgen run` is made of: one frozen config per concern, the presets, and the CLI overrides.
+
+`RunConfig` is saved in the manifest; every field can be overridden on the command line
+(`--traffic.sigma-max 0.3`, `--noise.enabled`). The number of worker processes is not part of it:
+the data do not depend on it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import typing
+from dataclasses import dataclass, field, fields, replace
+
+from netgen.errors import InputError
+
+STEP_LENGTH_S = 0.04  # 25 Hz, as the paper's data
+
+
+@dataclass(frozen=True)
+class VehicleClass:
+    """One vehicle class: its SUMO vClass, share of the demand, and ranges its vehicles are drawn from."""
+
+    name: str
+    sumo_vclass: str
+    share: float
+    length_m: tuple[float, float]
+    width_m: tuple[float, float]
+    accel_mps2: tuple[float, float]
+    decel_mps2: tuple[float, float]
+    max_speed_mps: tuple[float, float]
+    min_gap_m: tuple[float, float]
+
+
+# Sizes and dynamics after SUMO's vehicle-type defaults per class, widened into ranges.
+VEHICLE_CLASSES: tuple[VehicleClass, ...] = (
+    VehicleClass("car", "passenger", 0.62, (3.8, 5.0), (1.65, 1.95), (2.0, 3.2), (3.8, 5.5), (36.0, 55.0), (1.5, 3.0)),
+    VehicleClass("van", "delivery", 0.12, (4.8, 6.5), (1.9, 2.2), (1.6, 2.6), (3.5, 5.0), (30.0, 42.0), (2.0, 3.0)),
+    VehicleClass("truck", "truck", 0.08, (7.0, 12.0), (2.35, 2.55), (0.9, 1.5), (3.0, 4.5), (22.0, 30.0), (2.5, 3.5)),
+    VehicleClass("bus", "bus", 0.06, (10.0, 13.0), (2.45, 2.55), (1.0, 1.4), (3.0, 4.5), (20.0, 27.0), (2.5, 3.5)),
+    VehicleClass("motorcycle", "motorcycle", 0.12, (1.9, 2.4), (0.7, 0.95), (3.0, 5.5), (6.0, 9.0), (35.0, 55.0), (1.0, 2.0)),
+)
+
+
+@dataclass(frozen=True)
+class TrafficConfig:
+    """Randomized demand and driver behaviour (all drawn per vehicle unless said otherwise)."""
+
+    # Demand: each virtual lane gets its own Poisson stream, so rare movements are as frequent as
+    # common ones; the rate is redrawn per entrance every `demand_window_s`, from free flow to
+    # saturation (queues at signals, waiting to yield).
+    flow_per_movement_vph_min: float = 60.0
+    flow_per_movement_vph_max: float = 700.0
+    demand_window_s: float = 60.0
+    # Initial state (the paper samples initial speed and acceleration; acceleration then follows
+    # from the car-following model).
+    depart_speed_frac_min: float = 0.3  # of the lane's speed limit
+    depart_speed_frac_max: float = 1.0
+    # Driver: speed factor ~ N(mean, std) clipped; Krauss imperfection sigma ~ U(min, max);
+    # reaction time tau ~ U(min, max).
+    speed_factor_mean: float = 1.0
+    speed_factor_std: float = 0.1
+    sigma_min: float = 0.0
+    sigma_max: float = 0.7
+    tau_s_min: float = 0.6
+    tau_s_max: float = 1.4
+    # Lateral behaviour (sublane model): where in the lane a vehicle rides, how fast it moves sideways.
+    lateral_resolution_m: float = 0.8
+    max_speed_lat_mps_min: float = 0.5
+    max_speed_lat_mps_max: float = 1.5
+    # Share of vehicles inserted on a different lane of their approach, so that they change lanes
+    # before the junction (their label is the lane they finally take).
+    lane_change_share: float = 0.25
+    # Vehicles leave the simulation this far past the start of their exit lane (plus their length).
+    exit_margin_m: float = 15.0
+
+
+@dataclass(frozen=True)
+class NoiseConfig:
+    """Optional perception noise on the recorded state; the clean ground truth is kept beside it."""
+
+    enabled: bool = False
+    position_std_m: float = 0.15
+    heading_std_rad: float = 0.02
+    drop_prob: float = 0.02  # a recorded frame goes missing (the row is absent; `frame` keeps counting)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """One `simgen run`: which intersections, how many trajectories, and how they are simulated."""
+
+    preset: str = "paper"
+    seed: int = 0
+    step_length_s: float = STEP_LENGTH_S
+    # Target trajectory totals per split, spread evenly over that split's intersections.
+    trajectories_train: int = 5800
+    trajectories_val: int = 2000
+    trajectories_test: int = 2000
+    min_per_intersection: int = 8
+    max_intersections: int = 0  # 0 = all; `small` takes the first few (one per split first)
+    sim_time_cap_s: float = 1800.0  # stop an intersection's simulation here even if short of its target
+    # The recorded window: from >= 5 s and >= 60 m before the vehicle enters the junction (where
+    # the road is that long) until its centre has crossed its exit's goal line.
+    pre_entry_s: float = 5.0
+    pre_entry_m: float = 60.0
+    include_uturns: bool = True
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+
+    def target_for(self, split: str, n_in_split: int) -> int:
+        total = {"train": self.trajectories_train, "val": self.trajectories_val,
+                 "test": self.trajectories_test}.get(split, self.trajectories_train)
+        return max(self.min_per_intersection, -(-total // max(1, n_in_split)))
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+PRESETS: dict[str, RunConfig] = {
+    "paper": RunConfig(preset="paper"),
+    "small": RunConfig(preset="small", trajectories_train=24, trajectories_val=8, trajectories_test=8,
+                       min_per_intersection=8, max_intersections=4, sim_time_cap_s=300.0),
+}
+
+
+def preset(name: str) -> RunConfig:
+    if name not in PRESETS:
+        raise InputError(f"unknown preset {name!r}; choose from {', '.join(PRESETS)}")
+    return PRESETS[name]
+
+
+# --- command-line overrides, generated from the dataclass fields (no hand-kept lists) ----------
+
+_NESTED = {"traffic": TrafficConfig, "noise": NoiseConfig}
+
+
+def _scalar_fields(cls, prefix: str = ""):
+    hints = typing.get_type_hints(cls)
+    for f in fields(cls):
+        if f.name in _NESTED:
+            yield from _scalar_fields(_NESTED[f.name], f"{prefix}{f.name}.")
+        elif f.name != "preset":
+            yield f"{prefix}{f.name}", hints[f.name]
+
+
+def add_config_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add `--field` (and `--traffic.field`, `--noise.field`) for every RunConfig field; default = preset."""
+    group = parser.add_argument_group("configuration overrides (default: the preset's value)")
+    for name, kind in _scalar_fields(RunConfig):
+        flag = "--" + name.replace("_", "-")
+        dest = "cfg__" + name.replace(".", "__")
+        if kind is bool:
+            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None)
+        else:
+            group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper())
+
+
+def config_from_args(args: argparse.Namespace) -> RunConfig:
+    """The chosen preset with every command-line override applied."""
+    cfg = preset(args.preset)
+    top: dict = {}
+    nested: dict[str, dict] = {k: {} for k in _NESTED}
+    for name, _kind in _scalar_fields(RunConfig):
+        value = getattr(args, "cfg__" + name.replace(".", "__"), None)
+        if value is None:
+            continue
+        if "." in name:
+            group, key = name.split(".", 1)
+            nested[group][key] = value
+        else:
+            top[name] = value
+    for group, values in nested.items():
+        if values:
+            top[group] = replace(getattr(cfg, group), **values)
+    cfg = replace(cfg, **top)
+    check_config(cfg)
+    return cfg
+
+
+def check_config(cfg: RunConfig) -> None:
+    if cfg.step_length_s <= 0:
+        raise InputError(f"--step-length-s must be > 0, got {cfg.step_length_s}")
+    t = cfg.traffic
+    if not 0 < t.flow_per_movement_vph_min <= t.flow_per_movement_vph_max:
+        raise InputError("--traffic.flow-per-movement-vph-min/max: need 0 < min <= max")
+    if not 0.0 <= t.lane_change_share <= 1.0:
+        raise InputError("--traffic.lane-change-share must be in [0, 1]")
+    if not 0.0 <= cfg.noise.drop_prob < 1.0:
+        raise InputError("--noise.drop-prob must be in [0, 1)")
+
+
+def config_from_dict(data: dict) -> RunConfig:
+    """Rebuild a RunConfig from its manifest dict (unknown keys rejected)."""
+    data = dict(data)
+    try:
+        traffic = TrafficConfig(**data.pop("traffic", {}))
+        noise = NoiseConfig(**data.pop("noise", {}))
+        return RunConfig(**data, traffic=traffic, noise=noise)
+    except TypeError as exc:
+        raise InputError(f"configuration: {exc}") from None

@@ -1,0 +1,216 @@
+"""Labels from what each vehicle did: the virtual lane it drove, its exit, its recorded window.
+
+Pure numpy over a `Recording` (no simulator): the lanes a vehicle was seen on are mapped back to
+the map model's virtual lanes, its centre path is cut from `pre_entry_s` / `pre_entry_m` before the
+junction to the step where it crosses its exit's goal line, and the per-frame columns of
+`simgen.dataset.FRAME_SCHEMA` are filled.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+from netgen.geometry import project_to_polyline, sumo_angle_to_heading_rad, wrap_angle
+from netgen.intersection import ExitGoal, Intersection, VirtualLane
+from simgen.dataset import CURVED_THRESHOLD_DEG
+from simgen.demand import VehiclePlan
+from simgen.simulate import Recording
+
+END_FRAMES = 5  # the heading at a trajectory's end is the circular mean over this many frames
+# SUMO draws a vehicle as a rectangle behind its front bumper along its heading, so a long vehicle's
+# centre cuts the corner of a tight turn and can pass just beside the goal line's ends.
+GOAL_LINE_MARGIN_M = 3.0
+
+
+@dataclass(frozen=True, eq=False)
+class Labelled:
+    """One labelled trajectory; arrays are (T,) or (T, 2) over its frames."""
+
+    trajectory_id: str
+    lane: VirtualLane
+    time_s: np.ndarray
+    centre_xy_m: np.ndarray
+    heading_rad: np.ndarray
+    speed_mps: np.ndarray
+    accel_mps2: np.ndarray
+    source_lane_ids: np.ndarray
+    dist_to_entry_m: np.ndarray
+    time_to_entry_s: np.ndarray
+    vehicle_class: str
+    is_curved: bool
+
+
+def centre_from_front(front_xy_m: np.ndarray, heading_rad: np.ndarray, length_m: float) -> np.ndarray:
+    """SUMO reports the middle of the front bumper; the centre is half a length behind it. (T, 2)"""
+    return front_xy_m - 0.5 * length_m * np.stack([np.cos(heading_rad), np.sin(heading_rad)], axis=1)
+
+
+def driven_lanes(lane_ids: np.ndarray) -> list[str]:
+    """The lanes a vehicle was on, in order, each run of equal ids collapsed to one."""
+    if len(lane_ids) == 0:
+        return []
+    change = np.concatenate([[True], lane_ids[1:] != lane_ids[:-1]])
+    return [str(x) for x in lane_ids[change]]
+
+
+def _is_subsequence(short: list[str], long: tuple[str, ...]) -> bool:
+    it = iter(long)
+    return all(any(x == y for y in it) for x in short)
+
+
+def match_virtual_lane(driven: list[str], lanes: tuple[VirtualLane, ...]) -> VirtualLane | None:
+    """The virtual lane whose from-lane, connector and to-lane the driven lanes go through.
+
+    A connector lane too short to be seen at one step may be missing from `driven`, so the lanes
+    seen between leaving the from-lane and reaching the to-lane need only be an ordered subset of
+    the connector; the candidate explaining most of them wins, and a tie means no label.
+    """
+    scored = []
+    for vl in lanes:
+        if vl.to_lane_id not in driven:
+            continue
+        j = driven.index(vl.to_lane_id)
+        before = driven[:j]
+        if vl.from_lane_id not in before:
+            continue
+        i = len(before) - 1 - before[::-1].index(vl.from_lane_id)
+        between = driven[i + 1:j]
+        if _is_subsequence(between, vl.via_ids):
+            scored.append((len(between), vl))
+    if not scored:
+        return None
+    best = max(s for s, _ in scored)
+    winners = [vl for s, vl in scored if s == best]
+    return winners[0] if len(winners) == 1 else None
+
+
+def goal_crossings(xy_m: np.ndarray, goal: ExitGoal, margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
+    """(N-1,) bool: the step from frame k to k+1 crosses the goal line in the exit's direction.
+
+    The line counts as prolonged by `margin_m` at both ends; crossing it the other way (a vehicle
+    approaching on the opposite lanes) does not count.
+    """
+    along = np.array([np.cos(goal.heading_rad), np.sin(goal.heading_rad)])
+    across = goal.line_xy_m[1] - goal.line_xy_m[0]
+    half = 0.5 * float(np.linalg.norm(across)) + margin_m
+    across = across / max(float(np.linalg.norm(across)), 1e-9)
+    rel = xy_m - goal.origin_xy_m  # [N, 2]
+    ahead = rel @ along
+    lateral = rel @ across
+    a, b = ahead[:-1], ahead[1:]
+    frac = np.clip(-a / np.where(b - a != 0, b - a, 1.0), 0.0, 1.0)
+    lat_at = lateral[:-1] + frac * (lateral[1:] - lateral[:-1])
+    return (a < 0) & (b >= 0) & (np.abs(lat_at) <= half)
+
+
+def _end_heading(heading_rad: np.ndarray, at_start: bool) -> float:
+    part = heading_rad[:END_FRAMES] if at_start else heading_rad[-END_FRAMES:]
+    return float(np.arctan2(np.sin(part).mean(), np.cos(part).mean()))
+
+
+def is_curved(heading_rad: np.ndarray, threshold_deg: float = CURVED_THRESHOLD_DEG) -> bool:
+    """Curved when the headings at the trajectory's two ends differ by more than the threshold."""
+    turn = wrap_angle(_end_heading(heading_rad, False) - _end_heading(heading_rad, True))
+    return bool(abs(turn) > np.radians(threshold_deg))
+
+
+def _window(time_s: np.ndarray, dist_m: np.ndarray, t_entry: float, pre_entry_s: float, pre_entry_m: float) -> int:
+    """First frame kept: early enough for both pre_entry_s and pre_entry_m (where the road allows)."""
+    by_time = np.flatnonzero(t_entry - time_s >= pre_entry_s)
+    by_dist = np.flatnonzero(dist_m >= pre_entry_m)
+    start_t = int(by_time[-1]) if len(by_time) else 0
+    start_d = int(by_dist[-1]) if len(by_dist) else 0
+    return min(start_t, start_d)
+
+
+def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, front_xy_m: np.ndarray,
+                  angle_deg: np.ndarray, speed_mps: np.ndarray, lane_ids: np.ndarray,
+                  intersection: Intersection, step_length_s: float, pre_entry_s: float,
+                  pre_entry_m: float) -> tuple[Labelled | None, str | None]:
+    """One vehicle's labelled trajectory, or None and the reason it was dropped."""
+    lane = match_virtual_lane(driven_lanes(lane_ids), intersection.lanes)
+    if lane is None:
+        return None, "no_virtual_lane"
+    heading = sumo_angle_to_heading_rad(angle_deg)
+    centre = centre_from_front(front_xy_m, heading, plan.length_m)
+    goal = intersection.goals[intersection.goal_index(lane.goal_id)]
+    crossed = np.flatnonzero(goal_crossings(centre, goal))
+    if len(crossed) == 0:
+        return None, "no_goal_crossing"
+    end = int(crossed[0]) + 2  # through the first frame past the goal line
+    s_m, _, _ = project_to_polyline(centre[:end], lane.centerline_xy_m)
+    dist_m = lane.entry_s_m - s_m
+    inside = np.flatnonzero(dist_m <= 0.0)
+    if len(inside) == 0 or inside[0] == 0:
+        return None, "no_approach"
+    i = int(inside[0])
+    # Entry time interpolated between the last frame before and the first inside the junction.
+    frac = dist_m[i - 1] / max(dist_m[i - 1] - dist_m[i], 1e-9)
+    t_entry = float(time_s[i - 1] + frac * (time_s[i] - time_s[i - 1]))
+    start = _window(time_s[:end], dist_m, t_entry, pre_entry_s, pre_entry_m)
+    sl = slice(start, end)
+    speed = speed_mps.astype(float)
+    # SUMO's acceleration is the speed change of the last step: the same, from the recorded speeds.
+    accel = np.empty_like(speed)
+    accel[1:] = np.diff(speed) / np.maximum(np.diff(time_s), 1e-9)
+    accel[0] = accel[1] if len(accel) > 1 else 0.0
+    return Labelled(
+        trajectory_id=trajectory_id,
+        lane=lane,
+        time_s=time_s[sl],
+        centre_xy_m=centre[sl],
+        heading_rad=heading[sl],
+        speed_mps=speed[sl],
+        accel_mps2=accel[sl],
+        source_lane_ids=lane_ids[sl],
+        dist_to_entry_m=dist_m[sl],
+        time_to_entry_s=t_entry - time_s[sl],
+        vehicle_class=plan.vehicle_class,
+        is_curved=is_curved(heading[sl]),
+    ), None
+
+
+def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection: Intersection, target: int,
+                    step_length_s: float, pre_entry_s: float, pre_entry_m: float) -> tuple[list[Labelled], Counter]:
+    """Label the cleanly finished vehicles and keep, in arrival order, the first of every virtual
+    lane and then the earliest others up to `target`; count the dropped ones."""
+    dropped: Counter = Counter()
+    dropped["collision"] = len(rec.collided)
+    dropped["teleport"] = len(rec.teleported - rec.collided)
+    change = np.flatnonzero(np.concatenate([[True], rec.vehicle_ids[1:] != rec.vehicle_ids[:-1]]))
+    bounds = dict(zip(rec.vehicle_ids[change], zip(change, np.append(change[1:], len(rec.vehicle_ids)))))
+    out = []
+    for vid in rec.finished:
+        if vid not in bounds:
+            dropped["never_recorded"] += 1
+            continue
+        a, b = bounds[vid]
+        labelled, why = label_vehicle(
+            f"{intersection.intersection_id}:{vid}", plans[vid], rec.time_s[a:b], rec.front_xy_m[a:b],
+            rec.angle_deg[a:b], rec.speed_mps[a:b], rec.lane_ids[a:b], intersection, step_length_s,
+            pre_entry_s, pre_entry_m)
+        if labelled is None:
+            dropped[why] += 1
+        else:
+            out.append(labelled)
+    keep = _cover_then_fill(out, target)
+    dropped["surplus"] = len(out) - len(keep)
+    return sorted(keep, key=lambda t: t.trajectory_id), +dropped
+
+
+def _cover_then_fill(in_arrival_order: list[Labelled], target: int) -> list[Labelled]:
+    seen: set[str] = set()
+    first = []
+    for t in in_arrival_order:
+        if t.lane.lane_id not in seen:
+            seen.add(t.lane.lane_id)
+            first.append(t.trajectory_id)
+    chosen = set(first)
+    for t in in_arrival_order:
+        if len(chosen) >= target:
+            break
+        chosen.add(t.trajectory_id)
+    return [t for t in in_arrival_order if t.trajectory_id in chosen]
