@@ -26,10 +26,9 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from simgen.config import preset  # noqa: E402
-from simgen.demand import plan_demand  # noqa: E402
-from simgen.generate import generate_intersection  # noqa: E402
+from simgen.generate import generate_intersection, plan_in_session  # noqa: E402
 from simgen.library import IntersectionJob, read_library, stable_seed  # noqa: E402
-from simgen.simulate import add_demand, bare_run, intersection_lane_ids, lane_infos, sumo_session  # noqa: E402
+from simgen.simulate import add_demand, bare_run, sumo_session  # noqa: E402
 
 
 def builtin_net(folder: Path) -> Path:
@@ -66,9 +65,7 @@ def time_bare(job: IntersectionJob, cfg, target: int, steps: int) -> float:
     seed = stable_seed(cfg.seed, job.intersection_id)
     t0 = time.perf_counter()
     with sumo_session(job.net_path, seed, cfg) as sumo:
-        lanes = lane_infos(sumo, intersection_lane_ids(intersection))
-        plans = plan_demand(intersection, lanes, cfg.traffic, np.random.default_rng(seed), cfg.sim_time_cap_s,
-                            max_vehicles=3 * max(target, len(intersection.lanes)) + 20)
+        plans, _ = plan_in_session(sumo, intersection, cfg, target, np.random.default_rng(seed))
         add_demand(sumo, plans)
         bare_run(sumo, steps)
     return time.perf_counter() - t0

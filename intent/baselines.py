@@ -15,7 +15,7 @@ from intent.batch import Batch
 from intent.data import IntersectionFeatures
 from intent.model import ModelConfig, Output
 
-_QUERY_CHUNK = 1024
+_QUERY_CHUNK = 4096
 
 
 class KNNBaseline(nn.Module):

@@ -91,7 +91,8 @@ def add_config_flags(parser: argparse.ArgumentParser) -> None:
                                    type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x),
                                    help=f"(default {','.join(map(str, default))})")
             else:
-                group.add_argument(flag, dest=dest, type=kind, default=None, help=f"(default {default})")
+                group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
+                                   help=f"(default {default})")
 
 
 def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace | None = None) -> RunConfig:

@@ -59,27 +59,36 @@ def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np
     seg = np.diff(lines_xy_m, axis=1).reshape(-1, 2)  # [M, 2]
     seg_len2 = np.sum(seg**2, axis=1)
     seg_len2_safe = np.where(seg_len2 > 0, seg_len2, 1.0)
-    # |x - a - t*seg|^2 expanded into matrix products, so no [T, L, S, 2] temporaries
-    x_seg = x @ seg.T - np.sum(a * seg, axis=1)  # [T, M] = (x - a) . seg
-    t = x_seg / seg_len2_safe
     lo = np.zeros((n_lines, n_seg))
     hi = np.ones((n_lines, n_seg))
     lo[:, 0] = -np.inf
     hi[np.arange(n_lines), seg_valid.sum(axis=1) - 1] = np.inf
-    t = np.clip(t, lo.reshape(-1), hi.reshape(-1))
-    rel2 = np.sum(x**2, axis=1)[:, None] - 2.0 * (x @ a.T) + np.sum(a**2, axis=1)  # [T, M]
-    dist2 = rel2 - 2.0 * t * x_seg + t**2 * seg_len2
-    dist2 = np.where(seg_valid.reshape(-1), dist2, np.inf).reshape(len(x), n_lines, n_seg)
-    k = np.argmin(dist2, axis=2)  # [T, L]
-    m = np.arange(n_lines)[None, :] * n_seg + k  # [T, L] flat segment index
-    tk = np.take_along_axis(t, m, axis=1)  # [T, L]
+    lo, hi = lo.reshape(-1), hi.reshape(-1)
+    # Choosing the segment: |x - a - t*seg|^2 expanded into float32 matrix products over all
+    # [T, M] pairs (no [T, L, S, 2] temporaries); the chosen segment is then redone in float64.
+    x32, a32, seg32 = x.astype(np.float32), a.astype(np.float32), seg.astype(np.float32)
+    x_seg = x32 @ seg32.T - np.sum(a32 * seg32, axis=1)  # [T, M] = (x - a) . seg
+    t = np.clip(x_seg / seg_len2_safe.astype(np.float32), lo.astype(np.float32), hi.astype(np.float32))
+    dist2 = np.sum(x32**2, axis=1)[:, None] - 2.0 * (x32 @ a32.T) + np.sum(a32**2, axis=1)  # [T, M]
+    dist2 += t * (t * seg_len2.astype(np.float32) - 2.0 * x_seg)
+    dist2[:, ~seg_valid.reshape(-1)] = np.inf
+    k = np.argmin(dist2.reshape(len(x), n_lines, n_seg), axis=2)  # [T, L]
+    # float32 can only confuse near-tied neighbours: pick among k-1, k, k+1 again in float64
+    n_real = seg_valid.sum(axis=1)  # [L]
+    cand = np.clip(k[..., None] + np.array([-1, 0, 1]), 0, (n_real - 1)[None, :, None])  # [T, L, 3]
+    mc = np.arange(n_lines)[None, :, None] * n_seg + cand
+    rel_c = x[:, None, None, :] - a[mc]  # [T, L, 3, 2]
+    t_c = np.clip(np.sum(rel_c * seg[mc], axis=3) / seg_len2_safe[mc], lo[mc], hi[mc])
+    best = np.argmin(np.sum((rel_c - t_c[..., None] * seg[mc]) ** 2, axis=3), axis=2)  # [T, L]
+    m = np.take_along_axis(mc, best[..., None], axis=2)[..., 0]  # [T, L] flat segment index
+    tk = np.take_along_axis(t_c, best[..., None], axis=2)[..., 0]
+    rel = x[:, None, :] - a[m]  # [T, L, 2]
     seg_len = np.sqrt(seg_len2)
     s0 = np.concatenate([np.zeros((n_lines, 1)), np.cumsum(seg_len.reshape(n_lines, n_seg), axis=1)[:, :-1]],
                         axis=1).reshape(-1)
     s_m = s0[m] + tk * seg_len[m]
     tangent = seg[m] / np.sqrt(seg_len2_safe[m])[..., None]  # [T, L, 2]
-    foot = a[m] + tk[..., None] * seg[m]
-    r = x[:, None, :] - foot
+    r = rel - tk[..., None] * seg[m]
     d_m = tangent[..., 0] * r[..., 1] - tangent[..., 1] * r[..., 0]
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
@@ -129,7 +138,7 @@ def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.
     lines, seg_valid = _padded_centerlines(intersection)
     exit_s = np.array([v.exit_s_m for v in intersection.lanes])  # [L]
     parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], lines, seg_valid)
-             for i in range(0, len(xy_m), _CHUNK_FRAMES)]
+             for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
     s_m = np.concatenate([p[0] for p in parts]) - exit_s[None]  # [T, L]
     d_m = np.concatenate([p[1] for p in parts])
     rel = wrap_angle(heading_rad[:, None] - np.concatenate([p[2] for p in parts]))  # [T, L]

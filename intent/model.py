@@ -38,7 +38,7 @@ class ModelConfig:
     goal_inputs: tuple[str, ...] = ("h_g", "P")  # eq. 7
     lane_loss: bool = True  # False: trained on the goal task only (STL)
     knn_k: int = 9  # the kNN baseline only
-    knn_max_samples: int = 50000  # the kNN baseline only: training (frame, element) samples kept
+    knn_max_samples: int = 10000  # the kNN baseline only: training (frame, element) samples kept (query cost)
 
     def __post_init__(self) -> None:
         for name in (*self.lane_inputs, *self.goal_inputs):

@@ -19,7 +19,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -35,17 +35,37 @@ OSM_SUFFIXES = (".osm", ".osm.xml", ".osm.gz", ".osm.xml.gz")
 OPENDRIVE_SUFFIXES = (".xodr", ".xodr.gz")
 
 
-def netconvert_binary() -> str:
-    """The netconvert of the installed eclipse-sumo wheel (or the one on PATH)."""
-    found = shutil.which("netconvert")
+def sumo_tool(name: str) -> str:
+    """A binary of the installed eclipse-sumo wheel (`netconvert`, `sumo`), or the one on PATH."""
+    found = shutil.which(name)
     if found:
         return found
     import sumo  # the eclipse-sumo wheel; imported lazily so that importing netgen stays cheap
 
-    binary = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
+    binary = Path(sumo.SUMO_HOME) / "bin" / name
     if not binary.is_file():
-        raise InputError(f"{binary}: netconvert not found (install eclipse-sumo)")
+        raise InputError(f"{binary}: {name} not found (install eclipse-sumo)")
     return str(binary)
+
+
+def netconvert_binary() -> str:
+    return sumo_tool("netconvert")
+
+
+class SumoRejects(InputError):
+    """netconvert wrote a network that SUMO itself refuses to load."""
+
+
+def check_loads_in_sumo(net_path: Path, subject: Path) -> None:
+    """Load a network in the real SUMO (no simulation steps); SumoRejects with SUMO's first error if it fails."""
+    cmd = [sumo_tool("sumo"), "--net-file", str(net_path), "--end", "0", "--no-step-log", "true",
+           "--no-warnings", "true", "--duration-log.disable", "true"]
+    try:
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=NETCONVERT_TIMEOUT_S)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        raise SumoRejects(f"{subject}: cannot load the result in SUMO ({exc})") from None
+    if done.returncode != 0:
+        raise SumoRejects(f"{subject}: the result does not load in SUMO: {_first_error(done.stderr + done.stdout)}")
 
 
 # --- small XML helpers (no sumolib: that is netgen.sumo_net's job) ---------------------------------
@@ -248,6 +268,7 @@ def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportCon
     def check(tmp_net: Path) -> None:
         if _count_junctions(tmp_net) == 0:
             raise InputError(f"{source}: no road junction for vehicles in the converted network")
+        check_loads_in_sumo(tmp_net, source)
 
     with output_dir(out_dir) as out:
         return _netconvert_to(out / NET_NAME, import_args(source, fmt, config), source, check)
@@ -279,7 +300,10 @@ def cut_args(net_path: Path, center_xy_m: np.ndarray, config: CutConfig) -> list
 
 
 def _has_choice(net_path: Path, junction_id: str) -> bool:
-    """Whether some incoming edge of the junction connects to >= 2 other outgoing edges (u-turns aside)."""
+    """Whether some incoming edge of the junction connects to >= 2 outgoing edges (u-turns aside), any vehicle class.
+
+    A fast check on the raw XML before cutting; the cut itself is then checked with netgen.sumo_net.
+    """
     edge_ends: dict[str, tuple[str, str]] = {}
     reach: dict[str, set[str]] = {}
     with _open_xml(net_path) as fh:
@@ -301,7 +325,20 @@ def cut_network(net_path: Path, junction_id: str, out_dir: Path, config: CutConf
     """The part of a SUMO network within radius_m of one junction, as `out_dir/net.net.xml`.
 
     `header` rewrites strings in netconvert's header comment (the library hides its absolute SUMO_HOME).
+    The result must load in SUMO. Dropping non-vehicle edges can leave a loaded traffic-light program
+    with a link index it no longer has (netconvert 1.28, e.g. Ingolstadt's gneJ21); such a cut is
+    made again with every edge kept (sidewalks and crossings stay, the signal program is intact).
     """
+    try:
+        return _cut_once(net_path, junction_id, out_dir, config, header)
+    except SumoRejects:
+        if not config.vehicles_only:
+            raise
+        return _cut_once(net_path, junction_id, out_dir, replace(config, vehicles_only=False), header)
+
+
+def _cut_once(net_path: Path, junction_id: str, out_dir: Path, config: CutConfig,
+              header: dict[str, str] | None) -> Path:
     net_path = Path(net_path)
     if not config.radius_m > 0:
         raise InputError(f"--radius-m {config.radius_m}: must be positive")
@@ -315,9 +352,12 @@ def cut_network(net_path: Path, junction_id: str, out_dir: Path, config: CutConf
         except InputError:
             raise InputError(f"{net_path}: junction {junction_id!r} did not survive the cut "
                              f"(radius {config.radius_m:g} m)") from None
-        if not _has_choice(tmp_net, junction_id):
+        from netgen.sumo_net import discover_intersections  # the reader's own definition of a choice
+
+        if junction_id not in discover_intersections(tmp_net):
             raise InputError(f"{net_path}: junction {junction_id!r} has no choice left after the cut "
                              f"(radius {config.radius_m:g} m)")
+        check_loads_in_sumo(tmp_net, net_path)
 
     with output_dir(out_dir) as out:
         return _netconvert_to(out / NET_NAME, cut_args(net_path, center, config), net_path, check, header)

@@ -229,12 +229,15 @@ def _entries_real(stage: Path, config: LibraryConfig, progress: bool) -> list[di
 
     from netgen.sumo_net import read_intersection
 
+    if config.real_count <= 0:
+        return []
     home = sumo_home().resolve()
     unknown = sorted(set(config.cities) - {c.name for c in CITIES})
     if unknown:
         raise InputError(f"--cities: unknown {', '.join(unknown)} (known: {', '.join(c.name for c in CITIES)})")
     candidates = {}
-    for city in tqdm([c for c in CITIES if c.name in config.cities], desc="netgen library: scan cities", unit="city", disable=not progress):
+    chosen = [c for c in CITIES if c.name in config.cities]
+    for city in tqdm(chosen, desc="netgen library: scan cities", unit="city", disable=not progress):
         net = home / city.path
         if not net.is_file():
             raise InputError(f"{net}: city network missing from the eclipse-sumo wheel")
@@ -276,8 +279,8 @@ def catalogue_csv(entries: list[CatalogueEntry]) -> str:
 
 
 def _config_dict(config: LibraryConfig) -> dict:
-    return {k: (str(v) if isinstance(v, Path) else list(v) if isinstance(v, tuple) else v)
-            for k, v in asdict(config).items()}
+    """The config as saved in the catalogue; `out` is left out so the bytes do not depend on where it was built."""
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(config).items() if k != "out"}
 
 
 def build_library(config: LibraryConfig, progress: bool = True) -> list[CatalogueEntry]:
@@ -288,14 +291,13 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
     if sum(counts.values()) != total:
         raise InputError(f"--train/--val/--test {config.train}+{config.val}+{config.test} != "
                          f"{config.synthetic_count} synthetic + {config.real_count} real")
-    out.mkdir(parents=True, exist_ok=True)
+    out.resolve().parent.mkdir(parents=True, exist_ok=True)
     # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one.
     stage = Path(tempfile.mkdtemp(prefix=f".{out.resolve().name}.build-", dir=out.resolve().parent))
     try:
         raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
         labels = assign_splits(raw, counts, config.seed)
-        entries = sorted((CatalogueEntry(split=s, **{k: v for k, v in r.items()}) for r, s in zip(raw, labels)),
-                         key=lambda e: e.id)
+        entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)
         doc = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": "netgen library",
                "config": _config_dict(config), "intersections": [asdict(e) for e in entries]}
         (stage / CATALOGUE_JSON).write_text(json.dumps(doc, indent=1) + "\n")
@@ -308,12 +310,14 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
 
 def _swap_in(stage: Path, out: Path, names: tuple[str, ...]) -> None:
     trash = Path(tempfile.mkdtemp(prefix=".old-", dir=stage))
+    out.mkdir(exist_ok=True)
     for name in names:
         if (out / name).exists():
             os.replace(out / name, trash / name)
-        os.replace(stage / name, out / name)
+        if (stage / name).exists():  # e.g. no real/ when --real-count 0
+            os.replace(stage / name, out / name)
     for d in (out / "synth", out / "real"):  # mkdtemp folders are private; the library is for everyone
-        for sub in [d, *d.iterdir()]:
+        for sub in [d, *d.iterdir()] if d.is_dir() else []:
             os.chmod(sub, 0o755)
 
 

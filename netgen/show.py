@@ -8,6 +8,7 @@ changes no global state.
 from __future__ import annotations
 
 import argparse
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -204,6 +205,7 @@ def render(net_path: Path, out_path: Path, junction_id: str | None = None, confi
     fig.tight_layout()
     with atomic_path(Path(out_path)) as tmp:
         fig.savefig(tmp, format=fmt, dpi=config.dpi)
+        os.chmod(tmp, 0o644)  # the temporary file is private (mkstemp); a picture is for everyone
     return Path(out_path)
 
 
@@ -214,7 +216,7 @@ def register(subparsers) -> None:
         "dotted in their goal's colour and labelled with their index, entrance arrows.")
     p.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
     p.add_argument("--junction", metavar="ID", default=None,
-                   help="SUMO junction id (default: the library catalogue's, else C, else the network's only intersection)")
+                   help="SUMO junction id (default: the library catalogue's, else C, else the only intersection)")
     p.add_argument("-o", "--out", type=Path, required=True, metavar="FIG", help="image file (.png, .pdf, .svg)")
     d = ShowConfig()
     p.add_argument("--context-radius-m", type=float, default=d.context_radius_m, help="road surface drawn around it")

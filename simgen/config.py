@@ -72,7 +72,7 @@ class TrafficConfig:
     # before the junction (their label is the lane they finally take).
     lane_change_share: float = 0.25
     # Vehicles leave the simulation this far past the start of their exit lane (plus their length).
-    exit_margin_m: float = 15.0
+    exit_margin_m: float = 8.0
 
 
 @dataclass(frozen=True)
@@ -98,11 +98,15 @@ class RunConfig:
     trajectories_test: int = 2000
     min_per_intersection: int = 8
     max_intersections: int = 0  # 0 = all; `small` takes the first few (one per split first)
-    sim_time_cap_s: float = 1800.0  # stop an intersection's simulation here even if short of its target
+    sim_time_cap_s: float = 900.0  # stop an intersection's simulation here even if short of its target
+    stall_s: float = 300.0  # ... or when no vehicle has arrived for this long (a gridlock)
     # The recorded window: from >= 5 s and >= 60 m before the vehicle enters the junction (where
     # the road is that long) until its centre has crossed its exit's goal line.
     pre_entry_s: float = 5.0
     pre_entry_m: float = 60.0
+    # Vehicles start at least this far before the junction: where the entrance road is shorter,
+    # the road before it is chained into the route (the straight-on predecessor first).
+    approach_m: float = 100.0
     include_uturns: bool = True
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     noise: NoiseConfig = field(default_factory=NoiseConfig)

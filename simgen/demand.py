@@ -17,10 +17,11 @@ import numpy as np
 from netgen.intersection import Intersection, VirtualLane
 from simgen.config import VEHICLE_CLASSES, TrafficConfig, VehicleClass
 
-# Only cars and motorcycles turn round inside a junction: SUMO folds longer vehicles through a
-# U-turn of a few metres, and their centre never crosses the exit's goal line.
-UTURN_MAX_LENGTH_M = 5.5
-MIN_VEHICLES_PER_LANE = 2
+# Only cars turn round inside a junction: SUMO folds longer vehicles through a u-turn of a few
+# metres (their centre never crosses the exit's goal line), and spins motorcycles on it.
+UTURN_CLASSES = ("car",)
+MIN_VEHICLES_PER_LANE = 3
+LANE_CHANGE_ROOM_M = 50.0
 LAT_ALIGNMENTS = ("center", "center", "right", "left", "arbitrary", "nice", "compact")
 
 
@@ -34,16 +35,26 @@ class LaneInfo:
 
 
 @dataclass(frozen=True)
+class Approach:
+    """Where vehicles for one entrance lane start: upstream edges chained in front of it."""
+
+    edges: tuple[str, ...]  # from the first (upstream) edge to the entrance edge itself
+    depart_lane_id: str  # a lane of edges[0] leading towards the entrance lane
+    first_edge_lane_ids: tuple[str, ...]  # every lane of edges[0]
+    length_m: float  # road from the start of the depart lane to the junction
+    allowed: frozenset[str] = frozenset()  # classes allowed on every lane of the chain (empty = all)
+
+
+@dataclass(frozen=True)
 class VehiclePlan:
     """One vehicle: its movement (virtual lane it is sent along), its type and its departure."""
 
     vehicle_id: str
     planned_lane_id: str  # the virtual lane it is routed along (its label is what it actually drives)
-    from_edge: str
-    to_edge: str
+    route_edges: tuple[str, ...]  # upstream edges, the entrance edge, the exit edge
     depart_lane_index: int
-    arrival_lane_index: int
-    arrival_pos_m: float
+    arrival_lane: str  # lane index on the last edge, or "current"
+    arrival_pos_m: float  # on the last edge
     depart_s: float
     depart_speed_mps: float
     vehicle_class: str
@@ -97,18 +108,45 @@ def _departure_times(rng: np.random.Generator, lanes: tuple[VirtualLane, ...], c
     return events
 
 
+def _arrival(to_lane: str, after: tuple[str, ...], lane_info: dict[str, LaneInfo], past_m: float) -> tuple[str, float]:
+    """Where to leave the simulation: `past_m` beyond the start of the exit lane, on its own lane if
+    it is long enough, else on the chained edges after it."""
+    if not after:
+        return str(index_of(to_lane)), float(min(lane_info[to_lane].length_m, past_m))
+    left = past_m - lane_info[to_lane].length_m
+    for edge in after[:-1]:
+        left -= lane_info[f"{edge}_0"].length_m
+    last = lane_info[f"{after[-1]}_0"].length_m
+    return "current", float(np.clip(left, 0.1, last))
+
+
+def _common(a: frozenset[str], b: frozenset[str]) -> frozenset[str]:
+    """Classes allowed on both lanes (an empty set means all)."""
+    if not a:
+        return b
+    if not b:
+        return a
+    return a & b
+
+
 def _pick_class(rng: np.random.Generator, allowed: frozenset[str], uturn: bool) -> VehicleClass:
-    ok = [c for c in VEHICLE_CLASSES if (not allowed or c.sumo_vclass in allowed)
-          and not (uturn and c.length_m[1] > UTURN_MAX_LENGTH_M)]
+    ok = [c for c in VEHICLE_CLASSES if (not allowed or c.sumo_vclass in allowed)]
+    if uturn and any(c.name in UTURN_CLASSES for c in ok):
+        ok = [c for c in ok if c.name in UTURN_CLASSES]
     shares = np.array([c.share for c in ok])
     return ok[int(rng.choice(len(ok), p=shares / shares.sum()))]
 
 
-def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], cfg: TrafficConfig,
-                rng: np.random.Generator, horizon_s: float, max_vehicles: int) -> list[VehiclePlan]:
-    """The first `max_vehicles` departures within `horizon_s`, each with its own drawn vehicle type."""
-    lanes = tuple(v for v in intersection.lanes if v.from_lane_id in lane_info and v.to_lane_id in lane_info)
-    entrance_lanes = {e.entrance_id: e.lane_ids for e in intersection.entrances}
+def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], approach: dict[str, Approach],
+                after_exit: dict[str, tuple[str, ...]], cfg: TrafficConfig, rng: np.random.Generator,
+                horizon_s: float, max_vehicles: int) -> list[VehiclePlan]:
+    """The earliest departures within `horizon_s` (at least a few per virtual lane), each with its
+    own drawn vehicle type, from the upstream end of the lane's approach to a little past its exit.
+
+    `after_exit[to_lane]` are the edges chained after a short exit lane (lengths in `lane_info`).
+    """
+    lanes = tuple(v for v in intersection.lanes if v.from_lane_id in approach and v.from_lane_id in lane_info
+                  and v.to_lane_id in lane_info and v.to_lane_id in after_exit)
     events = _departure_times(rng, lanes, cfg, horizon_s)
     # The earliest departures, plus the first few of every lane's stream, so that no movement is
     # left out by a slow stream.
@@ -122,28 +160,36 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], cfg:
     plans = []
     for k, (depart_s, li) in enumerate(events):
         lane = lanes[li]
-        src, dst = lane_info[lane.from_lane_id], lane_info[lane.to_lane_id]
-        allowed = src.allowed & dst.allowed if src.allowed and dst.allowed else (src.allowed or dst.allowed)
+        way = approach[lane.from_lane_id]
+        src, dst = lane_info.get(way.depart_lane_id, lane_info[lane.from_lane_id]), lane_info[lane.to_lane_id]
+        allowed = _common(_common(way.allowed, lane_info[lane.from_lane_id].allowed), dst.allowed)
         vc = _pick_class(rng, allowed, lane.is_uturn)
-        depart_lane = lane.from_lane_id
-        others = [l for l in entrance_lanes.get(lane.entrance_id, ()) if l != lane.from_lane_id and l in lane_info
+        depart_lane = way.depart_lane_id
+        # A neighbour lane, where the first edge leaves room to change back (SUMO refuses an
+        # insertion that needs more lane changes than the road allows).
+        others = [l for l in way.first_edge_lane_ids if abs(index_of(l) - index_of(depart_lane)) == 1
+                  and l in lane_info and lane_info[l].length_m >= LANE_CHANGE_ROOM_M
                   and (not lane_info[l].allowed or vc.sumo_vclass in lane_info[l].allowed)]
         if others and rng.random() < cfg.lane_change_share:
             depart_lane = others[int(rng.integers(len(others)))]
         length_m = _uniform(rng, vc.length_m)
         decel = _uniform(rng, vc.decel_mps2)
+        arrival_lane, arrival_pos = _arrival(lane.to_lane_id, after_exit[lane.to_lane_id], lane_info,
+                                             length_m + cfg.exit_margin_m)
         max_speed = _uniform(rng, vc.max_speed_mps)
         speed_factor = float(np.clip(rng.normal(cfg.speed_factor_mean, cfg.speed_factor_std), 0.6, 1.5))
         # SUMO refuses a departure faster than the vehicle's own desired speed on that lane.
         desired = min(src.speed_limit_mps * speed_factor, max_speed)
+        # ... or one too fast to stop before the end of its first edge (the next junction).
+        room_m = max(0.0, lane_info.get(depart_lane, src).length_m - length_m - 5.0)
+        desired = min(desired, float(np.sqrt(2.0 * decel * room_m)))
         plans.append(VehiclePlan(
             vehicle_id=f"v{k:05d}",
             planned_lane_id=lane.lane_id,
-            from_edge=edge_of(lane.from_lane_id),
-            to_edge=edge_of(lane.to_lane_id),
+            route_edges=(*way.edges, edge_of(lane.to_lane_id), *after_exit[lane.to_lane_id]),
             depart_lane_index=index_of(depart_lane),
-            arrival_lane_index=index_of(lane.to_lane_id),
-            arrival_pos_m=float(min(dst.length_m, length_m + cfg.exit_margin_m)),
+            arrival_lane=arrival_lane,
+            arrival_pos_m=arrival_pos,
             depart_s=round(depart_s, 2),
             depart_speed_mps=float(0.98 * desired * rng.uniform(cfg.depart_speed_frac_min, cfg.depart_speed_frac_max)),
             vehicle_class=vc.name,
@@ -161,6 +207,6 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], cfg:
             max_speed_lat_mps=float(rng.uniform(cfg.max_speed_lat_mps_min, cfg.max_speed_lat_mps_max)),
             lc_assertive=float(rng.uniform(0.8, 2.0)),
             lc_speed_gain=float(rng.uniform(0.5, 2.0)),
-            impatience=float(rng.uniform(0.0, 0.6)),
+            impatience=float(rng.uniform(0.0, 0.3)),
         ))
     return plans

@@ -9,13 +9,14 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
-from simgen.config import RunConfig
+from simgen.config import VEHICLE_CLASSES, RunConfig
 from simgen.dataset import FRAME_SCHEMA, frames_table, write_shard
 from simgen.demand import plan_demand
 from simgen.label import Labelled, label_recording
 from simgen.library import IntersectionJob, stable_seed
 from simgen.noise import perceive
-from simgen.simulate import add_demand, intersection_lane_ids, lane_infos, record, sumo_session
+from simgen.simulate import (add_demand, approaches, intersection_lane_ids, lane_infos, record,
+                             recording_radius_m, sumo_session)
 
 
 @dataclass(frozen=True)
@@ -70,7 +71,7 @@ def build_table(intersection_id: str, trajectories: list[Labelled], cfg: RunConf
         "is_curved": np.repeat(np.array([t.is_curved for t in trajectories]), lengths),
     }
     columns = {k: v[keep] for k, v in columns.items()}
-    return frames_table({k: list(v) if v.dtype == object else v for k, v in columns.items()})
+    return frames_table(columns)
 
 
 def generate_intersection(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) -> IntersectionResult:
@@ -84,6 +85,17 @@ def generate_intersection(job: IntersectionJob, cfg: RunConfig, target: int, out
     return IntersectionResult(job.intersection_id, job.split, info=info, wall_s=time.perf_counter() - t0)
 
 
+def plan_in_session(sumo, intersection, cfg: RunConfig, target: int, rng: np.random.Generator):
+    """The demand for one intersection, from what the running simulation knows about its lanes."""
+    # Room after the goal line for the longest vehicle to leave it behind before it leaves.
+    exit_m = max(c.length_m[1] for c in VEHICLE_CLASSES) + cfg.traffic.exit_margin_m + 5.0
+    ways, after = approaches(sumo, intersection, cfg.approach_m, exit_m)
+    lanes = lane_infos(sumo, intersection_lane_ids(intersection, ways, after))
+    plans = plan_demand(intersection, lanes, ways, after, cfg.traffic, rng, cfg.sim_time_cap_s,
+                        max_vehicles=3 * max(target, len(intersection.lanes)) + 20)
+    return plans, lanes
+
+
 def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) -> dict:
     from netgen.sumo_net import read_intersection
 
@@ -92,14 +104,13 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
                                      include_uturns=cfg.include_uturns)
     rng = np.random.default_rng(seed)
     with sumo_session(job.net_path, seed, cfg) as sumo:
-        lanes = lane_infos(sumo, intersection_lane_ids(intersection))
-        plans = plan_demand(intersection, lanes, cfg.traffic, rng, cfg.sim_time_cap_s,
-                            max_vehicles=3 * max(target, len(intersection.lanes)) + 20)
+        plans, lanes = plan_in_session(sumo, intersection, cfg, target, rng)
         if not plans:
             raise RuntimeError("no vehicle could be planned (no virtual lane known to the simulation)")
         add_demand(sumo, plans)
-        rec = record(sumo, cfg.step_length_s, target, cfg.sim_time_cap_s,
-                     {p.vehicle_id: p.planned_lane_id for p in plans})
+        radius_m = recording_radius_m(intersection, lanes, cfg.pre_entry_s, cfg.pre_entry_m)
+        rec = record(sumo, job.junction_id, radius_m, cfg.step_length_s, target, cfg.sim_time_cap_s,
+                     {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s)
     by_id = {p.vehicle_id: p for p in plans}
     labelled, dropped = label_recording(rec, by_id, intersection, target, cfg.step_length_s,
                                         cfg.pre_entry_s, cfg.pre_entry_m)
@@ -124,6 +135,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
         "virtual_lanes_driven": len({t.lane.lane_id for t in labelled}),
         "vehicles_planned": len(plans),
         "sim_time_s": rec.sim_time_s,
+        "recording_radius_m": round(radius_m, 2),
         "dropped": dict(sorted(dropped.items())),
         "surplus": surplus,
     }

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from netgen.geometry import project_to_polyline, sumo_angle_to_heading_rad, wrap_angle
+from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
 from simgen.dataset import CURVED_THRESHOLD_DEG
 from simgen.demand import VehiclePlan
@@ -23,6 +23,13 @@ END_FRAMES = 5  # the heading at a trajectory's end is the circular mean over th
 # SUMO draws a vehicle as a rectangle behind its front bumper along its heading, so a long vehicle's
 # centre cuts the corner of a tight turn and can pass just beside the goal line's ends.
 GOAL_LINE_MARGIN_M = 3.0
+# Plausible motion between two frames (also what `simgen validate` checks): a step no longer than
+# (speed + JUMP_SLACK_MPS) * dt + JUMP_SLACK_M (sublane moves and the centre swinging on a turn),
+# a heading change under MAX_HEADING_STEP_RAD. SUMO's sublane model now and then spins a vehicle
+# on a tight internal lane; such a trajectory is dropped, not kept.
+JUMP_SLACK_MPS = 3.0
+JUMP_SLACK_M = 1.0
+MAX_HEADING_STEP_RAD = np.pi / 2
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,48 +69,70 @@ def _is_subsequence(short: list[str], long: tuple[str, ...]) -> bool:
 
 
 def match_virtual_lane(driven: list[str], lanes: tuple[VirtualLane, ...]) -> VirtualLane | None:
-    """The virtual lane whose from-lane, connector and to-lane the driven lanes go through.
+    """The virtual lane whose connector the vehicle drove, or None if its path fits none.
 
-    A connector lane too short to be seen at one step may be missing from `driven`, so the lanes
-    seen between leaving the from-lane and reaching the to-lane need only be an ordered subset of
-    the connector; the candidate explaining most of them wins, and a tie means no label.
+    Each connection has internal lanes of its own, so one seen internal lane names it; the rest
+    must agree: the internal lanes seen are that connector's, in its order, and the normal lanes
+    seen just before and after it (where any was seen) are its from- and to-lane. A piece shorter
+    than one step's travel may go unseen, a very short from- or to-lane too. A connection without
+    internal lanes is matched by its from-lane followed directly by its to-lane.
     """
-    scored = []
-    for vl in lanes:
-        if vl.to_lane_id not in driven:
-            continue
-        j = driven.index(vl.to_lane_id)
-        before = driven[:j]
-        if vl.from_lane_id not in before:
-            continue
-        i = len(before) - 1 - before[::-1].index(vl.from_lane_id)
-        between = driven[i + 1:j]
-        if _is_subsequence(between, vl.via_ids):
-            scored.append((len(between), vl))
-    if not scored:
+    owner = {via: vl for vl in lanes for via in vl.via_ids}
+    seen = [(k, owner[x]) for k, x in enumerate(driven) if x in owner]
+    if not seen:
+        pairs = set(zip(driven[:-1], driven[1:]))
+        direct = [vl for vl in lanes if not vl.via_ids and (vl.from_lane_id, vl.to_lane_id) in pairs]
+        return direct[0] if len(direct) == 1 else None
+    vl = seen[0][1]
+    first, last = seen[0][0], seen[-1][0]
+    if any(other is not vl for _, other in seen) or not _is_subsequence(driven[first:last + 1], vl.via_ids):
         return None
-    best = max(s for s, _ in scored)
-    winners = [vl for s, vl in scored if s == best]
-    return winners[0] if len(winners) == 1 else None
+    normal = {v.from_lane_id for v in lanes} | {v.to_lane_id for v in lanes}
+    before = driven[first - 1] if first > 0 else None
+    after = driven[last + 1] if last + 1 < len(driven) else None
+    if before in normal and before != vl.from_lane_id:
+        return None
+    if after in normal and after != vl.to_lane_id:
+        return None
+    return vl
 
 
-def goal_crossings(xy_m: np.ndarray, goal: ExitGoal, margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
-    """(N-1,) bool: the step from frame k to k+1 crosses the goal line in the exit's direction.
+def line_crossings(xy_m: np.ndarray, line_xy_m: np.ndarray, heading_rad: float,
+                   margin_m: float = GOAL_LINE_MARGIN_M) -> tuple[np.ndarray, np.ndarray]:
+    """Where a path crosses a line in the line's travel direction `heading_rad`.
 
-    The line counts as prolonged by `margin_m` at both ends; crossing it the other way (a vehicle
-    approaching on the opposite lanes) does not count.
+    Returns (N-1,) bool, True where the step from frame k to k+1 crosses, and (N-1,) the fraction
+    of that step at which it does. The line counts as prolonged by `margin_m` at both ends;
+    crossing it the other way (a vehicle on the opposite lanes) does not count.
     """
-    along = np.array([np.cos(goal.heading_rad), np.sin(goal.heading_rad)])
-    across = goal.line_xy_m[1] - goal.line_xy_m[0]
-    half = 0.5 * float(np.linalg.norm(across)) + margin_m
-    across = across / max(float(np.linalg.norm(across)), 1e-9)
-    rel = xy_m - goal.origin_xy_m  # [N, 2]
+    along = np.array([np.cos(heading_rad), np.sin(heading_rad)])
+    across = line_xy_m[1] - line_xy_m[0]
+    width = float(np.linalg.norm(across))
+    across = across / max(width, 1e-9)
+    rel = xy_m - line_xy_m.mean(axis=0)  # [N, 2]
     ahead = rel @ along
     lateral = rel @ across
     a, b = ahead[:-1], ahead[1:]
     frac = np.clip(-a / np.where(b - a != 0, b - a, 1.0), 0.0, 1.0)
     lat_at = lateral[:-1] + frac * (lateral[1:] - lateral[:-1])
-    return (a < 0) & (b >= 0) & (np.abs(lat_at) <= half)
+    return (a < 0) & (b >= 0) & (np.abs(lat_at) <= 0.5 * width + margin_m), frac
+
+
+def goal_crossings(xy_m: np.ndarray, goal: ExitGoal, margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
+    """(N-1,) bool: the step from frame k to k+1 crosses the goal line in the exit's direction."""
+    return line_crossings(xy_m, goal.line_xy_m, goal.heading_rad, margin_m)[0]
+
+
+def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndarray, speed_mps: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """(T-1,) bool each: the step to the next frame jumps further than the speed allows / the
+    heading flips."""
+    dt = np.diff(time_s)
+    step = np.linalg.norm(np.diff(xy_m, axis=0), axis=1)
+    vmax = np.maximum(speed_mps[:-1], speed_mps[1:])
+    jump = step > (vmax + JUMP_SLACK_MPS) * np.maximum(dt, 0.0) + JUMP_SLACK_M
+    flip = np.abs(wrap_angle(np.diff(heading_rad))) > MAX_HEADING_STEP_RAD
+    return jump, flip
 
 
 def _end_heading(heading_rad: np.ndarray, at_start: bool) -> float:
@@ -131,6 +160,12 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
                   intersection: Intersection, step_length_s: float, pre_entry_s: float,
                   pre_entry_m: float) -> tuple[Labelled | None, str | None]:
     """One vehicle's labelled trajectory, or None and the reason it was dropped."""
+    # A road that leaves the recording circle and comes back leaves a gap: keep the last stretch.
+    gaps = np.flatnonzero(np.diff(time_s) > 1.5 * step_length_s)
+    if len(gaps):
+        k = int(gaps[-1]) + 1
+        time_s, front_xy_m, angle_deg, speed_mps, lane_ids = (
+            time_s[k:], front_xy_m[k:], angle_deg[k:], speed_mps[k:], lane_ids[k:])
     lane = match_virtual_lane(driven_lanes(lane_ids), intersection.lanes)
     if lane is None:
         return None, "no_virtual_lane"
@@ -141,15 +176,18 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
     if len(crossed) == 0:
         return None, "no_goal_crossing"
     end = int(crossed[0]) + 2  # through the first frame past the goal line
-    s_m, _, _ = project_to_polyline(centre[:end], lane.centerline_xy_m)
-    dist_m = lane.entry_s_m - s_m
-    inside = np.flatnonzero(dist_m <= 0.0)
-    if len(inside) == 0 or inside[0] == 0:
+    # Entry: the centre crosses the entrance line (the end of the approach lanes). Distances run
+    # along the vehicle's own path, so they need no projection onto a lane.
+    entrance = next(e for e in intersection.entrances if e.entrance_id == lane.entrance_id)
+    hit, frac = line_crossings(centre[:end], entrance.line_xy_m, entrance.heading_rad)
+    hit = np.flatnonzero(hit)
+    if len(hit) == 0:
         return None, "no_approach"
-    i = int(inside[0])
-    # Entry time interpolated between the last frame before and the first inside the junction.
-    frac = dist_m[i - 1] / max(dist_m[i - 1] - dist_m[i], 1e-9)
-    t_entry = float(time_s[i - 1] + frac * (time_s[i] - time_s[i - 1]))
+    i = int(hit[0])
+    path_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(centre[:end], axis=0), axis=1))])
+    s_entry = path_m[i] + frac[i] * (path_m[i + 1] - path_m[i])
+    t_entry = float(time_s[i] + frac[i] * (time_s[i + 1] - time_s[i]))
+    dist_m = s_entry - path_m
     start = _window(time_s[:end], dist_m, t_entry, pre_entry_s, pre_entry_m)
     sl = slice(start, end)
     speed = speed_mps.astype(float)
@@ -157,6 +195,9 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
     accel = np.empty_like(speed)
     accel[1:] = np.diff(speed) / np.maximum(np.diff(time_s), 1e-9)
     accel[0] = accel[1] if len(accel) > 1 else 0.0
+    jump, flip = implausible_steps(time_s[sl], centre[sl], heading[sl], speed[sl])
+    if jump.any() or flip.any():
+        return None, "implausible_motion"
     return Labelled(
         trajectory_id=trajectory_id,
         lane=lane,

@@ -15,12 +15,9 @@ from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from simgen.dataset import FRAME_SCHEMA, SPLITS, read_frames, read_manifest, read_map, shard_path
-from simgen.label import is_curved
-from simgen.label import goal_crossings
+from simgen.label import goal_crossings, implausible_steps, is_curved
 
 MAX_SPEED_MPS = 70.0
-JUMP_SLACK_MPS = 3.0  # lateral (sublane) motion and the centre swinging on a turn, beyond the speed
-JUMP_SLACK_M = 1.0
 COLLISION_DISTANCE_M = 1.0  # two vehicles' centres closer than this at one instant: a collision
 MAX_PROBLEMS_PER_SHARD = 5
 
@@ -143,22 +140,21 @@ def _check_motion(name: str, col: dict, starts) -> list[str]:
         k = bad[0]
         out.append(f"{name}: trajectory {tid[k]}: time or frame does not increase after frame {frame[k]}")
     xy = np.stack([col["x_true_m"], col["y_true_m"]], axis=1)
-    step = np.linalg.norm(np.diff(xy, axis=0), axis=1)[same]
     speed = col["speed_mps"].astype(float)
-    vmax = np.maximum(speed[:-1], speed[1:])[same]
-    allowed = (vmax + JUMP_SLACK_MPS) * np.maximum(dt, 0) + JUMP_SLACK_M
-    bad = np.flatnonzero(step > allowed)
+    jump, flip = implausible_steps(col["timestamp_s"], xy, col["heading_true_rad"], speed)
+    step = np.linalg.norm(np.diff(xy, axis=0), axis=1)[same]
+    bad = np.flatnonzero(jump[same])
     if len(bad):
         k = bad[0]
         out.append(f"{name}: trajectory {tid[k]}: jumps {step[k]:.2f} m after frame {frame[k]} "
                    f"({len(bad)} jumps; a teleport?)")
-    if np.any((speed < -0.01) | (speed > MAX_SPEED_MPS)):
-        out.append(f"{name}: speeds outside [0, {MAX_SPEED_MPS}] m/s")
-    dh = np.abs(wrap_angle(np.diff(col["heading_true_rad"])))[same]
-    bad = np.flatnonzero(dh > np.pi / 2)
+    bad = np.flatnonzero(flip[same])
     if len(bad):
         k = bad[0]
-        out.append(f"{name}: trajectory {tid[k]}: heading flips by {np.degrees(dh[k]):.0f} deg after frame {frame[k]}")
+        dh = np.degrees(np.abs(wrap_angle(np.diff(col["heading_true_rad"])))[same][k])
+        out.append(f"{name}: trajectory {tid[k]}: heading flips by {dh:.0f} deg after frame {frame[k]}")
+    if np.any((speed < -0.01) | (speed > MAX_SPEED_MPS)):
+        out.append(f"{name}: speeds outside [0, {MAX_SPEED_MPS}] m/s")
     return out
 
 

@@ -151,7 +151,7 @@ def fixture_junctions() -> dict[str, tuple[Intersection, str]]:
         "t3a": (make_junction("t3a", [0.0, np.pi / 2, np.pi]), "train"),
         "x4a": (make_junction("x4a", [0.0, np.pi / 2, np.pi, 3 * np.pi / 2], (200.0, 50.0)), "train"),
         "x4v": (make_junction("x4v", [0.3, 1.8, 3.3, 4.9], (-100.0, 0.0)), "val"),
-        "y3t": (make_junction("y3t", [0.5, 2.4, 4.3], (50.0, -300.0)), "test"),
+        "y3t": (make_junction("y3t", [0.2, 1.9, 0.2 + np.pi], (50.0, -300.0)), "test"),
     }
 
 

@@ -101,7 +101,8 @@ def test_cut_keeps_junction_in_source_frame(tmp_path, capsys):
     assert len(part.lanes) == len(whole.lanes)
     assert net.stat().st_size < city.stat().st_size / 20
     # Byte-stable: the same cut again gives the same file (no build time in the header).
-    assert run(["cut", city, "--junction", DRT_JUNCTION, "--radius-m", "60", "--out", tmp_path / "again"], capsys)[0] == 0
+    again = ["cut", city, "--junction", DRT_JUNCTION, "--radius-m", "60", "--out", tmp_path / "again"]
+    assert run(again, capsys)[0] == 0
     assert (tmp_path / "again" / "net.net.xml").read_bytes() == net.read_bytes()
 
 
@@ -160,3 +161,24 @@ def test_failed_cut_keeps_the_previous_result(tmp_path, straight_road, capsys):
     assert_one_line_error(rc, err, "no choice")
     assert (out_dir / "net.net.xml").read_text() == "previous"
     assert [p.name for p in out_dir.iterdir()] == ["net.net.xml"]
+
+
+def test_cut_that_sumo_would_reject_is_redone(tmp_path, capsys):
+    """netconvert 1.28 drops a crossing from Ingolstadt's signal but keeps its link index; the cut must still load."""
+    import sumo
+
+    from netgen.importer import CutConfig, SumoRejects, check_loads_in_sumo, cut_args
+
+    city = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in" / "ingolstadt.net.xml.gz"
+    # The plain vehicles-only cut, made by hand, is what SUMO refuses ...
+    raw = tmp_path / "raw.net.xml"
+    args = cut_args(city, junction_xy_m(city, "gneJ21"), CutConfig(radius_m=100.0))
+    subprocess.run([netconvert_binary(), *args, "--output-file", str(raw)], check=True, capture_output=True)
+    with pytest.raises(SumoRejects, match="linkIndex"):
+        check_loads_in_sumo(raw, city)
+    # ... so `netgen cut` makes it again with every edge kept, and the result loads.
+    rc, _, err = run(["cut", city, "--junction", "gneJ21", "--radius-m", "100", "--out", tmp_path / "cut"], capsys)
+    assert rc == 0, err
+    net = tmp_path / "cut" / "net.net.xml"
+    check_loads_in_sumo(net, city)
+    assert len(read_intersection(net, "gneJ21").goals) == 4

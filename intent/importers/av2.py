@@ -8,6 +8,7 @@ Cuboids are composed with `city_SE3_egovehicle` at the same timestamp to get cit
 from __future__ import annotations
 
 import json
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,10 +16,11 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.feather as feather
 import pyarrow.parquet as pq
+from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
 from intent.importers.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds
-from intent.importers.matching import NOT_A_VEHICLE, UNKNOWN_AGENT_TYPE, match_all
+from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE, match_all
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
@@ -154,6 +156,9 @@ def _tracks_by_id(ids: np.ndarray, t_s: np.ndarray, xy_m: np.ndarray, heading: n
         if type_map[kind] is None:
             dropped[NOT_A_VEHICLE] = dropped.get(NOT_A_VEHICLE, 0) + 1
             continue
+        if np.any(np.diff(t_s[a:b]) <= 0):
+            dropped[TIMESTAMPS_OUT_OF_ORDER] = dropped.get(TIMESTAMPS_OUT_OF_ORDER, 0) + 1  # repeated timestamps
+            continue
         v = speed_from_positions(t_s[a:b], xy_m[a:b]) if speed is None else speed[a:b]
         track = Track(str(ids[a]), kind, type_map[kind], t_s[a:b], xy_m[a:b], heading[a:b], v)
         out.extend(split_at_gaps(track, STEP_S))
@@ -199,10 +204,11 @@ def read_scenario_tracks(source: Av2Source, dropped: dict[str, int]) -> list[Tra
                          c["object_type"].astype(str), SCENARIO_TYPES, dropped)
 
 
-def import_av2(logs_dir: Path, out_dir: Path, cfg: Av2ImportConfig = Av2ImportConfig(), overwrite: bool = False):
+def import_av2(logs_dir: Path, out_dir: Path, cfg: Av2ImportConfig = Av2ImportConfig(), overwrite: bool = False,
+               progress: bool = False):
     """Import every log and scenario under logs_dir into one dataset; returns the manifest."""
     intersections, matches, dropped, sources = [], [], {}, {}
-    for src in find_sources(logs_dir):
+    for src in tqdm(find_sources(logs_dir), desc="av2 logs", unit="log", file=sys.stderr, disable=None if progress else True):
         inters = av2_intersections(src, cfg)
         tracks = read_sensor_tracks(src, cfg.include_ego, dropped) if src.kind == "sensor" else read_scenario_tracks(src, dropped)
         if not inters:

@@ -39,6 +39,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
     p.add_argument("--overwrite", action=argparse.BooleanOptionalAction, default=False,
                    help="replace a dataset already in --out")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=True, help="progress bars on stderr")
 
 
 def _flat_fields(cls) -> list[tuple[tuple[str, ...], dataclasses.Field, type]]:
@@ -92,7 +93,8 @@ def _run_interaction(args) -> int:
     from intent.importers.interaction import import_interaction
 
     cfg = _config_from_args(InteractionImportConfig, args)
-    _report(import_interaction(args.maps, args.tracks, args.out, cfg, overwrite=args.overwrite), args.out)
+    _report(import_interaction(args.maps, args.tracks, args.out, cfg, overwrite=args.overwrite,
+                                       progress=args.progress), args.out)
     return 0
 
 
@@ -100,7 +102,7 @@ def _run_av2(args) -> int:
     from intent.importers.av2 import import_av2
 
     cfg = _config_from_args(Av2ImportConfig, args)
-    _report(import_av2(args.logs, args.out, cfg, overwrite=args.overwrite), args.out)
+    _report(import_av2(args.logs, args.out, cfg, overwrite=args.overwrite, progress=args.progress), args.out)
     return 0
 
 

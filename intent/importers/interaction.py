@@ -8,11 +8,13 @@ together) stop the import with one line.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.csv as pacsv
+from tqdm import tqdm
 
 from intent.importers.config import InteractionImportConfig
 from intent.importers.lanelet2 import read_lanelet2
@@ -100,7 +102,8 @@ def _count(dropped: dict[str, int], reason: str, n: int = 1) -> None:
 
 
 def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
-                       cfg: InteractionImportConfig = InteractionImportConfig(), overwrite: bool = False):
+                       cfg: InteractionImportConfig = InteractionImportConfig(), overwrite: bool = False,
+                       progress: bool = False):
     """Import every scenario (map + track folder) into one dataset; returns the manifest."""
     intersections, matches, dropped, sources = [], [], {}, {}
     for scenario, map_path, files in scenario_pairs(maps_dir, tracks_dir):
@@ -109,7 +112,7 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
         if not inters:
             raise InputError(f"{map_path}: no intersection found (no lanelets branch to two or more exit roads)")
         lo, hi = m.extent_xy_m[0] - MAP_MARGIN_M, m.extent_xy_m[1] + MAP_MARGIN_M
-        for f in files:
+        for f in tqdm(files, desc=scenario, unit="file", file=sys.stderr, disable=None if progress else True):
             tracks = read_track_file(f, scenario, dropped)
             on_map = [t for t in tracks if np.any(np.all((t.xy_m >= lo) & (t.xy_m <= hi), axis=1))]
             if tracks and not on_map:

@@ -384,14 +384,11 @@ def build_intersections(graph: LaneGraph, *, source: str, id_prefix: str, cfg: B
                         connectors: set[str] | None = None) -> list[Intersection]:
     """All junctions of a lane graph as map-model intersections (those with an entrance reaching >= 2 exits)."""
     lanes = graph.lanes
-    fill_gaps_m = 0.0
+    flagged = connectors is not None or any(v.is_connector is not None for v in lanes.values())
     if connectors is None:
-        if any(v.is_connector is not None for v in lanes.values()):
-            connectors = {i for i, v in lanes.items() if v.is_connector}
-        else:
-            connectors, fill_gaps_m = derive_connectors(graph), cfg.fill_gaps_m
-    groups = cluster_connectors(graph, connectors, fill_gaps_m)
-    if fill_gaps_m == 0.0:  # flagged connectors (cropped AV2 maps); derived ones are never cut off
+        connectors = {i for i, v in lanes.items() if v.is_connector} if flagged else derive_connectors(graph)
+    groups = cluster_connectors(graph, connectors, 0.0 if flagged else cfg.fill_gaps_m)
+    if flagged:  # the source's own connectors (AV2 maps are cropped around the route); derived ones are never cut off
         graph = _with_stubs(graph, {c for g in groups for c in g})
     out: list[Intersection] = []
     for group in groups:

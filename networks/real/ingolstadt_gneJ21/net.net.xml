@@ -25,7 +25,6 @@
 
     <edge_removal>
         <keep-edges.in-boundary value="5977.44,5662.14,5973.58,5701.35,5962.14,5739.05,5943.57,5773.79,5918.58,5804.25,5888.12,5829.24,5853.38,5847.81,5815.68,5859.25,5776.47,5863.11,5737.26,5859.25,5699.56,5847.81,5664.82,5829.24,5634.36,5804.25,5609.37,5773.79,5590.80,5739.05,5579.36,5701.35,5575.50,5662.14,5579.36,5622.93,5590.80,5585.23,5609.37,5550.49,5634.36,5520.03,5664.82,5495.04,5699.56,5476.47,5737.26,5465.03,5776.47,5461.17,5815.68,5465.03,5853.38,5476.47,5888.12,5495.04,5918.58,5520.03,5943.57,5550.49,5962.14,5585.23,5973.58,5622.93"/>
-        <keep-edges.by-vclass value="passenger"/>
         <keep-edges.components value="1"/>
         <remove-edges.isolated value="true"/>
     </edge_removal>
@@ -48,6 +47,7 @@
 
     <type id="cycleway.track|highway.primary" priority="12" numLanes="2" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric ship" oneway="1" sidewalkWidth="-1.00" bikeLaneWidth="-1.00"/>
     <type id="cycleway.track|highway.residential" priority="3" numLanes="1" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric ship" oneway="1" sidewalkWidth="-1.00" bikeLaneWidth="-1.00"/>
+    <type id="highway.footway" priority="1" numLanes="1" speed="2.78" allow="pedestrian" oneway="1" width="2.00"/>
     <type id="highway.primary" priority="12" numLanes="2" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric ship" oneway="1" sidewalkWidth="-1.00"/>
     <type id="highway.residential" priority="3" numLanes="1" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric ship" oneway="1" sidewalkWidth="-1.00"/>
     <type id="highway.service" priority="1" numLanes="1" speed="5.56" allow="pedestrian delivery bicycle" oneway="1"/>
@@ -129,24 +129,27 @@
         <lane id=":276184048_w1_0" index="0" allow="pedestrian" speed="2.78" length="8.28" width="2.00" shape="5798.98,5608.78 5797.39,5607.56 5796.23,5608.90 5795.23,5609.75 5794.32,5610.38 5793.41,5611.01 5792.44,5611.89 5791.33,5613.26 5792.96,5614.42 5794.06,5613.06 5795.03,5612.19 5795.93,5611.56 5796.84,5610.95 5797.83,5610.10"/>
     </edge>
     <edge id=":307836291_0" function="internal">
-        <lane id=":307836291_0_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="7.47" shape="5759.06,5752.23 5758.40,5759.67"/>
+        <lane id=":307836291_0_0" index="0" allow="bicycle" speed="13.89" length="7.38" width="1.50" shape="5764.97,5752.89 5763.92,5760.19"/>
     </edge>
     <edge id=":307836291_1" function="internal">
-        <lane id=":307836291_1_0" index="0" allow="bicycle" speed="13.89" length="8.33" width="1.50" shape="5752.96,5759.16 5752.51,5756.71 5751.32,5755.17 5750.18,5753.63 5749.86,5751.20"/>
-        <lane id=":307836291_1_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.33" shape="5755.30,5759.38 5754.89,5756.97 5753.79,5755.43 5752.72,5753.89 5752.44,5751.49"/>
-        <lane id=":307836291_1_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.33" shape="5755.30,5759.38 5755.62,5751.84"/>
+        <lane id=":307836291_1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="7.42" shape="5762.32,5752.59 5761.58,5759.97"/>
     </edge>
-    <edge id=":307836291_4" function="internal">
-        <lane id=":307836291_4_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="7.42" shape="5762.32,5752.59 5761.58,5759.97"/>
+    <edge id=":307836291_2" function="internal">
+        <lane id=":307836291_2_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="7.47" shape="5759.06,5752.23 5758.40,5759.67"/>
+    </edge>
+    <edge id=":307836291_3" function="internal">
+        <lane id=":307836291_3_0" index="0" allow="bicycle" speed="13.89" length="8.33" width="1.50" shape="5752.96,5759.16 5752.51,5756.71 5751.32,5755.17 5750.18,5753.63 5749.86,5751.20"/>
+        <lane id=":307836291_3_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.33" shape="5755.30,5759.38 5754.89,5756.97 5753.79,5755.43 5752.72,5753.89 5752.44,5751.49"/>
+        <lane id=":307836291_3_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.33" shape="5755.30,5759.38 5755.62,5751.84"/>
     </edge>
     <edge id=":307836291_c0" function="crossing" crossingEdges="-137246371#2 137246371#2">
-        <lane id=":307836291_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.58" width="4.00" shape="5764.86,5758.27 5752.33,5757.12" outlineShape="5764.68,5760.26 5752.15,5759.11 5752.05,5759.04 5752.22,5759.05 5752.02,5757.31 5751.35,5756.07 5750.45,5755.10 5750.30,5754.93 5764.19,5756.20 5764.67,5760.26 5766.66,5760.45 5763.86,5754.35 5764.01,5755.54 5764.19,5756.20"/>
+        <lane id=":307836291_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.58" width="4.00" shape="5764.86,5758.27 5752.33,5757.12" outlineShape="5764.68,5760.26 5752.15,5759.11 5752.05,5759.04 5752.22,5759.05 5752.02,5757.31 5751.35,5756.07 5750.45,5755.10 5750.30,5754.93 5765.04,5756.28"/>
     </edge>
     <edge id=":307836291_w0" function="walkingarea">
-        <lane id=":307836291_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.15" width="4.00" shape="5748.86,5751.09 5746.87,5750.87 5746.97,5752.67 5747.58,5753.92 5748.46,5754.90 5749.36,5755.87 5750.03,5757.13 5750.22,5758.94 5752.22,5759.05 5752.02,5757.31 5751.35,5756.07 5750.45,5755.10 5749.57,5754.13 5748.96,5752.88"/>
+        <lane id=":307836291_w0_0" index="0" allow="pedestrian" speed="2.78" length="5.06" width="4.00" shape="5765.04,5756.28 5764.67,5760.26 5766.66,5760.45 5767.95,5753.23 5765.96,5752.99"/>
     </edge>
     <edge id=":307836291_w1" function="walkingarea">
-        <lane id=":307836291_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.24" width="4.00" shape="5764.67,5760.26 5766.66,5760.45 5763.86,5754.35 5764.01,5755.54 5764.28,5756.51 5764.54,5757.48 5764.71,5758.66"/>
+        <lane id=":307836291_w1_0" index="0" allow="pedestrian" speed="2.78" length="6.15" width="4.00" shape="5748.86,5751.09 5746.87,5750.87 5746.97,5752.67 5747.58,5753.92 5748.46,5754.90 5749.36,5755.87 5750.03,5757.13 5750.22,5758.94 5752.22,5759.05 5752.02,5757.31 5751.35,5756.07 5750.45,5755.10 5749.57,5754.13 5748.96,5752.88"/>
     </edge>
     <edge id=":335525545_0" function="internal">
         <lane id=":335525545_0_0" index="0" allow="bicycle" speed="13.89" length="27.37" width="2.00" shape="5882.09,5778.77 5878.63,5771.42 5876.52,5766.20 5873.96,5761.27 5869.17,5754.80"/>
@@ -194,12 +197,12 @@
         <lane id=":335525545_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.61" width="4.00" shape="5898.22,5750.73 5897.82,5748.77 5886.54,5743.04 5884.96,5744.26 5886.97,5746.57 5889.12,5748.46 5891.31,5749.82 5893.56,5750.65 5895.86,5750.95"/>
     </edge>
     <edge id=":335525554_0" function="internal">
-        <lane id=":335525554_0_0" index="0" allow="bicycle" speed="13.89" length="0.26" width="2.00" shape="5848.16,5705.55 5848.27,5705.63 5848.34,5705.68 5848.42,5705.74 5848.52,5705.82"/>
-        <lane id=":335525554_0_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.26" shape="5846.61,5707.64 5846.65,5707.67 5846.69,5707.69 5846.72,5707.70 5846.75,5707.74"/>
-        <lane id=":335525554_0_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.26" shape="5844.71,5710.21 5844.59,5710.09"/>
+        <lane id=":335525554_0_0" index="0" allow="bicycle" speed="13.89" length="3.60" width="2.00" shape="5846.05,5703.99 5846.99,5704.66 5847.63,5705.12 5848.25,5705.61 5849.12,5706.38"/>
+        <lane id=":335525554_0_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="3.60" shape="5844.50,5706.07 5845.37,5706.70 5845.97,5707.13 5846.55,5707.58 5847.36,5708.29"/>
+        <lane id=":335525554_0_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="3.60" shape="5842.59,5708.64 5843.38,5709.21 5843.93,5709.59 5844.46,5710.00 5845.19,5710.64"/>
     </edge>
     <edge id=":335525554_w0" function="walkingarea">
-        <lane id=":335525554_w0_0" index="0" allow="pedestrian" speed="2.78" length="0.66" width="2.00" shape="5849.19,5705.09 5850.55,5703.62 5850.43,5703.51 5850.34,5703.43 5850.26,5703.37 5850.18,5703.31 5850.08,5703.24 5849.95,5703.14 5848.76,5704.75 5848.85,5704.82 5848.92,5704.87 5848.98,5704.91 5849.04,5704.95 5849.11,5705.01"/>
+        <lane id=":335525554_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.59" width="2.00" shape="5849.80,5705.64 5851.15,5704.17 5851.54,5702.32 5849.87,5701.22 5847.84,5701.58 5846.64,5703.18 5847.33,5703.68 5847.85,5704.05 5848.27,5704.35 5848.68,5704.67 5849.16,5705.07"/>
     </edge>
     <edge id=":335525557_0" function="internal">
         <lane id=":335525557_0_0" index="0" allow="bicycle" speed="13.89" length="0.57" width="2.00" shape="5810.64,5677.63 5810.88,5677.77 5811.03,5677.87 5811.18,5677.98 5811.40,5678.14"/>
@@ -256,20 +259,20 @@
         <lane id=":cluster_1853002508_7692758097_w1_0" index="0" allow="pedestrian" speed="2.78" length="0.13" width="2.00" shape="5751.81,5766.17 5749.81,5766.05 5751.79,5766.34"/>
     </edge>
     <edge id=":cluster_267517493_270447343_270448610_335525552_0" function="internal">
-        <lane id=":cluster_267517493_270447343_270448610_335525552_0_0" index="0" allow="bicycle" speed="13.89" length="21.06" width="2.00" shape="5848.71,5706.00 5863.45,5721.04"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_0_0" index="0" allow="bicycle" speed="13.89" length="20.31" width="2.00" shape="5849.27,5706.51 5863.45,5721.04"/>
     </edge>
     <edge id=":cluster_267517493_270447343_270448610_335525552_1" function="internal">
-        <lane id=":cluster_267517493_270447343_270448610_335525552_1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.48" shape="5846.95,5707.91 5853.85,5712.84"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="8.25" shape="5847.50,5708.43 5854.24,5713.20"/>
     </edge>
     <edge id=":cluster_267517493_270447343_270448610_335525552_2" function="internal">
-        <lane id=":cluster_267517493_270447343_270448610_335525552_2_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.86" shape="5846.95,5707.91 5861.60,5722.87"/>
-        <lane id=":cluster_267517493_270447343_270448610_335525552_2_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.86" shape="5844.78,5710.27 5859.33,5725.12"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_2_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.11" shape="5847.50,5708.43 5861.60,5722.87"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_2_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.11" shape="5845.34,5710.78 5859.33,5725.12"/>
     </edge>
     <edge id=":cluster_267517493_270447343_270448610_335525552_4" function="internal">
-        <lane id=":cluster_267517493_270447343_270448610_335525552_4_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="29.54" shape="5853.85,5712.84 5856.89,5715.00 5865.97,5718.50 5874.19,5720.37 5881.51,5722.58"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_4_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="29.05" shape="5854.24,5713.20 5857.25,5715.33 5866.15,5718.67 5874.24,5720.42 5881.51,5722.58"/>
     </edge>
     <edge id=":cluster_267517493_270447343_270448610_335525552_w1" function="walkingarea">
-        <lane id=":cluster_267517493_270447343_270448610_335525552_w1_0" index="0" allow="pedestrian" speed="2.78" length="36.07" width="2.00" shape="5882.15,5721.11 5882.96,5719.28 5850.74,5703.79 5849.39,5705.27 5855.31,5710.21 5860.13,5713.22 5864.54,5715.06 5869.23,5716.49 5874.87,5718.25"/>
+        <lane id=":cluster_267517493_270447343_270448610_335525552_w1_0" index="0" allow="pedestrian" speed="2.78" length="35.35" width="2.00" shape="5882.15,5721.11 5882.96,5719.28 5851.30,5704.31 5849.94,5705.78 5855.75,5710.61 5860.50,5713.53 5864.84,5715.28 5869.46,5716.63 5875.01,5718.32"/>
     </edge>
     <edge id=":cluster_32564066_7610014959_0" function="internal">
         <lane id=":cluster_32564066_7610014959_0_0" index="0" allow="bicycle" speed="6.03" length="8.19" width="1.50" shape="5596.09,5625.47 5596.18,5627.89 5596.95,5629.60 5598.39,5630.62 5600.50,5630.93"/>
@@ -284,15 +287,21 @@
         <lane id=":cluster_32564066_7610014959_w0_0" index="0" allow="pedestrian" speed="2.78" length="5.13" width="3.00" shape="5600.49,5630.18 5600.45,5627.18 5598.95,5624.30 5596.96,5624.13 5596.82,5626.97 5597.06,5628.14 5597.54,5629.05 5598.28,5629.69 5599.26,5630.07"/>
     </edge>
     <edge id=":gneJ18_0" function="internal">
-        <lane id=":gneJ18_0_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.04" shape="5809.98,5698.07 5807.36,5696.79 5805.31,5696.49 5803.21,5696.26 5800.46,5695.21"/>
+        <lane id=":gneJ18_0_0" index="0" allow="bicycle" speed="12.21" length="11.91" width="2.00" shape="5808.58,5700.26 5805.58,5698.76 5803.20,5698.60 5800.66,5699.16 5797.15,5699.84"/>
     </edge>
     <edge id=":gneJ18_1" function="internal">
-        <lane id=":gneJ18_1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5811.71,5695.38 5809.05,5694.07 5806.97,5693.74 5804.85,5693.47 5802.06,5692.38"/>
-        <lane id=":gneJ18_1_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5813.44,5692.68 5810.74,5691.35 5808.63,5690.99 5806.47,5690.71 5803.64,5689.59"/>
-        <lane id=":gneJ18_1_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5813.44,5692.68 5805.22,5686.80"/>
+        <lane id=":gneJ18_1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.04" shape="5809.98,5698.07 5807.36,5696.79 5805.31,5696.49 5803.21,5696.26 5800.46,5695.21"/>
+    </edge>
+    <edge id=":gneJ18_2" function="internal">
+        <lane id=":gneJ18_2_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5811.71,5695.38 5809.05,5694.07 5806.97,5693.74 5804.85,5693.47 5802.06,5692.38"/>
+        <lane id=":gneJ18_2_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5813.44,5692.68 5810.74,5691.35 5808.63,5690.99 5806.47,5690.71 5803.64,5689.59"/>
+        <lane id=":gneJ18_2_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="10.23" shape="5813.44,5692.68 5805.22,5686.80"/>
+    </edge>
+    <edge id=":gneJ18_w0" function="walkingarea">
+        <lane id=":gneJ18_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.01" width="2.00" shape="5796.36,5700.94 5796.61,5702.93 5806.94,5702.77 5808.05,5701.11 5806.04,5699.99 5804.43,5699.55 5802.97,5699.60 5801.44,5699.94 5799.61,5700.41"/>
     </edge>
     <edge id=":gneJ21_0" function="internal">
-        <lane id=":gneJ21_0_0" index="0" allow="bicycle" speed="6.62" length="2.39" width="1.50" shape="5750.34,5673.25 5749.06,5671.22"/>
+        <lane id=":gneJ21_0_0" index="0" allow="bicycle" speed="6.62" length="3.86" width="1.50" shape="5750.34,5673.25 5748.28,5669.98"/>
     </edge>
     <edge id=":gneJ21_1" function="internal">
         <lane id=":gneJ21_1_0" index="0" allow="bicycle" speed="11.11" length="37.49" width="1.50" shape="5750.34,5673.25 5759.97,5650.25 5764.86,5649.02 5768.09,5649.59 5770.11,5649.10 5771.55,5647.49"/>
@@ -313,121 +322,139 @@
     <edge id=":gneJ21_7" function="internal">
         <lane id=":gneJ21_7_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="4.30" length="7.11" shape="5764.20,5685.18 5765.82,5683.69 5767.15,5683.38 5768.18,5684.26 5768.94,5686.33"/>
     </edge>
-    <edge id=":gneJ21_23" function="internal">
-        <lane id=":gneJ21_23_0" index="0" allow="bicycle" speed="6.62" length="1.47" width="1.50" shape="5749.06,5671.22 5748.28,5669.98"/>
-    </edge>
-    <edge id=":gneJ21_24" function="internal">
-        <lane id=":gneJ21_24_0" index="0" allow="bicycle" speed="12.63" length="30.95" width="1.50" shape="5769.83,5649.68 5771.00,5649.84 5788.30,5657.18 5789.54,5659.03 5789.97,5662.90 5790.71,5665.18 5792.49,5666.87"/>
-    </edge>
-    <edge id=":gneJ21_25" function="internal">
-        <lane id=":gneJ21_25_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.63" length="7.88" shape="5753.64,5671.00 5752.39,5669.74 5746.93,5667.01"/>
-    </edge>
-    <edge id=":gneJ21_26" function="internal">
-        <lane id=":gneJ21_26_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="2.48" shape="5774.10,5648.18 5775.53,5646.15"/>
-    </edge>
     <edge id=":gneJ21_27" function="internal">
-        <lane id=":gneJ21_27_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.89" length="2.94" shape="5788.54,5668.12 5791.28,5669.17"/>
-        <lane id=":gneJ21_27_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.99" length="2.97" shape="5787.01,5670.95 5789.79,5672.00"/>
-    </edge>
-    <edge id=":gneJ21_8" function="internal">
-        <lane id=":gneJ21_8_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="40.64" shape="5784.19,5682.62 5775.46,5678.09 5767.69,5674.62 5758.85,5671.25 5746.93,5667.01"/>
-        <lane id=":gneJ21_8_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="40.64" shape="5785.68,5679.79 5776.90,5675.24 5769.02,5671.71 5760.07,5668.29 5748.09,5664.03"/>
-    </edge>
-    <edge id=":gneJ21_10" function="internal">
-        <lane id=":gneJ21_10_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="17.00" shape="5787.17,5676.96 5777.64,5670.23 5774.60,5665.85"/>
-    </edge>
-    <edge id=":gneJ21_11" function="internal">
-        <lane id=":gneJ21_11_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="5.41" length="5.03" shape="5787.17,5676.96 5785.28,5673.47 5785.31,5672.23"/>
-        <lane id=":gneJ21_11_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="4.50" length="5.03" shape="5787.17,5676.96 5785.97,5674.74 5786.00,5673.18 5786.62,5672.74"/>
+        <lane id=":gneJ21_27_0" index="0" allow="bicycle" speed="12.63" length="30.95" width="1.50" shape="5769.83,5649.68 5771.00,5649.84 5788.30,5657.18 5789.54,5659.03 5789.97,5662.90 5790.71,5665.18 5792.49,5666.87"/>
     </edge>
     <edge id=":gneJ21_28" function="internal">
-        <lane id=":gneJ21_28_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="21.15" shape="5774.60,5665.85 5772.52,5662.85 5771.82,5654.82 5775.53,5646.15"/>
+        <lane id=":gneJ21_28_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.63" length="7.88" shape="5753.64,5671.00 5752.39,5669.74 5746.93,5667.01"/>
     </edge>
     <edge id=":gneJ21_29" function="internal">
-        <lane id=":gneJ21_29_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="5.41" length="7.65" shape="5785.31,5672.23 5785.33,5671.01 5787.33,5669.58 5791.28,5669.17"/>
-        <lane id=":gneJ21_29_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="4.50" length="3.34" shape="5786.62,5672.74 5787.27,5672.26 5789.79,5672.00"/>
-    </edge>
-    <edge id=":gneJ21_13" function="internal">
-        <lane id=":gneJ21_13_0" index="0" allow="bicycle" speed="6.87" length="2.42" width="2.00" shape="5789.87,5662.20 5790.14,5663.72 5790.47,5664.54"/>
-    </edge>
-    <edge id=":gneJ21_14" function="internal">
-        <lane id=":gneJ21_14_0" index="0" allow="bicycle" speed="11.11" length="30.00" width="1.50" shape="5789.87,5662.20 5779.07,5682.95 5776.58,5684.32 5773.71,5683.93 5772.86,5683.72"/>
-    </edge>
-    <edge id=":gneJ21_15" function="internal">
-        <lane id=":gneJ21_15_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.86" length="16.00" shape="5783.04,5649.90 5781.76,5654.20 5782.12,5658.91 5783.41,5662.51 5785.40,5664.71"/>
-    </edge>
-    <edge id=":gneJ21_16" function="internal">
-        <lane id=":gneJ21_16_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="39.51" shape="5780.16,5648.46 5775.77,5661.54 5772.51,5672.55 5770.27,5680.98 5768.94,5686.33"/>
+        <lane id=":gneJ21_29_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="2.48" shape="5774.10,5648.18 5775.53,5646.15"/>
     </edge>
     <edge id=":gneJ21_30" function="internal">
-        <lane id=":gneJ21_30_0" index="0" allow="bicycle" speed="6.87" length="3.14" width="2.00" shape="5790.47,5664.54 5790.67,5665.01 5791.45,5666.05 5792.49,5666.87"/>
+        <lane id=":gneJ21_30_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.89" length="2.94" shape="5788.54,5668.12 5791.28,5669.17"/>
+        <lane id=":gneJ21_30_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.99" length="2.97" shape="5787.01,5670.95 5789.79,5672.00"/>
+    </edge>
+    <edge id=":gneJ21_8" function="internal">
+        <lane id=":gneJ21_8_0" index="0" allow="bicycle" speed="13.89" length="29.76" width="1.50" shape="5772.34,5683.84 5753.97,5679.06 5752.39,5677.30 5750.43,5673.37 5748.28,5669.98"/>
+    </edge>
+    <edge id=":gneJ21_9" function="internal">
+        <lane id=":gneJ21_9_0" index="0" allow="bicycle" speed="11.11" length="27.30" width="1.50" shape="5772.34,5683.84 5754.02,5679.10 5752.04,5677.00 5750.21,5672.97 5750.63,5671.99"/>
     </edge>
     <edge id=":gneJ21_31" function="internal">
-        <lane id=":gneJ21_31_0" index="0" allow="bicycle" speed="11.11" length="30.05" width="1.50" shape="5772.86,5683.72 5754.02,5679.10 5752.11,5676.75 5750.40,5673.27 5748.32,5670.16"/>
+        <lane id=":gneJ21_31_0" index="0" allow="bicycle" speed="11.11" length="36.47" width="1.50" shape="5750.63,5671.99 5759.92,5650.31 5764.63,5648.95 5769.57,5649.61 5771.77,5647.58"/>
+    </edge>
+    <edge id=":gneJ21_10" function="internal">
+        <lane id=":gneJ21_10_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="40.64" shape="5784.19,5682.62 5775.46,5678.09 5767.69,5674.62 5758.85,5671.25 5746.93,5667.01"/>
+        <lane id=":gneJ21_10_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="40.64" shape="5785.68,5679.79 5776.90,5675.24 5769.02,5671.71 5760.07,5668.29 5748.09,5664.03"/>
+    </edge>
+    <edge id=":gneJ21_12" function="internal">
+        <lane id=":gneJ21_12_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="17.00" shape="5787.17,5676.96 5777.64,5670.23 5774.60,5665.85"/>
+    </edge>
+    <edge id=":gneJ21_13" function="internal">
+        <lane id=":gneJ21_13_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="5.41" length="5.03" shape="5787.17,5676.96 5785.28,5673.47 5785.31,5672.23"/>
+        <lane id=":gneJ21_13_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="4.50" length="5.03" shape="5787.17,5676.96 5785.97,5674.74 5786.00,5673.18 5786.62,5672.74"/>
     </edge>
     <edge id=":gneJ21_32" function="internal">
-        <lane id=":gneJ21_32_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.86" length="7.06" shape="5785.40,5664.71 5785.97,5665.34 5788.35,5667.47 5790.96,5668.98"/>
-    </edge>
-    <edge id=":gneJ21_17" function="internal">
-        <lane id=":gneJ21_17_0" index="0" allow="bicycle" speed="5.49" length="4.29" width="1.50" shape="5768.15,5649.48 5770.19,5649.12 5771.70,5647.50"/>
-    </edge>
-    <edge id=":gneJ21_18" function="internal">
-        <lane id=":gneJ21_18_0" index="0" allow="bicycle" speed="13.89" length="33.33" width="1.50" shape="5768.14,5649.63 5770.97,5649.79 5788.26,5657.17 5789.65,5659.40 5789.92,5662.87 5790.79,5665.43 5793.07,5667.19"/>
-    </edge>
-    <edge id=":gneJ21_19" function="internal">
-        <lane id=":gneJ21_19_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="17.00" shape="5752.48,5652.76 5759.89,5653.93 5766.20,5653.22 5769.02,5651.82"/>
-    </edge>
-    <edge id=":gneJ21_20" function="internal">
-        <lane id=":gneJ21_20_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="42.18" shape="5752.48,5652.76 5764.71,5656.17 5773.06,5659.17 5780.82,5663.06 5791.28,5669.17"/>
-        <lane id=":gneJ21_20_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="42.18" shape="5751.31,5655.76 5763.42,5659.13 5771.67,5662.07 5779.36,5665.92 5789.79,5672.00"/>
-    </edge>
-    <edge id=":gneJ21_22" function="internal">
-        <lane id=":gneJ21_22_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="12.84" length="35.36" shape="5750.14,5658.76 5760.39,5662.89 5766.93,5668.86 5769.78,5676.67 5769.16,5683.79"/>
+        <lane id=":gneJ21_32_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="21.15" shape="5774.60,5665.85 5772.52,5662.85 5771.82,5654.82 5775.53,5646.15"/>
     </edge>
     <edge id=":gneJ21_33" function="internal">
-        <lane id=":gneJ21_33_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="8.76" shape="5769.02,5651.82 5771.41,5650.63 5775.53,5646.15"/>
+        <lane id=":gneJ21_33_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="5.41" length="7.65" shape="5785.31,5672.23 5785.33,5671.01 5787.33,5669.58 5791.28,5669.17"/>
+        <lane id=":gneJ21_33_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="4.50" length="3.34" shape="5786.62,5672.74 5787.27,5672.26 5789.79,5672.00"/>
+    </edge>
+    <edge id=":gneJ21_15" function="internal">
+        <lane id=":gneJ21_15_0" index="0" allow="bicycle" speed="6.87" length="2.42" width="2.00" shape="5789.87,5662.20 5790.14,5663.72 5790.47,5664.54"/>
+    </edge>
+    <edge id=":gneJ21_16" function="internal">
+        <lane id=":gneJ21_16_0" index="0" allow="bicycle" speed="11.11" length="20.00" width="2.00" shape="5789.87,5662.20 5780.63,5679.94"/>
+    </edge>
+    <edge id=":gneJ21_17" function="internal">
+        <lane id=":gneJ21_17_0" index="0" allow="bicycle" speed="11.11" length="30.00" width="1.50" shape="5789.87,5662.20 5779.07,5682.95 5776.58,5684.32 5773.71,5683.93 5772.86,5683.72"/>
+    </edge>
+    <edge id=":gneJ21_18" function="internal">
+        <lane id=":gneJ21_18_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.86" length="16.00" shape="5783.04,5649.90 5781.76,5654.20 5782.12,5658.91 5783.41,5662.51 5785.40,5664.71"/>
+    </edge>
+    <edge id=":gneJ21_19" function="internal">
+        <lane id=":gneJ21_19_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="39.51" shape="5780.16,5648.46 5775.77,5661.54 5772.51,5672.55 5770.27,5680.98 5768.94,5686.33"/>
     </edge>
     <edge id=":gneJ21_34" function="internal">
-        <lane id=":gneJ21_34_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="12.84" length="2.55" shape="5769.16,5683.79 5768.94,5686.33"/>
+        <lane id=":gneJ21_34_0" index="0" allow="bicycle" speed="6.87" length="3.14" width="2.00" shape="5790.47,5664.54 5790.67,5665.01 5791.45,5666.05 5792.49,5666.87"/>
     </edge>
-    <edge id=":gneJ21_c0" function="crossing" crossingEdges="-30399663#1">
-        <lane id=":gneJ21_c0_0" index="0" allow="pedestrian" speed="2.78" length="3.21" width="2.50" customShape="1" shape="5770.91,5685.52 5767.80,5684.73" outlineShape="5770.60,5686.73 5767.49,5685.94 5765.61,5685.25 5766.17,5682.81 5768.11,5683.52 5771.22,5684.31 5770.60,5686.73 5771.22,5684.31"/>
+    <edge id=":gneJ21_35" function="internal">
+        <lane id=":gneJ21_35_0" index="0" allow="bicycle" speed="11.11" length="8.39" width="2.00" shape="5780.63,5679.94 5779.01,5683.06 5779.91,5685.56 5780.52,5687.69"/>
     </edge>
-    <edge id=":gneJ21_c1" function="crossing" crossingEdges="gneE12">
-        <lane id=":gneJ21_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.88" width="2.80" customShape="1" shape="5786.46,5674.80 5781.79,5683.51" outlineShape="5787.74,5675.37 5783.02,5684.17 5770.57,5686.88 5771.25,5684.16 5780.56,5682.85 5785.23,5674.14 5787.69,5675.46 5785.23,5674.14"/>
+    <edge id=":gneJ21_36" function="internal">
+        <lane id=":gneJ21_36_0" index="0" allow="bicycle" speed="11.11" length="30.05" width="1.50" shape="5772.86,5683.72 5754.02,5679.10 5752.11,5676.75 5750.40,5673.27 5748.32,5670.16"/>
     </edge>
-    <edge id=":gneJ21_c2" function="crossing" crossingEdges="28639688#1">
-        <lane id=":gneJ21_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.55" width="2.80" customShape="1" shape="5790.74,5666.99 5787.63,5672.75" outlineShape="5791.97,5667.66 5788.86,5673.42 5787.69,5675.46 5785.23,5674.14 5786.40,5672.08 5789.51,5666.32 5791.52,5664.47 5791.92,5665.07 5792.42,5665.59"/>
+    <edge id=":gneJ21_37" function="internal">
+        <lane id=":gneJ21_37_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="10.86" length="7.06" shape="5785.40,5664.71 5785.97,5665.34 5788.35,5667.47 5790.96,5668.98"/>
     </edge>
-    <edge id=":gneJ21_c3" function="crossing" crossingEdges="148050455#1">
-        <lane id=":gneJ21_c3_0" index="0" allow="pedestrian" speed="2.78" length="6.85" width="2.20" customShape="1" shape="5778.38,5649.00 5784.52,5652.04" outlineShape="5778.87,5648.01 5785.01,5651.05 5786.00,5653.02 5784.03,5653.03 5777.89,5649.99 5778.78,5647.97 5777.89,5649.99"/>
+    <edge id=":gneJ21_20" function="internal">
+        <lane id=":gneJ21_20_0" index="0" allow="bicycle" speed="5.49" length="4.29" width="1.50" shape="5768.15,5649.48 5770.19,5649.12 5771.70,5647.50"/>
     </edge>
-    <edge id=":gneJ21_c4" function="crossing" crossingEdges="-148050455#1">
-        <lane id=":gneJ21_c4_0" index="0" allow="pedestrian" speed="2.78" length="3.16" width="2.20" customShape="1" shape="5773.50,5646.64 5776.32,5648.07" outlineShape="5774.00,5645.66 5776.82,5647.09 5778.87,5648.01 5777.89,5649.99 5775.82,5649.05 5771.84,5647.03"/>
+    <edge id=":gneJ21_21" function="internal">
+        <lane id=":gneJ21_21_0" index="0" allow="bicycle" speed="13.89" length="33.33" width="1.50" shape="5768.14,5649.63 5770.97,5649.79 5788.26,5657.17 5789.65,5659.40 5789.92,5662.87 5790.79,5665.43 5793.07,5667.19"/>
     </edge>
-    <edge id=":gneJ21_c5" function="crossing" crossingEdges="737320747#4.146">
-        <lane id=":gneJ21_c5_0" index="0" allow="pedestrian" speed="2.78" length="9.24" width="2.80" customShape="1" shape="5751.73,5660.89 5755.03,5652.26" outlineShape="5750.42,5660.39 5753.72,5651.76 5756.96,5651.12 5753.77,5651.75 5756.96,5651.14 5753.04,5661.39 5750.42,5660.39 5753.04,5661.39"/>
+    <edge id=":gneJ21_22" function="internal">
+        <lane id=":gneJ21_22_0" index="0" allow="bicycle" speed="13.89" length="30.00" width="1.50" shape="5768.12,5649.62 5770.77,5649.77 5788.56,5657.29 5789.87,5660.03 5789.69,5662.76 5788.64,5664.76"/>
     </edge>
-    <edge id=":gneJ21_c6" function="crossing" crossingEdges="54169280#0">
-        <lane id=":gneJ21_c6_0" index="0" allow="pedestrian" speed="2.78" length="6.43" width="2.80" customShape="1" shape="5748.37,5669.13 5750.69,5663.13" outlineShape="5747.06,5668.63 5749.38,5662.63 5750.42,5660.39 5753.04,5661.39 5752.00,5663.63 5749.68,5669.63"/>
+    <edge id=":gneJ21_23" function="internal">
+        <lane id=":gneJ21_23_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="17.00" shape="5752.48,5652.76 5759.89,5653.93 5766.20,5653.22 5769.02,5651.82"/>
     </edge>
-    <edge id=":gneJ21_c7" function="crossing" crossingEdges="30399663#1">
-        <lane id=":gneJ21_c7_0" index="0" allow="pedestrian" speed="2.78" length="9.04" width="2.50" customShape="1" shape="5765.89,5684.03 5757.08,5682.02" outlineShape="5765.61,5685.25 5756.80,5683.24 5757.36,5680.80 5766.17,5682.81 5765.61,5685.25 5766.17,5682.81"/>
+    <edge id=":gneJ21_24" function="internal">
+        <lane id=":gneJ21_24_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="42.18" shape="5752.48,5652.76 5764.71,5656.17 5773.06,5659.17 5780.82,5663.06 5791.28,5669.17"/>
+        <lane id=":gneJ21_24_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="42.18" shape="5751.31,5655.76 5763.42,5659.13 5771.67,5662.07 5779.36,5665.92 5789.79,5672.00"/>
+    </edge>
+    <edge id=":gneJ21_26" function="internal">
+        <lane id=":gneJ21_26_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="12.84" length="35.36" shape="5750.14,5658.76 5760.39,5662.89 5766.93,5668.86 5769.78,5676.67 5769.16,5683.79"/>
+    </edge>
+    <edge id=":gneJ21_38" function="internal">
+        <lane id=":gneJ21_38_0" index="0" allow="bicycle" speed="13.89" length="25.48" width="1.50" shape="5788.64,5664.76 5779.14,5682.81 5779.59,5685.27 5780.49,5687.69"/>
+    </edge>
+    <edge id=":gneJ21_39" function="internal">
+        <lane id=":gneJ21_39_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="11.11" length="8.76" shape="5769.02,5651.82 5771.41,5650.63 5775.53,5646.15"/>
+    </edge>
+    <edge id=":gneJ21_40" function="internal">
+        <lane id=":gneJ21_40_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="12.84" length="2.55" shape="5769.16,5683.79 5768.94,5686.33"/>
+    </edge>
+    <edge id=":gneJ21_c0" function="crossing" crossingEdges="gneE12">
+        <lane id=":gneJ21_c0_0" index="0" allow="pedestrian" speed="2.78" length="9.88" width="2.80" customShape="1" shape="5786.46,5674.80 5781.79,5683.51" outlineShape="5787.74,5675.37 5782.98,5684.26 5783.02,5684.17 5782.66,5683.82 5782.11,5684.08 5781.75,5684.69 5780.56,5682.85 5785.23,5674.14 5787.69,5675.46 5785.23,5674.14"/>
+    </edge>
+    <edge id=":gneJ21_c1" function="crossing" crossingEdges="28639688#1">
+        <lane id=":gneJ21_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.55" width="2.80" customShape="1" shape="5790.74,5666.99 5787.63,5672.75" outlineShape="5791.97,5667.66 5788.86,5673.42 5787.69,5675.46 5785.23,5674.14 5786.40,5672.08 5789.51,5666.32 5791.52,5664.47 5791.92,5665.07 5792.42,5665.59"/>
+    </edge>
+    <edge id=":gneJ21_c2" function="crossing" crossingEdges="148050455#1">
+        <lane id=":gneJ21_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.85" width="2.20" customShape="1" shape="5778.38,5649.00 5784.52,5652.04" outlineShape="5778.87,5648.01 5785.01,5651.05 5786.00,5653.02 5784.03,5653.03 5777.89,5649.99 5778.78,5647.97 5777.89,5649.99"/>
+    </edge>
+    <edge id=":gneJ21_c3" function="crossing" crossingEdges="-148050455#1">
+        <lane id=":gneJ21_c3_0" index="0" allow="pedestrian" speed="2.78" length="3.16" width="2.20" customShape="1" shape="5773.50,5646.64 5776.32,5648.07" outlineShape="5774.00,5645.66 5776.82,5647.09 5778.87,5648.01 5777.89,5649.99 5775.82,5649.05 5771.84,5647.03"/>
+    </edge>
+    <edge id=":gneJ21_c4" function="crossing" crossingEdges="737320747#4.146">
+        <lane id=":gneJ21_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.24" width="2.80" customShape="1" shape="5751.73,5660.89 5755.03,5652.26" outlineShape="5750.42,5660.39 5753.72,5651.76 5756.96,5651.12 5753.77,5651.75 5756.96,5651.14 5753.04,5661.39 5750.42,5660.39 5753.04,5661.39"/>
+    </edge>
+    <edge id=":gneJ21_c5" function="crossing" crossingEdges="54169280#0">
+        <lane id=":gneJ21_c5_0" index="0" allow="pedestrian" speed="2.78" length="6.43" width="2.80" customShape="1" shape="5748.37,5669.13 5750.69,5663.13" outlineShape="5747.06,5668.63 5749.38,5662.63 5750.42,5660.39 5753.04,5661.39 5752.00,5663.63 5749.68,5669.63"/>
+    </edge>
+    <edge id=":gneJ21_c6" function="crossing" crossingEdges="30399663#1">
+        <lane id=":gneJ21_c6_0" index="0" allow="pedestrian" speed="2.78" length="9.04" width="2.50" customShape="1" shape="5765.89,5684.03 5757.08,5682.02" outlineShape="5765.61,5685.25 5756.80,5683.24 5757.36,5680.80 5766.17,5682.81 5765.61,5685.25 5766.17,5682.81"/>
+    </edge>
+    <edge id=":gneJ21_c7" function="crossing" crossingEdges="-30399663#1">
+        <lane id=":gneJ21_c7_0" index="0" allow="pedestrian" speed="2.78" length="3.21" width="2.50" customShape="1" shape="5770.91,5685.52 5767.80,5684.73" outlineShape="5770.60,5686.73 5767.49,5685.94 5768.11,5683.52 5767.49,5685.94 5768.11,5683.52 5771.22,5684.31 5771.84,5684.77 5771.63,5684.80 5771.25,5684.94 5770.98,5685.23 5770.78,5685.64 5770.63,5686.14"/>
     </edge>
     <edge id=":gneJ21_w0" function="walkingarea">
-        <lane id=":gneJ21_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.34" width="2.80" shape="5791.97,5667.66 5792.92,5665.96 5793.94,5664.24 5792.87,5662.14 5790.88,5662.31 5785.01,5651.05 5790.99,5662.99 5791.21,5663.78 5791.52,5664.47 5791.92,5665.07 5792.42,5665.59"/>
+        <lane id=":gneJ21_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.47" width="2.80" shape="5781.50,5687.03 5783.49,5686.79 5783.02,5684.17 5782.66,5683.82 5782.11,5684.08 5781.75,5684.69 5781.55,5685.55 5781.50,5686.55"/>
     </edge>
     <edge id=":gneJ21_w1" function="walkingarea">
-        <lane id=":gneJ21_w1_0" index="0" allow="pedestrian" speed="2.78" length="10.01" width="3.00" shape="5774.00,5645.66 5771.08,5647.27 5769.41,5646.17 5768.58,5645.91 5768.25,5648.89 5753.72,5651.76 5768.77,5648.89 5769.29,5648.78 5769.79,5648.55 5770.26,5648.21 5770.72,5647.75"/>
+        <lane id=":gneJ21_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.34" width="2.80" shape="5791.97,5667.66 5792.92,5665.96 5793.94,5664.24 5792.87,5662.14 5790.88,5662.31 5785.01,5651.05 5790.99,5662.99 5791.21,5663.78 5791.52,5664.47 5791.92,5665.07 5792.42,5665.59"/>
     </edge>
     <edge id=":gneJ21_w2" function="walkingarea">
-        <lane id=":gneJ21_w2_0" index="0" allow="pedestrian" speed="2.78" length="8.73" width="3.00" shape="5749.68,5669.63 5747.06,5668.63 5747.35,5670.45 5746.35,5673.28 5747.84,5674.39 5749.63,5673.50 5756.80,5683.24 5757.36,5680.80"/>
+        <lane id=":gneJ21_w2_0" index="0" allow="pedestrian" speed="2.78" length="10.01" width="3.00" shape="5774.00,5645.66 5771.08,5647.27 5769.41,5646.17 5768.58,5645.91 5768.25,5648.89 5753.72,5651.76 5768.77,5648.89 5769.29,5648.78 5769.79,5648.55 5770.26,5648.21 5770.72,5647.75"/>
     </edge>
     <edge id=":gneJ21_w3" function="walkingarea">
-        <lane id=":gneJ21_w3_0" index="0" allow="pedestrian" speed="2.78" length="2.03" width="2.50" shape="5768.11,5683.52 5767.49,5685.94 5765.61,5685.25 5766.17,5682.81"/>
+        <lane id=":gneJ21_w3_0" index="0" allow="pedestrian" speed="2.78" length="8.73" width="3.00" shape="5749.68,5669.63 5747.06,5668.63 5747.35,5670.45 5746.35,5673.28 5747.84,5674.39 5749.63,5673.50 5756.80,5683.24 5757.36,5680.80"/>
     </edge>
     <edge id=":gneJ21_w4" function="walkingarea">
-        <lane id=":gneJ21_w4_0" index="0" allow="pedestrian" speed="2.78" length="11.06" width="2.80" shape="5780.56,5682.85 5783.02,5684.17 5770.57,5686.88 5771.25,5684.16"/>
+        <lane id=":gneJ21_w4_0" index="0" allow="pedestrian" speed="2.78" length="0.78" width="2.50" shape="5770.60,5686.73 5771.48,5686.73 5771.84,5684.77 5771.63,5684.80 5771.25,5684.94 5770.98,5685.23 5770.78,5685.64 5770.63,5686.14"/>
     </edge>
     <edge id=":gneJ21_w5" function="walkingarea">
         <lane id=":gneJ21_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.36" width="2.80" shape="5786.40,5672.08 5788.86,5673.42 5787.69,5675.46 5785.23,5674.14"/>
@@ -438,8 +465,44 @@
     <edge id=":gneJ21_w7" function="walkingarea">
         <lane id=":gneJ21_w7_0" index="0" allow="pedestrian" speed="2.78" length="2.47" width="2.80" shape="5752.00,5663.63 5749.38,5662.63 5750.42,5660.39 5753.04,5661.39"/>
     </edge>
+    <edge id=":gneJ21_w8" function="walkingarea">
+        <lane id=":gneJ21_w8_0" index="0" allow="pedestrian" speed="2.78" length="2.03" width="2.50" shape="5768.11,5683.52 5767.49,5685.94 5765.61,5685.25 5766.17,5682.81"/>
+    </edge>
     <edge id=":gneJ220_0" function="internal">
-        <lane id=":gneJ220_0_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.31" shape="5780.64,5695.33 5780.56,5695.37 5780.50,5695.39 5780.45,5695.43 5780.37,5695.47"/>
+        <lane id=":gneJ220_0_0" index="0" disallow="all" speed="5.13" length="6.75" width="2.00" shape="5780.85,5699.75 5780.05,5698.26 5778.88,5697.59 5777.33,5697.75 5775.40,5698.72"/>
+    </edge>
+    <edge id=":gneJ220_1" function="internal">
+        <lane id=":gneJ220_1_0" index="0" allow="bicycle" speed="13.89" length="8.67" width="2.00" shape="5780.85,5699.75 5780.08,5697.29 5779.62,5695.59 5779.32,5693.85 5779.00,5691.30"/>
+    </edge>
+    <edge id=":gneJ220_2" function="internal">
+        <lane id=":gneJ220_2_0" index="0" disallow="all" speed="6.24" length="7.74" width="2.00" shape="5786.13,5693.11 5784.16,5694.20 5782.94,5695.57 5782.47,5697.21 5782.75,5699.14"/>
+    </edge>
+    <edge id=":gneJ220_3" function="internal">
+        <lane id=":gneJ220_3_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="12.13" shape="5786.13,5693.11 5783.09,5694.39 5780.60,5695.59 5778.19,5696.95 5775.40,5698.72"/>
+    </edge>
+    <edge id=":gneJ220_4" function="internal">
+        <lane id=":gneJ220_4_0" index="0" disallow="all" speed="5.93" length="8.79" width="2.00" shape="5786.13,5693.11 5783.21,5694.00 5781.05,5693.99 5779.65,5693.09 5779.00,5691.30"/>
+    </edge>
+    <edge id=":gneJ220_5" function="internal">
+        <lane id=":gneJ220_5_0" index="0" allow="bicycle" speed="13.89" length="8.29" width="2.00" shape="5780.98,5691.06 5781.29,5693.50 5781.58,5695.16 5782.01,5696.79 5782.75,5699.14"/>
+    </edge>
+    <edge id=":gneJ220_6" function="internal">
+        <lane id=":gneJ220_6_0" index="0" disallow="all" speed="8.18" length="9.92" width="2.00" shape="5780.98,5691.06 5780.80,5692.93 5779.81,5694.83 5778.01,5696.76 5775.40,5698.72"/>
+    </edge>
+    <edge id=":gneJ221_0" function="internal">
+        <lane id=":gneJ221_0_0" index="0" allow="bicycle" speed="13.89" length="10.15" width="2.00" shape="5787.84,5702.18 5785.24,5703.69 5783.49,5704.79 5781.82,5706.00 5779.42,5707.82"/>
+    </edge>
+    <edge id=":gneJ221_1" function="internal">
+        <lane id=":gneJ221_1_0" index="0" allow="bicycle" speed="5.34" length="7.11" width="2.00" shape="5787.84,5702.18 5785.49,5703.31 5783.67,5703.70 5782.39,5703.35 5781.65,5702.25"/>
+    </edge>
+    <edge id=":gneJ221_2" function="internal">
+        <lane id=":gneJ221_2_0" index="0" allow="bicycle" speed="6.94" length="0.49" width="2.00" shape="5783.49,5701.42 5783.51,5701.90"/>
+    </edge>
+    <edge id=":gneJ221_3" function="internal">
+        <lane id=":gneJ221_3_0" index="0" allow="bicycle" speed="6.94" length="7.51" width="2.00" shape="5783.51,5701.90 5783.55,5702.81 5782.90,5704.34 5781.52,5706.01 5779.42,5707.82"/>
+    </edge>
+    <edge id=":gneJ221_w0" function="walkingarea">
+        <lane id=":gneJ221_w0_0" index="0" allow="pedestrian" speed="2.78" length="6.97" width="2.00" shape="5782.02,5707.09 5783.24,5708.68 5788.99,5704.98 5788.00,5703.25 5786.49,5704.11 5785.14,5704.92 5784.05,5705.63 5782.98,5706.38 5781.72,5707.32"/>
     </edge>
     <edge id=":gneJ29_0" function="internal">
         <lane id=":gneJ29_0_0" index="0" allow="bicycle" speed="13.89" length="8.52" width="2.00" shape="5854.67,5736.82 5852.97,5735.22 5851.49,5734.50 5849.93,5733.86 5847.98,5732.51"/>
@@ -540,6 +603,14 @@
         <lane id="-816461649_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="5.56" length="36.54" shape="5558.58,5589.56 5595.00,5592.58">
             <param key="origId" value="816461649"/>
         </lane>
+    </edge>
+    <edge id="-gneE60" from="gneJ220" to="gneJ221" priority="-1">
+        <lane id="-gneE60_0" index="0" allow="pedestrian" speed="13.89" length="2.28" width="2.00" shape="5784.66,5698.52 5785.32,5700.58"/>
+        <lane id="-gneE60_1" index="1" allow="bicycle" speed="13.89" length="2.28" width="2.00" shape="5782.75,5699.14 5783.49,5701.42"/>
+    </edge>
+    <edge id="-gneE61" from="gneJ21" to="gneJ220" priority="-1">
+        <lane id="-gneE61_0" index="0" allow="pedestrian" speed="13.89" length="3.67" width="2.00" shape="5782.49,5686.91 5782.97,5690.82"/>
+        <lane id="-gneE61_1" index="1" allow="bicycle" speed="13.89" length="3.67" width="2.00" shape="5780.57,5687.68 5780.98,5691.06"/>
     </edge>
     <edge id="-gneE9" from="335525545" to="270448346" priority="-1" shape="5896.33,5756.42 5901.46,5755.37 5915.47,5752.49">
         <lane id="-gneE9_0" index="0" allow="pedestrian" speed="13.89" length="7.19" width="2.00" shape="5898.02,5749.75 5900.21,5749.30 5904.51,5748.41"/>
@@ -649,30 +720,30 @@
         </lane>
     </edge>
     <edge id="28639688#2" from="335525557" to="335525554" name="Hindenburgstraße" priority="12" type="highway.primary" spreadType="center" shape="5809.78,5679.67 5822.37,5689.42 5828.26,5693.53 5847.04,5707.46">
-        <lane id="28639688#2_0" index="0" allow="pedestrian" speed="13.89" length="45.89" width="2.00" shape="5812.62,5676.56 5824.86,5686.04 5830.71,5690.12 5849.35,5703.95">
+        <lane id="28639688#2_0" index="0" allow="pedestrian" speed="13.89" length="43.26" width="2.00" shape="5812.62,5676.56 5824.86,5686.04 5830.71,5690.12 5847.24,5702.38">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#2_1" index="1" allow="bicycle" speed="13.89" length="45.89" width="2.00" shape="5811.40,5678.14 5823.67,5687.65 5829.55,5691.74 5848.16,5705.55">
+        <lane id="28639688#2_1" index="1" allow="bicycle" speed="13.89" length="43.26" width="2.00" shape="5811.40,5678.14 5823.67,5687.65 5829.55,5691.74 5846.05,5703.99">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#2_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="45.89" shape="5809.81,5680.20 5822.13,5689.74 5828.03,5693.85 5846.61,5707.64">
+        <lane id="28639688#2_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="43.26" shape="5809.81,5680.20 5822.13,5689.74 5828.03,5693.85 5844.50,5706.07">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#2_3" index="3" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="45.89" shape="5807.85,5682.73 5820.24,5692.32 5826.16,5696.45 5844.71,5710.21">
+        <lane id="28639688#2_3" index="3" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="43.26" shape="5807.85,5682.73 5820.24,5692.32 5826.16,5696.45 5842.59,5708.64">
             <param key="origId" value="28639688"/>
         </lane>
     </edge>
     <edge id="28639688#3" from="335525554" to="cluster_267517493_270447343_270448610_335525552" name="Hindenburgstraße" priority="12" type="highway.primary" spreadType="center" shape="5847.22,5707.62 5854.29,5714.13">
-        <lane id="28639688#3_0" index="0" allow="pedestrian" speed="13.89" length="0.26" width="2.00" shape="5849.87,5704.35 5850.06,5704.53">
+        <lane id="28639688#3_0" index="0" allow="pedestrian" speed="13.89" length="0.20" width="2.00" shape="5850.47,5704.91 5850.62,5705.04">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#3_1" index="1" allow="bicycle" speed="13.89" length="0.26" width="2.00" shape="5848.52,5705.82 5848.71,5706.00">
+        <lane id="28639688#3_1" index="1" allow="bicycle" speed="13.89" length="0.20" width="2.00" shape="5849.12,5706.38 5849.27,5706.51">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#3_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.26" shape="5846.75,5707.74 5846.95,5707.91">
+        <lane id="28639688#3_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.20" shape="5847.36,5708.29 5847.50,5708.43">
             <param key="origId" value="28639688"/>
         </lane>
-        <lane id="28639688#3_3" index="3" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.26" shape="5844.59,5710.09 5844.78,5710.27">
+        <lane id="28639688#3_3" index="3" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="0.20" shape="5845.19,5710.64 5845.34,5710.78">
             <param key="origId" value="28639688"/>
         </lane>
     </edge>
@@ -725,12 +796,12 @@
         </lane>
     </edge>
     <edge id="30399326#1" from="gneJ18" to="gneJ220" name="Ringlerstraße" priority="3" type="highway.residential" spreadType="center" shape="5800.08,5695.00 5796.07,5692.84 5791.08,5692.29 5786.35,5693.02 5780.50,5695.39">
-        <lane id="30399326#1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.95" shape="5800.46,5695.21 5796.07,5692.84 5791.08,5692.29 5786.35,5693.02 5780.64,5695.33">
+        <lane id="30399326#1_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="15.03" shape="5800.46,5695.21 5796.07,5692.84 5791.08,5692.29 5786.35,5693.02 5786.13,5693.11">
             <param key="origId" value="30399326"/>
         </lane>
     </edge>
     <edge id="30399326#1.23" from="gneJ220" to="307836291" name="Ringlerstraße" priority="3" type="highway.residential" spreadType="center" shape="5780.50,5695.39 5774.74,5699.15 5770.45,5704.08 5767.39,5710.92 5765.78,5719.50 5762.60,5749.93">
-        <lane id="30399326#1.23_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="62.75" shape="5780.37,5695.47 5774.74,5699.15 5770.45,5704.08 5767.39,5710.92 5765.78,5719.50 5762.32,5752.59">
+        <lane id="30399326#1.23_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="56.82" shape="5775.40,5698.72 5774.74,5699.15 5770.45,5704.08 5767.39,5710.92 5765.78,5719.50 5762.32,5752.59">
             <param key="origId" value="30399326"/>
         </lane>
     </edge>
@@ -884,6 +955,11 @@
             <param key="origId" value="816461649"/>
         </lane>
     </edge>
+    <edge id="823935990" from="7610014964" to="335525554" priority="1" type="highway.footway" spreadType="center">
+        <lane id="823935990_0" index="0" allow="pedestrian" speed="2.78" length="0.29" width="2.00" shape="5850.86,5701.53 5850.70,5701.77">
+            <param key="origId" value="823935990"/>
+        </lane>
+    </edge>
     <edge id="gneE11" from="270448346" to="270448442" priority="-1" shape="5915.47,5752.49 5907.85,5768.48 5904.53,5786.95">
         <lane id="gneE11_0" index="0" allow="pedestrian" speed="13.89" length="14.07" width="2.00" shape="5914.96,5763.32 5911.88,5769.78 5910.72,5776.24"/>
         <lane id="gneE11_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="14.07" shape="5912.62,5762.20 5909.39,5768.97 5908.16,5775.78"/>
@@ -892,6 +968,22 @@
         <lane id="gneE12_0" index="0" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.46" shape="5802.06,5692.38 5784.19,5682.62"/>
         <lane id="gneE12_1" index="1" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.46" shape="5803.64,5689.59 5785.68,5679.79"/>
         <lane id="gneE12_2" index="2" disallow="pedestrian bicycle tram rail_urban rail rail_electric rail_fast ship cable_car subway" speed="13.89" length="20.46" shape="5805.22,5686.80 5787.17,5676.96"/>
+    </edge>
+    <edge id="gneE59" from="gneJ18" to="gneJ221" priority="-1" shape="5798.10,5698.71 5792.86,5699.36 5787.83,5701.04 5783.17,5703.70">
+        <lane id="gneE59_0" index="0" allow="pedestrian" speed="13.89" length="9.00" width="2.00" shape="5796.49,5701.93 5793.53,5702.30 5789.06,5703.79 5788.50,5704.11"/>
+        <lane id="gneE59_1" index="1" allow="bicycle" speed="13.89" length="9.00" width="2.00" shape="5797.15,5699.84 5793.08,5700.34 5788.24,5701.96 5787.84,5702.18"/>
+    </edge>
+    <edge id="gneE59.16" from="gneJ221" to="307836291" priority="-1" shape="5783.17,5703.70 5772.93,5711.52 5770.04,5716.35 5767.77,5721.11 5764.29,5750.14">
+        <lane id="gneE59.16_0" index="0" allow="pedestrian" speed="13.89" length="49.82" width="2.00" shape="5782.63,5707.89 5775.21,5713.55 5772.69,5717.77 5770.69,5721.96 5766.96,5753.11"/>
+        <lane id="gneE59.16_1" index="1" allow="bicycle" speed="13.89" length="49.82" width="2.00" shape="5779.42,5707.82 5773.69,5712.20 5770.92,5716.82 5768.74,5721.39 5764.97,5752.89"/>
+    </edge>
+    <edge id="gneE60" from="gneJ221" to="gneJ220" priority="-1">
+        <lane id="gneE60_0" index="0" allow="pedestrian" speed="13.89" length="2.75" width="2.00" shape="5779.82,5703.09 5778.95,5700.36"/>
+        <lane id="gneE60_1" index="1" allow="bicycle" speed="13.89" length="2.75" width="2.00" shape="5781.65,5702.25 5780.85,5699.75"/>
+    </edge>
+    <edge id="gneE61" from="gneJ220" to="gneJ21" priority="-1" shape="5780.50,5695.39 5779.42,5686.46 5777.83,5684.84 5775.96,5683.48 5773.03,5682.95 5776.47,5662.14">
+        <lane id="gneE61_0" index="0" allow="pedestrian" speed="13.89" length="10.39" width="2.00" shape="5777.01,5691.54 5776.56,5687.83 5775.86,5687.12 5774.75,5686.31 5771.66,5685.75"/>
+        <lane id="gneE61_1" index="1" allow="bicycle" speed="13.89" length="10.39" width="2.00" shape="5779.00,5691.30 5778.47,5686.92 5777.17,5685.60 5775.56,5684.42 5772.34,5683.84"/>
     </edge>
     <edge id="gneE9" from="270448346" to="335525545" priority="-1" shape="5915.47,5752.49 5898.91,5760.84">
         <lane id="gneE9_0" index="0" allow="pedestrian" speed="13.89" length="9.85" width="2.00" shape="5910.04,5759.93 5900.95,5764.52"/>
@@ -1126,24 +1218,25 @@
         <phase duration="2"  state="rrrrrrrrrrrrr"/>
     </tlLogic>
     <tlLogic id="gneJ21" type="static" programID="P0" offset="0">
-        <phase duration="33" state="gGgrrrGgrrrrrGGrG"/>
-        <phase duration="1"  state="gGgrrrGgrrrrrGrrG"/>
-        <phase duration="3"  state="yyyrrryyrrrrrrrrr"/>
-        <phase duration="6"  state="rrrrrrrrrrrrrrrrr"/>
-        <phase duration="1"  state="rrrrrrrrrrGrrrrGr"/>
-        <phase duration="1"  state="rrruurrruuGrrrrGr"/>
-        <phase duration="5"  state="rrrgGrrrgGGrrrrGr"/>
-        <phase duration="6"  state="rrrgGrrrgGGGGrrGr"/>
-        <phase duration="3"  state="rrrgGrrryyGrrrrGr"/>
-        <phase duration="1"  state="rrrgGrrrrrGrrrrGr"/>
-        <phase duration="1"  state="rrrgGurrrrGrrrrGr"/>
-        <phase duration="35" state="rrrgGGrrrrGrrrrGr"/>
-        <phase duration="3"  state="rrryyGrrrrrrrrrrr"/>
-        <phase duration="3"  state="rrrrryrrrrrrrrrrr"/>
-        <phase duration="1"  state="rrrrrrrrrrrrrrrrr"/>
-        <phase duration="1"  state="rrrrrrrrrrrrrrGrr"/>
-        <phase duration="1"  state="uuurrruurrrrrGGrG"/>
-        <phase duration="3"  state="gGgrrrGgrrrrrGGrG"/>
+        <phase duration="33" state="gGgrrrGgrrrrrGGrGG" name="1"/>
+        <phase duration="1"  state="gGgrrrGgrrrrrGrrGr" name="1.2"/>
+        <phase duration="3"  state="yyyrrryyrrrrrrrrrr" name="1.2"/>
+        <phase duration="6"  state="rrrrrrrrrrrrrrrrrr" name="1.2"/>
+        <phase duration="1"  state="rrrrrrrrrrGrrrrGrr" name="1.2"/>
+        <phase duration="1"  state="rrruurrruuGrrrrGrr" name="1.2"/>
+        <phase duration="5"  state="rrrgGrrrgGGrrrrGrr" name="1.2"/>
+        <phase duration="6"  state="rrrgGrrrgGGGGrrGrr" name="2"/>
+        <phase duration="3"  state="rrrgGrrryyGrrrrGrr" name="2.3"/>
+        <phase duration="1"  state="rrrgGrrrrrGrrrrGrr" name="2.3"/>
+        <phase duration="1"  state="rrrgGurrrrGrrrrGrr" name="2.3"/>
+        <phase duration="2"  state="rrrgGGrrrrGrrrrGrr" name="2.3"/>
+        <phase duration="33" state="rrrgGGrrrrGrrrrGrr" name="3"/>
+        <phase duration="3"  state="rrryyGrrrrrrrrrrrr" name="3.1"/>
+        <phase duration="3"  state="rrrrryrrrrrrrrrrrr" name="3.1"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrrrrr" name="3.1"/>
+        <phase duration="1"  state="rrrrrrrrrrrrrrGrrG" name="3.1"/>
+        <phase duration="1"  state="uuurrruurrrrrGGrGG" name="3.1"/>
+        <phase duration="3"  state="gGgrrrGgrrrrrGGrGG" name="3.1"/>
     </tlLogic>
 
     <junction id="1611608463" type="right_before_left" x="5853.80" y="5517.09" incLanes="-306431310#1_0 -306431310#1_1 :1611608463_w0_0" intLanes=":1611608463_0_0 :1611608463_c0_0" shape="5853.80,5517.09 5848.69,5516.14 5853.80,5517.09">
@@ -1176,13 +1269,14 @@
         <request index="5" response="0000000" foes="0011000" cont="0"/>
         <request index="6" response="0000110" foes="0000110" cont="1"/>
     </junction>
-    <junction id="307836291" type="priority" x="5757.09" y="5757.17" incLanes="-30399663#0_0 137246371#2_0 137246371#2_1 137246371#2_2 30399326#1.23_0 :307836291_w1_0" intLanes=":307836291_0_0 :307836291_1_0 :307836291_1_1 :307836291_1_2 :307836291_4_0 :307836291_c0_0" shape="5763.91,5752.77 5746.87,5750.87 5747.58,5753.91 5748.46,5754.88 5749.36,5755.85 5750.03,5757.10 5750.22,5758.90 5766.66,5760.45 5766.02,5757.55 5765.27,5756.61 5764.52,5755.66 5764.00,5754.46">
-        <request index="0" response="000000" foes="100000" cont="0"/>
-        <request index="1" response="000000" foes="100000" cont="0"/>
-        <request index="2" response="000000" foes="100000" cont="0"/>
-        <request index="3" response="000000" foes="100000" cont="0"/>
-        <request index="4" response="000000" foes="100000" cont="0"/>
-        <request index="5" response="011111" foes="011111" cont="0"/>
+    <junction id="307836291" type="priority" x="5757.09" y="5757.17" incLanes="gneE59.16_0 gneE59.16_1 30399326#1.23_0 -30399663#0_0 137246371#2_0 137246371#2_1 137246371#2_2 :307836291_w0_0" intLanes=":307836291_0_0 :307836291_1_0 :307836291_2_0 :307836291_3_0 :307836291_3_1 :307836291_3_2 :307836291_c0_0" shape="5767.95,5753.22 5746.87,5750.87 5747.58,5753.91 5748.46,5754.88 5749.36,5755.85 5750.03,5757.10 5750.22,5758.90 5766.66,5760.45">
+        <request index="0" response="0000000" foes="1000000" cont="0"/>
+        <request index="1" response="0000000" foes="1000000" cont="0"/>
+        <request index="2" response="0000000" foes="1000000" cont="0"/>
+        <request index="3" response="0000000" foes="1000000" cont="0"/>
+        <request index="4" response="0000000" foes="1000000" cont="0"/>
+        <request index="5" response="0000000" foes="1000000" cont="0"/>
+        <request index="6" response="0111111" foes="0111111" cont="0"/>
     </junction>
     <junction id="335525539" type="dead_end" x="5933.32" y="5826.03" incLanes="726514449_0 726514449_1 726514449_2 726514449_3" intLanes="" shape="5938.40,5821.68 5930.50,5828.44"/>
     <junction id="335525545" type="traffic_light" x="5883.83" y="5768.86" incLanes="29119849#1_0 29119849#1_1 29119849#1_2 29119849#1_3 29119849#1_4 gneE9_0 gneE9_1 116687469#0_0 116687469#0_1 116687469#0_2 116687469#0_3 :335525545_w2_0" intLanes=":335525545_0_0 :335525545_10_0 :335525545_2_0 :335525545_2_1 :335525545_11_0 :335525545_5_0 :335525545_12_0 :335525545_7_0 :335525545_7_1 :335525545_7_2 :335525545_c0_0" shape="5879.52,5780.33 5900.63,5767.56 5900.32,5766.73 5900.35,5766.38 5900.50,5766.06 5900.77,5765.78 5901.15,5765.53 5897.83,5748.76 5893.94,5748.67 5892.05,5747.95 5890.19,5746.78 5888.37,5745.16 5886.58,5743.09 5866.67,5756.48 5870.18,5761.04 5872.44,5764.64 5873.97,5767.82 5875.31,5771.13 5876.99,5775.12">
@@ -1198,7 +1292,7 @@
         <request index="9"  response="00000000000" foes="00000110010" cont="0"/>
         <request index="10" response="00000000000" foes="00001110010" cont="0"/>
     </junction>
-    <junction id="335525554" type="priority" x="5846.14" y="5708.67" incLanes="28639688#2_0 28639688#2_1 28639688#2_2 28639688#2_3" intLanes=":335525554_0_0 :335525554_0_1 :335525554_0_2" shape="5843.75,5711.50 5850.80,5703.85 5850.50,5703.57 5850.39,5703.48 5850.28,5703.39 5849.95,5703.14">
+    <junction id="335525554" type="priority" x="5846.14" y="5708.67" incLanes="823935990_0 28639688#2_0 28639688#2_1 28639688#2_2 28639688#2_3" intLanes=":335525554_0_0 :335525554_0_1 :335525554_0_2" shape="5844.86,5712.51 5851.90,5704.86 5851.30,5704.06 5851.17,5703.64 5851.17,5703.21 5851.29,5702.77 5851.54,5702.32 5849.87,5701.22 5849.27,5701.81 5848.95,5701.93 5848.60,5701.93 5848.23,5701.81 5847.84,5701.58 5841.64,5709.93 5842.87,5710.83 5843.30,5711.16 5843.72,5711.49 5844.21,5711.92">
         <request index="0" response="000" foes="000" cont="0"/>
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
@@ -1222,6 +1316,7 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
+    <junction id="7610014964" type="dead_end" x="5850.86" y="5701.53" incLanes="" intLanes="" shape="5850.03,5700.98 5851.69,5702.08"/>
     <junction id="7625457158" type="dead_end" x="5539.44" y="5637.09" incLanes="" intLanes="" shape="5539.31,5640.29 5539.74,5629.39"/>
     <junction id="7625457181" type="priority" x="5558.45" y="5591.15" incLanes="816461649_0" intLanes=":7625457181_0_0" shape="5558.45,5591.15 5558.19,5594.34 5558.45,5591.15">
         <request index="0" response="0" foes="0" cont="0"/>
@@ -1252,47 +1347,63 @@
         <request index="3" response="00000" foes="00010" cont="0"/>
         <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
-    <junction id="gneJ18" type="priority" x="5802.96" y="5691.97" incLanes="29119850.76_0 29119850.76_1 29119850.76_2 29119850.76_3 29119850.76_4" intLanes=":gneJ18_0_0 :gneJ18_1_0 :gneJ18_1_1 :gneJ18_1_2" shape="5806.80,5703.02 5814.33,5691.30 5805.80,5685.77 5799.97,5696.08 5797.42,5698.98 5796.13,5703.06 5799.39,5702.62 5803.70,5702.63" customShape="1">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0000" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="gneJ18" type="priority" x="5802.96" y="5691.97" incLanes="29119850.76_0 29119850.76_1 29119850.76_2 29119850.76_3 29119850.76_4" intLanes=":gneJ18_0_0 :gneJ18_1_0 :gneJ18_2_0 :gneJ18_2_1 :gneJ18_2_2" shape="5806.80,5703.02 5814.33,5691.30 5805.80,5685.77 5799.97,5696.08 5797.42,5698.98 5796.13,5703.06 5799.39,5702.62 5803.70,5702.63" customShape="1">
+        <request index="0" response="00000" foes="00000" cont="0"/>
+        <request index="1" response="00000" foes="00000" cont="0"/>
+        <request index="2" response="00000" foes="00000" cont="0"/>
+        <request index="3" response="00000" foes="00000" cont="0"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="gneJ21" type="traffic_light" x="5776.47" y="5662.14" incLanes="30399663#1_0 30399663#1_1 30399663#1_2 30399663#1_3 30399663#1_4 gneE12_0 gneE12_1 gneE12_2 148050455#1_0 148050455#1_1 148050455#1_2 148050455#1_3 737320747#4.146_0 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3 737320747#4.146_4 :gneJ21_w4_0 :gneJ21_w5_0 :gneJ21_w0_0 :gneJ21_w6_0 :gneJ21_w1_0 :gneJ21_w7_0 :gneJ21_w2_0 :gneJ21_w3_0" intLanes=":gneJ21_23_0 :gneJ21_1_0 :gneJ21_24_0 :gneJ21_25_0 :gneJ21_26_0 :gneJ21_27_0 :gneJ21_27_1 :gneJ21_7_0 :gneJ21_8_0 :gneJ21_8_1 :gneJ21_28_0 :gneJ21_29_0 :gneJ21_29_1 :gneJ21_30_0 :gneJ21_31_0 :gneJ21_32_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_33_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_34_0 :gneJ21_c0_0 :gneJ21_c1_0 :gneJ21_c2_0 :gneJ21_c3_0 :gneJ21_c4_0 :gneJ21_c5_0 :gneJ21_c6_0 :gneJ21_c7_0" shape="5772.62,5683.07 5776.56,5683.97 5779.07,5685.41 5780.21,5687.83 5782.64,5686.85 5783.19,5684.52 5793.89,5664.22 5792.60,5662.23 5788.50,5662.19 5788.58,5659.30 5786.93,5655.80 5785.73,5653.29 5784.97,5650.86 5774.51,5645.64 5772.77,5648.15 5768.62,5645.80 5768.01,5650.64 5764.91,5650.22 5761.58,5650.60 5759.32,5652.06 5756.77,5652.62 5753.00,5651.43 5746.36,5668.47 5748.71,5669.41 5745.96,5673.03 5747.88,5674.32 5751.36,5672.80 5753.29,5676.55 5755.34,5679.39 5756.40,5681.28 5756.78,5683.37 5771.25,5686.89" customShape="1">
-        <request index="0"  response="1100000000000000000000000000000" foes="1100000000000000100000000000000" cont="1"/>
-        <request index="1"  response="1001000000000000000000000000000" foes="1001000011111100100001100001000" cont="0"/>
-        <request index="2"  response="1000010000000011010000000010000" foes="1000010011101011110011100011000" cont="1"/>
-        <request index="3"  response="1100000000000000100000000000110" foes="1100000000000000100001100000110" cont="1"/>
-        <request index="4"  response="1001000000000000000000000000000" foes="1001000011111000100011100000100" cont="1"/>
-        <request index="5"  response="1000010000000011000000000000000" foes="1000010011100011101111100000000" cont="1"/>
-        <request index="6"  response="1000010000000011000000000000000" foes="1000010011100011101111100000000" cont="1"/>
-        <request index="7"  response="1000000110000010000000000000000" foes="1000000110000010000000000000000" cont="0"/>
-        <request index="8"  response="0100001000000010100000001111110" foes="0100001010000010100000001111110" cont="0"/>
-        <request index="9"  response="0100001000000010100000001111110" foes="0100001010000010100000001111110" cont="0"/>
-        <request index="10" response="0001001001111010100000001110100" foes="0001001001111010100000001110100" cont="1"/>
-        <request index="11" response="0000011001100001000000001100000" foes="0000011001100001000000001100000" cont="1"/>
-        <request index="12" response="0000011001100001000000001100000" foes="0000011001100001000000001100000" cont="1"/>
-        <request index="13" response="0000110000000000000000000000000" foes="0000110000001000000000000000100" cont="1"/>
-        <request index="14" response="0100100000000010000000001111111" foes="0100100011101011000011101111111" cont="1"/>
-        <request index="15" response="0000110000000000100000000000100" foes="0000110001101000101100001100100" cont="1"/>
-        <request index="16" response="0000100100000000000000000000000" foes="0000100111101000100011111100100" cont="0"/>
-        <request index="17" response="0011000000000000000000000000010" foes="0011000000000000000000000000010" cont="0"/>
-        <request index="18" response="0010010000010011110000000010110" foes="0010010000010011110010000010110" cont="0"/>
-        <request index="19" response="0011000000000000000000000000000" foes="0011000000001000000010000010010" cont="1"/>
-        <request index="20" response="0010010000000011100000001110110" foes="0010010000000011101110001110110" cont="0"/>
-        <request index="21" response="0010010000000011100000001110110" foes="0010010000000011101110001110110" cont="0"/>
-        <request index="22" response="0010000100000010100001101110110" foes="0010000100000010100001111110110" cont="1"/>
-        <request index="23" response="0000000000000000000000000000000" foes="0000000010000010000000010000000" cont="0"/>
-        <request index="24" response="0000000000000000000000000000000" foes="0000000000000000001111100000000" cont="0"/>
-        <request index="25" response="0000000000000000000000000000000" foes="0000000001101001011100001100100" cont="0"/>
-        <request index="26" response="0000000000000000000000000000000" foes="0000000000000011110000000000000" cont="0"/>
-        <request index="27" response="0000000000000000000000000000000" foes="0000000000010100000010000010010" cont="0"/>
-        <request index="28" response="0000000000000000000000000000000" foes="0000000011111100000000000000000" cont="0"/>
-        <request index="29" response="0000000000000000000000000000000" foes="0000000000000000100001100001001" cont="0"/>
-        <request index="30" response="0000000000000000000000000000000" foes="0000000000000000000000011111111" cont="0"/>
+    <junction id="gneJ21" type="traffic_light" x="5776.47" y="5662.14" incLanes="30399663#1_0 30399663#1_1 30399663#1_2 30399663#1_3 30399663#1_4 gneE61_0 gneE61_1 gneE12_0 gneE12_1 gneE12_2 148050455#1_0 148050455#1_1 148050455#1_2 148050455#1_3 737320747#4.146_0 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3 737320747#4.146_4 :gneJ21_w5_0 :gneJ21_w1_0 :gneJ21_w6_0 :gneJ21_w2_0 :gneJ21_w7_0 :gneJ21_w3_0 :gneJ21_w8_0 :gneJ21_w4_0" intLanes=":gneJ21_0_0 :gneJ21_1_0 :gneJ21_27_0 :gneJ21_28_0 :gneJ21_29_0 :gneJ21_30_0 :gneJ21_30_1 :gneJ21_7_0 :gneJ21_8_0 :gneJ21_31_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_32_0 :gneJ21_33_0 :gneJ21_33_1 :gneJ21_34_0 :gneJ21_35_0 :gneJ21_36_0 :gneJ21_37_0 :gneJ21_19_0 :gneJ21_20_0 :gneJ21_21_0 :gneJ21_38_0 :gneJ21_39_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_40_0 :gneJ21_c0_0 :gneJ21_c1_0 :gneJ21_c2_0 :gneJ21_c3_0 :gneJ21_c4_0 :gneJ21_c5_0 :gneJ21_c6_0 :gneJ21_c7_0" shape="5772.62,5683.07 5776.56,5683.97 5779.07,5685.41 5780.21,5687.83 5782.64,5686.85 5783.19,5684.52 5793.89,5664.22 5792.60,5662.23 5788.50,5662.19 5788.58,5659.30 5786.93,5655.80 5785.73,5653.29 5784.97,5650.86 5774.51,5645.64 5772.77,5648.15 5768.62,5645.80 5768.01,5650.64 5764.91,5650.22 5761.58,5650.60 5759.32,5652.06 5756.77,5652.62 5753.00,5651.43 5746.36,5668.47 5748.71,5669.41 5745.96,5673.03 5747.88,5674.32 5751.36,5672.80 5753.29,5676.55 5755.34,5679.39 5756.40,5681.28 5756.78,5683.37 5771.25,5686.89" customShape="1">
+        <request index="0"  response="01100000000000000100000000100000000" foes="01100000000000000100000000100000000" cont="0"/>
+        <request index="1"  response="01001000111011000100000111100000000" foes="01001000111111100100000111100001000" cont="0"/>
+        <request index="2"  response="01000010111011010010000111100010000" foes="01000010111011011111001111100011000" cont="1"/>
+        <request index="3"  response="01100000000000000100000110000000110" foes="01100000000000000100000110000000110" cont="1"/>
+        <request index="4"  response="01001000111011000100000110100000000" foes="01001000111111000100001110100000100" cont="1"/>
+        <request index="5"  response="01000010111010010010000111100000000" foes="01000010111010011110111111100000000" cont="1"/>
+        <request index="6"  response="01000010111010010010000111100000000" foes="01000010111010011110111111100000000" cont="1"/>
+        <request index="7"  response="11000000100000010000000000000000000" foes="11000000100000010000000000000000000" cont="0"/>
+        <request index="8"  response="00100000000000010000000000000000000" foes="00100000100000010100000000001110111" cont="0"/>
+        <request index="9"  response="00001000000000000000000000000000000" foes="00001000011111110100000110001100110" cont="1"/>
+        <request index="10" response="00100001000000010110000001000000000" foes="00100001100010010110000001001111110" cont="0"/>
+        <request index="11" response="00100001000000010110000001000000000" foes="00100001100010010110000001001111110" cont="0"/>
+        <request index="12" response="00001001011001010110000000001110100" foes="00001001011111010110000000001110100" cont="1"/>
+        <request index="13" response="00000011011000000000000000001100000" foes="00000011011000001000000000001100000" cont="1"/>
+        <request index="14" response="00000011011000000000000000001100000" foes="00000011011000001000000000001100000" cont="1"/>
+        <request index="15" response="00000110000001000000000000000000100" foes="00000110000001000000000000000000100" cont="1"/>
+        <request index="16" response="00000100000000000000000000000000000" foes="00000100011011001000001110001100100" cont="1"/>
+        <request index="17" response="00100100000000010000000001101100100" foes="00100100111011011000001111101111111" cont="1"/>
+        <request index="18" response="00000110011001000110110000001100100" foes="00000110011001000110110000001100100" cont="1"/>
+        <request index="19" response="10000100000000000000000001000000000" foes="10000100111011000100001111111100100" cont="0"/>
+        <request index="20" response="00011000000000000000000001000000010" foes="00011000000000000000000001000000010" cont="0"/>
+        <request index="21" response="00010010000100010110000001000000000" foes="00010010000100011111001001000010110" cont="0"/>
+        <request index="22" response="00010000011100010110001111000000000" foes="00010000011100010110001111001110110" cont="1"/>
+        <request index="23" response="00011000000000000000000000000000000" foes="00011000000011000000001001000010010" cont="1"/>
+        <request index="24" response="00010010000000010110000001000000000" foes="00010010000010011110111001001110110" cont="0"/>
+        <request index="25" response="00010010000000010110000001000000000" foes="00010010000010011110111001001110110" cont="0"/>
+        <request index="26" response="10010000000000010100000110100000000" foes="10010000000000010100000110111110110" cont="1"/>
+        <request index="27" response="00000000000000000000000000000000000" foes="00000000000000000000111110000000000" cont="0"/>
+        <request index="28" response="00000000000000000000000000000000000" foes="00000000011001001001110000001100100" cont="0"/>
+        <request index="29" response="00000000000000000000000000000000000" foes="00000000000000011111000000000000000" cont="0"/>
+        <request index="30" response="00000000000000000000000000000000000" foes="00000000000100100000001001000010010" cont="0"/>
+        <request index="31" response="00000000000000000000000000000000000" foes="00000000111111100000000000000000000" cont="0"/>
+        <request index="32" response="00000000000000000000000000000000000" foes="00000000000000000100000110100001001" cont="0"/>
+        <request index="33" response="00000000000000000000000000000000000" foes="00000000000000000000000000011111111" cont="0"/>
+        <request index="34" response="00000000000000000000000000000000000" foes="00000000100000010000000000010000000" cont="0"/>
     </junction>
-    <junction id="gneJ220" type="priority" x="5780.50" y="5695.39" incLanes="30399326#1_0" intLanes=":gneJ220_0_0" shape="5781.24,5696.81 5780.04,5693.85 5779.83,5693.94 5779.76,5693.97 5779.69,5694.01 5779.61,5694.06 5779.50,5694.14">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="gneJ220" type="priority" x="5780.50" y="5695.39" incLanes="gneE60_0 gneE60_1 30399326#1_0 -gneE61_0 -gneE61_1" intLanes=":gneJ220_0_0 :gneJ220_1_0 :gneJ220_2_0 :gneJ220_3_0 :gneJ220_4_0 :gneJ220_5_0 :gneJ220_6_0" shape="5777.99,5700.66 5785.61,5698.22 5785.27,5696.35 5785.37,5695.66 5785.66,5695.13 5786.13,5694.77 5786.73,5694.59 5785.53,5691.63 5784.74,5691.77 5784.44,5691.68 5784.22,5691.46 5784.05,5691.14 5783.96,5690.70 5776.02,5691.66 5776.09,5694.25 5775.91,5695.29 5775.59,5696.15 5775.13,5696.85 5774.53,5697.38 5776.28,5700.06 5777.03,5699.76 5777.34,5699.80 5777.60,5699.96 5777.82,5700.25">
+        <request index="0" response="0001000" foes="1001000" cont="0"/>
+        <request index="1" response="0011000" foes="1011000" cont="0"/>
+        <request index="2" response="0000000" foes="0100000" cont="0"/>
+        <request index="3" response="0000000" foes="1100011" cont="0"/>
+        <request index="4" response="0000000" foes="1100010" cont="0"/>
+        <request index="5" response="0011100" foes="0011100" cont="0"/>
+        <request index="6" response="0011011" foes="0011011" cont="0"/>
+    </junction>
+    <junction id="gneJ221" type="priority" x="5783.17" y="5703.70" incLanes="gneE59_0 gneE59_1 -gneE60_0 -gneE60_1" intLanes=":gneJ221_0_0 :gneJ221_1_0 :gneJ221_3_0" shape="5788.98,5705.54 5787.69,5701.73 5786.64,5699.98 5779.36,5703.30 5779.55,5704.11 5779.47,5704.44 5779.28,5704.72 5778.97,5704.95 5778.56,5705.13 5779.78,5708.94" customShape="1">
+        <request index="0" response="000" foes="100" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="1"/>
     </junction>
     <junction id="gneJ29" type="priority" x="5849.42" y="5728.72" incLanes="29119850_0 29119850_1 29119850_2 29119850_3" intLanes=":gneJ29_0_0 :gneJ29_0_1 :gneJ29_0_2 :gneJ29_0_3" shape="5852.36,5738.74 5860.36,5732.08 5858.42,5729.23 5857.86,5728.13 5857.26,5727.07 5856.38,5725.92 5854.98,5724.55 5846.00,5734.77 5848.37,5736.26 5849.34,5736.60 5850.27,5736.98 5851.26,5737.61">
         <request index="0" response="0000" foes="0000" cont="0"/>
@@ -1318,21 +1429,24 @@
     <junction id=":335525545_10_0" type="internal" x="5882.98" y="5758.90" incLanes=":335525545_1_0 116687469#0_1 116687469#0_2 116687469#0_3" intLanes=":335525545_2_0 :335525545_2_1 :335525545_5_0 :335525545_6_0 :335525545_7_0 :335525545_7_1 :335525545_7_2 :335525545_c0_0"/>
     <junction id=":335525545_11_0" type="internal" x="5887.18" y="5766.78" incLanes=":335525545_4_0 116687469#0_1 116687469#0_2 116687469#0_3" intLanes=":335525545_5_0 :335525545_6_0 :335525545_7_0 :335525545_7_1 :335525545_7_2 :335525545_c0_0"/>
     <junction id=":335525545_12_0" type="internal" x="5894.35" y="5751.79" incLanes=":335525545_6_0 29119849#1_1 29119849#1_4" intLanes=":335525545_1_0 :335525545_4_0 :335525545_c0_0"/>
-    <junction id=":cluster_267517493_270447343_270448610_335525552_4_0" type="internal" x="5853.85" y="5712.84" incLanes=":cluster_267517493_270447343_270448610_335525552_1_0 28639688#3_1" intLanes=":cluster_267517493_270447343_270448610_335525552_0_0"/>
-    <junction id=":gneJ21_23_0" type="internal" x="5749.06" y="5671.22" incLanes=":gneJ21_0_0" intLanes=":gneJ21_8_0 :gneJ21_8_1 :gneJ21_14_0 :gneJ21_c6_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_24_0" type="internal" x="5769.83" y="5649.68" incLanes=":gneJ21_2_0 148050455#1_1 148050455#1_2 148050455#1_3 30399663#1_2" intLanes=":gneJ21_4_0 :gneJ21_8_0 :gneJ21_8_1 :gneJ21_10_0 :gneJ21_11_0 :gneJ21_11_1 :gneJ21_13_0 :gneJ21_14_0 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_22_0 :gneJ21_c2_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_25_0" type="internal" x="5753.64" y="5671.00" incLanes=":gneJ21_3_0 30399663#1_1" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_8_0 :gneJ21_8_1 :gneJ21_14_0 :gneJ21_c6_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_26_0" type="internal" x="5774.10" y="5648.18" incLanes=":gneJ21_4_0" intLanes=":gneJ21_8_0 :gneJ21_8_1 :gneJ21_10_0 :gneJ21_14_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_19_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_22_0 :gneJ21_c4_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_27_0" type="internal" x="5788.54" y="5668.12" incLanes=":gneJ21_5_0" intLanes=":gneJ21_8_0 :gneJ21_8_1 :gneJ21_10_0 :gneJ21_11_0 :gneJ21_11_1 :gneJ21_13_0 :gneJ21_14_0 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_22_0 :gneJ21_c2_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_27_1" type="internal" x="5787.01" y="5670.95" incLanes=":gneJ21_5_1" intLanes=":gneJ21_8_0 :gneJ21_8_1 :gneJ21_10_0 :gneJ21_11_0 :gneJ21_11_1 :gneJ21_13_0 :gneJ21_14_0 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_22_0 :gneJ21_c2_0 :gneJ21_c7_0"/>
-    <junction id=":gneJ21_28_0" type="internal" x="5774.60" y="5665.85" incLanes=":gneJ21_10_0 148050455#1_1 148050455#1_3 30399663#1_1 30399663#1_2 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_14_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_19_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_c1_0 :gneJ21_c4_0"/>
-    <junction id=":gneJ21_29_0" type="internal" x="5785.31" y="5672.23" incLanes=":gneJ21_11_0 148050455#1_1 148050455#1_2 30399663#1_1 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_13_0 :gneJ21_15_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_c1_0 :gneJ21_c2_0"/>
-    <junction id=":gneJ21_29_1" type="internal" x="5786.62" y="5672.74" incLanes=":gneJ21_11_1 148050455#1_1 148050455#1_2 30399663#1_1 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_13_0 :gneJ21_15_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_c1_0 :gneJ21_c2_0"/>
-    <junction id=":gneJ21_30_0" type="internal" x="5790.47" y="5664.54" incLanes=":gneJ21_13_0" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_11_0 :gneJ21_11_1 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_c2_0 :gneJ21_c3_0"/>
-    <junction id=":gneJ21_31_0" type="internal" x="5772.86" y="5683.72" incLanes=":gneJ21_14_0 148050455#1_3 30399663#1_1 30399663#1_2 :gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1" intLanes=":gneJ21_24_0 :gneJ21_27_0 :gneJ21_27_1 :gneJ21_0_0 :gneJ21_1_0 :gneJ21_2_0 :gneJ21_3_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_8_0 :gneJ21_8_1 :gneJ21_10_0 :gneJ21_16_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_22_0 :gneJ21_c3_0 :gneJ21_c6_0"/>
-    <junction id=":gneJ21_32_0" type="internal" x="5785.40" y="5664.71" incLanes=":gneJ21_15_0 148050455#1_1" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_11_0 :gneJ21_11_1 :gneJ21_14_0 :gneJ21_18_0 :gneJ21_20_0 :gneJ21_20_1 :gneJ21_c2_0 :gneJ21_c3_0"/>
-    <junction id=":gneJ21_33_0" type="internal" x="5769.02" y="5651.82" incLanes=":gneJ21_19_0 30399663#1_1 30399663#1_2 737320747#4.146_1" intLanes=":gneJ21_1_0 :gneJ21_4_0 :gneJ21_10_0 :gneJ21_18_0 :gneJ21_c4_0 :gneJ21_c5_0"/>
-    <junction id=":gneJ21_34_0" type="internal" x="5769.16" y="5683.79" incLanes=":gneJ21_22_0" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_7_0 :gneJ21_8_0 :gneJ21_8_1 :gneJ21_14_0 :gneJ21_16_0 :gneJ21_c0_0 :gneJ21_c5_0"/>
+    <junction id=":cluster_267517493_270447343_270448610_335525552_4_0" type="internal" x="5854.24" y="5713.20" incLanes=":cluster_267517493_270447343_270448610_335525552_1_0 28639688#3_1" intLanes=":cluster_267517493_270447343_270448610_335525552_0_0"/>
+    <junction id=":gneJ21_27_0" type="internal" x="5769.83" y="5649.68" incLanes=":gneJ21_2_0 148050455#1_1 148050455#1_3 30399663#1_2 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3 737320747#4.146_4 gneE12_0 gneE12_1 gneE61_1" intLanes=":gneJ21_4_0 :gneJ21_8_0 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_13_0 :gneJ21_13_1 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_19_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_26_0 :gneJ21_c1_0 :gneJ21_c6_0"/>
+    <junction id=":gneJ21_28_0" type="internal" x="5753.64" y="5671.00" incLanes=":gneJ21_3_0 148050455#1_1 30399663#1_1 gneE12_0 gneE12_1 gneE61_1" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_8_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_17_0 :gneJ21_c5_0 :gneJ21_c6_0"/>
+    <junction id=":gneJ21_29_0" type="internal" x="5774.10" y="5648.18" incLanes=":gneJ21_4_0" intLanes=":gneJ21_8_0 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_17_0 :gneJ21_20_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_23_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_26_0 :gneJ21_c3_0 :gneJ21_c6_0"/>
+    <junction id=":gneJ21_30_0" type="internal" x="5788.54" y="5668.12" incLanes=":gneJ21_5_0" intLanes=":gneJ21_8_0 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_13_0 :gneJ21_13_1 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_19_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_26_0 :gneJ21_c1_0 :gneJ21_c6_0"/>
+    <junction id=":gneJ21_30_1" type="internal" x="5787.01" y="5670.95" incLanes=":gneJ21_5_1" intLanes=":gneJ21_8_0 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_13_0 :gneJ21_13_1 :gneJ21_15_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_18_0 :gneJ21_19_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_26_0 :gneJ21_c1_0 :gneJ21_c6_0"/>
+    <junction id=":gneJ21_31_0" type="internal" x="5750.63" y="5671.99" incLanes=":gneJ21_9_0" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_17_0 :gneJ21_19_0 :gneJ21_20_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_23_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c3_0"/>
+    <junction id=":gneJ21_32_0" type="internal" x="5774.60" y="5665.85" incLanes=":gneJ21_12_0 148050455#1_1 148050455#1_3 30399663#1_1 30399663#1_2 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3 gneE61_1" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_9_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_19_0 :gneJ21_20_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_23_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c0_0 :gneJ21_c3_0"/>
+    <junction id=":gneJ21_33_0" type="internal" x="5785.31" y="5672.23" incLanes=":gneJ21_13_0 30399663#1_1 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_15_0 :gneJ21_18_0 :gneJ21_21_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c0_0 :gneJ21_c1_0"/>
+    <junction id=":gneJ21_33_1" type="internal" x="5786.62" y="5672.74" incLanes=":gneJ21_13_1 30399663#1_1 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_15_0 :gneJ21_18_0 :gneJ21_21_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c0_0 :gneJ21_c1_0"/>
+    <junction id=":gneJ21_34_0" type="internal" x="5790.47" y="5664.54" incLanes=":gneJ21_15_0" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_13_0 :gneJ21_13_1 :gneJ21_21_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c1_0 :gneJ21_c2_0"/>
+    <junction id=":gneJ21_35_0" type="internal" x="5780.63" y="5679.94" incLanes=":gneJ21_16_0" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c2_0"/>
+    <junction id=":gneJ21_36_0" type="internal" x="5772.86" y="5683.72" incLanes=":gneJ21_17_0 148050455#1_3 gneE61_1" intLanes=":gneJ21_0_0 :gneJ21_1_0 :gneJ21_2_0 :gneJ21_3_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_8_0 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_19_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_26_0 :gneJ21_c2_0 :gneJ21_c5_0"/>
+    <junction id=":gneJ21_37_0" type="internal" x="5785.40" y="5664.71" incLanes=":gneJ21_18_0 148050455#1_1 30399663#1_1 30399663#1_3 30399663#1_4 737320747#4.146_1 737320747#4.146_2 737320747#4.146_3 gneE12_2" intLanes=":gneJ21_2_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_13_0 :gneJ21_13_1 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_21_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c1_0 :gneJ21_c2_0"/>
+    <junction id=":gneJ21_38_0" type="internal" x="5788.64" y="5664.76" incLanes=":gneJ21_22_0 148050455#1_1 148050455#1_3 737320747#4.146_2 737320747#4.146_3 gneE12_0 gneE12_1 gneE61_1" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_9_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_12_0 :gneJ21_16_0 :gneJ21_17_0 :gneJ21_19_0 :gneJ21_24_0 :gneJ21_24_1 :gneJ21_c4_0"/>
+    <junction id=":gneJ21_39_0" type="internal" x="5769.02" y="5651.82" incLanes=":gneJ21_23_0 30399663#1_1 30399663#1_2 737320747#4.146_1 gneE12_2 gneE61_1" intLanes=":gneJ21_1_0 :gneJ21_4_0 :gneJ21_9_0 :gneJ21_12_0 :gneJ21_21_0 :gneJ21_22_0 :gneJ21_c3_0 :gneJ21_c4_0"/>
+    <junction id=":gneJ21_40_0" type="internal" x="5769.16" y="5683.79" incLanes=":gneJ21_26_0" intLanes=":gneJ21_1_0 :gneJ21_2_0 :gneJ21_4_0 :gneJ21_5_0 :gneJ21_5_1 :gneJ21_7_0 :gneJ21_8_0 :gneJ21_10_0 :gneJ21_10_1 :gneJ21_17_0 :gneJ21_19_0 :gneJ21_c4_0 :gneJ21_c7_0"/>
+    <junction id=":gneJ221_3_0" type="internal" x="5783.51" y="5701.90" incLanes=":gneJ221_2_0 gneE59_1" intLanes=":gneJ221_0_0 :gneJ221_1_0"/>
 
     <connection from="-137246371#2" to="-137246371#1" fromLane="1" toLane="1" via=":cluster_1853002508_7692758097_0_0" dir="s" state="M"/>
     <connection from="-137246371#2" to="-137246371#1" fromLane="2" toLane="2" via=":cluster_1853002508_7692758097_0_1" dir="s" state="M"/>
@@ -1342,11 +1456,14 @@
     <connection from="-148050455#1" to="-148050455#0" fromLane="1" toLane="1" via=":276184048_4_0" dir="s" state="m"/>
     <connection from="-148050455#1" to="-148050455#0" fromLane="2" toLane="1" keepClear="0" via=":276184048_4_1" dir="s" state="M"/>
     <connection from="-148050455#1" to="148050455#1" fromLane="2" toLane="3" via=":276184048_6_0" dir="t" state="m"/>
-    <connection from="-30399663#0" to="-137246371#2" fromLane="0" toLane="3" keepClear="0" via=":307836291_0_0" dir="s" state="M"/>
+    <connection from="-30399663#0" to="-137246371#2" fromLane="0" toLane="3" keepClear="0" via=":307836291_2_0" dir="s" state="M"/>
     <connection from="-30399663#1" to="-30399663#0" fromLane="0" toLane="0" via=":gneJ506_0_0" dir="s" state="M"/>
     <connection from="-306431310#1" to="306431310#1" fromLane="1" toLane="1" via=":1611608463_0_0" dir="t" state="M"/>
     <connection from="-816461649" to="25955175#3" fromLane="0" toLane="1" via=":7625457182_0_0" dir="l" state="M"/>
     <connection from="-816461649" to="816461649" fromLane="0" toLane="0" via=":7625457182_1_0" dir="t" state="M"/>
+    <connection from="-gneE60" to="gneE59.16" fromLane="1" toLane="1" via=":gneJ221_2_0" dir="l" state="m"/>
+    <connection from="-gneE61" to="-gneE60" fromLane="1" toLane="1" via=":gneJ220_5_0" dir="s" state="m"/>
+    <connection from="-gneE61" to="30399326#1.23" fromLane="1" toLane="0" via=":gneJ220_6_0" dir="l" state="m"/>
     <connection from="-gneE9" to="gneE11" fromLane="2" toLane="1" via=":270448346_0_0" dir="l" state="M"/>
     <connection from="116687469#0" to="-gneE9" fromLane="1" toLane="1" uncontrolled="1" via=":335525545_6_0" dir="r" state="m"/>
     <connection from="116687469#0" to="248012815" fromLane="1" toLane="1" via=":335525545_7_0" tl="335525545" linkIndex="7" dir="s" state="O"/>
@@ -1354,17 +1471,18 @@
     <connection from="116687469#0" to="248012815" fromLane="3" toLane="3" via=":335525545_7_2" tl="335525545" linkIndex="9" dir="s" state="O"/>
     <connection from="137246371#1" to="137246371#2" fromLane="1" toLane="1" via=":cluster_1853002508_7692758097_3_0" dir="s" state="M"/>
     <connection from="137246371#1" to="137246371#2" fromLane="2" toLane="2" via=":cluster_1853002508_7692758097_3_1" dir="s" state="M"/>
-    <connection from="137246371#2" to="30399663#0" fromLane="1" toLane="1" keepClear="0" via=":307836291_1_0" dir="s" state="M"/>
-    <connection from="137246371#2" to="30399663#0" fromLane="2" toLane="2" keepClear="0" via=":307836291_1_1" dir="s" state="M"/>
-    <connection from="137246371#2" to="30399663#0" fromLane="2" toLane="3" keepClear="0" via=":307836291_1_2" dir="s" state="M"/>
+    <connection from="137246371#2" to="30399663#0" fromLane="1" toLane="1" keepClear="0" via=":307836291_3_0" dir="s" state="M"/>
+    <connection from="137246371#2" to="30399663#0" fromLane="2" toLane="2" keepClear="0" via=":307836291_3_1" dir="s" state="M"/>
+    <connection from="137246371#2" to="30399663#0" fromLane="2" toLane="3" keepClear="0" via=":307836291_3_2" dir="s" state="M"/>
     <connection from="148050455#0" to="148050455#1" fromLane="1" toLane="1" via=":276184048_0_0" dir="s" state="M"/>
     <connection from="148050455#0" to="148050455#1" fromLane="1" toLane="2" via=":276184048_0_1" dir="s" state="M"/>
     <connection from="148050455#0" to="148050455#1" fromLane="1" toLane="3" via=":276184048_0_2" dir="s" state="M"/>
     <connection from="148050455#0" to="-148050455#0" fromLane="1" toLane="1" via=":276184048_3_0" dir="t" state="m"/>
-    <connection from="148050455#1" to="28639688#1" fromLane="1" toLane="1" uncontrolled="1" via=":gneJ21_13_0" dir="r" state="m"/>
-    <connection from="148050455#1" to="54169280#0" fromLane="1" toLane="1" contPos="30.00" shape="5789.75,5662.69 5779.07,5682.95 5776.58,5684.32 5773.71,5683.93 5754.02,5679.10 5752.11,5676.75 5750.40,5673.27 5748.32,5670.16" via=":gneJ21_14_0" tl="gneJ21" linkIndex="11" linkIndex2="17" dir="l" state="o"/>
-    <connection from="148050455#1" to="28639688#1" fromLane="2" toLane="2" contPos="16.00" shape="5782.94,5650.54 5781.76,5654.20 5782.12,5658.91 5783.41,5662.51 5785.97,5665.34 5788.35,5667.47 5790.96,5668.98" via=":gneJ21_15_0" tl="gneJ21" linkIndex="8" dir="r" state="o"/>
-    <connection from="148050455#1" to="-30399663#1" fromLane="3" toLane="0" via=":gneJ21_16_0" tl="gneJ21" linkIndex="9" dir="s" state="o"/>
+    <connection from="148050455#1" to="28639688#1" fromLane="1" toLane="1" uncontrolled="1" via=":gneJ21_15_0" dir="r" state="m"/>
+    <connection from="148050455#1" to="-gneE61" fromLane="1" toLane="1" contPos="20.00" shape="5789.89,5662.40 5779.01,5683.06 5779.91,5685.56 5780.61,5688.01" via=":gneJ21_16_0" tl="gneJ21" linkIndex="11" dir="s" state="o"/>
+    <connection from="148050455#1" to="54169280#0" fromLane="1" toLane="1" contPos="30.00" shape="5789.75,5662.69 5779.07,5682.95 5776.58,5684.32 5773.71,5683.93 5754.02,5679.10 5752.11,5676.75 5750.40,5673.27 5748.32,5670.16" via=":gneJ21_17_0" tl="gneJ21" linkIndex="11" linkIndex2="17" dir="l" state="o"/>
+    <connection from="148050455#1" to="28639688#1" fromLane="2" toLane="2" contPos="16.00" shape="5782.94,5650.54 5781.76,5654.20 5782.12,5658.91 5783.41,5662.51 5785.97,5665.34 5788.35,5667.47 5790.96,5668.98" via=":gneJ21_18_0" tl="gneJ21" linkIndex="8" dir="r" state="o"/>
+    <connection from="148050455#1" to="-30399663#1" fromLane="3" toLane="0" via=":gneJ21_19_0" tl="gneJ21" linkIndex="9" dir="s" state="o"/>
     <connection from="248012815" to="726514449" fromLane="1" toLane="1" via=":270448442_2_0" dir="s" state="M"/>
     <connection from="248012815" to="726514449" fromLane="2" toLane="2" via=":270448442_2_1" dir="s" state="M"/>
     <connection from="248012815" to="726514449" fromLane="3" toLane="3" via=":270448442_2_2" dir="s" state="M"/>
@@ -1390,12 +1508,15 @@
     <connection from="29119850" to="29119850.76" fromLane="2" toLane="2" via=":gneJ29_0_1" dir="s" state="M"/>
     <connection from="29119850" to="29119850.76" fromLane="2" toLane="3" via=":gneJ29_0_2" dir="s" state="M"/>
     <connection from="29119850" to="29119850.76" fromLane="3" toLane="4" via=":gneJ29_0_3" dir="s" state="M"/>
-    <connection from="29119850.76" to="30399326#1" fromLane="2" toLane="0" via=":gneJ18_0_0" dir="s" state="M"/>
-    <connection from="29119850.76" to="gneE12" fromLane="3" toLane="0" via=":gneJ18_1_0" dir="s" state="M"/>
-    <connection from="29119850.76" to="gneE12" fromLane="4" toLane="1" via=":gneJ18_1_1" dir="s" state="M"/>
-    <connection from="29119850.76" to="gneE12" fromLane="4" toLane="2" via=":gneJ18_1_2" dir="s" state="M"/>
-    <connection from="30399326#1" to="30399326#1.23" fromLane="0" toLane="0" via=":gneJ220_0_0" dir="s" state="M"/>
-    <connection from="30399326#1.23" to="-137246371#2" fromLane="0" toLane="2" via=":307836291_4_0" dir="s" state="M"/>
+    <connection from="29119850.76" to="gneE59" fromLane="1" toLane="1" via=":gneJ18_0_0" dir="s" state="M"/>
+    <connection from="29119850.76" to="30399326#1" fromLane="2" toLane="0" via=":gneJ18_1_0" dir="s" state="M"/>
+    <connection from="29119850.76" to="gneE12" fromLane="3" toLane="0" via=":gneJ18_2_0" dir="s" state="M"/>
+    <connection from="29119850.76" to="gneE12" fromLane="4" toLane="1" via=":gneJ18_2_1" dir="s" state="M"/>
+    <connection from="29119850.76" to="gneE12" fromLane="4" toLane="2" via=":gneJ18_2_2" dir="s" state="M"/>
+    <connection from="30399326#1" to="-gneE60" fromLane="0" toLane="1" via=":gneJ220_2_0" dir="r" state="M"/>
+    <connection from="30399326#1" to="30399326#1.23" fromLane="0" toLane="0" via=":gneJ220_3_0" dir="s" state="M"/>
+    <connection from="30399326#1" to="gneE61" fromLane="0" toLane="1" via=":gneJ220_4_0" dir="l" state="M"/>
+    <connection from="30399326#1.23" to="-137246371#2" fromLane="0" toLane="2" via=":307836291_1_0" dir="s" state="M"/>
     <connection from="30399663#0" to="30399663#1" fromLane="1" toLane="1" via=":gneJ506_1_0" dir="s" state="M"/>
     <connection from="30399663#0" to="30399663#1" fromLane="2" toLane="2" via=":gneJ506_1_1" dir="s" state="M"/>
     <connection from="30399663#0" to="30399663#1" fromLane="3" toLane="4" via=":gneJ506_1_2" dir="s" state="M"/>
@@ -1422,20 +1543,28 @@
     <connection from="737320747#4" to="737320747#4.146" fromLane="2" toLane="2" via=":gneJ30_0_1" dir="s" state="M"/>
     <connection from="737320747#4" to="737320747#4.146" fromLane="3" toLane="3" via=":gneJ30_0_2" dir="s" state="M"/>
     <connection from="737320747#4" to="737320747#4.146" fromLane="3" toLane="4" via=":gneJ30_0_3" dir="s" state="M"/>
-    <connection from="737320747#4.146" to="-148050455#1" fromLane="1" toLane="1" shape="5768.15,5649.48 5770.19,5649.12 5771.70,5647.50" uncontrolled="1" via=":gneJ21_17_0" dir="r" state="m"/>
-    <connection from="737320747#4.146" to="28639688#1" fromLane="1" toLane="1" shape="5768.27,5649.50 5770.97,5649.79 5788.26,5657.17 5789.65,5659.40 5789.92,5662.87 5790.79,5665.43 5793.07,5667.19" via=":gneJ21_18_0" tl="gneJ21" linkIndex="13" dir="s" state="o"/>
-    <connection from="737320747#4.146" to="-148050455#1" fromLane="2" toLane="2" pass="1" contPos="17.00" via=":gneJ21_19_0" tl="gneJ21" linkIndex="0" dir="r" state="o"/>
-    <connection from="737320747#4.146" to="28639688#1" fromLane="2" toLane="2" via=":gneJ21_20_0" tl="gneJ21" linkIndex="1" dir="s" state="o"/>
-    <connection from="737320747#4.146" to="28639688#1" fromLane="3" toLane="3" via=":gneJ21_20_1" tl="gneJ21" linkIndex="1" dir="s" state="o"/>
-    <connection from="737320747#4.146" to="-30399663#1" fromLane="4" toLane="0" via=":gneJ21_22_0" tl="gneJ21" linkIndex="1" dir="l" state="o"/>
+    <connection from="737320747#4.146" to="-148050455#1" fromLane="1" toLane="1" shape="5768.15,5649.48 5770.19,5649.12 5771.70,5647.50" uncontrolled="1" via=":gneJ21_20_0" dir="r" state="m"/>
+    <connection from="737320747#4.146" to="28639688#1" fromLane="1" toLane="1" shape="5768.27,5649.50 5770.97,5649.79 5788.26,5657.17 5789.65,5659.40 5789.92,5662.87 5790.79,5665.43 5793.07,5667.19" via=":gneJ21_21_0" tl="gneJ21" linkIndex="13" dir="s" state="o"/>
+    <connection from="737320747#4.146" to="-gneE61" fromLane="1" toLane="1" contPos="30.00" shape="5768.12,5649.62 5770.77,5649.77 5788.56,5657.29 5789.87,5660.03 5789.69,5662.76 5779.14,5682.81 5779.59,5685.27 5780.61,5688.01" via=":gneJ21_22_0" tl="gneJ21" linkIndex="13" linkIndex2="11" dir="l" state="o"/>
+    <connection from="737320747#4.146" to="-148050455#1" fromLane="2" toLane="2" pass="1" contPos="17.00" via=":gneJ21_23_0" tl="gneJ21" linkIndex="0" dir="r" state="o"/>
+    <connection from="737320747#4.146" to="28639688#1" fromLane="2" toLane="2" via=":gneJ21_24_0" tl="gneJ21" linkIndex="1" dir="s" state="o"/>
+    <connection from="737320747#4.146" to="28639688#1" fromLane="3" toLane="3" via=":gneJ21_24_1" tl="gneJ21" linkIndex="1" dir="s" state="o"/>
+    <connection from="737320747#4.146" to="-30399663#1" fromLane="4" toLane="0" via=":gneJ21_26_0" tl="gneJ21" linkIndex="1" dir="l" state="o"/>
     <connection from="816461649" to="-816461649" fromLane="0" toLane="0" via=":7625457181_0_0" dir="t" state="M"/>
     <connection from="gneE11" to="726514449" fromLane="1" toLane="1" via=":270448442_0_0" dir="r" state="m"/>
     <connection from="gneE11" to="726514449" fromLane="1" toLane="2" via=":270448442_0_1" dir="r" state="m"/>
-    <connection from="gneE12" to="54169280#0" fromLane="0" toLane="2" via=":gneJ21_8_0" tl="gneJ21" linkIndex="6" dir="s" state="o"/>
-    <connection from="gneE12" to="54169280#0" fromLane="1" toLane="3" via=":gneJ21_8_1" tl="gneJ21" linkIndex="6" dir="s" state="o"/>
-    <connection from="gneE12" to="-148050455#1" fromLane="2" toLane="2" contPos="17.00" via=":gneJ21_10_0" tl="gneJ21" linkIndex="7" dir="l" state="o"/>
-    <connection from="gneE12" to="28639688#1" fromLane="2" toLane="2" via=":gneJ21_11_0" tl="gneJ21" linkIndex="7" dir="t" state="o"/>
-    <connection from="gneE12" to="28639688#1" fromLane="2" toLane="3" via=":gneJ21_11_1" tl="gneJ21" linkIndex="7" dir="t" state="o"/>
+    <connection from="gneE12" to="54169280#0" fromLane="0" toLane="2" via=":gneJ21_10_0" tl="gneJ21" linkIndex="6" dir="s" state="o"/>
+    <connection from="gneE12" to="54169280#0" fromLane="1" toLane="3" via=":gneJ21_10_1" tl="gneJ21" linkIndex="6" dir="s" state="o"/>
+    <connection from="gneE12" to="-148050455#1" fromLane="2" toLane="2" contPos="17.00" via=":gneJ21_12_0" tl="gneJ21" linkIndex="7" dir="l" state="o"/>
+    <connection from="gneE12" to="28639688#1" fromLane="2" toLane="2" via=":gneJ21_13_0" tl="gneJ21" linkIndex="7" dir="t" state="o"/>
+    <connection from="gneE12" to="28639688#1" fromLane="2" toLane="3" via=":gneJ21_13_1" tl="gneJ21" linkIndex="7" dir="t" state="o"/>
+    <connection from="gneE59" to="gneE59.16" fromLane="1" toLane="1" via=":gneJ221_0_0" dir="s" state="M"/>
+    <connection from="gneE59" to="gneE60" fromLane="1" toLane="1" via=":gneJ221_1_0" dir="l" state="M"/>
+    <connection from="gneE59.16" to="-137246371#2" fromLane="1" toLane="1" keepClear="0" via=":307836291_0_0" dir="s" state="M"/>
+    <connection from="gneE60" to="30399326#1.23" fromLane="1" toLane="0" via=":gneJ220_0_0" dir="r" state="m"/>
+    <connection from="gneE60" to="gneE61" fromLane="1" toLane="1" via=":gneJ220_1_0" dir="s" state="m"/>
+    <connection from="gneE61" to="54169280#0" fromLane="1" toLane="1" contPos="0.00" shape="5772.48,5683.88 5753.97,5679.06 5752.39,5677.30 5750.43,5673.37 5748.65,5670.35" via=":gneJ21_8_0" tl="gneJ21" linkIndex="17" dir="r" state="o"/>
+    <connection from="gneE61" to="-148050455#1" fromLane="1" toLane="1" contPos="27.30" shape="5772.34,5683.84 5754.02,5679.10 5752.04,5677.00 5750.21,5672.97 5759.92,5650.31 5764.63,5648.95 5769.57,5649.61 5771.77,5647.58" via=":gneJ21_9_0" tl="gneJ21" linkIndex="17" linkIndex2="15" dir="s" state="o"/>
     <connection from="gneE9" to="29119850" fromLane="1" toLane="3" via=":335525545_5_0" tl="335525545" linkIndex="5" dir="l" state="o"/>
 
     <connection from=":1611608463_0" to="306431310#1" fromLane="0" toLane="1" dir="t" state="M"/>
@@ -1458,11 +1587,12 @@
     <connection from=":276184048_4" to="-148050455#0" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":276184048_6" to="148050455#1" fromLane="0" toLane="3" via=":276184048_8_0" dir="t" state="m"/>
     <connection from=":276184048_8" to="148050455#1" fromLane="0" toLane="3" dir="t" state="M"/>
-    <connection from=":307836291_0" to="-137246371#2" fromLane="0" toLane="3" dir="s" state="M"/>
-    <connection from=":307836291_1" to="30399663#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":307836291_1" to="30399663#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":307836291_1" to="30399663#0" fromLane="2" toLane="3" dir="s" state="M"/>
-    <connection from=":307836291_4" to="-137246371#2" fromLane="0" toLane="2" dir="s" state="M"/>
+    <connection from=":307836291_0" to="-137246371#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":307836291_1" to="-137246371#2" fromLane="0" toLane="2" dir="s" state="M"/>
+    <connection from=":307836291_2" to="-137246371#2" fromLane="0" toLane="3" dir="s" state="M"/>
+    <connection from=":307836291_3" to="30399663#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":307836291_3" to="30399663#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":307836291_3" to="30399663#0" fromLane="2" toLane="3" dir="s" state="M"/>
     <connection from=":335525545_0" to="29119850" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":335525545_1" to="-gneE9" fromLane="0" toLane="1" via=":335525545_10_0" dir="l" state="m"/>
     <connection from=":335525545_10" to="-gneE9" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -1507,48 +1637,65 @@
     <connection from=":cluster_32564066_7610014959_2" to="737320747#4" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":cluster_32564066_7610014959_2" to="737320747#4" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":cluster_32564066_7610014959_2" to="737320747#4" fromLane="2" toLane="3" dir="s" state="M"/>
-    <connection from=":gneJ18_0" to="30399326#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ18_1" to="gneE12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ18_1" to="gneE12" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":gneJ18_1" to="gneE12" fromLane="2" toLane="2" dir="s" state="M"/>
-    <connection from=":gneJ21_0" to="54169280#0" fromLane="0" toLane="1" via=":gneJ21_23_0" dir="r" state="m"/>
-    <connection from=":gneJ21_23" to="54169280#0" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":gneJ18_0" to="gneE59" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ18_1" to="30399326#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ18_2" to="gneE12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ18_2" to="gneE12" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ18_2" to="gneE12" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":gneJ21_0" to="54169280#0" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":gneJ21_1" to="-148050455#1" fromLane="0" toLane="1" dir="L" state="M"/>
-    <connection from=":gneJ21_2" to="28639688#1" fromLane="0" toLane="1" via=":gneJ21_24_0" tl="gneJ21" linkIndex="13" dir="l" state="m"/>
-    <connection from=":gneJ21_24" to="28639688#1" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":gneJ21_3" to="54169280#0" fromLane="0" toLane="2" via=":gneJ21_25_0" dir="r" state="m"/>
-    <connection from=":gneJ21_25" to="54169280#0" fromLane="0" toLane="2" dir="r" state="m"/>
-    <connection from=":gneJ21_4" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_26_0" dir="L" state="m"/>
-    <connection from=":gneJ21_26" to="-148050455#1" fromLane="0" toLane="2" dir="L" state="m"/>
-    <connection from=":gneJ21_5" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_27_0" dir="l" state="m"/>
-    <connection from=":gneJ21_27" to="28639688#1" fromLane="0" toLane="2" dir="l" state="m"/>
-    <connection from=":gneJ21_5" to="28639688#1" fromLane="1" toLane="3" via=":gneJ21_27_1" dir="l" state="m"/>
-    <connection from=":gneJ21_27" to="28639688#1" fromLane="1" toLane="3" dir="l" state="m"/>
+    <connection from=":gneJ21_2" to="28639688#1" fromLane="0" toLane="1" via=":gneJ21_27_0" tl="gneJ21" linkIndex="13" dir="l" state="m"/>
+    <connection from=":gneJ21_27" to="28639688#1" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":gneJ21_3" to="54169280#0" fromLane="0" toLane="2" via=":gneJ21_28_0" dir="r" state="m"/>
+    <connection from=":gneJ21_28" to="54169280#0" fromLane="0" toLane="2" dir="r" state="m"/>
+    <connection from=":gneJ21_4" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_29_0" dir="L" state="m"/>
+    <connection from=":gneJ21_29" to="-148050455#1" fromLane="0" toLane="2" dir="L" state="m"/>
+    <connection from=":gneJ21_5" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_30_0" dir="l" state="m"/>
+    <connection from=":gneJ21_30" to="28639688#1" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":gneJ21_5" to="28639688#1" fromLane="1" toLane="3" via=":gneJ21_30_1" dir="l" state="m"/>
+    <connection from=":gneJ21_30" to="28639688#1" fromLane="1" toLane="3" dir="l" state="m"/>
     <connection from=":gneJ21_7" to="-30399663#1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":gneJ21_8" to="54169280#0" fromLane="0" toLane="2" dir="s" state="M"/>
-    <connection from=":gneJ21_8" to="54169280#0" fromLane="1" toLane="3" dir="s" state="M"/>
-    <connection from=":gneJ21_10" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_28_0" dir="l" state="m"/>
-    <connection from=":gneJ21_28" to="-148050455#1" fromLane="0" toLane="2" dir="l" state="m"/>
-    <connection from=":gneJ21_11" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_29_0" dir="t" state="m"/>
-    <connection from=":gneJ21_29" to="28639688#1" fromLane="0" toLane="2" dir="t" state="m"/>
-    <connection from=":gneJ21_11" to="28639688#1" fromLane="1" toLane="3" via=":gneJ21_29_1" dir="t" state="m"/>
-    <connection from=":gneJ21_29" to="28639688#1" fromLane="1" toLane="3" dir="t" state="m"/>
-    <connection from=":gneJ21_13" to="28639688#1" fromLane="0" toLane="1" via=":gneJ21_30_0" dir="r" state="m"/>
-    <connection from=":gneJ21_30" to="28639688#1" fromLane="0" toLane="1" dir="r" state="m"/>
-    <connection from=":gneJ21_14" to="54169280#0" fromLane="0" toLane="1" via=":gneJ21_31_0" tl="gneJ21" linkIndex="17" dir="l" state="m"/>
-    <connection from=":gneJ21_31" to="54169280#0" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":gneJ21_15" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_32_0" dir="r" state="m"/>
-    <connection from=":gneJ21_32" to="28639688#1" fromLane="0" toLane="2" dir="r" state="m"/>
-    <connection from=":gneJ21_16" to="-30399663#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_17" to="-148050455#1" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":gneJ21_18" to="28639688#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":gneJ21_19" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_33_0" dir="r" state="m"/>
-    <connection from=":gneJ21_33" to="-148050455#1" fromLane="0" toLane="2" dir="r" state="m"/>
-    <connection from=":gneJ21_20" to="28639688#1" fromLane="0" toLane="2" dir="s" state="M"/>
-    <connection from=":gneJ21_20" to="28639688#1" fromLane="1" toLane="3" dir="s" state="M"/>
-    <connection from=":gneJ21_22" to="-30399663#1" fromLane="0" toLane="0" via=":gneJ21_34_0" dir="l" state="m"/>
-    <connection from=":gneJ21_34" to="-30399663#1" fromLane="0" toLane="0" dir="l" state="m"/>
-    <connection from=":gneJ220_0" to="30399326#1.23" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_8" to="54169280#0" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":gneJ21_9" to="-148050455#1" fromLane="0" toLane="1" via=":gneJ21_31_0" tl="gneJ21" linkIndex="15" dir="s" state="m"/>
+    <connection from=":gneJ21_31" to="-148050455#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ21_10" to="54169280#0" fromLane="0" toLane="2" dir="s" state="M"/>
+    <connection from=":gneJ21_10" to="54169280#0" fromLane="1" toLane="3" dir="s" state="M"/>
+    <connection from=":gneJ21_12" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_32_0" dir="l" state="m"/>
+    <connection from=":gneJ21_32" to="-148050455#1" fromLane="0" toLane="2" dir="l" state="m"/>
+    <connection from=":gneJ21_13" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_33_0" dir="t" state="m"/>
+    <connection from=":gneJ21_33" to="28639688#1" fromLane="0" toLane="2" dir="t" state="m"/>
+    <connection from=":gneJ21_13" to="28639688#1" fromLane="1" toLane="3" via=":gneJ21_33_1" dir="t" state="m"/>
+    <connection from=":gneJ21_33" to="28639688#1" fromLane="1" toLane="3" dir="t" state="m"/>
+    <connection from=":gneJ21_15" to="28639688#1" fromLane="0" toLane="1" via=":gneJ21_34_0" dir="r" state="m"/>
+    <connection from=":gneJ21_34" to="28639688#1" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":gneJ21_16" to="-gneE61" fromLane="0" toLane="1" via=":gneJ21_35_0" dir="s" state="m"/>
+    <connection from=":gneJ21_35" to="-gneE61" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ21_17" to="54169280#0" fromLane="0" toLane="1" via=":gneJ21_36_0" tl="gneJ21" linkIndex="17" dir="l" state="m"/>
+    <connection from=":gneJ21_36" to="54169280#0" fromLane="0" toLane="1" dir="l" state="m"/>
+    <connection from=":gneJ21_18" to="28639688#1" fromLane="0" toLane="2" via=":gneJ21_37_0" dir="r" state="m"/>
+    <connection from=":gneJ21_37" to="28639688#1" fromLane="0" toLane="2" dir="r" state="m"/>
+    <connection from=":gneJ21_19" to="-30399663#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_20" to="-148050455#1" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":gneJ21_21" to="28639688#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ21_22" to="-gneE61" fromLane="0" toLane="1" via=":gneJ21_38_0" tl="gneJ21" linkIndex="11" dir="l" state="m"/>
+    <connection from=":gneJ21_38" to="-gneE61" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":gneJ21_23" to="-148050455#1" fromLane="0" toLane="2" via=":gneJ21_39_0" dir="r" state="m"/>
+    <connection from=":gneJ21_39" to="-148050455#1" fromLane="0" toLane="2" dir="r" state="m"/>
+    <connection from=":gneJ21_24" to="28639688#1" fromLane="0" toLane="2" dir="s" state="M"/>
+    <connection from=":gneJ21_24" to="28639688#1" fromLane="1" toLane="3" dir="s" state="M"/>
+    <connection from=":gneJ21_26" to="-30399663#1" fromLane="0" toLane="0" via=":gneJ21_40_0" dir="l" state="m"/>
+    <connection from=":gneJ21_40" to="-30399663#1" fromLane="0" toLane="0" dir="l" state="m"/>
+    <connection from=":gneJ220_0" to="30399326#1.23" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":gneJ220_1" to="gneE61" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ220_2" to="-gneE60" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":gneJ220_3" to="30399326#1.23" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ220_4" to="gneE61" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":gneJ220_5" to="-gneE60" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ220_6" to="30399326#1.23" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":gneJ221_0" to="gneE59.16" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":gneJ221_1" to="gneE60" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":gneJ221_2" to="gneE59.16" fromLane="0" toLane="1" via=":gneJ221_3_0" dir="l" state="m"/>
+    <connection from=":gneJ221_3" to="gneE59.16" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":gneJ29_0" to="29119850.76" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":gneJ29_0" to="29119850.76" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":gneJ29_0" to="29119850.76" fromLane="2" toLane="3" dir="s" state="M"/>
@@ -1578,11 +1725,12 @@
     <connection from="148050455#0" to=":276184048_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":276184048_w1" to="-148050455#0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-148050455#1" to=":276184048_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":307836291_c0" to=":307836291_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":307836291_w0" to="30399663#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="137246371#2" to=":307836291_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":307836291_w1" to=":307836291_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":307836291_w1" to="-137246371#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":307836291_c0" to=":307836291_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":307836291_w0" to=":307836291_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":307836291_w0" to="-137246371#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="gneE59.16" to=":307836291_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":307836291_w1" to="30399663#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="137246371#2" to=":307836291_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":335525545_c0" to=":335525545_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":335525545_w0" to="29119850" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="29119849#1" to=":335525545_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1592,6 +1740,7 @@
     <connection from=":335525545_w2" to="-gneE9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="116687469#0" to=":335525545_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":335525554_w0" to="28639688#3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="823935990" to=":335525554_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="28639688#2" to=":335525554_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":335525557_w0" to="28639688#2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="28639688#1" to=":335525557_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -1609,28 +1758,34 @@
     <connection from="28639688#3" to=":cluster_267517493_270447343_270448610_335525552_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":cluster_32564066_7610014959_w0" to="737320747#4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="25955175#3" to=":cluster_32564066_7610014959_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c0" to=":gneJ21_w3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c1" to=":gneJ21_w4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c2" to=":gneJ21_w5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c3" to=":gneJ21_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c4" to=":gneJ21_w6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c5" to=":gneJ21_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c6" to=":gneJ21_w7" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_c7" to=":gneJ21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_w0" to=":gneJ21_c2" fromLane="0" toLane="0" tl="gneJ21" linkIndex="11" dir="s" state="M"/>
-    <connection from=":gneJ21_w0" to="28639688#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="148050455#1" to=":gneJ21_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_w1" to=":gneJ21_c4" fromLane="0" toLane="0" tl="gneJ21" linkIndex="13" dir="s" state="M"/>
-    <connection from=":gneJ21_w1" to="-148050455#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="737320747#4.146" to=":gneJ21_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_w2" to=":gneJ21_c6" fromLane="0" toLane="0" tl="gneJ21" linkIndex="15" dir="s" state="M"/>
-    <connection from=":gneJ21_w2" to="54169280#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="30399663#1" to=":gneJ21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":gneJ21_w3" to=":gneJ21_c7" fromLane="0" toLane="0" tl="gneJ21" linkIndex="14" dir="s" state="M"/>
-    <connection from=":gneJ21_w4" to=":gneJ21_c0" fromLane="0" toLane="0" tl="gneJ21" linkIndex="17" dir="s" state="M"/>
-    <connection from=":gneJ21_w5" to=":gneJ21_c1" fromLane="0" toLane="0" tl="gneJ21" linkIndex="12" dir="s" state="M"/>
-    <connection from=":gneJ21_w6" to=":gneJ21_c3" fromLane="0" toLane="0" tl="gneJ21" linkIndex="16" dir="s" state="M"/>
-    <connection from=":gneJ21_w7" to=":gneJ21_c5" fromLane="0" toLane="0" tl="gneJ21" linkIndex="10" dir="s" state="M"/>
+    <connection from=":gneJ18_w0" to="gneE59" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="29119850.76" to=":gneJ18_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c0" to=":gneJ21_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c1" to=":gneJ21_w5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c2" to=":gneJ21_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c3" to=":gneJ21_w6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c4" to=":gneJ21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c5" to=":gneJ21_w7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c6" to=":gneJ21_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_c7" to=":gneJ21_w8" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w0" to="-gneE61" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w1" to=":gneJ21_c1" fromLane="0" toLane="0" tl="gneJ21" linkIndex="11" dir="s" state="M"/>
+    <connection from=":gneJ21_w1" to="28639688#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="148050455#1" to=":gneJ21_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w2" to=":gneJ21_c3" fromLane="0" toLane="0" tl="gneJ21" linkIndex="13" dir="s" state="M"/>
+    <connection from=":gneJ21_w2" to="-148050455#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="737320747#4.146" to=":gneJ21_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w3" to=":gneJ21_c5" fromLane="0" toLane="0" tl="gneJ21" linkIndex="15" dir="s" state="M"/>
+    <connection from=":gneJ21_w3" to="54169280#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="30399663#1" to=":gneJ21_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w4" to=":gneJ21_c7" fromLane="0" toLane="0" tl="gneJ21" linkIndex="17" dir="s" state="M"/>
+    <connection from="gneE61" to=":gneJ21_w4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":gneJ21_w5" to=":gneJ21_c0" fromLane="0" toLane="0" tl="gneJ21" linkIndex="12" dir="s" state="M"/>
+    <connection from=":gneJ21_w6" to=":gneJ21_c2" fromLane="0" toLane="0" tl="gneJ21" linkIndex="16" dir="s" state="M"/>
+    <connection from=":gneJ21_w7" to=":gneJ21_c4" fromLane="0" toLane="0" tl="gneJ21" linkIndex="10" dir="s" state="M"/>
+    <connection from=":gneJ21_w8" to=":gneJ21_c6" fromLane="0" toLane="0" tl="gneJ21" linkIndex="14" dir="s" state="M"/>
+    <connection from=":gneJ221_w0" to="gneE59.16" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="gneE59" to=":gneJ221_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":gneJ29_w0" to="29119850.76" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="29119850" to=":gneJ29_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":gneJ30_w0" to="737320747#4.146" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,9 +1,7 @@
-<!-- netgen synth synth_0_029: layout y, control traffic_light -->
+<!-- netgen synth synth_0_029: layout fork, control priority -->
 <connections>
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="1"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0"/>
-    <connection from="A1_in" to="A0_out" fromLane="0" toLane="0"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0"/>
-    <connection from="A2_in" to="A1_out" fromLane="0" toLane="0"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0"/>
+    <connection from="A0_in" to="A2_out" fromLane="2" toLane="0"/>
 </connections>

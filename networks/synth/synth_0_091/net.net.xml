@@ -50,224 +50,58 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-276.14,-279.00,217.27,230.11" origBoundary="-276.14,-279.00,217.27,230.11" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-204.03,-207.60,170.11,216.95" origBoundary="-204.03,-207.60,170.11,216.95" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="5.76" length="9.54" width="3.50" shape="1.22,25.38 0.06,24.03 -1.04,23.16 -2.08,22.78 -3.07,22.88 -4.00,23.47 -4.88,24.55 -5.69,26.11"/>
+        <lane id=":C_0_0" index="0" speed="12.24" length="6.65" width="3.56" shape="-6.85,0.16 -7.76,-0.67 -8.50,-1.25 -9.15,-1.66 -9.81,-1.97 -10.55,-2.25 -11.45,-2.57 -12.61,-3.00"/>
+        <lane id=":C_0_1" index="1" speed="12.24" length="8.18" width="3.56" shape="-6.85,0.16 -7.80,-0.98 -8.34,-2.06 -8.65,-3.08 -8.92,-4.03 -9.33,-4.89 -10.07,-5.65 -11.32,-6.32"/>
     </edge>
-    <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="12.15" length="29.14" width="3.30" shape="1.22,25.38 -3.51,18.81 -7.16,13.29 -9.73,8.83 -11.22,5.44 -11.63,3.10 -10.97,1.83 -9.22,1.62"/>
-        <lane id=":C_1_1" index="1" speed="12.15" length="26.25" width="3.30" shape="3.86,23.42 -0.45,17.52 -3.95,12.55 -6.63,8.50 -8.50,5.39 -9.56,3.20 -9.79,1.94 -9.22,1.62"/>
-    </edge>
-    <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="13.21" length="39.44" width="3.02" shape="3.86,23.42 1.94,20.13 0.52,16.10 -0.39,11.34 -0.80,5.84 -0.70,-0.39 -0.11,-7.35 0.99,-15.04"/>
-        <lane id=":C_3_1" index="1" speed="13.21" length="37.92" width="3.02" shape="6.50,21.46 4.07,17.58 2.18,13.26 0.84,8.49 0.06,3.27 -0.18,-2.39 0.13,-8.49 0.99,-15.04"/>
-        <lane id=":C_3_2" index="2" speed="13.21" length="36.52" width="3.02" shape="9.15,19.50 6.19,15.04 3.84,10.42 2.08,5.64 0.91,0.71 0.34,-4.39 0.37,-9.64 0.99,-15.04"/>
-    </edge>
-    <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="11.07" length="34.97" width="3.23" shape="9.15,19.50 5.89,14.42 3.85,9.57 3.04,4.97 3.44,0.62 5.05,-3.48 7.89,-7.34 11.95,-10.95"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="10.63" length="25.74" width="3.29" shape="13.88,-8.37 11.60,-6.16 10.18,-3.60 9.62,-0.70 9.92,2.56 11.09,6.16 13.11,10.12 16.00,14.42"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="12.96" length="39.77" width="3.50" shape="13.88,-8.37 11.75,-5.99 8.95,-1.82 5.76,3.58 2.43,9.64 -0.76,15.79 -3.56,21.47 -5.69,26.11"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="12.51" length="25.44" width="3.30" shape="13.88,-8.37 11.60,-6.83 8.42,-4.96 4.67,-2.96 0.69,-1.08 -3.17,0.46 -6.59,1.44 -9.22,1.62"/>
-    </edge>
-    <edge id=":C_10" function="internal">
-        <lane id=":C_10_0" index="0" speed="7.41" length="19.42" width="3.02" shape="13.88,-8.37 11.07,-6.80 8.27,-6.19 5.68,-6.46 3.47,-7.56 1.84,-9.40 0.95,-11.92 0.99,-15.04"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="3.68" length="4.76" width="3.23" shape="13.88,-8.37 12.97,-8.26 12.27,-8.32 11.79,-8.53 11.51,-8.90 11.45,-9.42 11.59,-10.11 11.95,-10.95"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="5.44" length="9.79" width="3.23" shape="6.95,-14.04 6.73,-12.07 6.82,-10.60 7.23,-9.65 7.94,-9.21 8.97,-9.28 10.30,-9.86 11.95,-10.95"/>
-    </edge>
-    <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="13.21" length="30.69" width="3.29" shape="6.95,-14.04 6.59,-10.22 6.78,-6.31 7.52,-2.33 8.82,1.74 10.66,5.89 13.06,10.11 16.00,14.42"/>
-        <lane id=":C_13_1" index="1" speed="13.21" length="32.07" width="3.29" shape="3.97,-14.54 3.79,-11.41 4.24,-7.94 5.33,-4.14 7.05,-0.00 9.40,4.47 12.39,9.28 16.00,14.42"/>
-    </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="15.09" length="41.86" width="3.50" shape="3.97,-14.54 3.13,-9.67 2.03,-3.77 0.74,2.71 -0.73,9.37 -2.31,15.77 -3.98,21.49 -5.69,26.11"/>
-    </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="10.21" length="12.61" width="3.30" shape="3.97,-14.54 2.98,-9.91 1.69,-6.05 0.10,-2.97 -0.10,-2.71"/>
-    </edge>
-    <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" speed="3.56" length="1.51" width="3.02" shape="3.97,-14.54 3.43,-13.89 2.92,-13.47"/>
-    </edge>
-    <edge id=":C_26" function="internal">
-        <lane id=":C_26_0" index="0" speed="10.21" length="10.69" width="3.30" shape="-0.10,-2.71 -1.78,-0.66 -3.96,0.87 -6.44,1.63 -9.22,1.62"/>
-    </edge>
-    <edge id=":C_27" function="internal">
-        <lane id=":C_27_0" index="0" speed="3.56" length="2.94" width="3.02" shape="2.92,-13.47 2.45,-13.30 2.03,-13.37 1.64,-13.69 1.30,-14.24 0.99,-15.04"/>
-    </edge>
-    <edge id=":C_18" function="internal">
-        <lane id=":C_18_0" index="0" speed="8.62" length="16.22" width="3.02" shape="-8.43,-4.06 -6.43,-4.03 -4.64,-4.53 -3.07,-5.57 -1.73,-7.14 -0.60,-9.24 0.31,-11.88 0.99,-15.04"/>
-    </edge>
-    <edge id=":C_19" function="internal">
-        <lane id=":C_19_0" index="0" speed="12.51" length="21.81" width="3.23" shape="-8.43,-4.06 -5.96,-4.06 -2.93,-4.60 0.41,-5.54 3.80,-6.76 7.02,-8.16 9.82,-9.59 11.95,-10.95"/>
-    </edge>
-    <edge id=":C_20" function="internal">
-        <lane id=":C_20_0" index="0" speed="12.15" length="31.40" width="3.29" shape="-8.43,-4.06 -5.00,-3.27 -1.55,-1.87 1.92,0.15 5.41,2.79 8.92,6.05 12.45,9.92 16.00,14.42"/>
-    </edge>
-    <edge id=":C_21" function="internal">
-        <lane id=":C_21_0" index="0" speed="10.88" length="32.78" width="3.50" shape="-8.43,-4.06 -5.13,-2.82 -3.24,-0.34 -2.60,3.21 -3.03,7.66 -4.34,12.83 -6.36,18.57 -8.90,24.71"/>
-    </edge>
-    <edge id=":C_22" function="internal">
-        <lane id=":C_22_0" index="0" speed="9.35" length="23.78" width="3.30" shape="-12.11,23.31 -9.82,17.76 -8.15,13.03 -7.11,9.12 -6.70,6.02 -6.91,3.74 -7.75,2.27 -9.22,1.62"/>
-    </edge>
-    <edge id=":C_23" function="internal">
-        <lane id=":C_23_0" index="0" speed="15.09" length="40.55" width="3.02" shape="-12.11,23.31 -10.79,20.00 -8.78,14.56 -6.37,7.84 -3.88,0.68 -1.61,-6.09 0.11,-11.61 0.99,-15.04"/>
-    </edge>
-    <edge id=":C_24" function="internal">
-        <lane id=":C_24_0" index="0" speed="12.96" length="16.37" width="3.23" shape="-12.11,23.31 -10.35,20.12 -7.16,15.04 -3.44,9.42"/>
-    </edge>
-    <edge id=":C_25" function="internal">
-        <lane id=":C_25_0" index="0" speed="10.90" length="14.35" width="3.29" shape="-12.11,23.31 -8.99,17.40 -5.37,12.68 -4.04,11.59"/>
-    </edge>
-    <edge id=":C_28" function="internal">
-        <lane id=":C_28_0" index="0" speed="12.96" length="25.57" width="3.23" shape="-3.44,9.42 -3.06,8.84 1.43,2.35 5.78,-3.65 9.46,-8.35 11.95,-10.95"/>
-    </edge>
-    <edge id=":C_29" function="internal">
-        <lane id=":C_29_0" index="0" speed="10.90" length="23.57" width="3.29" shape="-4.04,11.59 -1.36,9.37 2.91,7.67 7.31,7.80 11.72,9.98 16.00,14.42"/>
+    <edge id=":C_2" function="internal">
+        <lane id=":C_2_0" index="0" speed="15.32" length="11.35" width="3.55" shape="-6.85,0.16 -8.29,-1.61 -8.89,-3.24 -8.98,-4.81 -8.84,-6.39 -8.80,-8.06 -9.15,-9.90 -10.21,-12.00"/>
+        <lane id=":C_2_1" index="1" speed="15.32" length="11.35" width="3.55" shape="-4.61,-2.18 -6.04,-3.71 -6.95,-5.01 -7.53,-6.21 -7.97,-7.39 -8.43,-8.68 -9.12,-10.18 -10.21,-12.00"/>
+        <lane id=":C_2_2" index="2" speed="15.32" length="11.35" width="3.55" shape="-2.37,-4.52 -3.70,-5.97 -4.50,-7.23 -4.97,-8.40 -5.30,-9.56 -5.67,-10.81 -6.26,-12.26 -7.26,-13.98"/>
+        <lane id=":C_2_3" index="3" speed="15.32" length="11.35" width="3.55" shape="-0.13,-6.85 -1.52,-8.13 -2.64,-9.06 -3.58,-9.81 -4.42,-10.52 -5.26,-11.35 -6.17,-12.45 -7.26,-13.98"/>
     </edge>
 
-    <edge id="A0_in" from="A0" to="C" priority="3">
-        <lane id="A0_in_0" index="0" speed="15.70" length="267.90" width="3.02" shape="51.31,-278.25 6.95,-14.04"/>
-        <lane id="A0_in_1" index="1" speed="15.70" length="267.90" width="3.02" shape="48.33,-278.75 3.97,-14.54"/>
+    <edge id="A0_in" from="A0" to="C" priority="3" spreadType="center" shape="170.11,216.95 169.29,215.81 166.39,211.75 163.48,207.68 160.57,203.61 157.66,199.55 154.75,195.48 151.84,191.41 148.93,187.35 146.02,183.28 143.11,179.21 140.20,175.15 137.29,171.08 134.38,167.01 131.48,162.95 128.57,158.88 125.66,154.81 122.75,150.75 119.84,146.68 116.93,142.61 114.02,138.55 111.11,134.48 108.20,130.42 105.29,126.35 102.38,122.28 99.47,118.22 96.56,114.15 93.66,110.08 90.75,106.02 87.84,101.95 84.93,97.88 82.02,93.82 79.11,89.75 76.20,85.68 73.29,81.62 70.38,77.55 67.47,73.48 64.56,69.42 62.99,67.22 61.65,65.36 58.67,61.34 55.63,57.37 52.51,53.46 49.33,49.60 46.09,45.80 42.78,42.05 39.40,38.36 35.97,34.73 32.47,31.16 28.90,27.65 27.54,26.33 25.30,24.19 21.68,20.73 18.07,17.28 14.45,13.82 10.84,10.37 7.23,6.91 3.61,3.46 0.00,0.00">
+        <lane id="A0_in_0" index="0" speed="14.58" length="281.24" width="3.24" shape="166.16,219.79 165.34,218.64 162.44,214.58 159.53,210.51 156.62,206.44 153.71,202.38 150.80,198.31 147.89,194.24 144.98,190.18 142.07,186.11 139.16,182.04 136.25,177.98 133.34,173.91 130.43,169.84 127.53,165.78 124.62,161.71 121.71,157.64 118.80,153.58 115.89,149.51 112.98,145.44 110.07,141.38 107.16,137.31 104.25,133.25 101.34,129.18 98.43,125.11 95.52,121.05 92.60,116.97 89.71,112.91 86.80,108.85 83.89,104.78 80.98,100.71 78.07,96.65 75.16,92.58 72.25,88.51 69.34,84.45 66.43,80.38 63.52,76.31 60.61,72.25 59.04,70.05 57.73,68.24 54.79,64.26 51.80,60.36 48.73,56.52 45.61,52.72 42.42,48.98 39.17,45.30 35.84,41.67 32.47,38.10 29.03,34.59 25.50,31.12 24.17,29.83 21.94,27.70 18.32,24.24 14.71,20.79 11.09,17.33 7.48,13.88 3.87,10.42 0.25,6.97 -6.85,0.16"/>
+        <lane id="A0_in_1" index="1" speed="14.58" length="281.24" width="3.24" shape="168.79,217.90 167.97,216.75 165.07,212.69 162.16,208.62 159.25,204.55 156.34,200.49 153.43,196.42 150.52,192.35 147.61,188.29 144.70,184.22 141.79,180.15 138.88,176.09 135.97,172.02 133.06,167.95 130.16,163.89 127.25,159.82 124.34,155.75 121.43,151.69 118.52,147.62 115.61,143.55 112.70,139.49 109.79,135.42 106.88,131.36 103.97,127.29 101.06,123.22 98.15,119.16 95.24,115.09 92.34,111.02 89.43,106.96 86.52,102.89 83.61,98.82 80.70,94.76 77.79,90.69 74.88,86.62 71.97,82.56 69.06,78.49 66.15,74.42 63.24,70.36 61.67,68.16 60.34,66.32 57.38,62.31 54.35,58.37 51.25,54.48 48.09,50.64 44.87,46.86 41.58,43.13 38.21,39.46 34.80,35.85 31.32,32.30 27.77,28.81 26.42,27.50 24.18,25.36 20.56,21.90 16.95,18.45 13.33,14.99 9.72,11.54 6.11,8.08 2.49,4.63 -4.61,-2.18"/>
+        <lane id="A0_in_2" index="2" speed="14.58" length="281.24" width="3.24" shape="171.43,216.00 170.61,214.87 167.71,210.81 164.80,206.74 161.89,202.67 158.98,198.61 156.07,194.54 153.16,190.47 150.25,186.41 147.34,182.34 144.43,178.27 141.52,174.21 138.61,170.14 135.70,166.07 132.80,162.01 129.89,157.94 126.98,153.87 124.07,149.81 121.16,145.74 118.25,141.67 115.34,137.61 112.43,133.54 109.52,129.48 106.61,125.41 103.70,121.34 100.79,117.28 97.88,113.21 94.98,109.14 92.07,105.08 89.16,101.01 86.25,96.94 83.34,92.88 80.43,88.81 77.52,84.74 74.61,80.68 71.70,76.61 68.79,72.54 65.88,68.48 64.31,66.28 62.96,64.40 59.96,60.37 56.91,56.37 53.77,52.44 50.57,48.56 47.31,44.74 43.98,40.97 40.59,37.26 37.14,33.61 33.62,30.02 30.03,26.49 28.66,25.16 26.42,23.02 22.80,19.56 19.19,16.11 15.57,12.65 11.96,9.20 8.35,5.74 4.73,2.29 -2.37,-4.52"/>
+        <lane id="A0_in_3" index="3" speed="14.58" length="281.24" width="3.24" shape="174.06,214.11 173.24,212.98 170.34,208.92 167.43,204.85 164.52,200.78 161.61,196.72 158.70,192.65 155.79,188.58 152.88,184.52 149.97,180.45 147.06,176.38 144.15,172.32 141.24,168.25 138.33,164.18 135.43,160.12 132.52,156.05 129.61,151.98 126.70,147.92 123.79,143.85 120.88,139.78 117.97,135.72 115.06,131.65 112.15,127.59 109.24,123.52 106.33,119.45 103.42,115.39 100.52,111.33 97.61,107.25 94.70,103.19 91.79,99.12 88.88,95.05 85.97,90.99 83.06,86.92 80.15,82.85 77.24,78.79 74.33,74.72 71.42,70.65 68.51,66.59 66.94,64.39 65.57,62.48 62.55,58.42 59.46,54.38 56.29,50.40 53.05,46.48 49.76,42.62 46.39,38.80 42.96,35.05 39.47,31.36 35.91,27.73 32.30,24.18 30.91,22.83 28.66,20.68 25.04,17.22 21.43,13.77 17.81,10.31 14.20,6.86 10.59,3.40 6.97,-0.05 -0.13,-6.85"/>
     </edge>
-    <edge id="A0_out" from="C" to="A0" priority="3">
-        <lane id="A0_out_0" index="0" speed="15.70" length="267.90" width="3.02" shape="0.99,-15.04 45.35,-279.25"/>
+    <edge id="A1_out" from="C" to="A1" priority="1" spreadType="center" shape="0.00,0.00 -4.66,-1.81 -9.32,-3.63 -13.98,-5.44 -18.64,-7.25 -23.30,-9.07 -27.96,-10.88 -31.78,-12.36 -32.62,-12.69 -37.31,-14.42 -42.04,-16.03 -46.81,-17.52 -51.62,-18.89 -56.47,-20.14 -61.34,-21.26 -66.24,-22.25 -71.16,-23.13 -76.11,-23.87 -81.07,-24.49 -86.04,-24.98 -88.63,-25.19 -91.03,-25.36 -96.01,-25.72 -101.00,-26.09 -105.99,-26.45 -110.98,-26.81 -115.96,-27.18 -120.95,-27.54 -125.94,-27.90 -130.92,-28.26 -135.91,-28.63 -140.90,-28.99 -145.88,-29.35 -150.87,-29.71 -155.86,-30.08 -160.84,-30.44 -165.83,-30.80 -170.82,-31.17 -175.80,-31.53 -180.79,-31.89 -185.78,-32.25 -190.76,-32.62 -195.75,-32.98 -200.74,-33.34 -204.03,-33.58">
+        <lane id="A1_out_0" index="0" speed="9.90" length="195.46" width="3.56" shape="-12.61,-3.00 -14.62,-3.78 -19.29,-5.59 -23.95,-7.41 -28.60,-9.22 -32.42,-10.70 -33.25,-11.03 -37.90,-12.74 -42.59,-14.34 -47.32,-15.81 -52.09,-17.17 -56.89,-18.41 -61.72,-19.52 -66.57,-20.50 -71.45,-21.37 -76.35,-22.11 -81.27,-22.72 -86.20,-23.21 -88.77,-23.42 -91.16,-23.58 -96.14,-23.94 -101.13,-24.31 -106.12,-24.67 -111.11,-25.03 -116.09,-25.40 -121.08,-25.76 -126.07,-26.12 -131.05,-26.48 -136.04,-26.85 -141.03,-27.21 -146.01,-27.57 -151.00,-27.93 -155.99,-28.30 -160.97,-28.66 -165.96,-29.02 -170.95,-29.39 -175.93,-29.75 -180.92,-30.11 -185.91,-30.47 -190.89,-30.84 -195.88,-31.20 -200.87,-31.56 -204.16,-31.80"/>
+        <lane id="A1_out_1" index="1" speed="9.90" length="195.46" width="3.56" shape="-11.32,-6.32 -13.34,-7.10 -17.99,-8.91 -22.65,-10.73 -27.32,-12.54 -31.14,-14.02 -31.99,-14.35 -36.72,-16.10 -41.49,-17.72 -46.30,-19.23 -51.15,-20.61 -56.05,-21.87 -60.96,-23.00 -65.91,-24.00 -70.87,-24.89 -75.87,-25.63 -80.87,-26.26 -85.88,-26.75 -88.49,-26.96 -90.90,-27.14 -95.88,-27.50 -100.87,-27.87 -105.86,-28.23 -110.85,-28.59 -115.83,-28.96 -120.82,-29.32 -125.81,-29.68 -130.79,-30.04 -135.78,-30.41 -140.77,-30.77 -145.75,-31.13 -150.74,-31.49 -155.73,-31.86 -160.71,-32.22 -165.70,-32.58 -170.69,-32.95 -175.67,-33.31 -180.66,-33.67 -185.65,-34.03 -190.63,-34.40 -195.62,-34.76 -200.61,-35.12 -203.90,-35.36"/>
     </edge>
-    <edge id="A1_in" from="A1" to="C" priority="1">
-        <lane id="A1_in_0" index="0" speed="11.43" length="255.18" width="3.23" shape="218.24,-161.19 13.88,-8.37"/>
-    </edge>
-    <edge id="A1_out" from="C" to="A1" priority="1">
-        <lane id="A1_out_0" index="0" speed="11.43" length="255.18" width="3.23" shape="11.95,-10.95 216.30,-163.77"/>
-    </edge>
-    <edge id="A2_in" from="A2i" to="C" priority="1" shape="167.32,230.11 -2.11,1.56">
-        <lane id="A2_in_0" index="0" speed="10.71" length="263.38" width="3.29" shape="158.07,236.97 1.22,25.38"/>
-        <lane id="A2_in_1" index="1" speed="10.71" length="263.38" width="3.29" shape="160.71,235.01 3.86,23.42"/>
-        <lane id="A2_in_2" index="2" speed="10.71" length="263.38" width="3.29" shape="163.36,233.05 6.50,21.46"/>
-        <lane id="A2_in_3" index="3" speed="10.71" length="263.38" width="3.29" shape="166.00,231.09 9.15,19.50"/>
-    </edge>
-    <edge id="A2_out" from="C" to="A2o" priority="1" shape="2.11,-1.56 171.54,226.99">
-        <lane id="A2_out_0" index="0" speed="10.71" length="263.39" width="3.29" shape="16.00,14.42 172.86,226.01"/>
-    </edge>
-    <edge id="A3_in" from="A3" to="C" priority="3">
-        <lane id="A3_in_0" index="0" speed="14.48" length="203.90" width="3.50" shape="-93.83,210.11 -12.11,23.31"/>
-    </edge>
-    <edge id="A3_out" from="C" to="A3" priority="3">
-        <lane id="A3_out_0" index="0" speed="14.48" length="203.90" width="3.50" shape="-5.69,26.11 -87.42,212.91"/>
-        <lane id="A3_out_1" index="1" speed="14.48" length="203.90" width="3.50" shape="-8.90,24.71 -90.63,211.51"/>
-    </edge>
-    <edge id="A4_in" from="A4i" to="C" priority="1" shape="-275.81,-39.35 0.17,-1.20">
-        <lane id="A4_in_0" index="0" speed="13.59" length="269.69" width="3.30" shape="-275.58,-40.98 -8.43,-4.06"/>
-    </edge>
-    <edge id="A4_out" from="C" to="A4o" priority="1" shape="-0.17,1.20 -276.14,-36.94">
-        <lane id="A4_out_0" index="0" speed="13.59" length="269.69" width="3.30" shape="-9.22,1.62 -276.37,-35.31"/>
+    <edge id="A2_out" from="C" to="A2" priority="3" spreadType="center">
+        <lane id="A2_out_0" index="0" speed="16.05" length="234.55" width="3.55" shape="-10.21,-12.00 -141.13,-206.61"/>
+        <lane id="A2_out_1" index="1" speed="16.05" length="234.55" width="3.55" shape="-7.26,-13.98 -138.19,-208.59"/>
     </edge>
 
-    <junction id="A0" type="dead_end" x="46.84" y="-279.00" incLanes="A0_out_0" intLanes="" shape="46.84,-279.00 43.86,-279.50 46.84,-279.00"/>
-    <junction id="A1" type="dead_end" x="217.27" y="-162.48" incLanes="A1_out_0" intLanes="" shape="217.27,-162.48 215.34,-165.07 217.27,-162.48"/>
-    <junction id="A2i" type="dead_end" x="167.32" y="230.11" incLanes="" intLanes="" shape="167.32,230.11 156.75,237.95"/>
-    <junction id="A2o" type="dead_end" x="171.54" y="226.99" incLanes="A2_out_0" intLanes="" shape="174.18,225.03 171.54,226.99"/>
-    <junction id="A3" type="dead_end" x="-92.23" y="210.81" incLanes="A3_out_0 A3_out_1" intLanes="" shape="-92.23,210.81 -85.82,213.62 -92.23,210.81"/>
-    <junction id="A4i" type="dead_end" x="-275.81" y="-39.35" incLanes="" intLanes="" shape="-275.81,-39.35 -275.36,-42.62"/>
-    <junction id="A4o" type="dead_end" x="-276.14" y="-36.94" incLanes="A4_out_0" intLanes="" shape="-276.59,-33.67 -276.14,-36.94"/>
-    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A2_in_0 A2_in_1 A2_in_2 A2_in_3 A1_in_0 A0_in_0 A0_in_1 A4_in_0 A3_in_0" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_3_0 :C_3_1 :C_3_2 :C_6_0 :C_7_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_12_0 :C_13_0 :C_13_1 :C_15_0 :C_26_0 :C_27_0 :C_18_0 :C_19_0 :C_20_0 :C_21_0 :C_22_0 :C_23_0 :C_28_0 :C_29_0" shape="-0.11,26.36 17.33,13.44 14.29,8.87 12.31,4.77 11.37,1.12 11.49,-2.07 12.64,-4.80 14.85,-7.07 10.98,-12.25 9.28,-11.35 8.74,-11.44 8.43,-11.87 8.33,-12.66 8.44,-13.79 -0.49,-15.29 -1.20,-12.13 -2.13,-9.59 -3.30,-7.68 -4.70,-6.39 -6.34,-5.73 -8.21,-5.69 -9.44,3.25 -8.10,6.23 -8.68,9.32 -9.91,13.20 -11.63,17.70 -13.71,22.61 -4.09,26.81 -2.94,25.13 -2.29,24.87 -1.61,24.98 -0.88,25.48">
-        <request index="0"  response="00000000001000000000000000" foes="00000000001000000100000000" cont="0"/>
-        <request index="1"  response="11110000011000000000000000" foes="11111000011000001100000100" cont="0"/>
-        <request index="2"  response="11110000011000000000000010" foes="11111000011000001100000010" cont="0"/>
-        <request index="3"  response="11101111011000000000110000" foes="11101111111000011100110000" cont="0"/>
-        <request index="4"  response="11101111011000000000100000" foes="11101111111000011100101000" cont="0"/>
-        <request index="5"  response="11100111011000000000000000" foes="11100111111000011100011000" cont="0"/>
-        <request index="6"  response="11000110000111000000000000" foes="11000110000111111100000000" cont="0"/>
-        <request index="7"  response="10000000000110000000000000" foes="10000100000110000000000000" cont="0"/>
-        <request index="8"  response="10000000001110000001111111" foes="10000100001110000001111111" cont="0"/>
-        <request index="9"  response="01110000011110000001111110" foes="01111100011110000001111110" cont="0"/>
-        <request index="10" response="01100011011110000001111000" foes="01100011111110000001111000" cont="0"/>
-        <request index="11" response="01000010000001000001000000" foes="01000010000001000001000000" cont="0"/>
-        <request index="12" response="00000000000000000000000000" foes="01000010000000100001000000" cont="0"/>
-        <request index="13" response="00000000000000000000000000" foes="11000110000100011111000000" cont="0"/>
-        <request index="14" response="00000000000010000000000000" foes="11000110000010011111000000" cont="0"/>
-        <request index="15" response="00000000000000000000000000" foes="11000110000000011100111111" cont="0"/>
-        <request index="16" response="00110000000000000000000000" foes="00111110000000011000111110" cont="1"/>
-        <request index="17" response="00100001000000010000111000" foes="00100001000000010000111000" cont="1"/>
-        <request index="18" response="00100000000000000000000000" foes="00100000100000010000111000" cont="0"/>
-        <request index="19" response="01100000011111000000000000" foes="01100000011111110001111000" cont="0"/>
-        <request index="20" response="11100000011110001110000000" foes="11100000011110001111111000" cont="0"/>
-        <request index="21" response="11100000010000001000000110" foes="11100000010000001000001110" cont="0"/>
-        <request index="22" response="00000000000000000000000000" foes="00000000010000001000000110" cont="0"/>
-        <request index="23" response="00000000000000000000000000" foes="00001111110000011000111110" cont="0"/>
-        <request index="24" response="00000000001111000000000000" foes="00001110001111111001111110" cont="1"/>
-        <request index="25" response="00000000001110000000000000" foes="00001100001110000111111110" cont="1"/>
+    <junction id="A0" type="dead_end" x="170.11" y="216.95" incLanes="" intLanes="" shape="175.37,213.17 164.85,220.73"/>
+    <junction id="A1" type="dead_end" x="-204.03" y="-33.58" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-204.29,-30.03 -203.77,-37.13"/>
+    <junction id="A2" type="dead_end" x="-139.66" y="-207.60" incLanes="A2_out_0 A2_out_1" intLanes="" shape="-142.61,-205.62 -136.71,-209.58"/>
+    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A0_in_2 A0_in_3" intLanes=":C_0_0 :C_0_1 :C_2_0 :C_2_1 :C_2_2 :C_2_3" shape="-7.97,1.33 0.99,-8.02 -0.54,-9.43 -2.70,-11.25 -3.61,-12.12 -4.59,-13.29 -5.79,-14.97 -11.68,-11.01 -10.50,-9.08 -10.23,-8.46 -10.17,-8.07 -10.32,-7.91 -10.68,-7.98 -13.26,-1.34 -11.14,-0.63 -10.38,-0.37 -9.68,-0.03 -8.92,0.50">
+        <request index="0" response="000000" foes="000000" cont="0"/>
+        <request index="1" response="000000" foes="000000" cont="0"/>
+        <request index="2" response="000000" foes="001000" cont="0"/>
+        <request index="3" response="000100" foes="000100" cont="0"/>
+        <request index="4" response="000000" foes="100000" cont="0"/>
+        <request index="5" response="010000" foes="010000" cont="0"/>
     </junction>
 
-    <junction id=":C_26_0" type="internal" x="-0.10" y="-2.71" incLanes=":C_16_0 A3_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_3_1 :C_3_2 :C_9_0 :C_10_0 :C_19_0 :C_20_0 :C_21_0 :C_22_0 :C_23_0"/>
-    <junction id=":C_27_0" type="internal" x="2.92" y="-13.47" incLanes=":C_17_0 A1_in_0 A2_in_1 A2_in_2 A2_in_3 A3_in_0 A4_in_0" intLanes=":C_3_0 :C_3_1 :C_3_2 :C_10_0 :C_18_0 :C_23_0"/>
-    <junction id=":C_28_0" type="internal" x="-3.44" y="9.42" incLanes=":C_24_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_3_1 :C_3_2 :C_6_0 :C_9_0 :C_10_0 :C_11_0 :C_12_0 :C_13_0 :C_13_1 :C_15_0 :C_19_0 :C_20_0 :C_21_0"/>
-    <junction id=":C_29_0" type="internal" x="-4.04" y="11.59" incLanes=":C_25_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_3_1 :C_3_2 :C_6_0 :C_7_0 :C_8_0 :C_13_0 :C_13_1 :C_15_0 :C_20_0 :C_21_0"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_0_0" dir="R" state="M"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="1" via=":C_0_1" dir="R" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_2_0" dir="s" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0" via=":C_2_1" dir="s" state="m"/>
+    <connection from="A0_in" to="A2_out" fromLane="2" toLane="1" via=":C_2_2" dir="s" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="3" toLane="1" via=":C_2_3" dir="s" state="m"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_12_0" dir="r" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_13_0" dir="R" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0" via=":C_13_1" dir="R" state="m"/>
-    <connection from="A0_in" to="A3_out" fromLane="1" toLane="0" via=":C_15_0" dir="s" state="M"/>
-    <connection from="A0_in" to="A4_out" fromLane="1" toLane="0" via=":C_16_0" dir="l" state="m"/>
-    <connection from="A0_in" to="A0_out" fromLane="1" toLane="0" via=":C_17_0" dir="t" state="m"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_7_0" dir="r" state="m"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" dir="s" state="m"/>
-    <connection from="A1_in" to="A4_out" fromLane="0" toLane="0" via=":C_9_0" dir="L" state="m"/>
-    <connection from="A1_in" to="A0_out" fromLane="0" toLane="0" via=":C_10_0" dir="l" state="m"/>
-    <connection from="A1_in" to="A1_out" fromLane="0" toLane="0" via=":C_11_0" dir="t" state="m"/>
-    <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_0_0" dir="r" state="m"/>
-    <connection from="A2_in" to="A4_out" fromLane="0" toLane="0" via=":C_1_0" dir="R" state="m"/>
-    <connection from="A2_in" to="A4_out" fromLane="1" toLane="0" via=":C_1_1" dir="R" state="m"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="0" via=":C_3_0" dir="L" state="m"/>
-    <connection from="A2_in" to="A0_out" fromLane="2" toLane="0" via=":C_3_1" dir="L" state="m"/>
-    <connection from="A2_in" to="A0_out" fromLane="3" toLane="0" via=":C_3_2" dir="L" state="m"/>
-    <connection from="A2_in" to="A1_out" fromLane="3" toLane="0" via=":C_6_0" dir="l" state="m"/>
-    <connection from="A3_in" to="A4_out" fromLane="0" toLane="0" via=":C_22_0" dir="r" state="M"/>
-    <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_23_0" dir="s" state="M"/>
-    <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_24_0" dir="L" state="m"/>
-    <connection from="A3_in" to="A2_out" fromLane="0" toLane="0" via=":C_25_0" dir="l" state="m"/>
-    <connection from="A4_in" to="A0_out" fromLane="0" toLane="0" via=":C_18_0" dir="r" state="m"/>
-    <connection from="A4_in" to="A1_out" fromLane="0" toLane="0" via=":C_19_0" dir="R" state="m"/>
-    <connection from="A4_in" to="A2_out" fromLane="0" toLane="0" via=":C_20_0" dir="L" state="m"/>
-    <connection from="A4_in" to="A3_out" fromLane="0" toLane="1" via=":C_21_0" dir="l" state="m"/>
-
-    <connection from=":C_0" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_1" to="A4_out" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":C_1" to="A4_out" fromLane="1" toLane="0" dir="R" state="M"/>
-    <connection from=":C_3" to="A0_out" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":C_3" to="A0_out" fromLane="1" toLane="0" dir="L" state="M"/>
-    <connection from=":C_3" to="A0_out" fromLane="2" toLane="0" dir="L" state="M"/>
-    <connection from=":C_6" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_7" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_9" to="A4_out" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":C_10" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_11" to="A1_out" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":C_12" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_13" to="A2_out" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":C_13" to="A2_out" fromLane="1" toLane="0" dir="R" state="M"/>
-    <connection from=":C_15" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_16" to="A4_out" fromLane="0" toLane="0" via=":C_26_0" dir="l" state="m"/>
-    <connection from=":C_26" to="A4_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_17" to="A0_out" fromLane="0" toLane="0" via=":C_27_0" dir="t" state="m"/>
-    <connection from=":C_27" to="A0_out" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":C_18" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_19" to="A1_out" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":C_20" to="A2_out" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":C_21" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_22" to="A4_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_23" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_24" to="A1_out" fromLane="0" toLane="0" via=":C_28_0" dir="L" state="m"/>
-    <connection from=":C_28" to="A1_out" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":C_25" to="A2_out" fromLane="0" toLane="0" via=":C_29_0" dir="l" state="m"/>
-    <connection from=":C_29" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_0" to="A1_out" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":C_0" to="A1_out" fromLane="1" toLane="1" dir="R" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="1" toLane="0" dir="s" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="2" toLane="1" dir="s" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="3" toLane="1" dir="s" state="M"/>
 
 </net>

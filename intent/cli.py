@@ -1,0 +1,126 @@
+"""`intent`: train, evaluate, show and compare the open-set intention models."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from netgen.cli_util import run_cli
+from netgen.errors import InputError
+from netgen.io import atomic_write_text
+from intent.config import add_config_flags, resolve
+from intent.model import VARIANTS
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from intent.train import train
+
+    config = resolve(args.model, args.config, args)
+    row = train(args.data, args.out, config, resume=args.resume, progress=args.progress)
+    print(json.dumps(row))
+    return 0
+
+
+def _cmd_eval(args: argparse.Namespace) -> int:
+    from intent.evaluate import evaluate_checkpoint, plot_recall_vs_entry
+    from intent.metrics import format_summary
+
+    result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress)
+    print(format_summary(result))
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(result, indent=1))
+    if args.plot is not None:
+        plot_recall_vs_entry(result, args.plot)
+    return 0
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    from intent.show import show_trajectory
+
+    print(json.dumps(show_trajectory(args.data, args.trajectory, args.checkpoint, args.output)))
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from intent.report import ALL_MODELS, format_report, run_report
+
+    models = tuple(m for m in args.models.split(",") if m) if args.models else ALL_MODELS
+    unknown = [m for m in models if m not in VARIANTS]
+    if unknown:
+        raise InputError(f"--models: unknown model {unknown[0]!r}; choose from {', '.join(VARIANTS)}")
+    configs = {m: resolve(m, args.config, args) for m in models}
+    results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),
+                         progress=args.progress)
+    print(format_report(results))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="intent",
+        description="Open-set intersection intention prediction: the MAAM model, its baselines, training and "
+        "per-frame evaluation on unseen intersections.")
+    sub = parser.add_subparsers(title="commands", metavar="COMMAND")
+    progress = dict(action=argparse.BooleanOptionalAction, default=True, help="progress bars on stderr")
+
+    p = sub.add_parser("train", help="train one model on a dataset's train split, validating on val")
+    p.add_argument("--data", type=Path, required=True, help="dataset folder (manifest.json, maps/, frames/)")
+    p.add_argument("--out", type=Path, required=True, help="run folder (runs/NAME): checkpoints, config, metrics")
+    p.add_argument("--model", default="maam", choices=list(VARIANTS), help="model variant (default maam)")
+    p.add_argument("--config", type=Path, help="TOML file of overrides (train keys, [model], [features])")
+    p.add_argument("--resume", action=argparse.BooleanOptionalAction, default=False,
+                   help="continue the run in --out from its last.pt")
+    p.add_argument("--progress", **progress)
+    add_config_flags(p)
+    p.set_defaults(func=_cmd_train)
+
+    p = sub.add_parser("eval", help="per-frame recall of a checkpoint on one split")
+    p.add_argument("--data", type=Path, required=True)
+    p.add_argument("--split", default="unseen", choices=["unseen", "seen", "train", "val", "test", "all"],
+                   help="unseen = test intersections (default), seen = train, all = every intersection")
+    p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
+    p.add_argument("--json", type=Path, help="write the full result as JSON here")
+    p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_eval)
+
+    p = sub.add_parser("show", help="figure: junction, trajectory and intention probabilities over time")
+    p.add_argument("--data", type=Path, required=True)
+    p.add_argument("--trajectory", required=True, help="trajectory id")
+    p.add_argument("--checkpoint", type=Path, required=True)
+    p.add_argument("-o", "--output", type=Path, required=True, help="image file (PNG)")
+    p.set_defaults(func=_cmd_show)
+
+    p = sub.add_parser("report", help="train or load every model and print Tables II, III and IV")
+    p.add_argument("--data", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True, help="report folder: one run per model, report.json/.md")
+    p.add_argument("--models", help="comma-separated subset (default: all eight)")
+    p.add_argument("--split", default="unseen", choices=["unseen", "val", "seen", "all"])
+    p.add_argument("--real", type=Path, action="append", default=[],
+                   help="an imported real dataset for Tables III/IV (split 'all'); repeatable")
+    p.add_argument("--config", type=Path, help="TOML overrides applied to every model")
+    p.add_argument("--progress", **progress)
+    add_config_flags(p)
+    p.set_defaults(func=_cmd_report)
+
+    # The real-data importers (intent import interaction|av2) are another module's; until that
+    # file lands the rest of the CLI must work, so only its absence is tolerated, not its errors.
+    try:
+        from intent.importers import cli as importers_cli
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("intent.importers", "intent.importers.cli"):
+            raise
+    else:
+        importers_cli.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return run_cli(build_parser(), argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,103 @@
+"""`intent import av2` on the real Argoverse 2 samples in ../shared/realdata/av2 (skipped where absent)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from intent.importers.av2 import find_sources, read_av2_map, read_scenario_tracks, read_sensor_tracks
+from intent.importers.cli import main
+from intent.importers.matching import _DEPTH
+from simgen.dataset import read_frames, read_manifest, read_map, trajectories
+
+AV2 = Path(__file__).resolve().parents[1] / ".." / "shared" / "realdata" / "av2"
+KNOWN_REASONS = set(_DEPTH) | {"not_a_vehicle", "unknown_agent_type", "no_intersection_in_map"}
+
+
+@pytest.fixture(scope="module")
+def av2_dir() -> Path:
+    if not AV2.exists():
+        pytest.skip(f"real data not present: {AV2} (the repo's sibling ../shared/realdata)")
+    return AV2
+
+
+@pytest.fixture(scope="module")
+def imported(av2_dir, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("av2") / "data"
+    assert main(["import", "av2", "--logs", str(av2_dir), "--out", str(out)]) == 0
+    return out
+
+
+def test_cuboids_land_in_the_city_frame(av2_dir):
+    """The ego vehicle's own cuboid, composed with its pose, sits on the pose (within the axle-centre offset)."""
+    src = next(s for s in find_sources(av2_dir) if s.tracks_path.name == "annotations_with_ego.feather")
+    tracks = read_sensor_tracks(src, include_ego=False, dropped={})
+    ego = next(t for t in tracks if t.agent_type == "EGO_VEHICLE")
+    import pyarrow.feather as feather
+    pose = feather.read_table(src.poses_path).to_pydict()
+    by_t = dict(zip(np.array(pose["timestamp_ns"]) * 1e-9, zip(pose["tx_m"], pose["ty_m"])))
+    ref = np.array([by_t[t] for t in ego.timestamp_s])
+    assert np.max(np.linalg.norm(ego.xy_m - ref, axis=1)) < 3.0
+    step = np.diff(ego.xy_m, axis=0)
+    moving = np.linalg.norm(step, axis=1) > 0.3
+    travel = np.arctan2(step[moving, 1], step[moving, 0])
+    err = np.angle(np.exp(1j * (travel - ego.heading_rad[1:][moving])))
+    assert np.median(np.abs(err)) < np.radians(10)  # the composed yaw points where it drives
+
+
+def test_map_lanes_and_connectors(av2_dir):
+    for src in find_sources(av2_dir):
+        graph = read_av2_map(src.map_path)
+        raw = json.loads(src.map_path.read_text())["lane_segments"]
+        assert all(raw[k]["lane_type"] in ("VEHICLE", "BUS") for k in graph.lanes)
+        assert all(lane.is_connector == raw[k]["is_intersection"] for k, lane in graph.lanes.items())
+
+
+def test_import_counts_and_labels(imported):
+    m = read_manifest(imported)
+    assert m.generator == "intent import av2"
+    assert set(m.dropped) <= KNOWN_REASONS
+    n = sum(v["trajectories"] for v in m.intersections.values())
+    assert n >= 30  # the README: roughly 30 vehicles traverse an intersection across the logs
+    assert {v["split"] for v in m.intersections.values()} == {"all"}
+    seen = set()
+    for iid in m.ids_in("all"):
+        inter = read_map(imported, iid)
+        goals = {g.goal_id for g in inter.goals}
+        for t in trajectories(read_frames(imported, iid)):
+            assert t.trajectory_id not in seen
+            seen.add(t.trajectory_id)
+            assert t.goal_id in goals
+            lane = inter.lanes[inter.lane_index(t.lane_label_id)]
+            assert lane.goal_id == t.goal_id
+            assert t.dist_to_entry_m[0] > 0 > t.dist_to_entry_m[-1]
+    assert len(seen) == n
+
+
+def test_every_virtual_lane_runs_through_intersection_segments(av2_dir):
+    from intent.importers.av2 import av2_intersections
+    from intent.importers.config import Av2ImportConfig
+    src = find_sources(av2_dir)[0]
+    raw = json.loads(src.map_path.read_text())["lane_segments"]
+    for inter in av2_intersections(src, Av2ImportConfig()):
+        assert {v.goal_id for v in inter.lanes} == {g.goal_id for g in inter.goals}
+        for v in inter.lanes:
+            assert all(raw[c]["is_intersection"] for c in v.via_ids)
+            assert v.entry_s_m == pytest.approx(50.0, abs=1.0)
+
+
+def test_forecasting_scenario_tracks(av2_dir):
+    src = next(s for s in find_sources(av2_dir) if s.kind == "scenario")
+    dropped: dict[str, int] = {}
+    tracks = read_scenario_tracks(src, dropped)
+    assert len(tracks) > 5 and dropped.get("not_a_vehicle", 0) > 0
+    for t in tracks:
+        assert np.allclose(np.diff(t.timestamp_s), 0.1)
+
+
+def test_not_an_av2_folder(tmp_path, capsys):
+    assert main(["import", "av2", "--logs", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    assert "no Argoverse 2 logs" in capsys.readouterr().err

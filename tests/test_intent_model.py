@@ -1,0 +1,135 @@
+"""The model: padding invariance, permutation equivariance, any number of goals, overfitting one batch."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from intent.batch import Batch, collate, trajectory_refs, training_windows, window_ref
+from intent.config import resolve
+from intent.data import load_split
+from intent.features import FeatureConfig
+from intent.model import VARIANTS, build_model
+from intent.train import intent_loss
+from intent_fixtures import make_junction, trajectory_columns, write_fixture_dataset
+from simgen.dataset import Manifest, frames_table, write_manifest, write_shard
+
+NEURAL = [n for n in VARIANTS if n != "knn"]
+
+
+@pytest.fixture(autouse=True)
+def one_thread():
+    """Two threads on a shared two-core machine spin against other jobs; tests use one."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
+
+
+@pytest.fixture(scope="module")
+def feats(tmp_path_factory):
+    data = write_fixture_dataset(tmp_path_factory.mktemp("intent_model"), n_per_lane=2)
+    return load_split(data, "all", FeatureConfig(), progress=False)
+
+
+def _by_id(feats, iid):
+    return next(f for f in feats if f.intersection_id == iid)
+
+
+@pytest.mark.parametrize("name", NEURAL)
+def test_padding_changes_nothing(feats, name):
+    torch.manual_seed(0)
+    model = build_model(VARIANTS[name]).eval()
+    small = trajectory_refs(_by_id(feats, "t3a"))[0]  # 6 lanes, 3 goals
+    big = max(trajectory_refs(_by_id(feats, "x4a")), key=lambda r: len(r.frames))  # 12 lanes, 4 goals, longer
+    with torch.no_grad():
+        alone = model(collate([small]))
+        padded = model(collate([small, big]))
+    t, n_g, n_l = len(small.frames), 3, 6
+    assert padded.goal_logp.shape[1] > t
+    torch.testing.assert_close(padded.goal_logp[0, :t, :n_g], alone.goal_logp[0], rtol=1e-5, atol=1e-5)
+    assert torch.all(padded.goal_logp[0, :, n_g:] == float("-inf"))
+    if alone.lane_logp is not None:
+        torch.testing.assert_close(padded.lane_logp[0, :t, :n_l], alone.lane_logp[0], rtol=1e-5, atol=1e-5)
+        assert torch.all(padded.lane_logp[0, :, n_l:].exp() == 0)
+
+
+@pytest.mark.parametrize("name", ["maam", "lane-only", "gl-l"])
+def test_permuting_lanes_and_goals_permutes_outputs(feats, name):
+    torch.manual_seed(0)
+    model = build_model(VARIANTS[name]).eval()
+    batch = collate(trajectory_refs(_by_id(feats, "x4a"))[:3])
+    lane_perm = torch.randperm(batch.lane_x.shape[2], generator=torch.Generator().manual_seed(1))
+    goal_perm = torch.tensor([2, 0, 3, 1])
+    inverse_goal = torch.argsort(goal_perm)  # new slot of each old goal
+    permuted = Batch(
+        lane_x=batch.lane_x[:, :, lane_perm], goal_x=batch.goal_x[:, :, goal_perm],
+        lane_valid=batch.lane_valid[:, lane_perm], goal_valid=batch.goal_valid[:, goal_perm],
+        lane_goal_index=inverse_goal[batch.lane_goal_index[:, lane_perm]], time_valid=batch.time_valid,
+        goal_label=inverse_goal[batch.goal_label], lane_label=batch.lane_label)
+    with torch.no_grad():
+        a, b = model(batch), model(permuted)
+    torch.testing.assert_close(b.goal_logp, a.goal_logp[:, :, goal_perm], rtol=1e-5, atol=1e-5)
+    torch.testing.assert_close(b.lane_logp, a.lane_logp[:, :, lane_perm], rtol=1e-5, atol=1e-5)
+
+
+def test_two_and_nine_goals_through_the_same_weights(tmp_path):
+    torch.manual_seed(0)
+    model = build_model(VARIANTS["maam"]).eval()
+    manifest = Manifest(generator="test", generator_version="1", config={}, seed=0, step_length_s=0.1)
+    rng = np.random.default_rng(0)
+    for iid, angles in (("two", [0.0, np.pi]), ("nine", list(np.linspace(0, 2 * np.pi, 10)[:-1]))):
+        j = make_junction(iid, angles)
+        some_lanes = dataclasses.replace(j, lanes=j.lanes[:3])  # a few trajectories suffice
+        write_shard(tmp_path, j, frames_table(trajectory_columns(some_lanes, rng, 1, 0.1)))
+        manifest.intersections[iid] = {"split": "all"}
+    write_manifest(tmp_path, manifest)
+    for f in load_split(tmp_path, "all", FeatureConfig(), progress=False):
+        with torch.no_grad():
+            out = model(collate(trajectory_refs(f)))
+        n_goals = {"two": 2, "nine": 9}[f.intersection_id]
+        assert out.goal_logp.shape[2] == n_goals and out.lane_logp.shape[2] == n_goals * (n_goals - 1)
+        torch.testing.assert_close(out.goal_logp.exp().sum(-1), torch.ones(out.goal_logp.shape[:2]))
+        torch.testing.assert_close(out.lane_logp.exp().sum(-1), torch.ones(out.lane_logp.shape[:2]))
+
+
+@pytest.mark.parametrize("name", NEURAL)
+def test_variants_give_finite_losses_and_gradients(feats, name):
+    config = resolve(name, None)
+    model = build_model(config.model)
+    batch = collate([window_ref(feats, r, 10, 1) for r in training_windows(feats, 10, 5)[:16]])
+    out = model(batch)
+    assert (out.lane_logp is None) == (name == "goal-only")
+    loss, parts = intent_loss(out, batch, config)
+    loss.backward()
+    assert torch.isfinite(loss)
+    assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+    if name == "stl":  # goal task only: the lane term is reported but not optimised
+        assert abs(loss.item() - parts["goal_loss"]) < 1e-6
+
+
+def test_overfit_one_batch(tmp_path):
+    """Near the junction the trajectories are separable: one batch must be learnt to ~100%."""
+    data = write_fixture_dataset(tmp_path, n_per_lane=1, start_before_entry_m=3.0, end_after_exit_m=3.0, seed=3)
+    feats = load_split(data, "train", FeatureConfig(), progress=False)
+    torch.manual_seed(0)
+    config = resolve("maam", None)
+    model = build_model(config.model)
+    rows = training_windows(feats, 8, 8)
+    batch = collate([window_ref(feats, r, 8, 0) for r in rows[:32]])
+    opt = torch.optim.Adam(model.parameters(), lr=3e-3)
+    for _ in range(80):
+        loss, _ = intent_loss(model(batch), batch, config)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    model.eval()
+    with torch.no_grad():
+        out = model(batch)
+    real = batch.time_valid
+    goal_acc = (out.goal_logp.argmax(-1) == batch.goal_label[:, None])[real].float().mean().item()
+    lane_acc = (out.lane_logp.argmax(-1) == batch.lane_label)[real].float().mean().item()
+    assert goal_acc > 0.97 and lane_acc > 0.97, (goal_acc, lane_acc)

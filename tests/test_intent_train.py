@@ -1,0 +1,164 @@
+"""The commands end to end on a tiny fixture dataset: train, resume, eval, show, report, bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+import torch
+
+from intent.checkpoint import load_model
+from intent.cli import main
+from intent.config import TrainConfig, resolve
+from intent_fixtures import write_fixture_dataset
+from netgen.errors import InputError
+from simgen.dataset import shard_path
+
+FAST = ["--epochs", "2", "--batch-size", "32", "--window-steps", "8", "--window-stride-steps", "8",
+        "--max-windows-per-epoch", "96", "--val-max-trajectories", "12", "--threads", "1", "--no-progress"]
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory) -> Path:
+    return write_fixture_dataset(tmp_path_factory.mktemp("intent_data"), n_per_lane=2, step_s=0.04)
+
+
+@pytest.fixture(scope="module")
+def run(data, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("runs") / "maam"
+    assert main(["train", "--data", str(data), "--out", str(out), *FAST]) == 0
+    return out
+
+
+def test_train_writes_checkpoints_config_and_log(run):
+    assert (run / "best.pt").is_file() and (run / "last.pt").is_file()
+    config = json.loads((run / "config.json").read_text())
+    assert config["train"]["epochs"] == 2 and config["train"]["lr"] == 0.001 and config["model"]["name"] == "maam"
+    rows = [json.loads(l) for l in (run / "metrics.jsonl").read_text().splitlines()]
+    assert [r["epoch"] for r in rows] == [1, 2] and all(np.isfinite(r["loss"]) for r in rows)
+    model, cfg, payload = load_model(run / "best.pt")
+    assert cfg.model.name == "maam" and payload["feature_set_version"] == 1
+
+
+def test_resume_continues_and_rerun_refuses(run, data, capsys):
+    assert main(["train", "--data", str(data), "--out", str(run), *FAST]) == 2  # would overwrite
+    assert "already holds a run" in capsys.readouterr().err
+    args = [a if a != "2" else "3" for a in FAST]  # --epochs 3
+    assert main(["train", "--data", str(data), "--out", str(run), *args, "--resume"]) == 0
+    rows = [json.loads(l) for l in (run / "metrics.jsonl").read_text().splitlines()]
+    assert [r["epoch"] for r in rows] == [1, 2, 3]
+    assert main(["train", "--data", str(data), "--out", str(run), *args, "--resume", "--lr", "0.01"]) == 2
+
+
+def test_eval_json_and_plot(run, data, tmp_path, capsys):
+    js, png = tmp_path / "r.json", tmp_path / "r.png"
+    assert main(["eval", "--data", str(data), "--split", "unseen", "--checkpoint", str(run / "best.pt"),
+                 "--json", str(js), "--plot", str(png), "--no-progress"]) == 0
+    r = json.loads(js.read_text())
+    for key in ("goal_recall", "lane_recall", "goal_recall_straight", "goal_recall_curved", "frames",
+                "trajectories", "split", "model"):
+        assert key in r
+    assert r["split"] == "unseen" and r["model"] == "maam" and r["trajectories"] == 12
+    assert 0.0 <= r["goal_recall"] <= 1.0 and r["frames"] == r["frames_straight"] + r["frames_curved"]
+    assert sum(b["frames"] for b in r["by_dist_to_entry_m"]) == r["frames"]
+    assert png.stat().st_size > 10_000
+    assert "per intersection" in capsys.readouterr().out
+
+
+def test_show_draws_a_figure(run, data, tmp_path):
+    png = tmp_path / "fig.png"
+    assert main(["show", "--data", str(data), "--trajectory", "y3t-0003", "--checkpoint", str(run / "best.pt"),
+                 "-o", str(png)]) == 0
+    assert png.stat().st_size > 20_000
+    assert main(["show", "--data", str(data), "--trajectory", "nope", "--checkpoint", str(run / "best.pt"),
+                 "-o", str(tmp_path / "x.png")]) == 2
+
+
+def test_knn_and_mlp_through_the_same_command(data, tmp_path):
+    for name in ("knn", "mlp"):
+        out = tmp_path / name
+        assert main(["train", "--data", str(data), "--out", str(out), "--model", name, *FAST]) == 0
+        js = tmp_path / f"{name}.json"
+        assert main(["eval", "--data", str(data), "--checkpoint", str(out / "best.pt"), "--json", str(js),
+                     "--no-progress"]) == 0
+        assert json.loads(js.read_text())["model"] == name
+
+
+def test_report_prints_the_tables(data, run, tmp_path, capsys):
+    out = tmp_path / "report"
+    (out / "maam").mkdir(parents=True)
+    for f in ("best.pt", "last.pt"):  # reuse the trained run: report loads what exists
+        (out / "maam" / f).write_bytes((run / f).read_bytes())
+    assert main(["report", "--data", str(data), "--out", str(out), "--models", "knn,maam", *FAST]) == 0
+    text = capsys.readouterr().out
+    assert "Table II" in text and "Table III" in text and "Table IV" in text
+    assert json.loads((out / "report.json").read_text())["models"]["knn"]["split"] == "unseen"
+
+
+def test_config_file_and_flags(tmp_path):
+    toml = tmp_path / "c.toml"
+    toml.write_text("epochs = 7\nlr = 0.01\n[model]\nhidden = 32\n")
+    config = resolve("stl", toml)
+    assert config.train.epochs == 7 and config.model.hidden == 32 and config.model.lane_loss is False
+    assert TrainConfig().batch_size == 512 and TrainConfig().goal_pos_weight == 4.0
+    toml.write_text("epoch = 7\n")
+    with pytest.raises(InputError, match="unknown keys"):
+        resolve("maam", toml)
+    toml.write_text("[model]\nwidth = 3\n")
+    with pytest.raises(InputError, match="unknown keys"):
+        resolve("maam", toml)
+
+
+def test_bad_input_one_line_exit_2(run, data, tmp_path, capsys):
+    ckpt = str(run / "best.pt")
+    js = tmp_path / "keep.json"
+    js.write_text("untouched")
+    # another schema version
+    other = tmp_path / "v99"
+    other.mkdir()
+    manifest = json.loads((data / "manifest.json").read_text())
+    (other / "manifest.json").write_text(json.dumps({**manifest, "schema_version": 99}))
+    assert main(["eval", "--data", str(other), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "schema version 99" in err and len(err.strip().splitlines()) == 1
+    # a split with no intersections
+    nosplit = write_fixture_dataset(tmp_path / "nosplit", n_per_lane=1)
+    m = json.loads((nosplit / "manifest.json").read_text())
+    for info in m["intersections"].values():
+        info["split"] = "train"
+    (nosplit / "manifest.json").write_text(json.dumps(m))
+    assert main(["eval", "--data", str(nosplit), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
+    assert "split 'unseen' has no intersections" in capsys.readouterr().err
+    # a checkpoint of another feature set, and a file that is no checkpoint
+    payload = torch.load(run / "best.pt", weights_only=True)
+    payload["feature_set_version"] = 0
+    torch.save(payload, tmp_path / "old.pt")
+    assert main(["eval", "--data", str(data), "--checkpoint", str(tmp_path / "old.pt"), "--no-progress"]) == 2
+    assert "feature set" in capsys.readouterr().err
+    payload["feature_set_version"] = 1
+    payload["state_dict"] = {k: v for k, v in payload["state_dict"].items() if "goal_head" not in k}
+    torch.save(payload, tmp_path / "other.pt")
+    assert main(["eval", "--data", str(data), "--checkpoint", str(tmp_path / "other.pt"), "--no-progress"]) == 2
+    assert "weights do not fit" in capsys.readouterr().err
+    (tmp_path / "junk.pt").write_text("not a checkpoint")
+    assert main(["eval", "--data", str(data), "--checkpoint", str(tmp_path / "junk.pt"), "--no-progress"]) == 2
+    capsys.readouterr()
+    # NaN positions
+    nan = write_fixture_dataset(tmp_path / "nan", n_per_lane=1)
+    table = pq.read_table(shard_path(nan, "y3t"))
+    x = table.column("x_m").to_numpy().copy()
+    x[5] = np.nan
+    pq.write_table(table.set_column(table.column_names.index("x_m"), "x_m", [x]), shard_path(nan, "y3t"))
+    assert main(["eval", "--data", str(nan), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "NaN" in err and "y3t-0000" in err and len(err.strip().splitlines()) == 1
+    # an empty shard (no trajectories at all in the split)
+    empty = write_fixture_dataset(tmp_path / "empty", n_per_lane=1)
+    table = pq.read_table(shard_path(empty, "y3t"))
+    pq.write_table(table.slice(0, 0), shard_path(empty, "y3t"))
+    assert main(["eval", "--data", str(empty), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
+    assert "no trajectories" in capsys.readouterr().err
+    assert js.read_text() == "untouched"

@@ -1,0 +1,159 @@
+"""simgen's pure parts, without the simulator: lane matching, goal crossing, curvature, demand,
+configuration, catalogue, noise, stats."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+
+import numpy as np
+import pytest
+
+from netgen.errors import InputError
+from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from simgen.cli import build_parser
+from simgen.config import NoiseConfig, TrafficConfig, config_from_args
+from simgen.demand import Approach, LaneInfo, plan_demand
+from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
+from simgen.library import read_library, select, stable_seed
+from simgen.noise import perceive
+from simgen.stats import sequences_in
+
+
+def _lane(from_lane: str, vias: tuple[str, ...], to_lane: str, uturn: bool = False) -> VirtualLane:
+    return VirtualLane(lane_id=f"{from_lane}>{to_lane}", goal_id=to_lane.rsplit("_", 1)[0],
+                       entrance_id=from_lane.rsplit("_", 1)[0], from_lane_id=from_lane, to_lane_id=to_lane,
+                       via_ids=vias, centerline_xy_m=np.array([[0.0, 0.0], [1.0, 0.0]]), entry_s_m=0.5,
+                       exit_s_m=0.8, is_uturn=uturn)
+
+
+# A 2-lane approach A with a straight connection from each lane and a left turn from lane 1
+# split by SUMO into two internal lanes; a single-lane approach B with a u-turn.
+LANES = (
+    _lane("A_0", (":J_0_0",), "X_0"),
+    _lane("A_1", (":J_0_1",), "X_1"),
+    _lane("A_1", (":J_1_0", ":J_7_0"), "Y_0"),
+    _lane("B_0", (":J_2_0", ":J_8_0"), "Bout_0", uturn=True),
+    _lane("B_0", (":J_3_0",), "Y_0"),
+)
+
+
+def test_the_driven_lanes_map_back_to_the_virtual_lane():
+    assert match_virtual_lane(["A_0", ":J_0_0", "X_0"], LANES).lane_id == "A_0>X_0"
+    # a lane change on the approach: labelled by the lane it finally took
+    assert match_virtual_lane(["A_0", "A_1", ":J_1_0", ":J_7_0", "Y_0"], LANES).lane_id == "A_1>Y_0"
+    # the short second piece of a connector seen at no step: still that connector
+    assert match_virtual_lane(["A_1", ":J_1_0", "Y_0"], LANES).lane_id == "A_1>Y_0"
+    # a from-lane too short to be seen at one step: the connector still names the lane
+    assert match_virtual_lane(["Up_0", ":J_3_0", "Y_0"], LANES).lane_id == "B_0>Y_0"
+    # a path that contradicts the connector it went through, or none at all, has no label
+    assert match_virtual_lane(["A_1", ":J_3_0", "Y_0"], LANES) is None
+    assert match_virtual_lane(["A_1", ":J_1_0", "X_1"], LANES) is None
+    assert match_virtual_lane(["A_1", "A_0"], LANES) is None
+
+
+def _goal(line, heading) -> ExitGoal:
+    return ExitGoal(goal_id="G", road_id="G", line_xy_m=np.array(line, dtype=float), heading_rad=heading, lane_count=1)
+
+
+def test_goal_crossing_counts_the_exit_direction_only():
+    goal = _goal([[10.0, -2.0], [10.0, 2.0]], 0.0)  # a line at x = 10, exit heading +x
+    path = np.stack([np.linspace(0, 20, 21), np.zeros(21)], axis=1)
+    assert np.flatnonzero(goal_crossings(path, goal)).tolist() == [9]  # from x=9 to x=10
+    assert not goal_crossings(path[::-1], goal).any()  # driving the other way
+    beside = path + np.array([0.0, 2.0 + 3.5])  # beyond the line's end and its margin
+    assert not goal_crossings(beside, goal).any()
+
+
+def test_curved_means_the_ends_differ_by_more_than_30_degrees():
+    assert not is_curved(np.full(50, 0.3))
+    assert not is_curved(np.linspace(0.0, np.radians(25), 50))
+    assert is_curved(np.linspace(0.0, np.pi / 2, 50))
+    assert is_curved(np.linspace(3.0, 3.0 + np.pi, 50))  # a u-turn across the +-pi seam
+
+
+def test_the_centre_is_half_a_length_behind_the_front_bumper():
+    centre = centre_from_front(np.array([[10.0, 5.0]]), np.array([np.pi / 2]), 4.0)
+    assert np.allclose(centre, [[10.0, 3.0]])
+
+
+def _junction() -> Intersection:
+    goals = tuple(ExitGoal(goal_id=g, road_id=g, line_xy_m=np.zeros((2, 2)), heading_rad=0.0, lane_count=1)
+                  for g in ("X", "Y", "Bout"))
+    entrances = (Entrance("A", "A", np.zeros((2, 2)), 0.0, ("A_0", "A_1")),
+                 Entrance("B", "B", np.zeros((2, 2)), 0.0, ("B_0",)))
+    return Intersection("j", "test", ("J",), ControlType.PRIORITY, DrivingSide.RIGHT, np.zeros(2), np.zeros((1, 2)),
+                        entrances, goals, LANES)
+
+
+def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turns():
+    intersection = _junction()
+    lanes = {l: LaneInfo(100.0, 13.9, frozenset()) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
+    ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l,
+                        first_edge_lane_ids=("A_0", "A_1") if l.startswith("A") else ("B_0",), length_m=100.0)
+            for l in ("A_0", "A_1", "B_0")}
+    after = {"X_0": (), "X_1": (), "Y_0": (), "Bout_0": ()}
+    plans = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
+    per_lane = Counter(p.planned_lane_id for p in plans)
+    assert set(per_lane) == {v.lane_id for v in LANES}
+    counts = np.array(list(per_lane.values()))
+    assert counts.min() > 0.5 * counts.mean()  # rare movements are not starved
+    uturn = [p for p in plans if p.planned_lane_id == "B_0>Bout_0"]
+    assert uturn and all(p.vehicle_class == "car" for p in uturn)
+    assert {p.vehicle_class for p in plans} == {"car", "van", "truck", "bus", "motorcycle"}
+    assert all(p.route_edges[-1] == p.planned_lane_id.split(">")[1].rsplit("_", 1)[0] for p in plans)
+    again = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
+    assert again == plans
+
+
+def test_every_config_field_is_overridable_on_the_command_line():
+    args = build_parser().parse_args(["run", "--networks", "n", "--out", "o", "--preset", "small", "--seed", "7",
+                                      "--traffic.sigma-max", "0.2", "--noise.enabled", "--pre-entry-m", "50"])
+    cfg = config_from_args(args)
+    assert (cfg.preset, cfg.seed, cfg.traffic.sigma_max, cfg.noise.enabled, cfg.pre_entry_m) == ("small", 7, 0.2, True, 50.0)
+    assert cfg.max_intersections == 4  # the rest stays the preset's
+    with pytest.raises(InputError, match="unknown preset"):
+        config_from_args(build_parser().parse_args(["run", "--networks", "n", "--out", "o", "--preset", "big"]))
+
+
+def test_catalogue_entries_are_checked(tmp_path):
+    (tmp_path / "catalogue.json").write_text(json.dumps({"intersections": [
+        {"id": "b", "net": "b/net.net.xml", "junction": "C", "split": "test"},
+        {"id": "a", "net": "a/net.net.xml", "junction": "C", "split": "train"},
+        {"id": "c", "net": "c/net.net.xml", "junction": "C", "split": "train"},
+        {"id": "d", "net": "d/net.net.xml", "junction": "C", "split": "val"}]}))
+    jobs = read_library(tmp_path)
+    assert [j.intersection_id for j in jobs] == ["a", "b", "c", "d"]
+    assert jobs[0].net_path == tmp_path / "a" / "net.net.xml"
+    assert {j.split for j in select(jobs, 3)} == {"train", "val", "test"}
+    (tmp_path / "catalogue.json").write_text(json.dumps([{"id": "a", "net": "x", "split": "train"}]))
+    with pytest.raises(InputError, match="lacks junction"):
+        read_library(tmp_path)
+    (tmp_path / "catalogue.json").write_text(json.dumps([{"id": "a", "net": "x", "junction": "C", "split": "dev"}]))
+    with pytest.raises(InputError, match="split 'dev'"):
+        read_library(tmp_path)
+
+
+def test_seeds_depend_on_run_seed_and_id_only():
+    assert stable_seed(0, "a") == 2059793309  # a hash of the text, the same in every process (not hash())
+    assert len({stable_seed(0, "a"), stable_seed(0, "b"), stable_seed(1, "a")}) == 3
+
+
+def test_perception_noise_keeps_the_ends_and_the_truth():
+    rng = np.random.default_rng(0)
+    xy = np.zeros((1000, 2))
+    heading = np.zeros(1000)
+    first = np.zeros(1000, dtype=bool)
+    last = np.zeros(1000, dtype=bool)
+    first[[0, 500]] = True
+    last[[499, 999]] = True
+    cfg = NoiseConfig(enabled=True, position_std_m=0.2, heading_std_rad=0.01, drop_prob=0.1)
+    noisy, noisy_h, keep = perceive(xy, heading, first, last, cfg, rng)
+    assert keep[first | last].all() and 0.85 < keep.mean() < 0.95
+    assert 0.15 < noisy.std() < 0.25 and np.all(xy == 0)
+    clean, _, keep_all = perceive(xy, heading, first, last, NoiseConfig(), rng)
+    assert clean is xy and keep_all.all()
+
+
+def test_sequences_are_sliding_windows():
+    assert sequences_in(np.array([50, 75, 49, 100]), seq_len=50, stride=25) == 1 + 2 + 0 + 3
