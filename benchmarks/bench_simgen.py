@@ -47,46 +47,48 @@ def builtin_net(folder: Path) -> Path:
     return net
 
 
-def time_simgen(job: IntersectionJob, cfg, target: int, out: Path) -> tuple[float, dict]:
-    t0 = time.perf_counter()
+def time_simgen(job: IntersectionJob, cfg, target: int, out: Path) -> tuple[float, float, dict]:
+    t0, c0 = time.perf_counter(), time.process_time()
     result = generate_intersection(job, cfg, target, out)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     if result.error:
         raise SystemExit(f"bench_simgen: simgen failed on {job.intersection_id}: {result.error}")
-    return wall, result.info
+    return wall, cpu, result.info
 
 
-def time_bare(job: IntersectionJob, cfg, target: int, steps: int) -> float:
+def time_bare(job: IntersectionJob, cfg, target: int, steps: int) -> tuple[float, float]:
     """The same demand (same seed, same plan) stepped `steps` times with nothing subscribed."""
     from netgen.sumo_net import read_intersection
 
     intersection = read_intersection(job.net_path, job.junction_id, intersection_id=job.intersection_id,
                                      include_uturns=cfg.include_uturns)
     seed = stable_seed(cfg.seed, job.intersection_id)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     with sumo_session(job.net_path, seed, cfg) as sumo:
         plans, _ = plan_in_session(sumo, intersection, cfg, target, np.random.default_rng(seed))
         add_demand(sumo, plans)
         bare_run(sumo, steps)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
 def overhead(job: IntersectionJob, target: int, repeat: int) -> None:
     cfg = preset("paper")
-    simgen_s, bare_s = [], []
+    runs: dict[str, list[tuple[float, float]]] = {"simgen": [], "bare": []}
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeat):
-            wall, info = time_simgen(job, cfg, target, Path(tmp))
-            simgen_s.append(wall)
+            wall, cpu, info = time_simgen(job, cfg, target, Path(tmp))
+            runs["simgen"].append((wall, cpu))
             steps = int(round(info["sim_time_s"] / cfg.step_length_s))
-            bare_s.append(time_bare(job, cfg, target, steps))
-    best_sim, best_bare = min(simgen_s), min(bare_s)
+            runs["bare"].append(time_bare(job, cfg, target, steps))
+    best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in runs.items()}
     print(f"intersection {job.intersection_id}: {info['trajectories']} trajectories, {info['frames']} frames, "
           f"{info['sim_time_s']:.1f} s simulated ({steps} steps), {info['vehicles_planned']} vehicles planned")
-    print(f"simgen   : {best_sim:.3f} s  (runs: {', '.join(f'{t:.3f}' for t in simgen_s)})")
-    print(f"bare     : {best_bare:.3f} s  (runs: {', '.join(f'{t:.3f}' for t in bare_s)})")
-    print(f"ratio    : {best_sim / best_bare:.2f}  (target <= 1.5)")
-    print(f"one core : {info['trajectories'] / best_sim:.1f} trajectories/s on this intersection")
+    for k, v in runs.items():
+        print(f"{k:7s}: wall {best[k][0]:.3f} s, cpu {best[k][1]:.3f} s  (best of {repeat}; wall runs: "
+              f"{', '.join(f'{w:.3f}' for w, _ in v)})")
+    print(f"ratio  : {best['simgen'][0] / best['bare'][0]:.2f} wall, {best['simgen'][1] / best['bare'][1]:.2f} cpu "
+          f"(target <= 1.5)")
+    print(f"one core: {info['trajectories'] / best['simgen'][0]:.1f} trajectories/s on this intersection")
 
 
 def throughput(networks: Path, n: int, workers: int) -> None:

@@ -3,12 +3,52 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
-from collections.abc import Callable, Sequence
+import typing
+from collections.abc import Callable, Mapping, Sequence
 
 from netgen.errors import InputError
 
 EXIT_BAD_INPUT = 2
+
+
+class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """--help shows each option's default (a tuple as it is typed: a,b), except where it has none."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        if action.default is None or action.required:
+            return action.help
+        if isinstance(action.default, tuple):
+            return f"{action.help} (default: {','.join(map(str, action.default))})"
+        return super()._get_help_string(action)
+
+
+def config_field(default, help_text: str):
+    """A config dataclass field whose --help text lives beside its default."""
+    return dataclasses.field(default=default, metadata={"help": help_text})
+
+
+def add_config_options(parser: argparse.ArgumentParser, config_cls: type,
+                       parsers: Mapping[str, Callable[[str], object]] | None = None) -> None:
+    """One --option per field of a config dataclass (help from `config_field`); bool fields get --x/--no-x.
+
+    `parsers` names the type of the fields whose annotation cannot parse a string (e.g. tuples).
+    """
+    hints = typing.get_type_hints(config_cls)
+    for f in dataclasses.fields(config_cls):
+        flag, help_text = f"--{f.name.replace('_', '-')}", f.metadata.get("help")
+        if hints[f.name] is bool:
+            parser.add_argument(flag, dest=f.name, default=f.default, action=argparse.BooleanOptionalAction,
+                                help=help_text)
+        else:
+            kind = (parsers or {}).get(f.name, hints[f.name])
+            parser.add_argument(flag, dest=f.name, type=kind, default=f.default, help=help_text)
+
+
+def config_from_args(args: argparse.Namespace, config_cls: type):
+    """The config dataclass filled from the options `add_config_options` added."""
+    return config_cls(**{f.name: getattr(args, f.name) for f in dataclasses.fields(config_cls)})
 
 
 def run_cli(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> int:

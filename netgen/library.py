@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import gzip
 import hashlib
 import io
 import json
@@ -22,15 +21,17 @@ import os
 import re
 import shutil
 import tempfile
-import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
 from netgen.intersection import Intersection
+from netgen.io import output_dir
+from netgen.sumo_xml import iter_net_elements
 
 CATALOGUE_SCHEMA_VERSION = 1
 CATALOGUE_JSON = "catalogue.json"
@@ -61,20 +62,26 @@ CITIES = (
 class LibraryConfig:
     """How the shipped library is made; the defaults give the paper's 145 = 77 + 34 + 34 split."""
 
-    out: Path = Path("networks")
-    seed: int = 0
-    synthetic_count: int = 95
-    real_count: int = 50
-    radius_m: float = 200.0  # real cuts: >= 150 m approaches wherever the city has them
-    train: int = 77
-    val: int = 34
-    test: int = 34
-    min_real_exits: int = 3  # two-exit real junctions are mostly one side of a dual carriageway
-    min_spacing_m: float = 30.0  # to the nearest other intersection: no tiny clusters of a wide crossing
-    min_approach_m: float = 40.0  # road behind every entrance lane before the city network ends
-    cities: tuple[str, ...] = tuple(c.name for c in CITIES)  # which of CITIES to pick real junctions from
+    out: Path = config_field(Path("networks"), "library folder (catalogue.json, synth/, real/)")
+    seed: int = config_field(0, "seed of the synthetic junctions, the real picks and the split")
+    synthetic_count: int = config_field(95, "synthetic junctions (netgen synth)")
+    real_count: int = config_field(50, "real junctions cut from the wheel's city networks")
+    # 200 m gives >= 150 m approaches wherever the city has them.
+    radius_m: float = config_field(200.0, "radius of each real cut in metres")
+    train: int = config_field(77, "intersections in the training split")
+    val: int = config_field(34, "intersections in the validation split")
+    test: int = config_field(34, "intersections in the test (unseen) split")
+    # Two-exit real junctions are mostly one side of a dual carriageway.
+    min_real_exits: int = config_field(3, "real junctions need at least this many exits")
+    # No tiny clusters of one wide crossing.
+    min_spacing_m: float = config_field(30.0, "real junctions need this distance to the nearest other intersection")
+    min_approach_m: float = config_field(40.0, "real junctions need this much road behind every entrance lane "
+                                         "before the city network ends")
+    cities: tuple[str, ...] = config_field(tuple(c.name for c in CITIES),
+                                           "comma-separated city networks to cut real junctions from")
     # Junctions touching these OSM road types are driveways, car parks and farm tracks, not intersections.
-    excluded_road_types: tuple[str, ...] = ("highway.service", "highway.track")
+    excluded_road_types: tuple[str, ...] = config_field(("highway.service", "highway.track"),
+                                                        "comma-separated road types that disqualify a real junction")
 
 
 @dataclass(frozen=True)
@@ -131,15 +138,11 @@ def real_entry_id(city: str, junction_id: str) -> str:
 
 def junction_road_types(net_path: Path) -> dict[str, set[str]]:
     """For each junction, the `type`s of the normal edges that start or end there (read from the XML)."""
-    opener = gzip.open if Path(net_path).name.endswith(".gz") else open
     types: dict[str, set[str]] = {}
-    with opener(net_path, "rb") as fh:
-        for _event, elem in ET.iterparse(fh, events=("end",)):
-            if elem.tag == "edge" and elem.get("function") is None:
-                for node in (elem.get("from"), elem.get("to")):
-                    types.setdefault(node, set()).add(elem.get("type", ""))
-            if elem.tag in ("edge", "junction", "connection"):
-                elem.clear()
+    for elem in iter_net_elements(net_path):
+        if elem.tag == "edge" and elem.get("function") is None:
+            for node in (elem.get("from"), elem.get("to")):
+                types.setdefault(node, set()).add(elem.get("type", ""))
     return types
 
 
@@ -232,9 +235,6 @@ def _entries_real(stage: Path, config: LibraryConfig, progress: bool) -> list[di
     if config.real_count <= 0:
         return []
     home = sumo_home().resolve()
-    unknown = sorted(set(config.cities) - {c.name for c in CITIES})
-    if unknown:
-        raise InputError(f"--cities: unknown {', '.join(unknown)} (known: {', '.join(c.name for c in CITIES)})")
     candidates = {}
     chosen = [c for c in CITIES if c.name in config.cities]
     for city in tqdm(chosen, desc="netgen library: scan cities", unit="city", disable=not progress):
@@ -291,20 +291,25 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
     if sum(counts.values()) != total:
         raise InputError(f"--train/--val/--test {config.train}+{config.val}+{config.test} != "
                          f"{config.synthetic_count} synthetic + {config.real_count} real")
-    out.resolve().parent.mkdir(parents=True, exist_ok=True)
-    # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one.
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.resolve().name}.build-", dir=out.resolve().parent))
-    try:
-        raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
-        labels = assign_splits(raw, counts, config.seed)
-        entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)
-        doc = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": "netgen library",
-               "config": _config_dict(config), "intersections": [asdict(e) for e in entries]}
-        (stage / CATALOGUE_JSON).write_text(json.dumps(doc, indent=1) + "\n")
-        (stage / CATALOGUE_CSV).write_text(catalogue_csv(entries))
-        _swap_in(stage, out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV))
-    finally:
-        shutil.rmtree(stage, ignore_errors=True)
+    unknown = sorted(set(config.cities) - {c.name for c in CITIES})
+    if unknown:
+        raise InputError(f"--cities: unknown {', '.join(unknown)} (known: {', '.join(c.name for c in CITIES)})")
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a folder")
+    with output_dir(out.resolve().parent) as parent:
+        # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one.
+        stage = Path(tempfile.mkdtemp(prefix=f".{out.resolve().name}.build-", dir=parent))
+        try:
+            raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
+            labels = assign_splits(raw, counts, config.seed)
+            entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)
+            doc = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": "netgen library",
+                   "config": _config_dict(config), "intersections": [asdict(e) for e in entries]}
+            (stage / CATALOGUE_JSON).write_text(json.dumps(doc, indent=1) + "\n")
+            (stage / CATALOGUE_CSV).write_text(catalogue_csv(entries))
+            _swap_in(stage, out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV))
+        finally:
+            shutil.rmtree(stage, ignore_errors=True)
     return entries
 
 
@@ -354,72 +359,49 @@ def stats_table(entries: list[CatalogueEntry]) -> str:
     """Junction counts by exits, control type and source, per split (plain text)."""
     cols = [*SPLITS, "all"]
 
-    def row(label: str, keep) -> str:
-        cells = [sum(1 for e in entries if keep(e) and (c == "all" or e.split == c)) for c in cols]
-        return f"  {label:<22}" + "".join(f"{v:>7}" for v in cells)
+    def counts(keep) -> str:
+        return "".join(f"{sum(1 for e in entries if keep(e) and c in ('all', e.split)):>7}" for c in cols)
 
-    lines = [f"  {'':<22}" + "".join(f"{c:>7}" for c in cols)]
-    lines.append("exits")
-    for n in sorted({e.exits for e in entries}):
-        lines.append(row(str(n), lambda e, n=n: e.exits == n))
-    lines.append("control")
-    for c in sorted({e.control for e in entries}):
-        lines.append(row(c, lambda e, c=c: e.control == c))
-    lines.append("source")
-    for s in sorted({e.source for e in entries}):
-        lines.append(row(s, lambda e, s=s: e.source == s))
-    lines.append(row("total", lambda e: True).replace("  total", "total  ", 1))
-    vl = {c: [e.virtual_lanes for e in entries if c == "all" or e.split == c] for c in cols}
+    lines = [f"{'':<24}" + "".join(f"{c:>7}" for c in cols)]
+    for title, key in (("exits", lambda e: e.exits), ("control", lambda e: e.control), ("source", lambda e: e.source)):
+        lines.append(title)
+        for value in sorted({key(e) for e in entries}):
+            lines.append(f"  {value!s:<22}" + counts(lambda e, k=key, v=value: k(e) == v))
+    lines.append(f"{'total':<24}" + counts(lambda e: True))
+    vl = {c: [e.virtual_lanes for e in entries if c in ("all", e.split)] for c in cols}
     lines.append(f"{'virtual lanes (mean)':<24}" + "".join(f"{(np.mean(v) if v else 0):>7.1f}" for v in vl.values()))
     return "\n".join(lines)
 
 
 # --- command line --------------------------------------------------------------------------------
 
-_HELP = {
-    "out": "library folder (catalogue.json, synth/, real/)",
-    "seed": "seed of the synthetic junctions, the real picks and the split",
-    "synthetic_count": "synthetic junctions (netgen synth)",
-    "real_count": "real junctions cut from the wheel's city networks",
-    "radius_m": "radius of each real cut in metres",
-    "train": "intersections in the training split",
-    "val": "intersections in the validation split",
-    "test": "intersections in the test (unseen) split",
-    "min_real_exits": "real junctions need at least this many exits",
-    "min_spacing_m": "real junctions need this distance to the nearest other intersection",
-    "min_approach_m": "real junctions need this much road behind every entrance lane",
-    "cities": "comma-separated city networks to cut real junctions from",
-    "excluded_road_types": "comma-separated road types that disqualify a real junction",
-}
-
-
 def _names(text: str) -> tuple[str, ...]:
     return tuple(n.strip() for n in text.split(",") if n.strip())
 
 
 def register(subparsers) -> None:
+    """Add `library` and `stats` to the netgen command line."""
     p = subparsers.add_parser(
         "library", help="rebuild the whole shipped library (synthetic + real junctions, catalogue, split)",
         description="Build the synthetic junctions, cut real junctions out of the city networks shipped with "
-        "eclipse-sumo, assign the train/val/test split by intersection and write the catalogue.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    for f in fields(LibraryConfig):
-        kind = {"out": Path, "cities": _names, "excluded_road_types": _names}.get(f.name, type(f.default))
-        p.add_argument(f"--{f.name.replace('_', '-')}", dest=f.name, type=kind, default=f.default,
-                       help=_HELP[f.name])
+        "eclipse-sumo, assign the train/val/test split by intersection and write catalogue.json and "
+        "catalogue.csv. The new library replaces the old one only once all of it is built.",
+        formatter_class=DefaultsHelpFormatter)
+    add_config_options(p, LibraryConfig, parsers={"cities": _names, "excluded_road_types": _names})
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=True, help="progress bars")
     p.set_defaults(func=_cmd_library)
 
     s = subparsers.add_parser("stats", help="table of the library: junctions by exits and control type per split",
                               description="Print junction counts by number of exits, control type and source, "
-                              "per split, from a catalogue.")
+                              "per split (train, val, test = unseen, all), and the mean number of virtual lanes, "
+                              "from a library catalogue.", formatter_class=DefaultsHelpFormatter)
     s.add_argument("catalogue", type=Path, nargs="?", default=Path("networks") / CATALOGUE_JSON,
-                   metavar="CATALOGUE", help="catalogue.json or its folder (default: networks/catalogue.json)")
+                   metavar="CATALOGUE", help="catalogue.json or its folder")
     s.set_defaults(func=_cmd_stats)
 
 
 def _cmd_library(args: argparse.Namespace) -> int:
-    config = LibraryConfig(**{f.name: getattr(args, f.name) for f in fields(LibraryConfig)})
+    config = config_from_args(args, LibraryConfig)
     entries = build_library(config, progress=args.progress)
     print(f"wrote {len(entries)} intersections to {config.out / CATALOGUE_JSON}")
     print(stats_table(entries))

@@ -8,15 +8,16 @@ changes no global state.
 from __future__ import annotations
 
 import argparse
-import os
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
 from netgen.errors import InputError
-from netgen.geometry import arc_length_m
+from netgen.geometry import arc_length_m, point_at_s
 from netgen.intersection import Intersection
 from netgen.io import atomic_path
 
@@ -58,11 +59,6 @@ def _slice_by_arc(xy_m: np.ndarray, s_from_m: float, s_to_m: float) -> np.ndarra
     return xy_m[keep] if keep.sum() >= 2 else xy_m
 
 
-def _point_at(xy_m: np.ndarray, s_m: float) -> np.ndarray:
-    s = arc_length_m(xy_m)
-    return np.array([np.interp(s_m, s, xy_m[:, 0]), np.interp(s_m, s, xy_m[:, 1])])
-
-
 def view_bounds(intersection: Intersection, margin_m: float = 20.0) -> tuple[float, float, float, float]:
     """(xmin, xmax, ymin, ymax) framing the connectors, goal lines and entrances."""
     pts = [intersection.outline_xy_m.reshape(-1, 2), intersection.center_xy_m.reshape(1, 2)]
@@ -94,7 +90,7 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
         if label_lanes:
             # Stagger labels along the connector so lanes sharing a path do not print on top of each other.
             frac = (0.5, 0.3, 0.7)[i % 3]
-            p = _point_at(v.centerline_xy_m, v.entry_s_m + frac * (v.exit_s_m - v.entry_s_m))
+            p = point_at_s(v.centerline_xy_m, v.entry_s_m + frac * (v.exit_s_m - v.entry_s_m))[0]
             ax.text(p[0], p[1], str(i), fontsize=6, color=colors[j], ha="center", va="center", zorder=6,
                     bbox=dict(boxstyle="round,pad=0.12", facecolor="white", edgecolor="none", alpha=0.8))
 
@@ -131,9 +127,12 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
 
 @dataclass(frozen=True)
 class ShowConfig:
-    context_radius_m: float = 150.0  # road surface drawn within this distance of the junction
-    dpi: int = 150
-    width_in: float = 7.0
+    """How `netgen show` frames and renders the picture."""
+
+    context_radius_m: float = config_field(150.0, "draw the road surface within this distance of the junction, "
+                                                  "in metres")
+    dpi: int = config_field(150, "resolution of a .png in dots per inch")
+    width_in: float = config_field(7.0, "figure width in inches")
 
 
 def catalogue_junction(net_path: Path) -> str | None:
@@ -144,8 +143,6 @@ def catalogue_junction(net_path: Path) -> str | None:
 
 def catalogue_item(net_path: Path) -> dict | None:
     """The library catalogue's entry for this net, if a catalogue.json up to three folders above lists it."""
-    import json
-
     target = Path(net_path).resolve()
     for folder in list(target.parents)[:3]:
         catalogue = folder / "catalogue.json"
@@ -189,9 +186,12 @@ def render(net_path: Path, out_path: Path, junction_id: str | None = None, confi
 
     from netgen.sumo_net import lane_shapes, read_intersection
 
-    fmt = Path(out_path).suffix.lstrip(".").lower() or "png"
+    out_path = Path(out_path)
+    fmt = out_path.suffix.lstrip(".").lower() or "png"
     if fmt not in ("png", "pdf", "svg"):
         raise InputError(f"{out_path}: unsupported image format {fmt!r} (png, pdf or svg)")
+    if out_path.is_dir():
+        raise InputError(f"{out_path}: is a folder; give the image file, e.g. {out_path / 'junction.png'}")
     junction = pick_junction(Path(net_path), junction_id)
     item = catalogue_item(Path(net_path)) or {}
     name = str(item["id"]) if "id" in item and str(item.get("junction")) == junction else None
@@ -203,30 +203,31 @@ def render(net_path: Path, out_path: Path, junction_id: str | None = None, confi
     ax = fig.add_subplot(1, 1, 1)
     draw_intersection(ax, intersection, polys)
     fig.tight_layout()
-    with atomic_path(Path(out_path)) as tmp:
-        fig.savefig(tmp, format=fmt, dpi=config.dpi)
-        os.chmod(tmp, 0o644)  # the temporary file is private (mkstemp); a picture is for everyone
-    return Path(out_path)
+    try:
+        with atomic_path(out_path) as tmp:
+            fig.savefig(tmp, format=fmt, dpi=config.dpi)
+    except OSError as exc:
+        raise InputError(f"{out_path}: cannot write the image ({exc.strerror})") from None
+    return out_path
 
 
 def register(subparsers) -> None:
+    """Add `show` to the netgen command line."""
     p = subparsers.add_parser(
         "show", help="draw a junction: exit goals per colour, goal lines, virtual lanes (paper Fig. 1)",
-        description="Draw one junction of a SUMO network: goal lines in one colour per exit, virtual lanes "
-        "dotted in their goal's colour and labelled with their index, entrance arrows.")
+        description="Draw one junction of a SUMO network: goal lines in one colour per exit (black dot: road "
+        "boundary, blue dot: direction separator), virtual lanes dotted in their goal's colour and labelled "
+        "with their index, entrance arrows. Example: netgen show networks/synth/synth_0_000/net.net.xml -o j.png",
+        formatter_class=DefaultsHelpFormatter)
     p.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
     p.add_argument("--junction", metavar="ID", default=None,
                    help="SUMO junction id (default: the library catalogue's, else C, else the only intersection)")
     p.add_argument("-o", "--out", type=Path, required=True, metavar="FIG", help="image file (.png, .pdf, .svg)")
-    d = ShowConfig()
-    p.add_argument("--context-radius-m", type=float, default=d.context_radius_m, help="road surface drawn around it")
-    p.add_argument("--dpi", type=int, default=d.dpi)
-    p.add_argument("--width-in", type=float, default=d.width_in, help="figure width in inches")
+    add_config_options(p, ShowConfig)
     p.set_defaults(func=_cmd_show)
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
-    config = ShowConfig(context_radius_m=args.context_radius_m, dpi=args.dpi, width_in=args.width_in)
-    out = render(args.net, args.out, args.junction, config)
+    out = render(args.net, args.out, args.junction, config_from_args(args, ShowConfig))
     print(f"wrote {out}")
     return 0

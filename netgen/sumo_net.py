@@ -8,8 +8,6 @@ bike lanes and rail are not intentions a driver can have.
 from __future__ import annotations
 
 import functools
-import gzip
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,6 +23,7 @@ from netgen.geometry import (
     wrap_angle,
 )
 from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.sumo_xml import check_sumo_net
 
 VEHICLE_CLASS = "passenger"
 CENTERLINE_STEP_M = 1.0
@@ -51,24 +50,11 @@ class _Net:
     lefthand: bool
 
 
-def _root_attributes(path: Path) -> tuple[str, dict]:
-    opener = gzip.open if path.suffix == ".gz" else open
-    try:
-        with opener(path, "rb") as fh:
-            for _event, elem in ET.iterparse(fh, events=("start",)):
-                return elem.tag, dict(elem.attrib)
-    except (ET.ParseError, OSError, EOFError) as exc:
-        raise InputError(f"{path}: not a readable XML file ({exc})") from None
-    raise InputError(f"{path}: empty XML file")
-
-
 @functools.lru_cache(maxsize=8)
 def _load_cached(path: Path, mtime_ns: int) -> _Net:
     import sumolib  # the only sumolib import in the project
 
-    tag, attrs = _root_attributes(path)
-    if tag != "net":
-        raise InputError(f"{path}: not a SUMO network (root element <{tag}>, expected <net>)")
+    attrs = check_sumo_net(path)
     try:
         net = sumolib.net.readNet(str(path), withInternal=True)
     except Exception as exc:  # sumolib raises SAX, KeyError, ValueError ... on broken nets
@@ -77,6 +63,7 @@ def _load_cached(path: Path, mtime_ns: int) -> _Net:
 
 
 def load_net(net_path: Path) -> _Net:
+    """The parsed network (cached per file and modification time); InputError if it is not a readable SUMO net."""
     path = Path(net_path)
     if not path.is_file():
         raise InputError(f"{path}: no such file")
@@ -205,7 +192,8 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
     node = net.getNode(junction_id)
     reach = _exits_per_entrance(node, include_uturns=False)
     if not any(len(exits) >= 2 for exits in reach.values()):
-        raise InputError(f"{loaded.path}: junction {junction_id!r}: no entrance reaches two exits (no choice to predict)")
+        raise InputError(f"{loaded.path}: junction {junction_id!r}: no entrance reaches two exits "
+                         "(no choice to predict)")
     lefthand = loaded.lefthand
     center = np.asarray(node.getCoord()[:2], dtype=float)
 
@@ -288,7 +276,8 @@ def read_network_intersections(net_path: Path, include_uturns: bool = True) -> l
     return [read_intersection(net_path, j, include_uturns=include_uturns) for j in discover_intersections(net_path)]
 
 
-def lane_shapes(net_path: Path, around_xy_m: np.ndarray | None = None, radius_m: float = np.inf) -> list[tuple[np.ndarray, float]]:
+def lane_shapes(net_path: Path, around_xy_m: np.ndarray | None = None,
+                radius_m: float = np.inf) -> list[tuple[np.ndarray, float]]:
     """Vehicle lane shapes (P, 2) with their widths in metres, for drawing the road surface near a point."""
     loaded = load_net(net_path)
     out = []

@@ -16,11 +16,8 @@ import argparse
 import json
 import math
 import os
-import re
 import shutil
-import subprocess
 import tempfile
-import typing
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
@@ -28,8 +25,11 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
+from netgen.io import output_dir
+from netgen.sumo_tools import run_netconvert, stable_header
 
 CONTROL_TYPES = ("priority", "traffic_light", "right_before_left", "allway_stop")
 # Drawn layout families; "irregular" spreads 3..6 arms with a minimum separation.
@@ -38,33 +38,28 @@ CENTER_NODE_ID = "C"
 SYNTH_VERSION = 1
 
 
-def _knob(default, help_text: str):
-    """A config field whose --help text lives beside its default."""
-    return field(default=default, metadata={"help": help_text})
-
-
 @dataclass(frozen=True)
 class SynthConfig:
     """Everything `netgen synth` draws from; junction i depends only on (seed, i) and these knobs."""
 
-    count: int = _knob(20, "number of junctions to build")
-    seed: int = _knob(0, "random seed; the same seed gives the same bytes")
-    out: Path = _knob(Path("networks/synth"), "output directory; junction i goes to OUT/synth_<seed>_<i:03d>/")
-    min_arm_length_m: float = _knob(150.0, "every built approach and exit edge is at least this long")
-    max_arm_length_m: float = _knob(300.0, "longest drawn arm, along its axis")
+    count: int = config_field(20, "number of junctions to build")
+    seed: int = config_field(0, "random seed; the same seed gives the same bytes")
+    out: Path = config_field(Path("networks/synth"), "output directory; junction i goes to OUT/synth_<seed>_<i:03d>/")
+    min_arm_length_m: float = config_field(150.0, "every built approach and exit edge is at least this long")
+    max_arm_length_m: float = config_field(300.0, "longest drawn arm, along its axis")
     # The built edge is shorter than the drawn arm by the junction's radius; this margin covers it.
-    junction_margin_m: float = _knob(45.0, "drawn arms are at least min-arm-length-m plus this")
-    min_separation_deg: float = _knob(35.0, "least angle between the directions of two arms at the junction")
-    max_lanes: int = _knob(4, "most lanes per direction of an arm (2..4)")
-    lane_width_min_m: float = _knob(3.0, "narrowest lane width drawn per arm")
-    lane_width_max_m: float = _knob(3.6, "widest lane width drawn per arm")
-    p_oneway: float = _knob(0.15, "probability that an arm (of a junction with >= 3 arms) is one-way")
-    p_median: float = _knob(0.25, "probability that a two-way arm has a median between its directions")
-    p_curve: float = _knob(0.35, "probability that an arm's approach bends")
-    max_bend_deg: float = _knob(40.0, "largest heading change of a bent approach")
-    p_uturn: float = _knob(0.4, "probability that a two-way entrance's leftmost lane may also turn around")
-    p_shared: float = _knob(0.5, "probability that an entrance shares boundary lanes between movements")
-    clearance_m: float = _knob(1.5, "least gap between two arms' footprints away from the junction")
+    junction_margin_m: float = config_field(45.0, "drawn arms are at least min-arm-length-m plus this")
+    min_separation_deg: float = config_field(35.0, "least angle between the directions of two arms at the junction")
+    max_lanes: int = config_field(4, "most lanes per direction of an arm (2..4)")
+    lane_width_min_m: float = config_field(3.0, "narrowest lane width drawn per arm")
+    lane_width_max_m: float = config_field(3.6, "widest lane width drawn per arm")
+    p_oneway: float = config_field(0.15, "probability that an arm (of a junction with >= 3 arms) is one-way")
+    p_median: float = config_field(0.25, "probability that a two-way arm has a median between its directions")
+    p_curve: float = config_field(0.35, "probability that an arm's approach bends")
+    max_bend_deg: float = config_field(40.0, "largest heading change of a bent approach")
+    p_uturn: float = config_field(0.4, "probability that a two-way entrance's leftmost lane may also turn around")
+    p_shared: float = config_field(0.5, "probability that an entrance shares boundary lanes between movements")
+    clearance_m: float = config_field(1.5, "least gap between two arms' footprints away from the junction")
 
     def __post_init__(self) -> None:
         if self.count < 1:
@@ -77,7 +72,8 @@ class SynthConfig:
             raise InputError("--lane-width-min-m/--lane-width-max-m: need 0 < min <= max")
         for name in ("p_oneway", "p_median", "p_curve", "p_uturn", "p_shared"):
             if not 0.0 <= getattr(self, name) <= 1.0:
-                raise InputError(f"--{name.replace('_', '-')}: must be a probability in [0, 1], got {getattr(self, name)}")
+                flag = f"--{name.replace('_', '-')}"
+                raise InputError(f"{flag}: must be a probability in [0, 1], got {getattr(self, name)}")
         if not 0 < self.min_separation_deg <= 60:
             raise InputError(f"--min-separation-deg: must be in (0, 60], got {self.min_separation_deg}")
 
@@ -467,11 +463,11 @@ def plain_xml(spec: JunctionSpec) -> dict[str, str]:
             nodes.append(_dead_end(in_end, axis[-1]))
             in_shape, out_shape, spread = axis[::-1], axis, "center"
         if arm.lanes_in:
-            edges.append(f'    <edge id="{arm.in_edge_id}" from="{in_end}" to="{CENTER_NODE_ID}" numLanes="{arm.lanes_in}" '
-                         f'{common} spreadType="{spread}" shape="{_fmt_shape(in_shape)}"/>')
+            edges.append(f'    <edge id="{arm.in_edge_id}" from="{in_end}" to="{CENTER_NODE_ID}" '
+                         f'numLanes="{arm.lanes_in}" {common} spreadType="{spread}" shape="{_fmt_shape(in_shape)}"/>')
         if arm.lanes_out:
-            edges.append(f'    <edge id="{arm.out_edge_id}" from="{CENTER_NODE_ID}" to="{out_end}" numLanes="{arm.lanes_out}" '
-                         f'{common} spreadType="{spread}" shape="{_fmt_shape(out_shape)}"/>')
+            edges.append(f'    <edge id="{arm.out_edge_id}" from="{CENTER_NODE_ID}" to="{out_end}" '
+                         f'numLanes="{arm.lanes_out}" {common} spreadType="{spread}" shape="{_fmt_shape(out_shape)}"/>')
     arm_by_id = {a.arm_id: a for a in spec.arms}
     cons = [f'    <connection from="{arm_by_id[c.from_arm].in_edge_id}" to="{arm_by_id[c.to_arm].out_edge_id}" '
             f'fromLane="{c.from_lane}" toLane="{c.to_lane}"/>' for c in spec.connections]
@@ -492,22 +488,6 @@ def _dead_end(node_id: str, xy_m: np.ndarray) -> str:
 # --- netconvert ----------------------------------------------------------------------------------
 
 
-def netconvert_binary() -> str:
-    """netconvert from PATH, else from the eclipse-sumo package's SUMO_HOME."""
-    found = shutil.which("netconvert")
-    if found:
-        return found
-    try:
-        import sumo  # the eclipse-sumo wheel
-
-        candidate = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
-        if candidate.exists():
-            return str(candidate)
-    except ImportError:
-        pass
-    raise InputError("netconvert: not found on PATH nor in the eclipse-sumo package (pip install eclipse-sumo)")
-
-
 # Chosen deliberately (the rest are SUMO 1.28 defaults, which we rely on being stable per release):
 NETCONVERT_OPTIONS = (
     # Keep our coordinates: C stays at the origin so junction.json and the net share one frame.
@@ -525,26 +505,22 @@ NETCONVERT_OPTIONS = (
     "--sidewalks.guess", "false", "--crossings.guess", "false", "--geometry.remove", "false",
     "--output.original-names", "false", "--xml-validation", "never", "--no-warnings", "true",
 )
-_GENERATED_ON = re.compile(r"<!-- generated on \S+ by ")
 
 
-def build_net(src_dir: Path) -> Path:
-    """Run netconvert on `src_dir`'s plain XML into `src_dir/net.net.xml`, byte-stable; InputError on failure."""
+def build_net(src_dir: Path, subject: Path | None = None) -> Path:
+    """netconvert `src_dir`'s plain XML into `src_dir/net.net.xml`, byte-stable; InputError naming `subject`."""
     src_dir = Path(src_dir)
-    cmd = [netconvert_binary(), "--node-files", "net.nod.xml", "--edge-files", "net.edg.xml"]
+    subject = subject or src_dir
+    args = ["--node-files", "net.nod.xml", "--edge-files", "net.edg.xml"]
     if (src_dir / "net.con.xml").exists():
-        cmd += ["--connection-files", "net.con.xml"]
-    cmd += ["--output-file", "net.net.xml", *NETCONVERT_OPTIONS]
+        args += ["--connection-files", "net.con.xml"]
+    args += ["--output-file", "net.net.xml", *NETCONVERT_OPTIONS]
     # Relative paths in cwd: netconvert echoes its options into the header, which must not vary.
-    proc = subprocess.run(cmd, cwd=src_dir, capture_output=True, text=True)
+    run_netconvert(args, subject, cwd=src_dir)
     net = src_dir / "net.net.xml"
-    if proc.returncode != 0 or not net.exists():
-        lines = (proc.stderr + proc.stdout).splitlines()
-        first = next((ln for ln in lines if ln.startswith("Error")), lines[0] if lines else f"exit code {proc.returncode}")
-        raise InputError(f"{src_dir}: netconvert failed: {first.strip()}")
-    # The header's timestamp is the only part that differs between two builds of the same sources.
-    text = net.read_text()
-    net.write_text(_GENERATED_ON.sub("<!-- generated by ", text, count=1))
+    if not net.exists():
+        raise InputError(f"{subject}: netconvert wrote no network")
+    stable_header(net)
     return net
 
 
@@ -591,18 +567,18 @@ def build_junction(spec: JunctionSpec, out_dir: Path, config: SynthConfig | None
 
     Raises InputError when netconvert fails, RejectedGeometry when the built net fails `net_problems`.
     """
-    out_dir = Path(out_dir)
     config = config or SynthConfig()
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with output_dir(out_dir) as out_dir:
+        return _build_junction_in(spec, out_dir, config)
+
+
+def _build_junction_in(spec: JunctionSpec, out_dir: Path, config: SynthConfig) -> Path:
     final = out_dir / spec.name
     tmp = Path(tempfile.mkdtemp(prefix=f".{spec.name}.", dir=out_dir))
     try:
         for fname, text in plain_xml(spec).items():
             (tmp / fname).write_text(text)
-        try:
-            net = build_net(tmp)
-        except InputError as exc:
-            raise InputError(str(exc).replace(str(tmp), str(final))) from None
+        net = build_net(tmp, subject=final)
         problems = net_problems(net, config.min_arm_length_m)
         if problems:
             raise RejectedGeometry(f"{final}: {problems[0]}")
@@ -654,8 +630,9 @@ def build_synth_library(count: int, seed: int, out_dir: Path, config: SynthConfi
                         progress: bool = True) -> list[Path]:
     """Build junctions 0..count-1 of `seed` under out_dir; returns their directories in order."""
     config = replace(config or SynthConfig(), count=count, seed=seed, out=Path(out_dir))
-    return [build_library_junction(i, out_dir, config)
-            for i in tqdm(range(count), desc="netgen synth", unit="junction", disable=not progress)]
+    with output_dir(out_dir) as out_dir:
+        return [build_library_junction(i, out_dir, config)
+                for i in tqdm(range(count), desc="netgen synth", unit="junction", disable=not progress)]
 
 
 def _config_dict(config: SynthConfig) -> dict:
@@ -671,18 +648,15 @@ def register(subparsers) -> None:
         "synth", help="build N diverse single-junction SUMO networks from a seed",
         description="Draw N single-junction networks (2..6 roads, irregular angles, 1..4 lanes per direction, "
         "one-way arms, medians, curved and staggered approaches, dedicated/shared turn lanes, four control types) "
-        "and build each with netconvert. Deterministic in the seed.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    hints = typing.get_type_hints(SynthConfig)
-    for f in fields(SynthConfig):
-        kind = hints[f.name]
-        p.add_argument(f"--{f.name.replace('_', '-')}", dest=f.name, type=kind, default=f.default,
-                       help=f.metadata["help"])
+        "and build each with netconvert into OUT/synth_<seed>_<index>/ (plain XML, net.net.xml, junction.json). "
+        "Deterministic: the same seed and options give the same bytes, and junction i does not depend on --count.",
+        formatter_class=DefaultsHelpFormatter)
+    add_config_options(p, SynthConfig)
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
-    config = SynthConfig(**{f.name: getattr(args, f.name) for f in fields(SynthConfig)})
+    config = config_from_args(args, SynthConfig)
     paths = build_synth_library(config.count, config.seed, config.out, config)
-    print(f"wrote {len(paths)} junctions to {config.out}")
+    print(f"wrote {len(paths)} junction{'s' if len(paths) != 1 else ''} to {config.out}")
     return 0

@@ -31,7 +31,7 @@ class LaneInfo:
 
     length_m: float
     speed_limit_mps: float
-    allowed: frozenset[str]  # SUMO vClasses allowed on the lane
+    allowed: frozenset[str]  # SUMO vClasses allowed on the lane (SUMO lists them all; empty = none)
 
 
 @dataclass(frozen=True)
@@ -42,7 +42,7 @@ class Approach:
     depart_lane_id: str  # a lane of edges[0] leading towards the entrance lane
     first_edge_lane_ids: tuple[str, ...]  # every lane of edges[0]
     length_m: float  # road from the start of the depart lane to the junction
-    allowed: frozenset[str] = frozenset()  # classes allowed on every lane of the chain (empty = all)
+    allowed: frozenset[str] = frozenset({"passenger"})  # classes allowed on every lane of the chain
 
 
 @dataclass(frozen=True)
@@ -120,17 +120,8 @@ def _arrival(to_lane: str, after: tuple[str, ...], lane_info: dict[str, LaneInfo
     return "current", float(np.clip(left, 0.1, last))
 
 
-def _common(a: frozenset[str], b: frozenset[str]) -> frozenset[str]:
-    """Classes allowed on both lanes (an empty set means all)."""
-    if not a:
-        return b
-    if not b:
-        return a
-    return a & b
-
-
 def _pick_class(rng: np.random.Generator, allowed: frozenset[str], uturn: bool) -> VehicleClass:
-    ok = [c for c in VEHICLE_CLASSES if (not allowed or c.sumo_vclass in allowed)]
+    ok = [c for c in VEHICLE_CLASSES if c.sumo_vclass in allowed] or [VEHICLE_CLASSES[0]]
     if uturn and any(c.name in UTURN_CLASSES for c in ok):
         ok = [c for c in ok if c.name in UTURN_CLASSES]
     shares = np.array([c.share for c in ok])
@@ -162,14 +153,14 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
         lane = lanes[li]
         way = approach[lane.from_lane_id]
         src, dst = lane_info.get(way.depart_lane_id, lane_info[lane.from_lane_id]), lane_info[lane.to_lane_id]
-        allowed = _common(_common(way.allowed, lane_info[lane.from_lane_id].allowed), dst.allowed)
+        allowed = way.allowed & lane_info[lane.from_lane_id].allowed & dst.allowed
         vc = _pick_class(rng, allowed, lane.is_uturn)
         depart_lane = way.depart_lane_id
         # A neighbour lane, where the first edge leaves room to change back (SUMO refuses an
         # insertion that needs more lane changes than the road allows).
         others = [l for l in way.first_edge_lane_ids if abs(index_of(l) - index_of(depart_lane)) == 1
                   and l in lane_info and lane_info[l].length_m >= LANE_CHANGE_ROOM_M
-                  and (not lane_info[l].allowed or vc.sumo_vclass in lane_info[l].allowed)]
+                  and vc.sumo_vclass in lane_info[l].allowed]
         if others and rng.random() < cfg.lane_change_share:
             depart_lane = others[int(rng.integers(len(others)))]
         length_m = _uniform(rng, vc.length_m)

@@ -85,7 +85,7 @@ class _LaneGraph:
         self.sumo = sumo
         lanes = [l for l in sumo.lane.getIDList() if not l.startswith(":")]
         self.allowed = {l: frozenset(sumo.lane.getAllowed(l)) for l in lanes}
-        self.car = {l for l, a in self.allowed.items() if not a or "passenger" in a}
+        self.car = {l for l, a in self.allowed.items() if "passenger" in a}  # SUMO lists every allowed class
         self.into: dict[str, list[tuple[int, str]]] = {}
         self.out_of: dict[str, list[tuple[int, str]]] = {}
         for lane in sorted(self.car):
@@ -112,11 +112,7 @@ class _LaneGraph:
         return lanes, length
 
     def common_allowed(self, lanes: list[str]) -> frozenset[str]:
-        allowed: frozenset[str] = frozenset()
-        for lane in lanes:
-            here = self.allowed.get(lane, frozenset())
-            allowed = here if not allowed else (allowed & here if here else allowed)
-        return allowed
+        return frozenset.intersection(*(self.allowed.get(lane, frozenset()) for lane in lanes))
 
 
 def approaches(sumo, intersection: Intersection, min_approach_m: float, min_exit_m: float

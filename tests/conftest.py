@@ -2,24 +2,11 @@
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
-REALDATA = REPO.parent / "shared" / "realdata"
-
-
-def netconvert_binary() -> str:
-    found = shutil.which("netconvert")
-    if found:
-        return found
-    import sumo
-
-    return str(Path(sumo.SUMO_HOME) / "bin" / "netconvert")
-
+from netgen.sumo_tools import run_netconvert
 
 def build_net(tmp: Path, name: str, nodes: str, edges: str, extra: list[str] | None = None) -> Path:
     """Write plain-XML nodes/edges and build `<name>.net.xml` with netconvert (source coordinates kept)."""
@@ -27,11 +14,8 @@ def build_net(tmp: Path, name: str, nodes: str, edges: str, extra: list[str] | N
     nod, edg, net = tmp / f"{name}.nod.xml", tmp / f"{name}.edg.xml", tmp / f"{name}.net.xml"
     nod.write_text(f"<nodes>\n{nodes}\n</nodes>\n")
     edg.write_text(f"<edges>\n{edges}\n</edges>\n")
-    subprocess.run(
-        [netconvert_binary(), "-n", str(nod), "-e", str(edg), "-o", str(net),
-         "--offset.disable-normalization", "true", "--no-warnings", *(extra or [])],
-        check=True, capture_output=True,
-    )
+    run_netconvert(["-n", str(nod), "-e", str(edg), "-o", str(net), "--offset.disable-normalization", "true",
+                    "--no-warnings", *(extra or [])], nod)
     return net
 
 

@@ -8,9 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import junction, netconvert_binary
+from conftest import junction
 from netgen.cli import main
 from netgen.importer import circle_polygon, junction_xy_m
+from netgen.sumo_tools import netconvert_binary
 from netgen.sumo_net import discover_intersections, read_intersection
 
 DRT_JUNCTION = "1560223254"  # a three-exit priority junction of Berlin-Adlershof (eclipse-sumo 1.28.0)
@@ -167,7 +168,8 @@ def test_cut_that_sumo_would_reject_is_redone(tmp_path, capsys):
     """netconvert 1.28 drops a crossing from Ingolstadt's signal but keeps its link index; the cut must still load."""
     import sumo
 
-    from netgen.importer import CutConfig, SumoRejects, check_loads_in_sumo, cut_args
+    from netgen.importer import CutConfig, cut_args
+    from netgen.sumo_tools import SumoRejects, check_loads_in_sumo
 
     city = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in" / "ingolstadt.net.xml.gz"
     # The plain vehicles-only cut, made by hand, is what SUMO refuses ...

@@ -142,6 +142,10 @@ def test_library_bad_split_sizes(tmp_path, capsys):
                  "--train", "1", "--val", "1", "--test", "0", "--no-progress"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--train/--val/--test" in err[0]
+    assert main(["library", "--out", str(tmp_path / "lib"), "--synthetic-count", "1", "--real-count", "0",
+                 "--train", "1", "--val", "0", "--test", "0", "--cities", "atlantis", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--cities: unknown atlantis" in err[0]
     assert not (tmp_path / "lib").exists()
 
 

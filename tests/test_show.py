@@ -88,7 +88,7 @@ def test_show_bad_junction(four_arm_net, tmp_path, capsys, argv, needle):
     assert not any(tmp_path.iterdir())
 
 
-def test_show_bad_files(tmp_path, capsys):
+def test_show_bad_files(four_arm_net, tmp_path, capsys):
     (tmp_path / "routes.xml").write_text("<routes/>")
     cases = [(tmp_path / "nope.net.xml", "no such file"), (tmp_path / "routes.xml", "not a SUMO network")]
     for net, needle in cases:
@@ -97,4 +97,7 @@ def test_show_bad_files(tmp_path, capsys):
         assert len(err) == 1 and needle in err[0]
     assert main(["show", str(tmp_path / "routes.xml"), "-o", str(tmp_path / "fig.jpg")]) == 2
     assert "unsupported image format" in capsys.readouterr().err
+    assert main(["show", str(four_arm_net), "-o", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is a folder" in err[0]
     assert [p.name for p in tmp_path.iterdir()] == ["routes.xml"]

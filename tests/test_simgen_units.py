@@ -88,9 +88,11 @@ def _junction() -> Intersection:
 
 def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turns():
     intersection = _junction()
-    lanes = {l: LaneInfo(100.0, 13.9, frozenset()) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
-    ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l,
-                        first_edge_lane_ids=("A_0", "A_1") if l.startswith("A") else ("B_0",), length_m=100.0)
+    every = frozenset({"passenger", "delivery", "truck", "bus", "motorcycle"})
+    lanes = {l: LaneInfo(100.0, 13.9, every) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
+    lanes["A_1"] = LaneInfo(100.0, 13.9, frozenset({"passenger", "motorcycle"}))  # no heavy vehicles here
+    ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l, first_edge_lane_ids=("A_0", "A_1")
+                        if l.startswith("A") else ("B_0",), length_m=100.0, allowed=lanes[l].allowed)
             for l in ("A_0", "A_1", "B_0")}
     after = {"X_0": (), "X_1": (), "Y_0": (), "Bout_0": ()}
     plans = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
@@ -101,6 +103,9 @@ def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turn
     uturn = [p for p in plans if p.planned_lane_id == "B_0>Bout_0"]
     assert uturn and all(p.vehicle_class == "car" for p in uturn)
     assert {p.vehicle_class for p in plans} == {"car", "van", "truck", "bus", "motorcycle"}
+    # nobody is sent on, or inserted on, a lane its class may not use
+    on_a1 = [p for p in plans if p.planned_lane_id.startswith("A_1>") or (p.route_edges[0] == "A" and p.depart_lane_index == 1)]
+    assert on_a1 and {p.vehicle_class for p in on_a1} <= {"car", "motorcycle"}
     assert all(p.route_edges[-1] == p.planned_lane_id.split(">")[1].rsplit("_", 1)[0] for p in plans)
     again = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
     assert again == plans

@@ -136,7 +136,7 @@ def test_read_intersection_finds_goals(built):
 def test_netconvert_failure_is_input_error_and_leaves_nothing(tmp_path):
     spec = synth.draw_junction_spec(synth.junction_rng(0, 0), CONFIG, "broken")
     bad = replace(spec, connections=(replace(spec.connections[0], to_lane=9),) + spec.connections[1:])
-    with pytest.raises(InputError, match=r"broken: netconvert failed: Error"):
+    with pytest.raises(InputError, match=r"broken: netconvert failed: Could not insert connection"):
         synth.build_junction(bad, tmp_path)
     assert list(tmp_path.iterdir()) == []
 
@@ -149,6 +149,10 @@ def test_cli(tmp_path, capsys):
     assert meta["config"]["seed"] == 3 and meta["config"]["min_arm_length_m"] == 150.0
     assert run_cli(parser, ["synth", "--count", "0", "--out", str(tmp_path)]) == 2
     assert "--count: must be at least 1" in capsys.readouterr().err
+    a_file = tmp_path / "synth_3_000" / "junction.json"
+    assert run_cli(parser, ["synth", "--count", "1", "--out", str(a_file)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"netgen: error: {a_file}: exists and is not a folder"]
 
 
 def test_net_problems_catch_a_folded_junction(built, tmp_path):
