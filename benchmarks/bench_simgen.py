@@ -28,7 +28,7 @@ sys.path.insert(0, str(REPO))
 from simgen.config import preset  # noqa: E402
 from simgen.generate import generate_intersection, plan_in_session  # noqa: E402
 from simgen.library import IntersectionJob, read_library, stable_seed  # noqa: E402
-from simgen.simulate import add_demand, bare_run, sumo_session  # noqa: E402
+from simgen.simulate import add_demand, bare_run, fix_traffic_lights, sumo_session  # noqa: E402
 
 
 def builtin_net(folder: Path) -> Path:
@@ -65,6 +65,7 @@ def time_bare(job: IntersectionJob, cfg, target: int, steps: int) -> tuple[float
     seed = stable_seed(cfg.seed, job.intersection_id)
     t0, c0 = time.perf_counter(), time.process_time()
     with sumo_session(job.net_path, seed, cfg) as sumo:
+        fix_traffic_lights(sumo)
         plans, _ = plan_in_session(sumo, intersection, cfg, target, np.random.default_rng(seed))
         add_demand(sumo, plans)
         bare_run(sumo, steps)

@@ -28,7 +28,8 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from intent.evaluate import evaluate_checkpoint, plot_recall_vs_entry
     from intent.metrics import format_summary
 
-    result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress)
+    result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
+                                    max_time_to_entry_s=args.max_time_to_entry_s)
     print(format_summary(result))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(result, indent=1))
@@ -84,6 +85,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
     p.add_argument("--json", type=Path, help="write the full result as JSON here")
     p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
+    p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
+                   help="count only frames at most S seconds before the junction entry (and all after it); "
+                   "default: every stored frame (the paper's rule)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_eval)
 

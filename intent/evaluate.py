@@ -81,15 +81,16 @@ def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> Intersecti
                    dist_to_entry_m=f.dist_to_entry_m[frames], time_to_entry_s=f.time_to_entry_s[frames])
 
 
-def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True
-                        ) -> tuple[dict, list[FramePredictions]]:
+def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True,
+                        max_time_to_entry_s: float | None = None) -> tuple[dict, list[FramePredictions]]:
     from intent.checkpoint import load_model
 
     model, config, _ = load_model(checkpoint)
     torch.set_num_threads(config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
     preds = predict(model, feats, progress=progress)
-    return summarize(preds, split=split, model=config.model.name), preds
+    result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
+    return result, preds
 
 
 def plot_recall_vs_entry(result: dict, path: Path) -> None:

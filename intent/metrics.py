@@ -1,7 +1,9 @@
 """Per-frame top-1 recall (the paper's metric: every frame counts) and its breakdowns.
 
-Frame window of the headline figures: every frame of every trajectory as stored in the dataset
-(however the data source cropped them; report it with the figure). `goal_recall_before_entry` counts only frames before the vehicle
+Frame window of the headline figures: by default every frame of every trajectory as stored in the
+dataset (the paper's rule; simgen records from >= 5 s and >= 60 m before the junction entry until
+the goal line is crossed, queueing included). With `max_time_to_entry_s = S` only frames at most S
+seconds before the entry (and all frames after it) count; the window used is written in the result. `goal_recall_before_entry` counts only frames before the vehicle
 enters the junction (dist_to_entry_m > 0), where the choice is still open. Lane recall counts only
 frames with a lane label; it is None where a dataset has none. In a matching problem a false
 positive is a false negative elsewhere, so recall equals precision.
@@ -58,15 +60,21 @@ def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
     return rows
 
 
-def summarize(predictions, *, split: str, model: str) -> dict:
+def summarize(predictions, *, split: str, model: str, max_time_to_entry_s: float | None = None) -> dict:
     """The evaluation result (the --json content)."""
     o = frame_outcomes(predictions)
+    if max_time_to_entry_s is not None:
+        keep = o["time"] <= max_time_to_entry_s
+        o = {k: v[keep] for k, v in o.items()}
+    window = ("every stored frame of every trajectory" if max_time_to_entry_s is None else
+              f"frames from {max_time_to_entry_s:g} s before the junction entry to the goal line")
     has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
     every = np.ones(len(o["goal_ok"]), dtype=bool)
     head = _pair(o, every, has_lane)
     straight = _pair(o, ~o["curved"], has_lane)
     curved = _pair(o, o["curved"], has_lane)
     before = _pair(o, o["dist"] > 0, has_lane)
+    inside = _pair(o, o["dist"] <= 0, has_lane)
     per_junction = {}
     for jid in sorted(set(o["junction"])):
         per_junction[jid] = _pair(o, o["junction"] == jid, has_lane)
@@ -78,9 +86,10 @@ def summarize(predictions, *, split: str, model: str) -> dict:
         "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
         "frames": head["frames"], "frames_straight": straight["frames"], "frames_curved": curved["frames"],
         "frames_lane_labelled": int(o["lane_labelled"].sum()),
-        "trajectories": int(sum(p.feats.n_trajectories for p in predictions)),
+        "trajectories": int(len(set(zip(o["junction"], o["traj"])))),
         "intersections": len(predictions),
-        "frame_window": "every stored frame of every trajectory (before_entry: dist_to_entry_m > 0)",
+        "frame_window": window, "max_time_to_entry_s": max_time_to_entry_s,
+        "goal_recall_in_junction": inside["goal_recall"], "lane_recall_in_junction": inside["lane_recall"],
         "per_intersection": per_junction,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
@@ -95,6 +104,7 @@ def format_summary(r: dict) -> str:
     """A plain-text table of an evaluation result."""
     lines = [f"model {r['model']}  split {r['split']}  intersections {r['intersections']}  "
              f"trajectories {r['trajectories']}  frames {r['frames']}",
+             f"frame window: {r['frame_window']}",
              f"{'':24s} {'goal':>7s} {'lane':>7s} {'frames':>9s}",
              f"{'all frames':24s} {_fmt(r['goal_recall']):>7s} {_fmt(r['lane_recall']):>7s} {r['frames']:>9d}",
              f"{'straight':24s} {_fmt(r['goal_recall_straight']):>7s} {_fmt(r['lane_recall_straight']):>7s} "
@@ -102,7 +112,9 @@ def format_summary(r: dict) -> str:
              f"{'curved':24s} {_fmt(r['goal_recall_curved']):>7s} {_fmt(r['lane_recall_curved']):>7s} "
              f"{r['frames_curved']:>9d}",
              f"{'before junction entry':24s} {_fmt(r['goal_recall_before_entry']):>7s} "
-             f"{_fmt(r['lane_recall_before_entry']):>7s}", ""]
+             f"{_fmt(r['lane_recall_before_entry']):>7s}",
+             f"{'inside the junction':24s} {_fmt(r['goal_recall_in_junction']):>7s} "
+             f"{_fmt(r['lane_recall_in_junction']):>7s}", ""]
     for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):
         lines.append(f"{key.replace('_', ' ')} (> 0: before entry)")
         for row in r[key]:

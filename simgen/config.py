@@ -104,6 +104,8 @@ class RunConfig:
     # the road is that long) until its centre has crossed its exit's goal line.
     pre_entry_s: float = 5.0
     pre_entry_m: float = 60.0
+    # ... but no earlier than this before entry (a long wait in a queue is mostly standing still).
+    max_pre_entry_s: float = 20.0
     # Vehicles start at least this far before the junction: where the entrance road is shorter,
     # the road before it is chained into the route (the straight-on predecessor first).
     approach_m: float = 100.0
@@ -149,14 +151,22 @@ def _scalar_fields(cls, prefix: str = ""):
 
 def add_config_arguments(parser: argparse.ArgumentParser) -> None:
     """Add `--field` (and `--traffic.field`, `--noise.field`) for every RunConfig field; default = preset."""
-    group = parser.add_argument_group("configuration overrides (default: the preset's value)")
+    group = parser.add_argument_group(
+        "configuration overrides", "Every field of simgen.config.RunConfig (see docs/dataset.md); unset = the "
+        "preset's value (shown for `paper`).")
+    paper = PRESETS["paper"]
     for name, kind in _scalar_fields(RunConfig):
         flag = "--" + name.replace("_", "-")
         dest = "cfg__" + name.replace(".", "__")
+        value = paper
+        for part in name.split("."):
+            value = getattr(value, part)
         if kind is bool:
-            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None)
+            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None,
+                               help=f"(paper: {value})")
         else:
-            group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper())
+            group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
+                               help=f"(paper: {value})")
 
 
 def config_from_args(args: argparse.Namespace) -> RunConfig:

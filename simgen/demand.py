@@ -72,6 +72,8 @@ class VehiclePlan:
     max_speed_lat_mps: float
     lc_assertive: float
     lc_speed_gain: float
+    lc_keep_right: float
+    changes_lanes: bool  # started beside its planned lane, so it changes lanes before the junction
     impatience: float
 
 
@@ -161,7 +163,8 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
         others = [l for l in way.first_edge_lane_ids if abs(index_of(l) - index_of(depart_lane)) == 1
                   and l in lane_info and lane_info[l].length_m >= LANE_CHANGE_ROOM_M
                   and vc.sumo_vclass in lane_info[l].allowed]
-        if others and rng.random() < cfg.lane_change_share:
+        changes = bool(others) and rng.random() < cfg.lane_change_share
+        if changes:
             depart_lane = others[int(rng.integers(len(others)))]
         length_m = _uniform(rng, vc.length_m)
         decel = _uniform(rng, vc.decel_mps2)
@@ -198,6 +201,8 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
             max_speed_lat_mps=float(rng.uniform(cfg.max_speed_lat_mps_min, cfg.max_speed_lat_mps_max)),
             lc_assertive=float(rng.uniform(0.8, 2.0)),
             lc_speed_gain=float(rng.uniform(0.5, 2.0)),
+            lc_keep_right=float(rng.uniform(0.5, 1.5)),
+            changes_lanes=changes,
             impatience=float(rng.uniform(0.0, 0.3)),
         ))
     return plans

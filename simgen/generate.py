@@ -15,7 +15,7 @@ from simgen.demand import plan_demand
 from simgen.label import Labelled, label_recording
 from simgen.library import IntersectionJob, stable_seed
 from simgen.noise import perceive
-from simgen.simulate import (add_demand, approaches, intersection_lane_ids, lane_infos, record,
+from simgen.simulate import (add_demand, approaches, fix_traffic_lights, intersection_lane_ids, lane_infos, record,
                              recording_radius_m, sumo_session)
 
 
@@ -104,6 +104,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
                                      include_uturns=cfg.include_uturns)
     rng = np.random.default_rng(seed)
     with sumo_session(job.net_path, seed, cfg) as sumo:
+        signals_changed = fix_traffic_lights(sumo)
         plans, lanes = plan_in_session(sumo, intersection, cfg, target, rng)
         if not plans:
             raise RuntimeError("no vehicle could be planned (no virtual lane known to the simulation)")
@@ -113,7 +114,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
                      {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s)
     by_id = {p.vehicle_id: p for p in plans}
     labelled, dropped = label_recording(rec, by_id, intersection, target, cfg.step_length_s,
-                                        cfg.pre_entry_s, cfg.pre_entry_m)
+                                        cfg.pre_entry_s, cfg.pre_entry_m, cfg.max_pre_entry_s)
     if not labelled:
         raise RuntimeError(f"no vehicle completed a labelled pass in {rec.sim_time_s:.0f} s of simulation "
                            f"({dict(dropped) or 'none dropped'})")
@@ -136,6 +137,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
         "vehicles_planned": len(plans),
         "sim_time_s": rec.sim_time_s,
         "recording_radius_m": round(radius_m, 2),
+        "signals_changed": signals_changed,
         "dropped": dict(sorted(dropped.items())),
         "surplus": surplus,
     }

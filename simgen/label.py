@@ -146,19 +146,22 @@ def is_curved(heading_rad: np.ndarray, threshold_deg: float = CURVED_THRESHOLD_D
     return bool(abs(turn) > np.radians(threshold_deg))
 
 
-def _window(time_s: np.ndarray, dist_m: np.ndarray, t_entry: float, pre_entry_s: float, pre_entry_m: float) -> int:
-    """First frame kept: early enough for both pre_entry_s and pre_entry_m (where the road allows)."""
+def _window(time_s: np.ndarray, dist_m: np.ndarray, t_entry: float, pre_entry_s: float, pre_entry_m: float,
+            max_pre_entry_s: float) -> int:
+    """First frame kept: early enough for both pre_entry_s and pre_entry_m (where the road allows),
+    but not more than max_pre_entry_s before entry (which still leaves >= pre_entry_s)."""
     by_time = np.flatnonzero(t_entry - time_s >= pre_entry_s)
     by_dist = np.flatnonzero(dist_m >= pre_entry_m)
     start_t = int(by_time[-1]) if len(by_time) else 0
     start_d = int(by_dist[-1]) if len(by_dist) else 0
-    return min(start_t, start_d)
+    not_before = int(np.searchsorted(time_s, t_entry - max(max_pre_entry_s, pre_entry_s)))
+    return max(min(start_t, start_d), not_before)
 
 
 def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, front_xy_m: np.ndarray,
                   angle_deg: np.ndarray, speed_mps: np.ndarray, lane_ids: np.ndarray,
                   intersection: Intersection, step_length_s: float, pre_entry_s: float,
-                  pre_entry_m: float) -> tuple[Labelled | None, str | None]:
+                  pre_entry_m: float, max_pre_entry_s: float = 20.0) -> tuple[Labelled | None, str | None]:
     """One vehicle's labelled trajectory, or None and the reason it was dropped."""
     # A road that leaves the recording circle and comes back leaves a gap: keep the last stretch.
     gaps = np.flatnonzero(np.diff(time_s) > 1.5 * step_length_s)
@@ -188,7 +191,7 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
     s_entry = path_m[i] + frac[i] * (path_m[i + 1] - path_m[i])
     t_entry = float(time_s[i] + frac[i] * (time_s[i + 1] - time_s[i]))
     dist_m = s_entry - path_m
-    start = _window(time_s[:end], dist_m, t_entry, pre_entry_s, pre_entry_m)
+    start = _window(time_s[:end], dist_m, t_entry, pre_entry_s, pre_entry_m, max_pre_entry_s)
     sl = slice(start, end)
     speed = speed_mps.astype(float)
     # SUMO's acceleration is the speed change of the last step: the same, from the recorded speeds.
@@ -215,7 +218,8 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
 
 
 def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection: Intersection, target: int,
-                    step_length_s: float, pre_entry_s: float, pre_entry_m: float) -> tuple[list[Labelled], Counter]:
+                    step_length_s: float, pre_entry_s: float, pre_entry_m: float,
+                    max_pre_entry_s: float = 20.0) -> tuple[list[Labelled], Counter]:
     """Label the cleanly finished vehicles and keep, in arrival order, the first of every virtual
     lane and then the earliest others up to `target`; count the dropped ones."""
     dropped: Counter = Counter()
@@ -232,7 +236,7 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
         labelled, why = label_vehicle(
             f"{intersection.intersection_id}:{vid}", plans[vid], rec.time_s[a:b], rec.front_xy_m[a:b],
             rec.angle_deg[a:b], rec.speed_mps[a:b], rec.lane_ids[a:b], intersection, step_length_s,
-            pre_entry_s, pre_entry_m)
+            pre_entry_s, pre_entry_m, max_pre_entry_s)
         if labelled is None:
             dropped[why] += 1
         else:

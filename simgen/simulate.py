@@ -69,6 +69,37 @@ def sumo_session(net_path: Path, seed: int, cfg: RunConfig):
         libsumo.close()
 
 
+MAX_PHASE_S = 180.0
+
+
+def _serves_every_link(logic) -> bool:
+    """A cyclic signal program: every link gets green (or no signal) in some phase, no endless phase."""
+    phases = logic.phases
+    if not phases or max(p.duration for p in phases) > MAX_PHASE_S:
+        return False
+    n = len(phases[0].state)
+    return all(any(p.state[k] in "GgoO" for p in phases if k < len(p.state)) for k in range(n))
+
+
+def fix_traffic_lights(sumo) -> list[str]:
+    """Signals whose program would starve some movement get one that serves all, or are switched off.
+
+    A junction cut out of a city network can keep a program meant to be switched from outside (one
+    1000 s phase serving half the links); such a program would stop the vehicles of the other half
+    for good. Returns the ids of the signals changed.
+    """
+    changed = []
+    for tls in sorted(sumo.trafficlight.getIDList()):
+        current = sumo.trafficlight.getProgram(tls)
+        logics = sorted(sumo.trafficlight.getAllProgramLogics(tls), key=lambda l: (l.programID != current, l.programID))
+        good = next((l for l in logics if _serves_every_link(l)), None)
+        if good is not None and good.programID == current:
+            continue
+        sumo.trafficlight.setProgram(tls, good.programID if good is not None else "off")
+        changed.append(tls)
+    return changed
+
+
 def lane_infos(sumo, lane_ids) -> dict[str, LaneInfo]:
     """Length, speed limit and allowed classes of the given lanes (those the simulation knows)."""
     known = set(sumo.lane.getIDList())
@@ -185,6 +216,7 @@ def add_demand(sumo, plans: list[VehiclePlan]) -> None:
         vt.setImpatience(tid, p.impatience)
         vt.setParameter(tid, "laneChangeModel.lcAssertive", f"{p.lc_assertive:.3f}")
         vt.setParameter(tid, "laneChangeModel.lcSpeedGain", f"{p.lc_speed_gain:.3f}")
+        vt.setParameter(tid, "laneChangeModel.lcKeepRight", f"{p.lc_keep_right:.3f}")
         sumo.vehicle.add(p.vehicle_id, routes[key], typeID=tid, depart=f"{p.depart_s:.2f}",
                          departLane=str(p.depart_lane_index), departPos="base",
                          departSpeed=f"{p.depart_speed_mps:.2f}",

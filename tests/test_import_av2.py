@@ -77,6 +77,12 @@ def test_import_counts_and_labels(imported):
     assert len(seen) == n
 
 
+def test_import_passes_simgen_validate(imported):
+    from simgen.validate import validate
+    report = validate(imported)
+    assert report.problems == [], report.problems[:3]
+
+
 def test_every_virtual_lane_runs_through_intersection_segments(av2_dir):
     from intent.importers.av2 import av2_intersections
     from intent.importers.config import Av2ImportConfig

@@ -44,7 +44,7 @@ def test_labels_match_what_each_vehicle_did(imported):
         assert inter.lanes[inter.lane_index(t.lane_label_id)].via_ids == (str(connector_lanelet_id(f.entrance_arm, f.exit_arm)),)
         straight = ARMS.index(f.exit_arm) == (ARMS.index(f.entrance_arm) + 2) % 4
         assert t.is_curved == (not straight)
-        assert t.vehicle_class == ("passenger" if f.agent_type == "car" else "truck")
+        assert t.vehicle_class == ("car" if f.agent_type == "car" else "truck")
         assert t.dist_to_entry_m[0] > 30.0 and t.dist_to_entry_m[-1] < 0  # seen well before, kept until past the exit
         assert t.time_to_entry_s[0] > 0 and np.all(np.diff(t.time_to_entry_s) < 0)
         assert np.allclose(np.diff(t.timestamp_s), 0.1)
@@ -59,6 +59,12 @@ def test_frames_follow_schema_for_real_data(imported):
     assert cols["x_true_m"] == cols["x_m"] and cols["heading_true_rad"] == cols["heading_rad"]
     assert all(v is None for v in cols["source_lane_id"])
     assert all(v is not None for v in cols["lane_label_id"])
+
+
+def test_import_passes_simgen_validate(imported):
+    from simgen.validate import validate
+    report = validate(imported[0])
+    assert report.problems == [], report.problems[:3]
 
 
 def test_unmatchable_tracks_are_counted_per_reason(imported):

@@ -25,7 +25,7 @@ def inter(tmp_path_factory):
 def _track(xy: np.ndarray, tid: str = "t") -> Track:
     d = np.gradient(xy, axis=0)
     t = np.arange(len(xy)) * STEP_S
-    return Track(tid, "car", "passenger", t, xy, np.arctan2(d[:, 1], d[:, 0]), np.full(len(xy), 8.0))
+    return Track(tid, "car", "car", t, xy, np.arctan2(d[:, 1], d[:, 0]), np.full(len(xy), 8.0))
 
 
 @pytest.mark.parametrize("noise_m", [0.0, 0.5])
@@ -38,7 +38,7 @@ def test_every_movement_is_labelled_under_noise(inter, noise_m):
             xy = _drive(centerline(a, b), 15.0, 125.0, rng, 0.0)
             # Heavy position noise, but a heading that still follows the road (as trackers smooth it).
             track = _track(xy)
-            noisy = Track("n", "car", "passenger", track.timestamp_s, xy + rng.normal(0, noise_m, xy.shape),
+            noisy = Track("n", "car", "car", track.timestamp_s, xy + rng.normal(0, noise_m, xy.shape),
                           track.heading_rad + rng.normal(0, 0.05, len(xy)), track.speed_mps)
             m = match_track(noisy, inter, MatchConfig())
             assert isinstance(m, Match), (a, b, m)

@@ -66,6 +66,12 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
     assert sum(b["frames"] for b in r["by_dist_to_entry_m"]) == r["frames"]
     assert png.stat().st_size > 10_000
     assert "per intersection" in capsys.readouterr().out
+    near = tmp_path / "near.json"
+    assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(near),
+                 "--max-time-to-entry-s", "1", "--no-progress"]) == 0
+    n = json.loads(near.read_text())
+    assert n["max_time_to_entry_s"] == 1.0 and 0 < n["frames"] < r["frames"]
+    assert all(b["frames"] == 0 for b in n["by_time_to_entry_s"] if b["from"] is not None and b["from"] >= 1.0)
 
 
 def test_show_draws_a_figure(run, data, tmp_path):

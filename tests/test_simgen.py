@@ -102,9 +102,10 @@ def test_labels_agree_with_where_each_vehicle_drove(dataset):
             goal = intersection.goals[intersection.goal_index(t.goal_id)]
             crossings = np.flatnonzero(goal_crossings(true_xy, goal))
             assert len(crossings) == 1 and crossings[0] == len(rows) - 2  # ends just past its goal line
-            # the window starts >= 5 s and >= 60 m before entry, or where the vehicle entered the road
-            assert t.time_to_entry_s[0] >= 5.0 - 1e-3 or t.dist_to_entry_m[0] < 60.0
-            assert t.dist_to_entry_m[0] >= 60.0 - 1e-3 or t.time_to_entry_s[0] < 5.0
+            # the window starts >= 5 s and >= 60 m before entry where the road allows, but <= 20 s
+            assert 5.0 - 1e-3 <= t.time_to_entry_s[0] <= 20.0 + 0.04 or t.dist_to_entry_m[0] < 60.0
+            assert t.dist_to_entry_m[0] >= 60.0 - 1e-3 or t.time_to_entry_s[0] >= 20.0 - 0.04 \
+                or t.time_to_entry_s[0] < 5.0
             assert np.all(np.diff(t.time_to_entry_s) < 0) and t.time_to_entry_s[-1] < 0
             # noise on: the recorded state differs from the truth, by about the configured amount
             err = np.hypot(t.xy_m[:, 0] - true_xy[:, 0], t.xy_m[:, 1] - true_xy[:, 1])

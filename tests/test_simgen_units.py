@@ -162,3 +162,15 @@ def test_perception_noise_keeps_the_ends_and_the_truth():
 
 def test_sequences_are_sliding_windows():
     assert sequences_in(np.array([50, 75, 49, 100]), seq_len=50, stride=25) == 1 + 2 + 0 + 3
+
+
+def test_a_signal_program_that_starves_a_movement_is_recognised():
+    from types import SimpleNamespace as NS
+
+    from simgen.simulate import _serves_every_link
+
+    cyclic = NS(phases=[NS(duration=30.0, state="GGrr"), NS(duration=3.0, state="yyrr"), NS(duration=30.0, state="rrGg")])
+    starving = NS(phases=[NS(duration=4.0, state="rryy"), NS(duration=1000.0, state="rrGG")])  # a city cut's program
+    never_green = NS(phases=[NS(duration=30.0, state="GGrr"), NS(duration=30.0, state="GGry")])
+    assert _serves_every_link(cyclic)
+    assert not _serves_every_link(starving) and not _serves_every_link(never_green)

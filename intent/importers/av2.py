@@ -30,8 +30,8 @@ STEP_S = 0.1  # AV2 annotations and scenarios are at 10 Hz
 DRIVABLE_LANE_TYPES = frozenset({"VEHICLE", "BUS"})
 # Sensor-log cuboid categories (AV2 taxonomy) -> our vehicle class; None: tracked but not a vehicle.
 SENSOR_CATEGORIES: dict[str, str | None] = {
-    "REGULAR_VEHICLE": "passenger", "EGO_VEHICLE": "passenger", "LARGE_VEHICLE": "truck", "TRUCK": "truck",
-    "TRUCK_CAB": "truck", "BOX_TRUCK": "delivery", "BUS": "bus", "SCHOOL_BUS": "bus", "ARTICULATED_BUS": "bus",
+    "REGULAR_VEHICLE": "car", "EGO_VEHICLE": "car", "LARGE_VEHICLE": "truck", "TRUCK": "truck",
+    "TRUCK_CAB": "truck", "BOX_TRUCK": "truck", "BUS": "bus", "SCHOOL_BUS": "bus", "ARTICULATED_BUS": "bus",
     "MOTORCYCLE": "motorcycle",
     **{c: None for c in ("PEDESTRIAN", "BICYCLE", "BICYCLIST", "MOTORCYCLIST", "WHEELED_DEVICE", "WHEELED_RIDER",
                          "STROLLER", "WHEELCHAIR", "DOG", "OFFICIAL_SIGNALER", "BOLLARD", "CONSTRUCTION_CONE",
@@ -41,7 +41,7 @@ SENSOR_CATEGORIES: dict[str, str | None] = {
 }
 # Forecasting `object_type` -> our vehicle class.
 SCENARIO_TYPES: dict[str, str | None] = {
-    "vehicle": "passenger", "bus": "bus", "motorcyclist": "motorcycle",
+    "vehicle": "car", "bus": "bus", "motorcyclist": "motorcycle",
     **{c: None for c in ("pedestrian", "cyclist", "riderless_bicycle", "static", "background", "construction", "unknown")},
 }
 _ANNOTATION_COLUMNS = ("timestamp_ns", "track_uuid", "category", "qw", "qx", "qy", "qz", "tx_m", "ty_m")

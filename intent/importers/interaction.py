@@ -26,7 +26,7 @@ from intent.importers.writer import write_import
 from netgen.errors import InputError
 
 TRACK_COLUMNS = ("track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy", "psi_rad", "length", "width")
-AGENT_TYPES: dict[str, str | None] = {"car": "passenger", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle",
+AGENT_TYPES: dict[str, str | None] = {"car": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle",
                                       "pedestrian/bicycle": None, "pedestrian": None, "bicycle": None}
 NOMINAL_STEP_S = 0.1
 MAP_MARGIN_M = 20.0  # a track whose every point lies further than this outside the map's extent is off the map

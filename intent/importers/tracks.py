@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# Our vehicle classes are SUMO vClass names, as written by `simgen run`.
-VEHICLE_CLASSES = ("passenger", "truck", "bus", "motorcycle", "delivery")
+# The vehicle classes of the dataset layout (docs/dataset.md), as `simgen run` writes them.
+VEHICLE_CLASSES = ("car", "van", "truck", "bus", "motorcycle")
 MAX_GAP_FACTOR = 1.5  # a step longer than this many nominal steps splits a track
 
 

@@ -17,7 +17,7 @@ from simgen.dataset import CURVED_THRESHOLD_DEG, Manifest, frames_table, write_m
 IMPORTER_VERSION = "0.1.0"
 
 
-END_FRAMES = 5  # the heading at each end is averaged over this many frames (recorded headings jitter)
+END_FRAMES = 5  # as simgen.label.is_curved: each end's heading is the circular mean over 5 frames
 
 
 def _end_heading(h: np.ndarray) -> float:
@@ -76,7 +76,8 @@ def write_import(out_dir: Path, *, generator: str, config, step_length_s: float,
         manifest.intersections[inter.intersection_id] = {
             "split": "all", "source": sources.get(inter.intersection_id, inter.source),
             "trajectories": len(ms), "frames": int(table.num_rows),
-            "curved": int(sum(bool(c["is_curved"][0]) for c in cols)),
-            "goals": len(inter.goals), "lanes": len(inter.lanes)}
+            "curved": (curved := int(sum(bool(c["is_curved"][0]) for c in cols))), "straight": len(ms) - curved,
+            "goals": len(inter.goals), "virtual_lanes": len(inter.lanes),
+            "virtual_lanes_driven": len({m.lane_id for m in ms})}
         write_manifest(out_dir, manifest)
     return manifest
