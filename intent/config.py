@@ -33,8 +33,11 @@ class TrainConfig:
     goal_pos_weight: float = 4.0  # BCE weight of the true goal
     window_steps: int = 20  # model steps per training window (1.6 s at 12.5 Hz): the GRU's history
     window_stride_steps: int = 10
-    max_windows_per_epoch: int = 0  # 0: all windows; else a fresh random subset each epoch
-    val_max_trajectories: int = 1000  # validation each epoch on at most this many trajectories
+    # An "epoch" is a fresh random draw of this many windows (0: all windows). The `paper` preset
+    # cuts over 100k windows; 50 epochs of all of them would take hours on 2 CPU cores, while 50 x 4096
+    # windows (400 Adam steps of 512) fit the 30-minute budget and see each training step ~2 times.
+    max_windows_per_epoch: int = 4096
+    val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
     seed: int = 0
     threads: int = 2
 

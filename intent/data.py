@@ -1,14 +1,17 @@
 """A dataset split as per-intersection feature arrays, computed once and cached beside the data.
 
-Reads only through simgen.dataset. The cache lives in DATA/.intent_cache/<feature key>/<id>.npz and
-is keyed by the shard's and map's size and modification time, so a regenerated shard is recomputed;
-where DATA is read-only the features are computed in memory every time.
+Reads only through simgen.dataset. The cache lives in DATA/.intent_cache/<feature key>/<id>.npz, or
+under $INTENT_CACHE_DIR/<dataset folder name>-<path hash>/ when that is set (for datasets that must
+not be written to), and is keyed by the shard's and map's size and modification time, so a
+regenerated shard is recomputed; where the cache cannot be written, features stay in memory.
 """
 
 from __future__ import annotations
 
+import hashlib
 import io
 import json
+import os
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -80,6 +83,14 @@ def load_split(data_dir: Path, split: str, config: FeatureConfig, *, progress: b
     return out
 
 
+def cache_root(data_dir: Path) -> Path:
+    env = os.environ.get("INTENT_CACHE_DIR")
+    if not env:
+        return Path(data_dir) / ".intent_cache"
+    resolved = Path(data_dir).resolve()
+    return Path(env) / f"{resolved.name}-{hashlib.sha1(str(resolved).encode()).hexdigest()[:8]}"
+
+
 def _stamp(data_dir: Path, iid: str) -> dict:
     stamps = {}
     for name, path in (("shard", shard_path(data_dir, iid)), ("map", map_path(data_dir, iid))):
@@ -92,7 +103,7 @@ def _stamp(data_dir: Path, iid: str) -> dict:
 
 def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> IntersectionFeatures:
     stamp = _stamp(data_dir, iid)
-    path = data_dir / ".intent_cache" / feature_key(config) / f"{iid}.npz"
+    path = cache_root(data_dir) / feature_key(config) / f"{iid}.npz"
     if path.is_file():
         try:
             with np.load(path, allow_pickle=False) as z:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
+from netgen.intersection import Intersection
 from simgen.config import VEHICLE_CLASSES, RunConfig
 from simgen.dataset import FRAME_SCHEMA, frames_table, write_shard
 from simgen.demand import plan_demand
@@ -102,6 +103,9 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
     seed = stable_seed(cfg.seed, job.intersection_id)
     intersection = read_intersection(job.net_path, job.junction_id, intersection_id=job.intersection_id,
                                      include_uturns=cfg.include_uturns)
+    # Label against the map exactly as it is saved (JSON rounds coordinates to 0.1 mm), so that a
+    # vehicle just past its goal line is past it in the saved map too.
+    intersection = Intersection.from_json(intersection.to_json())
     rng = np.random.default_rng(seed)
     with sumo_session(job.net_path, seed, cfg) as sumo:
         signals_changed = fix_traffic_lights(sumo)

@@ -30,6 +30,9 @@ GOAL_LINE_MARGIN_M = 3.0
 JUMP_SLACK_MPS = 3.0
 JUMP_SLACK_M = 1.0
 MAX_HEADING_STEP_RAD = np.pi / 2
+# Two vehicles whose centres are this close at one instant overlap, whatever their size: a
+# collision (SUMO does not flag every sublane or junction overlap), and both are dropped.
+COLLISION_DISTANCE_M = 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -133,6 +136,23 @@ def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndar
     jump = step > (vmax + JUMP_SLACK_MPS) * np.maximum(dt, 0.0) + JUMP_SLACK_M
     flip = np.abs(wrap_angle(np.diff(heading_rad))) > MAX_HEADING_STEP_RAD
     return jump, flip
+
+
+def close_pairs(time_s: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, owner: np.ndarray,
+                distance_m: float = COLLISION_DISTANCE_M) -> np.ndarray:
+    """(K, 2) row pairs of different owners (trajectories) closer than `distance_m` at one instant."""
+    t = np.round(np.asarray(time_s, dtype=float), 4)
+    order = np.argsort(t, kind="stable")
+    t, x, y, who = t[order], x_m[order], y_m[order], owner[order]
+    if len(t) < 2:
+        return np.zeros((0, 2), dtype=np.int64)
+    _, sizes = np.unique(t, return_counts=True)
+    hits = []
+    for k in range(1, int(sizes.max())):  # each row against the k-th next row of the same instant
+        near = (t[k:] == t[:-k]) & (np.hypot(x[k:] - x[:-k], y[k:] - y[:-k]) < distance_m) & (who[k:] != who[:-k])
+        i = np.flatnonzero(near)
+        hits.append(np.stack([order[i], order[i + k]], axis=1))
+    return np.concatenate(hits) if hits else np.zeros((0, 2), dtype=np.int64)
 
 
 def _end_heading(heading_rad: np.ndarray, at_start: bool) -> float:
@@ -241,9 +261,21 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
             dropped[why] += 1
         else:
             out.append(labelled)
+    out = _without_close_encounters(out, dropped)
     keep = _cover_then_fill(out, target)
     dropped["surplus"] = len(out) - len(keep)
     return sorted(keep, key=lambda t: t.trajectory_id), +dropped
+
+
+def _without_close_encounters(trajectories: list[Labelled], dropped: Counter) -> list[Labelled]:
+    if len(trajectories) < 2:
+        return trajectories
+    owner = np.repeat(np.arange(len(trajectories)), [len(t.time_s) for t in trajectories])
+    xy = np.concatenate([t.centre_xy_m for t in trajectories])
+    pairs = close_pairs(np.concatenate([t.time_s for t in trajectories]), xy[:, 0], xy[:, 1], owner)
+    bad = set(owner[pairs.ravel()].tolist())
+    dropped["too_close"] += len(bad)
+    return [t for k, t in enumerate(trajectories) if k not in bad]
 
 
 def _cover_then_fill(in_arrival_order: list[Labelled], target: int) -> list[Labelled]:

@@ -15,10 +15,9 @@ from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from simgen.dataset import FRAME_SCHEMA, SPLITS, read_frames, read_manifest, read_map, shard_path
-from simgen.label import goal_crossings, implausible_steps, is_curved
+from simgen.label import close_pairs, goal_crossings, implausible_steps, is_curved
 
 MAX_SPEED_MPS = 70.0
-COLLISION_DISTANCE_M = 1.0  # two vehicles' centres closer than this at one instant: a collision
 MAX_PROBLEMS_PER_SHARD = 5
 
 
@@ -160,18 +159,10 @@ def _check_motion(name: str, col: dict, starts) -> list[str]:
 
 def _check_collisions(name: str, col: dict) -> list[str]:
     """Two different vehicles whose centres come within COLLISION_DISTANCE_M at the same instant."""
-    t = np.round(col["timestamp_s"], 4)
-    order = np.argsort(t, kind="stable")
-    t, x, y, tid = t[order], col["x_true_m"][order], col["y_true_m"][order], col["trajectory_id"][order]
-    if len(t) < 2:
+    pairs = close_pairs(col["timestamp_s"], col["x_true_m"], col["y_true_m"], col["trajectory_id"])
+    if len(pairs) == 0:
         return []
-    _, first, sizes = np.unique(t, return_index=True, return_counts=True)
-    for k in range(1, int(sizes.max())):  # compare each row with the k-th next row of the same instant
-        same = t[k:] == t[:-k]
-        close = np.hypot(x[k:] - x[:-k], y[k:] - y[:-k]) < COLLISION_DISTANCE_M
-        hit = np.flatnonzero(same & close & (tid[k:] != tid[:-k]))
-        if len(hit):
-            i = hit[0]
-            return [f"{name}: collision at t={t[i]:.2f} s: {tid[i]} and {tid[i + k]} "
-                    f"{np.hypot(x[i + k] - x[i], y[i + k] - y[i]):.2f} m apart"]
-    return []
+    i, j = pairs[0]
+    gap = np.hypot(col["x_true_m"][j] - col["x_true_m"][i], col["y_true_m"][j] - col["y_true_m"][i])
+    return [f"{name}: collision at t={col['timestamp_s'][i]:.2f} s: {col['trajectory_id'][i]} and "
+            f"{col['trajectory_id'][j]} {gap:.2f} m apart ({len(pairs)} close frames)"]
