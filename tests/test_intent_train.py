@@ -168,3 +168,15 @@ def test_bad_input_one_line_exit_2(run, data, tmp_path, capsys):
     assert main(["eval", "--data", str(empty), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
     assert "no trajectories" in capsys.readouterr().err
     assert js.read_text() == "untouched"
+
+
+def test_cache_dir_keeps_the_dataset_untouched(tmp_path, monkeypatch):
+    from intent.data import load_split
+    from intent.features import FeatureConfig
+
+    data = write_fixture_dataset(tmp_path / "ro", n_per_lane=1)
+    monkeypatch.setenv("INTENT_CACHE_DIR", str(tmp_path / "cache"))
+    first = load_split(data, "test", FeatureConfig(), progress=False)
+    again = load_split(data, "test", FeatureConfig(), progress=False)  # from the cache
+    assert not (data / ".intent_cache").exists() and list((tmp_path / "cache").rglob("*.npz"))
+    np.testing.assert_array_equal(first[0].lane_x, again[0].lane_x)
