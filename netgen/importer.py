@@ -138,6 +138,11 @@ def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportCon
     """Convert an OSM or OpenDRIVE file into `out_dir/net.net.xml`; returns its path."""
     source = Path(source)
     fmt = source_format(source)
+    if fmt == "osm":
+        from netgen.lanelet2_net import convert_lanelet2, is_lanelet2  # it imports this module
+
+        if is_lanelet2(source):  # Lanelet2 maps share the .osm suffix but netconvert cannot read them
+            return convert_lanelet2(source, out_dir)
     tag, _ = root_element(source)
     expected = "osm" if fmt == "osm" else "OpenDRIVE"
     if tag != expected:
@@ -247,9 +252,10 @@ def _cut_once(net_path: Path, junction_id: str, out_dir: Path, config: CutConfig
 def register(subparsers) -> None:
     """Add `import` and `cut` to the netgen command line."""
     imp = subparsers.add_parser(
-        "import", help="convert an OSM (.osm, .osm.xml, .gz) or OpenDRIVE (.xodr) map into a SUMO network",
+        "import", help="convert an OSM (.osm, .osm.xml, .gz), Lanelet2 (.osm) or OpenDRIVE (.xodr) map into a SUMO network",
         description="Run netconvert with vetted options (junction joining, roundabout and ramp guessing, "
-        "signals) and write DIR/net.net.xml. OSM is projected to UTM. The result must load in SUMO; on any "
+        "signals) and write DIR/net.net.xml. OSM is projected to UTM. A Lanelet2 map (.osm with lanelet relations) "
+        "is rebuilt as plain XML (one edge per road, one connection per connector lanelet) first. The result must load in SUMO; on any "
         "failure nothing is written. Example: netgen import city.osm --out networks/city",
         formatter_class=DefaultsHelpFormatter)
     imp.add_argument("source", type=Path, metavar="FILE", help="the OSM or OpenDRIVE file")

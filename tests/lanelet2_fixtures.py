@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from intent.importers.projection import TransverseMercator
+from netgen.projection import TransverseMercator
 
 LANE_W_M = 3.5
 JUNCTION_R_M = 10.0   # roads start this far from the centre

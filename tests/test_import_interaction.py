@@ -10,7 +10,7 @@ import pytest
 
 from intent.importers.cli import main
 from intent.importers.interaction import import_interaction, read_track_file
-from intent.importers.lanelet2 import read_lanelet2
+from netgen.lanelet2_map import read_lanelet2
 from lanelet2_fixtures import (ARMS, connector_lanelet_id, in_lanelet_id, out_lanelet_id, write_osm,
                                write_scenario, write_tracks_csv)
 from simgen.dataset import FRAME_SCHEMA, read_frames, read_manifest, read_map, trajectories

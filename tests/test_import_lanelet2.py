@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from intent.importers.lanelet2 import lanelet2_intersections, read_lanelet2
-from intent.importers.projection import TransverseMercator
+from netgen.lanelet2_map import lanelet2_intersections, read_lanelet2
+from netgen.projection import TransverseMercator
 from lanelet2_fixtures import ARMS, CENTER_XY_M, LANE_W_M, connector_lanelet_id, in_lanelet_id, out_lanelet_id, write_osm
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, wrap_angle

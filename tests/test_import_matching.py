@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from intent.importers.interaction import import_interaction
-from intent.importers.lanelet2 import lanelet2_intersections
+from netgen.lanelet2_map import lanelet2_intersections
 from intent.importers.matching import (NO_EXIT_CROSSED, NOT_AT_INTERSECTION, STARTS_INSIDE_JUNCTION, Match, MatchConfig,
                                        match_track)
 from intent.importers.tracks import Track

@@ -19,7 +19,7 @@ import pyarrow.parquet as pq
 from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
-from intent.importers.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds
+from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds
 from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE, match_all
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import

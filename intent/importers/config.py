@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from intent.importers.lanegraph import BuildConfig
+from netgen.lanegraph import BuildConfig
 from intent.importers.matching import MatchConfig
 
 

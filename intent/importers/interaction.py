@@ -17,8 +17,8 @@ import pyarrow.csv as pacsv
 from tqdm import tqdm
 
 from intent.importers.config import InteractionImportConfig
-from intent.importers.lanelet2 import read_lanelet2
-from intent.importers.lanegraph import build_intersections
+from netgen.lanelet2_map import read_lanelet2
+from netgen.lanegraph import build_intersections
 from intent.importers.matching import (NOT_A_VEHICLE, OUTSIDE_MAP, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE,
                                        match_all)
 from intent.importers.tracks import Track, split_at_gaps

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from intent.importers.lanegraph import BuildConfig, LaneGraph, MapLane, build_intersections, centerline_from_bounds
-from intent.importers.projection import TransverseMercator
+from netgen.lanegraph import BuildConfig, LaneGraph, MapLane, build_intersections, centerline_from_bounds
+from netgen.projection import TransverseMercator
 from netgen.errors import InputError
 from netgen.intersection import ControlType, Intersection
 
