@@ -42,3 +42,12 @@ def test_real_sind_map_converts():
         (junction,) = discover_intersections(net)
         inter = read_intersection(net, junction, include_uturns=False)
         assert len(inter.goals) == 4 and len(inter.lanes) == 16
+
+
+def test_netgen_import_reads_lanelet2_maps(tmp_path):
+    from netgen.cli import main
+
+    write_osm(tmp_path / "fx.osm")
+    assert main(["import", str(tmp_path / "fx.osm"), "--out", str(tmp_path / "net")]) == 0
+    (junction,) = discover_intersections(tmp_path / "net" / "net.net.xml")
+    assert len(read_intersection(tmp_path / "net" / "net.net.xml", junction).goals) == 4
