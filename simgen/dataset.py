@@ -21,6 +21,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from netgen.errors import InputError
+from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import atomic_path, atomic_write_text
 
@@ -30,6 +31,7 @@ SPLITS = ("train", "val", "test")
 SPLIT_ALIASES = {"unseen": ("test",), "seen": ("train",), "val": ("val",), "test": ("test",),
                  "train": ("train",), "all": ("train", "val", "test", "all")}
 CURVED_THRESHOLD_DEG = 30.0  # a trajectory is "curved" when its two ends differ by more than this
+CURVED_END_FRAMES = 5  # the heading at each end is the circular mean over this many frames
 
 FRAME_SCHEMA = pa.schema([
     pa.field("intersection_id", pa.string(), nullable=False),
@@ -80,6 +82,15 @@ class Manifest:
 
     def to_json(self) -> str:
         return json.dumps(self.__dict__, indent=1, sort_keys=True)
+
+
+def is_curved(heading_rad: np.ndarray, threshold_deg: float = CURVED_THRESHOLD_DEG) -> bool:
+    """Curved (paper Sec. IV-A) when the headings at the trajectory's two ends differ by more than the threshold."""
+    def end(part: np.ndarray) -> float:
+        return float(np.arctan2(np.sin(part).mean(), np.cos(part).mean()))
+
+    turn = end(heading_rad[-CURVED_END_FRAMES:]) - end(heading_rad[:CURVED_END_FRAMES])
+    return bool(abs(wrap_angle(turn)) > np.radians(threshold_deg))
 
 
 def check_id(intersection_id: str) -> str:

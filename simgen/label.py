@@ -15,11 +15,10 @@ import numpy as np
 
 from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
-from simgen.dataset import CURVED_THRESHOLD_DEG
+from simgen.dataset import is_curved
 from simgen.demand import VehiclePlan
 from simgen.simulate import Recording
 
-END_FRAMES = 5  # the heading at a trajectory's end is the circular mean over this many frames
 # SUMO draws a vehicle as a rectangle behind its front bumper along its heading, so a long vehicle's
 # centre cuts the corner of a tight turn and can pass just beside the goal line's ends.
 GOAL_LINE_MARGIN_M = 3.0
@@ -153,17 +152,6 @@ def close_pairs(time_s: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, owner: np.
         i = np.flatnonzero(near)
         hits.append(np.stack([order[i], order[i + k]], axis=1))
     return np.concatenate(hits) if hits else np.zeros((0, 2), dtype=np.int64)
-
-
-def _end_heading(heading_rad: np.ndarray, at_start: bool) -> float:
-    part = heading_rad[:END_FRAMES] if at_start else heading_rad[-END_FRAMES:]
-    return float(np.arctan2(np.sin(part).mean(), np.cos(part).mean()))
-
-
-def is_curved(heading_rad: np.ndarray, threshold_deg: float = CURVED_THRESHOLD_DEG) -> bool:
-    """Curved when the headings at the trajectory's two ends differ by more than the threshold."""
-    turn = wrap_angle(_end_heading(heading_rad, False) - _end_heading(heading_rad, True))
-    return bool(abs(turn) > np.radians(threshold_deg))
 
 
 def _window(time_s: np.ndarray, dist_m: np.ndarray, t_entry: float, pre_entry_s: float, pre_entry_m: float,

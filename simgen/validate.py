@@ -14,8 +14,8 @@ import pyarrow as pa
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from simgen.dataset import FRAME_SCHEMA, SPLITS, read_frames, read_manifest, read_map, shard_path
-from simgen.label import close_pairs, goal_crossings, implausible_steps, is_curved
+from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, shard_path
+from simgen.label import close_pairs, goal_crossings, implausible_steps
 
 MAX_SPEED_MPS = 70.0
 MAX_PROBLEMS_PER_SHARD = 5

@@ -10,18 +10,10 @@ import numpy as np
 
 from intent.importers.matching import Match
 from netgen.errors import InputError
-from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from simgen.dataset import CURVED_THRESHOLD_DEG, Manifest, frames_table, write_manifest, write_shard
+from simgen.dataset import Manifest, is_curved, frames_table, write_manifest, write_shard
 
 IMPORTER_VERSION = "0.1.0"
-
-
-END_FRAMES = 5  # as simgen.label.is_curved: each end's heading is the circular mean over 5 frames
-
-
-def _end_heading(h: np.ndarray) -> float:
-    return float(np.arctan2(np.mean(np.sin(h)), np.mean(np.cos(h))))
 
 
 def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
@@ -29,8 +21,7 @@ def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
     t = m.track
     n = len(t.timestamp_s)
     accel = np.gradient(t.speed_mps, t.timestamp_s) if n > 1 else np.zeros(n)
-    curved = abs(float(wrap_angle(_end_heading(t.heading_rad[-END_FRAMES:]) - _end_heading(t.heading_rad[:END_FRAMES])))) \
-        > np.radians(CURVED_THRESHOLD_DEG)
+    curved = is_curved(t.heading_rad)
     return {
         "intersection_id": [m.intersection_id] * n,
         "trajectory_id": [f"{m.intersection_id}/{t.track_id}"] * n,
