@@ -12,6 +12,7 @@ from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from intent.config import add_config_flags, resolve
+from intent.importers import cli as importers_cli
 from intent.model import VARIANTS
 
 
@@ -110,15 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_flags(p)
     p.set_defaults(func=_cmd_report)
 
-    # The real-data importers (intent import interaction|av2) are another module's; until that
-    # file lands the rest of the CLI must work, so only its absence is tolerated, not its errors.
-    try:
-        from intent.importers import cli as importers_cli
-    except ModuleNotFoundError as exc:
-        if exc.name not in ("intent.importers", "intent.importers.cli"):
-            raise
-    else:
-        importers_cli.register(sub)
+    importers_cli.register(sub)  # intent import interaction|av2
     return parser
 
 
