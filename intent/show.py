@@ -71,7 +71,8 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     ax_map.set_ylim(mid[1] - span, mid[1] + span)
     ax_map.set_aspect("equal")
     ax_map.legend(loc="upper right", fontsize=8)
-    ax_map.set_title(f"{intersection.intersection_id} / {trajectory_id}: true goal g{true_goal}"
+    # Trajectory ids start with the intersection id; a line break keeps long real-data ids inside the figure.
+    ax_map.set_title(f"{trajectory_id}\ntrue goal g{true_goal}"
                      + (f", lane {int(one.lane_label[-1])}" if one.lane_label[-1] >= 0 else "")
                      + f"  ({config.model.name})")
     for j in range(pred.goal_prob.shape[1]):
