@@ -13,22 +13,17 @@ fastest of `--repeat` is kept for each, as the machine may be shared.
 from __future__ import annotations
 
 import argparse
-import shutil
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-from simgen.config import preset  # noqa: E402
-from simgen.generate import generate_intersection, plan_in_session  # noqa: E402
-from simgen.library import IntersectionJob, read_library, stable_seed  # noqa: E402
-from simgen.simulate import add_demand, bare_run, fix_traffic_lights, sumo_session  # noqa: E402
+from netgen.sumo_tools import run_netconvert
+from simgen.config import preset
+from simgen.generate import generate_intersection, plan_in_session
+from simgen.library import IntersectionJob, read_library, stable_seed
+from simgen.simulate import add_demand, bare_run, fix_traffic_lights, sumo_session
 
 
 def builtin_net(folder: Path) -> Path:
@@ -40,10 +35,9 @@ def builtin_net(folder: Path) -> Path:
              f'numLanes="2" speed="13.9"/>' for a, _, _ in arms]
     (folder / "b.nod.xml").write_text("<nodes>" + "".join(nodes) + "</nodes>")
     (folder / "b.edg.xml").write_text("<edges>" + "".join(edges) + "</edges>")
-    netconvert = shutil.which("netconvert") or str(Path(sys.executable).parent / "netconvert")
     net = folder / "b.net.xml"
-    subprocess.run([netconvert, "-n", str(folder / "b.nod.xml"), "-e", str(folder / "b.edg.xml"), "-o", str(net),
-                    "--no-warnings"], check=True, capture_output=True)
+    run_netconvert(["-n", str(folder / "b.nod.xml"), "-e", str(folder / "b.edg.xml"), "-o", str(net),
+                    "--no-warnings"], net)
     return net
 
 

@@ -17,6 +17,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
+from conftest import junction
+
 from simgen.cli import main
 from simgen.dataset import read_manifest, read_map, trajectories
 from simgen.label import goal_crossings
@@ -27,29 +29,9 @@ TINY = ["--preset", "small", "--trajectories-train", "4", "--trajectories-test",
         "--sim-time-cap-s", "240"]
 
 
-def _netconvert() -> str:
-    found = shutil.which("netconvert")
-    if found:
-        return found
-    import sumo
-
-    return str(Path(sumo.SUMO_HOME) / "bin" / "netconvert")
-
-
 def _net(folder: Path, name: str, arms: list[tuple[str, float, float]], control: str) -> Path:
     """A one-junction network: node C at the origin, one lane each way to every arm end."""
-    folder.mkdir(parents=True, exist_ok=True)
-    nodes = [f'<node id="C" x="0" y="0" type="{control}"/>'] + [
-        f'<node id="{a}" x="{x}" y="{y}" type="dead_end"/>' for a, x, y in arms]
-    edges = [f'<edge id="{a}2C" from="{a}" to="C" numLanes="1" speed="13.9"/>\n'
-             f'<edge id="C2{a}" from="C" to="{a}" numLanes="1" speed="13.9"/>' for a, _, _ in arms]
-    (folder / f"{name}.nod.xml").write_text("<nodes>\n" + "\n".join(nodes) + "\n</nodes>\n")
-    (folder / f"{name}.edg.xml").write_text("<edges>\n" + "\n".join(edges) + "\n</edges>\n")
-    net = folder / f"{name}.net.xml"
-    subprocess.run([_netconvert(), "-n", str(folder / f"{name}.nod.xml"), "-e", str(folder / f"{name}.edg.xml"),
-                    "-o", str(net), "--offset.disable-normalization", "true", "--no-warnings"],
-                   check=True, capture_output=True)
-    return net
+    return junction(folder, name, [(a, x, y, 1, 1) for a, x, y in arms], control)
 
 
 @pytest.fixture(scope="module")
