@@ -20,7 +20,7 @@ import numpy as np
 
 from netgen.errors import InputError
 from netgen.io import atomic_path
-from simgen.dataset import map_path, read_frames, read_manifest, read_map, shard_path
+from simgen.dataset import map_path, read_frames, read_manifest, read_map, run_bounds, shard_path
 from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_features, lane_features, model_lag
 
 
@@ -135,8 +135,8 @@ def compute_intersection(data_dir: Path, iid: str, lag: int) -> IntersectionFeat
             "dist_to_entry_m", "time_to_entry_s")}
     ids = col["trajectory_id"]
     n = len(ids)
-    starts = np.flatnonzero(np.concatenate([[True], ids[1:] != ids[:-1]])) if n else np.zeros(0, dtype=np.int64)
-    traj_start = np.concatenate([starts, [n]]).astype(np.int64)
+    starts, _ = run_bounds(ids)
+    traj_start = np.append(starts, n).astype(np.int64)
     xy = np.stack([col["x_m"], col["y_m"]], axis=1).astype(float)
     heading = col["heading_rad"].astype(float)
     ts = col["timestamp_s"].astype(float)

@@ -93,6 +93,14 @@ def is_curved(heading_rad: np.ndarray, threshold_deg: float = CURVED_THRESHOLD_D
     return bool(abs(wrap_angle(turn)) > np.radians(threshold_deg))
 
 
+def run_bounds(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(starts, ends) of the runs of equal consecutive keys in a sorted (N,) array; both (R,)."""
+    if len(keys) == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    starts = np.flatnonzero(np.concatenate([[True], keys[1:] != keys[:-1]]))
+    return starts, np.append(starts[1:], len(keys))
+
+
 def check_id(intersection_id: str) -> str:
     if not _SAFE_ID.match(intersection_id):
         raise ValueError(f"intersection id {intersection_id!r} is not file-name safe")
@@ -200,8 +208,7 @@ def trajectories(table: pa.Table) -> list[Trajectory]:
     ids = cols["trajectory_id"]
     if len(ids) == 0:
         return []
-    starts = np.flatnonzero(np.concatenate([[True], ids[1:] != ids[:-1]]))
-    ends = np.concatenate([starts[1:], [len(ids)]])
+    starts, ends = run_bounds(ids)
     out = []
     for a, b in zip(starts, ends):
         out.append(Trajectory(

@@ -15,7 +15,7 @@ import numpy as np
 
 from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
-from simgen.dataset import is_curved
+from simgen.dataset import is_curved, run_bounds
 from simgen.demand import VehiclePlan
 from simgen.simulate import Recording
 
@@ -233,8 +233,8 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
     dropped: Counter = Counter()
     dropped["collision"] = len(rec.collided)
     dropped["teleport"] = len(rec.teleported - rec.collided)
-    change = np.flatnonzero(np.concatenate([[True], rec.vehicle_ids[1:] != rec.vehicle_ids[:-1]]))
-    bounds = dict(zip(rec.vehicle_ids[change], zip(change, np.append(change[1:], len(rec.vehicle_ids)))))
+    starts, ends = run_bounds(rec.vehicle_ids)
+    bounds = dict(zip(rec.vehicle_ids[starts], zip(starts, ends)))
     out = []
     for vid in rec.finished:
         if vid not in bounds:

@@ -14,7 +14,7 @@ import pyarrow as pa
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, shard_path
+from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, run_bounds, shard_path
 from simgen.label import close_pairs, goal_crossings, implausible_steps
 
 MAX_SPEED_MPS = 70.0
@@ -65,8 +65,7 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     if np.any(col["intersection_id"] != iid):
         problems.append(f"{name}: rows of another intersection ({sorted(set(col['intersection_id']) - {iid})[:3]})")
     tid = col["trajectory_id"]
-    starts = np.flatnonzero(np.concatenate([[True], tid[1:] != tid[:-1]]))
-    ends = np.append(starts[1:], len(tid))
+    starts, ends = run_bounds(tid)
     if info.get("trajectories") is not None and info["trajectories"] != len(starts):
         problems.append(f"{name}: {len(starts)} trajectories, the manifest says {info['trajectories']}")
     if info.get("frames") is not None and info["frames"] != len(tid):

@@ -24,6 +24,7 @@ from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UN
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
+from simgen.dataset import run_bounds
 from netgen.intersection import Intersection
 
 STEP_S = 0.1  # AV2 annotations and scenarios are at 10 Hz
@@ -145,8 +146,7 @@ def _tracks_by_id(ids: np.ndarray, t_s: np.ndarray, xy_m: np.ndarray, heading: n
     order = np.lexsort((t_s, ids))
     ids, t_s, xy_m, heading, types = ids[order], t_s[order], xy_m[order], heading[order], types[order]
     speed = None if speed is None else speed[order]
-    starts = np.flatnonzero(np.concatenate([[True], ids[1:] != ids[:-1]]))
-    ends = np.concatenate([starts[1:], [len(ids)]])
+    starts, ends = run_bounds(ids)
     out = []
     for a, b in zip(starts, ends):
         kind = str(types[a])

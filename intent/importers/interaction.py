@@ -24,6 +24,7 @@ from intent.importers.matching import (NOT_A_VEHICLE, OUTSIDE_MAP, TIMESTAMPS_OU
 from intent.importers.tracks import Track, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
+from simgen.dataset import run_bounds
 
 TRACK_COLUMNS = ("track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy", "psi_rad", "length", "width")
 AGENT_TYPES: dict[str, str | None] = {"car": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle",
@@ -78,8 +79,7 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
     ids = c["track_id"].astype(str)
     order = np.lexsort((frame, ids))
     ids, frame, t_s, xy, psi, speed, kinds = ids[order], frame[order], t_s[order], xy[order], psi[order], speed[order], c["agent_type"][order]
-    starts = np.flatnonzero(np.concatenate([[True], ids[1:] != ids[:-1]]))
-    ends = np.concatenate([starts[1:], [len(ids)]])
+    starts, ends = run_bounds(ids)
     out = []
     for a, b in zip(starts, ends):
         kind = str(kinds[a])
