@@ -24,8 +24,8 @@ from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UN
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
-from simgen.dataset import run_bounds
 from netgen.intersection import Intersection
+from simgen.dataset import run_bounds
 
 STEP_S = 0.1  # AV2 annotations and scenarios are at 10 Hz
 DRIVABLE_LANE_TYPES = frozenset({"VEHICLE", "BUS"})
