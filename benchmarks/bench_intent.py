@@ -1,6 +1,6 @@
 """Throughput of the intent models on CPU: training steps and inference on synthetic batches.
 
-    python benchmarks/bench_intent.py [--threads 2] [--batch 512] [--steps 20] [--lanes 16] [--goals 4]
+    python benchmarks/bench_intent.py [--threads 2] [--batch 512] [--steps 8] [--lanes 16] [--goals 4]
 
 Prints the best-of-N seconds per training step (forward + backward + Adam) and per forward pass,
 and the implied windows per second; real features are not needed (shapes are what costs).
@@ -14,7 +14,7 @@ import time
 import torch
 
 from intent.batch import Batch
-from intent.config import resolve
+from intent.config import TrainConfig, resolve
 from intent.model import build_model
 from intent.train import intent_loss
 
@@ -33,7 +33,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--batch", type=int, default=512)
-    p.add_argument("--steps", type=int, default=20, help="model steps per window (T)")
+    p.add_argument("--steps", type=int, default=TrainConfig().window_steps, help="model steps per window (T)")
     p.add_argument("--lanes", type=int, default=16)
     p.add_argument("--goals", type=int, default=4)
     p.add_argument("--repeats", type=int, default=5)

@@ -92,6 +92,17 @@ def training_windows(feats: list[IntersectionFeatures], window_steps: int, strid
     return np.asarray(rows, dtype=np.int64).reshape(-1, 3)
 
 
+def window_in_zone(feats: list[IntersectionFeatures], rows: np.ndarray, window_steps: int,
+                   max_time_to_entry_s: float) -> np.ndarray:
+    """[W] bool: the window's last frame is at most `max_time_to_entry_s` before the junction entry."""
+    in_zone = np.zeros(len(rows), dtype=bool)
+    for j, f in enumerate(feats):
+        sel = np.flatnonzero(rows[:, 0] == j)
+        last = np.minimum(rows[sel, 2] + (window_steps - 1) * f.lag, f.traj_start[rows[sel, 1] + 1] - 1)
+        in_zone[sel] = f.time_to_entry_s[last] <= max_time_to_entry_s
+    return in_zone
+
+
 def window_ref(feats: list[IntersectionFeatures], row: np.ndarray, window_steps: int, phase: int) -> SequenceRef:
     """One training window, shifted by `phase` frames (0 <= phase < lag) where the trajectory allows."""
     f = feats[row[0]]
@@ -101,10 +112,21 @@ def window_ref(feats: list[IntersectionFeatures], row: np.ndarray, window_steps:
     return SequenceRef(f, int(row[1]), frames)
 
 
-def trajectory_refs(f: IntersectionFeatures) -> list[SequenceRef]:
-    """Every trajectory of an intersection at every phase, so that each frame is predicted once."""
+def history_refs(f: IntersectionFeatures, history_steps: int) -> list[tuple[SequenceRef, int]]:
+    """Chunks that predict every frame once, each from at most `history_steps` model steps of history.
+
+    Returns (chunk, keep) pairs: the chunk's predictions count from its step `keep` on. A trajectory
+    is run at every phase; each phase's chain is cut into chunks of `history_steps` steps overlapping
+    by `history_steps - hop`, so a counted prediction has seen between `history_steps - hop + 1` and
+    `history_steps` steps (fewer only near the trajectory's start), as the training windows did.
+    """
+    hop = max(1, history_steps // 2)
     refs = []
     for tr in range(f.n_trajectories):
         a, b = f.traj_start[tr], f.traj_start[tr + 1]
-        refs.extend(SequenceRef(f, tr, np.arange(a + p, b, f.lag)) for p in range(min(f.lag, b - a)))
+        for p in range(min(f.lag, b - a)):
+            chain = np.arange(a + p, b, f.lag)
+            refs.append((SequenceRef(f, tr, chain[:history_steps]), 0))
+            for start in range(hop, len(chain) - history_steps + hop, hop):
+                refs.append((SequenceRef(f, tr, chain[start:start + history_steps]), history_steps - hop))
     return refs

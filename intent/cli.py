@@ -12,6 +12,7 @@ from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from intent.config import add_config_flags, resolve
+from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
 from intent.model import VARIANTS
 
@@ -29,8 +30,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from intent.evaluate import evaluate_checkpoint, plot_recall_vs_entry
     from intent.metrics import format_summary
 
+    window = None if args.every_frame else args.max_time_to_entry_s
     result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
-                                    max_time_to_entry_s=args.max_time_to_entry_s)
+                                    max_time_to_entry_s=window, threads=args.threads)
     print(format_summary(result))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(result, indent=1))
@@ -60,6 +62,21 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_robust(args: argparse.Namespace) -> int:
+    from intent.robustness import NoiseSpec, format_robustness, run_robustness
+
+    variants = tuple(v for v in args.variants.split(",") if v)
+    noise = NoiseSpec(position_sigma_m=args.position_sigma_m, heading_sigma_deg=args.heading_sigma_deg,
+                      drop_prob=args.drop_prob)
+    results = run_robustness(args.data, args.split, args.checkpoint, work_dir=args.work, seed=args.seed,
+                             max_time_to_entry_s=args.max_time_to_entry_s, every_frame=args.every_frame,
+                             variants=variants, noise=noise, progress=args.progress)
+    print(format_robustness(results))
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(results, indent=1))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="intent",
@@ -86,9 +103,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
     p.add_argument("--json", type=Path, help="write the full result as JSON here")
     p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
-    p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
-                   help="count only frames at most S seconds before the junction entry (and all after it); "
-                   "default: every stored frame (the paper's rule)")
+    p.add_argument("--max-time-to-entry-s", type=float, metavar="S", default=HEADLINE_MAX_TIME_TO_ENTRY_S,
+                   help="headline window: frames at most S seconds before the junction entry, and all after "
+                   "it up to the goal line")
+    p.add_argument("--every-frame", action="store_true",
+                   help="headline figures over every stored frame instead (queues and far approach included)")
+    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_eval)
 
@@ -110,6 +130,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--progress", **progress)
     add_config_flags(p)
     p.set_defaults(func=_cmd_report)
+
+    p = sub.add_parser("robust", help="recall of one checkpoint on clean, 10 Hz, noisy and missing-lane variants")
+    p.add_argument("--data", type=Path, required=True)
+    # no argparse choices: an unknown split is one InputError line, like the other bad inputs
+    p.add_argument("--split", default="unseen", help="unseen (default), seen, train, val, test or all")
+    p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
+    p.add_argument("--json", type=Path, help="write {variant: result summary} as JSON here")
+    p.add_argument("--work", type=Path, help="keep the derived datasets here (default: a temporary folder)")
+    p.add_argument("--variants", default="clean,10hz,noise,missing-lane", help="comma-separated subset")
+    p.add_argument("--seed", type=int, default=0, help="seed of the noise variant")
+    p.add_argument("--position-sigma-m", type=float, default=0.3, help="noise: position sigma [m]")
+    p.add_argument("--heading-sigma-deg", type=float, default=2.0, help="noise: heading sigma [deg]")
+    p.add_argument("--drop-prob", type=float, default=0.05, help="noise: probability that a frame goes missing")
+    p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
+                   help="count only frames at most S seconds before the junction entry (default: intent eval's window)")
+    p.add_argument("--every-frame", action="store_true", help="count every stored frame")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_robust)
 
     importers_cli.register(sub)  # intent import interaction|av2
     return parser

@@ -31,12 +31,19 @@ class TrainConfig:
     lane_loss_weight: float = 1.0
     goal_loss_weight: float = 1.0
     goal_pos_weight: float = 4.0  # BCE weight of the true goal
-    window_steps: int = 20  # model steps per training window (1.6 s at 12.5 Hz): the GRU's history
-    window_stride_steps: int = 10
-    # An "epoch" is a fresh random draw of this many windows (0: all windows). The `paper` preset
-    # cuts over 100k windows; 50 epochs of all of them would take hours on 2 CPU cores, while 50 x 4096
-    # windows (400 Adam steps of 512) fit the 30-minute budget and see each training step ~2 times.
-    max_windows_per_epoch: int = 4096
+    # A window is the GRU's whole history, in training and in evaluation (intent.batch.history_refs).
+    window_steps: int = 8  # model steps per window (1.6 s at the 5 Hz model rate)
+    window_stride_steps: int = 4
+    # An "epoch" is a fresh random draw of this many windows (0: all windows, each once). The `paper`
+    # preset cuts ~500k windows; 50 epochs of all of them would take hours on 2 CPU cores, while
+    # 50 x 10240 windows (1000 Adam steps of 512) fit the 30-minute budget.
+    max_windows_per_epoch: int = 10240
+    # Most recorded frames are far from the junction or queued at it; the decision happens in the
+    # last seconds. This share of each draw comes from windows that end in the decision zone (at
+    # most focus_time_to_entry_s before the junction entry, or inside the junction), the rest from
+    # the remaining windows.
+    focus_time_to_entry_s: float = 3.0
+    focus_share: float = 0.75
     val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
     seed: int = 0
     threads: int = 2

@@ -1,8 +1,10 @@
-"""Run a model over whole trajectories and score every frame.
+"""Run a model over trajectories and score every frame.
 
-The GRU runs over each trajectory from its first frame, at the model rate: with `lag` frames per
-model step a trajectory is run `lag` times (phases 0..lag-1), so every recorded frame gets a
-prediction made from its own causal history.
+The GRU runs at the model rate: with `lag` frames per model step a trajectory is run `lag` times
+(phases 0..lag-1), so every recorded frame gets a prediction made from its own causal history.
+That history is bounded by the training window (`history_steps`, see intent.batch.history_refs):
+the GRU never runs longer than it was trained to, and a prediction does not depend on how long
+ago the track began, as on a real vehicle whose tracks start anywhere.
 """
 
 from __future__ import annotations
@@ -14,11 +16,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from intent.batch import collate, trajectory_refs
+from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, load_split
-from intent.metrics import summarize
+from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 
-EVAL_SEQUENCES_PER_BATCH = 256
+EVAL_SEQUENCES_PER_BATCH = 1024
 
 
 @dataclass(frozen=True, eq=False)
@@ -29,27 +31,27 @@ class FramePredictions:
 
 
 @torch.no_grad()
-def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, progress: bool = True
-            ) -> list[FramePredictions]:
+def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, history_steps: int,
+            progress: bool = True) -> list[FramePredictions]:
     from tqdm import tqdm
 
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
-        refs = sorted(trajectory_refs(f), key=lambda r: len(r.frames))  # similar lengths: little padding
+        refs = sorted(history_refs(f, history_steps), key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
         has_lane = True
         for i in range(0, len(refs), EVAL_SEQUENCES_PER_BATCH):
             chunk = refs[i:i + EVAL_SEQUENCES_PER_BATCH]
-            result = model(collate(chunk))
+            result = model(collate([r for r, _ in chunk]))
             g = result.goal_logp.exp().numpy()  # [B, T, G]
             lp = None if result.lane_logp is None else result.lane_logp.exp().numpy()  # [B, T, L]
             has_lane = lp is not None
-            for b, r in enumerate(chunk):
-                goal_prob[r.frames] = g[b, :len(r.frames)]
+            for b, (r, keep) in enumerate(chunk):
+                goal_prob[r.frames[keep:]] = g[b, keep:len(r.frames)]
                 if lp is not None:
-                    lane_prob[r.frames] = lp[b, :len(r.frames)]
+                    lane_prob[r.frames[keep:]] = lp[b, keep:len(r.frames)]
         out.append(FramePredictions(f, goal_prob, lane_prob if has_lane else None))
     return out
 
@@ -82,13 +84,15 @@ def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> Intersecti
 
 
 def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True,
-                        max_time_to_entry_s: float | None = None) -> tuple[dict, list[FramePredictions]]:
+                        max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S,
+                        threads: int | None = None) -> tuple[dict, list[FramePredictions]]:
+    """Load a checkpoint, predict a split and summarize it; `threads` defaults to the run's own."""
     from intent.checkpoint import load_model
 
     model, config, _ = load_model(checkpoint)
-    torch.set_num_threads(config.train.threads)
+    torch.set_num_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
-    preds = predict(model, feats, progress=progress)
+    preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress)
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
     return result, preds
 

@@ -36,7 +36,7 @@ _CHUNK_FRAMES = 1024  # bounds the [T, L, S] projection temporaries to a few ten
 class FeatureConfig:
     """How features are computed; saved in every checkpoint (a mismatch is refused at load)."""
 
-    model_rate_hz: float = 12.5  # the GRU's step rate: 25 Hz data steps every 2 frames, 10 Hz every frame
+    model_rate_hz: float = 5.0  # the GRU's step rate: 25 Hz data steps every 5 frames, 10 Hz every 2
 
 
 def model_lag(step_length_s: float, config: FeatureConfig) -> int:

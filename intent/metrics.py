@@ -1,18 +1,22 @@
-"""Per-frame top-1 recall (the paper's metric: every frame counts) and its breakdowns.
+"""Per-frame top-1 recall (the paper's metric: every frame of the window counts) and its breakdowns.
 
-Frame window of the headline figures: by default every frame of every trajectory as stored in the
-dataset (the paper's rule; simgen records from >= 5 s and >= 60 m before the junction entry until
-the goal line is crossed, queueing included). With `max_time_to_entry_s = S` only frames at most S
-seconds before the entry (and all frames after it) count; the window used is written in the result. `goal_recall_before_entry` counts only frames before the vehicle
-enters the junction (dist_to_entry_m > 0), where the choice is still open. Lane recall counts only
-frames with a lane label; it is None where a dataset has none. In a matching problem a false
-positive is a false negative elsewhere, so recall equals precision.
+Headline frame window: every frame from HEADLINE_MAX_TIME_TO_ENTRY_S (3 s) before the vehicle
+enters the junction until it crosses its goal line. The paper's trajectories are about 5 s long and
+start from a moving vehicle; ours are recorded from up to 20 s before the entry, queues and waits at
+red lights included, where a vehicle on a lane shared by several exits has not yet shown its choice.
+The 3 s window is the approach-plus-junction span a paper trajectory covers; `max_time_to_entry_s`
+sets another (None: every stored frame). Whatever the window, the result also carries the
+every-frame figures (`*_every_frame`) and recall binned by distance and time to the entry.
+`goal_recall_before_entry` counts only frames before the entry (dist_to_entry_m > 0), where the
+choice is still open. Lane recall counts only frames with a lane label; it is None where a dataset
+has none. In a matching problem a false positive is a false negative elsewhere: recall = precision.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+HEADLINE_MAX_TIME_TO_ENTRY_S = 3.0
 DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, np.inf)
 TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
 
@@ -60,15 +64,17 @@ def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
     return rows
 
 
-def summarize(predictions, *, split: str, model: str, max_time_to_entry_s: float | None = None) -> dict:
+def summarize(predictions, *, split: str, model: str,
+              max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S) -> dict:
     """The evaluation result (the --json content)."""
     o = frame_outcomes(predictions)
+    has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
+    every_frame = _pair(o, np.ones(len(o["goal_ok"]), dtype=bool), has_lane)
     if max_time_to_entry_s is not None:
         keep = o["time"] <= max_time_to_entry_s
         o = {k: v[keep] for k, v in o.items()}
     window = ("every stored frame of every trajectory" if max_time_to_entry_s is None else
               f"frames from {max_time_to_entry_s:g} s before the junction entry to the goal line")
-    has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
     every = np.ones(len(o["goal_ok"]), dtype=bool)
     head = _pair(o, every, has_lane)
     straight = _pair(o, ~o["curved"], has_lane)
@@ -89,6 +95,8 @@ def summarize(predictions, *, split: str, model: str, max_time_to_entry_s: float
         "trajectories": int(len(set(zip(o["junction"], o["traj"])))),
         "intersections": len(predictions),
         "frame_window": window, "max_time_to_entry_s": max_time_to_entry_s,
+        "goal_recall_every_frame": every_frame["goal_recall"], "lane_recall_every_frame": every_frame["lane_recall"],
+        "frames_every_frame": every_frame["frames"],
         "goal_recall_in_junction": inside["goal_recall"], "lane_recall_in_junction": inside["lane_recall"],
         "per_intersection": per_junction,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
@@ -106,7 +114,7 @@ def format_summary(r: dict) -> str:
              f"trajectories {r['trajectories']}  frames {r['frames']}",
              f"frame window: {r['frame_window']}",
              f"{'':24s} {'goal':>7s} {'lane':>7s} {'frames':>9s}",
-             f"{'all frames':24s} {_fmt(r['goal_recall']):>7s} {_fmt(r['lane_recall']):>7s} {r['frames']:>9d}",
+             f"{'window':24s} {_fmt(r['goal_recall']):>7s} {_fmt(r['lane_recall']):>7s} {r['frames']:>9d}",
              f"{'straight':24s} {_fmt(r['goal_recall_straight']):>7s} {_fmt(r['lane_recall_straight']):>7s} "
              f"{r['frames_straight']:>9d}",
              f"{'curved':24s} {_fmt(r['goal_recall_curved']):>7s} {_fmt(r['lane_recall_curved']):>7s} "
@@ -114,7 +122,9 @@ def format_summary(r: dict) -> str:
              f"{'before junction entry':24s} {_fmt(r['goal_recall_before_entry']):>7s} "
              f"{_fmt(r['lane_recall_before_entry']):>7s}",
              f"{'inside the junction':24s} {_fmt(r['goal_recall_in_junction']):>7s} "
-             f"{_fmt(r['lane_recall_in_junction']):>7s}", ""]
+             f"{_fmt(r['lane_recall_in_junction']):>7s}",
+             f"{'every stored frame':24s} {_fmt(r['goal_recall_every_frame']):>7s} "
+             f"{_fmt(r['lane_recall_every_frame']):>7s} {r['frames_every_frame']:>9d}", ""]
     for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):
         lines.append(f"{key.replace('_', ' ')} (> 0: before entry)")
         for row in r[key]:

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 from netgen.io import atomic_write_text
+from intent.checkpoint import read_checkpoint
 from intent.config import RunConfig
 from intent.evaluate import evaluate_checkpoint
 from intent.train import train
@@ -36,11 +37,13 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
                 print(f"report: training {name} -> {run_dir}", file=sys.stderr)
             train(data_dir, run_dir, config, resume=(run_dir / "last.pt").is_file(), progress=progress)
         train_s = time.time() - t0
-        result, _ = evaluate_checkpoint(data_dir, split, best, progress=progress)
+        result, _ = evaluate_checkpoint(data_dir, split, best, progress=progress, threads=config.train.threads)
         result.pop("per_intersection")
-        results["models"][name] = {**result, "train_seconds_this_run": round(train_s, 1)}
+        last = run_dir / "last.pt"
+        epochs = int(read_checkpoint(last if last.is_file() else best)["epoch"])  # trained, not planned
+        results["models"][name] = {**result, "epochs": epochs, "train_seconds_this_run": round(train_s, 1)}
         for real in real_dirs:
-            r, _ = evaluate_checkpoint(real, "all", best, progress=progress)
+            r, _ = evaluate_checkpoint(real, "all", best, progress=progress, threads=config.train.threads)
             r.pop("per_intersection")
             results["real"].setdefault(str(real), {})[name] = r
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -53,7 +56,7 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
 def _v(d: dict | None, key: str) -> str:
     if d is None or d.get(key) is None:
         return "-"
-    return f"{d[key]:.3f}"
+    return str(d[key]) if isinstance(d[key], int) else f"{d[key]:.3f}"
 
 
 def _table(title: str, models: tuple[str, ...], rows: tuple[tuple[str, str], ...], source: dict) -> list[str]:
@@ -68,9 +71,12 @@ def _table(title: str, models: tuple[str, ...], rows: tuple[tuple[str, str], ...
 
 def format_report(results: dict) -> str:
     sim = results["models"]
-    lines = [f"Data {results['data']}, split {results['split']}; per-frame top-1 recall, every stored frame counts.", ""]
+    window = next(iter(sim.values()))["frame_window"] if sim else "-"
+    lines = [f"Data {results['data']}, split {results['split']}; per-frame top-1 recall over {window}.", ""]
     lines += _table("Table II: recall on the simulated test set (unseen intersections)", TABLE2_MODELS,
-                    (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall")), sim)
+                    (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall"),
+                     ("Goal, every stored frame", "goal_recall_every_frame"),
+                     ("Lane, every stored frame", "lane_recall_every_frame"), ("Epochs trained", "epochs")), sim)
     case_rows = (("Straight case", "goal_recall_straight"), ("Curved case", "goal_recall_curved"))
     if results["real"]:
         for real, source in results["real"].items():
@@ -80,5 +86,5 @@ def format_report(results: dict) -> str:
         lines += _table("Table III: goal recall by case on the simulated test set (no real data given)",
                         TABLE2_MODELS, case_rows, sim)
         lines += _table("Table IV: ablations on the simulated test set", TABLE4_MODELS,
-                        case_rows + (("Lane intention", "lane_recall"),), sim)
+                        case_rows + (("Lane intention", "lane_recall"), ("Epochs trained", "epochs")), sim)
     return "\n".join(lines)

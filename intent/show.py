@@ -28,7 +28,7 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     else:
         raise InputError(f"{data_dir}: no trajectory {trajectory_id!r} in {len(manifest.intersections)} intersections")
     one = select_trajectories(feats, hit)
-    pred = predict(model, [one], progress=False)[0]
+    pred = predict(model, [one], history_steps=config.train.window_steps, progress=False)[0]
     intersection = read_map(data_dir, feats.intersection_id)
     from simgen.dataset import read_frames, trajectories
 

@@ -18,12 +18,12 @@ import torch
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from intent.baselines import KNNBaseline
-from intent.batch import Batch, collate, training_windows, window_ref
+from intent.batch import Batch, collate, training_windows, window_in_zone, window_ref
 from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
 from intent.data import IntersectionFeatures, load_split
 from intent.evaluate import predict, subset
-from intent.metrics import summarize
+from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
 
 
@@ -61,6 +61,12 @@ def _normalization(model: IntentModel, feats: list[IntersectionFeatures], seed: 
     model.set_normalization(lanes.mean(0), lanes.std(0), goals.mean(0), goals.std(0))
 
 
+def _validate(model, val_feats: list[IntersectionFeatures], config: RunConfig) -> dict:
+    """Validation recall in the headline frame window (the figure a run is selected on)."""
+    preds = predict(model, val_feats, history_steps=config.train.window_steps, progress=False)
+    return summarize(preds, split="val", model=config.model.name, max_time_to_entry_s=HEADLINE_MAX_TIME_TO_ENTRY_S)
+
+
 def validation_score(result: dict) -> float:
     lane = result["lane_recall"]
     return result["goal_recall"] if lane is None else 0.5 * (result["goal_recall"] + lane)
@@ -76,9 +82,11 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
             raise InputError(f"{last_path}: nothing to resume")
         payload = read_checkpoint(last_path)
         saved = RunConfig.from_dict(payload["config"])
+        runtime = {"epochs": 0, "threads": 0}  # how long and on how many threads; not what is trained
         if saved.model != config.model or saved.features != config.features or \
-                {**saved.to_dict()["train"], "epochs": 0} != {**config.to_dict()["train"], "epochs": 0}:
-            raise InputError(f"{last_path}: --resume with a different configuration (only --epochs may change)")
+                {**saved.to_dict()["train"], **runtime} != {**config.to_dict()["train"], **runtime}:
+            raise InputError(f"{last_path}: --resume with a different configuration "
+                             "(only --epochs and --threads may change)")
         start_epoch, best_score = int(payload["epoch"]) + 1, float(payload["best_score"])
     elif last_path.exists() or best_path.exists():
         raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
@@ -96,7 +104,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
     if config.model.name == "knn":
         t0 = time.time()
         model = KNNBaseline.fit(config.model, train_feats, tc.seed)
-        result = summarize(predict(model, val_feats, progress=progress), split="val", model="knn")
+        result = _validate(model, val_feats, config)
         row = {"epoch": 1, "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
                "seconds": round(time.time() - t0, 2)}
         for path in (last_path, best_path):
@@ -119,6 +127,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         log_path.unlink()
 
     windows = training_windows(train_feats, tc.window_steps, tc.window_stride_steps)
+    in_zone = window_in_zone(train_feats, windows, tc.window_steps, tc.focus_time_to_entry_s)
     max_lag = max(f.lag for f in train_feats)
     from tqdm import tqdm
 
@@ -127,9 +136,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         t0 = time.time()
         rng = np.random.default_rng([tc.seed, epoch])  # per-epoch stream: a resumed run repeats it
         torch.manual_seed(tc.seed * 100003 + epoch)
-        order = rng.permutation(len(windows))
-        if tc.max_windows_per_epoch > 0:
-            order = order[:tc.max_windows_per_epoch]
+        order = _draw_windows(rng, in_zone, tc.max_windows_per_epoch, tc.focus_share)
         phases = rng.integers(0, max_lag, size=len(order))
         model.train()
         sums: dict[str, float] = {}
@@ -149,7 +156,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
                 sums[k] = sums.get(k, 0.0) + v
             bar.set_postfix(loss=f"{parts['loss']:.4f}")
         scheduler.step()
-        result = summarize(predict(model, val_feats, progress=False), split="val", model=config.model.name)
+        result = _validate(model, val_feats, config)
         score = validation_score(result)
         row = {"epoch": epoch, **{k: round(v / max(n_batches, 1), 5) for k, v in sums.items()},
                "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
@@ -167,6 +174,18 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
             print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
                   f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
     return row
+
+
+def _draw_windows(rng: np.random.Generator, in_zone: np.ndarray, n: int, focus_share: float) -> np.ndarray:
+    """An epoch's window indices: n of them (0: all, once each), focus_share from the decision zone."""
+    if n <= 0 or n >= len(in_zone):
+        return rng.permutation(len(in_zone))
+    zone, rest = np.flatnonzero(in_zone), np.flatnonzero(~in_zone)
+    n_zone = min(len(zone), int(round(n * focus_share)))
+    n_rest = min(len(rest), n - n_zone)
+    n_zone = min(len(zone), n - n_rest)  # a short side's share goes to the other
+    picked = np.concatenate([rng.choice(zone, n_zone, replace=False), rng.choice(rest, n_rest, replace=False)])
+    return rng.permutation(picked)
 
 
 def _f(v) -> str:

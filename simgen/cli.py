@@ -41,10 +41,12 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
 
 def _cmd_stats(args: argparse.Namespace) -> int:
-    from simgen.stats import dataset_stats, format_table
+    from simgen.stats import choice_stats, dataset_stats, format_choices, format_table
 
     rows = dataset_stats(args.data, args.seq_len_s, args.seq_stride_s)
     print(format_table(rows, args.seq_len_s, args.seq_stride_s))
+    print()
+    print(format_choices(choice_stats(args.data, args.choice_window_s)))
     return 0
 
 
@@ -75,6 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("data", type=Path, help="dataset folder")
     p.add_argument("--seq-len-s", type=float, default=2.0, help="length of one sequence (sample) in seconds")
     p.add_argument("--seq-stride-s", type=float, default=1.0, help="time between sequence starts in seconds")
+    p.add_argument("--choice-window-s", type=float, default=3.0,
+                   help="approach window of the second table: exits still open from the vehicle's lane")
     p.set_defaults(func=_cmd_stats)
     return parser
 

@@ -8,10 +8,12 @@ from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
+import pyarrow.parquet as pq
 
 from netgen.intersection import Intersection
+from netgen.io import atomic_path, atomic_write_text
 from simgen.config import VEHICLE_CLASSES, RunConfig
-from simgen.dataset import FRAME_SCHEMA, frames_table, write_shard
+from simgen.dataset import FRAME_SCHEMA, frames_table, map_path, shard_path
 from simgen.demand import plan_demand
 from simgen.label import Labelled, label_recording
 from simgen.library import IntersectionJob, stable_seed
@@ -97,6 +99,14 @@ def plan_in_session(sumo, intersection, cfg: RunConfig, target: int, rng: np.ran
     return plans, lanes
 
 
+def _write_shard(out_dir: Path, intersection_id: str, map_text: str, table: pa.Table) -> None:
+    """`simgen.dataset.write_shard` with the map's JSON text already made: map first, frames last."""
+    atomic_write_text(map_path(out_dir, intersection_id), map_text)
+    table = table.select(FRAME_SCHEMA.names).cast(FRAME_SCHEMA)
+    with atomic_path(shard_path(out_dir, intersection_id)) as tmp:
+        pq.write_table(table, tmp, compression="zstd")
+
+
 def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) -> dict:
     from netgen.sumo_net import read_intersection
 
@@ -104,8 +114,10 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
     intersection = read_intersection(job.net_path, job.junction_id, intersection_id=job.intersection_id,
                                      include_uturns=cfg.include_uturns)
     # Label against the map exactly as it is saved (JSON rounds coordinates to 0.1 mm), so that a
-    # vehicle just past its goal line is past it in the saved map too.
-    intersection = Intersection.from_json(intersection.to_json())
+    # vehicle just past its goal line is past it in the saved map too. The text is saved as it is:
+    # encoding the parsed map again gives the same text, at the price of a second (slow) encoding.
+    map_text = intersection.to_json()
+    intersection = Intersection.from_json(map_text)
     rng = np.random.default_rng(seed)
     with sumo_session(job.net_path, seed, cfg) as sumo:
         signals_changed = fix_traffic_lights(sumo)
@@ -114,8 +126,14 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
             raise RuntimeError("no vehicle could be planned (no virtual lane known to the simulation)")
         add_demand(sumo, plans)
         radius_m = recording_radius_m(intersection, lanes, cfg.pre_entry_s, cfg.pre_entry_m)
+        keepers: dict[str, list] = {}
+        for p in plans:
+            if not p.changes_lanes:
+                keepers.setdefault(p.planned_lane_id, []).append(p)
         rec = record(sumo, job.junction_id, radius_m, cfg.step_length_s, target, cfg.sim_time_cap_s,
-                     {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s)
+                     {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s, intersection.lanes, keepers,
+                     cfg.traffic.exit_margin_m)
+    plans = plans + list(rec.added)
     by_id = {p.vehicle_id: p for p in plans}
     labelled, dropped = label_recording(rec, by_id, intersection, target, cfg.step_length_s,
                                         cfg.pre_entry_s, cfg.pre_entry_m, cfg.max_pre_entry_s)
@@ -123,7 +141,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
         raise RuntimeError(f"no vehicle completed a labelled pass in {rec.sim_time_s:.0f} s of simulation "
                            f"({dict(dropped) or 'none dropped'})")
     table = build_table(job.intersection_id, labelled, cfg, seed)
-    write_shard(out_dir, intersection, table)
+    _write_shard(out_dir, job.intersection_id, map_text, table)
     surplus = dropped.pop("surplus", 0)
     curved = sum(t.is_curved for t in labelled)
     return {

@@ -8,16 +8,18 @@ vehicles too far away to matter); turning the fetched dicts into arrays happens 
 
 from __future__ import annotations
 
-import operator
+import gc
+from collections import Counter
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from itertools import chain, compress, islice
 from pathlib import Path
 
 import numpy as np
 
-from netgen.intersection import Intersection
+from netgen.intersection import Intersection, VirtualLane
 from simgen.config import RunConfig
-from simgen.demand import Approach, LaneInfo, VehiclePlan
+from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of
 
 # libsumo.constants values, fixed by the TraCI protocol (importing libsumo here would load SUMO).
 VAR_POSITION = 0x42
@@ -31,6 +33,9 @@ CMD_GET_VEHICLE_VARIABLE = 0xA4
 VEHICLE_VARS = (VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_LANE_ID)
 SIM_VARS = (VAR_ARRIVED_VEHICLES_IDS, VAR_COLLIDING_VEHICLES_IDS,
             VAR_TELEPORT_STARTING_VEHICLES_IDS)
+
+
+GRIDLOCK_TELEPORT_S = 200.0
 
 
 def sumo_version() -> str:
@@ -51,7 +56,11 @@ def sumo_command(net_path: Path, seed: int, cfg: RunConfig) -> list[str]:
         "--duration-log.disable", "true",
         "--collision.action", "warn",  # keep going; the vehicles involved are dropped and counted
         "--collision.check-junctions", "true",
-        "--time-to-teleport", "-1",  # no jam teleports; a gridlock ends at the time cap instead
+        # A vehicle standing this long at the head of its lane is in a gridlock (a junction deadlock,
+        # an approach that never gets a gap): SUMO teleports it, it is dropped (`teleport`), and
+        # the traffic behind it moves again. Above MAX_PHASE_S, the longest phase a signal program
+        # keeps (`fix_traffic_lights`), so one long red alone does not count as a gridlock.
+        "--time-to-teleport", f"{GRIDLOCK_TELEPORT_S:g}",
         "--max-depart-delay", "60",  # a vehicle that cannot enter for a minute is skipped
         "--xml-validation", "never",
     ]
@@ -188,12 +197,12 @@ def intersection_lane_ids(intersection: Intersection, approach: dict[str, Approa
     return sorted(out)
 
 
-def add_demand(sumo, plans: list[VehiclePlan]) -> None:
-    """Create each vehicle's type and route and schedule its departure."""
+def add_demand(sumo, plans: list[VehiclePlan], route_prefix: str = "r") -> None:
+    """Create each vehicle's type and route and schedule its departure (route ids `route_prefix` + n)."""
     routes: dict[tuple[str, ...], str] = {}
     for p in plans:
         if p.route_edges not in routes:
-            routes[p.route_edges] = f"r{len(routes)}"
+            routes[p.route_edges] = f"{route_prefix}{len(routes)}"
             sumo.route.add(routes[p.route_edges], list(p.route_edges))
         key = p.route_edges
         tid = f"t_{p.vehicle_id}"
@@ -225,10 +234,12 @@ def add_demand(sumo, plans: list[VehiclePlan]) -> None:
 
 @dataclass(frozen=True, eq=False)
 class Recording:
-    """Every subscribed vehicle-step of a run, flattened; rows grouped by vehicle, in time order.
+    """The subscribed vehicle-steps of the finished vehicles, flattened; rows grouped by vehicle, in
+    time order.
 
     Arrays are (N,) or (N, 2) over vehicle-steps. `finished` lists the vehicles that reached
-    their arrival point without a collision or teleport, in arrival order.
+    their arrival point without a collision or teleport, in arrival order; only they are labelled,
+    so the rows of the others (still driving at the end, collided, teleported) are left out.
     """
 
     vehicle_ids: np.ndarray  # (N,) str
@@ -242,6 +253,7 @@ class Recording:
     teleported: frozenset[str]
     sim_time_s: float
     steps: int
+    added: tuple[VehiclePlan, ...] = ()  # vehicles the run added to the demand (see `record`)
 
 
 def recording_radius_m(intersection: Intersection, lane_info: dict[str, LaneInfo], pre_entry_s: float,
@@ -260,44 +272,234 @@ def recording_radius_m(intersection: Intersection, lane_info: dict[str, LaneInfo
 
 
 def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target: int, time_cap_s: float,
-           planned_lane: dict[str, str], stall_s: float = 300.0) -> Recording:
+           planned_lane: dict[str, str], stall_s: float = 300.0, lanes: tuple[VirtualLane, ...] = (),
+           keepers: dict[str, list[VehiclePlan]] | None = None, exit_margin_m: float = 8.0) -> Recording:
     """Step until `target` vehicles (and a few spare, as labelling may still drop some) have finished
     cleanly and every planned virtual lane has one of them, or the demand is exhausted, or the cap,
     or nobody has arrived for `stall_s` (a gridlock).
+
+    With the map's virtual `lanes`, a planned lane also needs a finished vehicle that drove it, not
+    just one routed along it: SUMO picks the lanes itself, and where several lanes of an entrance
+    lead to the same exit it may send every vehicle through one of them. `keepers[lane]` are the
+    lane's vehicles not sent to change lanes. Once `HOLD_AFTER_MISSES` of them have finished through
+    other lanes while the lane is still not driven, the rest keep their lane (`LANE_HOLD_MODE`) until
+    one has driven it. Should the run end (target reached, or demand exhausted) with a lane still not
+    driven, copies of its keepers are added, keeping their lane, `RESERVE_BATCH` at a time while
+    none of them is on the way and at most `RESERVE_ROUNDS` times; they are `Recording.added`
+    (routes adjusted where SUMO would choose the lane: `_Coverage._pinned`).
+    Where SUMO drives every planned lane before three of its vehicles have missed it, none of this
+    happens and the run is the same as without it.
 
     One context subscription on the junction reports every vehicle within `radius_m` of it per step.
     """
     sumo.simulation.subscribe(list(SIM_VARS))
     sumo.junction.subscribeContext(junction_id, CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
+    step, fetch_sim, fetch = sumo.simulationStep, sumo.simulation.getSubscriptionResults, \
+        sumo.junction.getContextSubscriptionResults
     per_step: list[dict] = []
+    keep = per_step.append
     arrived: list[str] = []
     collided: set[str] = set()
     teleported: set[str] = set()
     n_steps = int(round(time_cap_s / step_length_s))
     uncovered = set(planned_lane.values())
+    planned_lane = dict(planned_lane)
+    cover = _Coverage(sumo, lanes, keepers or {}, set(uncovered) if lanes else set(), step_length_s, exit_margin_m)
     stall_steps = int(round(stall_s / step_length_s))
+    spare = target + target // 20 + 1
     last_arrival = 0
     k = 0
-    for k in range(1, n_steps + 1):
-        sumo.simulationStep()
-        sim = sumo.simulation.getSubscriptionResults()
-        per_step.append(sumo.junction.getContextSubscriptionResults(junction_id))
-        if sim[VAR_COLLIDING_VEHICLES_IDS]:
-            collided.update(sim[VAR_COLLIDING_VEHICLES_IDS])
-        if sim[VAR_TELEPORT_STARTING_VEHICLES_IDS]:
-            teleported.update(sim[VAR_TELEPORT_STARTING_VEHICLES_IDS])
-        if sim[VAR_ARRIVED_VEHICLES_IDS]:
-            last_arrival = k
-            arrived.extend(sim[VAR_ARRIVED_VEHICLES_IDS])
-            bad = collided | teleported
-            uncovered -= {planned_lane.get(v) for v in sim[VAR_ARRIVED_VEHICLES_IDS] if v not in bad}
-            if not uncovered and sum(1 for v in arrived if v not in bad) >= target + target // 20 + 1:
+    # The fetched dicts are kept alive until the run ends and hold no cycles: the cyclic garbage
+    # collector would only walk them again and again as they pile up.
+    with _gc_paused():
+        for k in range(1, n_steps + 1):
+            step()
+            sim = fetch_sim()
+            keep(fetch(junction_id))
+            if sim[VAR_COLLIDING_VEHICLES_IDS]:
+                collided.update(sim[VAR_COLLIDING_VEHICLES_IDS])
+            if sim[VAR_TELEPORT_STARTING_VEHICLES_IDS]:
+                teleported.update(sim[VAR_TELEPORT_STARTING_VEHICLES_IDS])
+            if sim[VAR_ARRIVED_VEHICLES_IDS]:
+                last_arrival = k
+                arrived.extend(sim[VAR_ARRIVED_VEHICLES_IDS])
+                bad = collided | teleported
+                clean = [v for v in sim[VAR_ARRIVED_VEHICLES_IDS] if v not in bad]
+                uncovered -= {planned_lane.get(v) for v in clean}
+                cover.arrived(per_step, clean, sim[VAR_ARRIVED_VEHICLES_IDS], planned_lane)
+                if not uncovered and sum(1 for v in arrived if v not in bad) >= spare \
+                        and not cover.add_reserves(k, planned_lane):
+                    break
+            if k % 250 == 0 and (k - last_arrival > stall_steps or (
+                    sumo.simulation.getMinExpectedNumber() == 0 and not cover.add_reserves(k, planned_lane))):
                 break
-        if k % 250 == 0 and (k - last_arrival > stall_steps or sumo.simulation.getMinExpectedNumber() == 0):
+        bad = collided | teleported
+        finished = tuple(v for v in arrived if v not in bad)
+        rec = _flatten(per_step, step_length_s, finished, frozenset(collided), frozenset(teleported), k)
+    return replace(rec, added=tuple(cover.added))
+
+
+# Lane-change mode of a vehicle told to keep its lane: no strategic, cooperative, speed-gain or
+# keep-right lane changes (bits 0-7 zero), TraCI requests respecting others (bits 8-9 = 2), sublane
+# alignment within the lane as usual (bits 10-11 = 1). SUMO's default is 0b011001010101.
+LANE_HOLD_MODE = 0b011000000000
+DEFAULT_LANE_CHANGE_MODE = 0b011001010101
+HOLD_AFTER_MISSES = 3
+RESERVE_BATCH = 3
+RESERVE_ROUNDS = 2
+RESERVE_HEADWAY_S = 4.0  # between the copies of one batch, which all start on the same lane
+
+
+class _Coverage:
+    """Which planned virtual lanes a finished vehicle has driven yet, and what is done for the rest."""
+
+    def __init__(self, sumo, lanes: tuple[VirtualLane, ...], keepers: dict[str, list[VehiclePlan]],
+                 undriven: set[str], step_length_s: float, exit_margin_m: float) -> None:
+        self.sumo, self.lanes, self.undriven = sumo, lanes, undriven
+        self.keepers = {lane: list(plans) for lane, plans in keepers.items()}
+        self.via_owner = {via: vl for vl in lanes for via in vl.via_ids}
+        self.by_id = {vl.lane_id: vl for vl in lanes}
+        self.exit_margin_m = exit_margin_m
+        self.keeper_ids = {p.vehicle_id for ps in keepers.values() for p in ps}
+        self.max_back = int(round(60.0 / step_length_s))
+        self.step_length_s = step_length_s
+        self.missed: Counter = Counter()
+        self.held: set[str] = set()
+        self.gone: set[str] = set()
+        self.rounds: Counter = Counter()
+        self.on_the_way: dict[str, set[str]] = {}
+        self.added: list[VehiclePlan] = []
+
+    def arrived(self, per_step: list[dict], clean: list[str], all_arrived, planned_lane: dict[str, str]) -> None:
+        self.gone.update(all_arrived)
+        for ids in self.on_the_way.values():
+            ids.difference_update(all_arrived)
+        for v in clean if self.undriven else ():
+            vl = _driven_lane(per_step, v, self.lanes, self.via_owner, self.max_back)
+            drove, meant = (vl.lane_id if vl is not None else None), planned_lane.get(v)
+            if drove in self.undriven:
+                self.undriven.discard(drove)
+                if drove in self.held:  # done: the rest of its vehicles choose their lanes again
+                    self._mode(self.keepers[drove], DEFAULT_LANE_CHANGE_MODE)
+            if meant in self.undriven and meant not in self.held and v in self.keeper_ids:
+                self.missed[meant] += 1
+                if self.missed[meant] >= HOLD_AFTER_MISSES:
+                    self.held.add(meant)
+                    self._mode(self.keepers[meant], LANE_HOLD_MODE)
+
+    def add_reserves(self, k: int, planned_lane: dict[str, str]) -> bool:
+        """Copies of the keepers of each lane still not driven (see `record`). False when there is
+        nothing left to wait for: no lane still not driven has copies on the way or any to come."""
+        depart_s = round((k + 1) * self.step_length_s, 2)
+        batch = []
+        pinned: set[str] = set()
+        waiting = False
+        if any(self.on_the_way.values()):  # a copy SUMO could not insert (max-depart-delay) never arrives
+            known = set(self.sumo.vehicle.getIDList()) | set(self.sumo.simulation.getPendingVehicles())
+            for ids in self.on_the_way.values():
+                ids.intersection_update(known)
+        for lane in sorted(self.undriven):
+            source = self.keepers.get(lane, [])
+            if self.on_the_way.get(lane):
+                waiting = True
+                continue
+            if not source or self.rounds[lane] >= RESERVE_ROUNDS:
+                continue
+            r = self.rounds[lane]
+            self.rounds[lane] += 1
+            self.held.add(lane)
+            for j in range(RESERVE_BATCH):
+                p = source[(r * RESERVE_BATCH + j) % len(source)]
+                copy = replace(p, vehicle_id=f"{p.vehicle_id}r{r}{j}", depart_s=depart_s + j * RESERVE_HEADWAY_S,
+                               changes_lanes=False)
+                copy, arrival_pinned = self._pinned(copy)
+                if arrival_pinned:
+                    pinned.add(copy.vehicle_id)
+                batch.append(copy)
+        if not batch:
+            return waiting
+        add_demand(self.sumo, batch, route_prefix=f"reserve{k}_")
+        for p in batch:
+            planned_lane[p.vehicle_id] = p.planned_lane_id
+            self.on_the_way.setdefault(p.planned_lane_id, set()).add(p.vehicle_id)
+            self.keepers[p.planned_lane_id].append(p)
+            self.keeper_ids.add(p.vehicle_id)
+        self._mode([p for p in batch if p.vehicle_id not in pinned], LANE_HOLD_MODE)
+        self.added.extend(batch)
+        return True
+
+    def _pinned(self, p: VehiclePlan) -> tuple[VehiclePlan, bool]:
+        """A copy's route, made to drive its lane where SUMO would otherwise choose: it ends on its
+        exit lane itself where that is long enough (`arrivalLane` then makes SUMO take this lane's
+        connection), not on the edges chained after a short exit lane, where any lane will do; and
+        where a lane of the road chained before the entrance links to more than one entrance lane
+        (SUMO picks the continuation itself), it starts on its from-lane, at the entrance edge's
+        start and no faster than lets it stop before the junction. Also returns whether the arrival
+        lane was pinned (SUMO's own lane changes then take the copy there)."""
+        sumo = self.sumo
+        lane = self.by_id[p.planned_lane_id]
+        exit_edge, past_m = edge_of(lane.to_lane_id), p.length_m + self.exit_margin_m
+        pinned = p.arrival_lane == "current" and exit_edge in p.route_edges \
+            and float(sumo.lane.getLength(lane.to_lane_id)) >= past_m
+        if pinned:
+            p = replace(p, route_edges=p.route_edges[:p.route_edges.index(exit_edge) + 1],
+                        arrival_lane=str(index_of(lane.to_lane_id)), arrival_pos_m=past_m)
+        entrance = edge_of(lane.from_lane_id)
+        if p.route_edges[0] != entrance and entrance in p.route_edges:
+            at, k = f"{p.route_edges[0]}_{p.depart_lane_index}", p.route_edges.index(entrance)
+            for nxt in p.route_edges[1:k + 1]:
+                links = [link[0] for link in sumo.lane.getLinks(at) if sumo.lane.getEdgeID(link[0]) == nxt]
+                if len(links) != 1:
+                    room_m = max(0.0, float(sumo.lane.getLength(lane.from_lane_id)) - p.length_m - 5.0)
+                    return replace(p, route_edges=p.route_edges[k:], depart_lane_index=index_of(lane.from_lane_id),
+                                   depart_speed_mps=min(p.depart_speed_mps, 0.98 * float(np.sqrt(
+                                       2.0 * p.decel_mps2 * room_m)))), pinned
+                at = links[0]
+        return p, pinned
+
+    def _mode(self, plans, mode: int) -> None:
+        for p in plans:
+            if p.vehicle_id in self.gone:
+                continue
+            try:
+                self.sumo.vehicle.setLaneChangeMode(p.vehicle_id, mode)
+            except self.sumo.TraCIException:  # skipped at insertion (max-depart-delay): no longer known
+                pass
+
+
+def _driven_lane(per_step: list[dict], vehicle_id: str, lanes: tuple[VirtualLane, ...],
+                 via_owner: dict[str, VirtualLane], max_steps: int) -> VirtualLane | None:
+    """The virtual lane a just-arrived vehicle drove, from its last recorded lanes back to the lane
+    before the junction (at most `max_steps` back); the labeller decides again at the end."""
+    from simgen.label import match_virtual_lane
+
+    seen: list[str] = []
+    inside = False
+    for d in islice(reversed(per_step), max_steps):
+        row = d.get(vehicle_id)
+        if row is None:
+            if seen:
+                break
+            continue
+        lane = row[VAR_LANE_ID]
+        if not seen or seen[-1] != lane:
+            seen.append(lane)
+        if lane in via_owner:
+            inside = True
+        elif inside:
             break
-    bad = collided | teleported
-    finished = tuple(v for v in arrived if v not in bad)
-    return _flatten(per_step, step_length_s, finished, frozenset(collided), frozenset(teleported), k)
+    return match_virtual_lane(seen[::-1], lanes)
+
+
+@contextmanager
+def _gc_paused():
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def bare_run(sumo, steps: int) -> None:
@@ -307,30 +509,41 @@ def bare_run(sumo, steps: int) -> None:
 
 
 def _flatten(per_step: list[dict], step_length_s: float, finished, collided, teleported, steps: int) -> Recording:
-    counts = np.fromiter((len(d) for d in per_step), dtype=np.int64, count=len(per_step))
-    n = int(counts.sum())
+    """The rows of the finished vehicles (the only ones labelled), by C-level iteration over the
+    fetched dicts: ids and lanes become integer codes into tables of their distinct values, each
+    variable one list, and numpy does the rest."""
+    counts = np.fromiter(map(len, per_step), dtype=np.int64, count=len(per_step))
     step_index = np.repeat(np.arange(1, len(per_step) + 1), counts)
-    code_of: dict[str, int] = {}
-    codes = np.fromiter((code_of.setdefault(v, len(code_of)) for d in per_step for v in d), dtype=np.int64, count=n)
-    pick = operator.itemgetter(*VEHICLE_VARS)
-    values = [pick(r) for d in per_step for r in d.values()]
-    if n:
-        xy, angle, speed, lanes = zip(*values)
-    else:
-        xy, angle, speed, lanes = (), (), (), ()
+    ids = list(chain.from_iterable(per_step))
+    names = list(dict.fromkeys(ids))  # vehicles in order of first appearance
+    codes = _codes(ids, names)
+    done = set(finished)
+    mask = np.fromiter(map(done.__contains__, names), dtype=bool, count=len(names))[codes]
+    codes, step_index = codes[mask], step_index[mask]
+    rows = list(compress(chain.from_iterable(map(dict.values, per_step)), mask.tolist()))
+    n = len(rows)
+    lanes = [r[VAR_LANE_ID] for r in rows]
+    lane_names = list(dict.fromkeys(lanes))
+    lane_codes = _codes(lanes, lane_names)
     # Group rows by vehicle (first appearance order), keeping time order inside each group.
     perm = np.argsort(codes, kind="stable")
-    names = np.array(list(code_of), dtype=object)
     return Recording(
-        vehicle_ids=names[codes[perm]].astype(str) if n else np.zeros(0, dtype=str),
+        vehicle_ids=np.array(names, dtype=str)[codes[perm]] if n else np.zeros(0, dtype=str),
         time_s=np.round(step_index[perm] * step_length_s, 6),
-        front_xy_m=np.array(xy, dtype=float).reshape(n, 2)[perm],
-        angle_deg=np.array(angle, dtype=float)[perm],
-        speed_mps=np.array(speed, dtype=float)[perm],
-        lane_ids=np.array(lanes, dtype=object)[perm].astype(str) if n else np.zeros(0, dtype=str),
+        front_xy_m=np.fromiter(chain.from_iterable([r[VAR_POSITION] for r in rows]), dtype=float,
+                               count=2 * n).reshape(n, 2)[perm],
+        angle_deg=np.fromiter([r[VAR_ANGLE] for r in rows], dtype=float, count=n)[perm],
+        speed_mps=np.fromiter([r[VAR_SPEED] for r in rows], dtype=float, count=n)[perm],
+        lane_ids=np.array(lane_names, dtype=str)[lane_codes[perm]] if n else np.zeros(0, dtype=str),
         finished=finished,
         collided=collided,
         teleported=teleported,
         sim_time_s=round(steps * step_length_s, 6),
         steps=steps,
     )
+
+
+def _codes(values: list[str], table: list[str]) -> np.ndarray:
+    """(N,) int64: each value's index in `table` (which holds every value once)."""
+    index = dict(zip(table, range(len(table))))
+    return np.fromiter(map(index.__getitem__, values), dtype=np.int64, count=len(values))

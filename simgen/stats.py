@@ -1,5 +1,5 @@
 """`simgen stats`: the dataset as the paper's Table I (straight / curved trajectories, intersections,
-sequences, frames per split).
+sequences, frames per split), and how open the choice still is on the approach.
 
 A "sequence" is one training sample: a window of `seq_len_s` of a trajectory, taken every
 `seq_stride_s` (the paper does not define its windows; these defaults are ours and are printed).
@@ -13,7 +13,8 @@ import numpy as np
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
-from simgen.dataset import SPLITS, read_manifest, shard_path
+from netgen.intersection import Intersection
+from simgen.dataset import SPLITS, read_manifest, read_map, shard_path
 
 
 @dataclass(frozen=True)
@@ -68,3 +69,57 @@ def format_table(rows: list[SplitStats], seq_len_s: float, seq_stride_s: float) 
     text.insert(1, "  ".join("-" * w for w in widths))
     text.append(f"(a sequence = a {seq_len_s:g} s window every {seq_stride_s:g} s)")
     return "\n".join(text)
+
+
+@dataclass(frozen=True)
+class ChoiceStats:
+    """Approach frames (0 < time to entry <= window) by the exits the current lane still allows."""
+
+    split: str
+    window_s: float
+    frames: int
+    one_exit: int  # the lane the vehicle is on leads to one exit only: the lane decides
+    two_exits: int
+    three_plus_exits: int
+    upstream: int  # on a lane further upstream (no connection starts there), or unknown
+    stopped: int  # of all these frames, speed < 0.5 m/s
+
+
+def exits_from_lane(intersection: Intersection) -> dict[str, int]:
+    """Source lane id -> number of distinct exits its connections lead to."""
+    goals: dict[str, set[str]] = {}
+    for v in intersection.lanes:
+        goals.setdefault(v.from_lane_id, set()).add(v.goal_id)
+    return {lane: len(g) for lane, g in goals.items()}
+
+
+def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:
+    """Why approach frames are hard: how many exits the vehicle's current lane still leads to."""
+    manifest = read_manifest(data_dir)
+    out = []
+    for split in [s for s in (*SPLITS, "all") if any(i["split"] == s for i in manifest.intersections.values())]:
+        counts = np.zeros(6, dtype=np.int64)  # frames, 1, 2, 3+, upstream, stopped
+        for iid in sorted(i for i, info in manifest.intersections.items() if info["split"] == split):
+            table = pq.read_table(shard_path(data_dir, iid), columns=["source_lane_id", "time_to_entry_s", "speed_mps"])
+            tte = table.column("time_to_entry_s").to_numpy()
+            near = (tte > 0) & (tte <= window_s)
+            lanes = np.asarray(table.column("source_lane_id").to_pylist(), dtype=object)[near]
+            per_lane = exits_from_lane(read_map(data_dir, iid))
+            n_exits = np.array([per_lane.get(lane, 0) for lane in lanes], dtype=np.int64)
+            counts += [len(lanes), np.sum(n_exits == 1), np.sum(n_exits == 2), np.sum(n_exits >= 3),
+                       np.sum(n_exits == 0), np.sum(table.column("speed_mps").to_numpy()[near] < 0.5)]
+        out.append(ChoiceStats(split, window_s, *(int(c) for c in counts)))
+    return out
+
+
+def format_choices(rows: list[ChoiceStats]) -> str:
+    window = rows[0].window_s if rows else 0.0
+    lines = [f"approach frames in the last {window:g} s before the junction entry, by exits the current lane leads to",
+             f"{'split':6s} {'frames':>9s} {'1 exit':>8s} {'2 exits':>8s} {'3+ exits':>8s} {'upstream':>8s} "
+             f"{'stopped':>8s}"]
+    for r in rows:
+        shares = [f"{c / max(r.frames, 1):8.1%}" for c in
+                  (r.one_exit, r.two_exits, r.three_plus_exits, r.upstream, r.stopped)]
+        lines.append(f"{r.split:6s} {r.frames:9d} " + " ".join(shares))
+    lines.append("(where the lane leads to 2+ exits, only the motion can tell the choice before the junction)")
+    return "\n".join(lines)

@@ -73,7 +73,7 @@ def test_goal_frame_exact():
 def test_rates_agree(hz):
     """10 Hz and 25 Hz recordings of the same motion give the same features (per-second changes)."""
     lag = model_lag(1.0 / hz, FeatureConfig())
-    assert lag == {10.0: 1, 25.0: 2}[hz]
+    assert lag == {10.0: 2, 25.0: 5}[hz]  # both step at the 5 Hz model rate
     j = _junction([("straight", STRAIGHT, 50.0)])
     t = np.arange(0.0, 2.0 + 1e-9, 1.0 / hz)
     xy = np.stack([20.0 + 8.0 * t, 1.0 + 0.5 * t], axis=1)

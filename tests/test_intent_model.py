@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from intent.batch import Batch, collate, trajectory_refs, training_windows, window_ref
+from intent.batch import Batch, SequenceRef, collate, history_refs, training_windows, window_ref
 from intent.config import resolve
 from intent.data import load_split
 from intent.features import FeatureConfig
@@ -37,6 +37,29 @@ def feats(tmp_path_factory):
 
 def _by_id(feats, iid):
     return next(f for f in feats if f.intersection_id == iid)
+
+
+def trajectory_refs(f):
+    """Each whole trajectory at phase 0."""
+    return [SequenceRef(f, tr, np.arange(f.traj_start[tr], f.traj_start[tr + 1], f.lag))
+            for tr in range(f.n_trajectories)]
+
+
+@pytest.mark.parametrize("history", [1, 4, 7])
+def test_history_chunks_predict_every_frame_once_from_a_bounded_history(feats, history):
+    f = _by_id(feats, "x4a")
+    counted = []
+    for ref, keep in history_refs(f, history):
+        assert len(ref.frames) <= history and 0 <= keep < len(ref.frames)
+        assert np.all(np.diff(ref.frames) == f.lag)  # one phase, one model step apart
+        traj_first = f.traj_start[ref.traj]
+        for k, frame in enumerate(ref.frames[keep:], start=keep):
+            seen = k + 1  # steps of history the GRU ran before predicting this frame
+            steps_since_start = (frame - traj_first) // f.lag + 1
+            assert seen <= min(steps_since_start, history)
+            assert seen > history - max(1, history // 2) or seen == steps_since_start
+            counted.append(frame)
+    assert sorted(counted) == list(range(len(f.lane_x)))
 
 
 @pytest.mark.parametrize("name", NEURAL)
@@ -129,7 +152,8 @@ def test_overfit_one_batch(tmp_path):
     model.eval()
     with torch.no_grad():
         out = model(batch)
-    real = batch.time_valid
+    real = batch.time_valid.clone()
+    real[:, 0] = False  # a window's first step has no change features yet: overlapping lanes look alike
     goal_acc = (out.goal_logp.argmax(-1) == batch.goal_label[:, None])[real].float().mean().item()
     lane_acc = (out.lane_logp.argmax(-1) == batch.lane_label)[real].float().mean().item()
     assert goal_acc > 0.97 and lane_acc > 0.97, (goal_acc, lane_acc)

@@ -63,6 +63,7 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
         assert key in r
     assert r["split"] == "unseen" and r["model"] == "maam" and r["trajectories"] == 12
     assert 0.0 <= r["goal_recall"] <= 1.0 and r["frames"] == r["frames_straight"] + r["frames_curved"]
+    assert r["max_time_to_entry_s"] == 3.0 and r["frames"] < r["frames_every_frame"]  # the headline window
     assert sum(b["frames"] for b in r["by_dist_to_entry_m"]) == r["frames"]
     assert png.stat().st_size > 10_000
     assert "per intersection" in capsys.readouterr().out
@@ -72,6 +73,10 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
     n = json.loads(near.read_text())
     assert n["max_time_to_entry_s"] == 1.0 and 0 < n["frames"] < r["frames"]
     assert all(b["frames"] == 0 for b in n["by_time_to_entry_s"] if b["from"] is not None and b["from"] >= 1.0)
+    assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(near),
+                 "--every-frame", "--no-progress"]) == 0
+    e = json.loads(near.read_text())
+    assert e["max_time_to_entry_s"] is None and e["frames"] == e["frames_every_frame"] == r["frames_every_frame"]
 
 
 def test_show_draws_a_figure(run, data, tmp_path):

@@ -17,7 +17,7 @@ from simgen.demand import Approach, LaneInfo, plan_demand
 from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
-from simgen.stats import sequences_in
+from simgen.stats import exits_from_lane, sequences_in
 
 
 def _lane(from_lane: str, vias: tuple[str, ...], to_lane: str, uturn: bool = False) -> VirtualLane:
@@ -174,3 +174,13 @@ def test_a_signal_program_that_starves_a_movement_is_recognised():
     never_green = NS(phases=[NS(duration=30.0, state="GGrr"), NS(duration=30.0, state="GGry")])
     assert _serves_every_link(cyclic)
     assert not _serves_every_link(starving) and not _serves_every_link(never_green)
+
+
+def test_exits_from_lane_counts_distinct_exits_per_source_lane(four_arm_net):
+    from netgen.sumo_net import read_intersection
+
+    # Single-lane arms N and S reach the three other exits; of E's two lanes, each shares the
+    # straight exit with one turn, so neither lane alone decides the exit.
+    counts = exits_from_lane(read_intersection(four_arm_net, "C", include_uturns=False))
+    assert counts["N2C_0"] == counts["S2C_0"] == 3
+    assert counts["E2C_0"] == counts["E2C_1"] == counts["W2C_0"] == counts["W2C_1"] == 2
