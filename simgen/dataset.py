@@ -136,9 +136,13 @@ def read_manifest(data_dir: Path) -> Manifest:
         raise InputError(f"{path}: malformed manifest ({exc})") from None
 
 
-def write_shard(data_dir: Path, intersection: Intersection, table: pa.Table) -> None:
-    """Write one intersection's map and frames; the frame shard appears atomically, last."""
-    intersection.save(map_path(data_dir, intersection.intersection_id))
+def write_shard(data_dir: Path, intersection: Intersection, table: pa.Table, *, map_text: str | None = None
+                ) -> None:
+    """Write one intersection's map and frames; the frame shard appears atomically, last.
+
+    `map_text`: the map's JSON when the caller already encoded it (encoding a big map is slow).
+    """
+    atomic_write_text(map_path(data_dir, intersection.intersection_id), map_text or intersection.to_json())
     table = table.select(FRAME_SCHEMA.names).cast(FRAME_SCHEMA)
     path = shard_path(data_dir, intersection.intersection_id)
     with atomic_path(path) as tmp:

@@ -8,12 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
-import pyarrow.parquet as pq
 
 from netgen.intersection import Intersection
-from netgen.io import atomic_path, atomic_write_text
 from simgen.config import VEHICLE_CLASSES, RunConfig
-from simgen.dataset import FRAME_SCHEMA, frames_table, map_path, shard_path
+from simgen.dataset import FRAME_SCHEMA, frames_table, write_shard
 from simgen.demand import plan_demand
 from simgen.label import Labelled, label_recording
 from simgen.library import IntersectionJob, stable_seed
@@ -99,14 +97,6 @@ def plan_in_session(sumo, intersection, cfg: RunConfig, target: int, rng: np.ran
     return plans, lanes
 
 
-def _write_shard(out_dir: Path, intersection_id: str, map_text: str, table: pa.Table) -> None:
-    """`simgen.dataset.write_shard` with the map's JSON text already made: map first, frames last."""
-    atomic_write_text(map_path(out_dir, intersection_id), map_text)
-    table = table.select(FRAME_SCHEMA.names).cast(FRAME_SCHEMA)
-    with atomic_path(shard_path(out_dir, intersection_id)) as tmp:
-        pq.write_table(table, tmp, compression="zstd")
-
-
 def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) -> dict:
     from netgen.sumo_net import read_intersection
 
@@ -141,7 +131,7 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
         raise RuntimeError(f"no vehicle completed a labelled pass in {rec.sim_time_s:.0f} s of simulation "
                            f"({dict(dropped) or 'none dropped'})")
     table = build_table(job.intersection_id, labelled, cfg, seed)
-    _write_shard(out_dir, job.intersection_id, map_text, table)
+    write_shard(out_dir, intersection, table, map_text=map_text)
     surplus = dropped.pop("surplus", 0)
     curved = sum(t.is_curved for t in labelled)
     return {
