@@ -6,7 +6,7 @@ stacked frames, every `lag`-th frame of one trajectory) of trajectory `traj` of 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 import torch
@@ -71,6 +71,19 @@ def collate(items: list[SequenceRef]) -> Batch:
         lane_label[i, :k] = f.lane_label[it.frames]
     return Batch(*(torch.from_numpy(a) for a in (lane_x, goal_x, lane_valid, goal_valid, lane_goal_index,
                                                  time_valid, goal_label, lane_label)))
+
+
+def drop_driven_lane(batch: Batch, drop: np.ndarray) -> Batch:
+    """The batch with each `drop`-ed item's driven virtual lane removed from its map, as if the map
+    lacked that connector: the lane is no longer valid and the item has no lane label."""
+    drop_t = torch.as_tensor(drop, dtype=torch.bool) & (batch.lane_label >= 0).any(1)  # [B]
+    if not drop_t.any():
+        return batch
+    driven = batch.lane_label.max(1).values.clamp_min(0)  # [B]: one driven lane per trajectory
+    lane_valid = batch.lane_valid.clone()
+    lane_valid[drop_t.nonzero(as_tuple=True)[0], driven[drop_t]] = False
+    lane_label = torch.where(drop_t[:, None], -1, batch.lane_label)
+    return replace(batch, lane_valid=lane_valid, lane_label=lane_label)
 
 
 def training_windows(feats: list[IntersectionFeatures], window_steps: int, stride_steps: int

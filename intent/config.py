@@ -44,6 +44,11 @@ class TrainConfig:
     # the remaining windows.
     focus_time_to_entry_s: float = 3.0
     focus_share: float = 0.75
+    # A map may lack a connector's centerline (paper Fig. 5a). This share of training windows is drawn
+    # with the driven virtual lane removed from the map (and so without a lane label), so that the
+    # goal attention learns to find the exit from h_g when P_j holds none of the true lane's state.
+    # Not in the paper, whose model we found to lose most goal recall in that case without it.
+    drop_driven_lane_share: float = 0.2
     val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
     seed: int = 0
     threads: int = 2

@@ -38,8 +38,9 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
-        # a model without a GRU (knn, mlp) sees one frame: overlapping chunks would only repeat work
-        history = history_steps if getattr(model.config, "temporal", True) else 1
+        # A model without a GRU (knn, mlp) scores each step alone: one chunk per trajectory phase
+        # gives the same predictions as chunks of one step, from far fewer Python objects.
+        history = history_steps if getattr(model.config, "temporal", True) else int(np.diff(f.traj_start).max())
         refs = sorted(history_refs(f, history), key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)

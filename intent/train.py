@@ -18,7 +18,7 @@ import torch
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from intent.baselines import KNNBaseline
-from intent.batch import Batch, collate, training_windows, window_in_zone, window_ref
+from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
 from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
 from intent.data import IntersectionFeatures, load_split
@@ -138,6 +138,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         torch.manual_seed(tc.seed * 100003 + epoch)
         order = _draw_windows(rng, in_zone, tc.max_windows_per_epoch, tc.focus_share)
         phases = rng.integers(0, max_lag, size=len(order))
+        dropped = rng.random(len(order)) < tc.drop_driven_lane_share
         model.train()
         sums: dict[str, float] = {}
         n_batches = (len(order) + tc.batch_size - 1) // tc.batch_size
@@ -147,6 +148,8 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
             sel = slice(i * tc.batch_size, (i + 1) * tc.batch_size)
             batch = collate([window_ref(train_feats, windows[w], tc.window_steps, int(p) % train_feats[windows[w][0]].lag)
                              for w, p in zip(order[sel], phases[sel])])
+            if config.model.uses_lanes:
+                batch = drop_driven_lane(batch, dropped[sel])
             loss, parts = intent_loss(model(batch), batch, config)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 import torch
 
-from intent.batch import Batch, SequenceRef, collate, history_refs, training_windows, window_ref
+from intent.batch import Batch, SequenceRef, collate, drop_driven_lane, history_refs, training_windows, window_ref
+from intent.baselines import KNNBaseline
 from intent.config import resolve
 from intent.data import load_split
+from intent.evaluate import predict
 from intent.features import FeatureConfig
 from intent.model import VARIANTS, build_model
 from intent.train import intent_loss
@@ -80,6 +82,21 @@ def test_padding_changes_nothing(feats, name):
         assert torch.all(padded.lane_logp[0, :, n_l:].exp() == 0)
 
 
+@pytest.mark.parametrize("name", ["mlp", "knn"])
+def test_a_model_without_history_predicts_each_frame_as_alone(feats, name):
+    torch.manual_seed(0)
+    config = resolve(name, None).model
+    model = KNNBaseline.fit(config, feats, seed=0) if name == "knn" else build_model(config)
+    f = _by_id(feats, "t3a")
+    [pred] = predict(model, [f], history_steps=8, progress=False)
+    frames = np.arange(0, len(f.lane_x), 7)
+    with torch.no_grad():
+        alone = model.eval()(collate([SequenceRef(f, int(np.searchsorted(f.traj_start, k, "right") - 1),
+                                                  np.array([k])) for k in frames]))
+    np.testing.assert_allclose(pred.goal_prob[frames], alone.goal_logp[:, 0].exp().numpy(), rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(pred.lane_prob[frames], alone.lane_logp[:, 0].exp().numpy(), rtol=1e-5, atol=1e-6)
+
+
 @pytest.mark.parametrize("name", ["maam", "lane-only", "gl-l"])
 def test_permuting_lanes_and_goals_permutes_outputs(feats, name):
     torch.manual_seed(0)
@@ -117,6 +134,29 @@ def test_two_and_nine_goals_through_the_same_weights(tmp_path):
         assert out.goal_logp.shape[2] == n_goals and out.lane_logp.shape[2] == n_goals * (n_goals - 1)
         torch.testing.assert_close(out.goal_logp.exp().sum(-1), torch.ones(out.goal_logp.shape[:2]))
         torch.testing.assert_close(out.lane_logp.exp().sum(-1), torch.ones(out.lane_logp.shape[:2]))
+
+def test_dropping_the_driven_lane_is_the_map_without_it(feats):
+    """Training's missing-centerline draw: the dropped item scores as on a map that lacks its driven
+    lane and has no lane label; the other items are untouched."""
+    torch.manual_seed(0)
+    model = build_model(VARIANTS["maam"]).eval()
+    batch = collate(trajectory_refs(_by_id(feats, "x4a"))[:2])
+    driven = int(batch.lane_label[0].max())
+    dropped = drop_driven_lane(batch, np.array([True, False]))
+    assert (dropped.lane_label[0] == -1).all() and torch.equal(dropped.lane_label[1], batch.lane_label[1])
+    assert dropped.lane_valid[0].sum() == batch.lane_valid[0].sum() - 1 and not dropped.lane_valid[0, driven]
+    keep = [i for i in range(batch.lane_x.shape[2]) if i != driven]
+    without = dataclasses.replace(  # item 0 alone, on its map without the driven lane
+        batch, lane_x=batch.lane_x[:1, :, keep], lane_valid=batch.lane_valid[:1, keep],
+        lane_goal_index=batch.lane_goal_index[:1, keep], goal_x=batch.goal_x[:1], goal_valid=batch.goal_valid[:1],
+        time_valid=batch.time_valid[:1], goal_label=batch.goal_label[:1], lane_label=batch.lane_label[:1])
+    with torch.no_grad():
+        a, b, c = model(dropped), model(without), model(batch)
+    t = int(batch.time_valid[0].sum())
+    torch.testing.assert_close(a.goal_logp[0, :t], b.goal_logp[0, :t], rtol=1e-5, atol=1e-5)
+    torch.testing.assert_close(a.lane_logp[0, :t, keep], b.lane_logp[0, :t], rtol=1e-5, atol=1e-5)
+    assert torch.all(a.lane_logp[0, :, driven] == float("-inf"))
+    torch.testing.assert_close(a.goal_logp[1], c.goal_logp[1])
 
 
 @pytest.mark.parametrize("name", NEURAL)

@@ -17,6 +17,7 @@ from simgen.demand import Approach, LaneInfo, plan_demand
 from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
+from simgen.simulate import VAR_LANE_ID, _driven_lane
 from simgen.stats import exits_from_lane, sequences_in
 
 
@@ -50,6 +51,23 @@ def test_the_driven_lanes_map_back_to_the_virtual_lane():
     assert match_virtual_lane(["A_1", ":J_3_0", "Y_0"], LANES) is None
     assert match_virtual_lane(["A_1", ":J_1_0", "X_1"], LANES) is None
     assert match_virtual_lane(["A_1", "A_0"], LANES) is None
+
+
+def test_the_lane_a_just_arrived_vehicle_drove_is_read_back_from_the_recorded_steps():
+    """Coverage asks this of each vehicle as it arrives: the walk back from its last recorded step
+    stops at the lane before the junction, so an earlier lane change does not matter."""
+    via_owner = {via: vl for vl in LANES for via in vl.via_ids}
+
+    def steps(*lanes_of_v):  # one per-step subscription dict per lane; "w" is another vehicle
+        return [{"w": {VAR_LANE_ID: "B_0"}, **({"v": {VAR_LANE_ID: lane}} if lane else {})} for lane in lanes_of_v]
+
+    drove = _driven_lane(steps("A_0", "A_1", "A_1", ":J_1_0", ":J_7_0", "Y_0", "Y_0"), "v", LANES, via_owner, 100)
+    assert drove.lane_id == "A_1>Y_0"
+    # steps after it left the recording radius (or arrived) are skipped, not read as a gap
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", None, None), "v", LANES, via_owner, 100).lane_id == "A_0>X_0"
+    # a walk too short to reach the connector names no lane; an unknown vehicle neither
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", "X_0", "X_0"), "v", LANES, via_owner, 2) is None
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0"), "u", LANES, via_owner, 100) is None
 
 
 def _goal(line, heading) -> ExitGoal:
