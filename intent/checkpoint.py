@@ -53,7 +53,7 @@ def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
 
     payload = read_checkpoint(path)
     try:
-        config = RunConfig.from_dict(payload["config"])
+        config = RunConfig.from_saved(payload["config"])
     except (InputError, KeyError) as exc:
         raise InputError(f"{path}: checkpoint config does not fit this version ({exc})") from None
     if config.model.name not in VARIANTS or payload.get("model_name") != config.model.name:

@@ -68,6 +68,16 @@ class RunConfig:
         return cls(model=_build(ModelConfig, data["model"]), train=_build(TrainConfig, data["train"]),
                    features=_build(FeatureConfig, data["features"]))
 
+    @classmethod
+    def from_saved(cls, data: dict) -> "RunConfig":
+        """The config a checkpoint was trained with, also where it predates a field."""
+        return cls.from_dict({**data, "train": {**BEFORE_FIELD_EXISTED, **data["train"]}})
+
+
+# A saved config without one of these fields was trained before it existed, i.e. with this value,
+# not with today's default.
+BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0}
+
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}
 

@@ -81,7 +81,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         if not last_path.is_file():
             raise InputError(f"{last_path}: nothing to resume")
         payload = read_checkpoint(last_path)
-        saved = RunConfig.from_dict(payload["config"])
+        saved = RunConfig.from_saved(payload["config"])
         runtime = {"epochs": 0, "threads": 0}  # how long and on how many threads; not what is trained
         if saved.model != config.model or saved.features != config.features or \
                 {**saved.to_dict()["train"], **runtime} != {**config.to_dict()["train"], **runtime}:

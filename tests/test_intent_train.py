@@ -12,7 +12,7 @@ import torch
 
 from intent.checkpoint import load_model
 from intent.cli import main
-from intent.config import TrainConfig, resolve
+from intent.config import RunConfig, TrainConfig, resolve
 from intent_fixtures import write_fixture_dataset
 from netgen.errors import InputError
 from simgen.dataset import shard_path
@@ -121,6 +121,13 @@ def test_config_file_and_flags(tmp_path):
     toml.write_text("[model]\nwidth = 3\n")
     with pytest.raises(InputError, match="unknown keys"):
         resolve("maam", toml)
+
+
+def test_a_saved_config_from_before_a_field_reads_as_it_was_trained():
+    saved = resolve("maam", None).to_dict()
+    del saved["train"]["drop_driven_lane_share"]  # a checkpoint written before the lane-dropout draw
+    assert RunConfig.from_saved(saved).train.drop_driven_lane_share == 0.0
+    assert resolve("maam", None).train.drop_driven_lane_share == TrainConfig().drop_driven_lane_share > 0
 
 
 def test_bad_input_one_line_exit_2(run, data, tmp_path, capsys):
