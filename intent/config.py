@@ -53,6 +53,11 @@ class TrainConfig:
     seed: int = 0
     threads: int = 2
 
+    def __post_init__(self) -> None:
+        for name in ("focus_share", "drop_driven_lane_share"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"{name} must be in [0, 1] (got {getattr(self, name)})")
+
 
 @dataclass(frozen=True)
 class RunConfig:

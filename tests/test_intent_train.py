@@ -121,6 +121,9 @@ def test_config_file_and_flags(tmp_path):
     toml.write_text("[model]\nwidth = 3\n")
     with pytest.raises(InputError, match="unknown keys"):
         resolve("maam", toml)
+    toml.write_text("drop_driven_lane_share = 1.5\n")
+    with pytest.raises(InputError, match=r"drop_driven_lane_share must be in \[0, 1\]"):
+        resolve("maam", toml)
 
 
 def test_a_saved_config_from_before_a_field_reads_as_it_was_trained():
