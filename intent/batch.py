@@ -125,21 +125,23 @@ def window_ref(feats: list[IntersectionFeatures], row: np.ndarray, window_steps:
     return SequenceRef(f, int(row[1]), frames)
 
 
-def history_refs(f: IntersectionFeatures, history_steps: int) -> list[tuple[SequenceRef, int]]:
+def history_refs(f: IntersectionFeatures, history_steps: int | None) -> list[tuple[SequenceRef, int]]:
     """Chunks that predict every frame once, each from at most `history_steps` model steps of history.
 
     Returns (chunk, keep) pairs: the chunk's predictions count from its step `keep` on. A trajectory
     is run at every phase; each phase's chain is cut into chunks of `history_steps` steps overlapping
     by `history_steps - hop`, so a counted prediction has seen between `history_steps - hop + 1` and
     `history_steps` steps (fewer only near the trajectory's start), as the training windows did.
+    `None` runs each chain whole (one chunk per trajectory phase).
     """
-    hop = max(1, history_steps // 2)
     refs = []
     for tr in range(f.n_trajectories):
         a, b = f.traj_start[tr], f.traj_start[tr + 1]
         for p in range(min(f.lag, b - a)):
             chain = np.arange(a + p, b, f.lag)
-            refs.append((SequenceRef(f, tr, chain[:history_steps]), 0))
-            for start in range(hop, len(chain) - history_steps + hop, hop):
-                refs.append((SequenceRef(f, tr, chain[start:start + history_steps]), history_steps - hop))
+            steps = len(chain) if history_steps is None else history_steps
+            hop = max(1, steps // 2)
+            refs.append((SequenceRef(f, tr, chain[:steps]), 0))
+            for start in range(hop, len(chain) - steps + hop, hop):
+                refs.append((SequenceRef(f, tr, chain[start:start + steps]), steps - hop))
     return refs

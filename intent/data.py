@@ -20,7 +20,7 @@ import numpy as np
 
 from netgen.errors import InputError
 from netgen.io import atomic_path
-from simgen.dataset import map_path, read_frames, read_manifest, read_map, run_bounds, shard_path
+from simgen.dataset import map_path, read_frames, read_manifest, read_map, shard_path, sorted_columns
 from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_features, lane_features, model_lag
 
 
@@ -129,14 +129,10 @@ def compute_intersection(data_dir: Path, iid: str, lag: int) -> IntersectionFeat
     shard = shard_path(data_dir, iid)
     if not intersection.lanes or not intersection.goals:
         raise InputError(f"{map_path(data_dir, iid)}: intersection has no virtual lanes or no goals")
-    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
-    col = {name: table.column(name).to_numpy(zero_copy_only=False) for name in
-           ("trajectory_id", "timestamp_s", "x_m", "y_m", "heading_rad", "goal_id", "lane_label_id", "is_curved",
-            "dist_to_entry_m", "time_to_entry_s")}
+    col, traj_start = sorted_columns(table, ("trajectory_id", "timestamp_s", "x_m", "y_m", "heading_rad", "goal_id",
+                                             "lane_label_id", "is_curved", "dist_to_entry_m", "time_to_entry_s"))
     ids = col["trajectory_id"]
-    n = len(ids)
-    starts, _ = run_bounds(ids)
-    traj_start = np.append(starts, n).astype(np.int64)
+    starts = traj_start[:-1]
     xy = np.stack([col["x_m"], col["y_m"]], axis=1).astype(float)
     heading = col["heading_rad"].astype(float)
     ts = col["timestamp_s"].astype(float)

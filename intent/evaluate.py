@@ -19,6 +19,7 @@ import torch
 from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
+from simgen.dataset import trajectory_frames
 
 EVAL_SEQUENCES_PER_BATCH = 1024
 
@@ -38,9 +39,9 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
-        # A model without a GRU (knn, mlp) scores each step alone: one chunk per trajectory phase
-        # gives the same predictions as chunks of one step, from far fewer Python objects.
-        history = history_steps if getattr(model.config, "temporal", True) else int(np.diff(f.traj_start).max())
+        # A model without a GRU (knn, mlp) scores each step alone: whole chains give the same
+        # predictions as one-step chunks, from far fewer Python objects.
+        history = history_steps if getattr(model.config, "temporal", True) else None
         refs = sorted(history_refs(f, history), key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
@@ -77,10 +78,8 @@ def subset(feats: list[IntersectionFeatures], max_trajectories: int, seed: int) 
 
 
 def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> IntersectionFeatures:
-    frames = np.concatenate([np.arange(f.traj_start[t], f.traj_start[t + 1]) for t in keep])
-    lengths = np.diff(f.traj_start)[keep]
-    return replace(f, lane_x=f.lane_x[frames], goal_x=f.goal_x[frames],
-                   traj_start=np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64),
+    frames, new_start = trajectory_frames(f.traj_start, keep)
+    return replace(f, lane_x=f.lane_x[frames], goal_x=f.goal_x[frames], traj_start=new_start,
                    trajectory_ids=f.trajectory_ids[keep], goal_label=f.goal_label[keep],
                    lane_label=f.lane_label[frames], is_curved=f.is_curved[keep],
                    dist_to_entry_m=f.dist_to_entry_m[frames], time_to_entry_s=f.time_to_entry_s[frames])

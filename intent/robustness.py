@@ -31,14 +31,13 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
-import pyarrow as pa
 
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import output_dir
 from simgen.dataset import (SPLIT_ALIASES, Manifest, check_id, frames_table, read_frames, read_manifest, read_map,
-                            run_bounds, write_manifest, write_shard)
+                            sorted_columns, trajectory_frames, write_manifest, write_shard)
 
 ROBUST_VERSION = "1"
 GENERATOR = "intent-robust"
@@ -220,11 +219,7 @@ def missing_lane_groups(intersection: Intersection, lane_of_trajectory: np.ndarr
 
 def select_trajectories(cols: Columns, traj_start: np.ndarray, keep: np.ndarray) -> tuple[Columns, np.ndarray]:
     """The frames of trajectories `keep` (indices, in that order) and their new offsets."""
-    traj_start = np.asarray(traj_start, dtype=np.int64)
-    lengths = np.diff(traj_start)[keep]
-    frames = np.concatenate([np.arange(traj_start[t], traj_start[t + 1]) for t in keep]) if len(keep) else \
-        np.zeros(0, dtype=np.int64)
-    new_start = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+    frames, new_start = trajectory_frames(traj_start, keep)
     return {k: np.asarray(v)[frames] for k, v in cols.items()}, new_start
 
 
@@ -233,14 +228,6 @@ def select_trajectories(cols: Columns, traj_start: np.ndarray, keep: np.ndarray)
 # A transform gets (intersection, columns, offsets) and returns the shards to write: (map, columns, offsets, info).
 Transform = Callable[[Intersection, Columns, np.ndarray], tuple[list[tuple[Intersection, Columns, np.ndarray, dict]],
                                                                  dict[str, int]]]
-
-
-def table_columns(table: pa.Table) -> tuple[Columns, np.ndarray]:
-    """A frames table as numpy columns sorted by trajectory and frame, and the trajectory offsets."""
-    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
-    cols = {name: table.column(name).to_numpy(zero_copy_only=False) for name in table.column_names}
-    starts, _ = run_bounds(cols["trajectory_id"])
-    return cols, np.append(starts, table.num_rows).astype(np.int64)
 
 
 def _resample_transform(inter: Intersection, cols: Columns, start: np.ndarray):
@@ -296,7 +283,7 @@ def write_variant(data_dir: Path, out_dir: Path, variant: str, ids: list[str], t
     dropped: dict[str, int] = {}
     for iid in tqdm(ids, desc=f"write {variant}", unit="junction", disable=not progress, file=sys.stderr):
         inter = read_map(data_dir, iid)
-        cols, start = table_columns(read_frames(data_dir, iid))
+        cols, start = sorted_columns(read_frames(data_dir, iid))
         if len(start) < 2:
             continue  # an empty shard has nothing to derive
         shards, skipped = transform(inter, cols, start)

@@ -101,6 +101,23 @@ def run_bounds(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return starts, np.append(starts[1:], len(keys))
 
 
+def sorted_columns(table: pa.Table, names: tuple[str, ...] | None = None) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """A frames table's columns (`names`, default all) as numpy arrays sorted by trajectory and frame,
+    and the trajectory offsets (R+1,): trajectory r is rows offsets[r]:offsets[r+1]."""
+    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
+    cols = {n: table.column(n).to_numpy(zero_copy_only=False) for n in (names or table.column_names)}
+    starts, _ = run_bounds(table.column("trajectory_id").to_numpy(zero_copy_only=False))
+    return cols, np.append(starts, table.num_rows).astype(np.int64)
+
+
+def trajectory_frames(traj_start: np.ndarray, keep: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The rows of trajectories `keep` (indices, in that order) and their new offsets."""
+    traj_start = np.asarray(traj_start, dtype=np.int64)
+    rows = [np.arange(traj_start[t], traj_start[t + 1]) for t in keep]
+    frames = np.concatenate(rows) if rows else np.zeros(0, dtype=np.int64)
+    return frames, np.concatenate([[0], np.cumsum(np.diff(traj_start)[keep])]).astype(np.int64)
+
+
 def check_id(intersection_id: str) -> str:
     if not _SAFE_ID.match(intersection_id):
         raise ValueError(f"intersection id {intersection_id!r} is not file-name safe")
@@ -207,14 +224,10 @@ class Trajectory:
 
 def trajectories(table: pa.Table) -> list[Trajectory]:
     """Split a frames table into trajectories, ordered by trajectory id and frame."""
-    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
-    cols = {name: table.column(name).to_numpy(zero_copy_only=False) for name in table.column_names}
+    cols, offsets = sorted_columns(table)
     ids = cols["trajectory_id"]
-    if len(ids) == 0:
-        return []
-    starts, ends = run_bounds(ids)
     out = []
-    for a, b in zip(starts, ends):
+    for a, b in zip(offsets[:-1], offsets[1:]):
         out.append(Trajectory(
             trajectory_id=str(ids[a]),
             intersection_id=str(cols["intersection_id"][a]),

@@ -307,6 +307,7 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     cover = _Coverage(sumo, lanes, keepers or {}, set(uncovered) if lanes else set(), step_length_s, exit_margin_m)
     stall_steps = int(round(stall_s / step_length_s))
     spare = target + target // 20 + 1
+    n_clean = 0  # arrived without a collision or teleport (an arrived vehicle cannot have one later)
     last_arrival = 0
     k = 0
     # The fetched dicts are kept alive until the run ends and hold no cycles: the cyclic garbage
@@ -325,9 +326,10 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
                 arrived.extend(sim[VAR_ARRIVED_VEHICLES_IDS])
                 bad = collided | teleported
                 clean = [v for v in sim[VAR_ARRIVED_VEHICLES_IDS] if v not in bad]
+                n_clean += len(clean)
                 uncovered -= {planned_lane.get(v) for v in clean}
                 cover.arrived(per_step, clean, sim[VAR_ARRIVED_VEHICLES_IDS], planned_lane)
-                if not uncovered and sum(1 for v in arrived if v not in bad) >= spare \
+                if not uncovered and n_clean >= spare \
                         and not cover.add_reserves(k, planned_lane):
                     break
             if k % 250 == 0 and (k - last_arrival > stall_steps or (

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
@@ -103,10 +104,12 @@ def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:
             table = pq.read_table(shard_path(data_dir, iid), columns=["source_lane_id", "time_to_entry_s", "speed_mps"])
             tte = table.column("time_to_entry_s").to_numpy()
             near = (tte > 0) & (tte <= window_s)
-            lanes = np.asarray(table.column("source_lane_id").to_pylist(), dtype=object)[near]
+            # one lookup per distinct lane, not per frame; a null lane (unknown) leads to no exit
+            lanes = pc.dictionary_encode(table.column("source_lane_id").filter(pa.array(near))).combine_chunks()
             per_lane = exits_from_lane(read_map(data_dir, iid))
-            n_exits = np.array([per_lane.get(lane, 0) for lane in lanes], dtype=np.int64)
-            counts += [len(lanes), np.sum(n_exits == 1), np.sum(n_exits == 2), np.sum(n_exits >= 3),
+            exits_of = np.array([per_lane.get(lane, 0) for lane in lanes.dictionary.to_pylist()] + [0], dtype=np.int64)
+            n_exits = exits_of[lanes.indices.fill_null(len(lanes.dictionary)).to_numpy()]
+            counts += [len(n_exits), np.sum(n_exits == 1), np.sum(n_exits == 2), np.sum(n_exits >= 3),
                        np.sum(n_exits == 0), np.sum(table.column("speed_mps").to_numpy()[near] < 0.5)]
         out.append(ChoiceStats(split, window_s, *(int(c) for c in counts)))
     return out

@@ -14,7 +14,7 @@ import pyarrow as pa
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, run_bounds, shard_path
+from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, shard_path, sorted_columns
 from simgen.label import close_pairs, goal_crossings, implausible_steps
 
 MAX_SPEED_MPS = 70.0
@@ -60,12 +60,11 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     problems = _check_schema(name, table)
     if problems:
         return problems
-    table = table.sort_by([("trajectory_id", "ascending"), ("frame", "ascending")])
-    col = {n: table.column(n).to_numpy(zero_copy_only=False) for n in table.column_names}
+    col, offsets = sorted_columns(table)
     if np.any(col["intersection_id"] != iid):
         problems.append(f"{name}: rows of another intersection ({sorted(set(col['intersection_id']) - {iid})[:3]})")
     tid = col["trajectory_id"]
-    starts, ends = run_bounds(tid)
+    starts, ends = offsets[:-1], offsets[1:]
     if info.get("trajectories") is not None and info["trajectories"] != len(starts):
         problems.append(f"{name}: {len(starts)} trajectories, the manifest says {info['trajectories']}")
     if info.get("frames") is not None and info["frames"] != len(tid):

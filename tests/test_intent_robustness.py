@@ -12,10 +12,10 @@ import pytest
 from intent.cli import main
 from intent.features import FeatureConfig, model_lag
 from intent.robustness import (NoiseSpec, add_noise, drop_frames, interpolate_angle, perturb_frames, resample_frames,
-                               resample_index, table_columns, write_variant, _missing_lane_transform)
+                               resample_index, write_variant, _missing_lane_transform)
 from intent_fixtures import write_fixture_dataset
 from netgen.geometry import wrap_angle
-from simgen.dataset import read_frames, read_manifest, read_map
+from simgen.dataset import read_frames, read_manifest, read_map, sorted_columns
 
 FAST = ["--epochs", "2", "--batch-size", "32", "--window-steps", "8", "--window-stride-steps", "8",
         "--max-windows-per-epoch", "96", "--val-max-trajectories", "12", "--threads", "1", "--no-progress"]
@@ -125,7 +125,7 @@ def test_missing_lane_variant_holds_each_trajectory_once_without_its_lane(data, 
         dropped = info["dropped_lane_id"]
         assert {v.lane_id for v in source.lanes} - {v.lane_id for v in derived.lanes} == {dropped}
         assert len(derived.lanes) == len(source.lanes) - 1 and len(derived.goals) == len(source.goals)
-        cols, start = table_columns(read_frames(tmp_path / "ml", did))
+        cols, start = sorted_columns(read_frames(tmp_path / "ml", did))
         assert set(cols["lane_label_id"]) == {dropped} and set(cols["intersection_id"]) == {did}
         assert info["split"] == read_manifest(data).intersections[info["derived_from"]]["split"]
         seen += list(cols["trajectory_id"][start[:-1]])
