@@ -1,9 +1,12 @@
 """Throughput of the intent models on CPU: training steps and inference on synthetic batches.
 
     python benchmarks/bench_intent.py [--threads 2] [--batch 512] [--steps 8] [--lanes 16] [--goals 4]
+    python benchmarks/bench_intent.py --data DATA [--noise-share 0.3]
 
 Prints the best-of-N seconds per training step (forward + backward + Adam) and per forward pass,
 and the implied windows per second; real features are not needed (shapes are what costs).
+With --data it also times cutting a training batch from DATA's train split, without and with
+perception noise on a share of its windows (intent.augment recomputes their features).
 """
 
 from __future__ import annotations
@@ -11,10 +14,16 @@ from __future__ import annotations
 import argparse
 import time
 
+from pathlib import Path
+
+import numpy as np
 import torch
 
-from intent.batch import Batch
+from intent.augment import add_perception_noise, load_tracks
+from intent.batch import Batch, collate, training_windows, window_ref
 from intent.config import TrainConfig, resolve
+from intent.data import load_split
+from intent.features import FeatureConfig
 from intent.model import build_model
 from intent.train import intent_loss
 
@@ -29,6 +38,29 @@ def synthetic_batch(b: int, t: int, n_lanes: int, n_goals: int, seed: int = 0) -
         lane_label=torch.randint(0, n_lanes, (b, t), generator=g))
 
 
+def bench_batches(data_dir: Path, batch_size: int, noise_share: float, repeats: int) -> None:
+    """Best-of-N seconds to assemble one training batch from real windows, clean and with noise."""
+    tc = TrainConfig()
+    feats = load_split(data_dir, "train", FeatureConfig(), progress=False)
+    tracks = load_tracks(data_dir, feats)
+    rows = training_windows(feats, tc.window_steps, tc.window_stride_steps)
+    rng = np.random.default_rng(0)
+    clean_s, noisy_s = [], []
+    for _ in range(repeats):
+        picked = rows[rng.choice(len(rows), batch_size, replace=False)]
+        t0 = time.perf_counter()
+        refs = [window_ref(feats, r, tc.window_steps, 0) for r in picked]
+        batch = collate(refs)
+        clean_s.append(time.perf_counter() - t0)
+        noisy = rng.random(len(refs)) < noise_share
+        t0 = time.perf_counter()
+        add_perception_noise(batch, refs, noisy, tracks, rng, max_position_sigma_m=tc.noise_max_position_sigma_m,
+                             max_heading_sigma_deg=tc.noise_max_heading_sigma_deg)
+        noisy_s.append(time.perf_counter() - t0)
+    print(f"batch of {batch_size} from {data_dir} ({len(feats)} junctions): cut and collate {min(clean_s):.3f} s, "
+          f"perception noise on {noise_share:.0%} of it +{min(noisy_s):.3f} s (best of {repeats})")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--threads", type=int, default=2)
@@ -38,8 +70,12 @@ def main() -> None:
     p.add_argument("--goals", type=int, default=4)
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--models", default="maam,mlp,goal-only")
+    p.add_argument("--data", type=Path, help="also time batch assembly on this dataset's train split")
+    p.add_argument("--noise-share", type=float, default=0.3, help="share of a batch's windows made noisy")
     args = p.parse_args()
     torch.set_num_threads(args.threads)
+    if args.data is not None:
+        bench_batches(args.data, args.batch, args.noise_share, args.repeats)
     batch = synthetic_batch(args.batch, args.steps, args.lanes, args.goals)
     for name in args.models.split(","):
         config = resolve(name, None)

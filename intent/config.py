@@ -47,16 +47,27 @@ class TrainConfig:
     # A map may lack a connector's centerline (paper Fig. 5a). This share of training windows is drawn
     # with the driven virtual lane removed from the map (and so without a lane label), so that the
     # goal attention learns to find the exit from h_g when P_j holds none of the true lane's state.
-    # Not in the paper; without it our MAAM fell from 0.82 to 0.38 goal recall on such maps.
+    # Not in the paper; without it our MAAM fell from 0.83 to 0.37 goal recall on such maps (paper preset).
     drop_driven_lane_share: float = 0.2
+    # Simulated tracks are exact, real ones come from a tracker (paper Fig. 5b). This share of training
+    # windows gets white noise on its positions and headings, with sigmas drawn per window between 0
+    # and these maxima, and its features recomputed from the noisy points (intent.augment). Not in
+    # the paper; off by default because real tracks are smoothed by their tracker: on the paper
+    # preset, 0.3 cost 0.022 of clean goal recall and gained 0.094 under 0.3 m / 2 degree noise.
+    noise_share: float = 0.0
+    noise_max_position_sigma_m: float = 0.5
+    noise_max_heading_sigma_deg: float = 4.0
     val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
     seed: int = 0
     threads: int = 2
 
     def __post_init__(self) -> None:
-        for name in ("focus_share", "drop_driven_lane_share"):
+        for name in ("focus_share", "drop_driven_lane_share", "noise_share"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ValueError(f"{name} must be in [0, 1] (got {getattr(self, name)})")
+        for name in ("noise_max_position_sigma_m", "noise_max_heading_sigma_deg"):
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"{name} must be >= 0 (got {getattr(self, name)})")
 
 
 @dataclass(frozen=True)
@@ -81,7 +92,7 @@ class RunConfig:
 
 # A saved config without one of these fields was trained before it existed, i.e. with this value,
 # not with today's default.
-BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0}
+BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "noise_share": 0.0}
 
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}

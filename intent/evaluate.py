@@ -14,12 +14,15 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 import torch
 
+from netgen.errors import InputError
 from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
-from simgen.dataset import trajectory_frames
+from simgen.dataset import read_frames, read_map, sorted_columns, trajectory_frames
+from simgen.stats import open_exits
 
 EVAL_SEQUENCES_PER_BATCH = 1024
 
@@ -29,6 +32,7 @@ class FramePredictions:
     feats: IntersectionFeatures
     goal_prob: np.ndarray  # [N, G]
     lane_prob: np.ndarray | None  # [N, L]
+    open_exits: np.ndarray | None = None  # [N] exits the frame's lane still leads to (frame_open_exits)
 
 
 @torch.no_grad()
@@ -85,6 +89,14 @@ def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> Intersecti
                    dist_to_entry_m=f.dist_to_entry_m[frames], time_to_entry_s=f.time_to_entry_s[frames])
 
 
+def frame_open_exits(data_dir: Path, f: IntersectionFeatures) -> np.ndarray:
+    """[N] simgen.stats.open_exits of each of f's frames (0 where the dataset records no lane)."""
+    col, _ = sorted_columns(read_frames(data_dir, f.intersection_id), ("source_lane_id",))
+    if len(col["source_lane_id"]) != len(f.lane_x):
+        raise InputError(f"{data_dir}: shard of {f.intersection_id!r} changed since its features were computed")
+    return open_exits(pa.array(col["source_lane_id"], type=pa.string()), read_map(data_dir, f.intersection_id))
+
+
 def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True,
                         max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S,
                         threads: int | None = None) -> tuple[dict, list[FramePredictions]]:
@@ -95,6 +107,7 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
     torch.set_num_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
     preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress)
+    preds = [replace(p, open_exits=frame_open_exits(data_dir, p.feats)) for p in preds]
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
     return result, preds
 

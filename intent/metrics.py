@@ -9,7 +9,9 @@ sets another (None: every stored frame). Whatever the window, the result also ca
 every-frame figures (`*_every_frame`) and recall binned by distance and time to the entry.
 `goal_recall_before_entry` counts only frames before the entry (dist_to_entry_m > 0), where the
 choice is still open. Lane recall counts only frames with a lane label; it is None where a dataset
-has none. In a matching problem a false positive is a false negative elsewhere: recall = precision.
+has none. `by_open_exits` splits the window's approach frames by how many exits the lane the vehicle
+is on still leads to: with one, the lane decides; with two or more, only the motion can. In a
+matching problem a false positive is a false negative elsewhere: recall = precision.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ def _recall(correct: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj")}
+                                              "junction", "traj", "open_exits")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)
@@ -45,6 +47,7 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         cols["time"].append(f.time_to_entry_s)
         cols["junction"].append(np.full(len(labelled), f.intersection_id, dtype=object))
         cols["traj"].append(np.repeat(np.arange(f.n_trajectories), per_frame))
+        cols["open_exits"].append(np.zeros(len(labelled), dtype=np.int64) if p.open_exits is None else p.open_exits)
     return {k: np.concatenate(v) for k, v in cols.items()}
 
 
@@ -81,6 +84,9 @@ def summarize(predictions, *, split: str, model: str,
     curved = _pair(o, o["curved"], has_lane)
     before = _pair(o, o["dist"] > 0, has_lane)
     inside = _pair(o, o["dist"] <= 0, has_lane)
+    open_exits = [{"exits": name, **_pair(o, (o["dist"] > 0) & sel, has_lane)}
+                  for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
+                                    ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
     per_junction = {}
     for jid in sorted(set(o["junction"])):
         per_junction[jid] = _pair(o, o["junction"] == jid, has_lane)
@@ -101,6 +107,7 @@ def summarize(predictions, *, split: str, model: str,
         "per_intersection": per_junction,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
+        "by_open_exits": open_exits,
     }
 
 
@@ -133,6 +140,11 @@ def format_summary(r: dict) -> str:
             lines.append(f"  [{lo:>5s}, {hi:>4s}) {unit}        {_fmt(row['goal_recall']):>7s} "
                          f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")
         lines.append("")
+    lines.append("before entry, by the exits the current lane still leads to")
+    for row in r["by_open_exits"]:
+        lines.append(f"  {row['exits']:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} "
+                     f"{row['frames']:>9d}")
+    lines.append("")
     lines.append("per intersection")
     for jid, row in r["per_intersection"].items():
         lines.append(f"  {jid:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")

@@ -149,8 +149,11 @@ def resample_frames(cols: Columns, traj_start: np.ndarray, step_s: float = RESAM
 
 
 def add_noise(xy_m: np.ndarray, heading_rad: np.ndarray, rng: np.random.Generator, *,
-              position_sigma_m: float, heading_sigma_rad: float) -> tuple[np.ndarray, np.ndarray]:
-    """White Gaussian noise on (N, 2) positions and (N,) headings (wrapped); sigma 0 leaves them as they are."""
+              position_sigma_m: float | np.ndarray, heading_sigma_rad: float | np.ndarray
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """White Gaussian noise on (N, 2) positions and (N,) headings (wrapped); sigma 0 leaves them as they are.
+
+    A sigma may be an array that broadcasts against the noise: (N, 1) for positions, (N,) for headings."""
     n = len(xy_m)
     xy = np.asarray(xy_m, dtype=float) + rng.normal(0.0, position_sigma_m, size=(n, 2))
     heading = wrap_angle(np.asarray(heading_rad, dtype=float) + rng.normal(0.0, heading_sigma_rad, size=n))

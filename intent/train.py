@@ -17,6 +17,7 @@ import torch
 
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
+from intent.augment import add_perception_noise, load_tracks
 from intent.baselines import KNNBaseline
 from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
 from intent.checkpoint import read_checkpoint, save_checkpoint
@@ -129,6 +130,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
     windows = training_windows(train_feats, tc.window_steps, tc.window_stride_steps)
     in_zone = window_in_zone(train_feats, windows, tc.window_steps, tc.focus_time_to_entry_s)
     max_lag = max(f.lag for f in train_feats)
+    tracks = load_tracks(data_dir, train_feats) if tc.noise_share > 0 else None
     from tqdm import tqdm
 
     row: dict = {}
@@ -139,6 +141,8 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         order = _draw_windows(rng, in_zone, tc.max_windows_per_epoch, tc.focus_share)
         phases = rng.integers(0, max_lag, size=len(order))
         dropped = rng.random(len(order)) < tc.drop_driven_lane_share
+        noisy = rng.random(len(order)) < tc.noise_share
+        noise_rng = np.random.default_rng([tc.seed, epoch, 1])
         model.train()
         sums: dict[str, float] = {}
         n_batches = (len(order) + tc.batch_size - 1) // tc.batch_size
@@ -146,10 +150,15 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
                    file=sys.stderr, leave=False)
         for i in bar:
             sel = slice(i * tc.batch_size, (i + 1) * tc.batch_size)
-            batch = collate([window_ref(train_feats, windows[w], tc.window_steps, int(p) % train_feats[windows[w][0]].lag)
-                             for w, p in zip(order[sel], phases[sel])])
+            refs = [window_ref(train_feats, windows[w], tc.window_steps, int(p) % train_feats[windows[w][0]].lag)
+                    for w, p in zip(order[sel], phases[sel])]
+            batch = collate(refs)
             if config.model.uses_lanes:
                 batch = drop_driven_lane(batch, dropped[sel])
+            if tracks is not None:
+                batch = add_perception_noise(batch, refs, noisy[sel], tracks, noise_rng,
+                                             max_position_sigma_m=tc.noise_max_position_sigma_m,
+                                             max_heading_sigma_deg=tc.noise_max_heading_sigma_deg)
             loss, parts = intent_loss(model(batch), batch, config)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()

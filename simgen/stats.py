@@ -94,6 +94,18 @@ def exits_from_lane(intersection: Intersection) -> dict[str, int]:
     return {lane: len(g) for lane, g in goals.items()}
 
 
+def open_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
+    """Per frame, how many exits the lane it is on still leads to; 0 where no connector starts from
+    that lane (further upstream, inside the junction) or the lane is not recorded (null)."""
+    # one lookup per distinct lane, not per frame; a null lane (unknown) leads to no exit
+    if isinstance(source_lane_id, pa.ChunkedArray):
+        source_lane_id = source_lane_id.combine_chunks()
+    lanes = pc.dictionary_encode(source_lane_id)
+    per_lane = exits_from_lane(intersection)
+    exits_of = np.array([per_lane.get(lane, 0) for lane in lanes.dictionary.to_pylist()] + [0], dtype=np.int64)
+    return exits_of[lanes.indices.fill_null(len(lanes.dictionary)).to_numpy()]
+
+
 def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:
     """Why approach frames are hard: how many exits the vehicle's current lane still leads to."""
     manifest = read_manifest(data_dir)
@@ -104,11 +116,7 @@ def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:
             table = pq.read_table(shard_path(data_dir, iid), columns=["source_lane_id", "time_to_entry_s", "speed_mps"])
             tte = table.column("time_to_entry_s").to_numpy()
             near = (tte > 0) & (tte <= window_s)
-            # one lookup per distinct lane, not per frame; a null lane (unknown) leads to no exit
-            lanes = pc.dictionary_encode(table.column("source_lane_id").filter(pa.array(near))).combine_chunks()
-            per_lane = exits_from_lane(read_map(data_dir, iid))
-            exits_of = np.array([per_lane.get(lane, 0) for lane in lanes.dictionary.to_pylist()] + [0], dtype=np.int64)
-            n_exits = exits_of[lanes.indices.fill_null(len(lanes.dictionary)).to_numpy()]
+            n_exits = open_exits(table.column("source_lane_id").filter(pa.array(near)), read_map(data_dir, iid))
             counts += [len(n_exits), np.sum(n_exits == 1), np.sum(n_exits == 2), np.sum(n_exits >= 3),
                        np.sum(n_exits == 0), np.sum(table.column("speed_mps").to_numpy()[near] < 0.5)]
         out.append(ChoiceStats(split, window_s, *(int(c) for c in counts)))

@@ -116,7 +116,7 @@ def trajectory_columns(intersection: Intersection, rng: np.random.Generator, n_p
     cols: dict[str, list] = {k: [] for k in (
         "intersection_id", "trajectory_id", "frame", "timestamp_s", "x_m", "y_m", "heading_rad", "speed_mps",
         "accel_mps2", "x_true_m", "y_true_m", "heading_true_rad", "dist_to_entry_m", "time_to_entry_s", "goal_id",
-        "lane_label_id", "vehicle_class", "is_curved")}
+        "lane_label_id", "source_lane_id", "vehicle_class", "is_curved")}
     k = 0
     for lane in intersection.lanes:
         for _ in range(n_per_lane):
@@ -139,6 +139,9 @@ def trajectory_columns(intersection: Intersection, rng: np.random.Generator, n_p
             cols["time_to_entry_s"] += list(f["time_to_entry"])
             cols["goal_id"] += [lane.goal_id] * n
             cols["lane_label_id"] += [lane.lane_id] * n
+            s_m = lane.entry_s_m - f["dist_to_entry"]  # the lane under the vehicle: approach, connector, exit
+            cols["source_lane_id"] += [lane.from_lane_id if s < lane.entry_s_m else lane.via_ids[0] if s < lane.exit_s_m
+                                       else lane.to_lane_id for s in s_m]
             cols["vehicle_class"] += ["passenger"] * n
             cols["is_curved"] += [turn > np.radians(30.0)] * n
             k += 1

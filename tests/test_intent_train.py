@@ -65,6 +65,10 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
     assert 0.0 <= r["goal_recall"] <= 1.0 and r["frames"] == r["frames_straight"] + r["frames_curved"]
     assert r["max_time_to_entry_s"] == 3.0 and r["frames"] < r["frames_every_frame"]  # the headline window
     assert sum(b["frames"] for b in r["by_dist_to_entry_m"]) == r["frames"]
+    # the unseen junction has three arms: every approach lane leads to the two other exits
+    approach = sum(b["frames"] for b in r["by_dist_to_entry_m"] if b["from"] is not None and b["from"] >= 0)
+    assert {b["exits"]: b["frames"] for b in r["by_open_exits"]} == {"1": 0, "2": approach, "3+": 0,
+                                                                      "unknown or upstream": 0}
     assert png.stat().st_size > 10_000
     assert "per intersection" in capsys.readouterr().out
     near = tmp_path / "near.json"
@@ -96,6 +100,17 @@ def test_knn_and_mlp_through_the_same_command(data, tmp_path):
         assert main(["eval", "--data", str(data), "--checkpoint", str(out / "best.pt"), "--json", str(js),
                      "--no-progress"]) == 0
         assert json.loads(js.read_text())["model"] == name
+
+
+def test_training_with_perception_noise_learns_from_other_features(data, tmp_path):
+    loss = {}
+    for share in ("0", "1"):
+        out = tmp_path / f"noise{share}"
+        assert main(["train", "--data", str(data), "--out", str(out), "--model", "mlp", *FAST, "--epochs", "1",
+                     "--noise-share", share]) == 0
+        loss[share] = json.loads((out / "metrics.jsonl").read_text().splitlines()[0])["loss"]
+    assert json.loads((tmp_path / "noise1" / "config.json").read_text())["train"]["noise_share"] == 1.0
+    assert loss["0"] != loss["1"]  # same seed, same windows: only the noise differs
 
 
 def test_report_prints_the_tables(data, run, tmp_path, capsys):
