@@ -33,7 +33,7 @@ class TrainConfig:
     goal_pos_weight: float = 4.0  # BCE weight of the true goal
     # A window is the GRU's whole history, in training and in evaluation (intent.batch.history_refs).
     # 8 model steps are 1.6 s at the 5 Hz model rate; 16 and 24 did no better on the paper preset
-    # (README), at two and three times the training time.
+    # (README) and took about 1.8 and 2.5 times as long to train.
     window_steps: int = 8
     window_stride_steps: int = 4
     # An "epoch" is a fresh random draw of this many windows (0: all windows, each once). The `paper`
