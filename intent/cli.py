@@ -27,7 +27,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
-    from intent.evaluate import evaluate_checkpoint, plot_recall_vs_entry
+    from intent.evaluate import evaluate_checkpoint, plot_calibration, plot_recall_vs_entry
     from intent.metrics import format_summary
 
     window = None if args.every_frame else args.max_time_to_entry_s
@@ -38,6 +38,8 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         atomic_write_text(args.json, json.dumps(result, indent=1))
     if args.plot is not None:
         plot_recall_vs_entry(result, args.plot)
+    if args.calibration_plot is not None:
+        plot_calibration(result, args.calibration_plot)
     return 0
 
 
@@ -70,7 +72,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
                       drop_prob=args.drop_prob)
     results = run_robustness(args.data, args.split, args.checkpoint, work_dir=args.work, seed=args.seed,
                              max_time_to_entry_s=args.max_time_to_entry_s, every_frame=args.every_frame,
-                             variants=variants, noise=noise, progress=args.progress)
+                             variants=variants, noise=noise, progress=args.progress, threads=args.threads)
     print(format_robustness(results))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(results, indent=1))
@@ -103,6 +105,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
     p.add_argument("--json", type=Path, help="write the full result as JSON here")
     p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
+    p.add_argument("--calibration-plot", type=Path, metavar="PNG",
+                   help="write the reliability diagram of the goal and lane probabilities in the window")
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S", default=HEADLINE_MAX_TIME_TO_ENTRY_S,
                    help="headline window: frames at most S seconds before the junction entry, and all after "
                    "it up to the goal line")
@@ -146,6 +150,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
                    help="count only frames at most S seconds before the junction entry (default: intent eval's window)")
     p.add_argument("--every-frame", action="store_true", help="count every stored frame")
+    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)
 

@@ -142,3 +142,38 @@ def plot_recall_vs_entry(result: dict, path: Path) -> None:
     with atomic_path(Path(path)) as tmp:
         fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)
+
+
+def plot_calibration(result: dict, path: Path) -> None:
+    """Reliability diagram: accuracy against top-1 probability, goal and lane, with each bin's frame share."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from netgen.io import atomic_path
+
+    fig, ax = plt.subplots(figsize=(5.2, 4.6))
+    ax.plot([0, 1], [0, 1], color="0.6", lw=1, label="calibrated")
+    for name, style, color, side in (("goal", "o-", "C0", -1), ("lane", "s--", "C1", 1)):
+        c = result.get(f"{name}_calibration")
+        if c is None:
+            continue
+        rows = [b for b in c["bins"] if b["frames"]]
+        ax.plot([b["confidence"] for b in rows], [b["accuracy"] for b in rows], style, color=color,
+                label=f"{name} (ECE {c['ece']:.3f}, NLL {c['nll']:.3f})")
+        total = sum(b["frames"] for b in rows)
+        width = rows[0]["to"] - rows[0]["from"] if rows else 0.1
+        ax.bar([b["from"] + width * (0.5 + side / 4) for b in rows], [b["frames"] / total for b in rows],
+               width=width * 0.45, color=color, alpha=0.25)  # goal and lane side by side in each bin
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.set_xlabel("top-1 probability (bars: share of frames)")
+    ax.set_ylabel("top-1 recall in the bin")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"{result['model']} on {result['split']}: calibration\n{result['frame_window']}", fontsize=9)
+    fig.tight_layout()
+    with atomic_path(Path(path)) as tmp:
+        fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
+    plt.close(fig)

@@ -12,6 +12,11 @@ choice is still open. Lane recall counts only frames with a lane label; it is No
 has none. `by_open_exits` splits the window's approach frames by how many exits the lane the vehicle
 is on still leads to: with one, the lane decides; with two or more, only the motion can. In a
 matching problem a false positive is a false negative elsewhere: recall = precision.
+
+The scores are a distribution over the junction's goals (and lanes), so the result also says how
+well they are calibrated: every row carries the mean top-1 probability (`*_confidence`) beside its
+recall, and `goal_calibration` / `lane_calibration` give the window's negative log-likelihood of
+the true element and the expected calibration error over CONFIDENCE_BINS equal-width bins.
 """
 
 from __future__ import annotations
@@ -21,6 +26,7 @@ import numpy as np
 HEADLINE_MAX_TIME_TO_ENTRY_S = 3.0
 DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, np.inf)
 TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
+CONFIDENCE_BINS = 10
 
 
 def _recall(correct: np.ndarray) -> float | None:
@@ -30,16 +36,25 @@ def _recall(correct: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj", "open_exits")}
+                                              "junction", "traj", "open_exits", "goal_conf", "goal_p_true",
+                                              "lane_conf", "lane_p_true")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)
         goal_label = np.repeat(f.goal_label, per_frame)
+        rows = np.arange(len(goal_label))
         cols["goal_ok"].append(p.goal_prob.argmax(1) == goal_label)
+        cols["goal_conf"].append(p.goal_prob.max(1))
+        cols["goal_p_true"].append(p.goal_prob[rows, goal_label])
         labelled = f.lane_label >= 0
         lane_ok = np.zeros(len(labelled), dtype=bool)
+        lane_conf = lane_p_true = np.full(len(labelled), np.nan)
         if p.lane_prob is not None:
             lane_ok = p.lane_prob.argmax(1) == f.lane_label
+            lane_conf = p.lane_prob.max(1)
+            lane_p_true = np.where(labelled, p.lane_prob[rows, f.lane_label.clip(0)], np.nan)
+        cols["lane_conf"].append(lane_conf)
+        cols["lane_p_true"].append(lane_p_true)
         cols["lane_ok"].append(lane_ok)
         cols["lane_labelled"].append(labelled)
         cols["curved"].append(np.repeat(f.is_curved, per_frame))
@@ -55,7 +70,26 @@ def _pair(o: dict, sel: np.ndarray, has_lane: bool) -> dict:
     lane_sel = sel & o["lane_labelled"]
     return {"goal_recall": _recall(o["goal_ok"][sel]),
             "lane_recall": _recall(o["lane_ok"][lane_sel]) if has_lane else None,
-            "frames": int(sel.sum())}
+            "frames": int(sel.sum()),
+            "goal_confidence": _recall(o["goal_conf"][sel]),
+            "lane_confidence": _recall(o["lane_conf"][lane_sel]) if has_lane else None}
+
+
+def calibration(correct: np.ndarray, confidence: np.ndarray, p_true: np.ndarray, bins: int = CONFIDENCE_BINS) -> dict | None:
+    """Top-1 confidence against accuracy (N,): NLL of the true element, ECE and the reliability bins."""
+    if not len(correct):
+        return None
+    edges = np.linspace(0.0, 1.0, bins + 1)
+    k = np.clip(np.searchsorted(edges, confidence, side="right") - 1, 0, bins - 1)  # a confidence of 1 joins the top bin
+    n = np.bincount(k, minlength=bins)
+    conf = np.bincount(k, confidence, minlength=bins) / np.maximum(n, 1)
+    acc = np.bincount(k, correct.astype(float), minlength=bins) / np.maximum(n, 1)
+    return {"nll": float(np.mean(-np.log(np.clip(p_true, 1e-12, 1.0)))),
+            "ece": float(np.sum(n * np.abs(acc - conf)) / len(correct)),
+            "mean_confidence": float(confidence.mean()), "accuracy": float(correct.mean()),
+            "bins": [{"from": float(lo), "to": float(hi), "confidence": float(c) if m else None,
+                      "accuracy": float(a) if m else None, "frames": int(m)}
+                     for lo, hi, c, a, m in zip(edges[:-1], edges[1:], conf, acc, n)]}
 
 
 def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
@@ -87,6 +121,7 @@ def summarize(predictions, *, split: str, model: str,
     open_exits = [{"exits": name, **_pair(o, (o["dist"] > 0) & sel, has_lane)}
                   for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
                                     ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
+    lab = o["lane_labelled"]
     per_junction = {}
     for jid in sorted(set(o["junction"])):
         per_junction[jid] = _pair(o, o["junction"] == jid, has_lane)
@@ -108,6 +143,8 @@ def summarize(predictions, *, split: str, model: str,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
         "by_open_exits": open_exits,
+        "goal_calibration": calibration(o["goal_ok"], o["goal_conf"], o["goal_p_true"]),
+        "lane_calibration": calibration(o["lane_ok"][lab], o["lane_conf"][lab], o["lane_p_true"][lab]) if has_lane else None,
     }
 
 
@@ -140,10 +177,16 @@ def format_summary(r: dict) -> str:
             lines.append(f"  [{lo:>5s}, {hi:>4s}) {unit}        {_fmt(row['goal_recall']):>7s} "
                          f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")
         lines.append("")
-    lines.append("before entry, by the exits the current lane still leads to")
+    lines.append(f"before entry, by the exits the current lane still leads to {'':3s}(p: mean top-1 goal probability)")
     for row in r["by_open_exits"]:
         lines.append(f"  {row['exits']:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} "
-                     f"{row['frames']:>9d}")
+                     f"{row['frames']:>9d}  p {_fmt(row['goal_confidence'])}")
+    lines.append("")
+    lines.append(f"calibration of the top-1 probability in the window {'':2s}{'NLL':>7s} {'ECE':>7s} {'mean p':>7s} {'recall':>7s}")
+    for name in ("goal", "lane"):
+        c = r[f"{name}_calibration"]
+        if c is not None:
+            lines.append(f"  {name:50s} {c['nll']:7.4f} {c['ece']:7.4f} {c['mean_confidence']:7.4f} {c['accuracy']:7.4f}")
     lines.append("")
     lines.append("per intersection")
     for jid, row in r["per_intersection"].items():

@@ -333,11 +333,12 @@ def summary(result: dict, *, variant: str, params: dict, manifest: Manifest | No
 
 def run_robustness(data_dir: Path, split: str, checkpoint: Path, *, work_dir: Path | None = None, seed: int = 0,
                    max_time_to_entry_s: float | None = None, every_frame: bool = False,
-                   variants: tuple[str, ...] = VARIANTS, noise: NoiseSpec = NoiseSpec(), progress: bool = True
-                   ) -> dict[str, dict]:
+                   variants: tuple[str, ...] = VARIANTS, noise: NoiseSpec = NoiseSpec(), progress: bool = True,
+                   threads: int | None = None) -> dict[str, dict]:
     """Evaluate one checkpoint on every variant of a split; {variant: summary}.
 
-    The frame window is evaluate_checkpoint's default unless `max_time_to_entry_s` or `every_frame` sets it.
+    The frame window is evaluate_checkpoint's default unless `max_time_to_entry_s` or `every_frame` sets it;
+    `threads` (torch) defaults to the run's training threads.
     """
     from intent.checkpoint import read_checkpoint
     from intent.evaluate import evaluate_checkpoint
@@ -359,7 +360,7 @@ def run_robustness(data_dir: Path, split: str, checkpoint: Path, *, work_dir: Pa
         {} if max_time_to_entry_s is None else {"max_time_to_entry_s": max_time_to_entry_s}
 
     def evaluate(path: Path) -> dict:
-        result, _ = evaluate_checkpoint(path, split, checkpoint, progress=progress, **window)
+        result, _ = evaluate_checkpoint(path, split, checkpoint, progress=progress, threads=threads, **window)
         return result
 
     params = {"clean": {}, "10hz": {"step_s": RESAMPLE_STEP_S},

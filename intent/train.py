@@ -182,9 +182,9 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         save_checkpoint(last_path, model, config, **extra)
         with log_path.open("a") as fh:
             fh.write(json.dumps(row) + "\n")
-        if progress:
-            print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
-                  f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
+        # one line per epoch even without bars: it is the run's log on a terminal or in a job's stderr
+        print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
+              f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
     return row
 
 

@@ -73,6 +73,42 @@ def _at_fraction(xy_m: np.ndarray, n: int) -> np.ndarray:
     return np.stack([np.interp(q, s, xy_m[:, 0]), np.interp(q, s, xy_m[:, 1])], axis=1)
 
 
+def unbranched_upstream(graph: LaneGraph, lane_id: str, max_m: float) -> list[str]:
+    """The lane pieces before `lane_id` that lead nowhere else (a lane a map splits into segments), up to
+    `max_m` back; connectors (another junction) end the walk."""
+    out, frontier, back_m = [], [lane_id] if lane_id in graph.lanes else [], 0.0
+    while frontier and back_m < max_m:
+        nxt = [p for cur in frontier for p in graph.lanes[cur].predecessors
+               if p in graph.lanes and graph.lanes[p].successors == (cur,) and not graph.lanes[p].is_connector
+               and p not in out]
+        out += nxt
+        back_m += min((graph.lanes[p].length_m for p in nxt), default=0.0)
+        frontier = nxt
+    return out
+
+
+def lane_at(graph: LaneGraph, xy_m: np.ndarray, lane_ids) -> np.ndarray:
+    """Per point of (T, 2), which of `lane_ids` it lies on; (T,) object array, None where none holds it.
+
+    Where lane areas overlap (shared bounds, connectors fanning out), the lane with the nearest
+    centerline wins. Ids the graph does not hold (stubs for cropped lanes) never match.
+    """
+    ids = [i for i in lane_ids if i in graph.lanes]
+    xy_m = np.asarray(xy_m, dtype=float).reshape(-1, 2)
+    out = np.full(len(xy_m), None, dtype=object)
+    if not ids or not len(xy_m):
+        return out
+    offset = np.full((len(ids), len(xy_m)), np.inf)  # [L, T] |d| from each lane's centerline, inf outside it
+    for k, lane_id in enumerate(ids):
+        lane = graph.lanes[lane_id]
+        inside = shapely.contains_xy(lane.polygon(), xy_m[:, 0], xy_m[:, 1])
+        if inside.any():
+            offset[k, inside] = np.abs(project_to_polyline(xy_m[inside], lane.centerline_xy_m)[1])
+    hit = np.isfinite(offset.min(axis=0))
+    out[hit] = np.array(ids, dtype=object)[offset.argmin(axis=0)[hit]]
+    return out
+
+
 def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]:
     """Lanes inside a junction, for sources that do not flag them: lanes that diverge from or merge into a
     sibling (shared predecessor / successor), or whose area crosses a lane they are not linked to."""

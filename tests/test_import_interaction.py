@@ -57,8 +57,26 @@ def test_frames_follow_schema_for_real_data(imported):
     assert table.schema.equals(FRAME_SCHEMA)
     cols = table.to_pydict()
     assert cols["x_true_m"] == cols["x_m"] and cols["heading_true_rad"] == cols["heading_rad"]
-    assert all(v is None for v in cols["source_lane_id"])
     assert all(v is not None for v in cols["lane_label_id"])
+
+
+def test_each_frame_names_the_lane_it_is_on(imported):
+    """Approach frames lie on the entrance lanelet, whose connectors reach the three other arms; in the
+    junction on the connector the vehicle took; past the goal line on its exit lanelet."""
+    from simgen.stats import open_exits
+    out, truth = imported
+    (iid,) = read_manifest(out).ids_in("all")
+    table = read_frames(out, iid)
+    cols = table.to_pydict()
+    for k, tid in enumerate(cols["trajectory_id"]):
+        f = truth[int(tid.rsplit("/", 1)[1])]
+        lane, d = cols["source_lane_id"][k], cols["dist_to_entry_m"][k]
+        if d > 1.0:
+            assert lane == str(in_lanelet_id(f.entrance_arm)), (tid, d)
+        elif d < -1.0:
+            assert lane in (str(connector_lanelet_id(f.entrance_arm, f.exit_arm)), str(out_lanelet_id(f.exit_arm))), (tid, d)
+    before = np.array(cols["dist_to_entry_m"]) > 1.0
+    assert set(open_exits(table.column("source_lane_id").filter(before), read_map(out, iid))) == {3}
 
 
 def test_import_passes_simgen_validate(imported):

@@ -33,6 +33,12 @@ def run(data, tmp_path_factory) -> Path:
     return out
 
 
+def test_train_logs_one_line_per_epoch_without_progress_bars(data, tmp_path, capsys):
+    assert main(["train", "--data", str(data), "--out", str(tmp_path / "r"), *FAST]) == 0
+    lines = [l for l in capsys.readouterr().err.splitlines() if l.startswith("epoch ")]
+    assert [l.split(":")[0] for l in lines] == ["epoch 1", "epoch 2"] and all("val goal" in l for l in lines)
+
+
 def test_train_writes_checkpoints_config_and_log(run):
     assert (run / "best.pt").is_file() and (run / "last.pt").is_file()
     config = json.loads((run / "config.json").read_text())
@@ -54,9 +60,9 @@ def test_resume_continues_and_rerun_refuses(run, data, capsys):
 
 
 def test_eval_json_and_plot(run, data, tmp_path, capsys):
-    js, png = tmp_path / "r.json", tmp_path / "r.png"
+    js, png, cal = tmp_path / "r.json", tmp_path / "r.png", tmp_path / "cal.png"
     assert main(["eval", "--data", str(data), "--split", "unseen", "--checkpoint", str(run / "best.pt"),
-                 "--json", str(js), "--plot", str(png), "--no-progress"]) == 0
+                 "--json", str(js), "--plot", str(png), "--calibration-plot", str(cal), "--no-progress"]) == 0
     r = json.loads(js.read_text())
     for key in ("goal_recall", "lane_recall", "goal_recall_straight", "goal_recall_curved", "frames",
                 "trajectories", "split", "model"):
@@ -69,8 +75,14 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
     approach = sum(b["frames"] for b in r["by_dist_to_entry_m"] if b["from"] is not None and b["from"] >= 0)
     assert {b["exits"]: b["frames"] for b in r["by_open_exits"]} == {"1": 0, "2": approach, "3+": 0,
                                                                       "unknown or upstream": 0}
-    assert png.stat().st_size > 10_000
-    assert "per intersection" in capsys.readouterr().out
+    assert png.stat().st_size > 10_000 and cal.stat().st_size > 10_000
+    for name in ("goal", "lane"):
+        c = r[f"{name}_calibration"]
+        assert sum(b["frames"] for b in c["bins"]) == r["frames"]  # every frame is lane-labelled here
+        assert c["accuracy"] == pytest.approx(r[f"{name}_recall"]) and 0.0 <= c["ece"] <= 1.0
+    assert 0.0 < r["by_open_exits"][1]["goal_confidence"] <= 1.0
+    out = capsys.readouterr().out
+    assert "per intersection" in out and "calibration of the top-1 probability" in out
     near = tmp_path / "near.json"
     assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(near),
                  "--max-time-to-entry-s", "1", "--no-progress"]) == 0

@@ -116,8 +116,8 @@ def read_av2_map(path: Path) -> LaneGraph:
     return LaneGraph(lanes=lanes)
 
 
-def av2_intersections(source: Av2Source, cfg: Av2ImportConfig) -> list[Intersection]:
-    graph = read_av2_map(source.map_path)
+def av2_intersections(source: Av2Source, cfg: Av2ImportConfig, graph: LaneGraph | None = None) -> list[Intersection]:
+    graph = read_av2_map(source.map_path) if graph is None else graph
     return build_intersections(graph, source=f"av2:{source.log_id}", id_prefix=f"av2_{source.log_id}", cfg=cfg.build)
 
 
@@ -209,13 +209,14 @@ def import_av2(logs_dir: Path, out_dir: Path, cfg: Av2ImportConfig = Av2ImportCo
     """Import every log and scenario under logs_dir into one dataset; returns the manifest."""
     intersections, matches, dropped, sources = [], [], {}, {}
     for src in tqdm(find_sources(logs_dir), desc="av2 logs", unit="log", file=sys.stderr, disable=None if progress else True):
-        inters = av2_intersections(src, cfg)
+        graph = read_av2_map(src.map_path)
+        inters = av2_intersections(src, cfg, graph)
         tracks = read_sensor_tracks(src, cfg.include_ego, dropped) if src.kind == "sensor" else read_scenario_tracks(src, dropped)
         if not inters:
             # A log away from any junction: its vehicles are counted, the log is not an error.
             dropped["no_intersection_in_map"] = dropped.get("no_intersection_in_map", 0) + len(tracks)
             continue
-        ms, d = match_all(tracks, inters, cfg.match)
+        ms, d = match_all(tracks, inters, cfg.match, graph)
         intersections.extend(inters)
         matches.extend(ms)
         for k, v in d.items():

@@ -119,7 +119,7 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
                 raise InputError(f"{f}: none of its {len(tracks)} tracks lies on map {map_path.name} "
                                  f"(map x {lo[0]:.0f}..{hi[0]:.0f}, y {lo[1]:.0f}..{hi[1]:.0f}): map and tracks do not match")
             _count(dropped, OUTSIDE_MAP, len(tracks) - len(on_map))
-            ms, d = match_all(on_map, inters, cfg.match)
+            ms, d = match_all(on_map, inters, cfg.match, m.graph)
             matches.extend(ms)
             for k, v in d.items():
                 _count(dropped, k, v)

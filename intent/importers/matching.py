@@ -3,7 +3,9 @@
 The goal is the first exit goal line the track crosses in that exit's direction of travel; the lane
 is the goal's virtual lane that the track follows most closely (mean lateral offset and heading error
 over the junction); the kept frames run from at most `max_upstream_m` before the junction entry to the
-first frame past the goal line. A track that cannot be matched gets a drop reason instead.
+first frame past the goal line. A track that cannot be matched gets a drop reason instead. Given the
+source's lane graph, each kept frame also gets the lane it lies on (`lane_at`): an entrance lane of
+the junction, a connector of the matched virtual lane, or its exit lane; None elsewhere (upstream).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 from intent.importers.tracks import Track
 from netgen.geometry import project_to_polyline, segments_cross, wrap_angle
 from netgen.intersection import Intersection, VirtualLane
+from netgen.lanegraph import LaneGraph, lane_at, unbranched_upstream
 
 # Drop reasons (manifest `dropped` keys), in the order a track is checked.
 NOT_A_VEHICLE = "not_a_vehicle"
@@ -55,6 +58,7 @@ class Match:
     dist_to_entry_m: np.ndarray
     time_to_entry_s: np.ndarray
     lateral_error_m: float
+    source_lane_ids: np.ndarray  # (T,) object: the graph lane under each frame, None where unknown
 
 
 def _closest_approach_m(xy_m: np.ndarray, inter: Intersection) -> float:
@@ -94,8 +98,23 @@ def _lane_fit(track: Track, end: int, lane: VirtualLane) -> tuple[float, float, 
     return lateral, heading_err, s, d
 
 
-def match_track(track: Track, inter: Intersection, cfg: MatchConfig) -> Match | str:
-    """Match one track to one intersection, or say why it cannot be (a drop reason)."""
+def frame_lanes(graph: LaneGraph, inter: Intersection, lane: VirtualLane, xy_m: np.ndarray, upstream_m: float) -> np.ndarray:
+    """(T,) object: the lane under each frame of a track matched to `lane`; None where none of them."""
+    # A vehicle may change lanes on the approach, so every entrance lane is a candidate, and so are the
+    # unbranched pieces before it (AV2 cuts lanes into short segments): they are the same lane of
+    # the driver's, leading to the same exits. Inside the junction only the connectors it was matched
+    # to are candidates, as overlapping connectors would be a guess.
+    name = {e: e for e in sorted({v.from_lane_id for v in inter.lanes})}
+    for entrance in list(name):
+        name.update({p: entrance for p in unbranched_upstream(graph, entrance, upstream_m) if p not in name})
+    name.update({p: p for p in (*lane.via_ids, lane.to_lane_id)})
+    piece = lane_at(graph, xy_m, list(name))
+    return np.array([None if p is None else name[p] for p in piece], dtype=object)
+
+
+def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: LaneGraph | None = None) -> Match | str:
+    """Match one track to one intersection, or say why it cannot be (a drop reason); `graph` (the map the
+    intersection was built from) gives each frame its lane, else every frame's lane is None."""
     if _closest_approach_m(track.xy_m, inter) > cfg.near_m:
         return NOT_AT_INTERSECTION
     crossing = _goal_crossing(track.xy_m, inter, cfg.goal_line_margin_m)
@@ -130,20 +149,24 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig) -> Match | 
     cut = slice(start, end)
     kept = Track(track_id=track.track_id, agent_type=track.agent_type, vehicle_class=track.vehicle_class,
                  timestamp_s=t[cut], xy_m=track.xy_m[cut], heading_rad=track.heading_rad[cut], speed_mps=track.speed_mps[cut])
+    source = frame_lanes(graph, inter, lane, kept.xy_m, cfg.max_upstream_m) if graph is not None else \
+        np.full(len(kept.xy_m), None, dtype=object)
     return Match(track=kept, intersection_id=inter.intersection_id, goal_id=goal_id, lane_id=lane.lane_id,
                  entrance_id=lane.entrance_id, dist_to_entry_m=dist_to_entry[cut], time_to_entry_s=t_entry - t[cut],
-                 lateral_error_m=lateral)
+                 lateral_error_m=lateral, source_lane_ids=source)
 
 
-def match_all(tracks: list[Track], intersections: list[Intersection], cfg: MatchConfig) -> tuple[list[Match], dict[str, int]]:
-    """Match every track to every intersection it passes; tracks matched nowhere are counted by reason."""
+def match_all(tracks: list[Track], intersections: list[Intersection], cfg: MatchConfig,
+              graph: LaneGraph | None = None) -> tuple[list[Match], dict[str, int]]:
+    """Match every track to every intersection it passes (all built from `graph`); tracks matched nowhere
+    are counted by reason."""
     matches: list[Match] = []
     dropped: dict[str, int] = {}
     for track in tracks:
         reasons = []
         found = False
         for inter in intersections:
-            result = match_track(track, inter, cfg)
+            result = match_track(track, inter, cfg, graph)
             if isinstance(result, Match):
                 matches.append(result)
                 found = True

@@ -13,7 +13,7 @@ from netgen.errors import InputError
 from netgen.intersection import Intersection
 from simgen.dataset import Manifest, is_curved, frames_table, write_manifest, write_shard
 
-IMPORTER_VERSION = "0.1.0"
+IMPORTER_VERSION = "0.2.0"  # 0.2: frames carry source_lane_id
 
 
 def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
@@ -30,6 +30,7 @@ def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
         "x_m": t.xy_m[:, 0], "y_m": t.xy_m[:, 1], "heading_rad": t.heading_rad,
         "speed_mps": t.speed_mps, "accel_mps2": accel,
         "x_true_m": t.xy_m[:, 0], "y_true_m": t.xy_m[:, 1], "heading_true_rad": t.heading_rad,
+        "source_lane_id": m.source_lane_ids,
         "dist_to_entry_m": m.dist_to_entry_m, "time_to_entry_s": m.time_to_entry_s,
         "goal_id": [m.goal_id] * n, "lane_label_id": [m.lane_id] * n,
         "vehicle_class": [t.vehicle_class] * n, "is_curved": np.full(n, curved),

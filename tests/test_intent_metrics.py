@@ -1,0 +1,39 @@
+"""intent.metrics.calibration: NLL, ECE and reliability bins on hand-made probabilities with known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from intent.metrics import calibration
+
+
+def test_an_overconfident_and_an_underconfident_bin():
+    # Two frames at 0.95 (one right): accuracy 0.5. Two at 0.55 (both right): accuracy 1.
+    correct = np.array([True, False, True, True])
+    conf = np.array([0.95, 0.95, 0.55, 0.55])
+    p_true = np.array([0.95, 0.05, 0.55, 0.55])
+    c = calibration(correct, conf, p_true)
+    assert c["ece"] == pytest.approx((2 * 0.45 + 2 * 0.45) / 4)
+    assert c["nll"] == pytest.approx(np.mean(-np.log(p_true)))
+    assert c["mean_confidence"] == pytest.approx(0.75) and c["accuracy"] == pytest.approx(0.75)
+    filled = {round(b["from"], 1): (b["confidence"], b["accuracy"], b["frames"]) for b in c["bins"] if b["frames"]}
+    assert filled == {0.9: (pytest.approx(0.95), 0.5, 2), 0.5: (pytest.approx(0.55), 1.0, 2)}
+    assert len(c["bins"]) == 10 and all(b["confidence"] is None for b in c["bins"] if not b["frames"])
+
+
+def test_certain_and_right_is_perfectly_calibrated():
+    c = calibration(np.ones(5, dtype=bool), np.ones(5), np.ones(5))
+    assert c["ece"] == 0.0 and c["nll"] == pytest.approx(0.0)
+    assert c["bins"][-1]["frames"] == 5  # a probability of exactly 1 belongs to the top bin
+
+
+def test_a_coin_flip_said_as_one_is_calibrated_said_as_certain_is_not():
+    correct = np.array([True, False] * 50)
+    assert calibration(correct, np.full(100, 0.5), np.where(correct, 0.5, 0.5))["ece"] == pytest.approx(0.0)
+    sure = calibration(correct, np.full(100, 0.99), np.where(correct, 0.99, 0.01))
+    assert sure["ece"] == pytest.approx(0.49) and sure["nll"] > 2.0
+
+
+def test_no_frames_no_calibration():
+    assert calibration(np.zeros(0, dtype=bool), np.zeros(0), np.zeros(0)) is None

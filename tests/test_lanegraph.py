@@ -1,0 +1,54 @@
+"""netgen.lanegraph: which lane a point lies on, and the pieces of a lane a map splits into segments."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from netgen.lanegraph import LaneGraph, MapLane, lane_at, unbranched_upstream
+
+W_M = 3.5
+
+
+def _lane(lane_id: str, x0: float, x1: float, y: float, succ=(), pred=(), connector=False) -> MapLane:
+    """A straight lane along +x from x0 to x1, centred on y."""
+    xs = np.array([x0, x1])
+    return MapLane(lane_id, np.stack([xs, [y, y]], 1), np.stack([xs, [y + W_M / 2] * 2], 1),
+                   np.stack([xs, [y - W_M / 2] * 2], 1), tuple(succ), tuple(pred), connector)
+
+
+def _graph() -> LaneGraph:
+    # Two lanes side by side (r right, l left) at x 0..20. Before r: r1 (-10..0) and r0 (-30..-10), a
+    # lane cut into segments; before r0 a connector of the junction upstream. Before l: m, which also
+    # leads to the lane beside it, so it is a branch of its own.
+    lanes = [_lane("r", 0, 20, 0, pred=("r1",)), _lane("l", 0, 20, W_M, pred=("m",)),
+             _lane("r1", -10, 0, 0, succ=("r",), pred=("r0",)), _lane("r0", -30, -10, 0, succ=("r1",), pred=("c",)),
+             _lane("c", -40, -30, 0, succ=("r0",), connector=True),
+             _lane("m", -10, 0, W_M, succ=("l", "x"), pred=())]
+    return LaneGraph(lanes={v.lane_id: v for v in lanes})
+
+
+def test_a_point_gets_the_lane_whose_area_holds_it():
+    pts = np.array([[10.0, 0.3], [10.0, W_M - 0.2], [10.0, 1.6], [10.0, 9.0], [25.0, 0.0]])
+    assert list(lane_at(_graph(), pts, ["r", "l"])) == ["r", "l", "r", None, None]
+
+
+def test_where_areas_overlap_the_nearest_centreline_wins():
+    g = _graph()
+    g.lanes["o"] = _lane("o", 0, 20, 2.5)  # overlaps r between y 0.75 and 1.75
+    pts = np.array([[10.0, 1.0], [10.0, 1.5], [10.0, 2.0]])
+    assert list(lane_at(g, pts, ["r", "o"])) == ["r", "o", "o"]
+
+
+def test_only_the_candidate_lanes_count_and_unknown_ids_never_match():
+    pts = np.array([[10.0, 0.0], [-5.0, 0.0]])
+    assert list(lane_at(_graph(), pts, ["l", "r^"])) == [None, None]
+    assert list(lane_at(_graph(), pts, ["r1", "r"])) == ["r", "r1"]
+    assert lane_at(_graph(), np.zeros((0, 2)), ["r"]).shape == (0,)
+
+
+def test_the_pieces_before_a_lane_that_lead_only_to_it():
+    g = _graph()
+    assert unbranched_upstream(g, "r", 100.0) == ["r1", "r0"]  # the connector before r0 ends the walk
+    assert unbranched_upstream(g, "r", 5.0) == ["r1"]         # r1 alone covers 10 m
+    assert unbranched_upstream(g, "l", 100.0) == []           # m branches to another lane too
+    assert unbranched_upstream(g, "r^", 100.0) == []          # a stub the graph does not hold
