@@ -119,8 +119,6 @@ def plot_recall_vs_entry(result: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from netgen.io import atomic_path
-
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for ax, key, unit in ((axes[0], "by_dist_to_entry_m", "distance to junction entry [m]"),
                           (axes[1], "by_time_to_entry_s", "time to junction entry [s]")):
@@ -139,9 +137,7 @@ def plot_recall_vs_entry(result: dict, path: Path) -> None:
         ax.legend(loc="lower right")
     fig.suptitle(f"{result['model']} on {result['split']}: per-frame recall vs. approach")
     fig.tight_layout()
-    with atomic_path(Path(path)) as tmp:
-        fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
-    plt.close(fig)
+    _save_figure(fig, path)
 
 
 def plot_calibration(result: dict, path: Path) -> None:
@@ -150,8 +146,6 @@ def plot_calibration(result: dict, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from netgen.io import atomic_path
 
     fig, ax = plt.subplots(figsize=(5.2, 4.6))
     ax.plot([0, 1], [0, 1], color="0.6", lw=1, label="calibrated")
@@ -174,6 +168,15 @@ def plot_calibration(result: dict, path: Path) -> None:
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title(f"{result['model']} on {result['split']}: calibration\n{result['frame_window']}", fontsize=9)
     fig.tight_layout()
+    _save_figure(fig, path)
+
+
+def _save_figure(fig, path: Path) -> None:
+    """Write a figure under a temporary name, then rename (a failed write leaves the old file), and close it."""
+    import matplotlib.pyplot as plt
+
+    from netgen.io import atomic_path
+
     with atomic_path(Path(path)) as tmp:
         fig.savefig(tmp, dpi=110, format=Path(path).suffix.lstrip(".") or "png")
     plt.close(fig)

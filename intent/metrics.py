@@ -29,8 +29,9 @@ TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
 CONFIDENCE_BINS = 10
 
 
-def _recall(correct: np.ndarray) -> float | None:
-    return float(correct.mean()) if len(correct) else None
+def _mean(values: np.ndarray) -> float | None:
+    """Mean of a stratum (recall of its correct flags, or its mean confidence); None when it is empty."""
+    return float(values.mean()) if len(values) else None
 
 
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
@@ -68,11 +69,11 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
 
 def _pair(o: dict, sel: np.ndarray, has_lane: bool) -> dict:
     lane_sel = sel & o["lane_labelled"]
-    return {"goal_recall": _recall(o["goal_ok"][sel]),
-            "lane_recall": _recall(o["lane_ok"][lane_sel]) if has_lane else None,
+    return {"goal_recall": _mean(o["goal_ok"][sel]),
+            "lane_recall": _mean(o["lane_ok"][lane_sel]) if has_lane else None,
             "frames": int(sel.sum()),
-            "goal_confidence": _recall(o["goal_conf"][sel]),
-            "lane_confidence": _recall(o["lane_conf"][lane_sel]) if has_lane else None}
+            "goal_confidence": _mean(o["goal_conf"][sel]),
+            "lane_confidence": _mean(o["lane_conf"][lane_sel]) if has_lane else None}
 
 
 def calibration(correct: np.ndarray, confidence: np.ndarray, p_true: np.ndarray, bins: int = CONFIDENCE_BINS) -> dict | None:

@@ -4,8 +4,9 @@ The goal is the first exit goal line the track crosses in that exit's direction 
 is the goal's virtual lane that the track follows most closely (mean lateral offset and heading error
 over the junction); the kept frames run from at most `max_upstream_m` before the junction entry to the
 first frame past the goal line. A track that cannot be matched gets a drop reason instead. Given the
-source's lane graph, each kept frame also gets the lane it lies on (`lane_at`): an entrance lane of
-the junction, a connector of the matched virtual lane, or its exit lane; None elsewhere (upstream).
+source's lane graph, each kept frame also gets the lane it lies on (`frame_lanes`): an entrance lane of
+the junction (also on the unbranched segments just before it), a connector of the matched virtual
+lane, or its exit lane; None elsewhere (further upstream, off the mapped lanes).
 """
 
 from __future__ import annotations
