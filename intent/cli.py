@@ -58,8 +58,12 @@ def _cmd_report(args: argparse.Namespace) -> int:
     if unknown:
         raise InputError(f"--models: unknown model {unknown[0]!r}; choose from {', '.join(VARIANTS)}")
     configs = {m: resolve(m, args.config, args) for m in models}
+    try:
+        seeds = tuple(dict.fromkeys(int(s) for s in args.seeds.split(",") if s.strip())) if args.seeds else ()
+    except ValueError:
+        raise InputError(f"--seeds: expected comma-separated integers, got {args.seeds!r}") from None
     results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),
-                         progress=args.progress)
+                         seeds=seeds, progress=args.progress)
     print(format_report(results))
     return 0
 
@@ -131,6 +135,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--real", type=Path, action="append", default=[],
                    help="an imported real dataset for Tables III/IV (split 'all'); repeatable")
     p.add_argument("--config", type=Path, help="TOML overrides applied to every model")
+    p.add_argument("--seeds", metavar="S,S,..",
+                   help="train and evaluate every model once per seed; tables give mean ± std (default: --seed only)")
     p.add_argument("--progress", **progress)
     add_config_flags(p)
     p.set_defaults(func=_cmd_report)

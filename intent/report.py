@@ -1,8 +1,13 @@
 """Train (or load) every model and print our versions of the paper's Tables II, III and IV.
 
 OUT/<model>/            one `intent train` run per model (reused when its best.pt exists)
+OUT/<model>/seed<k>/    ... one per seed instead, with several `--seeds`
 OUT/report.json         every evaluation result, keyed by table and model
 OUT/report.md           the three tables
+
+With several seeds a model's entry holds the mean of each figure over its seeds, the sample
+standard deviation beside it (`<key>_std`), and every seed's own result (`runs`); the tables print
+mean ± std.
 """
 
 from __future__ import annotations
@@ -10,7 +15,10 @@ from __future__ import annotations
 import json
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
+
+import numpy as np
 
 from netgen.io import atomic_write_text
 from intent.checkpoint import read_checkpoint
@@ -24,28 +32,37 @@ ALL_MODELS = ("knn", "mlp", "stl", "goal-only", "lane-only", "l-gl", "gl-l", "ma
 
 
 def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, split: str = "unseen",
-               real_dirs: tuple[Path, ...] = (), progress: bool = True) -> dict:
-    """Train missing models, evaluate all, write report.json/.md; returns the report dict."""
+               real_dirs: tuple[Path, ...] = (), seeds: tuple[int, ...] = (), progress: bool = True) -> dict:
+    """Train missing models, evaluate all, write report.json/.md; returns the report dict.
+
+    `seeds` (default: each config's own seed) trains and evaluates every model once per seed."""
     out_dir = Path(out_dir)
     results: dict = {"data": str(data_dir), "split": split, "models": {}, "real": {}}
     for name, config in configs.items():
-        run_dir = out_dir / name
-        best = run_dir / "best.pt"
-        t0 = time.time()
-        if not best.is_file():
-            if progress:
-                print(f"report: training {name} -> {run_dir}", file=sys.stderr)
-            train(data_dir, run_dir, config, resume=(run_dir / "last.pt").is_file(), progress=progress)
-        train_s = time.time() - t0
-        result, _ = evaluate_checkpoint(data_dir, split, best, progress=progress, threads=config.train.threads)
-        result.pop("per_intersection")
-        last = run_dir / "last.pt"
-        epochs = int(read_checkpoint(last if last.is_file() else best)["epoch"])  # trained, not planned
-        results["models"][name] = {**result, "epochs": epochs, "train_seconds_this_run": round(train_s, 1)}
-        for real in real_dirs:
-            r, _ = evaluate_checkpoint(real, "all", best, progress=progress, threads=config.train.threads)
-            r.pop("per_intersection")
-            results["real"].setdefault(str(real), {})[name] = r
+        model_seeds = seeds or (config.train.seed,)
+        sim_runs, real_runs = [], {str(real): [] for real in real_dirs}
+        for seed in model_seeds:
+            run_dir = out_dir / name if len(model_seeds) == 1 else out_dir / name / f"seed{seed}"
+            run_config = replace(config, train=replace(config.train, seed=seed))
+            best = run_dir / "best.pt"
+            t0 = time.time()
+            if not best.is_file():
+                if progress:
+                    print(f"report: training {name} (seed {seed}) -> {run_dir}", file=sys.stderr)
+                train(data_dir, run_dir, run_config, resume=(run_dir / "last.pt").is_file(), progress=progress)
+            train_s = time.time() - t0
+            result, _ = evaluate_checkpoint(data_dir, split, best, progress=progress, threads=config.train.threads)
+            result.pop("per_intersection")
+            last = run_dir / "last.pt"
+            epochs = int(read_checkpoint(last if last.is_file() else best)["epoch"])  # trained, not planned
+            sim_runs.append({**result, "seed": seed, "epochs": epochs, "train_seconds_this_run": round(train_s, 1)})
+            for real in real_dirs:
+                r, _ = evaluate_checkpoint(real, "all", best, progress=progress, threads=config.train.threads)
+                r.pop("per_intersection")
+                real_runs[str(real)].append({**r, "seed": seed})
+        results["models"][name] = over_seeds(sim_runs)
+        for real, runs in real_runs.items():
+            results["real"].setdefault(real, {})[name] = over_seeds(runs)
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / "report.json", json.dumps(results, indent=1))
     text = format_report(results)
@@ -53,9 +70,28 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
     return results
 
 
+def over_seeds(runs: list[dict]) -> dict:
+    """One run's result as it is; several runs' as the mean and sample std of every figure they all
+    have, with the runs themselves under `runs`."""
+    if len(runs) == 1:
+        return runs[0]
+    out: dict = {k: v for k, v in runs[0].items() if isinstance(v, str)}  # split, model, frame window
+    for key, v in runs[0].items():
+        values = [r.get(key) for r in runs]
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and key != "seed" and \
+                all(isinstance(x, (int, float)) for x in values):
+            out[key] = float(np.mean(values))
+            out[f"{key}_std"] = float(np.std(values, ddof=1))
+    out["seeds"] = [r["seed"] for r in runs]
+    out["runs"] = runs
+    return out
+
+
 def _v(d: dict | None, key: str) -> str:
     if d is None or d.get(key) is None:
         return "-"
+    if f"{key}_std" in d:  # over seeds
+        return f"{d[key]:g}" if key == "epochs" else f"{d[key]:.3f} ± {d[f'{key}_std']:.3f}"
     return str(d[key]) if isinstance(d[key], int) else f"{d[key]:.3f}"
 
 
@@ -72,7 +108,11 @@ def _table(title: str, models: tuple[str, ...], rows: tuple[tuple[str, str], ...
 def format_report(results: dict) -> str:
     sim = results["models"]
     window = next(iter(sim.values()))["frame_window"] if sim else "-"
-    lines = [f"Data {results['data']}, split {results['split']}; per-frame top-1 recall over {window}.", ""]
+    lines = [f"Data {results['data']}, split {results['split']}; per-frame top-1 recall over {window}."]
+    seeds = sorted({tuple(m["seeds"]) for m in sim.values() if "seeds" in m})
+    if seeds:
+        lines.append("Mean ± sample standard deviation over seeds " + "; ".join(",".join(map(str, s)) for s in seeds) + ".")
+    lines.append("")
     lines += _table("Table II: recall on the simulated test set (unseen intersections)", TABLE2_MODELS,
                     (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall"),
                      ("Goal, every stored frame", "goal_recall_every_frame"),

@@ -136,6 +136,20 @@ def test_report_prints_the_tables(data, run, tmp_path, capsys):
     assert json.loads((out / "report.json").read_text())["models"]["knn"]["split"] == "unseen"
 
 
+def test_report_over_seeds_gives_mean_and_spread(data, tmp_path, capsys):
+    out = tmp_path / "report"
+    assert main(["report", "--data", str(data), "--out", str(out), "--models", "mlp", "--seeds", "0,1", *FAST]) == 0
+    assert (out / "mlp" / "seed0" / "best.pt").is_file() and (out / "mlp" / "seed1" / "best.pt").is_file()
+    m = json.loads((out / "report.json").read_text())["models"]["mlp"]
+    assert m["seeds"] == [0, 1] and [r["seed"] for r in m["runs"]] == [0, 1]
+    runs = [r["goal_recall"] for r in m["runs"]]
+    assert m["goal_recall"] == pytest.approx(np.mean(runs)) and m["goal_recall_std"] == pytest.approx(np.std(runs, ddof=1))
+    assert json.loads((out / "mlp" / "seed1" / "config.json").read_text())["train"]["seed"] == 1
+    text = capsys.readouterr().out
+    assert "over seeds 0,1" in text and f"{m['goal_recall']:.3f} ± {m['goal_recall_std']:.3f}" in text
+    assert main(["report", "--data", str(data), "--out", str(out), "--models", "mlp", "--seeds", "0,x", *FAST]) == 2
+
+
 def test_config_file_and_flags(tmp_path):
     toml = tmp_path / "c.toml"
     toml.write_text("epochs = 7\nlr = 0.01\n[model]\nhidden = 32\n")
