@@ -83,6 +83,13 @@ def _cmd_robust(args: argparse.Namespace) -> int:
     return 0
 
 
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1 (got {value})")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="intent",
@@ -116,7 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "it up to the goal line")
     p.add_argument("--every-frame", action="store_true",
                    help="headline figures over every stored frame instead (queues and far approach included)")
-    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_eval)
 
@@ -156,7 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
                    help="count only frames at most S seconds before the junction entry (default: intent eval's window)")
     p.add_argument("--every-frame", action="store_true", help="count every stored frame")
-    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)
 

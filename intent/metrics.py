@@ -17,6 +17,11 @@ The scores are a distribution over the junction's goals (and lanes), so the resu
 well they are calibrated: every row carries the mean top-1 probability (`*_confidence`) beside its
 recall, and `goal_calibration` / `lane_calibration` give the window's negative log-likelihood of
 the true element and the expected calibration error over CONFIDENCE_BINS equal-width bins.
+
+How early the choice is known: `goal_settled` / `lane_settled` take each trajectory's frames in time
+order and find the first one from which the top-1 prediction stays right to the goal line; they give
+the share of trajectories settled at least 0, 1, 2 and 3 s before the junction entry, and the median
+of that time (over every stored frame, whatever the window).
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ HEADLINE_MAX_TIME_TO_ENTRY_S = 3.0
 DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, np.inf)
 TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
 CONFIDENCE_BINS = 10
+SETTLED_BY_S = (0.0, 1.0, 2.0, 3.0)
 
 
 def _mean(values: np.ndarray) -> float | None:
@@ -49,7 +55,8 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         cols["goal_p_true"].append(p.goal_prob[rows, goal_label])
         labelled = f.lane_label >= 0
         lane_ok = np.zeros(len(labelled), dtype=bool)
-        lane_conf = lane_p_true = np.full(len(labelled), np.nan)
+        lane_conf = np.full(len(labelled), np.nan)
+        lane_p_true = np.full(len(labelled), np.nan)
         if p.lane_prob is not None:
             lane_ok = p.lane_prob.argmax(1) == f.lane_label
             lane_conf = p.lane_prob.max(1)
@@ -93,6 +100,31 @@ def calibration(correct: np.ndarray, confidence: np.ndarray, p_true: np.ndarray,
                      for lo, hi, c, a, m in zip(edges[:-1], edges[1:], conf, acc, n)]}
 
 
+def settled_time_to_entry_s(ok: np.ndarray, time_to_entry_s: np.ndarray, new_trajectory: np.ndarray) -> np.ndarray:
+    """Per trajectory (frames contiguous, in time order; `new_trajectory` True at each one's first frame):
+    the time to entry of the first frame from which every prediction is right; NaN if the last is wrong."""
+    starts = np.flatnonzero(new_trajectory)
+    ends = np.r_[starts[1:], len(ok)]
+    wrong_at = np.where(ok, -1, np.arange(len(ok)))
+    last_wrong = np.maximum.reduceat(wrong_at, starts) if len(starts) else starts
+    first_right = np.where(last_wrong < starts, starts, last_wrong + 1)
+    out = np.full(len(starts), np.nan)
+    settled = first_right < ends
+    out[settled] = time_to_entry_s[first_right[settled]]
+    return out
+
+
+def _settled(settled_s: np.ndarray) -> dict | None:
+    if not len(settled_s):
+        return None
+    known = settled_s[np.isfinite(settled_s)]
+    return {"trajectories": int(len(settled_s)),
+            "median_s_before_entry": float(np.median(np.where(np.isfinite(settled_s), settled_s, -np.inf)))
+            if len(known) * 2 > len(settled_s) else None,
+            "share_settled_by_s": {f"{t:g}": float(np.mean(np.nan_to_num(settled_s, nan=-np.inf) >= t))
+                                   for t in SETTLED_BY_S}}
+
+
 def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
     rows = []
     for lo, hi in zip(edges[:-1], edges[1:]):
@@ -108,6 +140,11 @@ def summarize(predictions, *, split: str, model: str,
     o = frame_outcomes(predictions)
     has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
     every_frame = _pair(o, np.ones(len(o["goal_ok"]), dtype=bool), has_lane)
+    new_trajectory = np.r_[True, (o["junction"][1:] != o["junction"][:-1]) | (o["traj"][1:] != o["traj"][:-1])]
+    goal_settled = _settled(settled_time_to_entry_s(o["goal_ok"], o["time"], new_trajectory))
+    # frames without a lane label neither break nor make a lane streak
+    lane_settled = _settled(settled_time_to_entry_s(o["lane_ok"] | ~o["lane_labelled"], o["time"], new_trajectory)) \
+        if has_lane else None
     if max_time_to_entry_s is not None:
         keep = o["time"] <= max_time_to_entry_s
         o = {k: v[keep] for k, v in o.items()}
@@ -144,6 +181,7 @@ def summarize(predictions, *, split: str, model: str,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
         "by_open_exits": open_exits,
+        "goal_settled": goal_settled, "lane_settled": lane_settled,
         "goal_calibration": calibration(o["goal_ok"], o["goal_conf"], o["goal_p_true"]),
         "lane_calibration": calibration(o["lane_ok"][lab], o["lane_conf"][lab], o["lane_p_true"][lab]) if has_lane else None,
     }
@@ -188,6 +226,16 @@ def format_summary(r: dict) -> str:
         c = r[f"{name}_calibration"]
         if c is not None:
             lines.append(f"  {name:50s} {c['nll']:7.4f} {c['ece']:7.4f} {c['mean_confidence']:7.4f} {c['accuracy']:7.4f}")
+    lines.append("")
+    lines.append("share of trajectories whose top-1 is right from then on to the goal line (every stored frame)")
+    lines.append(f"{'':24s} " + " ".join(f"{'at entry' if t == 0 else f'{t:g} s before':>10s}" for t in SETTLED_BY_S)
+                 + f" {'median s before entry':>22s}")
+    for name in ("goal", "lane"):
+        st = r[f"{name}_settled"]
+        if st is not None:
+            med = st["median_s_before_entry"]
+            lines.append(f"  {name:22s} " + " ".join(f"{v:10.3f}" for v in st["share_settled_by_s"].values())
+                         + f" {'-' if med is None else f'{med:.2f}':>22s}")
     lines.append("")
     lines.append("per intersection")
     for jid, row in r["per_intersection"].items():

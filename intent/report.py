@@ -1,7 +1,7 @@
 """Train (or load) every model and print our versions of the paper's Tables II, III and IV.
 
 OUT/<model>/            one `intent train` run per model (reused when its best.pt exists)
-OUT/<model>/seed<k>/    ... one per seed instead, with several `--seeds`
+OUT/<model>/seed<k>/    ... one per seed instead, with `--seeds`
 OUT/report.json         every evaluation result, keyed by table and model
 OUT/report.md           the three tables
 
@@ -37,12 +37,14 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
 
     `seeds` (default: each config's own seed) trains and evaluates every model once per seed."""
     out_dir = Path(out_dir)
+    seeds = tuple(dict.fromkeys(seeds))  # a seed given twice is one run
     results: dict = {"data": str(data_dir), "split": split, "models": {}, "real": {}}
     for name, config in configs.items():
         model_seeds = seeds or (config.train.seed,)
         sim_runs, real_runs = [], {str(real): [] for real in real_dirs}
         for seed in model_seeds:
-            run_dir = out_dir / name if len(model_seeds) == 1 else out_dir / name / f"seed{seed}"
+            # explicit seeds get a folder each, so a run of one seed is never read back as another's
+            run_dir = out_dir / name / f"seed{seed}" if seeds else out_dir / name
             run_config = replace(config, train=replace(config.train, seed=seed))
             best = run_dir / "best.pt"
             t0 = time.time()

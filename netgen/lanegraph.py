@@ -74,16 +74,27 @@ def _at_fraction(xy_m: np.ndarray, n: int) -> np.ndarray:
 
 
 def unbranched_upstream(graph: LaneGraph, lane_id: str, max_m: float) -> list[str]:
-    """The lane pieces before `lane_id` that lead nowhere else (a lane a map splits into segments), up to
-    `max_m` back; connectors (another junction) end the walk."""
-    out, frontier, back_m = [], [lane_id] if lane_id in graph.lanes else [], 0.0
-    while frontier and back_m < max_m:
-        nxt = [p for cur in frontier for p in graph.lanes[cur].predecessors
-               if p in graph.lanes and graph.lanes[p].successors == (cur,) and not graph.lanes[p].is_connector
-               and p not in out]
-        out += nxt
-        back_m += min((graph.lanes[p].length_m for p in nxt), default=0.0)
-        frontier = nxt
+    """The pieces before `lane_id` that are the same lane cut into segments (as AV2 maps cut lanes),
+    nearest first, until they reach `max_m` back from the end of `lane_id`.
+
+    A piece belongs when it is the only predecessor and leads only onward; a merge, a connector, or
+    (where the source flags no connectors) a piece that forks off a sibling ends the walk: that is
+    the junction upstream.
+    """
+    lanes = graph.lanes
+    if lane_id not in lanes:
+        return []
+    out, cur, back_m = [], lane_id, lanes[lane_id].length_m
+    while back_m < max_m and len(lanes[cur].predecessors) == 1:
+        p = lanes[cur].predecessors[0]
+        piece = lanes.get(p)
+        if piece is None or piece.is_connector or piece.successors != (cur,) or p == lane_id or p in out:
+            break
+        if piece.is_connector is None and any(lanes[q].successors != (p,) for q in piece.predecessors if q in lanes):
+            break
+        out.append(p)
+        back_m += piece.length_m
+        cur = p
     return out
 
 
@@ -101,7 +112,7 @@ def lane_at(graph: LaneGraph, xy_m: np.ndarray, lane_ids) -> np.ndarray:
     offset = np.full((len(ids), len(xy_m)), np.inf)  # [L, T] |d| from each lane's centerline, inf outside it
     for k, lane_id in enumerate(ids):
         lane = graph.lanes[lane_id]
-        inside = shapely.contains_xy(lane.polygon(), xy_m[:, 0], xy_m[:, 1])
+        inside = shapely.intersects_xy(lane.polygon(), xy_m[:, 0], xy_m[:, 1])  # a point on a bound counts
         if inside.any():
             offset[k, inside] = np.abs(project_to_polyline(xy_m[inside], lane.centerline_xy_m)[1])
     hit = np.isfinite(offset.min(axis=0))

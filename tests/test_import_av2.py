@@ -77,6 +77,28 @@ def test_import_counts_and_labels(imported):
     assert len(seen) == n
 
 
+def test_each_frame_names_a_lane_of_its_own_path(imported, av2_dir):
+    """Before the entry a frame is on an entrance lane of the junction (never a stub for a cropped lane)
+    or unknown; past it, on the connectors of its matched virtual lane or its exit lane."""
+    m = read_manifest(imported)
+    named_before = 0
+    for iid in m.ids_in("all"):
+        inter = read_map(imported, iid)
+        entrances = {v.from_lane_id for v in inter.lanes}
+        cols = read_frames(imported, iid).to_pydict()
+        for lane_id, label, d in zip(cols["source_lane_id"], cols["lane_label_id"], cols["dist_to_entry_m"]):
+            if lane_id is None:
+                continue
+            assert not lane_id.endswith(("^", "$"))
+            v = inter.lanes[inter.lane_index(label)]
+            if d > 2.0:
+                assert lane_id in entrances, (iid, lane_id)
+                named_before += 1
+            elif d < -2.0:
+                assert lane_id in (*v.via_ids, v.to_lane_id), (iid, lane_id)
+    assert named_before > 300  # most approach frames are on a mapped entrance lane
+
+
 def test_import_passes_simgen_validate(imported):
     from simgen.validate import validate
     report = validate(imported)

@@ -37,3 +37,17 @@ def test_a_coin_flip_said_as_one_is_calibrated_said_as_certain_is_not():
 
 def test_no_frames_no_calibration():
     assert calibration(np.zeros(0, dtype=bool), np.zeros(0), np.zeros(0)) is None
+
+
+def test_a_trajectory_is_settled_from_its_first_frame_that_is_never_followed_by_a_wrong_one():
+    from intent.metrics import _settled, settled_time_to_entry_s
+    ok = np.array([False, True, True, True, True, True, False, False, False, True])
+    time = np.array([3.0, 2.0, 1.0, 4.0, 3.0, 2.0, 1.0, 1.0, 0.0, -1.0])
+    new = np.array([True, False, False, True, False, True, False, True, False, False])
+    got = settled_time_to_entry_s(ok, time, new)
+    # wrong then right: from 2 s; right throughout: its first frame; wrong at the end: never; right only inside: -1 s
+    np.testing.assert_array_equal(got, [2.0, 4.0, np.nan, -1.0])
+    s = _settled(got)
+    assert s["trajectories"] == 4 and s["share_settled_by_s"] == {"0": 0.5, "1": 0.5, "2": 0.5, "3": 0.25}
+    assert s["median_s_before_entry"] == pytest.approx(0.5)  # of 4, 2, -1 and never (lowest)
+    assert _settled(np.array([np.nan, np.nan, 1.0]))["median_s_before_entry"] is None  # most never settle

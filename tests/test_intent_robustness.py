@@ -160,10 +160,12 @@ def test_robust_end_to_end(data, checkpoint, tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("INTENT_CACHE_DIR", str(user_cache))
     js = tmp_path / "robust.json"
     threads = torch.get_num_threads()
-    assert main(["robust", "--data", str(data), "--split", "unseen", "--checkpoint", str(checkpoint),
-                 "--json", str(js), "--seed", "3", "--threads", "2", "--no-progress"]) == 0
-    assert torch.get_num_threads() == 2  # not the run's 1
-    torch.set_num_threads(threads)
+    try:
+        assert main(["robust", "--data", str(data), "--split", "unseen", "--checkpoint", str(checkpoint),
+                     "--json", str(js), "--seed", "3", "--threads", "2", "--no-progress"]) == 0
+        assert torch.get_num_threads() == 2  # not the run's 1
+    finally:
+        torch.set_num_threads(threads)
     out = capsys.readouterr().out
     assert all(v in out for v in ("clean", "10hz", "noise", "missing-lane"))
     r = json.loads(js.read_text())

@@ -81,6 +81,8 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
         assert sum(b["frames"] for b in c["bins"]) == r["frames"]  # every frame is lane-labelled here
         assert c["accuracy"] == pytest.approx(r[f"{name}_recall"]) and 0.0 <= c["ece"] <= 1.0
     assert 0.0 < r["by_open_exits"][1]["goal_confidence"] <= 1.0
+    shares = list(r["goal_settled"]["share_settled_by_s"].values())
+    assert r["goal_settled"]["trajectories"] == r["trajectories"] and shares == sorted(shares, reverse=True)
     out = capsys.readouterr().out
     assert "per intersection" in out and "calibration of the top-1 probability" in out
     near = tmp_path / "near.json"

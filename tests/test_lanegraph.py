@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from netgen.lanegraph import LaneGraph, MapLane, lane_at, unbranched_upstream
@@ -49,6 +51,26 @@ def test_only_the_candidate_lanes_count_and_unknown_ids_never_match():
 def test_the_pieces_before_a_lane_that_lead_only_to_it():
     g = _graph()
     assert unbranched_upstream(g, "r", 100.0) == ["r1", "r0"]  # the connector before r0 ends the walk
-    assert unbranched_upstream(g, "r", 5.0) == ["r1"]         # r1 alone covers 10 m
+    assert unbranched_upstream(g, "r", 25.0) == ["r1"]        # r (20 m) and r1 (10 m) reach 25 m back
+    assert unbranched_upstream(g, "r", 15.0) == []            # r alone does
     assert unbranched_upstream(g, "l", 100.0) == []           # m branches to another lane too
     assert unbranched_upstream(g, "r^", 100.0) == []          # a stub the graph does not hold
+
+
+def test_where_the_source_flags_no_connectors_a_fork_or_a_merge_ends_the_walk():
+    # Unflagged (Lanelet2 without turn tags): c forks off q beside c2, so c is the junction upstream.
+    lanes = [_lane("r", 0, 20, 0, pred=("r1",)), _lane("r1", -10, 0, 0, succ=("r",), pred=("r0",)),
+             _lane("r0", -30, -10, 0, succ=("r1",), pred=("c",)), _lane("c", -40, -30, 0, succ=("r0",), pred=("q",)),
+             _lane("c2", -40, -30, 5, succ=(), pred=("q",)), _lane("q", -60, -40, 0, succ=("c", "c2"))]
+    g = LaneGraph(lanes={v.lane_id: replace(v, is_connector=None) for v in lanes})
+    assert unbranched_upstream(g, "r", 100.0) == ["r1", "r0"]
+    g.lanes["r0"] = replace(g.lanes["r0"], predecessors=("c", "m"))  # two roads merge into r0
+    assert unbranched_upstream(g, "r", 100.0) == ["r1", "r0"]
+    g.lanes["r1"] = replace(g.lanes["r1"], predecessors=("r0", "m"))
+    assert unbranched_upstream(g, "r", 100.0) == ["r1"]
+
+
+def test_a_point_on_a_shared_bound_is_on_a_lane():
+    # on the bound between r and l, and on the seam between r1 and r
+    got = lane_at(_graph(), np.array([[10.0, W_M / 2], [0.0, 0.0]]), ["r", "l", "r1"])
+    assert got[0] in ("r", "l") and got[1] in ("r", "r1")

@@ -59,7 +59,9 @@ class Match:
     dist_to_entry_m: np.ndarray
     time_to_entry_s: np.ndarray
     lateral_error_m: float
-    source_lane_ids: np.ndarray  # (T,) object: the graph lane under each frame, None where unknown
+    # (T,) object: the lane under each frame, an entrance lane (also on its segments further up), a
+    # matched connector or the exit lane; None where unknown
+    source_lane_ids: np.ndarray
 
 
 def _closest_approach_m(xy_m: np.ndarray, inter: Intersection) -> float:
