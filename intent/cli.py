@@ -59,7 +59,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
         raise InputError(f"--models: unknown model {unknown[0]!r}; choose from {', '.join(VARIANTS)}")
     configs = {m: resolve(m, args.config, args) for m in models}
     try:
-        seeds = tuple(dict.fromkeys(int(s) for s in args.seeds.split(",") if s.strip())) if args.seeds else ()
+        seeds = tuple(int(s) for s in args.seeds.split(",") if s.strip()) if args.seeds else ()
     except ValueError:
         raise InputError(f"--seeds: expected comma-separated integers, got {args.seeds!r}") from None
     results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),

@@ -10,6 +10,7 @@ by side in the same direction form one exit road and one goal, whose line runs f
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 import shapely
@@ -36,7 +37,9 @@ class MapLane:
     def length_m(self) -> float:
         return float(arc_length_m(self.centerline_xy_m)[-1])
 
+    @cached_property
     def polygon(self) -> Polygon:
+        """The lane's area, built once per lane (map matching asks for it once per track)."""
         return shapely.make_valid(Polygon(np.concatenate([self.left_xy_m, self.right_xy_m[::-1]])))
 
 
@@ -98,26 +101,24 @@ def unbranched_upstream(graph: LaneGraph, lane_id: str, max_m: float) -> list[st
     return out
 
 
-def lane_at(graph: LaneGraph, xy_m: np.ndarray, lane_ids) -> np.ndarray:
-    """Per point of (T, 2), which of `lane_ids` it lies on; (T,) object array, None where none holds it.
+def lane_index_at(graph: LaneGraph, xy_m: np.ndarray, lane_ids) -> np.ndarray:
+    """Per point of (T, 2), the index into `lane_ids` of the lane it lies on; (T,) int, -1 where none holds it.
 
     Where lane areas overlap (shared bounds, connectors fanning out), the lane with the nearest
     centerline wins. Ids the graph does not hold (stubs for cropped lanes) never match.
     """
-    ids = [i for i in lane_ids if i in graph.lanes]
     xy_m = np.asarray(xy_m, dtype=float).reshape(-1, 2)
-    out = np.full(len(xy_m), None, dtype=object)
-    if not ids or not len(xy_m):
-        return out
-    offset = np.full((len(ids), len(xy_m)), np.inf)  # [L, T] |d| from each lane's centerline, inf outside it
-    for k, lane_id in enumerate(ids):
-        lane = graph.lanes[lane_id]
-        inside = shapely.intersects_xy(lane.polygon(), xy_m[:, 0], xy_m[:, 1])  # a point on a bound counts
+    offset = np.full((len(lane_ids), len(xy_m)), np.inf)  # [L, T] |d| from each lane's centerline, inf outside it
+    for k, lane_id in enumerate(lane_ids):
+        lane = graph.lanes.get(lane_id)
+        if lane is None or not len(xy_m):
+            continue
+        inside = shapely.intersects_xy(lane.polygon, xy_m[:, 0], xy_m[:, 1])  # a point on a bound counts
         if inside.any():
             offset[k, inside] = np.abs(project_to_polyline(xy_m[inside], lane.centerline_xy_m)[1])
-    hit = np.isfinite(offset.min(axis=0))
-    out[hit] = np.array(ids, dtype=object)[offset.argmin(axis=0)[hit]]
-    return out
+    if not len(lane_ids):
+        return np.full(len(xy_m), -1, dtype=np.int64)
+    return np.where(np.isfinite(offset.min(axis=0)), offset.argmin(axis=0), -1)
 
 
 def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]:
@@ -131,7 +132,7 @@ def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]
         if siblings:
             out.add(lane.lane_id)
     ids = list(lanes)
-    polys = [lanes[i].polygon() for i in ids]
+    polys = [lanes[i].polygon for i in ids]
     tree = shapely.STRtree(polys)
     a_idx, b_idx = tree.query(polys, predicate="intersects")
     for a, b in zip(a_idx, b_idx):
@@ -214,7 +215,7 @@ def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: floa
             for j in lanes[s].predecessors if s in lanes else ():
                 if j in connectors:
                     uf.union(i, j)
-    polys = [lanes[i].polygon() for i in ids]
+    polys = [lanes[i].polygon for i in ids]
     tree = shapely.STRtree(polys)
     a_idx, b_idx = tree.query(polys, predicate="intersects")
     for a, b in zip(a_idx, b_idx):
@@ -295,7 +296,7 @@ def _road_cross_section(graph: LaneGraph, road: list[str], heading_rad: float, c
     for lane_id, lane in lanes.items():
         if lane_id in cluster:
             continue
-        poly = lane.polygon()
+        poly = lane.polygon
         if not poly.intersects(cut):
             continue
         piece = poly.intersection(cut)
@@ -491,7 +492,7 @@ def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection
                                   entry_s_m=float(entry_s), exit_s_m=float(exit_s),
                                   is_uturn=bool(abs(turn) > np.radians(cfg.uturn_heading_deg))))
     used = {v.goal_id for v in vlanes}
-    area = shapely.union_all([lanes[c].polygon() for c in sorted(cluster)])
+    area = shapely.union_all([lanes[c].polygon for c in sorted(cluster)])
     hull = area.convex_hull
     controls = {lanes[c].control for c in cluster} | {lanes[e].control for e in entry_lanes}
     controls.discard(None)

@@ -6,9 +6,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from netgen.lanegraph import LaneGraph, MapLane, lane_at, unbranched_upstream
+from netgen.lanegraph import LaneGraph, MapLane, lane_index_at, unbranched_upstream
 
 W_M = 3.5
+
+
+def lane_at(graph: LaneGraph, xy_m, lane_ids) -> np.ndarray:
+    """The ids lane_index_at points to; None where no lane holds the point."""
+    return np.array([*lane_ids, None], dtype=object)[lane_index_at(graph, np.asarray(xy_m), lane_ids)]
 
 
 def _lane(lane_id: str, x0: float, x1: float, y: float, succ=(), pred=(), connector=False) -> MapLane:

@@ -18,7 +18,7 @@ import numpy as np
 from intent.importers.tracks import Track
 from netgen.geometry import project_to_polyline, segments_cross, wrap_angle
 from netgen.intersection import Intersection, VirtualLane
-from netgen.lanegraph import LaneGraph, lane_at, unbranched_upstream
+from netgen.lanegraph import LaneGraph, lane_index_at, unbranched_upstream
 
 # Drop reasons (manifest `dropped` keys), in the order a track is checked.
 NOT_A_VEHICLE = "not_a_vehicle"
@@ -111,8 +111,8 @@ def frame_lanes(graph: LaneGraph, inter: Intersection, lane: VirtualLane, xy_m: 
     for entrance in list(name):
         name.update({p: entrance for p in unbranched_upstream(graph, entrance, upstream_m) if p not in name})
     name.update({p: p for p in (*lane.via_ids, lane.to_lane_id)})
-    piece = lane_at(graph, xy_m, list(name))
-    return np.array([None if p is None else name[p] for p in piece], dtype=object)
+    pieces = list(name)
+    return np.array([*(name[p] for p in pieces), None], dtype=object)[lane_index_at(graph, xy_m, pieces)]
 
 
 def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: LaneGraph | None = None) -> Match | str:
