@@ -52,7 +52,7 @@ SUMMARY_KEYS = ("model", "split", "goal_recall", "lane_recall", "goal_recall_str
                 "lane_recall_straight", "lane_recall_curved", "goal_recall_before_entry", "lane_recall_before_entry",
                 "goal_recall_in_junction", "lane_recall_in_junction", "frames", "frames_straight", "frames_curved",
                 "frames_lane_labelled", "trajectories", "intersections", "frame_window", "max_time_to_entry_s",
-                "by_time_to_entry_s")
+                "by_time_to_entry_s", "goal_calibration", "lane_calibration", "goal_settled", "lane_settled")
 
 Columns = dict[str, np.ndarray]
 

@@ -68,6 +68,12 @@ class TrafficConfig:
     lateral_resolution_m: float = 0.8
     max_speed_lat_mps_min: float = 0.5
     max_speed_lat_mps_max: float = 1.5
+    # Turn alignment: within a distance of its turn a vehicle rides on the turning side of its lane
+    # (SUMO's lcTurnAlignmentDistance), as drivers do on a lane shared by several movements. A share
+    # of the drivers does it, each from a distance ~ U(min, max), in whole metres; share 0 is off.
+    turn_alignment_share: float = 0.0
+    turn_alignment_m_min: float = 10.0
+    turn_alignment_m_max: float = 50.0
     # Share of vehicles inserted on a different lane of their approach, so that they change lanes
     # before the junction (their label is the lane they finally take).
     lane_change_share: float = 0.25
@@ -199,6 +205,10 @@ def check_config(cfg: RunConfig) -> None:
         raise InputError("--traffic.flow-per-movement-vph-min/max: need 0 < min <= max")
     if not 0.0 <= t.lane_change_share <= 1.0:
         raise InputError("--traffic.lane-change-share must be in [0, 1]")
+    if not 0.0 <= t.turn_alignment_share <= 1.0:
+        raise InputError("--traffic.turn-alignment-share must be in [0, 1]")
+    if not 0.0 <= t.turn_alignment_m_min <= t.turn_alignment_m_max:
+        raise InputError("--traffic.turn-alignment-m-min/max: need 0 <= min <= max")
     if not 0.0 <= cfg.noise.drop_prob < 1.0:
         raise InputError("--noise.drop-prob must be in [0, 1)")
 

@@ -8,9 +8,8 @@ log-uniformly from free flow to saturation.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from collections import Counter
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -75,6 +74,7 @@ class VehiclePlan:
     lc_keep_right: float
     changes_lanes: bool  # started beside its planned lane, so it changes lanes before the junction
     impatience: float
+    turn_alignment_m: float = 0.0  # rides on the turning side of its lane this far before the turn (whole m)
 
 
 def edge_of(lane_id: str) -> str:
@@ -205,4 +205,17 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
             changes_lanes=changes,
             impatience=float(rng.uniform(0.0, 0.3)),
         ))
+    if cfg.turn_alignment_share > 0.0 and plans:
+        # Drawn after everything else, so that switching it on leaves every other draw as it was.
+        aligns = rng.random(len(plans)) < cfg.turn_alignment_share
+        align_m = np.round(rng.uniform(cfg.turn_alignment_m_min, cfg.turn_alignment_m_max, size=len(plans)))
+        plans = [replace(p, turn_alignment_m=float(a)) if on else p for p, a, on in zip(plans, align_m, aligns)]
     return plans
+
+
+def turn_alignment_distances_m(cfg: TrafficConfig) -> list[int]:
+    """Every distance `plan_demand` can give a vehicle (whole metres, none if it is off)."""
+    if cfg.turn_alignment_share <= 0.0:
+        return []
+    lo, hi = round(cfg.turn_alignment_m_min), round(cfg.turn_alignment_m_max)
+    return [m for m in range(lo, hi + 1) if m > 0]

@@ -177,6 +177,7 @@ def test_robust_end_to_end(data, checkpoint, tmp_path, monkeypatch, capsys):
     assert ml["frames"] == clean["frames"] and ml["lane_recall"] is None and ml["frames_lane_labelled"] == 0
     assert ml["intersections"] == 6 and clean["lane_recall"] is not None  # y3t: 6 virtual lanes, each driven
     assert noisy["params"]["seed"] == 3 and noisy["params"]["position_sigma_m"] == 0.3
+    assert all(0.0 <= x["goal_calibration"]["ece"] <= 1.0 and "median_s_before_entry" in x["goal_settled"] for x in r.values())
     # The features are per second and the lag follows the manifest, so 10 Hz should score like 25 Hz. Measured on
     # this tiny 2-epoch model, training seeds 0-2, goal recall ~0.64: |10hz - clean| <= 0.0084 at a 12.5 Hz model
     # rate over every frame, <= 0.0052 at 5 Hz over every frame, <= 0.0014 at 5 Hz in the 3 s window. 0.05 is six

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from collections import Counter
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -13,7 +14,7 @@ from netgen.errors import InputError
 from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
 from simgen.cli import build_parser
 from simgen.config import NoiseConfig, TrafficConfig, config_from_args
-from simgen.demand import Approach, LaneInfo, plan_demand
+from simgen.demand import Approach, LaneInfo, plan_demand, turn_alignment_distances_m
 from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
@@ -127,6 +128,23 @@ def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turn
     assert all(p.route_edges[-1] == p.planned_lane_id.split(">")[1].rsplit("_", 1)[0] for p in plans)
     again = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
     assert again == plans
+
+
+def test_turn_alignment_is_drawn_last_and_changes_nothing_else():
+    intersection = _junction()
+    lanes = {l: LaneInfo(100.0, 13.9, frozenset({"passenger"})) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
+    ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l, first_edge_lane_ids=(l,), length_m=100.0)
+            for l in ("A_0", "A_1", "B_0")}
+    after = {"X_0": (), "X_1": (), "Y_0": (), "Bout_0": ()}
+    off = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(3), 600.0, 400)
+    cfg = TrafficConfig(turn_alignment_share=0.5, turn_alignment_m_min=10.0, turn_alignment_m_max=50.0)
+    on = plan_demand(intersection, lanes, ways, after, cfg, np.random.default_rng(3), 600.0, 400)
+    assert [replace(p, turn_alignment_m=0.0) for p in on] == off
+    dist = np.array([p.turn_alignment_m for p in on])
+    assert all(p.turn_alignment_m == 0.0 for p in off)
+    assert 0.35 < np.mean(dist > 0) < 0.65
+    assert set(dist[dist > 0]) <= set(map(float, turn_alignment_distances_m(cfg)))
+    assert turn_alignment_distances_m(cfg) == list(range(10, 51)) and turn_alignment_distances_m(TrafficConfig()) == []
 
 
 def test_every_config_field_is_overridable_on_the_command_line():

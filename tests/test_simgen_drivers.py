@@ -1,0 +1,71 @@
+"""What simgen draws per driver reaches SUMO and shows in the motion (real libsumo on a hand-built tee)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from conftest import junction
+from netgen.sumo_net import read_intersection
+from simgen.config import preset
+from simgen.generate import plan_in_session
+from simgen.simulate import add_demand, sumo_session
+
+# A tee whose west approach has one lane, shared by the straight movement (to E) and the right turn (to S).
+TEE = [("E", 150, 0, 1, 1), ("W", -150, 0, 1, 1), ("S", 0, -150, 1, 1)]
+STRAIGHT, RIGHT = "W2C_0>C2E_0", "W2C_0>C2S_0"
+
+
+@pytest.fixture(scope="module")
+def tee(tmp_path_factory):
+    net = junction(tmp_path_factory.mktemp("tee"), "tee", TEE)
+    return net, read_intersection(net, "C", intersection_id="tee")
+
+
+def _approach_offsets(tee, share: float) -> tuple[dict[str, list[float]], dict[str, tuple[float, str]]]:
+    """Lateral offsets (m, left +) on the shared lane 5 to 25 m before the junction, by movement; and
+    each vehicle's lcAssertive as drawn and as SUMO reads it back."""
+    net, intersection = tee
+    base = preset("small")
+    cfg = replace(base, traffic=replace(base.traffic, turn_alignment_share=share, turn_alignment_m_min=40.0,
+                                        turn_alignment_m_max=40.0, lane_change_share=0.0))
+    offsets: dict[str, list[float]] = {STRAIGHT: [], RIGHT: []}
+    assertive = {}
+    with sumo_session(net, 1, cfg) as sumo:
+        plans, _ = plan_in_session(sumo, intersection, cfg, 12, np.random.default_rng(1))
+        plans = [replace(p, lat_alignment="center") for p in plans if p.planned_lane_id in offsets][:24]
+        add_demand(sumo, plans)
+        lane_of = {p.vehicle_id: p.planned_lane_id for p in plans}
+        length_m = sumo.lane.getLength("W2C_0")
+        for _ in range(2500):
+            sumo.simulationStep()
+            for vid in sumo.vehicle.getIDList():
+                if vid not in assertive:
+                    assertive[vid] = sumo.vehicle.getParameter(vid, "laneChangeModel.lcAssertive")
+                if sumo.vehicle.getLaneID(vid) == "W2C_0" and 5.0 < length_m - sumo.vehicle.getLanePosition(vid) < 25.0:
+                    offsets[lane_of[vid]].append(sumo.vehicle.getLateralLanePosition(vid))
+            if sumo.simulation.getMinExpectedNumber() == 0:
+                break
+    drawn = {p.vehicle_id: p.lc_assertive for p in plans}
+    return offsets, {v: (drawn[v], a) for v, a in assertive.items()}
+
+
+@pytest.mark.slow
+def test_turn_alignment_moves_turning_drivers_to_the_turning_side_of_a_shared_lane(tee):
+    aligned, _ = _approach_offsets(tee, share=1.0)
+    plain, _ = _approach_offsets(tee, share=0.0)
+    assert all(len(v) > 50 for v in (*aligned.values(), *plain.values()))
+    assert np.mean(aligned[RIGHT]) < -0.3  # right of the lane centre: the side of the turn
+    assert abs(np.mean(aligned[STRAIGHT])) < 0.15  # going straight keeps the centre
+    assert abs(np.mean(plain[RIGHT])) < 0.15
+
+
+@pytest.mark.slow
+def test_lane_change_parameters_drawn_per_vehicle_reach_sumo(tee):
+    _, assertive = _approach_offsets(tee, share=0.0)
+    assert len(assertive) >= 10
+    # SUMO reads the value back with 2 decimals
+    assert all(float(sumo_value) == pytest.approx(drawn, abs=0.006) for drawn, sumo_value in assertive.values())
+    assert len({round(d, 3) for d, _ in assertive.values()}) > 1
