@@ -74,7 +74,7 @@ class VehiclePlan:
     lc_keep_right: float
     changes_lanes: bool  # started beside its planned lane, so it changes lanes before the junction
     impatience: float
-    turn_alignment_m: float = 0.0  # rides on the turning side of its lane this far before the turn (whole m)
+    turn_alignment_m: float = 0.0  # rides on the turning side of its lane this far before the turn; 0 = never
 
 
 def edge_of(lane_id: str) -> str:
@@ -211,11 +211,3 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
         align_m = np.round(rng.uniform(cfg.turn_alignment_m_min, cfg.turn_alignment_m_max, size=len(plans)))
         plans = [replace(p, turn_alignment_m=float(a)) if on else p for p, a, on in zip(plans, align_m, aligns)]
     return plans
-
-
-def turn_alignment_distances_m(cfg: TrafficConfig) -> list[int]:
-    """Every distance `plan_demand` can give a vehicle (whole metres, none if it is off)."""
-    if cfg.turn_alignment_share <= 0.0:
-        return []
-    lo, hi = round(cfg.turn_alignment_m_min), round(cfg.turn_alignment_m_max)
-    return [m for m in range(lo, hi + 1) if m > 0]

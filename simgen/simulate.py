@@ -9,7 +9,6 @@ vehicles too far away to matter); turning the fetched dicts into arrays happens 
 from __future__ import annotations
 
 import gc
-import tempfile
 from collections import Counter
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
@@ -20,7 +19,7 @@ import numpy as np
 
 from netgen.intersection import Intersection, VirtualLane
 from simgen.config import RunConfig
-from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of, turn_alignment_distances_m
+from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of
 
 # libsumo.constants values, fixed by the TraCI protocol (importing libsumo here would load SUMO).
 VAR_POSITION = 0x42
@@ -67,31 +66,16 @@ def sumo_command(net_path: Path, seed: int, cfg: RunConfig) -> list[str]:
     ]
 
 
-def turn_alignment_type(distance_m: float) -> str:
-    return f"turn_align_{int(distance_m)}m"
-
-
-def base_types_xml(cfg: RunConfig) -> str:
-    """Types to copy a vehicle's own type from, besides SUMO's DEFAULT_VEHTYPE: one per turn-alignment
-    distance (SUMO reads lcTurnAlignmentDistance when it loads a type; TraCI cannot set it)."""
-    types = "".join(f'  <vType id="{turn_alignment_type(m)}" lcTurnAlignmentDistance="{m}"/>\n'
-                    for m in turn_alignment_distances_m(cfg.traffic))
-    return f"<additional>\n{types}</additional>\n"
-
-
 @contextmanager
 def sumo_session(net_path: Path, seed: int, cfg: RunConfig):
-    """A running libsumo simulation of one network, with the base vehicle types; closed whatever happens."""
+    """A running libsumo simulation of one network; closed whatever happens."""
     import libsumo
 
-    with tempfile.TemporaryDirectory(prefix="simgen-") as tmp:
-        types_path = Path(tmp) / "types.add.xml"
-        types_path.write_text(base_types_xml(cfg))
-        libsumo.start(sumo_command(net_path, seed, cfg) + ["--additional-files", str(types_path)])
-        try:
-            yield libsumo
-        finally:
-            libsumo.close()
+    libsumo.start(sumo_command(net_path, seed, cfg))
+    try:
+        yield libsumo
+    finally:
+        libsumo.close()
 
 
 MAX_PHASE_S = 180.0
@@ -223,7 +207,7 @@ def add_demand(sumo, plans: list[VehiclePlan], route_prefix: str = "r") -> None:
         key = p.route_edges
         tid = f"t_{p.vehicle_id}"
         vt = sumo.vehicletype
-        vt.copy(turn_alignment_type(p.turn_alignment_m) if p.turn_alignment_m > 0 else "DEFAULT_VEHTYPE", tid)
+        vt.copy("DEFAULT_VEHTYPE", tid)
         vt.setVehicleClass(tid, p.sumo_vclass)
         vt.setLength(tid, p.length_m)
         vt.setWidth(tid, p.width_m)
@@ -245,8 +229,10 @@ def add_demand(sumo, plans: list[VehiclePlan], route_prefix: str = "r") -> None:
                          arrivalLane=p.arrival_lane, arrivalPos=f"{p.arrival_pos_m:.2f}")
         # The lane-change model's parameters reach SUMO only through the vehicle: set on a type by
         # TraCI they are stored as generic parameters and ignored.
-        for name, value in (("lcAssertive", p.lc_assertive), ("lcSpeedGain", p.lc_speed_gain),
-                            ("lcKeepRight", p.lc_keep_right)):
+        lc = [("lcAssertive", p.lc_assertive), ("lcSpeedGain", p.lc_speed_gain), ("lcKeepRight", p.lc_keep_right)]
+        if p.turn_alignment_m > 0:
+            lc.append(("lcTurnAlignmentDistance", p.turn_alignment_m))
+        for name, value in lc:
             sumo.vehicle.setParameter(p.vehicle_id, f"laneChangeModel.{name}", f"{value:.3f}")
 
 

@@ -14,7 +14,7 @@ from netgen.errors import InputError
 from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
 from simgen.cli import build_parser
 from simgen.config import NoiseConfig, TrafficConfig, config_from_args
-from simgen.demand import Approach, LaneInfo, plan_demand, turn_alignment_distances_m
+from simgen.demand import Approach, LaneInfo, plan_demand
 from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
@@ -143,8 +143,7 @@ def test_turn_alignment_is_drawn_last_and_changes_nothing_else():
     dist = np.array([p.turn_alignment_m for p in on])
     assert all(p.turn_alignment_m == 0.0 for p in off)
     assert 0.35 < np.mean(dist > 0) < 0.65
-    assert set(dist[dist > 0]) <= set(map(float, turn_alignment_distances_m(cfg)))
-    assert turn_alignment_distances_m(cfg) == list(range(10, 51)) and turn_alignment_distances_m(TrafficConfig()) == []
+    assert dist[dist > 0].min() >= 10.0 and dist.max() <= 50.0
 
 
 def test_every_config_field_is_overridable_on_the_command_line():
