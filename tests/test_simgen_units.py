@@ -105,16 +105,20 @@ def _junction() -> Intersection:
                         entrances, goals, LANES)
 
 
-def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turns():
-    intersection = _junction()
+def _plan(cfg: TrafficConfig, seed: int, horizon_s: float, max_vehicles: int):
+    """The demand of `_junction`, every class allowed but on lane A_1 (no heavy vehicles there)."""
     every = frozenset({"passenger", "delivery", "truck", "bus", "motorcycle"})
     lanes = {l: LaneInfo(100.0, 13.9, every) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
-    lanes["A_1"] = LaneInfo(100.0, 13.9, frozenset({"passenger", "motorcycle"}))  # no heavy vehicles here
+    lanes["A_1"] = LaneInfo(100.0, 13.9, frozenset({"passenger", "motorcycle"}))
     ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l, first_edge_lane_ids=("A_0", "A_1")
                         if l.startswith("A") else ("B_0",), length_m=100.0, allowed=lanes[l].allowed)
             for l in ("A_0", "A_1", "B_0")}
     after = {"X_0": (), "X_1": (), "Y_0": (), "Bout_0": ()}
-    plans = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
+    return plan_demand(_junction(), lanes, ways, after, cfg, np.random.default_rng(seed), horizon_s, max_vehicles)
+
+
+def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turns():
+    plans = _plan(TrafficConfig(), 1, 1200.0, 1500)
     per_lane = Counter(p.planned_lane_id for p in plans)
     assert set(per_lane) == {v.lane_id for v in LANES}
     counts = np.array(list(per_lane.values()))
@@ -126,19 +130,12 @@ def test_demand_is_uniform_over_virtual_lanes_and_keeps_long_vehicles_off_u_turn
     on_a1 = [p for p in plans if p.planned_lane_id.startswith("A_1>") or (p.route_edges[0] == "A" and p.depart_lane_index == 1)]
     assert on_a1 and {p.vehicle_class for p in on_a1} <= {"car", "motorcycle"}
     assert all(p.route_edges[-1] == p.planned_lane_id.split(">")[1].rsplit("_", 1)[0] for p in plans)
-    again = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(1), 1200.0, 1500)
-    assert again == plans
+    assert _plan(TrafficConfig(), 1, 1200.0, 1500) == plans
 
 
 def test_turn_alignment_is_drawn_last_and_changes_nothing_else():
-    intersection = _junction()
-    lanes = {l: LaneInfo(100.0, 13.9, frozenset({"passenger"})) for l in ("A_0", "A_1", "B_0", "X_0", "X_1", "Y_0", "Bout_0")}
-    ways = {l: Approach(edges=(l.split("_")[0],), depart_lane_id=l, first_edge_lane_ids=(l,), length_m=100.0)
-            for l in ("A_0", "A_1", "B_0")}
-    after = {"X_0": (), "X_1": (), "Y_0": (), "Bout_0": ()}
-    off = plan_demand(intersection, lanes, ways, after, TrafficConfig(), np.random.default_rng(3), 600.0, 400)
-    cfg = TrafficConfig(turn_alignment_share=0.5, turn_alignment_m_min=10.0, turn_alignment_m_max=50.0)
-    on = plan_demand(intersection, lanes, ways, after, cfg, np.random.default_rng(3), 600.0, 400)
+    off = _plan(TrafficConfig(), 3, 600.0, 400)
+    on = _plan(TrafficConfig(turn_alignment_share=0.5, turn_alignment_m_min=10.0, turn_alignment_m_max=50.0), 3, 600.0, 400)
     assert [replace(p, turn_alignment_m=0.0) for p in on] == off
     dist = np.array([p.turn_alignment_m for p in on])
     assert all(p.turn_alignment_m == 0.0 for p in off)
