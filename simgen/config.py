@@ -112,6 +112,9 @@ class RunConfig:
     pre_entry_m: float = 60.0
     # ... but no earlier than this before entry (a long wait in a queue is mostly standing still).
     max_pre_entry_s: float = 20.0
+    # A vehicle that stood longer than this at a stretch inside the junction is dropped
+    # (`junction_stall`, simgen.label): SUMO keeps some standing there for minutes.
+    max_junction_standing_s: float = 60.0
     # Vehicles start at least this far before the junction: where the entrance road is shorter,
     # the road before it is chained into the route (the straight-on predecessor first).
     approach_m: float = 100.0
@@ -209,6 +212,8 @@ def check_config(cfg: RunConfig) -> None:
         raise InputError("--traffic.turn-alignment-share must be in [0, 1]")
     if not 0.0 <= t.turn_alignment_m_min <= t.turn_alignment_m_max:
         raise InputError("--traffic.turn-alignment-m-min/max: need 0 <= min <= max")
+    if not cfg.max_junction_standing_s > 0:
+        raise InputError(f"--max-junction-standing-s must be > 0, got {cfg.max_junction_standing_s}")
     if not 0.0 <= cfg.noise.drop_prob < 1.0:
         raise InputError("--noise.drop-prob must be in [0, 1)")
 

@@ -126,7 +126,8 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
     plans = plans + list(rec.added)
     by_id = {p.vehicle_id: p for p in plans}
     labelled, dropped = label_recording(rec, by_id, intersection, target, cfg.step_length_s,
-                                        cfg.pre_entry_s, cfg.pre_entry_m, cfg.max_pre_entry_s)
+                                        cfg.pre_entry_s, cfg.pre_entry_m, cfg.max_pre_entry_s,
+                                        cfg.max_junction_standing_s)
     if not labelled:
         raise RuntimeError(f"no vehicle completed a labelled pass in {rec.sim_time_s:.0f} s of simulation "
                            f"({dict(dropped) or 'none dropped'})")

@@ -32,6 +32,12 @@ MAX_HEADING_STEP_RAD = np.pi / 2
 # Two vehicles whose centres are this close at one instant overlap, whatever their size: a
 # collision (SUMO does not flag every sublane or junction overlap), and both are dropped.
 COLLISION_DISTANCE_M = 1.0
+# A vehicle counts as standing below SUMO's own waiting-time threshold. SUMO can keep one standing
+# inside a junction for minutes (a u-turn or left turn yielding to an endless stream, foes blocking
+# each other) without teleporting it; no driver waits there that long, and at 25 Hz each such
+# vehicle would weigh as much as a hundred normal passes in a per-frame metric. Longer stands than
+# `max_junction_standing_s` inside the junction are dropped (`junction_stall`).
+STANDING_SPEED_MPS = 0.1
 
 
 @dataclass(frozen=True, eq=False)
@@ -137,6 +143,16 @@ def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndar
     return jump, flip
 
 
+def longest_standing_s(time_s: np.ndarray, speed_mps: np.ndarray, inside: np.ndarray) -> float:
+    """Longest span [s] of consecutive frames with `inside` set in which the vehicle stood."""
+    stood = (np.asarray(speed_mps) < STANDING_SPEED_MPS) & np.asarray(inside, dtype=bool)
+    if not stood.any():
+        return 0.0
+    edges = np.diff(np.concatenate([[0], stood.astype(np.int8), [0]]))
+    first, last = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1  # each run's frames
+    return float(np.max(time_s[last] - time_s[first]))
+
+
 def close_pairs(time_s: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, owner: np.ndarray,
                 distance_m: float = COLLISION_DISTANCE_M) -> np.ndarray:
     """(K, 2) row pairs of different owners (trajectories) closer than `distance_m` at one instant."""
@@ -169,7 +185,8 @@ def _window(time_s: np.ndarray, dist_m: np.ndarray, t_entry: float, pre_entry_s:
 def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, front_xy_m: np.ndarray,
                   angle_deg: np.ndarray, speed_mps: np.ndarray, lane_ids: np.ndarray,
                   intersection: Intersection, step_length_s: float, pre_entry_s: float,
-                  pre_entry_m: float, max_pre_entry_s: float = 20.0) -> tuple[Labelled | None, str | None]:
+                  pre_entry_m: float, max_pre_entry_s: float = 20.0,
+                  max_junction_standing_s: float = 60.0) -> tuple[Labelled | None, str | None]:
     """One vehicle's labelled trajectory, or None and the reason it was dropped."""
     # A road that leaves the recording circle and comes back leaves a gap: keep the last stretch.
     gaps = np.flatnonzero(np.diff(time_s) > 1.5 * step_length_s)
@@ -209,6 +226,8 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
     jump, flip = implausible_steps(time_s[sl], centre[sl], heading[sl], speed[sl])
     if jump.any() or flip.any():
         return None, "implausible_motion"
+    if longest_standing_s(time_s[sl], speed[sl], dist_m[sl] <= 0) > max_junction_standing_s:
+        return None, "junction_stall"
     return Labelled(
         trajectory_id=trajectory_id,
         lane=lane,
@@ -227,7 +246,8 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
 
 def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection: Intersection, target: int,
                     step_length_s: float, pre_entry_s: float, pre_entry_m: float,
-                    max_pre_entry_s: float = 20.0) -> tuple[list[Labelled], Counter]:
+                    max_pre_entry_s: float = 20.0, max_junction_standing_s: float = 60.0
+                    ) -> tuple[list[Labelled], Counter]:
     """Label the cleanly finished vehicles and keep, in arrival order, the first of every virtual
     lane and then the earliest others up to `target`; count the dropped ones."""
     dropped: Counter = Counter()
@@ -244,7 +264,7 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
         labelled, why = label_vehicle(
             f"{intersection.intersection_id}:{vid}", plans[vid], rec.time_s[a:b], rec.front_xy_m[a:b],
             rec.angle_deg[a:b], rec.speed_mps[a:b], rec.lane_ids[a:b], intersection, step_length_s,
-            pre_entry_s, pre_entry_m, max_pre_entry_s)
+            pre_entry_s, pre_entry_m, max_pre_entry_s, max_junction_standing_s)
         if labelled is None:
             dropped[why] += 1
         else:

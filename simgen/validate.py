@@ -14,8 +14,10 @@ import pyarrow as pa
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
+from simgen.config import RunConfig
 from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, shard_path, sorted_columns
-from simgen.label import close_pairs, goal_crossings, implausible_steps
+from simgen.label import close_pairs, goal_crossings, implausible_steps, longest_standing_s
+from simgen.run import GENERATOR
 
 MAX_SPEED_MPS = 70.0
 MAX_PROBLEMS_PER_SHARD = 5
@@ -34,6 +36,11 @@ class Report:
 def validate(data_dir) -> Report:
     """Check every shard listed in the manifest; a missing manifest is bad input (raises)."""
     manifest = read_manifest(data_dir)
+    # simgen drops vehicles that stood too long inside the junction; imported real tracks are what
+    # they are. Data from before the rule are held to its default.
+    run = manifest.config.get("run", {})
+    max_standing_s = (run.get("max_junction_standing_s", RunConfig.max_junction_standing_s)
+                      if manifest.generator == GENERATOR else None)
     report = Report()
     for iid in sorted(manifest.intersections):
         info = manifest.intersections[iid]
@@ -47,7 +54,7 @@ def validate(data_dir) -> Report:
         except InputError as exc:
             report.problems.append(str(exc))
             continue
-        found = check_shard(str(shard_path(data_dir, iid)), iid, intersection, table, info)
+        found = check_shard(str(shard_path(data_dir, iid)), iid, intersection, table, info, max_standing_s)
         report.problems.extend(found)
         counts["intersections"] += 1
         counts["trajectories"] += len(np.unique(table.column("trajectory_id").to_numpy(zero_copy_only=False)))
@@ -55,7 +62,8 @@ def validate(data_dir) -> Report:
     return report
 
 
-def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table, info: dict) -> list[str]:
+def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table, info: dict,
+                max_junction_standing_s: float | None = None) -> list[str]:
     """Problems of one shard (at most a few per kind, each naming where)."""
     problems = _check_schema(name, table)
     if problems:
@@ -72,6 +80,8 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     problems += _check_labels(name, intersection, col, starts, ends)
     problems += _check_motion(name, col, starts)
     problems += _check_collisions(name, col)
+    if max_junction_standing_s is not None:
+        problems += _check_stalls(name, col, starts, ends, max_junction_standing_s)
     return problems[: 4 * MAX_PROBLEMS_PER_SHARD]
 
 
@@ -164,3 +174,17 @@ def _check_collisions(name: str, col: dict) -> list[str]:
     gap = np.hypot(col["x_true_m"][j] - col["x_true_m"][i], col["y_true_m"][j] - col["y_true_m"][i])
     return [f"{name}: collision at t={col['timestamp_s'][i]:.2f} s: {col['trajectory_id'][i]} and "
             f"{col['trajectory_id'][j]} {gap:.2f} m apart ({len(pairs)} close frames)"]
+
+
+def _check_stalls(name: str, col: dict, starts, ends, max_standing_s: float) -> list[str]:
+    """A vehicle standing longer than the run's max_junction_standing_s inside the junction."""
+    out = []
+    inside = col["dist_to_entry_m"] <= 0
+    for a, b in zip(starts, ends):
+        stood = longest_standing_s(col["timestamp_s"][a:b], col["speed_mps"][a:b], inside[a:b])
+        if stood > max_standing_s:
+            out.append(f"{name}: trajectory {col['trajectory_id'][a]}: stands {stood:.1f} s inside the junction "
+                       f"(more than max_junction_standing_s = {max_standing_s:g} s: a gridlock)")
+            if len(out) >= MAX_PROBLEMS_PER_SHARD:
+                break
+    return out

@@ -172,6 +172,23 @@ def test_validate_names_a_corrupted_shard(dataset, tmp_path, capsys):
     assert main(["validate", str(relabelled)]) == 1
     assert "leads to" in capsys.readouterr().err
 
+    # a vehicle standing 0.16 s inside the junction, in a run that allowed 0.1 s
+    stalled = copy("stalled")
+    manifest = json.loads((stalled / "manifest.json").read_text())
+    manifest["config"]["run"]["max_junction_standing_s"] = 0.1
+    (stalled / "manifest.json").write_text(json.dumps(manifest))
+    assert main(["validate", str(stalled)]) == 0
+    capsys.readouterr()
+    shard = stalled / "frames" / "a_tee.parquet"
+    table = pq.read_table(shard)
+    speed = table.column("speed_mps").to_numpy().copy()
+    k = int(np.flatnonzero(table.column("dist_to_entry_m").to_numpy() <= 0)[0])
+    speed[k:k + 5] = 0.0
+    pq.write_table(table.set_column(table.schema.get_field_index("speed_mps"), "speed_mps",
+                                    pa.array(speed, pa.float32())), shard)
+    assert main(["validate", str(stalled)]) == 1
+    assert "stands 0.2 s inside the junction" in capsys.readouterr().err
+
 
 @pytest.mark.slow
 def test_a_failing_intersection_is_reported_and_the_others_complete(library, tmp_path, capsys):

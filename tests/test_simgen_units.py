@@ -15,7 +15,7 @@ from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, In
 from simgen.cli import build_parser
 from simgen.config import NoiseConfig, TrafficConfig, config_from_args
 from simgen.demand import Approach, LaneInfo, plan_demand
-from simgen.label import centre_from_front, goal_crossings, is_curved, match_virtual_lane
+from simgen.label import centre_from_front, goal_crossings, is_curved, label_vehicle, longest_standing_s, match_virtual_lane
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
 from simgen.simulate import VAR_LANE_ID, _driven_lane
@@ -141,6 +141,45 @@ def test_turn_alignment_is_drawn_last_and_changes_nothing_else():
     assert all(p.turn_alignment_m == 0.0 for p in off)
     assert 0.35 < np.mean(dist > 0) < 0.65
     assert dist[dist > 0].min() >= 10.0 and dist.max() <= 50.0
+
+
+def _straight_through(stand_s: float, stand_at_x_m: float):
+    """A 4 m car driving +x at 10 m/s through a junction from x = 0 (entrance line) to x = 20 (goal
+    line), standing `stand_s` with its centre at `stand_at_x_m`; labelled at 25 Hz."""
+    dt = 0.04
+    drive = np.arange(-80.0, 40.0, 10.0 * dt)  # centre positions while moving
+    centre_x = np.insert(drive, np.searchsorted(drive, stand_at_x_m), np.full(int(round(stand_s / dt)), stand_at_x_m))
+    speed = np.where(np.r_[np.diff(centre_x), 1.0] == 0.0, 0.0, 10.0)
+    lanes = np.where(centre_x + 2.0 < 0.0, "A_0", np.where(centre_x + 2.0 < 20.0, ":J_0_0", "X_0"))
+    lane = VirtualLane(lane_id="A_0>X_0", goal_id="X", entrance_id="A", from_lane_id="A_0", to_lane_id="X_0",
+                       via_ids=(":J_0_0",), centerline_xy_m=np.array([[-80.0, 0.0], [40.0, 0.0]]), entry_s_m=80.0,
+                       exit_s_m=100.0)
+    junction = Intersection("j", "test", ("J",), ControlType.PRIORITY, DrivingSide.RIGHT, np.zeros(2), np.zeros((1, 2)),
+                            (Entrance("A", "A", np.array([[0.0, -2.0], [0.0, 2.0]]), 0.0, ("A_0",)),),
+                            (ExitGoal(goal_id="X", road_id="X", line_xy_m=np.array([[20.0, -2.0], [20.0, 2.0]]),
+                                      heading_rad=0.0, lane_count=1),), (lane,))
+    plan = replace(_plan(TrafficConfig(), 0, 60.0, 1)[0], length_m=4.0, vehicle_class="car")
+    t = np.arange(len(centre_x)) * dt
+    front = np.stack([centre_x + 2.0, np.zeros_like(centre_x)], axis=1)
+    return label_vehicle("j:v", plan, t, front, np.full(len(t), 90.0), speed, lanes, junction, dt,
+                         pre_entry_s=5.0, pre_entry_m=60.0, max_junction_standing_s=60.0)
+
+
+def test_a_vehicle_standing_over_a_minute_inside_the_junction_is_dropped():
+    kept, why = _straight_through(59.0, 10.0)
+    assert why is None and kept.time_to_entry_s.min() < -59.0
+    assert _straight_through(61.0, 10.0) == (None, "junction_stall")
+    # the same wait before the entrance line is a queue, not a stall (and it is cut to 20 s)
+    kept, why = _straight_through(61.0, -10.0)
+    assert why is None and kept.time_to_entry_s.max() <= 20.0 + 1e-6
+
+
+def test_standing_is_measured_per_stretch_and_inside_only():
+    t = np.arange(10) * 1.0
+    speed = np.array([5, 0, 0, 5, 0, 0, 0, 0, 5, 0.05])
+    inside = np.array([1, 1, 1, 1, 1, 1, 1, 0, 0, 1], dtype=bool)
+    assert longest_standing_s(t, speed, inside) == 2.0  # frames 4-6: stretch from t = 4 to t = 6
+    assert longest_standing_s(t, np.full(10, 3.0), inside) == 0.0
 
 
 def test_every_config_field_is_overridable_on_the_command_line():
