@@ -55,7 +55,7 @@ class TrainConfig:
     # windows gets white noise on its positions and headings, with sigmas drawn per window between 0
     # and these maxima, and its features recomputed from the noisy points (intent.augment). Not in
     # the paper; off by default because real tracks are smoothed by their tracker: on the paper
-    # preset, 0.3 cost 0.022 of clean goal recall and gained 0.094 under 0.3 m / 2 degree noise.
+    # preset, 0.3 cost 0.027 of clean goal recall and gained 0.110 under 0.3 m / 2 degree noise.
     noise_share: float = 0.0
     noise_max_position_sigma_m: float = 0.5
     noise_max_heading_sigma_deg: float = 4.0
