@@ -143,14 +143,24 @@ def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndar
     return jump, flip
 
 
+def standing_runs(time_s: np.ndarray, speed_mps: np.ndarray, inside: np.ndarray,
+                  new_track: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(first frame, span [s]) of each stretch of consecutive frames with `inside` set in which the
+    vehicle stood; `new_track` (True at a trajectory's first frame) keeps stretches apart."""
+    stood = (np.asarray(speed_mps) < STANDING_SPEED_MPS) & np.asarray(inside, dtype=bool)
+    brk = np.zeros(len(stood) + 1, dtype=bool)
+    if new_track is not None:
+        brk[:-1] = new_track
+    before = np.r_[False, stood[:-1]] & ~brk[:-1]
+    after = np.r_[stood[1:], False] & ~brk[1:]
+    first, last = np.flatnonzero(stood & ~before), np.flatnonzero(stood & ~after)
+    return first, np.asarray(time_s, dtype=float)[last] - np.asarray(time_s, dtype=float)[first]
+
+
 def longest_standing_s(time_s: np.ndarray, speed_mps: np.ndarray, inside: np.ndarray) -> float:
     """Longest span [s] of consecutive frames with `inside` set in which the vehicle stood."""
-    stood = (np.asarray(speed_mps) < STANDING_SPEED_MPS) & np.asarray(inside, dtype=bool)
-    if not stood.any():
-        return 0.0
-    edges = np.diff(np.concatenate([[0], stood.astype(np.int8), [0]]))
-    first, last = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1  # each run's frames
-    return float(np.max(time_s[last] - time_s[first]))
+    _, span = standing_runs(time_s, speed_mps, inside)
+    return float(span.max()) if len(span) else 0.0
 
 
 def close_pairs(time_s: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, owner: np.ndarray,

@@ -16,7 +16,7 @@ from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from simgen.config import RunConfig
 from simgen.dataset import FRAME_SCHEMA, SPLITS, is_curved, read_frames, read_manifest, read_map, shard_path, sorted_columns
-from simgen.label import close_pairs, goal_crossings, implausible_steps, longest_standing_s
+from simgen.label import close_pairs, goal_crossings, implausible_steps, standing_runs
 from simgen.run import GENERATOR
 
 MAX_SPEED_MPS = 70.0
@@ -81,7 +81,7 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     problems += _check_motion(name, col, starts)
     problems += _check_collisions(name, col)
     if max_junction_standing_s is not None:
-        problems += _check_stalls(name, col, starts, ends, max_junction_standing_s)
+        problems += _check_stalls(name, col, starts, max_junction_standing_s)
     return problems[: 4 * MAX_PROBLEMS_PER_SHARD]
 
 
@@ -176,15 +176,15 @@ def _check_collisions(name: str, col: dict) -> list[str]:
             f"{col['trajectory_id'][j]} {gap:.2f} m apart ({len(pairs)} close frames)"]
 
 
-def _check_stalls(name: str, col: dict, starts, ends, max_standing_s: float) -> list[str]:
+def _check_stalls(name: str, col: dict, starts, max_standing_s: float) -> list[str]:
     """A vehicle standing longer than the run's max_junction_standing_s inside the junction."""
-    out = []
-    inside = col["dist_to_entry_m"] <= 0
-    for a, b in zip(starts, ends):
-        stood = longest_standing_s(col["timestamp_s"][a:b], col["speed_mps"][a:b], inside[a:b])
-        if stood > max_standing_s:
-            out.append(f"{name}: trajectory {col['trajectory_id'][a]}: stands {stood:.1f} s inside the junction "
-                       f"(more than max_junction_standing_s = {max_standing_s:g} s: a gridlock)")
-            if len(out) >= MAX_PROBLEMS_PER_SHARD:
-                break
-    return out
+    new_track = np.zeros(len(col["timestamp_s"]), dtype=bool)
+    new_track[starts] = True
+    first, span = standing_runs(col["timestamp_s"], col["speed_mps"], col["dist_to_entry_m"] <= 0, new_track)
+    longest: dict[str, float] = {}
+    for k in np.flatnonzero(span > max_standing_s):
+        tid = col["trajectory_id"][first[k]]
+        longest[tid] = max(longest.get(tid, 0.0), float(span[k]))
+    return [f"{name}: trajectory {tid}: stands {stood:.1f} s inside the junction "
+            f"(more than max_junction_standing_s = {max_standing_s:g} s: a gridlock)"
+            for tid, stood in list(longest.items())[:MAX_PROBLEMS_PER_SHARD]]

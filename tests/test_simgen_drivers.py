@@ -52,10 +52,16 @@ def _approach_offsets(tee, share: float) -> tuple[dict[str, list[float]], dict[s
     return offsets, {v: (drawn[v], a) for v, a in assertive.items()}
 
 
+@pytest.fixture(scope="module")
+def plain(tee):
+    """The run without turn alignment, which both tests read."""
+    return _approach_offsets(tee, share=0.0)
+
+
 @pytest.mark.slow
-def test_turn_alignment_moves_turning_drivers_to_the_turning_side_of_a_shared_lane(tee):
+def test_turn_alignment_moves_turning_drivers_to_the_turning_side_of_a_shared_lane(tee, plain):
     aligned, _ = _approach_offsets(tee, share=1.0)
-    plain, _ = _approach_offsets(tee, share=0.0)
+    plain, _ = plain
     assert all(len(v) > 50 for v in (*aligned.values(), *plain.values()))
     assert np.mean(aligned[RIGHT]) < -0.3  # right of the lane centre: the side of the turn
     assert abs(np.mean(aligned[STRAIGHT])) < 0.15  # going straight keeps the centre
@@ -63,8 +69,8 @@ def test_turn_alignment_moves_turning_drivers_to_the_turning_side_of_a_shared_la
 
 
 @pytest.mark.slow
-def test_lane_change_parameters_drawn_per_vehicle_reach_sumo(tee):
-    _, assertive = _approach_offsets(tee, share=0.0)
+def test_lane_change_parameters_drawn_per_vehicle_reach_sumo(plain):
+    _, assertive = plain
     assert len(assertive) >= 10
     # SUMO reads the value back with 2 decimals
     assert all(float(sumo_value) == pytest.approx(drawn, abs=0.006) for drawn, sumo_value in assertive.values())

@@ -15,7 +15,8 @@ from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, In
 from simgen.cli import build_parser
 from simgen.config import NoiseConfig, TrafficConfig, config_from_args
 from simgen.demand import Approach, LaneInfo, plan_demand
-from simgen.label import centre_from_front, goal_crossings, is_curved, label_vehicle, longest_standing_s, match_virtual_lane
+from simgen.label import (centre_from_front, goal_crossings, is_curved, label_vehicle, longest_standing_s,
+                          match_virtual_lane, standing_runs)
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
 from simgen.simulate import VAR_LANE_ID, _driven_lane
@@ -180,6 +181,9 @@ def test_standing_is_measured_per_stretch_and_inside_only():
     inside = np.array([1, 1, 1, 1, 1, 1, 1, 0, 0, 1], dtype=bool)
     assert longest_standing_s(t, speed, inside) == 2.0  # frames 4-6: stretch from t = 4 to t = 6
     assert longest_standing_s(t, np.full(10, 3.0), inside) == 0.0
+    # two trajectories that stand back to back are two stretches
+    first, span = standing_runs(t, np.zeros(10), np.ones(10, dtype=bool), np.isin(np.arange(10), [0, 4]))
+    assert first.tolist() == [0, 4] and span.tolist() == [3.0, 5.0]
 
 
 def test_every_config_field_is_overridable_on_the_command_line():
