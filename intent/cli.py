@@ -14,7 +14,7 @@ from netgen.io import atomic_write_text
 from intent.config import add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
-from intent.model import VARIANTS
+from intent.model import READOUTS, VARIANTS
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
@@ -32,7 +32,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
     window = None if args.every_frame else args.max_time_to_entry_s
     result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
-                                    max_time_to_entry_s=window, threads=args.threads)
+                                    max_time_to_entry_s=window, threads=args.threads, goal_readout=args.goal_readout)
     print(format_summary(result))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(result, indent=1))
@@ -76,11 +76,16 @@ def _cmd_robust(args: argparse.Namespace) -> int:
                       drop_prob=args.drop_prob)
     results = run_robustness(args.data, args.split, args.checkpoint, work_dir=args.work, seed=args.seed,
                              max_time_to_entry_s=args.max_time_to_entry_s, every_frame=args.every_frame,
-                             variants=variants, noise=noise, progress=args.progress, threads=args.threads)
+                             variants=variants, noise=noise, progress=args.progress, threads=args.threads,
+                             goal_readout=args.goal_readout)
     print(format_robustness(results))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(results, indent=1))
     return 0
+
+
+_READOUT_HELP = ("read the exit probabilities from the goal attention (goal, the paper), the lane attention's mass "
+                 "per exit (lanes) or their geometric mean (both); default: the run's --arch-goal-readout")
 
 
 def _positive_int(text: str) -> int:
@@ -124,6 +129,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--every-frame", action="store_true",
                    help="headline figures over every stored frame instead (queues and far approach included)")
     p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_eval)
 
@@ -164,6 +170,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="count only frames at most S seconds before the junction entry (default: intent eval's window)")
     p.add_argument("--every-frame", action="store_true", help="count every stored frame")
     p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)
 

@@ -59,6 +59,9 @@ class TrainConfig:
     noise_share: float = 0.0
     noise_max_position_sigma_m: float = 0.5
     noise_max_heading_sigma_deg: float = 4.0
+    # Weights are validated and saved as an exponential moving average over Adam steps with this decay
+    # (0: the raw weights). Not in the paper.
+    ema_decay: float = 0.0
     val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
     seed: int = 0
     threads: int = 2
@@ -67,6 +70,8 @@ class TrainConfig:
         for name in ("focus_share", "drop_driven_lane_share", "noise_share"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ValueError(f"{name} must be in [0, 1] (got {getattr(self, name)})")
+        if not 0.0 <= self.ema_decay < 1.0:  # 1 would never move the average
+            raise ValueError(f"ema_decay must be in [0, 1) (got {self.ema_decay})")
         for name in ("noise_max_position_sigma_m", "noise_max_heading_sigma_deg"):
             if not getattr(self, name) >= 0.0:
                 raise ValueError(f"{name} must be >= 0 (got {getattr(self, name)})")
@@ -94,7 +99,7 @@ class RunConfig:
 
 # A saved config without one of these fields was trained before it existed, i.e. with this value,
 # not with today's default.
-BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "noise_share": 0.0}
+BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "noise_share": 0.0, "ema_decay": 0.0}
 
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}

@@ -21,6 +21,7 @@ from netgen.errors import InputError
 from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
+from intent.model import goal_log_probs
 from simgen.dataset import read_frames, read_map, sorted_columns, trajectory_frames
 from simgen.stats import open_exits
 
@@ -37,9 +38,11 @@ class FramePredictions:
 
 @torch.no_grad()
 def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, history_steps: int,
-            progress: bool = True) -> list[FramePredictions]:
+            progress: bool = True, goal_readout: str | None = None) -> list[FramePredictions]:
+    """Per-frame goal and lane probabilities; exits read out as `goal_readout` (default: the model's own)."""
     from tqdm import tqdm
 
+    readout = goal_readout or model.config.goal_readout
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
@@ -52,8 +55,9 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
         has_lane = True
         for i in range(0, len(refs), EVAL_SEQUENCES_PER_BATCH):
             chunk = refs[i:i + EVAL_SEQUENCES_PER_BATCH]
-            result = model(collate([r for r, _ in chunk]))
-            g = result.goal_logp.exp().numpy()  # [B, T, G]
+            batch = collate([r for r, _ in chunk])
+            result = model(batch)
+            g = goal_log_probs(result, batch, readout).exp().numpy()  # [B, T, G]
             lp = None if result.lane_logp is None else result.lane_logp.exp().numpy()  # [B, T, L]
             has_lane = lp is not None
             for b, (r, keep) in enumerate(chunk):
@@ -99,17 +103,23 @@ def frame_open_exits(data_dir: Path, f: IntersectionFeatures) -> np.ndarray:
 
 def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True,
                         max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S,
-                        threads: int | None = None) -> tuple[dict, list[FramePredictions]]:
-    """Load a checkpoint, predict a split and summarize it; `threads` defaults to the run's own."""
+                        threads: int | None = None, goal_readout: str | None = None
+                        ) -> tuple[dict, list[FramePredictions]]:
+    """Load a checkpoint, predict a split and summarize it; `threads` and `goal_readout` default to the run's own."""
     from intent.checkpoint import load_model
 
     model, config, _ = load_model(checkpoint)
+    readout = goal_readout or config.model.goal_readout
+    try:
+        replace(config.model, goal_readout=readout)
+    except ValueError as exc:
+        raise InputError(f"{checkpoint}: {exc}") from None
     torch.set_num_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
-    preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress)
+    preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress, goal_readout=readout)
     preds = [replace(p, open_exits=frame_open_exits(data_dir, p.feats)) for p in preds]
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
-    return result, preds
+    return {**result, "goal_readout": readout}, preds
 
 
 def plot_recall_vs_entry(result: dict, path: Path) -> None:

@@ -22,6 +22,7 @@ from intent.batch import Batch
 from intent.features import GOAL_FEATURES, LANE_FEATURES
 
 _INPUTS = ("h_g", "e_g", "h_l", "e_l", "P")
+READOUTS = ("goal", "lanes", "both")
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,11 @@ class ModelConfig:
     lane_inputs: tuple[str, ...] = ("h_g", "h_l", "e_l")  # eq. 5; () = no lane branch
     goal_inputs: tuple[str, ...] = ("h_g", "P")  # eq. 7
     lane_loss: bool = True  # False: trained on the goal task only (STL)
+    # Where predictions read the exit distribution from (goal_log_probs): "goal" the goal attention
+    # (the paper), "lanes" the lane attention's mass per exit, "both" their normalised geometric mean.
+    # "lanes" and "both" are not in the paper. On complete maps they beat "goal", but where the driven
+    # connector is missing from the map they follow the lane that is left (README, Goal readout).
+    goal_readout: str = "goal"
     knn_k: int = 9  # the kNN baseline only
     knn_max_samples: int = 10000  # the kNN baseline only: training (frame, element) samples kept (query cost)
 
@@ -48,6 +54,10 @@ class ModelConfig:
             raise ValueError("goal input 'P' needs a lane branch, and lanes cannot use 'P'")
         if not self.goal_inputs:
             raise ValueError("goal attention needs at least one input")
+        if self.goal_readout not in READOUTS:
+            raise ValueError(f"goal_readout {self.goal_readout!r}: choose from {', '.join(READOUTS)}")
+        if self.goal_readout != "goal" and not self.lane_inputs:
+            raise ValueError(f"goal_readout {self.goal_readout!r} needs a lane branch")
 
     @property
     def uses_lanes(self) -> bool:
@@ -175,6 +185,24 @@ class IntentModel(nn.Module):
         dense_g = score_g.new_full((B, T, G), float("-inf"))
         dense_g[bg, :, ig] = score_g
         return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp)
+
+
+def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
+    """[B, T, G] log-probabilities of the exits as `readout` reads them (ModelConfig.goal_readout).
+
+    "lanes" sums the lane attention alpha over each exit's lanes: alpha is normalised across all lanes
+    of the junction, so this is a distribution over its exits too.
+    """
+    if readout == "goal" or out.lane_logp is None:
+        return out.goal_logp
+    alpha = out.lane_logp.exp()  # [B, T, L], 0 on padded lanes
+    index = batch.lane_goal_index[:, None, :].expand_as(alpha)
+    mass = torch.zeros_like(out.goal_logp).scatter_add_(2, index, alpha)  # [B, T, G]
+    # the floor keeps an exit whose lanes all left the map finite, so "both" can still rank it
+    lanes = torch.log(mass.clamp_min(1e-12)).masked_fill(~batch.goal_valid[:, None, :], float("-inf"))
+    if readout == "lanes":
+        return lanes
+    return torch.log_softmax(0.5 * (out.goal_logp + lanes), dim=-1)
 
 
 def build_model(config: ModelConfig) -> IntentModel:

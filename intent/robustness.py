@@ -48,11 +48,12 @@ RESAMPLE_STEP_S = 0.1
 LINEAR_COLUMNS = ("x_m", "y_m", "x_true_m", "y_true_m", "speed_mps", "accel_mps2", "dist_to_entry_m",
                   "time_to_entry_s")
 ANGLE_COLUMNS = ("heading_rad", "heading_true_rad")
-SUMMARY_KEYS = ("model", "split", "goal_recall", "lane_recall", "goal_recall_straight", "goal_recall_curved",
-                "lane_recall_straight", "lane_recall_curved", "goal_recall_before_entry", "lane_recall_before_entry",
-                "goal_recall_in_junction", "lane_recall_in_junction", "frames", "frames_straight", "frames_curved",
-                "frames_lane_labelled", "trajectories", "intersections", "frame_window", "max_time_to_entry_s",
-                "by_time_to_entry_s", "goal_calibration", "lane_calibration", "goal_settled", "lane_settled")
+SUMMARY_KEYS = ("model", "goal_readout", "split", "goal_recall", "lane_recall", "goal_recall_straight",
+                "goal_recall_curved", "lane_recall_straight", "lane_recall_curved", "goal_recall_before_entry",
+                "lane_recall_before_entry", "goal_recall_in_junction", "lane_recall_in_junction", "frames",
+                "frames_straight", "frames_curved", "frames_lane_labelled", "trajectories", "intersections",
+                "frame_window", "max_time_to_entry_s", "by_time_to_entry_s", "goal_calibration", "lane_calibration",
+                "goal_settled", "lane_settled")
 
 Columns = dict[str, np.ndarray]
 
@@ -334,11 +335,11 @@ def summary(result: dict, *, variant: str, params: dict, manifest: Manifest | No
 def run_robustness(data_dir: Path, split: str, checkpoint: Path, *, work_dir: Path | None = None, seed: int = 0,
                    max_time_to_entry_s: float | None = None, every_frame: bool = False,
                    variants: tuple[str, ...] = VARIANTS, noise: NoiseSpec = NoiseSpec(), progress: bool = True,
-                   threads: int | None = None) -> dict[str, dict]:
+                   threads: int | None = None, goal_readout: str | None = None) -> dict[str, dict]:
     """Evaluate one checkpoint on every variant of a split; {variant: summary}.
 
     The frame window is evaluate_checkpoint's default unless `max_time_to_entry_s` or `every_frame` sets it;
-    `threads` (torch) defaults to the run's training threads.
+    `threads` (torch) and `goal_readout` default to the run's own.
     """
     from intent.checkpoint import read_checkpoint
     from intent.evaluate import evaluate_checkpoint
@@ -360,7 +361,8 @@ def run_robustness(data_dir: Path, split: str, checkpoint: Path, *, work_dir: Pa
         {} if max_time_to_entry_s is None else {"max_time_to_entry_s": max_time_to_entry_s}
 
     def evaluate(path: Path) -> dict:
-        result, _ = evaluate_checkpoint(path, split, checkpoint, progress=progress, threads=threads, **window)
+        result, _ = evaluate_checkpoint(path, split, checkpoint, progress=progress, threads=threads,
+                                        goal_readout=goal_readout, **window)
         return result
 
     params = {"clean": {}, "10hz": {"step_s": RESAMPLE_STEP_S},

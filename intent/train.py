@@ -3,10 +3,14 @@
 OUT/config.json      the resolved RunConfig (also inside every checkpoint)
 OUT/metrics.jsonl    one line per epoch: losses, validation recalls, learning rate, seconds
 OUT/last.pt          after every epoch (resume point); OUT/best.pt: best validation score so far
+
+With ema_decay > 0, validation and the checkpoints' `state_dict` hold an exponential moving average
+of the weights; last.pt also keeps the raw weights that training resumes from (`train_state_dict`).
 """
 
 from __future__ import annotations
 
+import copy
 import json
 import sys
 import time
@@ -73,6 +77,29 @@ def validation_score(result: dict) -> float:
     return result["goal_recall"] if lane is None else 0.5 * (result["goal_recall"] + lane)
 
 
+class WeightAverage:
+    """Exponential moving average of a model's weights and buffers (Polyak averaging).
+
+    The decay ramps up as (1 + step) / (10 + step), so that the average soon forgets the random init.
+    """
+
+    def __init__(self, model: torch.nn.Module, decay: float):
+        self.decay, self.steps = decay, 0
+        self.model = copy.deepcopy(model) if decay > 0 else model  # decay 0: the raw model itself
+
+    @torch.no_grad()
+    def update(self, model: torch.nn.Module) -> None:
+        self.steps += 1
+        if self.model is model:
+            return
+        keep = min(self.decay, (1.0 + self.steps) / (10.0 + self.steps))
+        for avg, raw in zip(self.model.state_dict().values(), model.state_dict().values()):
+            if avg.is_floating_point():
+                avg.lerp_(raw, 1.0 - keep)
+            else:
+                avg.copy_(raw)  # counters (batch norm's num_batches_tracked)
+
+
 def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = False, progress: bool = True) -> dict:
     """Train one model; returns the last epoch's log row."""
     out_dir = Path(out_dir)
@@ -117,8 +144,11 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
     _normalization(model, train_feats, tc.seed)
     optimizer = torch.optim.Adam(model.parameters(), lr=tc.lr)
     scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=tc.lr_decay_every, gamma=tc.lr_decay)
+    average = WeightAverage(model, tc.ema_decay)
     if payload is not None:
-        model.load_state_dict(payload["state_dict"])
+        model.load_state_dict(payload.get("train_state_dict", payload["state_dict"]))
+        average.model.load_state_dict(payload["state_dict"])
+        average.steps = int(payload.get("ema_steps", 0))
         optimizer.load_state_dict(payload["optimizer"])
         scheduler.load_state_dict(payload["scheduler"])
         kept = [l for l in log_path.read_text().splitlines() if l and json.loads(l)["epoch"] < start_epoch] \
@@ -163,12 +193,13 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
+            average.update(model)
             parts["loss"] = loss.item()
             for k, v in parts.items():
                 sums[k] = sums.get(k, 0.0) + v
             bar.set_postfix(loss=f"{parts['loss']:.4f}")
         scheduler.step()
-        result = _validate(model, val_feats, config)
+        result = _validate(average.model, val_feats, config)
         score = validation_score(result)
         row = {"epoch": epoch, **{k: round(v / max(n_batches, 1), 5) for k, v in sums.items()},
                "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
@@ -176,10 +207,12 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         best_score_now = max(best_score, score)
         extra = {"epoch": epoch, "best_score": best_score_now, "val": row,
                  "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
+        if average.model is not model:
+            extra.update(train_state_dict=model.state_dict(), ema_steps=average.steps)
         if score > best_score:
-            save_checkpoint(best_path, model, config, **extra)
+            save_checkpoint(best_path, average.model, config, **extra)
         best_score = best_score_now
-        save_checkpoint(last_path, model, config, **extra)
+        save_checkpoint(last_path, average.model, config, **extra)
         with log_path.open("a") as fh:
             fh.write(json.dumps(row) + "\n")
         # one line per epoch even without bars: it is the run's log on a terminal or in a job's stderr

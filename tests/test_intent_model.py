@@ -1,4 +1,5 @@
-"""The model: padding invariance, permutation equivariance, any number of goals, overfitting one batch."""
+"""The model: padding invariance, permutation equivariance, any number of goals, overfitting one batch,
+the goal readouts."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from intent.config import resolve
 from intent.data import load_split
 from intent.evaluate import predict
 from intent.features import FeatureConfig
-from intent.model import VARIANTS, build_model
+from intent.model import VARIANTS, ModelConfig, Output, build_model, goal_log_probs
 from intent.train import intent_loss
 from intent_fixtures import make_junction, trajectory_columns, write_fixture_dataset
 from simgen.dataset import Manifest, frames_table, write_manifest, write_shard
@@ -90,10 +91,12 @@ def test_a_model_without_history_predicts_each_frame_as_alone(feats, name):
     f = _by_id(feats, "t3a")
     [pred] = predict(model, [f], history_steps=8, progress=False)
     frames = np.arange(0, len(f.lane_x), 7)
+    batch = collate([SequenceRef(f, int(np.searchsorted(f.traj_start, k, "right") - 1), np.array([k]))
+                     for k in frames])
     with torch.no_grad():
-        alone = model.eval()(collate([SequenceRef(f, int(np.searchsorted(f.traj_start, k, "right") - 1),
-                                                  np.array([k])) for k in frames]))
-    np.testing.assert_allclose(pred.goal_prob[frames], alone.goal_logp[:, 0].exp().numpy(), rtol=1e-5, atol=1e-6)
+        alone = model.eval()(batch)
+        goal_p = goal_log_probs(alone, batch, config.goal_readout)[:, 0].exp().numpy()
+    np.testing.assert_allclose(pred.goal_prob[frames], goal_p, rtol=1e-5, atol=1e-6)
     np.testing.assert_allclose(pred.lane_prob[frames], alone.lane_logp[:, 0].exp().numpy(), rtol=1e-5, atol=1e-6)
 
 
@@ -197,3 +200,27 @@ def test_overfit_one_batch(tmp_path):
     goal_acc = (out.goal_logp.argmax(-1) == batch.goal_label[:, None])[real].float().mean().item()
     lane_acc = (out.lane_logp.argmax(-1) == batch.lane_label)[real].float().mean().item()
     assert goal_acc > 0.97 and lane_acc > 0.97, (goal_acc, lane_acc)
+
+
+def test_goal_readouts_of_a_hand_built_junction():
+    # two exits of three slots (the third is padding); lanes 0 and 1 lead to exit 0, lane 2 to exit 1,
+    # lane 3 is padding
+    alpha = torch.tensor([[[0.2, 0.3, 0.5, 0.0]]])  # [B=1, T=1, L=4]
+    beta = torch.tensor([[[0.9, 0.1, 0.0]]])  # [B, T, G=3]
+    out = Output(goal_logp=beta.log(), lane_logp=alpha.log())
+    batch = Batch(lane_x=torch.zeros(1, 1, 4, 1), goal_x=torch.zeros(1, 1, 3, 1),
+                  lane_valid=torch.tensor([[True, True, True, False]]), goal_valid=torch.tensor([[True, True, False]]),
+                  lane_goal_index=torch.tensor([[0, 0, 1, 0]]), time_valid=torch.ones(1, 1, dtype=torch.bool),
+                  goal_label=torch.zeros(1, dtype=torch.long), lane_label=torch.zeros(1, 1, dtype=torch.long))
+    p = {r: goal_log_probs(out, batch, r).exp()[0, 0] for r in ("goal", "lanes", "both")}
+    assert torch.allclose(p["goal"], beta[0, 0])
+    assert torch.allclose(p["lanes"], torch.tensor([0.5, 0.5, 0.0]))
+    # sqrt(0.9 * 0.5) : sqrt(0.1 * 0.5) = 3 : 1
+    assert torch.allclose(p["both"], torch.tensor([0.75, 0.25, 0.0]))
+
+
+def test_a_goal_readout_from_lanes_needs_a_lane_branch():
+    with pytest.raises(ValueError, match="needs a lane branch"):
+        dataclasses.replace(VARIANTS["goal-only"], goal_readout="lanes")
+    with pytest.raises(ValueError, match="choose from goal, lanes, both"):
+        ModelConfig(goal_readout="lane")

@@ -13,6 +13,7 @@ import torch
 from intent.checkpoint import load_model
 from intent.cli import main
 from intent.config import RunConfig, TrainConfig, resolve
+from intent.train import WeightAverage
 from intent_fixtures import write_fixture_dataset
 from netgen.errors import InputError
 from simgen.dataset import shard_path
@@ -59,6 +60,37 @@ def test_resume_continues_and_rerun_refuses(run, data, capsys):
     assert main(["train", "--data", str(data), "--out", str(run), *args, "--resume", "--lr", "0.01"]) == 2
 
 
+def test_weight_average_follows_the_weights_with_a_ramped_decay():
+    raw = torch.nn.Linear(1, 1)
+    with torch.no_grad():
+        raw.weight.zero_()
+    average = WeightAverage(raw, decay=0.2)
+    with torch.no_grad():
+        raw.weight.fill_(1.0)
+    average.update(raw)  # step 1 keeps min(0.2, 2/11) of the old value
+    assert average.model.weight.item() == pytest.approx(1.0 - 2 / 11)
+    for _ in range(3):  # from step 2 on, the ramp (3/12, ...) is above the decay
+        average.update(raw)
+    assert average.model.weight.item() == pytest.approx(1.0 - 2 / 11 * 0.2 ** 3)
+    assert raw.weight.item() == 1.0 and WeightAverage(raw, decay=0.0).model is raw
+
+
+def test_an_averaged_run_saves_the_average_and_resumes_exactly(data, tmp_path):
+    ema = [*FAST, "--ema-decay", "0.9"]
+    three = [a if a != "2" else "3" for a in ema]  # --epochs 3
+    straight, resumed = tmp_path / "straight", tmp_path / "resumed"
+    assert main(["train", "--data", str(data), "--out", str(straight), *three]) == 0
+    assert main(["train", "--data", str(data), "--out", str(resumed), *ema]) == 0
+    assert main(["train", "--data", str(data), "--out", str(resumed), *three, "--resume"]) == 0
+    a, b = (torch.load(r / "last.pt", weights_only=True) for r in (straight, resumed))
+    assert a["ema_steps"] == b["ema_steps"] == 3 * 3  # 96 windows in batches of 32, three epochs
+    for key in ("state_dict", "train_state_dict"):
+        assert all(torch.equal(a[key][k], b[key][k]) for k in a[key])
+    assert not all(torch.equal(a["state_dict"][k], a["train_state_dict"][k]) for k in a["state_dict"])
+    model, config, _ = load_model(straight / "best.pt")  # what was validated is what eval loads
+    assert config.train.ema_decay == 0.9
+
+
 def test_eval_json_and_plot(run, data, tmp_path, capsys):
     js, png, cal = tmp_path / "r.json", tmp_path / "r.png", tmp_path / "cal.png"
     assert main(["eval", "--data", str(data), "--split", "unseen", "--checkpoint", str(run / "best.pt"),
@@ -95,6 +127,26 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
                  "--every-frame", "--no-progress"]) == 0
     e = json.loads(near.read_text())
     assert e["max_time_to_entry_s"] is None and e["frames"] == e["frames_every_frame"] == r["frames_every_frame"]
+
+
+def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
+    recall = {}
+    for readout in ("goal", "lanes", "both"):
+        js = tmp_path / f"{readout}.json"
+        assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(js),
+                     "--goal-readout", readout, "--no-progress"]) == 0
+        r = json.loads(js.read_text())
+        assert r["goal_readout"] == readout
+        recall[readout] = (r["goal_recall"], r["lane_recall"])
+    assert len({lane for _, lane in recall.values()}) == 1  # the lanes are read out one way only
+    goal_only = tmp_path / "goal-only"
+    assert main(["train", "--data", str(data), "--out", str(goal_only), "--model", "goal-only", *FAST,
+                 "--epochs", "1"]) == 0
+    capsys.readouterr()
+    assert main(["eval", "--data", str(data), "--checkpoint", str(goal_only / "best.pt"), "--goal-readout", "lanes",
+                 "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "needs a lane branch" in err and len(err.splitlines()) == 1
 
 
 def test_show_draws_a_figure(run, data, tmp_path):
