@@ -40,8 +40,9 @@ class ModelConfig:
     lane_loss: bool = True  # False: trained on the goal task only (STL)
     # Where predictions read the exit distribution from (goal_log_probs): "goal" the goal attention
     # (the paper), "lanes" the lane attention's mass per exit, "both" their normalised geometric mean.
-    # "lanes" and "both" are not in the paper. On complete maps they beat "goal", but where the driven
-    # connector is missing from the map they follow the lane that is left (README, Goal readout).
+    # "lanes" and "both" are not in the paper. On complete simulated maps they beat "goal"; where the
+    # driven connector is missing from the map they follow the lane that is left, and on the real
+    # Argoverse 2 tracks they score lower (README, Goal readout).
     goal_readout: str = "goal"
     knn_k: int = 9  # the kNN baseline only
     knn_max_samples: int = 10000  # the kNN baseline only: training (frame, element) samples kept (query cost)
