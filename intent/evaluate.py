@@ -111,7 +111,7 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
     model, config, _ = load_model(checkpoint)
     readout = goal_readout or config.model.goal_readout
     try:
-        replace(config.model, goal_readout=readout)
+        replace(config.model, goal_readout=readout)  # ModelConfig's own check: a readout the model can give
     except ValueError as exc:
         raise InputError(f"{checkpoint}: {exc}") from None
     torch.set_num_threads(threads or config.train.threads)

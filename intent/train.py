@@ -207,12 +207,12 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         best_score_now = max(best_score, score)
         extra = {"epoch": epoch, "best_score": best_score_now, "val": row,
                  "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
-        if average.model is not model:
-            extra.update(train_state_dict=model.state_dict(), ema_steps=average.steps)
+        # resuming needs the raw weights too, where validation saw their average
+        raw = {} if average.model is model else {"train_state_dict": model.state_dict(), "ema_steps": average.steps}
         if score > best_score:
             save_checkpoint(best_path, average.model, config, **extra)
         best_score = best_score_now
-        save_checkpoint(last_path, average.model, config, **extra)
+        save_checkpoint(last_path, average.model, config, **extra, **raw)
         with log_path.open("a") as fh:
             fh.write(json.dumps(row) + "\n")
         # one line per epoch even without bars: it is the run's log on a terminal or in a job's stderr

@@ -130,15 +130,15 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
 
 
 def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
-    recall = {}
+    lane_recall = set()
     for readout in ("goal", "lanes", "both"):
         js = tmp_path / f"{readout}.json"
         assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(js),
                      "--goal-readout", readout, "--no-progress"]) == 0
         r = json.loads(js.read_text())
         assert r["goal_readout"] == readout
-        recall[readout] = (r["goal_recall"], r["lane_recall"])
-    assert len({lane for _, lane in recall.values()}) == 1  # the lanes are read out one way only
+        lane_recall.add(r["lane_recall"])
+    assert len(lane_recall) == 1  # the lanes are read out one way only
     goal_only = tmp_path / "goal-only"
     assert main(["train", "--data", str(data), "--out", str(goal_only), "--model", "goal-only", *FAST,
                  "--epochs", "1"]) == 0
