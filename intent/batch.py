@@ -26,6 +26,7 @@ class Batch:
     time_valid: torch.Tensor  # [B, T] bool
     goal_label: torch.Tensor  # [B] long
     lane_label: torch.Tensor  # [B, T] long, -1 where unknown or padding
+    lane_unmapped: torch.Tensor  # [B, T] bool: the driven lane is known but not in the map (drop_driven_lane)
 
     def to(self, device: torch.device | str) -> "Batch":
         return Batch(**{f.name: getattr(self, f.name).to(device) for f in fields(self)})
@@ -69,21 +70,23 @@ def collate(items: list[SequenceRef]) -> Batch:
         time_valid[i, :k] = True
         goal_label[i] = f.goal_label[it.traj]
         lane_label[i, :k] = f.lane_label[it.frames]
+    lane_unmapped = np.zeros((b, t), dtype=bool)
     return Batch(*(torch.from_numpy(a) for a in (lane_x, goal_x, lane_valid, goal_valid, lane_goal_index,
-                                                 time_valid, goal_label, lane_label)))
+                                                 time_valid, goal_label, lane_label, lane_unmapped)))
 
 
 def drop_driven_lane(batch: Batch, drop: np.ndarray) -> Batch:
     """The batch with each `drop`-ed item's driven virtual lane removed from its map, as if the map
-    lacked that connector: the lane is no longer valid and the item has no lane label."""
+    lacked that connector: the lane is no longer valid, and its labelled frames become `lane_unmapped`."""
     drop_t = torch.as_tensor(drop, dtype=torch.bool) & (batch.lane_label >= 0).any(1)  # [B]
     if not drop_t.any():
         return batch
     driven = batch.lane_label.max(1).values.clamp_min(0)  # [B]: one driven lane per trajectory
     lane_valid = batch.lane_valid.clone()
     lane_valid[drop_t.nonzero(as_tuple=True)[0], driven[drop_t]] = False
+    lane_unmapped = batch.lane_unmapped | (drop_t[:, None] & (batch.lane_label >= 0))
     lane_label = torch.where(drop_t[:, None], -1, batch.lane_label)
-    return replace(batch, lane_valid=lane_valid, lane_label=lane_label)
+    return replace(batch, lane_valid=lane_valid, lane_label=lane_label, lane_unmapped=lane_unmapped)
 
 
 def training_windows(feats: list[IntersectionFeatures], window_steps: int, stride_steps: int

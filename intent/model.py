@@ -44,6 +44,10 @@ class ModelConfig:
     # driven connector is missing from the map they follow the lane that is left, and on the real
     # Argoverse 2 tracks they score lower (README, Goal readout).
     goal_readout: str = "goal"
+    # A learned slot in the lane softmax for "the driven connector is not in the map", trained on the
+    # windows whose driven lane was removed (TrainConfig.drop_driven_lane_share). Its mass is handed
+    # to the goal attention by the "lanes" and "both" readouts. Not in the paper.
+    unmapped_lane: bool = False
     knn_k: int = 9  # the kNN baseline only
     knn_max_samples: int = 10000  # the kNN baseline only: training (frame, element) samples kept (query cost)
 
@@ -59,6 +63,8 @@ class ModelConfig:
             raise ValueError(f"goal_readout {self.goal_readout!r}: choose from {', '.join(READOUTS)}")
         if self.goal_readout != "goal" and not self.lane_inputs:
             raise ValueError(f"goal_readout {self.goal_readout!r} needs a lane branch")
+        if self.unmapped_lane and not self.lane_inputs:
+            raise ValueError("unmapped_lane needs a lane branch")
 
     @property
     def uses_lanes(self) -> bool:
@@ -132,6 +138,7 @@ class ScoreHead(nn.Module):
 class Output:
     goal_logp: torch.Tensor  # [B, T, G] log beta; -inf on padded goals
     lane_logp: torch.Tensor | None  # [B, T, L] log alpha; None without a lane branch
+    unmapped_logp: torch.Tensor | None = None  # [B, T] log alpha of the unmapped slot; None without one
 
 
 class IntentModel(nn.Module):
@@ -151,6 +158,9 @@ class IntentModel(nn.Module):
         self.lane_head = (ScoreHead(sum(dims[n] for n in config.lane_inputs), config.head_units)
                           if config.uses_lanes else None)
         self.goal_head = ScoreHead(sum(dims[n] for n in config.goal_inputs), config.head_units)
+        # A constant logit is enough: every lane is scored alone, so "no lane fits" is every lane's
+        # score falling below one threshold.
+        self.unmapped_logit = nn.Parameter(torch.zeros(())) if config.unmapped_lane else None
 
     def set_normalization(self, lane_mean, lane_std, goal_mean, goal_std) -> None:
         """Feature standardisation from the training set (saved in the state dict)."""
@@ -168,7 +178,7 @@ class IntentModel(nn.Module):
         if self.goal_encoder is not None:
             e_g, h_g = self.goal_encoder(batch.goal_x[bg, :, ig], batch.time_valid[bg])  # [N, T, H]
             parts_g = {"e_g": e_g, "h_g": h_g}
-        lane_logp = None
+        lane_logp = unmapped_logp = None
         if self.lane_encoder is not None:
             bl, il = batch.lane_valid.nonzero(as_tuple=True)  # [N] packed lanes
             slot = torch.full((B, G), -1, dtype=torch.long, device=bg.device)
@@ -179,26 +189,33 @@ class IntentModel(nn.Module):
             score_l = self.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [N, T]
             dense = score_l.new_full((B, T, L), float("-inf"))
             dense[bl, :, il] = score_l
-            lane_logp = torch.log_softmax(dense, dim=-1)  # [B, T, L], eq. (5): across all lanes
+            if self.unmapped_logit is None:
+                lane_logp = torch.log_softmax(dense, dim=-1)  # [B, T, L], eq. (5): across all lanes
+            else:
+                logp = torch.log_softmax(torch.cat([dense, self.unmapped_logit.expand(B, T, 1)], dim=-1), dim=-1)
+                lane_logp, unmapped_logp = logp[..., :L], logp[..., L]  # [B, T, L], [B, T]
             alpha = lane_logp[bl, :, il].exp()  # [N, T]
             parts_g["P"] = h_l.new_zeros(len(bg), T, h_l.shape[-1]).index_add_(0, lane_goal, alpha[..., None] * h_l)
         score_g = self.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1))  # [N, T]
         dense_g = score_g.new_full((B, T, G), float("-inf"))
         dense_g[bg, :, ig] = score_g
-        return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp)
+        return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp, unmapped_logp=unmapped_logp)
 
 
 def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
     """[B, T, G] log-probabilities of the exits as `readout` reads them (ModelConfig.goal_readout).
 
     "lanes" sums the lane attention alpha over each exit's lanes: alpha is normalised across all lanes
-    of the junction, so this is a distribution over its exits too.
+    of the junction, so this is a distribution over its exits too. The unmapped slot's mass, where the
+    model has one, is spread over the exits as the goal attention spreads it.
     """
     if readout == "goal" or out.lane_logp is None:
         return out.goal_logp
     alpha = out.lane_logp.exp()  # [B, T, L], 0 on padded lanes
     index = batch.lane_goal_index[:, None, :].expand_as(alpha)
     mass = torch.zeros_like(out.goal_logp).scatter_add_(2, index, alpha)  # [B, T, G]
+    if out.unmapped_logp is not None:
+        mass = mass + out.unmapped_logp.exp()[..., None] * out.goal_logp.exp()
     # the floor keeps an exit whose lanes all left the map finite, so "both" can still rank it
     lanes = torch.log(mass.clamp_min(1e-12)).masked_fill(~batch.goal_valid[:, None, :], float("-inf"))
     if readout == "lanes":

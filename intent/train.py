@@ -46,8 +46,12 @@ def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Ten
     loss = tc.goal_loss_weight * goal_loss
     if out.lane_logp is not None:
         labelled = real & (batch.lane_label >= 0)  # [B, T]
+        nll = -out.lane_logp.gather(2, batch.lane_label.clamp_min(0)[..., None]).squeeze(-1)  # [B, T]
+        if out.unmapped_logp is not None:  # frames whose driven lane was removed: the slot is their target
+            unmapped = real & batch.lane_unmapped
+            nll = torch.where(unmapped, -out.unmapped_logp, nll)
+            labelled = labelled | unmapped
         if labelled.any():
-            nll = -out.lane_logp.gather(2, batch.lane_label.clamp_min(0)[..., None]).squeeze(-1)  # [B, T]
             lane_loss = nll[labelled].mean()
             parts["lane_loss"] = lane_loss.item()
             if config.model.lane_loss:

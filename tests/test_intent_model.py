@@ -112,7 +112,8 @@ def test_permuting_lanes_and_goals_permutes_outputs(feats, name):
         lane_x=batch.lane_x[:, :, lane_perm], goal_x=batch.goal_x[:, :, goal_perm],
         lane_valid=batch.lane_valid[:, lane_perm], goal_valid=batch.goal_valid[:, goal_perm],
         lane_goal_index=inverse_goal[batch.lane_goal_index[:, lane_perm]], time_valid=batch.time_valid,
-        goal_label=inverse_goal[batch.goal_label], lane_label=batch.lane_label)
+        goal_label=inverse_goal[batch.goal_label], lane_label=batch.lane_label,
+        lane_unmapped=batch.lane_unmapped)
     with torch.no_grad():
         a, b = model(batch), model(permuted)
     torch.testing.assert_close(b.goal_logp, a.goal_logp[:, :, goal_perm], rtol=1e-5, atol=1e-5)
@@ -147,12 +148,14 @@ def test_dropping_the_driven_lane_is_the_map_without_it(feats):
     driven = int(batch.lane_label[0].max())
     dropped = drop_driven_lane(batch, np.array([True, False]))
     assert (dropped.lane_label[0] == -1).all() and torch.equal(dropped.lane_label[1], batch.lane_label[1])
+    assert torch.equal(dropped.lane_unmapped[0], batch.lane_label[0] >= 0) and not dropped.lane_unmapped[1].any()
     assert dropped.lane_valid[0].sum() == batch.lane_valid[0].sum() - 1 and not dropped.lane_valid[0, driven]
     keep = [i for i in range(batch.lane_x.shape[2]) if i != driven]
     without = dataclasses.replace(  # item 0 alone, on its map without the driven lane
         batch, lane_x=batch.lane_x[:1, :, keep], lane_valid=batch.lane_valid[:1, keep],
         lane_goal_index=batch.lane_goal_index[:1, keep], goal_x=batch.goal_x[:1], goal_valid=batch.goal_valid[:1],
-        time_valid=batch.time_valid[:1], goal_label=batch.goal_label[:1], lane_label=batch.lane_label[:1])
+        time_valid=batch.time_valid[:1], goal_label=batch.goal_label[:1], lane_label=batch.lane_label[:1],
+        lane_unmapped=batch.lane_unmapped[:1])
     with torch.no_grad():
         a, b, c = model(dropped), model(without), model(batch)
     t = int(batch.time_valid[0].sum())
@@ -202,21 +205,61 @@ def test_overfit_one_batch(tmp_path):
     assert goal_acc > 0.97 and lane_acc > 0.97, (goal_acc, lane_acc)
 
 
+def _two_exit_batch() -> Batch:
+    """Two exits of three slots (the third is padding); lanes 0 and 1 lead to exit 0, lane 2 to exit 1,
+    lane 3 is padding. One item, one step; only the map's structure matters to a readout."""
+    return Batch(lane_x=torch.zeros(1, 1, 4, 1), goal_x=torch.zeros(1, 1, 3, 1),
+                 lane_valid=torch.tensor([[True, True, True, False]]), goal_valid=torch.tensor([[True, True, False]]),
+                 lane_goal_index=torch.tensor([[0, 0, 1, 0]]), time_valid=torch.ones(1, 1, dtype=torch.bool),
+                 goal_label=torch.zeros(1, dtype=torch.long), lane_label=torch.zeros(1, 1, dtype=torch.long),
+                 lane_unmapped=torch.zeros(1, 1, dtype=torch.bool))
+
+
 def test_goal_readouts_of_a_hand_built_junction():
-    # two exits of three slots (the third is padding); lanes 0 and 1 lead to exit 0, lane 2 to exit 1,
-    # lane 3 is padding
     alpha = torch.tensor([[[0.2, 0.3, 0.5, 0.0]]])  # [B=1, T=1, L=4]
     beta = torch.tensor([[[0.9, 0.1, 0.0]]])  # [B, T, G=3]
     out = Output(goal_logp=beta.log(), lane_logp=alpha.log())
-    batch = Batch(lane_x=torch.zeros(1, 1, 4, 1), goal_x=torch.zeros(1, 1, 3, 1),
-                  lane_valid=torch.tensor([[True, True, True, False]]), goal_valid=torch.tensor([[True, True, False]]),
-                  lane_goal_index=torch.tensor([[0, 0, 1, 0]]), time_valid=torch.ones(1, 1, dtype=torch.bool),
-                  goal_label=torch.zeros(1, dtype=torch.long), lane_label=torch.zeros(1, 1, dtype=torch.long))
+    batch = _two_exit_batch()
     p = {r: goal_log_probs(out, batch, r).exp()[0, 0] for r in ("goal", "lanes", "both")}
     assert torch.allclose(p["goal"], beta[0, 0])
     assert torch.allclose(p["lanes"], torch.tensor([0.5, 0.5, 0.0]))
     # sqrt(0.9 * 0.5) : sqrt(0.1 * 0.5) = 3 : 1
     assert torch.allclose(p["both"], torch.tensor([0.75, 0.25, 0.0]))
+
+
+def test_the_unmapped_slot_hands_its_mass_to_the_goal_attention():
+    # the same junction, with half of alpha on the unmapped slot
+    alpha = torch.tensor([[[0.1, 0.1, 0.3, 0.0]]])
+    beta = torch.tensor([[[0.9, 0.1, 0.0]]])
+    out = Output(goal_logp=beta.log(), lane_logp=alpha.log(), unmapped_logp=torch.tensor([[0.5]]).log())
+    batch = _two_exit_batch()
+    # exit 0: 0.1 + 0.1 + 0.5 * 0.9; exit 1: 0.3 + 0.5 * 0.1
+    assert torch.allclose(goal_log_probs(out, batch, "lanes").exp()[0, 0], torch.tensor([0.65, 0.35, 0.0]))
+    everything_unmapped = Output(goal_logp=beta.log(), lane_logp=torch.zeros_like(alpha).log(),
+                                 unmapped_logp=torch.zeros(1, 1))
+    for readout in ("lanes", "both"):
+        assert torch.allclose(goal_log_probs(everything_unmapped, batch, readout).exp(), beta)
+
+
+def test_the_unmapped_slot_shares_the_lane_softmax_and_is_the_target_of_a_removed_lane(feats):
+    torch.manual_seed(0)
+    config = resolve("maam", None)
+    config = dataclasses.replace(config, model=dataclasses.replace(config.model, unmapped_lane=True))
+    model = build_model(config.model)
+    batch = collate([window_ref(feats, r, 10, 1) for r in training_windows(feats, 10, 5)[:8]])
+    out = model(batch)
+    total = out.lane_logp.exp().sum(-1) + out.unmapped_logp.exp()  # [B, T]
+    torch.testing.assert_close(total, torch.ones_like(total))
+    dropped = drop_driven_lane(batch, np.ones(batch.size, dtype=bool))
+    out = model(dropped)
+    loss, parts = intent_loss(out, dropped, config)
+    real = dropped.time_valid & dropped.lane_unmapped
+    assert real.any()
+    assert parts["lane_loss"] == pytest.approx(-out.unmapped_logp[real].mean().item(), rel=1e-6)
+    loss.backward()
+    assert model.unmapped_logit.grad is not None and model.unmapped_logit.grad.item() < 0  # pulled up
+    with pytest.raises(ValueError, match="unmapped_lane needs a lane branch"):
+        dataclasses.replace(VARIANTS["goal-only"], unmapped_lane=True)
 
 
 def test_a_goal_readout_from_lanes_needs_a_lane_branch():

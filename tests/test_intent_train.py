@@ -139,6 +139,15 @@ def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
         assert r["goal_readout"] == readout
         lane_recall.add(r["lane_recall"])
     assert len(lane_recall) == 1  # the lanes are read out one way only
+    unmapped = tmp_path / "unmapped"
+    assert main(["train", "--data", str(data), "--out", str(unmapped), "--arch-unmapped-lane", *FAST,
+                 "--epochs", "1"]) == 0
+    model, _, _ = load_model(unmapped / "best.pt")
+    assert model.config.unmapped_lane and model.unmapped_logit is not None
+    assert main(["eval", "--data", str(data), "--checkpoint", str(unmapped / "best.pt"), "--goal-readout", "both",
+                 "--no-progress"]) == 0
+    assert main(["show", "--data", str(data), "--trajectory", "y3t-0003", "--checkpoint", str(unmapped / "best.pt"),
+                 "-o", str(tmp_path / "unmapped.png")]) == 0
     goal_only = tmp_path / "goal-only"
     assert main(["train", "--data", str(data), "--out", str(goal_only), "--model", "goal-only", *FAST,
                  "--epochs", "1"]) == 0
