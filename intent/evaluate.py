@@ -32,7 +32,7 @@ EVAL_SEQUENCES_PER_BATCH = 1024
 class FramePredictions:
     feats: IntersectionFeatures
     goal_prob: np.ndarray  # [N, G]
-    lane_prob: np.ndarray | None  # [N, L]
+    lane_prob: np.ndarray | None  # [N, L]; with an unmapped slot a row sums to 1 minus its mass
     open_exits: np.ndarray | None = None  # [N] exits the frame's lane still leads to (frame_open_exits)
 
 

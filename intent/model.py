@@ -8,7 +8,8 @@ Lanes and goals are packed (only real elements go through the encoders), so padd
 and cannot change a result. Per element: e = MLP(x) (eq. 1, 2), h = GRU(e) (eq. 3, 4). Lane
 attention (eq. 5) scores every lane from the inputs named in `lane_inputs` and normalises across
 all lanes of the intersection; goal attention (eq. 6, 7) scores every goal from `goal_inputs`,
-where "P" is the alpha-weighted sum of that exit's lane hidden states.
+where "P" is the alpha-weighted sum of that exit's lane hidden states. With `unmapped_lane` the lane
+softmax has one more element, "the driven connector is not in the map" (not in the paper).
 """
 
 from __future__ import annotations
