@@ -31,9 +31,16 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from intent.metrics import format_summary
 
     window = None if args.every_frame else args.max_time_to_entry_s
-    result, _ = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
-                                    max_time_to_entry_s=window, threads=args.threads, goal_readout=args.goal_readout)
+    result, preds = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
+                                        max_time_to_entry_s=window, threads=args.threads,
+                                        goal_readout=args.goal_readout)
     print(format_summary(result))
+    if args.predictions is not None:
+        from intent.export import write_predictions
+
+        provenance = {"checkpoint": str(args.checkpoint), "model": result["model"], "data": str(args.data),
+                      "split": args.split, "goal_readout": result["goal_readout"]}
+        write_predictions(args.predictions, args.data, preds, provenance)
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(result, indent=1))
     if args.plot is not None:
@@ -120,6 +127,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="unseen = test intersections (default), seen = train, all = every intersection")
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
     p.add_argument("--json", type=Path, help="write the full result as JSON here")
+    p.add_argument("--predictions", type=Path, metavar="PARQUET",
+                   help="write the probability of every goal and lane at every stored frame here, a row per "
+                   "frame and candidate (docs/dataset.md)")
     p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
     p.add_argument("--calibration-plot", type=Path, metavar="PNG",
                    help="write the reliability diagram of the goal and lane probabilities in the window")

@@ -33,6 +33,7 @@ class FramePredictions:
     feats: IntersectionFeatures
     goal_prob: np.ndarray  # [N, G]
     lane_prob: np.ndarray | None  # [N, L]; with an unmapped slot a row sums to 1 minus its mass
+    unmapped_prob: np.ndarray | None = None  # [N] the unmapped slot's mass; None without a slot
     open_exits: np.ndarray | None = None  # [N] exits the frame's lane still leads to (frame_open_exits)
 
 
@@ -52,19 +53,24 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
         refs = sorted(history_refs(f, history), key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
-        has_lane = True
+        unmapped_prob = np.zeros(len(f.lane_x), dtype=np.float32)
+        has_lane = has_slot = True
         for i in range(0, len(refs), EVAL_SEQUENCES_PER_BATCH):
             chunk = refs[i:i + EVAL_SEQUENCES_PER_BATCH]
             batch = collate([r for r, _ in chunk])
             result = model(batch)
             g = goal_log_probs(result, batch, readout).exp().numpy()  # [B, T, G]
             lp = None if result.lane_logp is None else result.lane_logp.exp().numpy()  # [B, T, L]
-            has_lane = lp is not None
+            um = None if result.unmapped_logp is None else result.unmapped_logp.exp().numpy()  # [B, T]
+            has_lane, has_slot = lp is not None, um is not None
             for b, (r, keep) in enumerate(chunk):
                 goal_prob[r.frames[keep:]] = g[b, keep:len(r.frames)]
                 if lp is not None:
                     lane_prob[r.frames[keep:]] = lp[b, keep:len(r.frames)]
-        out.append(FramePredictions(f, goal_prob, lane_prob if has_lane else None))
+                if um is not None:
+                    unmapped_prob[r.frames[keep:]] = um[b, keep:len(r.frames)]
+        out.append(FramePredictions(f, goal_prob, lane_prob if has_lane else None,
+                                    unmapped_prob if has_slot else None))
     return out
 
 

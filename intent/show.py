@@ -88,8 +88,8 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
             j = int(intersection.lane_goal_index[i])
             ax_lane.plot(t_s, pred.lane_prob[:, i], color=colors(j % 10), lw=2.5 if i == true_lane else 0.8,
                          label=str(i) if pred.lane_prob[:, i].max() > 0.05 else None)
-        if config.model.unmapped_lane:  # the slot's mass is what the lanes leave over
-            ax_lane.plot(t_s, 1.0 - pred.lane_prob.sum(1), "k--", lw=1.5, label="unmapped")
+        if pred.unmapped_prob is not None:
+            ax_lane.plot(t_s, pred.unmapped_prob, "k--", lw=1.5, label="unmapped")
         ax_lane.legend(fontsize=7, ncol=2, title="lane (colour: its goal)", title_fontsize=7)
     else:
         ax_lane.text(0.5, 0.5, "model predicts no lanes", ha="center", transform=ax_lane.transAxes)

@@ -6,6 +6,8 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
 import torch
@@ -129,6 +131,34 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
     assert e["max_time_to_entry_s"] is None and e["frames"] == e["frames_every_frame"] == r["frames_every_frame"]
 
 
+def _per_frame(table, *kinds: str):
+    """(sum of prob, the true candidate's prob, the frame's top prob, time to entry) per frame, over `kinds`."""
+    rows = table.filter(pc.is_in(table["kind"], pa.array(kinds)))
+    keys = ["trajectory_id", "frame"]
+    top = rows.group_by(keys).aggregate([("prob", "sum"), ("prob", "max"), ("time_to_entry_s", "min")])
+    true = rows.filter(pc.fill_null(rows["is_label"], False)).select(keys + ["prob"]).rename_columns(keys + ["p_true"])
+    return top.join(true, keys)
+
+
+def test_eval_writes_every_frames_predictions(run, data, tmp_path):
+    js, out = tmp_path / "r.json", tmp_path / "pred.parquet"
+    assert main(["eval", "--data", str(data), "--checkpoint", str(run / "best.pt"), "--json", str(js),
+                 "--predictions", str(out), "--no-progress"]) == 0
+    r, table = json.loads(js.read_text()), pq.read_table(out)
+    assert json.loads(table.schema.metadata[b"intent"])["model"] == "maam"
+    assert set(table["kind"].to_pylist()) == {"goal", "lane"}  # no unmapped slot in this model
+    for kind in ("goal", "lane"):
+        f = _per_frame(table, kind)
+        assert f.num_rows == r["frames_every_frame"]  # every stored frame has exactly one true candidate
+        assert np.allclose(f["prob_sum"].to_numpy(), 1.0, atol=1e-5)
+        in_window = f["time_to_entry_s_min"].to_numpy() <= r["max_time_to_entry_s"]
+        right = f["p_true"].to_numpy() == f["prob_max"].to_numpy()
+        assert in_window.sum() == r["frames"] and right[in_window].mean() == pytest.approx(r[f"{kind}_recall"])
+    lanes = table.filter(pc.equal(table["kind"], "lane"))
+    assert all(lane.endswith(goal + "_0") for lane, goal in zip(lanes["candidate_id"].to_pylist(),
+                                                                lanes["goal_id"].to_pylist()))  # its exit
+
+
 def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
     lane_recall = set()
     for readout in ("goal", "lanes", "both"):
@@ -144,8 +174,11 @@ def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
                  "--epochs", "1"]) == 0
     model, _, _ = load_model(unmapped / "best.pt")
     assert model.config.unmapped_lane and model.unmapped_logit is not None
+    pred = tmp_path / "unmapped.parquet"
     assert main(["eval", "--data", str(data), "--checkpoint", str(unmapped / "best.pt"), "--goal-readout", "both",
-                 "--no-progress"]) == 0
+                 "--predictions", str(pred), "--no-progress"]) == 0
+    lanes_and_slot = _per_frame(pq.read_table(pred), "lane", "unmapped_lane")
+    assert np.allclose(lanes_and_slot["prob_sum"].to_numpy(), 1.0, atol=1e-5)  # the slot holds what lanes leave
     assert main(["show", "--data", str(data), "--trajectory", "y3t-0003", "--checkpoint", str(unmapped / "best.pt"),
                  "-o", str(tmp_path / "unmapped.png")]) == 0
     goal_only = tmp_path / "goal-only"

@@ -1,0 +1,86 @@
+"""Per-frame predictions as one tidy Parquet table (`intent eval --predictions`).
+
+One row per frame and candidate: every exit goal, every virtual lane and, for a model with one, the
+unmapped lane slot. Within an intersection the rows come grouped by kind. The file's schema metadata
+(`intent`) says which checkpoint, readout, dataset and split produced it.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from netgen.errors import InputError
+from netgen.intersection import Intersection
+from netgen.io import atomic_path
+from simgen.dataset import read_frames, read_map, sorted_columns
+from intent.evaluate import FramePredictions
+
+PREDICTIONS_SCHEMA = pa.schema([
+    ("intersection_id", pa.string()),
+    ("trajectory_id", pa.string()),
+    ("frame", pa.int32()),
+    ("timestamp_s", pa.float64()),
+    ("time_to_entry_s", pa.float32()),  # > 0 before the junction entry, as in the dataset
+    ("dist_to_entry_m", pa.float32()),
+    ("kind", pa.string()),  # goal | lane | unmapped_lane
+    ("candidate_id", pa.string()),  # the goal or virtual lane id; null for the unmapped slot
+    ("goal_id", pa.string()),  # the exit the candidate leads to; null for the unmapped slot
+    ("prob", pa.float32()),
+    ("is_label", pa.bool_()),  # the frame's true goal / lane; null where the frame has no such label
+])
+
+
+def predictions_table(pred: FramePredictions, intersection: Intersection, frame: np.ndarray,
+                      timestamp_s: np.ndarray) -> pa.Table:
+    """One intersection's predictions; `frame` and `timestamp_s` [N] are its frames in feature order."""
+    f = pred.feats
+    n = len(f.goal_x)
+    goal_ids = np.array([g.goal_id for g in intersection.goals], dtype=object)
+    lane_ids = np.array([v.lane_id for v in intersection.lanes], dtype=object)
+    traj_ids = np.repeat(f.trajectory_ids.astype(object), np.diff(f.traj_start))  # [N]
+    goal_label = np.repeat(f.goal_label, np.diff(f.traj_start))  # [N]
+    blocks = [("goal", goal_ids, goal_ids, pred.goal_prob, goal_label)]
+    if pred.lane_prob is not None:
+        blocks.append(("lane", lane_ids, goal_ids[f.lane_goal_index], pred.lane_prob, f.lane_label))
+    if pred.unmapped_prob is not None:
+        none = np.array([None], dtype=object)
+        blocks.append(("unmapped_lane", none, none, pred.unmapped_prob[:, None], None))
+    columns: dict[str, list] = {name: [] for name in PREDICTIONS_SCHEMA.names}
+    for kind, candidates, exits, prob, label in blocks:
+        k = len(candidates)
+        per_frame = {"intersection_id": np.full(n * k, f.intersection_id, dtype=object),
+                     "trajectory_id": np.repeat(traj_ids, k), "frame": np.repeat(frame, k),
+                     "timestamp_s": np.repeat(timestamp_s, k), "time_to_entry_s": np.repeat(f.time_to_entry_s, k),
+                     "dist_to_entry_m": np.repeat(f.dist_to_entry_m, k), "kind": np.full(n * k, kind, dtype=object),
+                     "candidate_id": np.tile(candidates, n), "goal_id": np.tile(exits, n),
+                     "prob": np.asarray(prob, dtype=np.float32).reshape(-1)}
+        for name, values in per_frame.items():
+            columns[name].append(values)
+        if label is None:
+            columns["is_label"].append(pa.nulls(n * k, pa.bool_()))
+        else:
+            is_label = np.tile(np.arange(k), n) == np.repeat(label, k)
+            columns["is_label"].append(pa.array(is_label, mask=np.repeat(label < 0, k)))
+    return pa.table({name: pa.concat_arrays([pa.array(v, type=PREDICTIONS_SCHEMA.field(name).type) for v in parts])
+                     for name, parts in columns.items()}, schema=PREDICTIONS_SCHEMA)
+
+
+def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions], provenance: dict) -> int:
+    """Write every intersection's predictions (a row group each) under a temporary name, then rename; returns rows."""
+    schema = PREDICTIONS_SCHEMA.with_metadata({"intent": json.dumps(provenance)})
+    rows = 0
+    with atomic_path(Path(path)) as tmp, pq.ParquetWriter(tmp, schema) as writer:
+        for pred in preds:
+            iid = pred.feats.intersection_id
+            col, _ = sorted_columns(read_frames(data_dir, iid), ("frame", "timestamp_s"))
+            if len(col["frame"]) != len(pred.feats.goal_x):
+                raise InputError(f"{data_dir}: shard of {iid!r} changed since its features were computed")
+            table = predictions_table(pred, read_map(data_dir, iid), col["frame"], col["timestamp_s"])
+            writer.write_table(table.replace_schema_metadata(schema.metadata))
+            rows += table.num_rows
+    return rows
