@@ -4,8 +4,9 @@ Simulated tracks are exact; real ones come from a tracker. A window drawn for no
 Gaussian noise on its positions and headings, with sigmas drawn per window between 0 and the
 configured maxima (trackers differ, so one model should meet several noise levels), and its lane and
 goal features are recomputed by intent.features from the noisy points. A step's change features
-need the frame one model step earlier, so a window of k steps is k+1 noisy points: the frame before
-its first step (where the trajectory has one) and its k steps, each point with one noise draw.
+need the frame `rate_span_steps` model steps earlier, so a window of k steps is up to k + span noisy
+points: the span frames before its first step (those the trajectory has) and its k steps, each
+point with one noise draw.
 """
 
 from __future__ import annotations
@@ -56,12 +57,14 @@ def noisy_features(tracks: Tracks, refs: list[SequenceRef], position_sigma_m: np
     `refs` are windows (frames one model step apart) of one intersection; window r gets noise of
     sigmas position_sigma_m[r] and heading_sigma_rad[r]. Sigma 0 gives the recorded features back.
     """
-    chains, has_prev = [], []
+    chains, n_prev = [], []
+    span = refs[0].feats.rate_span_steps
     for r in refs:
         f = r.feats
-        prev = r.frames[0] - f.lag
-        has_prev.append(prev >= f.traj_start[r.traj])  # the trajectory's first lag frames have none
-        chains.append(np.concatenate([[prev], r.frames]) if has_prev[-1] else r.frames)
+        prev = r.frames[0] - f.lag * np.arange(span, 0, -1)
+        prev = prev[prev >= f.traj_start[r.traj]]  # the trajectory's first frames have fewer before them
+        n_prev.append(len(prev))
+        chains.append(np.concatenate([prev, r.frames]))
     points = np.concatenate(chains)  # [P] frame indices
     start = np.concatenate([[0], np.cumsum([len(c) for c in chains])]).astype(np.int64)
     owner = np.repeat(np.arange(len(refs)), np.diff(start))  # [P] window of each point
@@ -69,10 +72,10 @@ def noisy_features(tracks: Tracks, refs: list[SequenceRef], position_sigma_m: np
                             position_sigma_m=np.asarray(position_sigma_m)[owner, None],
                             heading_sigma_rad=np.asarray(heading_sigma_rad)[owner])
     ts = tracks.timestamp_s[points]
-    # each chain is its own "trajectory", one point per model step, so the changes are taken at lag 1
-    lane = lane_features(tracks.intersection, xy, heading, ts, 1, start).astype(np.float32)  # [P, L, F]
-    goal = goal_features(tracks.intersection, xy, heading, ts, 1, start).astype(np.float32)  # [P, G, F]
-    return [(lane[a + p:b], goal[a + p:b]) for a, b, p in zip(start[:-1], start[1:], np.asarray(has_prev, int))]
+    # each chain is its own "trajectory", one point per model step, so the changes are taken at lag span
+    lane = lane_features(tracks.intersection, xy, heading, ts, span, start).astype(np.float32)  # [P, L, F]
+    goal = goal_features(tracks.intersection, xy, heading, ts, span, start).astype(np.float32)  # [P, G, F]
+    return [(lane[a + p:b], goal[a + p:b]) for a, b, p in zip(start[:-1], start[1:], n_prev)]
 
 
 def add_perception_noise(batch: Batch, refs: list[SequenceRef], noisy: np.ndarray, tracks: dict[str, Tracks],

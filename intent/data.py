@@ -40,6 +40,7 @@ class IntersectionFeatures:
     dist_to_entry_m: np.ndarray  # [N]
     time_to_entry_s: np.ndarray  # [N]
     lag: int  # frames per model step
+    rate_span_steps: int = 1  # model steps the change features are taken over (FeatureConfig)
 
     @property
     def n_trajectories(self) -> int:
@@ -59,7 +60,10 @@ _ARRAYS = ("lane_x", "goal_x", "lane_goal_index", "traj_start", "trajectory_ids"
 
 
 def feature_key(config: FeatureConfig) -> str:
-    return f"v{FEATURE_SET_VERSION}-" + "-".join(f"{k}{v}" for k, v in sorted(asdict(config).items()))
+    # a field added after the first caches enters the key only when set, so those caches stay valid
+    default = asdict(FeatureConfig())
+    items = {k: v for k, v in asdict(config).items() if k == "model_rate_hz" or v != default[k]}
+    return f"v{FEATURE_SET_VERSION}-" + "-".join(f"{k}{v}" for k, v in sorted(items.items()))
 
 
 def load_split(data_dir: Path, split: str, config: FeatureConfig, *, progress: bool = True
@@ -108,10 +112,11 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> Inters
         try:
             with np.load(path, allow_pickle=False) as z:
                 if json.loads(str(z["stamp"])) == stamp and int(z["lag"]) == lag:
-                    return IntersectionFeatures(intersection_id=iid, lag=lag, **{k: z[k] for k in _ARRAYS})
+                    return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps,
+                                                **{k: z[k] for k in _ARRAYS})
         except (OSError, ValueError, KeyError):
             pass  # a damaged cache file is recomputed
-    feats = compute_intersection(data_dir, iid, lag)
+    feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps)
     try:
         with atomic_path(path) as tmp:
             buf = io.BytesIO()
@@ -122,7 +127,7 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> Inters
     return feats
 
 
-def compute_intersection(data_dir: Path, iid: str, lag: int) -> IntersectionFeatures:
+def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1) -> IntersectionFeatures:
     """Read one intersection's map and frames, check them, and compute its features."""
     intersection = read_map(data_dir, iid)
     table = read_frames(data_dir, iid)
@@ -155,8 +160,8 @@ def compute_intersection(data_dir: Path, iid: str, lag: int) -> IntersectionFeat
                           dtype=np.int64)
     return IntersectionFeatures(
         intersection_id=iid,
-        lane_x=lane_features(intersection, xy, heading, ts, lag, traj_start).astype(np.float32),
-        goal_x=goal_features(intersection, xy, heading, ts, lag, traj_start).astype(np.float32),
+        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
+        goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
         lane_goal_index=intersection.lane_goal_index,
         traj_start=traj_start,
         trajectory_ids=ids[starts].astype(str),
@@ -166,4 +171,5 @@ def compute_intersection(data_dir: Path, iid: str, lag: int) -> IntersectionFeat
         dist_to_entry_m=col["dist_to_entry_m"].astype(np.float32),
         time_to_entry_s=col["time_to_entry_s"].astype(np.float32),
         lag=lag,
+        rate_span_steps=rate_span_steps,
     )

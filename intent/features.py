@@ -10,10 +10,10 @@ For one trajectory of T frames at an intersection with L virtual lanes and G exi
   x along the exit's travel direction), sin/cos of the heading relative to the exit direction,
   distance to the goal origin, and the per-second changes of x, y, relative heading and distance.
 
-Changes are taken over one *model step* of `lag` frames and divided by the elapsed time from the
-timestamps, so 10 Hz and 25 Hz data give the same values (the GRU then steps every `lag` frames,
-see `model_lag`). The first `lag` frames of a trajectory, which have no earlier frame, get change 0
-(causal: a frame never sees the future).
+Changes are taken over one *model step* of `lag` frames (or `FeatureConfig.rate_span_steps` of
+them) and divided by the elapsed time from the timestamps, so 10 Hz and 25 Hz data give the same
+values (the GRU then steps every `lag` frames, see `model_lag`). The first frames of a trajectory,
+which have no frame that far back, get change 0 (causal: a frame never sees the future).
 """
 
 from __future__ import annotations
@@ -37,6 +37,13 @@ class FeatureConfig:
     """How features are computed; saved in every checkpoint (a mismatch is refused at load)."""
 
     model_rate_hz: float = 5.0  # the GRU's step rate: 25 Hz data steps every 5 frames, 10 Hz every 2
+    # Changes are taken over this many model steps: white position noise of sigma gives rates of
+    # about sigma * sqrt(2) / span, so a longer span averages tracker noise out (the paper: 1).
+    rate_span_steps: int = 1
+
+    def __post_init__(self) -> None:
+        if self.rate_span_steps < 1:
+            raise ValueError(f"rate_span_steps must be at least 1 (got {self.rate_span_steps})")
 
 
 def model_lag(step_length_s: float, config: FeatureConfig) -> int:

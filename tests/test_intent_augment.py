@@ -16,11 +16,11 @@ STEPS = 6
 X, Y, DX = GOAL_FEATURES.index("x_m"), GOAL_FEATURES.index("y_m"), GOAL_FEATURES.index("dx_mps")
 
 
-@pytest.fixture(scope="module")
-def windows(tmp_path_factory):
+@pytest.fixture(scope="module", params=[1, 3], ids=["rate-span-1", "rate-span-3"])
+def windows(request, tmp_path_factory):
     """Windows from every fixture junction, at phase 0 and 1: some start on the trajectory's first frame."""
     data = write_fixture_dataset(tmp_path_factory.mktemp("augment"), n_per_lane=1)
-    feats = load_split(data, "all", FeatureConfig(), progress=False)
+    feats = load_split(data, "all", FeatureConfig(rate_span_steps=request.param), progress=False)
     rows = training_windows(feats, STEPS, 3)
     refs = [window_ref(feats, r, STEPS, phase) for r in rows[::7] for phase in (0, 1)]
     return refs, load_tracks(data, feats)
@@ -54,10 +54,12 @@ def test_noise_moves_only_the_drawn_windows_one_draw_per_point(windows):
         norm = shift.norm(dim=-1)  # one position error per frame, seen rotated by every goal frame
         assert norm.max() > 0
         torch.testing.assert_close(norm, norm[:, :1].expand_as(norm), rtol=0, atol=1e-3)
-        # a step's change is taken from the previous step's noisy point, the one the window holds
-        dt = np.diff(tracks[refs[i].feats.intersection_id].timestamp_s[refs[i].frames])
-        change = (out.goal_x[i, 1:k, :g, X] - out.goal_x[i, :k - 1, :g, X]) / torch.tensor(dt[:, None], dtype=torch.float32)
-        torch.testing.assert_close(out.goal_x[i, 1:k, :g, DX], change, rtol=1e-4, atol=1e-3)
+        # a step's change is taken from the noisy point `span` steps earlier, the one the window holds
+        span = refs[i].feats.rate_span_steps
+        ts = tracks[refs[i].feats.intersection_id].timestamp_s[refs[i].frames]
+        dt = torch.tensor((ts[span:k] - ts[:k - span])[:, None], dtype=torch.float32)
+        change = (out.goal_x[i, span:k, :g, X] - out.goal_x[i, :k - span, :g, X]) / dt
+        torch.testing.assert_close(out.goal_x[i, span:k, :g, DX], change, rtol=1e-4, atol=1e-3)
 
 
 def test_the_same_seed_gives_the_same_noise(windows):

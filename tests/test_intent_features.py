@@ -7,8 +7,10 @@ import pytest
 
 from netgen.geometry import project_to_polyline
 from netgen.intersection import ControlType, DrivingSide, ExitGoal, Intersection, VirtualLane
+from intent.data import feature_key, load_split
 from intent.features import (GOAL_FEATURES, LANE_FEATURES, FeatureConfig, goal_features, lane_features, model_lag,
                              project_to_polylines)
+from intent_fixtures import write_fixture_dataset
 
 
 def _junction(lanes: list[tuple[str, np.ndarray, float]], goal=None) -> Intersection:
@@ -80,6 +82,35 @@ def test_rates_agree(hz):
     f = lane_features(j, xy, np.full(len(t), 0.3), t, lag)[:, 0]
     np.testing.assert_allclose(f[lag:, 4], 8.0, atol=1e-9)
     np.testing.assert_allclose(f[lag:, 5], 0.5, atol=1e-9)
+
+
+def test_a_longer_rate_span_averages_position_noise_out():
+    j = _junction([("straight", STRAIGHT, 50.0)])
+    t = np.arange(0.0, 60.0, 0.2)
+    rng = np.random.default_rng(0)
+    xy = np.stack([10.0 + 8.0 * t, np.zeros_like(t)], axis=1) + rng.normal(0.0, 0.3, (len(t), 2))
+    ds = {span: lane_features(j, xy, np.zeros(len(t)), t, span)[span:, 0, 4] for span in (1, 3)}
+    # white noise of sigma over a span of k steps of dt: rate noise sigma * sqrt(2) / (k * dt)
+    for span, rate in ds.items():
+        assert rate.mean() == pytest.approx(8.0, abs=0.1)
+        assert rate.std() == pytest.approx(0.3 * np.sqrt(2) / (span * 0.2), rel=0.1)
+
+
+def test_rate_span_steps_reach_the_cached_features(tmp_path):
+    data = write_fixture_dataset(tmp_path, n_per_lane=1)
+    one, three = (load_split(data, "unseen", FeatureConfig(rate_span_steps=k), progress=False)[0] for k in (1, 3))
+    assert feature_key(FeatureConfig()) == "v1-model_rate_hz5.0"  # caches from before the field stay valid
+    assert feature_key(FeatureConfig(rate_span_steps=3)) != feature_key(FeatureConfig())
+    assert three.rate_span_steps == 3 and one.rate_span_steps == 1
+    lag, start = one.lag, one.traj_start[0]
+    s = one.lane_x[start:one.traj_start[1], :, 0]  # [T, L] s of the first trajectory
+    frames = np.arange(3 * lag, len(s))
+    ts = np.arange(len(s)) * 0.04  # the fixture's 25 Hz clock
+    expected = (s[frames] - s[frames - 3 * lag]) / (ts[frames] - ts[frames - 3 * lag])[:, None]
+    np.testing.assert_allclose(three.lane_x[start + frames, :, 4], expected, atol=1e-3)
+    np.testing.assert_array_equal(three.lane_x[..., :4], one.lane_x[..., :4])  # only the changes differ
+    with pytest.raises(ValueError, match="rate_span_steps"):
+        FeatureConfig(rate_span_steps=0)
 
 
 def test_stacked_trajectories_do_not_leak_changes():
