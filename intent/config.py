@@ -14,6 +14,7 @@ import typing
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
+from netgen.cli_util import config_field
 from netgen.errors import InputError
 from intent.features import FeatureConfig
 from intent.model import VARIANTS, ModelConfig
@@ -23,48 +24,51 @@ from intent.model import VARIANTS, ModelConfig
 class TrainConfig:
     """Training (paper Sec. III-G, III-H defaults) and the windows it cuts from trajectories."""
 
-    epochs: int = 50
-    batch_size: int = 512
-    lr: float = 0.001
-    lr_decay: float = 0.9  # multiplied in every lr_decay_every epochs
-    lr_decay_every: int = 10
-    lane_loss_weight: float = 1.0
-    goal_loss_weight: float = 1.0
-    goal_pos_weight: float = 4.0  # BCE weight of the true goal
+    epochs: int = config_field(50, "passes over the drawn windows")
+    batch_size: int = config_field(512, "windows per Adam step")
+    lr: float = config_field(0.001, "Adam learning rate")
+    lr_decay: float = config_field(0.9, "factor on the learning rate every --lr-decay-every epochs")
+    lr_decay_every: int = config_field(10, "epochs between learning-rate decays")
+    lane_loss_weight: float = config_field(1.0, "weight of the lane cross-entropy")
+    goal_loss_weight: float = config_field(1.0, "weight of the goal binary cross-entropy")
+    goal_pos_weight: float = config_field(4.0, "binary cross-entropy weight of the true goal")
     # A window is the GRU's whole history, in training and in evaluation (intent.batch.history_refs).
     # 8 model steps are 1.6 s at the 5 Hz model rate; 16 and 24 did no better on the paper preset
     # (README) and took about 1.8 and 2.5 times as long to train.
-    window_steps: int = 8
-    window_stride_steps: int = 4
+    window_steps: int = config_field(8, "model steps per training window, the GRU's whole history")
+    window_stride_steps: int = config_field(4, "model steps between the starts of a trajectory's windows")
     # An "epoch" is a fresh random draw of this many windows (0: all windows, each once). The `paper`
     # preset cuts ~500k windows; 50 epochs of all of them would take hours on 2 CPU cores, while
     # 50 x 10240 windows (1000 Adam steps of 512) fit the 30-minute budget.
-    max_windows_per_epoch: int = 10240
+    max_windows_per_epoch: int = config_field(10240, "windows drawn afresh for each epoch (0: every window once)")
     # Most recorded frames are far from the junction or queued at it; the decision happens in the
     # last seconds. This share of each draw comes from windows that end in the decision zone (at
     # most focus_time_to_entry_s before the junction entry, or inside the junction), the rest from
     # the remaining windows.
-    focus_time_to_entry_s: float = 3.0
-    focus_share: float = 0.75
+    focus_time_to_entry_s: float = config_field(3.0, "decision zone: windows ending at most this long before the "
+                                                "junction entry [s], or inside it")
+    focus_share: float = config_field(0.75, "share of each epoch's windows drawn from the decision zone")
     # A map may lack a connector's centerline (paper Fig. 5a). This share of training windows is drawn
     # with the driven virtual lane removed from the map (and so without a lane label), so that the
     # goal attention learns to find the exit from h_g when P_j holds none of the true lane's state.
     # Not in the paper; without it our MAAM fell from 0.83 to 0.37 goal recall on such maps (paper preset).
-    drop_driven_lane_share: float = 0.2
+    drop_driven_lane_share: float = config_field(0.2,
+                                                 "share of windows drawn with the driven virtual lane removed from the map")
     # Simulated tracks are exact, real ones come from a tracker (paper Fig. 5b). This share of training
     # windows gets white noise on its positions and headings, with sigmas drawn per window between 0
     # and these maxima, and its features recomputed from the noisy points (intent.augment). Not in
     # the paper; off by default because real tracks are smoothed by their tracker: on the paper
     # preset, 0.3 cost 0.027 of clean goal recall and gained 0.110 under 0.3 m / 2 degree noise.
-    noise_share: float = 0.0
-    noise_max_position_sigma_m: float = 0.5
-    noise_max_heading_sigma_deg: float = 4.0
+    noise_share: float = config_field(0.0, "share of windows given white position and heading noise")
+    noise_max_position_sigma_m: float = config_field(0.5, "largest position noise sigma of a noisy window [m]")
+    noise_max_heading_sigma_deg: float = config_field(4.0, "largest heading noise sigma of a noisy window [deg]")
     # Weights are validated and saved as an exponential moving average over Adam steps with this decay
     # (0: the raw weights). Not in the paper.
-    ema_decay: float = 0.0
-    val_max_trajectories: int = 100  # validation each epoch on a fixed subset of this many trajectories
-    seed: int = 0
-    threads: int = 2
+    ema_decay: float = config_field(0.0,
+                                    "validate and save a moving average of the weights with this decay (0: the weights)")
+    val_max_trajectories: int = config_field(100, "validation subset size, trajectories (0: the whole split)")
+    seed: int = config_field(0, "seed of the initial weights and the window draws")
+    threads: int = config_field(2, "torch threads")
 
     def __post_init__(self) -> None:
         for name in ("focus_share", "drop_driven_lane_share", "noise_share"):
@@ -130,17 +134,16 @@ def add_config_flags(parser: argparse.ArgumentParser) -> None:
             default = f.default
             kind = hints[f.name]
             dest = f"cfg__{section}__{f.name}"
+            shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
+            text = f"{f.metadata['help']} (default {shown})"
             if kind is bool:
-                group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None,
-                                   help=f"(default {default})")
+                group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None, help=text)
             elif typing.get_origin(kind) is tuple:
                 inner = typing.get_args(kind)[0]
                 group.add_argument(flag, dest=dest, default=None, metavar="A,B,..",
-                                   type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x),
-                                   help=f"(default {','.join(map(str, default))})")
+                                   type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x), help=text)
             else:
-                group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
-                                   help=f"(default {default})")
+                group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(), help=text)
 
 
 def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace | None = None) -> RunConfig:

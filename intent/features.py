@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from netgen.cli_util import config_field
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 
@@ -36,10 +37,10 @@ _CHUNK_FRAMES = 1024  # bounds the [T, L, S] projection temporaries to a few ten
 class FeatureConfig:
     """How features are computed; saved in every checkpoint (a mismatch is refused at load)."""
 
-    model_rate_hz: float = 5.0  # the GRU's step rate: 25 Hz data steps every 5 frames, 10 Hz every 2
+    model_rate_hz: float = config_field(5.0, "the GRU's step rate [Hz]: 25 Hz data steps every 5 frames, 10 Hz every 2")
     # Changes are taken over this many model steps: white position noise of sigma gives rates of
     # about sigma * sqrt(2) / span, so a longer span averages tracker noise out (the paper: 1).
-    rate_span_steps: int = 1
+    rate_span_steps: int = config_field(1, "model steps the change features are taken over")
 
     def __post_init__(self) -> None:
         if self.rate_span_steps < 1:

@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 import torch
 from torch import nn
 
+from netgen.cli_util import config_field
 from intent.batch import Batch
 from intent.features import GOAL_FEATURES, LANE_FEATURES
 
@@ -31,26 +32,29 @@ class ModelConfig:
     """One model variant; defaults are the paper's full model (Sec. III-H)."""
 
     name: str = "maam"
-    embed_units: tuple[int, ...] = (64, 64)  # MLP_l / MLP_g layers; the last is the embedding size
-    embed_norm: bool = False  # batch norm after every embedding layer (the MLP baseline)
-    temporal: bool = True  # GRU over time; False: h = e, no history
-    hidden: int = 128  # GRU_l / GRU_g units
-    head_units: tuple[int, ...] = (64,)  # hidden layers of the attention scoring MLPs
-    lane_inputs: tuple[str, ...] = ("h_g", "h_l", "e_l")  # eq. 5; () = no lane branch
-    goal_inputs: tuple[str, ...] = ("h_g", "P")  # eq. 7
-    lane_loss: bool = True  # False: trained on the goal task only (STL)
+    embed_units: tuple[int, ...] = config_field((64, 64), "MLP_l / MLP_g layer widths; the last is the embedding")
+    embed_norm: bool = config_field(False, "batch norm after every embedding layer (the mlp baseline)")
+    temporal: bool = config_field(True, "a GRU over time (off: h = e, no history)")
+    hidden: int = config_field(128, "GRU_l / GRU_g units")
+    head_units: tuple[int, ...] = config_field((64,), "hidden layers of the attention scoring MLPs")
+    lane_inputs: tuple[str, ...] = config_field(("h_g", "h_l", "e_l"),
+                                                "lane attention inputs (eq. 5) of h_g,e_g,h_l,e_l; empty: no lane branch")
+    goal_inputs: tuple[str, ...] = config_field(("h_g", "P"), "goal attention inputs (eq. 7) of h_g,e_g,h_l,e_l,P")
+    lane_loss: bool = config_field(True, "train the lane attention on the lane labels (off: the goal task only, stl)")
     # Where predictions read the exit distribution from (goal_log_probs): "goal" the goal attention
     # (the paper), "lanes" the lane attention's mass per exit, "both" their normalised geometric mean.
     # "lanes" and "both" are not in the paper. On complete simulated maps they beat "goal"; where the
     # driven connector is missing from the map they follow the lane that is left, and on the real
     # Argoverse 2 tracks they score lower (README, Goal readout).
-    goal_readout: str = "goal"
+    goal_readout: str = config_field("goal", "where the exit probabilities come from: goal, lanes or both")
     # A learned slot in the lane softmax for "the driven connector is not in the map", trained on the
     # windows whose driven lane was removed (TrainConfig.drop_driven_lane_share). Its mass is handed
     # to the goal attention by the "lanes" and "both" readouts. Not in the paper.
-    unmapped_lane: bool = False
-    knn_k: int = 9  # the kNN baseline only
-    knn_max_samples: int = 10000  # the kNN baseline only: training (frame, element) samples kept (query cost)
+    unmapped_lane: bool = config_field(False,
+                                       "one more lane-softmax element meaning 'the driven connector is not in the map'")
+    knn_k: int = config_field(9, "neighbours of the kNN baseline")
+    knn_max_samples: int = config_field(10000,
+                                        "training (frame, element) samples the kNN baseline keeps (its query cost)")
 
     def __post_init__(self) -> None:
         for name in (*self.lane_inputs, *self.goal_inputs):

@@ -263,6 +263,16 @@ def test_config_file_and_flags(tmp_path):
         resolve("maam", toml)
 
 
+def test_every_config_flag_says_what_it_sets(capsys):
+    with pytest.raises(SystemExit):
+        main(["train", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for flag, words in (("--feat-rate-span-steps INT", "model steps the change features are taken over (default 1)"),
+                        ("--arch-lane-inputs A,B,..", "lane attention inputs (eq. 5)"),
+                        ("--drop-driven-lane-share FLOAT", "driven virtual lane removed from the map (default 0.2)")):
+        assert words in text.rsplit(flag, 1)[1].split(" --", 1)[0]  # the last mention is the option's own line
+
+
 def test_a_saved_config_from_before_a_field_reads_as_it_was_trained():
     saved = resolve("maam", None).to_dict()
     del saved["train"]["drop_driven_lane_share"]  # a checkpoint written before the lane-dropout draw
