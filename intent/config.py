@@ -66,7 +66,7 @@ class TrainConfig:
     # (0: the raw weights). Not in the paper.
     ema_decay: float = config_field(0.0,
                                     "validate and save a moving average of the weights with this decay (0: the weights)")
-    val_max_trajectories: int = config_field(100, "validation subset size, trajectories (0: the whole split)")
+    val_max_trajectories: int = config_field(100, "trajectories in the fixed validation subset of each epoch (0: all)")
     seed: int = config_field(0, "seed of the initial weights and the window draws")
     threads: int = config_field(2, "torch threads")
 
