@@ -17,11 +17,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from netgen.errors import InputError
 from netgen.intersection import Intersection
-from simgen.dataset import read_frames, read_map, sorted_columns
+from simgen.dataset import read_map
 from intent.batch import Batch, SequenceRef
-from intent.data import IntersectionFeatures
+from intent.data import IntersectionFeatures, frame_columns
 from intent.features import goal_features, lane_features
 from intent.robustness import add_noise
 
@@ -40,10 +39,7 @@ def load_tracks(data_dir: Path, feats: list[IntersectionFeatures]) -> dict[str, 
     """{intersection id: Tracks} for every intersection of `feats`, read from the dataset's shards."""
     out = {}
     for f in feats:
-        # the same sort as intent.data.compute_intersection, so row i here is frame i of the features
-        col, _ = sorted_columns(read_frames(data_dir, f.intersection_id), ("timestamp_s", "x_m", "y_m", "heading_rad"))
-        if len(col["x_m"]) != len(f.lane_x):
-            raise InputError(f"{data_dir}: shard of {f.intersection_id!r} changed since its features were computed")
+        col = frame_columns(data_dir, f, ("timestamp_s", "x_m", "y_m", "heading_rad"))
         out[f.intersection_id] = Tracks(read_map(data_dir, f.intersection_id),
                                         np.stack([col["x_m"], col["y_m"]], axis=1).astype(float),
                                         col["heading_rad"].astype(float), col["timestamp_s"].astype(float))

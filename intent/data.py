@@ -127,6 +127,14 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> Inters
     return feats
 
 
+def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """Columns of f's shard in the features' frame order (compute_intersection's sort), checked to still match."""
+    col, _ = sorted_columns(read_frames(data_dir, f.intersection_id), names)
+    if len(col[names[0]]) != len(f.lane_x):
+        raise InputError(f"{data_dir}: shard of {f.intersection_id!r} changed since its features were computed")
+    return col
+
+
 def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1) -> IntersectionFeatures:
     """Read one intersection's map and frames, check them, and compute its features."""
     intersection = read_map(data_dir, iid)

@@ -19,10 +19,10 @@ import torch
 
 from netgen.errors import InputError
 from intent.batch import collate, history_refs
-from intent.data import IntersectionFeatures, load_split
+from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import goal_log_probs
-from simgen.dataset import read_frames, read_map, sorted_columns, trajectory_frames
+from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import open_exits
 
 EVAL_SEQUENCES_PER_BATCH = 1024
@@ -101,9 +101,7 @@ def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> Intersecti
 
 def frame_open_exits(data_dir: Path, f: IntersectionFeatures) -> np.ndarray:
     """[N] simgen.stats.open_exits of each of f's frames (0 where the dataset records no lane)."""
-    col, _ = sorted_columns(read_frames(data_dir, f.intersection_id), ("source_lane_id",))
-    if len(col["source_lane_id"]) != len(f.lane_x):
-        raise InputError(f"{data_dir}: shard of {f.intersection_id!r} changed since its features were computed")
+    col = frame_columns(data_dir, f, ("source_lane_id",))
     return open_exits(pa.array(col["source_lane_id"], type=pa.string()), read_map(data_dir, f.intersection_id))
 
 

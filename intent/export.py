@@ -14,10 +14,10 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from netgen.errors import InputError
 from netgen.intersection import Intersection
 from netgen.io import atomic_path
-from simgen.dataset import read_frames, read_map, sorted_columns
+from simgen.dataset import read_map
+from intent.data import frame_columns
 from intent.evaluate import FramePredictions
 
 PREDICTIONS_SCHEMA = pa.schema([
@@ -76,11 +76,9 @@ def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions],
     rows = 0
     with atomic_path(Path(path)) as tmp, pq.ParquetWriter(tmp, schema) as writer:
         for pred in preds:
-            iid = pred.feats.intersection_id
-            col, _ = sorted_columns(read_frames(data_dir, iid), ("frame", "timestamp_s"))
-            if len(col["frame"]) != len(pred.feats.goal_x):
-                raise InputError(f"{data_dir}: shard of {iid!r} changed since its features were computed")
-            table = predictions_table(pred, read_map(data_dir, iid), col["frame"], col["timestamp_s"])
+            col = frame_columns(data_dir, pred.feats, ("frame", "timestamp_s"))
+            table = predictions_table(pred, read_map(data_dir, pred.feats.intersection_id), col["frame"],
+                                      col["timestamp_s"])
             writer.write_table(table.replace_schema_metadata(schema.metadata))
             rows += table.num_rows
     return rows
