@@ -23,7 +23,7 @@ from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import goal_log_probs
 from simgen.dataset import read_map, trajectory_frames
-from simgen.stats import open_exits
+from simgen.stats import lane_exits
 
 EVAL_SEQUENCES_PER_BATCH = 1024
 
@@ -34,7 +34,7 @@ class FramePredictions:
     goal_prob: np.ndarray  # [N, G]
     lane_prob: np.ndarray | None  # [N, L]; with an unmapped slot a row sums to 1 minus its mass
     unmapped_prob: np.ndarray | None = None  # [N] the unmapped slot's mass; None without a slot
-    open_exits: np.ndarray | None = None  # [N] exits the frame's lane still leads to (frame_open_exits)
+    lane_exits: np.ndarray | None = None  # [N, G] True where the frame's lane leads to goal g (frame_lane_exits)
 
 
 @torch.no_grad()
@@ -99,10 +99,10 @@ def select_trajectories(f: IntersectionFeatures, keep: np.ndarray) -> Intersecti
                    dist_to_entry_m=f.dist_to_entry_m[frames], time_to_entry_s=f.time_to_entry_s[frames])
 
 
-def frame_open_exits(data_dir: Path, f: IntersectionFeatures) -> np.ndarray:
-    """[N] simgen.stats.open_exits of each of f's frames (0 where the dataset records no lane)."""
+def frame_lane_exits(data_dir: Path, f: IntersectionFeatures) -> np.ndarray:
+    """[N, G] simgen.stats.lane_exits of each of f's frames (no exit where the dataset records no lane)."""
     col = frame_columns(data_dir, f, ("source_lane_id",))
-    return open_exits(pa.array(col["source_lane_id"], type=pa.string()), read_map(data_dir, f.intersection_id))
+    return lane_exits(pa.array(col["source_lane_id"], type=pa.string()), read_map(data_dir, f.intersection_id))
 
 
 def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progress: bool = True,
@@ -121,7 +121,7 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
     torch.set_num_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
     preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress, goal_readout=readout)
-    preds = [replace(p, open_exits=frame_open_exits(data_dir, p.feats)) for p in preds]
+    preds = [replace(p, lane_exits=frame_lane_exits(data_dir, p.feats)) for p in preds]
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
     return {**result, "goal_readout": readout}, preds
 

@@ -10,8 +10,11 @@ every-frame figures (`*_every_frame`) and recall binned by distance and time to 
 `goal_recall_before_entry` counts only frames before the entry (dist_to_entry_m > 0), where the
 choice is still open. Lane recall counts only frames with a lane label; it is None where a dataset
 has none. `by_open_exits` splits the window's approach frames by how many exits the lane the vehicle
-is on still leads to: with one, the lane decides; with two or more, only the motion can. In a
-matching problem a false positive is a false negative elsewhere: recall = precision.
+is on still leads to: with one, the lane decides; with two or more, only the motion can. Its rows and
+`goal_off_lane_before_entry` also give the share of those frames whose top-1 exit is one the
+vehicle's lane does not lead to at all, by the map: an exit it could reach only by changing lanes
+first. In a matching problem a false positive is a
+false negative elsewhere: recall = precision.
 
 The scores are a distribution over the junction's goals (and lanes), so the result also says how
 well they are calibrated: every row carries the mean top-1 probability (`*_confidence`) beside its
@@ -43,14 +46,15 @@ def _mean(values: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj", "open_exits", "goal_conf", "goal_p_true",
+                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_conf", "goal_p_true",
                                               "lane_conf", "lane_p_true")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)
         goal_label = np.repeat(f.goal_label, per_frame)
         rows = np.arange(len(goal_label))
-        cols["goal_ok"].append(p.goal_prob.argmax(1) == goal_label)
+        top_goal = p.goal_prob.argmax(1)
+        cols["goal_ok"].append(top_goal == goal_label)
         cols["goal_conf"].append(p.goal_prob.max(1))
         cols["goal_p_true"].append(p.goal_prob[rows, goal_label])
         labelled = f.lane_label >= 0
@@ -70,7 +74,12 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         cols["time"].append(f.time_to_entry_s)
         cols["junction"].append(np.full(len(labelled), f.intersection_id, dtype=object))
         cols["traj"].append(np.repeat(np.arange(f.n_trajectories), per_frame))
-        cols["open_exits"].append(np.zeros(len(labelled), dtype=np.int64) if p.open_exits is None else p.open_exits)
+        if p.lane_exits is None:  # no lane recorded: no frame counts as on a lane
+            cols["open_exits"].append(np.zeros(len(rows), dtype=np.int64))
+            cols["goal_off_lane"].append(np.zeros(len(rows), dtype=bool))
+        else:
+            cols["open_exits"].append(p.lane_exits.sum(1))
+            cols["goal_off_lane"].append(p.lane_exits.any(1) & ~p.lane_exits[rows, top_goal])
     return {k: np.concatenate(v) for k, v in cols.items()}
 
 
@@ -156,7 +165,8 @@ def summarize(predictions, *, split: str, model: str,
     curved = _pair(o, o["curved"], has_lane)
     before = _pair(o, o["dist"] > 0, has_lane)
     inside = _pair(o, o["dist"] <= 0, has_lane)
-    open_exits = [{"exits": name, **_pair(o, (o["dist"] > 0) & sel, has_lane)}
+    open_exits = [{"exits": name, **_pair(o, (o["dist"] > 0) & sel, has_lane),
+                   "goal_off_lane": _mean(o["goal_off_lane"][(o["dist"] > 0) & sel]) if name != "unknown or upstream" else None}
                   for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
                                     ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
     lab = o["lane_labelled"]
@@ -169,6 +179,7 @@ def summarize(predictions, *, split: str, model: str,
         "goal_recall_straight": straight["goal_recall"], "goal_recall_curved": curved["goal_recall"],
         "lane_recall_straight": straight["lane_recall"], "lane_recall_curved": curved["lane_recall"],
         "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
+        "goal_off_lane_before_entry": _mean(o["goal_off_lane"][(o["dist"] > 0) & (o["open_exits"] > 0)]),
         "frames": head["frames"], "frames_straight": straight["frames"], "frames_curved": curved["frames"],
         "frames_lane_labelled": int(o["lane_labelled"].sum()),
         "trajectories": int(len(set(zip(o["junction"], o["traj"])))),
@@ -216,10 +227,12 @@ def format_summary(r: dict) -> str:
             lines.append(f"  [{lo:>5s}, {hi:>4s}) {unit}        {_fmt(row['goal_recall']):>7s} "
                          f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}")
         lines.append("")
-    lines.append(f"before entry, by the exits the current lane still leads to {'':3s}(p: mean top-1 goal probability)")
+    lines.append(f"before entry, by the exits the current lane still leads to {'':3s}(p: mean top-1 goal probability;"
+                 " off lane: top-1 exit not one the lane leads to)")
     for row in r["by_open_exits"]:
         lines.append(f"  {row['exits']:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} "
-                     f"{row['frames']:>9d}  p {_fmt(row['goal_confidence'])}")
+                     f"{row['frames']:>9d}  p {_fmt(row['goal_confidence'])}"
+                     + ("" if row["goal_off_lane"] is None else f"  off lane {_fmt(row['goal_off_lane'])}"))
     lines.append("")
     lines.append(f"calibration of the top-1 probability in the window {'':2s}{'NLL':>7s} {'ECE':>7s} {'mean p':>7s} {'recall':>7s}")
     for name in ("goal", "lane"):

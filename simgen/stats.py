@@ -86,24 +86,26 @@ class ChoiceStats:
     stopped: int  # of all these frames, speed < 0.5 m/s
 
 
-def exits_from_lane(intersection: Intersection) -> dict[str, int]:
-    """Source lane id -> number of distinct exits its connections lead to."""
-    goals: dict[str, set[str]] = {}
-    for v in intersection.lanes:
-        goals.setdefault(v.from_lane_id, set()).add(v.goal_id)
-    return {lane: len(g) for lane, g in goals.items()}
-
-
-def open_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
-    """Per frame, how many exits the lane it is on still leads to; 0 where no connector starts from
-    that lane (further upstream, inside the junction) or the lane is not recorded (null)."""
+def lane_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
+    """[N, G] True where the lane a frame is on leads to goal g (goals in `intersection.goals` order);
+    a row is all False where no connector starts from that lane (upstream, inside the junction) or
+    the lane is not recorded (null)."""
     # one lookup per distinct lane, not per frame; a null lane (unknown) leads to no exit
     if isinstance(source_lane_id, pa.ChunkedArray):
         source_lane_id = source_lane_id.combine_chunks()
     lanes = pc.dictionary_encode(source_lane_id)
-    per_lane = exits_from_lane(intersection)
-    exits_of = np.array([per_lane.get(lane, 0) for lane in lanes.dictionary.to_pylist()] + [0], dtype=np.int64)
-    return exits_of[lanes.indices.fill_null(len(lanes.dictionary)).to_numpy()]
+    goal_index = {g.goal_id: k for k, g in enumerate(intersection.goals)}
+    row_of = {lane: k for k, lane in enumerate(lanes.dictionary.to_pylist())}
+    per_lane = np.zeros((len(row_of) + 1, len(goal_index)), dtype=bool)  # last row: null
+    for v in intersection.lanes:
+        if v.from_lane_id in row_of:
+            per_lane[row_of[v.from_lane_id], goal_index[v.goal_id]] = True
+    return per_lane[lanes.indices.fill_null(len(row_of)).to_numpy()]
+
+
+def open_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
+    """[N] how many exits the lane each frame is on still leads to (0: see lane_exits)."""
+    return lane_exits(source_lane_id, intersection).sum(1)
 
 
 def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:

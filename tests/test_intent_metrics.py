@@ -51,3 +51,28 @@ def test_a_trajectory_is_settled_from_its_first_frame_that_is_never_followed_by_
     assert s["trajectories"] == 4 and s["share_settled_by_s"] == {"0": 0.5, "1": 0.5, "2": 0.5, "3": 0.25}
     assert s["median_s_before_entry"] == pytest.approx(0.5)  # of 4, 2, -1 and never (lowest)
     assert _settled(np.array([np.nan, np.nan, 1.0]))["median_s_before_entry"] is None  # most never settle
+
+
+def test_a_top1_exit_the_vehicles_lane_does_not_lead_to_counts_as_off_lane():
+    from intent.data import IntersectionFeatures
+    from intent.evaluate import FramePredictions
+    from intent.metrics import summarize
+
+    # One trajectory to goal 0, four approach frames: on a lane to goals 0 and 1 (twice), on a lane
+    # to goal 0 only, and upstream of every connector. The top-1 exits: 0, 2 (off its lane), 0, 1.
+    n, g = 4, 3
+    feats = IntersectionFeatures(
+        intersection_id="j", lane_x=np.zeros((n, 1, 2), np.float32), goal_x=np.zeros((n, g, 2), np.float32),
+        lane_goal_index=np.array([0]), traj_start=np.array([0, n]), trajectory_ids=np.array(["t"]),
+        goal_label=np.array([0]), lane_label=np.full(n, -1), is_curved=np.array([False]),
+        dist_to_entry_m=np.array([30.0, 20.0, 10.0, 5.0], np.float32),
+        time_to_entry_s=np.array([2.5, 2.0, 1.5, 1.0], np.float32), lag=1)
+    goal_prob = np.eye(g, dtype=np.float32)[[0, 2, 0, 1]] * 0.7 + 0.1
+    reach = np.array([[1, 1, 0], [1, 1, 0], [1, 0, 0], [0, 0, 0]], dtype=bool)
+    r = summarize([FramePredictions(feats, goal_prob, None, lane_exits=reach)], split="unseen", model="maam")
+    rows = {b["exits"]: b for b in r["by_open_exits"]}
+    assert {k: b["frames"] for k, b in rows.items()} == {"1": 1, "2": 2, "3+": 0, "unknown or upstream": 1}
+    assert rows["2"]["goal_recall"] == 0.5 and rows["2"]["goal_off_lane"] == 0.5
+    assert rows["1"]["goal_off_lane"] == 0.0 and rows["3+"]["goal_off_lane"] is None
+    assert rows["unknown or upstream"]["goal_off_lane"] is None  # no lane: nothing to be off
+    assert r["goal_off_lane_before_entry"] == pytest.approx(1 / 3)

@@ -115,6 +115,10 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
         assert sum(b["frames"] for b in c["bins"]) == r["frames"]  # every frame is lane-labelled here
         assert c["accuracy"] == pytest.approx(r[f"{name}_recall"]) and 0.0 <= c["ece"] <= 1.0
     assert 0.0 < r["by_open_exits"][1]["goal_confidence"] <= 1.0
+    # fixture vehicles keep their lane, so a top-1 exit off that lane is a wrong one
+    two = r["by_open_exits"][1]
+    assert 0.0 <= two["goal_off_lane"] <= 1.0 - two["goal_recall"] + 1e-9
+    assert r["goal_off_lane_before_entry"] == pytest.approx(two["goal_off_lane"])
     shares = list(r["goal_settled"]["share_settled_by_s"].values())
     assert r["goal_settled"]["trajectories"] == r["trajectories"] and shares == sorted(shares, reverse=True)
     out = capsys.readouterr().out

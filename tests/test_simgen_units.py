@@ -8,6 +8,7 @@ from collections import Counter
 from dataclasses import replace
 
 import numpy as np
+import pyarrow as pa
 import pytest
 
 from netgen.errors import InputError
@@ -20,7 +21,7 @@ from simgen.label import (centre_from_front, goal_crossings, is_curved, label_ve
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
 from simgen.simulate import VAR_LANE_ID, _driven_lane
-from simgen.stats import exits_from_lane, sequences_in
+from simgen.stats import lane_exits, open_exits, sequences_in
 
 
 def _lane(from_lane: str, vias: tuple[str, ...], to_lane: str, uturn: bool = False) -> VirtualLane:
@@ -251,11 +252,18 @@ def test_a_signal_program_that_starves_a_movement_is_recognised():
     assert not _serves_every_link(starving) and not _serves_every_link(never_green)
 
 
-def test_exits_from_lane_counts_distinct_exits_per_source_lane(four_arm_net):
+def test_lane_exits_marks_the_exits_each_frames_lane_leads_to(four_arm_net):
     from netgen.sumo_net import read_intersection
 
     # Single-lane arms N and S reach the three other exits; of E's two lanes, each shares the
-    # straight exit with one turn, so neither lane alone decides the exit.
-    counts = exits_from_lane(read_intersection(four_arm_net, "C", include_uturns=False))
-    assert counts["N2C_0"] == counts["S2C_0"] == 3
-    assert counts["E2C_0"] == counts["E2C_1"] == counts["W2C_0"] == counts["W2C_1"] == 2
+    # straight exit (C2W) with one turn, so neither lane alone decides the exit. A frame upstream
+    # (no connector starts from its lane) or without a recorded lane leads to none.
+    inter = read_intersection(four_arm_net, "C", include_uturns=False)
+    assert [g.goal_id for g in inter.goals] == ["C2N", "C2W", "C2S", "C2E"]
+    frames = pa.array(["N2C_0", "E2C_0", "E2C_1", "E2C_0", "upstream_0", None])
+    assert lane_exits(frames, inter).tolist() == [
+        [False, True, True, True], [True, True, False, False], [False, True, True, False],
+        [True, True, False, False], [False, False, False, False], [False, False, False, False]]
+    assert open_exits(frames, inter).tolist() == [3, 2, 2, 2, 0, 0]
+
+
