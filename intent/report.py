@@ -115,18 +115,21 @@ def format_report(results: dict) -> str:
     if seeds:
         lines.append("Mean ± sample standard deviation over seeds " + "; ".join(",".join(map(str, s)) for s in seeds) + ".")
     lines.append("")
-    lines += _table("Table II: recall on the simulated test set (unseen intersections)", TABLE2_MODELS,
-                    (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall"),
-                     ("Goal, every stored frame", "goal_recall_every_frame"),
-                     ("Lane, every stored frame", "lane_recall_every_frame"), ("Epochs trained", "epochs")), sim)
+    sim_rows = (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall"),
+                ("Goal, inside the junction", "goal_recall_in_junction"),
+                ("Goal, every stored frame", "goal_recall_every_frame"),
+                ("Lane, every stored frame", "lane_recall_every_frame"),
+                ("Goal top-1 off the vehicle's lane, before entry", "goal_off_lane_before_entry"),
+                ("Epochs trained", "epochs"))
     case_rows = (("Straight case", "goal_recall_straight"), ("Curved case", "goal_recall_curved"))
-    if results["real"]:
-        for real, source in results["real"].items():
-            lines += _table(f"Table III: goal recall on {real} (no fine tuning)", TABLE2_MODELS, case_rows, source)
-            lines += _table(f"Table IV: ablations on {real}", TABLE4_MODELS, case_rows, source)
-    else:
+    lines += _table("Table II: recall on the simulated test set (unseen intersections)", TABLE2_MODELS, sim_rows, sim)
+    # the paper's Table IV is on real data; on the simulated set the ablations get every row
+    lines += _table("Table IV: ablations on the simulated test set", TABLE4_MODELS, sim_rows + case_rows, sim)
+    if not results["real"]:
         lines += _table("Table III: goal recall by case on the simulated test set (no real data given)",
                         TABLE2_MODELS, case_rows, sim)
-        lines += _table("Table IV: ablations on the simulated test set", TABLE4_MODELS,
-                        case_rows + (("Lane intention", "lane_recall"), ("Epochs trained", "epochs")), sim)
+    real_rows = (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall")) + case_rows
+    for real, source in results["real"].items():
+        lines += _table(f"Table III: goal recall on {real} (no fine tuning)", TABLE2_MODELS, real_rows, source)
+        lines += _table(f"Table IV: ablations on {real}", TABLE4_MODELS, real_rows, source)
     return "\n".join(lines)

@@ -233,7 +233,13 @@ def test_report_prints_the_tables(data, run, tmp_path, capsys):
     assert main(["report", "--data", str(data), "--out", str(out), "--models", "knn,maam", *FAST]) == 0
     text = capsys.readouterr().out
     assert "Table II" in text and "Table III" in text and "Table IV" in text
-    assert json.loads((out / "report.json").read_text())["models"]["knn"]["split"] == "unseen"
+    r = json.loads((out / "report.json").read_text())
+    assert r["models"]["knn"]["split"] == "unseen"
+    # the ablation table on the simulated set holds the models of Table IV that ran: maam
+    ablations = text.split("Table IV: ablations on the simulated test set")[1]
+    assert f"| Goal intention | {r['models']['maam']['goal_recall']:.3f} |" in ablations
+    assert f"| Goal top-1 off the vehicle's lane, before entry | {r['models']['maam']['goal_off_lane_before_entry']:.3f} |" \
+        in ablations
 
 
 def test_report_over_seeds_gives_mean_and_spread(data, tmp_path, capsys):
