@@ -13,8 +13,7 @@ has none. `by_open_exits` splits the window's approach frames by how many exits 
 is on still leads to: with one, the lane decides; with two or more, only the motion can. Its rows and
 `goal_off_lane_before_entry` also give the share of those frames whose top-1 exit is one the
 vehicle's lane does not lead to at all, by the map: an exit it could reach only by changing lanes
-first. In a matching problem a false positive is a
-false negative elsewhere: recall = precision.
+first. In a matching problem a false positive is a false negative elsewhere: recall = precision.
 
 The scores are a distribution over the junction's goals (and lanes), so the result also says how
 well they are calibrated: every row carries the mean top-1 probability (`*_confidence`) beside its
@@ -46,8 +45,8 @@ def _mean(values: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_conf", "goal_p_true",
-                                              "lane_conf", "lane_p_true")}
+                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_conf",
+                                              "goal_p_true", "lane_conf", "lane_p_true")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)
@@ -165,10 +164,12 @@ def summarize(predictions, *, split: str, model: str,
     curved = _pair(o, o["curved"], has_lane)
     before = _pair(o, o["dist"] > 0, has_lane)
     inside = _pair(o, o["dist"] <= 0, has_lane)
-    open_exits = [{"exits": name, **_pair(o, (o["dist"] > 0) & sel, has_lane),
-                   "goal_off_lane": _mean(o["goal_off_lane"][(o["dist"] > 0) & sel]) if name != "unknown or upstream" else None}
-                  for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
-                                    ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
+    approach = o["dist"] > 0
+    open_exits = [{"exits": name, **_pair(o, approach & sel, has_lane),
+                   "goal_off_lane": _mean(o["goal_off_lane"][approach & sel]) if on_lane else None}
+                  for name, sel, on_lane in (("1", o["open_exits"] == 1, True), ("2", o["open_exits"] == 2, True),
+                                             ("3+", o["open_exits"] >= 3, True),
+                                             ("unknown or upstream", o["open_exits"] == 0, False))]
     lab = o["lane_labelled"]
     per_junction = {}
     for jid in sorted(set(o["junction"])):
@@ -179,7 +180,7 @@ def summarize(predictions, *, split: str, model: str,
         "goal_recall_straight": straight["goal_recall"], "goal_recall_curved": curved["goal_recall"],
         "lane_recall_straight": straight["lane_recall"], "lane_recall_curved": curved["lane_recall"],
         "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
-        "goal_off_lane_before_entry": _mean(o["goal_off_lane"][(o["dist"] > 0) & (o["open_exits"] > 0)]),
+        "goal_off_lane_before_entry": _mean(o["goal_off_lane"][approach & (o["open_exits"] > 0)]),
         "frames": head["frames"], "frames_straight": straight["frames"], "frames_curved": curved["frames"],
         "frames_lane_labelled": int(o["lane_labelled"].sum()),
         "trajectories": int(len(set(zip(o["junction"], o["traj"])))),
