@@ -32,6 +32,7 @@ PREDICTIONS_SCHEMA = pa.schema([
     ("goal_id", pa.string()),  # the exit the candidate leads to; null for the unmapped slot
     ("prob", pa.float32()),
     ("is_label", pa.bool_()),  # the frame's true goal / lane; null where the frame has no such label
+    ("on_lane", pa.bool_()),  # the frame's lane leads to the candidate's exit; null off every connector's lane
 ])
 
 
@@ -44,14 +45,16 @@ def predictions_table(pred: FramePredictions, intersection: Intersection, frame:
     lane_ids = np.array([v.lane_id for v in intersection.lanes], dtype=object)
     traj_ids = np.repeat(f.trajectory_ids.astype(object), np.diff(f.traj_start))  # [N]
     goal_label = np.repeat(f.goal_label, np.diff(f.traj_start))  # [N]
-    blocks = [("goal", goal_ids, goal_ids, pred.goal_prob, goal_label)]
+    reach = pred.lane_exits  # [N, G] or None
+    blocks = [("goal", goal_ids, goal_ids, pred.goal_prob, goal_label, reach)]
     if pred.lane_prob is not None:
-        blocks.append(("lane", lane_ids, goal_ids[f.lane_goal_index], pred.lane_prob, f.lane_label))
+        blocks.append(("lane", lane_ids, goal_ids[f.lane_goal_index], pred.lane_prob, f.lane_label,
+                       None if reach is None else reach[:, f.lane_goal_index]))
     if pred.unmapped_prob is not None:
         none = np.array([None], dtype=object)
-        blocks.append(("unmapped_lane", none, none, pred.unmapped_prob[:, None], None))
+        blocks.append(("unmapped_lane", none, none, pred.unmapped_prob[:, None], None, None))
     columns: dict[str, list] = {name: [] for name in PREDICTIONS_SCHEMA.names}
-    for kind, candidates, exits, prob, label in blocks:
+    for kind, candidates, exits, prob, label, on_lane in blocks:
         k = len(candidates)
         per_frame = {"intersection_id": np.full(n * k, f.intersection_id, dtype=object),
                      "trajectory_id": np.repeat(traj_ids, k), "frame": np.repeat(frame, k),
@@ -66,6 +69,10 @@ def predictions_table(pred: FramePredictions, intersection: Intersection, frame:
         else:
             is_label = np.tile(np.arange(k), n) == np.repeat(label, k)
             columns["is_label"].append(pa.array(is_label, mask=np.repeat(label < 0, k)))
+        if on_lane is None:
+            columns["on_lane"].append(pa.nulls(n * k, pa.bool_()))
+        else:
+            columns["on_lane"].append(pa.array(on_lane.reshape(-1), mask=np.repeat(~reach.any(1), k)))
     return pa.table({name: pa.concat_arrays([pa.array(v, type=PREDICTIONS_SCHEMA.field(name).type) for v in parts])
                      for name, parts in columns.items()}, schema=PREDICTIONS_SCHEMA)
 

@@ -161,6 +161,16 @@ def test_eval_writes_every_frames_predictions(run, data, tmp_path):
     lanes = table.filter(pc.equal(table["kind"], "lane"))
     assert all(lane.endswith(goal + "_0") for lane, goal in zip(lanes["candidate_id"].to_pylist(),
                                                                 lanes["goal_id"].to_pylist()))  # its exit
+    # on_lane: the true exit is on the vehicle's lane (fixture vehicles keep it), and the window's
+    # approach frames whose top-1 goal row is not on the lane are the JSON's off-lane share
+    goals = table.filter(pc.equal(table["kind"], "goal")).to_pandas()
+    assert goals.loc[goals["is_label"] & goals["on_lane"].notna(), "on_lane"].all()
+    on_lane = goals[goals["on_lane"].notna()].groupby(["trajectory_id", "frame"])["on_lane"].sum()
+    assert len(on_lane) and (on_lane == 2).all()  # three arms: each approach lane leads to the two other exits
+    top = goals.loc[goals.groupby(["trajectory_id", "frame"])["prob"].idxmax()]
+    approach = top[(top["time_to_entry_s"] <= r["max_time_to_entry_s"]) & (top["dist_to_entry_m"] > 0)
+                   & top["on_lane"].notna()]
+    assert len(approach) and (~approach["on_lane"].astype(bool)).mean() == pytest.approx(r["goal_off_lane_before_entry"])
 
 
 def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
