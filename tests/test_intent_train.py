@@ -163,14 +163,18 @@ def test_eval_writes_every_frames_predictions(run, data, tmp_path):
                                                                 lanes["goal_id"].to_pylist()))  # its exit
     # on_lane: the true exit is on the vehicle's lane (fixture vehicles keep it), and the window's
     # approach frames whose top-1 goal row is not on the lane are the JSON's off-lane share
-    goals = table.filter(pc.equal(table["kind"], "goal")).to_pandas()
-    assert goals.loc[goals["is_label"] & goals["on_lane"].notna(), "on_lane"].all()
-    on_lane = goals[goals["on_lane"].notna()].groupby(["trajectory_id", "frame"])["on_lane"].sum()
-    assert len(on_lane) and (on_lane == 2).all()  # three arms: each approach lane leads to the two other exits
-    top = goals.loc[goals.groupby(["trajectory_id", "frame"])["prob"].idxmax()]
-    approach = top[(top["time_to_entry_s"] <= r["max_time_to_entry_s"]) & (top["dist_to_entry_m"] > 0)
-                   & top["on_lane"].notna()]
-    assert len(approach) and (~approach["on_lane"].astype(bool)).mean() == pytest.approx(r["goal_off_lane_before_entry"])
+    keys = ["trajectory_id", "frame"]
+    goals = table.filter(pc.equal(table["kind"], "goal"))
+    goals = goals.append_column("on", pc.cast(goals["on_lane"], pa.int8()))
+    assert pc.all(goals.filter(pc.fill_null(goals["is_label"], False))["on_lane"]).as_py()
+    per_frame = goals.filter(pc.is_valid(goals["on_lane"])).group_by(keys).aggregate([("on", "sum")])
+    assert per_frame.num_rows and pc.all(pc.equal(per_frame["on_sum"], 2)).as_py()  # three arms: two exits each
+    top = goals.join(goals.group_by(keys).aggregate([("prob", "max")]), keys)
+    top = top.filter(pc.equal(top["prob"], top["prob_max"]))
+    approach = top.filter(pc.and_(pc.and_(pc.less_equal(top["time_to_entry_s"], r["max_time_to_entry_s"]),
+                                          pc.greater(top["dist_to_entry_m"], 0)), pc.is_valid(top["on_lane"])))
+    off = 1.0 - pc.mean(approach["on"]).as_py()
+    assert approach.num_rows and off == pytest.approx(r["goal_off_lane_before_entry"])
 
 
 def test_eval_reads_goals_out_as_asked(run, data, tmp_path, capsys):
