@@ -165,11 +165,11 @@ def summarize(predictions, *, split: str, model: str,
     before = _pair(o, o["dist"] > 0, has_lane)
     inside = _pair(o, o["dist"] <= 0, has_lane)
     approach = o["dist"] > 0
+    on_lane = approach & (o["open_exits"] > 0)  # off-lane shares count these frames only
     open_exits = [{"exits": name, **_pair(o, approach & sel, has_lane),
-                   "goal_off_lane": _mean(o["goal_off_lane"][approach & sel]) if on_lane else None}
-                  for name, sel, on_lane in (("1", o["open_exits"] == 1, True), ("2", o["open_exits"] == 2, True),
-                                             ("3+", o["open_exits"] >= 3, True),
-                                             ("unknown or upstream", o["open_exits"] == 0, False))]
+                   "goal_off_lane": _mean(o["goal_off_lane"][on_lane & sel])}
+                  for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
+                                    ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
     lab = o["lane_labelled"]
     per_junction = {}
     for jid in sorted(set(o["junction"])):
@@ -180,7 +180,7 @@ def summarize(predictions, *, split: str, model: str,
         "goal_recall_straight": straight["goal_recall"], "goal_recall_curved": curved["goal_recall"],
         "lane_recall_straight": straight["lane_recall"], "lane_recall_curved": curved["lane_recall"],
         "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
-        "goal_off_lane_before_entry": _mean(o["goal_off_lane"][approach & (o["open_exits"] > 0)]),
+        "goal_off_lane_before_entry": _mean(o["goal_off_lane"][on_lane]),
         "frames": head["frames"], "frames_straight": straight["frames"], "frames_curved": curved["frames"],
         "frames_lane_labelled": int(o["lane_labelled"].sum()),
         "trajectories": int(len(set(zip(o["junction"], o["traj"])))),
