@@ -36,7 +36,7 @@ def synthetic_batch(b: int, t: int, n_lanes: int, n_goals: int, seed: int = 0) -
         lane_goal_index=torch.randint(0, n_goals, (b, n_lanes), generator=g),
         time_valid=torch.ones(b, t, dtype=torch.bool), goal_label=torch.randint(0, n_goals, (b,), generator=g),
         lane_label=torch.randint(0, n_lanes, (b, t), generator=g),
-        lane_unmapped=torch.zeros(b, t, dtype=torch.bool))
+        lane_unmapped=torch.zeros(b, t, dtype=torch.bool), before_entry=torch.zeros(b, t, dtype=torch.bool))
 
 
 def bench_batches(data_dir: Path, batch_size: int, noise_share: float, repeats: int) -> None:

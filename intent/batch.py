@@ -27,6 +27,7 @@ class Batch:
     goal_label: torch.Tensor  # [B] long
     lane_label: torch.Tensor  # [B, T] long, -1 where unknown or padding
     lane_unmapped: torch.Tensor  # [B, T] bool: the driven lane is known but not in the map (drop_driven_lane)
+    before_entry: torch.Tensor  # [B, T] bool: the frame is before the junction entry
 
     def to(self, device: torch.device | str) -> "Batch":
         return Batch(**{f.name: getattr(self, f.name).to(device) for f in fields(self)})
@@ -59,6 +60,7 @@ def collate(items: list[SequenceRef]) -> Batch:
     time_valid = np.zeros((b, t), dtype=bool)
     goal_label = np.zeros(b, dtype=np.int64)
     lane_label = np.full((b, t), -1, dtype=np.int64)
+    before_entry = np.zeros((b, t), dtype=bool)
     for i, it in enumerate(items):
         f = it.feats
         k, L, G = len(it.frames), f.lane_x.shape[1], f.goal_x.shape[1]
@@ -70,9 +72,11 @@ def collate(items: list[SequenceRef]) -> Batch:
         time_valid[i, :k] = True
         goal_label[i] = f.goal_label[it.traj]
         lane_label[i, :k] = f.lane_label[it.frames]
+        before_entry[i, :k] = f.time_to_entry_s[it.frames] > 0
     lane_unmapped = np.zeros((b, t), dtype=bool)
     return Batch(*(torch.from_numpy(a) for a in (lane_x, goal_x, lane_valid, goal_valid, lane_goal_index,
-                                                 time_valid, goal_label, lane_label, lane_unmapped)))
+                                                 time_valid, goal_label, lane_label, lane_unmapped,
+                                                 before_entry)))
 
 
 def drop_driven_lane(batch: Batch, drop: np.ndarray) -> Batch:

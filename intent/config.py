@@ -54,6 +54,14 @@ class TrainConfig:
     # Not in the paper; without it our MAAM fell from 0.83 to 0.37 goal recall on such maps (paper preset).
     drop_driven_lane_share: float = config_field(0.2,
                                                  "share of windows drawn with the driven virtual lane removed from the map")
+    # Before the entry a vehicle on its source lane looks the same whether or not its connector is
+    # mapped, so a goal target there teaches the model to doubt complete maps: it picked exits the
+    # vehicle's lane does not lead to. With this on, those windows learn the goal from the entry on.
+    # Off by default: on the paper preset (3 seeds) it gained 0.012 goal recall on complete maps and
+    # cost 0.078 on a missing centerline and 0.012 on the Argoverse 2 tracks (README).
+    drop_goal_from_entry: bool = config_field(False,
+                                              "windows drawn without their driven lane learn the goal only "
+                                              "from the junction entry on")
     # Simulated tracks are exact, real ones come from a tracker (paper Fig. 5b). This share of training
     # windows gets white noise on its positions and headings, with sigmas drawn per window between 0
     # and these maxima, and its features recomputed from the noisy points (intent.augment). Not in
@@ -103,7 +111,8 @@ class RunConfig:
 
 # A saved config without one of these fields was trained before it existed, i.e. with this value,
 # not with today's default.
-BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "noise_share": 0.0, "ema_decay": 0.0}
+BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "drop_goal_from_entry": False, "noise_share": 0.0,
+                        "ema_decay": 0.0}
 
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}

@@ -37,11 +37,12 @@ def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Ten
     tc = config.train
     real = batch.time_valid  # [B, T]
     y = torch.nn.functional.one_hot(batch.goal_label, batch.goal_x.shape[2]).bool()[:, None, :]  # [B, 1, G]
-    goal_real = real[:, :, None] & batch.goal_valid[:, None, :]  # [B, T, G]
+    goal_frames = real & ~(batch.lane_unmapped & batch.before_entry) if tc.drop_goal_from_entry else real
+    goal_real = goal_frames[:, :, None] & batch.goal_valid[:, None, :]  # [B, T, G]
     logp = out.goal_logp.clamp_min(-30.0)  # -inf on padding would give NaN gradients
     log_not = torch.log1p(-logp.exp().clamp_max(1.0 - 1e-6))
     bce = -(tc.goal_pos_weight * y * logp + (~y) * log_not)
-    goal_loss = bce[goal_real].mean()
+    goal_loss = (bce * goal_real).sum() / goal_real.sum().clamp_min(1)  # a mean that stays finite on no frames
     parts = {"goal_loss": goal_loss.item()}
     loss = tc.goal_loss_weight * goal_loss
     if out.lane_logp is not None:

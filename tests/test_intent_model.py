@@ -113,7 +113,7 @@ def test_permuting_lanes_and_goals_permutes_outputs(feats, name):
         lane_valid=batch.lane_valid[:, lane_perm], goal_valid=batch.goal_valid[:, goal_perm],
         lane_goal_index=inverse_goal[batch.lane_goal_index[:, lane_perm]], time_valid=batch.time_valid,
         goal_label=inverse_goal[batch.goal_label], lane_label=batch.lane_label,
-        lane_unmapped=batch.lane_unmapped)
+        lane_unmapped=batch.lane_unmapped, before_entry=batch.before_entry)
     with torch.no_grad():
         a, b = model(batch), model(permuted)
     torch.testing.assert_close(b.goal_logp, a.goal_logp[:, :, goal_perm], rtol=1e-5, atol=1e-5)
@@ -155,7 +155,7 @@ def test_dropping_the_driven_lane_is_the_map_without_it(feats):
         batch, lane_x=batch.lane_x[:1, :, keep], lane_valid=batch.lane_valid[:1, keep],
         lane_goal_index=batch.lane_goal_index[:1, keep], goal_x=batch.goal_x[:1], goal_valid=batch.goal_valid[:1],
         time_valid=batch.time_valid[:1], goal_label=batch.goal_label[:1], lane_label=batch.lane_label[:1],
-        lane_unmapped=batch.lane_unmapped[:1])
+        lane_unmapped=batch.lane_unmapped[:1], before_entry=batch.before_entry[:1])
     with torch.no_grad():
         a, b, c = model(dropped), model(without), model(batch)
     t = int(batch.time_valid[0].sum())
@@ -163,6 +163,27 @@ def test_dropping_the_driven_lane_is_the_map_without_it(feats):
     torch.testing.assert_close(a.lane_logp[0, :t, keep], b.lane_logp[0, :t], rtol=1e-5, atol=1e-5)
     assert torch.all(a.lane_logp[0, :, driven] == float("-inf"))
     torch.testing.assert_close(a.goal_logp[1], c.goal_logp[1])
+
+
+def test_dropped_windows_learn_the_goal_from_the_entry_on():
+    """Two exits, two frames (before and after the entry), goal 0. Dropped, the before-entry frame
+    leaves the goal loss with drop_goal_from_entry; kept, and on undropped items, it counts."""
+    goal_p = torch.tensor([[[0.5, 0.5], [0.8, 0.2]]])  # [B=1, T=2, G=2]
+    out = Output(goal_logp=goal_p.log(), lane_logp=None)
+    batch = Batch(lane_x=torch.zeros(1, 2, 2, 1), goal_x=torch.zeros(1, 2, 2, 1),
+                  lane_valid=torch.ones(1, 2, dtype=torch.bool), goal_valid=torch.ones(1, 2, dtype=torch.bool),
+                  lane_goal_index=torch.tensor([[0, 1]]), time_valid=torch.ones(1, 2, dtype=torch.bool),
+                  goal_label=torch.zeros(1, dtype=torch.long), lane_label=torch.zeros(1, 2, dtype=torch.long),
+                  lane_unmapped=torch.zeros(1, 2, dtype=torch.bool), before_entry=torch.tensor([[True, False]]))
+    dropped = drop_driven_lane(batch, np.array([True]))
+    w = 4.0  # the paper's positive weight
+    both = -(w * np.log(0.5) + np.log(0.5) + w * np.log(0.8) + np.log(0.8)) / 4
+    after = -(w * np.log(0.8) + np.log(0.8)) / 2
+    for flag, item, expected in [(True, dropped, after), (False, dropped, both), (True, batch, both)]:
+        config = resolve("goal-only", None)
+        config = dataclasses.replace(config, train=dataclasses.replace(config.train, drop_goal_from_entry=flag))
+        _, parts = intent_loss(out, item, config)
+        assert parts["goal_loss"] == pytest.approx(expected, rel=1e-5), flag
 
 
 @pytest.mark.parametrize("name", NEURAL)
@@ -212,7 +233,7 @@ def _two_exit_batch() -> Batch:
                  lane_valid=torch.tensor([[True, True, True, False]]), goal_valid=torch.tensor([[True, True, False]]),
                  lane_goal_index=torch.tensor([[0, 0, 1, 0]]), time_valid=torch.ones(1, 1, dtype=torch.bool),
                  goal_label=torch.zeros(1, dtype=torch.long), lane_label=torch.zeros(1, 1, dtype=torch.long),
-                 lane_unmapped=torch.zeros(1, 1, dtype=torch.bool))
+                 lane_unmapped=torch.zeros(1, 1, dtype=torch.bool), before_entry=torch.zeros(1, 1, dtype=torch.bool))
 
 
 def test_goal_readouts_of_a_hand_built_junction():
