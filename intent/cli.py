@@ -91,6 +91,18 @@ def _cmd_robust(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_ceiling(args: argparse.Namespace) -> int:
+    from intent.ceiling import format_ceiling, run_ceiling
+
+    result = run_ceiling(args.data, args.split, history_s=args.history_s, max_time_to_entry_s=args.max_time_to_entry_s,
+                         seed=args.seed, max_train_frames=args.max_train_frames, fit_data_dir=args.fit_data,
+                         progress=args.progress)
+    print(format_ceiling(result))
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(result, indent=1))
+    return 0
+
+
 _READOUT_HELP = ("read the exit probabilities from the goal attention (goal, the paper), the lane attention's mass "
                  "per exit (lanes) or their geometric mean (both); default: the run's --arch-goal-readout")
 
@@ -183,6 +195,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)
+
+    p = sub.add_parser(
+        "ceiling", help="how much of the exit choice the approach on a shared lane shows, whatever the model",
+        description="Fit gradient-boosted trees (scikit-learn) on the train split's approach frames on a lane that "
+        "leads to several exits (the vehicle's speed and acceleration history, its offset and heading in the lane, "
+        "its distance to the entry, each candidate exit's goal features) and score those frames of --split: recall "
+        "by open exits and time to the entry, and the headline window's recall if every other frame were right.")
+    p.add_argument("--data", type=Path, required=True, help="dataset folder it is scored on")
+    p.add_argument("--split", default="unseen", help="split it is scored on: unseen (default), val, seen or all; "
+                   "it is fitted on the train split of --fit-data")
+    p.add_argument("--fit-data", type=Path, help="dataset whose train split it is fitted on (default: --data); "
+                   "a simulated one to score imported real data zero-shot")
+    p.add_argument("--history-s", type=float, default=1.6, metavar="S",
+                   help="seconds of speed and acceleration history, every 0.4 s (default 1.6, MAAM's window)")
+    p.add_argument("--max-time-to-entry-s", type=float, metavar="S", default=HEADLINE_MAX_TIME_TO_ENTRY_S,
+                   help="headline window, as intent eval's")
+    p.add_argument("--max-train-frames", type=int, default=200_000,
+                   help="fit on at most this many train frames, drawn with --seed (0: all)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the train-frame draw and of the trees")
+    p.add_argument("--json", type=Path, help="write the result as JSON here")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_ceiling)
 
     importers_cli.register(sub)  # intent import interaction|av2
     return parser

@@ -8,6 +8,7 @@ virtual lane's centerline at constant speed with small lateral and heading noise
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -111,8 +112,8 @@ def follow_lane(lane: VirtualLane, rng: np.random.Generator, step_s: float, *, s
 
 
 def trajectory_columns(intersection: Intersection, rng: np.random.Generator, n_per_lane: int, step_s: float,
-                       **kwargs) -> dict[str, list | np.ndarray]:
-    """FRAME_SCHEMA columns for n_per_lane trajectories along each virtual lane."""
+                       speed_of: Callable[[VirtualLane], float] | None = None, **kwargs) -> dict[str, list | np.ndarray]:
+    """FRAME_SCHEMA columns for n_per_lane trajectories along each virtual lane (at `speed_of(lane)` m/s if given)."""
     cols: dict[str, list] = {k: [] for k in (
         "intersection_id", "trajectory_id", "frame", "timestamp_s", "x_m", "y_m", "heading_rad", "speed_mps",
         "accel_mps2", "x_true_m", "y_true_m", "heading_true_rad", "dist_to_entry_m", "time_to_entry_s", "goal_id",
@@ -120,7 +121,7 @@ def trajectory_columns(intersection: Intersection, rng: np.random.Generator, n_p
     k = 0
     for lane in intersection.lanes:
         for _ in range(n_per_lane):
-            f = follow_lane(lane, rng, step_s, **kwargs)
+            f = follow_lane(lane, rng, step_s, **({"speed_mps": speed_of(lane)} if speed_of else {}), **kwargs)
             n = len(f["timestamp_s"])
             turn = abs(float(wrap_angle(f["heading_true"][-1] - f["heading_true"][0])))
             cols["intersection_id"] += [intersection.intersection_id] * n
