@@ -75,6 +75,7 @@ def choice_rows(f: IntersectionFeatures, exits: np.ndarray, lane_index: np.ndarr
 
 
 def concat(rows: list[ChoiceRows]) -> ChoiceRows:
+    """Rows of several intersections as one set (frame indices offset)."""
     sizes = np.cumsum([0] + [len(r.open_exits) for r in rows[:-1]])
     return ChoiceRows(x=np.concatenate([r.x for r in rows]), is_goal=np.concatenate([r.is_goal for r in rows]),
                       frame=np.concatenate([r.frame + k for r, k in zip(rows, sizes)]),
@@ -108,12 +109,17 @@ def frame_correct(rows: ChoiceRows, score: np.ndarray) -> np.ndarray:
     return rows.is_goal[order][first]
 
 
-def fit_reference(train: ChoiceRows, *, seed: int, max_train_frames: int):
-    """Gradient-boosted trees on at most max_train_frames frames of `train` (all of a frame's rows kept)."""
+def _trees():
     try:
         from sklearn.ensemble import HistGradientBoostingClassifier
     except ImportError:
         raise InputError("intent ceiling needs scikit-learn: pip install -e '.[study]'") from None
+    return HistGradientBoostingClassifier
+
+
+def fit_reference(train: ChoiceRows, *, seed: int, max_train_frames: int):
+    """Gradient-boosted trees on at most max_train_frames frames of `train` (all of a frame's rows kept)."""
+    HistGradientBoostingClassifier = _trees()
     n_frames = len(train.open_exits)
     keep = np.ones(len(train.is_goal), dtype=bool)
     if max_train_frames and n_frames > max_train_frames:
@@ -152,6 +158,7 @@ def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
     """Fit the reference on the train split of fit_data_dir (default: data_dir) and score `split` of data_dir."""
     if history_s < 0:
         raise InputError(f"--history-s must be at least 0 (got {history_s})")
+    _trees()  # a missing install fails before the features are read
     kw = dict(history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, progress=progress)
     test = load_rows(data_dir, split, **kw)  # first: a bad split fails before the train split is read
     train = load_rows(fit_data_dir or data_dir, "train", **kw)
@@ -164,9 +171,9 @@ def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
     score = clf.predict_proba(test.x)[:, 1] if len(test.x) else np.zeros(0)
     result = summarize_ceiling(test, frame_correct(test, score), split=split, history_s=history_s,
                                max_time_to_entry_s=max_time_to_entry_s)
+    fitted = min(len(train.open_exits), max_train_frames or len(train.open_exits))
     return {**result, "data": str(data_dir), "fit_data": str(fit_data_dir or data_dir),
-            "max_train_frames": max_train_frames, "train_frames": min(len(train.open_exits), max_train_frames or len(train.open_exits)),
-            "seed": seed}
+            "max_train_frames": max_train_frames, "train_frames": fitted, "seed": seed}
 
 
 def format_ceiling(r: dict) -> str:
