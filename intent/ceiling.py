@@ -178,7 +178,9 @@ def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
 
 def format_ceiling(r: dict) -> str:
     def cell(s):
-        return "   -  " if s["goal_recall"] is None else f"{s['goal_recall']:.3f} (chance {s['chance']:.3f}, {s['frames']} frames)"
+        if s["goal_recall"] is None:
+            return "   -  "
+        return f"{s['goal_recall']:.3f} (chance {s['chance']:.3f}, {s['frames']} frames)"
 
     lines = [f"reference: gradient-boosted trees, {r['history_s']:g} s of history, fitted on {r['train_frames']} "
              f"shared-lane approach frames of train; split {r['split']}",
