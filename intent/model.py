@@ -52,6 +52,12 @@ class ModelConfig:
     # to the goal attention by the "lanes" and "both" readouts. Not in the paper.
     unmapped_lane: bool = config_field(False,
                                        "one more lane-softmax element meaning 'the driven connector is not in the map'")
+    # The lane standardisation spans every lane of the junction, so d's std is some 25 m and a vehicle's
+    # offset within its own lane (tenths of a metre, where a driver rides for a turn) is lost in it.
+    # Squashing d and its rate first keeps that resolution near the lane. Not in the paper.
+    lane_lateral_log_m: float = config_field(
+        0.0, "lane features d and its rate pass through sign(x) log(1 + |x| / S) before standardisation "
+        "(S in m and m/s); 0: raw, the paper")
     knn_k: int = config_field(9, "neighbours of the kNN baseline")
     knn_max_samples: int = config_field(10000,
                                         "training (frame, element) samples the kNN baseline keeps (its query cost)")
@@ -70,6 +76,8 @@ class ModelConfig:
             raise ValueError(f"goal_readout {self.goal_readout!r} needs a lane branch")
         if self.unmapped_lane and not self.lane_inputs:
             raise ValueError("unmapped_lane needs a lane branch")
+        if self.lane_lateral_log_m < 0:
+            raise ValueError(f"lane_lateral_log_m must be at least 0 (got {self.lane_lateral_log_m})")
 
     @property
     def uses_lanes(self) -> bool:
@@ -107,8 +115,9 @@ def mlp(in_dim: int, units: tuple[int, ...], norm: bool, out_dim: int | None = N
 class ElementEncoder(nn.Module):
     """Shared MLP + GRU over every lane (or every goal): eq. (1)-(4)."""
 
-    def __init__(self, in_features: int, config: ModelConfig):
+    def __init__(self, in_features: int, config: ModelConfig, squash: tuple[tuple[int, ...], float] = ((), 0.0)):
         super().__init__()
+        self.squash_cols, self.squash_scale = squash  # feature columns put through signed_log1p, and its scale
         self.register_buffer("mean", torch.zeros(in_features))
         self.register_buffer("std", torch.ones(in_features))
         self.embed = mlp(in_features, config.embed_units, config.embed_norm)
@@ -119,13 +128,28 @@ class ElementEncoder(nn.Module):
     def forward(self, x: torch.Tensor, time_valid: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """x [N, T, F], time_valid [N, T] -> e [N, T, H_e], h [N, T, H]."""
         N, T, _ = x.shape
-        x = (x - self.mean) / self.std
+        x = (self.transform(x) - self.mean) / self.std
         e = x.new_zeros(N, T, self.embed_dim)
         e[time_valid] = self.embed(x[time_valid])  # only real steps: batch norm never sees padding
         if self.gru is None:
             return e, e
         h, _ = self.gru(e)  # causal: trailing padding cannot reach real steps
         return e, h
+
+
+    def transform(self, x: torch.Tensor) -> torch.Tensor:
+        """The features as standardised: x [..., F] with the squashed columns replaced (identity when off)."""
+        if not self.squash_scale or not self.squash_cols:
+            return x
+        x = x.clone()
+        cols = list(self.squash_cols)
+        x[..., cols] = signed_log1p(x[..., cols], self.squash_scale)
+        return x
+
+
+def signed_log1p(x: torch.Tensor, scale: float) -> torch.Tensor:
+    """sign(x) log(1 + |x| / scale): linear within a few scales of 0, logarithmic beyond."""
+    return torch.sign(x) * torch.log1p(x.abs() / scale)
 
 
 class ScoreHead(nn.Module):
@@ -152,7 +176,9 @@ class IntentModel(nn.Module):
     def __init__(self, config: ModelConfig):
         super().__init__()
         self.config = config
-        self.lane_encoder = ElementEncoder(len(LANE_FEATURES), config) if config.uses_lanes else None
+        lateral = tuple(LANE_FEATURES.index(n) for n in ("d_m", "dd_mps"))
+        self.lane_encoder = (ElementEncoder(len(LANE_FEATURES), config, (lateral, config.lane_lateral_log_m))
+                             if config.uses_lanes else None)
         self.goal_encoder = ElementEncoder(len(GOAL_FEATURES), config) if config.uses_goal_encoder else None
         dims = {}
         if self.lane_encoder is not None:

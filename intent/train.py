@@ -68,6 +68,8 @@ def _normalization(model: IntentModel, feats: list[IntersectionFeatures], seed: 
         lanes.append(f.lane_x[idx].reshape(-1, f.lane_x.shape[2]))
         goals.append(f.goal_x[idx].reshape(-1, f.goal_x.shape[2]))
     lanes, goals = np.concatenate(lanes), np.concatenate(goals)
+    if model.lane_encoder is not None:  # statistics of the features as the encoder sees them
+        lanes = model.lane_encoder.transform(torch.from_numpy(lanes)).numpy()
     model.set_normalization(lanes.mean(0), lanes.std(0), goals.mean(0), goals.std(0))
 
 

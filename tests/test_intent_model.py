@@ -288,3 +288,23 @@ def test_a_goal_readout_from_lanes_needs_a_lane_branch():
         dataclasses.replace(VARIANTS["goal-only"], goal_readout="lanes")
     with pytest.raises(ValueError, match="choose from goal, lanes, both"):
         ModelConfig(goal_readout="lane")
+
+
+def test_the_lateral_squash_keeps_offsets_within_a_lane_beside_far_lanes():
+    # d of the vehicle's own lane (tenths of a metre) beside lanes 25 m away, as in a junction's standardisation
+    d = torch.tensor([-25.0, -0.2, 0.0, 0.2, 25.0])
+    x = torch.zeros(5, 7)
+    x[:, 0], x[:, 1], x[:, 5] = 7.0, d, d  # s, d, dd
+    raw = build_model(ModelConfig()).lane_encoder
+    squashed = build_model(ModelConfig(lane_lateral_log_m=0.5)).lane_encoder
+    assert torch.equal(raw.transform(x), x)  # off: the paper's raw features
+    y = squashed.transform(x)
+    expected = torch.sign(d) * torch.log1p(d.abs() / 0.5)
+    torch.testing.assert_close(y[:, 1], expected)
+    torch.testing.assert_close(y[:, 5], expected)
+    torch.testing.assert_close(y[:, [0, 2, 3, 4, 6]], x[:, [0, 2, 3, 4, 6]])  # only d and its rate
+    # after standardising over all five, 0.2 m either side of the lane centre is ten times further apart
+    gap = [(v[3, 1] - v[1, 1]) / v[:, 1].std() for v in (x, y)]
+    assert gap[1] > 10 * gap[0]
+    with pytest.raises(ValueError, match="at least 0"):
+        ModelConfig(lane_lateral_log_m=-1.0)
