@@ -17,14 +17,13 @@ from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
-import pyarrow.compute as pc
 
 from netgen.errors import InputError
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from simgen.dataset import read_map
-from simgen.stats import lane_exits
+from simgen.stats import lane_codes, lane_exits
 
 HISTORY_SPACING_S = 0.4
 LANE_STATE = (1, 2, 3, 5)  # d_m, sin / cos of the relative heading, dd_mps (intent.features.LANE_FEATURES)
@@ -48,9 +47,8 @@ def source_lane_index(source_lane_id: pa.Array, from_lane_ids: list[str]) -> np.
     first: dict[str, int] = {}
     for i, lane in enumerate(from_lane_ids):
         first.setdefault(lane, i)
-    lanes = pc.dictionary_encode(source_lane_id)  # one lookup per distinct lane, not per frame
-    per_lane = np.array([first.get(v, -1) for v in lanes.dictionary.to_pylist()] + [-1], dtype=np.int64)
-    return per_lane[lanes.indices.fill_null(len(per_lane) - 1).to_numpy()]
+    distinct, codes = lane_codes(source_lane_id)
+    return np.array([first.get(v, -1) for v in distinct] + [-1], dtype=np.int64)[codes]  # last: null
 
 
 def choice_rows(f: IntersectionFeatures, exits: np.ndarray, lane_index: np.ndarray, speed_mps: np.ndarray,

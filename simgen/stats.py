@@ -86,21 +86,28 @@ class ChoiceStats:
     stopped: int  # of all these frames, speed < 0.5 m/s
 
 
+def lane_codes(source_lane_id: pa.Array | pa.ChunkedArray) -> tuple[list[str], np.ndarray]:
+    """The distinct lanes of a frame column and [N] each frame's index among them (a null: their count),
+    so that per-lane lookups run once per lane, not per frame."""
+    if isinstance(source_lane_id, pa.ChunkedArray):
+        source_lane_id = source_lane_id.combine_chunks()
+    lanes = pc.dictionary_encode(source_lane_id)
+    distinct = lanes.dictionary.to_pylist()
+    return distinct, lanes.indices.fill_null(len(distinct)).to_numpy()
+
+
 def lane_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
     """[N, G] True where the lane a frame is on leads to goal g (goals in `intersection.goals` order);
     a row is all False where no connector starts from that lane (upstream, inside the junction) or
     the lane is not recorded (null)."""
-    # one lookup per distinct lane, not per frame; a null lane (unknown) leads to no exit
-    if isinstance(source_lane_id, pa.ChunkedArray):
-        source_lane_id = source_lane_id.combine_chunks()
-    lanes = pc.dictionary_encode(source_lane_id)
+    distinct, codes = lane_codes(source_lane_id)
     goal_index = {g.goal_id: k for k, g in enumerate(intersection.goals)}
-    row_of = {lane: k for k, lane in enumerate(lanes.dictionary.to_pylist())}
-    per_lane = np.zeros((len(row_of) + 1, len(goal_index)), dtype=bool)  # last row: null
+    row_of = {lane: k for k, lane in enumerate(distinct)}
+    per_lane = np.zeros((len(row_of) + 1, len(goal_index)), dtype=bool)  # last row: null, leads to no exit
     for v in intersection.lanes:
         if v.from_lane_id in row_of:
             per_lane[row_of[v.from_lane_id], goal_index[v.goal_id]] = True
-    return per_lane[lanes.indices.fill_null(len(row_of)).to_numpy()]
+    return per_lane[codes]
 
 
 def open_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
