@@ -63,6 +63,20 @@ class LaneGraph:
     meta: dict = field(default_factory=dict)
 
 
+def with_links_both_ways(lanes: dict[str, MapLane]) -> dict[str, MapLane]:
+    """The lanes with every link listed on both of its ends: B follows A if A names B or B names A."""
+    succ = {k: list(v.successors) for k, v in lanes.items()}
+    pred = {k: list(v.predecessors) for k, v in lanes.items()}
+    for k, v in lanes.items():
+        for s in v.successors:
+            if s in pred and k not in pred[s]:
+                pred[s].append(k)
+        for p in v.predecessors:
+            if p in succ and k not in succ[p]:
+                succ[p].append(k)
+    return {k: replace(v, successors=tuple(succ[k]), predecessors=tuple(pred[k])) for k, v in lanes.items()}
+
+
 def centerline_from_bounds(left_xy_m: np.ndarray, right_xy_m: np.ndarray, step_m: float = 0.5) -> np.ndarray:
     """Mid-line of two oriented bounds, paired by normalised arc length; (P, 2)."""
     n = max(2, int(np.ceil(max(arc_length_m(left_xy_m)[-1], arc_length_m(right_xy_m)[-1]) / step_m)) + 1)

@@ -117,6 +117,48 @@ def test_every_virtual_lane_runs_through_intersection_segments(av2_dir):
             assert v.entry_s_m == pytest.approx(50.0, abs=1.0)
 
 
+def _segment(xy, *, succ=(), pred=(), junction=False) -> dict:
+    """An AV2 lane segment 3.5 m wide around the polyline `xy`, in the log archives' JSON layout."""
+    xy = np.asarray(xy, dtype=float)
+    t = np.gradient(xy, axis=0)
+    n = np.stack([-t[:, 1], t[:, 0]], 1) / np.linalg.norm(t, axis=1)[:, None]  # left normals
+    pts = lambda a: [{"x": float(x), "y": float(y), "z": 0.0} for x, y in a]
+    return {"lane_type": "VEHICLE", "is_intersection": junction, "left_lane_boundary": pts(xy + 1.75 * n),
+            "right_lane_boundary": pts(xy - 1.75 * n), "successors": list(succ), "predecessors": list(pred)}
+
+
+def test_a_connector_whose_predecessor_is_named_only_from_the_other_end_keeps_its_real_entrance(tmp_path):
+    # E leads to a straight connector S and a right turn R. E names both as successors, but S lists no
+    # predecessor, as log archives often do: S must still start at E, not at a stub beside it.
+    from netgen.lanegraph import build_intersections
+    arc = [(20 * np.sin(a), -20 + 20 * np.cos(a)) for a in np.linspace(0, np.pi / 2, 9)]
+    segments = {"1": _segment([(-60, 0), (0, 0)], succ=(2, 3)),
+                "2": _segment([(0, 0), (20, 0)], succ=(4,), junction=True),
+                "3": _segment(arc, succ=(5,), pred=(1,), junction=True),
+                "4": _segment([(20, 0), (80, 0)]),
+                "5": _segment([(20, -20), (20, -80)], pred=(3,))}
+    path = tmp_path / "log_map_archive_test.json"
+    path.write_text(json.dumps({"lane_segments": segments, "pedestrian_crossings": {}, "drivable_areas": {}}))
+    graph = read_av2_map(path)
+    assert graph.lanes["2"].predecessors == ("1",) and graph.lanes["4"].predecessors == ("2",)
+    [inter] = build_intersections(graph, source="test", id_prefix="t")
+    assert [e.lane_ids for e in inter.entrances] == [("1",)]
+    assert sorted(v.lane_id for v in inter.lanes) == ["1>4", "1>5"]
+
+
+def test_the_real_archives_hold_no_stub_entrance_beside_a_real_one(av2_dir):
+    from intent.importers.av2 import av2_intersections
+    from intent.importers.config import Av2ImportConfig
+    for src in find_sources(av2_dir):
+        graph = read_av2_map(src.map_path)
+        for k, lane in graph.lanes.items():
+            assert all(k in graph.lanes[p].successors for p in lane.predecessors)
+            assert all(k in graph.lanes[q].predecessors for q in lane.successors)
+        for inter in av2_intersections(src, Av2ImportConfig(), graph):
+            stubs = [v for v in inter.lanes if v.from_lane_id.endswith("^")]
+            assert all(not graph.lanes[v.via_ids[0]].predecessors for v in stubs)
+
+
 def test_forecasting_scenario_tracks(av2_dir):
     src = next(s for s in find_sources(av2_dir) if s.kind == "scenario")
     dropped: dict[str, int] = {}

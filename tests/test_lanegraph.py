@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from netgen.lanegraph import LaneGraph, MapLane, lane_index_at, unbranched_upstream
+from netgen.lanegraph import LaneGraph, MapLane, lane_index_at, unbranched_upstream, with_links_both_ways
 
 W_M = 3.5
 
@@ -79,3 +79,15 @@ def test_a_point_on_a_shared_bound_is_on_a_lane():
     # on the bound between r and l, and on the seam between r1 and r
     got = lane_at(_graph(), np.array([[10.0, W_M / 2], [0.0, 0.0]]), ["r", "l", "r1"])
     assert got[0] in ("r", "l") and got[1] in ("r", "r1")
+
+
+def test_a_link_listed_on_one_end_only_counts_on_both():
+    # a names c as successor, c names no predecessor; c names b as successor, b already names c back.
+    lanes = {v.lane_id: v for v in [_lane("a", -10, 0, 0, succ=("c",)), _lane("c", 0, 10, 0, succ=("b",), connector=True),
+                                     _lane("b", 10, 20, 0, pred=("c",)), _lane("d", 10, 20, 5, pred=("c",))]}
+    out = with_links_both_ways(lanes)
+    assert out["c"].predecessors == ("a",)
+    assert out["c"].successors == ("b", "d")   # d named c only from its own end
+    assert out["b"].predecessors == ("c",)     # no link counted twice
+    assert out["a"].successors == ("c",) and out["a"].predecessors == ()
+    assert out["c"].is_connector and out["c"] is not lanes["c"] and lanes["c"].predecessors == ()

@@ -19,7 +19,7 @@ import pyarrow.parquet as pq
 from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
-from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds
+from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds, with_links_both_ways
 from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE, match_all
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import
@@ -113,7 +113,9 @@ def read_av2_map(path: Path) -> LaneGraph:
                 is_connector=bool(v.get("is_intersection")))
         except KeyError as exc:
             raise InputError(f"{path}: lane segment {k} lacks {exc}") from None
-    return LaneGraph(lanes=lanes)
+    # Log archives often list a link on one side only (A names B as successor, B lists no predecessor);
+    # taken as written, a connector would get a stub entrance beside its real one.
+    return LaneGraph(lanes=with_links_both_ways(lanes))
 
 
 def av2_intersections(source: Av2Source, cfg: Av2ImportConfig, graph: LaneGraph | None = None) -> list[Intersection]:

@@ -13,7 +13,7 @@ from netgen.errors import InputError
 from netgen.intersection import Intersection
 from simgen.dataset import Manifest, is_curved, frames_table, write_manifest, write_shard
 
-IMPORTER_VERSION = "0.2.0"  # 0.2: frames carry source_lane_id
+IMPORTER_VERSION = "0.3.0"  # 0.2: frames carry source_lane_id; 0.3: AV2 lane links read from both ends
 
 
 def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
