@@ -20,6 +20,11 @@ well they are calibrated: every row carries the mean top-1 probability (`*_confi
 recall, and `goal_calibration` / `lane_calibration` give the window's negative log-likelihood of
 the true element and the expected calibration error over CONFIDENCE_BINS equal-width bins.
 
+How sure a figure is: frames of one trajectory are not independent, so `goal_recall_ci95` /
+`lane_recall_ci95` give a 95 % interval of the window's recall from resampling whole trajectories
+with replacement (BOOTSTRAP_DRAWS draws, a fixed seed: the same predictions give the same interval).
+On a few dozen real tracks it is wide, and a model's figure is only known to within it.
+
 How early the choice is known: `goal_settled` / `lane_settled` take each trajectory's frames in time
 order and find the first one from which the top-1 prediction stays right to the goal line; they give
 the share of trajectories settled at least 0, 1, 2 and 3 s before the junction entry, and the median
@@ -35,6 +40,7 @@ DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 
 TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
 CONFIDENCE_BINS = 10
 SETTLED_BY_S = (0.0, 1.0, 2.0, 3.0)
+BOOTSTRAP_DRAWS = 2000
 
 
 def _mean(values: np.ndarray) -> float | None:
@@ -122,6 +128,22 @@ def settled_time_to_entry_s(ok: np.ndarray, time_to_entry_s: np.ndarray, new_tra
     return out
 
 
+def trajectory_bootstrap_ci(ok: np.ndarray, trajectory: np.ndarray, *, draws: int = BOOTSTRAP_DRAWS,
+                            level: float = 0.95, seed: int = 0) -> list[float] | None:
+    """[lo, hi] of the recall of frames `ok` when whole trajectories (codes 0..n-1) are resampled; None without frames."""
+    if len(ok) == 0:
+        return None
+    n = int(trajectory.max()) + 1
+    right = np.bincount(trajectory, weights=ok, minlength=n)  # [n]
+    frames = np.bincount(trajectory, minlength=n).astype(float)
+    keep = frames > 0
+    right, frames = right[keep], frames[keep]
+    pick = np.random.default_rng(seed).integers(0, len(frames), size=(draws, len(frames)))  # [draws, n]
+    recall = right[pick].sum(axis=1) / frames[pick].sum(axis=1)
+    tail = 50.0 * (1.0 - level)
+    return [float(v) for v in np.percentile(recall, [tail, 100.0 - tail])]
+
+
 def _settled(settled_s: np.ndarray) -> dict | None:
     if not len(settled_s):
         return None
@@ -153,6 +175,7 @@ def summarize(predictions, *, split: str, model: str,
     # frames without a lane label neither break nor make a lane streak
     lane_settled = _settled(settled_time_to_entry_s(o["lane_ok"] | ~o["lane_labelled"], o["time"], new_trajectory)) \
         if has_lane else None
+    o["trajectory"] = np.cumsum(new_trajectory) - 1  # one code per (intersection, trajectory)
     if max_time_to_entry_s is not None:
         keep = o["time"] <= max_time_to_entry_s
         o = {k: v[keep] for k, v in o.items()}
@@ -177,6 +200,8 @@ def summarize(predictions, *, split: str, model: str,
     return {
         "split": split, "model": model,
         "goal_recall": head["goal_recall"], "lane_recall": head["lane_recall"],
+        "goal_recall_ci95": trajectory_bootstrap_ci(o["goal_ok"], o["trajectory"]),
+        "lane_recall_ci95": trajectory_bootstrap_ci(o["lane_ok"][lab], o["trajectory"][lab]) if has_lane else None,
         "goal_recall_straight": straight["goal_recall"], "goal_recall_curved": curved["goal_recall"],
         "lane_recall_straight": straight["lane_recall"], "lane_recall_curved": curved["lane_recall"],
         "goal_recall_before_entry": before["goal_recall"], "lane_recall_before_entry": before["lane_recall"],
@@ -203,6 +228,10 @@ def _fmt(v) -> str:
     return "   -  " if v is None else f"{v:.4f}"
 
 
+def _interval(ci) -> str:
+    return "-" if ci is None else f"{ci[0]:.3f}-{ci[1]:.3f}"
+
+
 def format_summary(r: dict) -> str:
     """A plain-text table of an evaluation result."""
     lines = [f"model {r['model']}  split {r['split']}  intersections {r['intersections']}  "
@@ -210,6 +239,8 @@ def format_summary(r: dict) -> str:
              f"frame window: {r['frame_window']}",
              f"{'':24s} {'goal':>7s} {'lane':>7s} {'frames':>9s}",
              f"{'window':24s} {_fmt(r['goal_recall']):>7s} {_fmt(r['lane_recall']):>7s} {r['frames']:>9d}",
+             f"{'... 95 % interval':24s} goal {_interval(r['goal_recall_ci95'])}, lane {_interval(r['lane_recall_ci95'])}"
+             " (whole trajectories resampled)",
              f"{'straight':24s} {_fmt(r['goal_recall_straight']):>7s} {_fmt(r['lane_recall_straight']):>7s} "
              f"{r['frames_straight']:>9d}",
              f"{'curved':24s} {_fmt(r['goal_recall_curved']):>7s} {_fmt(r['lane_recall_curved']):>7s} "

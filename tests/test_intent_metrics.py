@@ -76,3 +76,31 @@ def test_a_top1_exit_the_vehicles_lane_does_not_lead_to_counts_as_off_lane():
     assert rows["1"]["goal_off_lane"] == 0.0 and rows["3+"]["goal_off_lane"] is None
     assert rows["unknown or upstream"]["goal_off_lane"] is None  # no lane: nothing to be off
     assert r["goal_off_lane_before_entry"] == pytest.approx(1 / 3)
+    assert r["goal_recall_ci95"] == [0.5, 0.5]  # one trajectory: resampling it changes nothing
+    assert r["lane_recall_ci95"] is None  # no lane probabilities
+
+
+def test_the_interval_resamples_whole_trajectories():
+    from intent.metrics import trajectory_bootstrap_ci
+    # Trajectory 0: 9 of 10 frames right, trajectory 1: none of 10. A draw holds each of them 0, 1 or
+    # 2 times, so the window recall of a draw is 0.9, 0.45 or 0.
+    ok = np.r_[np.ones(9, bool), False, np.zeros(10, bool)]
+    traj = np.repeat([0, 1], 10)
+    lo, hi = trajectory_bootstrap_ci(ok, traj)
+    assert (lo, hi) == (0.0, 0.9)
+    assert trajectory_bootstrap_ci(ok, traj) == [lo, hi]  # a fixed seed
+    assert trajectory_bootstrap_ci(np.ones(5, bool), np.zeros(5, int)) == [1.0, 1.0]
+    assert trajectory_bootstrap_ci(np.zeros(0, bool), np.zeros(0, int)) is None
+
+
+def test_more_trajectories_of_the_same_kind_give_a_narrower_interval():
+    from intent.metrics import trajectory_bootstrap_ci
+    # Each trajectory is all right or all wrong, 80 % right: the frames of one trajectory add no
+    # information, so the width follows the number of trajectories, not of frames.
+    def width(n_traj: int, frames: int) -> float:
+        right = np.arange(n_traj) % 5 != 0
+        lo, hi = trajectory_bootstrap_ci(np.repeat(right, frames), np.repeat(np.arange(n_traj), frames))
+        return hi - lo
+    assert width(40, 30) > 3 * width(1000, 1)
+    assert width(40, 30) == pytest.approx(width(40, 1), abs=0.03)
+    assert 0.15 < width(40, 30) < 0.35  # about 4 sd of a binomial over 40: 4 * sqrt(0.16 / 40) = 0.25

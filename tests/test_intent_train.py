@@ -103,6 +103,9 @@ def test_eval_json_and_plot(run, data, tmp_path, capsys):
         assert key in r
     assert r["split"] == "unseen" and r["model"] == "maam" and r["trajectories"] == 12
     assert 0.0 <= r["goal_recall"] <= 1.0 and r["frames"] == r["frames_straight"] + r["frames_curved"]
+    for name in ("goal", "lane"):
+        lo, hi = r[f"{name}_recall_ci95"]
+        assert lo <= r[f"{name}_recall"] <= hi and hi - lo < 0.5
     assert r["max_time_to_entry_s"] == 3.0 and r["frames"] < r["frames_every_frame"]  # the headline window
     assert sum(b["frames"] for b in r["by_dist_to_entry_m"]) == r["frames"]
     # the unseen junction has three arms: every approach lane leads to the two other exits
