@@ -1,4 +1,4 @@
-"""intent.metrics.calibration: NLL, ECE and reliability bins on hand-made probabilities with known answers."""
+"""intent.metrics on hand-made predictions with known answers: calibration, settling, off-lane frames, intervals."""
 
 from __future__ import annotations
 
