@@ -136,7 +136,6 @@ class ElementEncoder(nn.Module):
         h, _ = self.gru(e)  # causal: trailing padding cannot reach real steps
         return e, h
 
-
     def transform(self, x: torch.Tensor) -> torch.Tensor:
         """The features as standardised: x [..., F] with the squashed columns replaced (identity when off)."""
         if not self.squash_scale or not self.squash_cols:
