@@ -22,6 +22,7 @@ from netgen.errors import InputError
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
+from simgen.config import COUNT, NON_NEGATIVE, SEED, Range, check_range
 from simgen.dataset import read_map
 from simgen.stats import lane_codes, lane_exits
 
@@ -150,12 +151,17 @@ def summarize_ceiling(rows: ChoiceRows, correct: np.ndarray, *, split: str, hist
     }
 
 
+CEILING_RANGES: dict[str, Range] = {"history_s": Range(0.0, 60.0), "max_time_to_entry_s": NON_NEGATIVE,
+                                    "max_train_frames": COUNT, "seed": SEED}
+
+
 def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
                 max_time_to_entry_s: float = HEADLINE_MAX_TIME_TO_ENTRY_S, seed: int = 0,
                 max_train_frames: int = 200_000, fit_data_dir: Path | None = None, progress: bool = True) -> dict:
     """Fit the reference on the train split of fit_data_dir (default: data_dir) and score `split` of data_dir."""
-    if history_s < 0:
-        raise InputError(f"--history-s must be at least 0 (got {history_s})")
+    for name, value in (("history_s", history_s), ("max_time_to_entry_s", max_time_to_entry_s),
+                        ("max_train_frames", max_train_frames), ("seed", seed)):
+        check_range("--" + name.replace("_", "-"), value, CEILING_RANGES[name])
     _trees()  # a missing install fails before the features are read
     kw = dict(history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, progress=progress)
     test = load_rows(data_dir, split, **kw)  # first: a bad split fails before the train split is read

@@ -46,18 +46,30 @@ def read_checkpoint(path: Path) -> dict:
     return payload
 
 
+def check_finite_weights(path: Path, state_dict) -> None:
+    """InputError unless state_dict maps names to tensors and every floating-point one is finite."""
+    if not isinstance(state_dict, dict) or not all(isinstance(v, torch.Tensor) for v in state_dict.values()):
+        raise InputError(f"{path}: checkpoint weights are not a mapping of tensors")
+    bad = [k for k, v in state_dict.items() if v.is_floating_point() and not torch.isfinite(v).all()]
+    if bad:
+        raise InputError(f"{path}: non-finite weights (NaN or inf) in {bad[0]}"
+                         + (f" and {len(bad) - 1} more tensors" if len(bad) > 1 else "")
+                         + "; the checkpoint is damaged or its training diverged")
+
+
 def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
     """Rebuild the model a checkpoint describes and load its weights; (model, config, payload)."""
     from intent.baselines import KNNBaseline
     from intent.model import VARIANTS, build_model
 
     payload = read_checkpoint(path)
-    try:
-        config = RunConfig.from_saved(payload["config"])
-    except (InputError, KeyError) as exc:
+    try:  # also bounds the sizes the config declares, before a model of that size is built
+        config = RunConfig.from_saved(payload.get("config"))
+    except InputError as exc:
         raise InputError(f"{path}: checkpoint config does not fit this version ({exc})") from None
     if config.model.name not in VARIANTS or payload.get("model_name") != config.model.name:
         raise InputError(f"{path}: checkpoint of unknown model {payload.get('model_name')!r}")
+    check_finite_weights(path, payload.get("state_dict"))
     try:
         if config.model.name == "knn":
             model = KNNBaseline.from_state_dict(config.model, payload["state_dict"])

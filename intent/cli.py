@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -11,10 +12,41 @@ from pathlib import Path
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
-from intent.config import add_config_flags, resolve
+from simgen.config import SEED, Range, check_range
+from intent.ceiling import CEILING_RANGES
+from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
 from intent.model import READOUTS, VARIANTS
+from intent.robustness import NOISE_RANGES
+
+
+# The numeric options of eval, robust and ceiling (argparse dest -> allowed values); train and report
+# options are config fields, checked by their dataclasses.
+OPTION_RANGES: dict[str, Range] = {**NOISE_RANGES, **CEILING_RANGES, "threads": TRAIN_RANGES["threads"]}
+
+
+def check_options(args: argparse.Namespace, outputs: Sequence[str] = ()) -> None:
+    """Every numeric option given in range and every output file writable, before any work starts."""
+    for dest, allowed in OPTION_RANGES.items():
+        value = getattr(args, dest, None)
+        if value is not None:
+            check_range("--" + dest.replace("_", "-"), value, allowed)
+    for dest in outputs:
+        if getattr(args, dest) is not None:
+            check_output_file(getattr(args, dest), "--" + dest.replace("_", "-"))
+
+
+def check_output_file(path: Path, option: str) -> None:
+    """InputError unless `path` can be written: not a folder, below a folder that exists or can be made."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{option} {path}: is a folder, not a file")
+    existing = next(p for p in (path.absolute().parent, *path.absolute().parents) if p.exists())
+    if not existing.is_dir():
+        raise InputError(f"{option} {path}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise InputError(f"{option} {path}: cannot write in {existing}")
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
@@ -30,6 +62,11 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from intent.evaluate import evaluate_checkpoint, plot_calibration, plot_recall_vs_entry
     from intent.metrics import format_summary
 
+    check_options(args, ("json", "predictions", "plot", "calibration_plot"))
+    if args.predictions is not None:
+        from intent.export import check_predictions_path
+
+        check_predictions_path(args.predictions)  # before the evaluation, not after it
     window = None if args.every_frame else args.max_time_to_entry_s
     result, preds = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
                                         max_time_to_entry_s=window, threads=args.threads,
@@ -53,7 +90,35 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 def _cmd_show(args: argparse.Namespace) -> int:
     from intent.show import show_trajectory
 
+    check_output_file(args.output, "--output")
     print(json.dumps(show_trajectory(args.data, args.trajectory, args.checkpoint, args.output)))
+    return 0
+
+
+def _cmd_predict(args: argparse.Namespace) -> int:
+    import pyarrow.compute as pc
+    import torch
+
+    from intent.export import check_predictions_path
+    from intent.predictor import Predictor
+    from intent.track_files import predict_file, read_tracks, write_predictions_table
+    from netgen.load import load_intersection
+
+    check_options(args, ("out",))
+    check_predictions_path(args.out)
+    junction = load_intersection(args.map, args.junction)
+    tracks = read_tracks(args.tracks)
+    predictor = Predictor.pretrained() if args.checkpoint is None else Predictor.from_checkpoint(args.checkpoint)
+    torch.set_num_threads(args.threads)
+    table, skipped = predict_file(predictor, junction, tracks, progress=args.progress)
+    write_predictions_table(args.out, table, {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
+                                              "junction": junction.intersection_id, "tracks": str(args.tracks),
+                                              "goal_readout": predictor.readout, "skipped": skipped})
+    frames = table.num_rows and pc.sum(pc.equal(table.column("kind"), "goal")).as_py() // len(junction.goals)
+    vehicles = len(pc.unique(table.column("trajectory_id")))
+    dropped = ", ".join(f"{k} {v}" for k, v in skipped.items()) or "none"
+    print(f"intent predict: {frames} frames of {vehicles} vehicles at {junction.intersection_id} "
+          f"({len(junction.goals)} exits, {len(junction.lanes)} virtual lanes); no prediction: {dropped} -> {args.out}")
     return 0
 
 
@@ -69,6 +134,8 @@ def _cmd_report(args: argparse.Namespace) -> int:
         seeds = tuple(int(s) for s in args.seeds.split(",") if s.strip()) if args.seeds else ()
     except ValueError:
         raise InputError(f"--seeds: expected comma-separated integers, got {args.seeds!r}") from None
+    for seed in seeds:
+        check_range("--seeds", seed, SEED)
     results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),
                          seeds=seeds, progress=args.progress)
     print(format_report(results))
@@ -78,6 +145,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
 def _cmd_robust(args: argparse.Namespace) -> int:
     from intent.robustness import NoiseSpec, format_robustness, run_robustness
 
+    check_options(args, ("json",))
     variants = tuple(v for v in args.variants.split(",") if v)
     noise = NoiseSpec(position_sigma_m=args.position_sigma_m, heading_sigma_deg=args.heading_sigma_deg,
                       drop_prob=args.drop_prob)
@@ -94,6 +162,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
 def _cmd_ceiling(args: argparse.Namespace) -> int:
     from intent.ceiling import format_ceiling, run_ceiling
 
+    check_options(args, ("json",))
     result = run_ceiling(args.data, args.split, history_s=args.history_s, max_time_to_entry_s=args.max_time_to_entry_s,
                          seed=args.seed, max_train_frames=args.max_train_frames, fit_data_dir=args.fit_data,
                          progress=args.progress)
@@ -105,13 +174,6 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
 
 _READOUT_HELP = ("read the exit probabilities from the goal attention (goal, the paper), the lane attention's mass "
                  "per exit (lanes) or their geometric mean (both); default: the run's --arch-goal-readout")
-
-
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1 (got {value})")
-    return value
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -150,7 +212,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "it up to the goal line")
     p.add_argument("--every-frame", action="store_true",
                    help="headline figures over every stored frame instead (queues and far approach included)")
-    p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
     p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_eval)
@@ -161,6 +223,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", type=Path, required=True)
     p.add_argument("-o", "--output", type=Path, required=True, help="image file (PNG)")
     p.set_defaults(func=_cmd_show)
+
+    p = sub.add_parser(
+        "predict", help="predict exits and virtual lanes for your own tracks at your own junction",
+        description="Stream a track file (CSV or Parquet: vehicle_id, timestamp_s, x_m, y_m and optionally "
+        "heading_rad, any rate) frame by frame through the predictor and write every frame's probability of every "
+        "exit and virtual lane (the predictions schema of docs/dataset.md). Vehicles outside the junction's scope get "
+        "no prediction.")
+    p.add_argument("--map", type=Path, required=True,
+                   help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
+    p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
+    p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file")
+    p.add_argument("--out", type=Path, required=True, help="predictions Parquet file to write")
+    p.add_argument("--checkpoint", type=Path, help="best.pt of a run (default: the shipped pretrained model)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (one model step is a few small matrices)")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_predict)
 
     p = sub.add_parser("report", help="train or load every model and print Tables II, III and IV")
     p.add_argument("--data", type=Path, required=True)
@@ -191,7 +269,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S",
                    help="count only frames at most S seconds before the junction entry (default: intent eval's window)")
     p.add_argument("--every-frame", action="store_true", help="count every stored frame")
-    p.add_argument("--threads", type=_positive_int, help="torch threads (default: the run's training threads)")
+    p.add_argument("--threads", type=int, help="torch threads (default: the run's training threads)")
     p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)

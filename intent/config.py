@@ -16,6 +16,7 @@ from pathlib import Path
 
 from netgen.cli_util import config_field
 from netgen.errors import InputError
+from simgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
 from intent.features import FeatureConfig
 from intent.model import VARIANTS, ModelConfig
 
@@ -79,14 +80,34 @@ class TrainConfig:
     threads: int = config_field(2, "torch threads")
 
     def __post_init__(self) -> None:
-        for name in ("focus_share", "drop_driven_lane_share", "noise_share"):
-            if not 0.0 <= getattr(self, name) <= 1.0:
-                raise ValueError(f"{name} must be in [0, 1] (got {getattr(self, name)})")
-        if not 0.0 <= self.ema_decay < 1.0:  # 1 would never move the average
-            raise ValueError(f"ema_decay must be in [0, 1) (got {self.ema_decay})")
-        for name in ("noise_max_position_sigma_m", "noise_max_heading_sigma_deg"):
-            if not getattr(self, name) >= 0.0:
-                raise ValueError(f"{name} must be >= 0 (got {getattr(self, name)})")
+        check_fields(self, TRAIN_RANGES)
+
+
+# Every numeric TrainConfig field. A checkpoint carries its config, so the upper bounds (generous: some
+# ten times the defaults) also keep a crafted one from asking for a window or a thread count without end.
+TRAIN_RANGES: dict[str, Range] = {
+    "epochs": AT_LEAST_ONE,
+    "batch_size": AT_LEAST_ONE,
+    "lr": POSITIVE,
+    "lr_decay": Range(0.0, 1.0, lo_open=True),
+    "lr_decay_every": AT_LEAST_ONE,
+    "lane_loss_weight": NON_NEGATIVE,
+    "goal_loss_weight": NON_NEGATIVE,
+    "goal_pos_weight": POSITIVE,
+    "window_steps": Range(1, 128, integer=True),
+    "window_stride_steps": AT_LEAST_ONE,
+    "max_windows_per_epoch": COUNT,
+    "focus_time_to_entry_s": NON_NEGATIVE,
+    "focus_share": SHARE,
+    "drop_driven_lane_share": SHARE,
+    "noise_share": SHARE,
+    "noise_max_position_sigma_m": NON_NEGATIVE,
+    "noise_max_heading_sigma_deg": NON_NEGATIVE,
+    "ema_decay": Range(0.0, 1.0, hi_open=True),  # 1 would never move the average
+    "val_max_trajectories": COUNT,
+    "seed": SEED,
+    "threads": Range(1, 256, integer=True),
+}
 
 
 @dataclass(frozen=True)
@@ -100,13 +121,15 @@ class RunConfig:
 
     @classmethod
     def from_dict(cls, data: dict) -> "RunConfig":
-        return cls(model=_build(ModelConfig, data["model"]), train=_build(TrainConfig, data["train"]),
-                   features=_build(FeatureConfig, data["features"]))
+        """InputError unless data holds a mapping per section; a RangeError names its field `section.field`."""
+        sections = _sections(data)
+        return cls(**{name: _build(name, sections[name]) for name in _SECTIONS})
 
     @classmethod
     def from_saved(cls, data: dict) -> "RunConfig":
         """The config a checkpoint was trained with, also where it predates a field."""
-        return cls.from_dict({**data, "train": {**BEFORE_FIELD_EXISTED, **data["train"]}})
+        sections = _sections(data)
+        return cls.from_dict({**sections, "train": {**BEFORE_FIELD_EXISTED, **sections["train"]}})
 
 
 # A saved config without one of these fields was trained before it existed, i.e. with this value,
@@ -118,41 +141,61 @@ BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "drop_goal_from_entry": F
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}
 
 
-def _build(cls, values: dict):
+def _sections(data) -> dict:
+    """data if it is a mapping with a mapping per config section (a checkpoint's may be anything)."""
+    if not isinstance(data, dict):
+        raise InputError(f"config is a {type(data).__name__}, not a mapping of {', '.join(_SECTIONS)}")
+    for name in _SECTIONS:
+        if name not in data:
+            raise InputError(f"config lacks its {name!r} section")
+        if not isinstance(data[name], dict):
+            raise InputError(f"config section {name!r} is a {type(data[name]).__name__}, not a mapping")
+    return data
+
+
+def _build(section: str, values: dict):
+    cls = _SECTIONS[section][0]
     names = {f.name for f in fields(cls)}
     unknown = set(values) - names
     if unknown:
         raise InputError(f"unknown {cls.__name__} keys {sorted(unknown)}")
     hints = typing.get_type_hints(cls)
-    kwargs = {k: tuple(v) if typing.get_origin(hints[k]) is tuple else v for k, v in values.items()}
     try:
+        kwargs = {k: tuple(v) if typing.get_origin(hints[k]) is tuple else v for k, v in values.items()}
         return cls(**kwargs)
+    except RangeError as exc:
+        raise exc.named(f"{section}.{exc.name}") from None
     except (TypeError, ValueError) as exc:
         raise InputError(f"{cls.__name__}: {exc}") from None
 
 
+def flag(section: str, name: str) -> str:
+    """The command-line flag of a config field (`--lr`, `--arch-hidden`, `--feat-rate-span-steps`)."""
+    return "--" + _SECTIONS[section][1] + name.replace("_", "-")
+
+
 def add_config_flags(parser: argparse.ArgumentParser) -> None:
     """One flag per config field, generated from the dataclasses (no hand-kept lists)."""
-    for section, (cls, prefix) in _SECTIONS.items():
+    for section, (cls, _) in _SECTIONS.items():
         group = parser.add_argument_group(f"{section} overrides ({cls.__name__})")
         hints = typing.get_type_hints(cls)
         for f in fields(cls):
             if section == "model" and f.name == "name":
                 continue  # chosen by --model
-            flag = "--" + prefix + f.name.replace("_", "-")
+            option = flag(section, f.name)
             default = f.default
             kind = hints[f.name]
             dest = f"cfg__{section}__{f.name}"
             shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
             text = f"{f.metadata['help']} (default {shown})"
             if kind is bool:
-                group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None, help=text)
+                group.add_argument(option, dest=dest, action=argparse.BooleanOptionalAction, default=None, help=text)
             elif typing.get_origin(kind) is tuple:
                 inner = typing.get_args(kind)[0]
-                group.add_argument(flag, dest=dest, default=None, metavar="A,B,..",
+                group.add_argument(option, dest=dest, default=None, metavar="A,B,..",
                                    type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x), help=text)
             else:
-                group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(), help=text)
+                group.add_argument(option, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(), help=text)
 
 
 def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace | None = None) -> RunConfig:
@@ -177,13 +220,20 @@ def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace 
             values[section].update(sub)
         _check_keys(config_file, "train", data)
         values["train"].update(data)
+    flagged: set[str] = set()
     if args is not None:
         for key, value in vars(args).items():
             if key.startswith("cfg__") and value is not None:
                 _, section, name = key.split("__")
                 values[section][name] = value
+                flagged.add(f"{section}.{name}")
     try:
         return RunConfig.from_dict(values)
+    except RangeError as exc:  # named `section.field`: say it as the user typed it, a flag or a file key
+        section, name = exc.name.split(".", 1)
+        if exc.name in flagged or config_file is None:
+            raise exc.named(flag(section, name)) from None
+        raise InputError(f"{config_file}: {exc.named(name if section == 'train' else f'[{section}] {name}')}") from None
     except InputError as exc:
         raise InputError(f"{config_file or 'flags'}: {exc}") from None
 

@@ -22,6 +22,7 @@ from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import goal_log_probs
+from simgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
 
@@ -69,9 +70,19 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
                     lane_prob[r.frames[keep:]] = lp[b, keep:len(r.frames)]
                 if um is not None:
                     unmapped_prob[r.frames[keep:]] = um[b, keep:len(r.frames)]
-        out.append(FramePredictions(f, goal_prob, lane_prob if has_lane else None,
-                                    unmapped_prob if has_slot else None))
+        pred = FramePredictions(f, goal_prob, lane_prob if has_lane else None, unmapped_prob if has_slot else None)
+        check_finite(pred)
+        out.append(pred)
     return out
+
+
+def check_finite(pred: FramePredictions) -> None:
+    """InputError where a probability is NaN or inf: a recall counted from them would mean nothing."""
+    for name in ("goal_prob", "lane_prob", "unmapped_prob"):
+        values = getattr(pred, name)
+        if values is not None and not np.isfinite(values).all():
+            raise InputError(f"intersection {pred.feats.intersection_id}: the model gives non-finite "
+                             f"{name.split('_')[0]} probabilities (NaN or inf weights or features)")
 
 
 def subset(feats: list[IntersectionFeatures], max_trajectories: int, seed: int) -> list[IntersectionFeatures]:
@@ -111,7 +122,12 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
                         ) -> tuple[dict, list[FramePredictions]]:
     """Load a checkpoint, predict a split and summarize it; `threads` and `goal_readout` default to the run's own."""
     from intent.checkpoint import load_model
+    from intent.config import TRAIN_RANGES
 
+    if max_time_to_entry_s is not None:
+        check_range("max_time_to_entry_s", max_time_to_entry_s, NON_NEGATIVE)
+    if threads is not None:
+        check_range("threads", threads, TRAIN_RANGES["threads"])
     model, config, _ = load_model(checkpoint)
     readout = goal_readout or config.model.goal_readout
     try:
@@ -120,7 +136,10 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
         raise InputError(f"{checkpoint}: {exc}") from None
     torch.set_num_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
-    preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress, goal_readout=readout)
+    try:
+        preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress, goal_readout=readout)
+    except InputError as exc:
+        raise InputError(f"{checkpoint}: {exc}") from None
     preds = [replace(p, lane_exits=frame_lane_exits(data_dir, p.feats)) for p in preds]
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
     return {**result, "goal_readout": readout}, preds

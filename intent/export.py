@@ -14,6 +14,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from netgen.errors import InputError
 from netgen.intersection import Intersection
 from netgen.io import atomic_path
 from simgen.dataset import read_map
@@ -77,8 +78,28 @@ def predictions_table(pred: FramePredictions, intersection: Intersection, frame:
                      for name, parts in columns.items()}, schema=PREDICTIONS_SCHEMA)
 
 
+def check_predictions_path(path: Path) -> None:
+    """InputError if path exists and is not a predictions file of ours: only such a file is replaced."""
+    path = Path(path)
+    if not path.exists() and not path.is_symlink():
+        return
+    if path.is_dir():
+        raise InputError(f"{path}: is a folder; --predictions names the Parquet file to write")
+    try:
+        schema = pq.read_schema(path)
+    except Exception:  # pyarrow raises several types for what is not Parquet
+        schema = None
+    if schema is None or b"intent" not in (schema.metadata or {}) or schema.names != PREDICTIONS_SCHEMA.names:
+        raise InputError(f"{path}: exists and is not a predictions file of intent eval; nothing written "
+                         "(choose another --predictions)")
+
+
 def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions], provenance: dict) -> int:
-    """Write every intersection's predictions (a row group each) under a temporary name, then rename; returns rows."""
+    """Write every intersection's predictions (a row group each) under a temporary name, then rename; returns rows.
+
+    An existing file is replaced only if it is a predictions file (check_predictions_path).
+    """
+    check_predictions_path(path)
     schema = PREDICTIONS_SCHEMA.with_metadata({"intent": json.dumps(provenance)})
     rows = 0
     with atomic_path(Path(path)) as tmp, pq.ParquetWriter(tmp, schema) as writer:

@@ -25,6 +25,7 @@ import numpy as np
 from netgen.cli_util import config_field
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
+from simgen.config import Range, check_fields
 
 FEATURE_SET_VERSION = 1
 LANE_FEATURES = ("s_m", "d_m", "sin_rel_heading", "cos_rel_heading", "ds_mps", "dd_mps", "drel_heading_radps")
@@ -43,8 +44,8 @@ class FeatureConfig:
     rate_span_steps: int = config_field(1, "model steps the change features are taken over")
 
     def __post_init__(self) -> None:
-        if self.rate_span_steps < 1:
-            raise ValueError(f"rate_span_steps must be at least 1 (got {self.rate_span_steps})")
+        check_fields(self, {"model_rate_hz": Range(0.0, 100.0, lo_open=True),
+                            "rate_span_steps": Range(1, 100, integer=True)})
 
 
 def model_lag(step_length_s: float, config: FeatureConfig) -> int:
@@ -101,29 +102,88 @@ def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
 
-def _padded_centerlines(intersection: Intersection) -> tuple[np.ndarray, np.ndarray]:
-    lines = [v.centerline_xy_m for v in intersection.lanes]
-    p = max(len(x) for x in lines)
-    out = np.zeros((len(lines), p, 2))
-    seg_valid = np.zeros((len(lines), p - 1), dtype=bool)
-    for i, x in enumerate(lines):
-        out[i, :len(x)] = x
-        out[i, len(x):] = x[-1]  # zero-length padding segments, masked out by seg_valid
-        seg_valid[i, :len(x) - 1] = True
-    return out, seg_valid
+@dataclass(frozen=True, eq=False)
+class JunctionArrays:
+    """An intersection's geometry as the feature code reads it, computed once per junction."""
+
+    lines_xy_m: np.ndarray  # [L, P, 2] virtual lane centerlines, padded with zero-length segments
+    seg_valid: np.ndarray  # [L, P-1] real segments
+    exit_s_m: np.ndarray  # [L] arc length of each lane's goal-line crossing
+    goal_origin_xy_m: np.ndarray  # [G, 2]
+    goal_heading_rad: np.ndarray  # [G]
+
+    @classmethod
+    def of(cls, intersection: Intersection) -> "JunctionArrays":
+        lines = [v.centerline_xy_m for v in intersection.lanes]
+        p = max(len(x) for x in lines)
+        out = np.zeros((len(lines), p, 2))
+        seg_valid = np.zeros((len(lines), p - 1), dtype=bool)
+        for i, x in enumerate(lines):
+            out[i, :len(x)] = x
+            out[i, len(x):] = x[-1]  # zero-length padding segments, masked out by seg_valid
+            seg_valid[i, :len(x) - 1] = True
+        return cls(out, seg_valid, np.array([v.exit_s_m for v in intersection.lanes]),
+                   np.stack([g.origin_xy_m for g in intersection.goals]),
+                   np.array([g.heading_rad for g in intersection.goals]))
+
+
+# The per-frame quantities whose per-second changes complete the features; which of them are angles.
+LANE_STATE = ("s_m", "d_m", "rel_heading_rad")
+GOAL_STATE = ("x_m", "y_m", "rel_heading_rad", "dist_m")
+LANE_STATE_ANGLES = np.array([False, False, True])
+GOAL_STATE_ANGLES = np.array([False, False, True, False])
+
+
+def lane_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
+    """[T, L, 3] (LANE_STATE) of T points on every virtual lane: Frenet s from the goal line, d, heading to the lane."""
+    parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], j.lines_xy_m, j.seg_valid)
+             for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
+    s_m = np.concatenate([p[0] for p in parts]) - j.exit_s_m[None]  # [T, L]
+    d_m = np.concatenate([p[1] for p in parts])
+    rel = wrap_angle(heading_rad[:, None] - np.concatenate([p[2] for p in parts]))  # [T, L]
+    return np.stack([s_m, d_m, rel], axis=-1)
+
+
+def goal_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
+    """[T, G, 4] (GOAL_STATE) of T points in every goal frame."""
+    cos_g, sin_g = np.cos(j.goal_heading_rad), np.sin(j.goal_heading_rad)
+    rel_xy = xy_m[:, None, :] - j.goal_origin_xy_m[None]  # [T, G, 2]
+    x_m = rel_xy[..., 0] * cos_g + rel_xy[..., 1] * sin_g  # [T, G]
+    y_m = -rel_xy[..., 0] * sin_g + rel_xy[..., 1] * cos_g
+    rel = wrap_angle(heading_rad[:, None] - j.goal_heading_rad[None])
+    return np.stack([x_m, y_m, rel, np.hypot(x_m, y_m)], axis=-1)
+
+
+def state_change_per_s(now: np.ndarray, before: np.ndarray, dt_s, angles: np.ndarray) -> np.ndarray:
+    """(now - before) / dt over the last axis' quantities, angles wrapped; `dt_s` broadcasts over the first axes."""
+    dv = now - before
+    dv[..., angles] = wrap_angle(dv[..., angles])
+    return dv / dt_s
+
+
+def lane_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
+    """[..., L, 7] LANE_FEATURES from LANE_STATE and its per-second change."""
+    rel = state[..., 2]
+    return np.stack([state[..., 0], state[..., 1], np.sin(rel), np.cos(rel), change[..., 0], change[..., 1],
+                     change[..., 2]], axis=-1)
+
+
+def goal_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
+    """[..., G, 9] GOAL_FEATURES from GOAL_STATE and its per-second change."""
+    rel = state[..., 2]
+    return np.stack([state[..., 0], state[..., 1], np.sin(rel), np.cos(rel), state[..., 3], change[..., 0],
+                     change[..., 1], change[..., 2], change[..., 3]], axis=-1)
 
 
 def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, traj_key: np.ndarray,
-                   angle: bool = False) -> np.ndarray:
-    """(v[t] - v[t-lag]) / (ts[t] - ts[t-lag]) along axis 0; 0 where t-lag is in another trajectory."""
+                   angles: np.ndarray) -> np.ndarray:
+    """[T, K, Q] changes of a state over `lag` frames; 0 where frame t-lag is in another trajectory."""
     out = np.zeros_like(values)
     if len(values) > lag:
-        dv = values[lag:] - values[:-lag]
-        if angle:
-            dv = wrap_angle(dv)
-        same = (traj_key[lag:] == traj_key[:-lag]).reshape((-1,) + (1,) * (values.ndim - 1))
-        dt = (timestamp_s[lag:] - timestamp_s[:-lag]).reshape(same.shape)
-        out[lag:] = np.where(same, dv / np.where(same, dt, 1.0), 0.0)
+        same = traj_key[lag:] == traj_key[:-lag]
+        dt = np.where(same, timestamp_s[lag:] - timestamp_s[:-lag], 1.0)[:, None, None]
+        change = state_change_per_s(values[lag:], values[:-lag], dt, angles)
+        out[lag:] = np.where(same[:, None, None], change, 0.0)
     return out
 
 
@@ -142,33 +202,14 @@ def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.
 
     Frames of several trajectories may be stacked: `trajectory_start` (n+1,) are their offsets.
     """
-    traj_key = _trajectory_key(len(xy_m), trajectory_start)
-    lines, seg_valid = _padded_centerlines(intersection)
-    exit_s = np.array([v.exit_s_m for v in intersection.lanes])  # [L]
-    parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], lines, seg_valid)
-             for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
-    s_m = np.concatenate([p[0] for p in parts]) - exit_s[None]  # [T, L]
-    d_m = np.concatenate([p[1] for p in parts])
-    rel = wrap_angle(heading_rad[:, None] - np.concatenate([p[2] for p in parts]))  # [T, L]
-    ds = _changes_per_s(s_m, timestamp_s, lag, traj_key)
-    dd = _changes_per_s(d_m, timestamp_s, lag, traj_key)
-    dh = _changes_per_s(rel, timestamp_s, lag, traj_key, angle=True)
-    return np.stack([s_m, d_m, np.sin(rel), np.cos(rel), ds, dd, dh], axis=-1)
+    state = lane_state(JunctionArrays.of(intersection), xy_m, heading_rad)
+    change = _changes_per_s(state, timestamp_s, lag, _trajectory_key(len(xy_m), trajectory_start), LANE_STATE_ANGLES)
+    return lane_vectors(state, change)
 
 
 def goal_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
                   timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None) -> np.ndarray:
     """Goal interaction features [T, G, 9] (GOAL_FEATURES) of one trajectory (or stacked ones)."""
-    traj_key = _trajectory_key(len(xy_m), trajectory_start)
-    origin = np.stack([g.origin_xy_m for g in intersection.goals])  # [G, 2]
-    goal_heading = np.array([g.heading_rad for g in intersection.goals])  # [G]
-    cos_g, sin_g = np.cos(goal_heading), np.sin(goal_heading)
-    rel_xy = xy_m[:, None, :] - origin[None]  # [T, G, 2]
-    x_m = rel_xy[..., 0] * cos_g + rel_xy[..., 1] * sin_g  # [T, G]
-    y_m = -rel_xy[..., 0] * sin_g + rel_xy[..., 1] * cos_g
-    rel = wrap_angle(heading_rad[:, None] - goal_heading[None])
-    dist = np.hypot(x_m, y_m)
-    changes = [_changes_per_s(v, timestamp_s, lag, traj_key) for v in (x_m, y_m)]
-    changes.append(_changes_per_s(rel, timestamp_s, lag, traj_key, angle=True))
-    changes.append(_changes_per_s(dist, timestamp_s, lag, traj_key))
-    return np.stack([x_m, y_m, np.sin(rel), np.cos(rel), dist, *changes], axis=-1)
+    state = goal_state(JunctionArrays.of(intersection), xy_m, heading_rad)
+    change = _changes_per_s(state, timestamp_s, lag, _trajectory_key(len(xy_m), trajectory_start), GOAL_STATE_ANGLES)
+    return goal_vectors(state, change)

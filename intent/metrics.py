@@ -186,7 +186,8 @@ def summarize(predictions, *, split: str, model: str,
     straight = _pair(o, ~o["curved"], has_lane)
     curved = _pair(o, o["curved"], has_lane)
     before = _pair(o, o["dist"] > 0, has_lane)
-    inside = _pair(o, o["dist"] <= 0, has_lane)
+    in_j = o["dist"] <= 0
+    inside = _pair(o, in_j, has_lane)
     approach = o["dist"] > 0
     on_lane = approach & (o["open_exits"] > 0)  # off-lane shares count these frames only
     open_exits = [{"exits": name, **_pair(o, approach & sel, has_lane),
@@ -214,6 +215,9 @@ def summarize(predictions, *, split: str, model: str,
         "goal_recall_every_frame": every_frame["goal_recall"], "lane_recall_every_frame": every_frame["lane_recall"],
         "frames_every_frame": every_frame["frames"],
         "goal_recall_in_junction": inside["goal_recall"], "lane_recall_in_junction": inside["lane_recall"],
+        "goal_recall_in_junction_ci95": trajectory_bootstrap_ci(o["goal_ok"][in_j], o["trajectory"][in_j]),
+        "lane_recall_in_junction_ci95": trajectory_bootstrap_ci(o["lane_ok"][lab & in_j], o["trajectory"][lab & in_j])
+        if has_lane else None,
         "per_intersection": per_junction,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
@@ -249,6 +253,8 @@ def format_summary(r: dict) -> str:
              f"{_fmt(r['lane_recall_before_entry']):>7s}",
              f"{'inside the junction':24s} {_fmt(r['goal_recall_in_junction']):>7s} "
              f"{_fmt(r['lane_recall_in_junction']):>7s}",
+             f"{'... 95 % interval':24s} goal {_interval(r.get('goal_recall_in_junction_ci95'))}, "
+             f"lane {_interval(r.get('lane_recall_in_junction_ci95'))}",
              f"{'every stored frame':24s} {_fmt(r['goal_recall_every_frame']):>7s} "
              f"{_fmt(r['lane_recall_every_frame']):>7s} {r['frames_every_frame']:>9d}", ""]
     for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):

@@ -20,6 +20,7 @@ import torch
 from torch import nn
 
 from netgen.cli_util import config_field
+from simgen.config import NON_NEGATIVE, Range, check_fields
 from intent.batch import Batch
 from intent.features import GOAL_FEATURES, LANE_FEATURES
 
@@ -76,8 +77,7 @@ class ModelConfig:
             raise ValueError(f"goal_readout {self.goal_readout!r} needs a lane branch")
         if self.unmapped_lane and not self.lane_inputs:
             raise ValueError("unmapped_lane needs a lane branch")
-        if self.lane_lateral_log_m < 0:
-            raise ValueError(f"lane_lateral_log_m must be at least 0 (got {self.lane_lateral_log_m})")
+        check_fields(self, MODEL_RANGES)
 
     @property
     def uses_lanes(self) -> bool:
@@ -87,6 +87,18 @@ class ModelConfig:
     def uses_goal_encoder(self) -> bool:
         return any(n in ("h_g", "e_g") for n in (*self.lane_inputs, *self.goal_inputs))
 
+
+# Every numeric ModelConfig field. A checkpoint carries its config, so these bounds (generous: ten
+# times the defaults and more) keep a crafted one from building a model of any size it likes.
+_WIDTH = Range(1, 2048, integer=True)
+MODEL_RANGES: dict[str, Range] = {
+    "embed_units": replace(_WIDTH, items=(1, 8)),
+    "hidden": _WIDTH,
+    "head_units": replace(_WIDTH, items=(0, 8)),
+    "lane_lateral_log_m": NON_NEGATIVE,
+    "knn_k": Range(1, 1000, integer=True),
+    "knn_max_samples": Range(1, 1_000_000, integer=True),
+}
 
 _MAAM = ModelConfig()
 VARIANTS: dict[str, ModelConfig] = {
@@ -125,15 +137,17 @@ class ElementEncoder(nn.Module):
         self.gru = nn.GRU(self.embed_dim, config.hidden, batch_first=True) if config.temporal else None
         self.hidden_dim = config.hidden if config.temporal else self.embed_dim
 
-    def forward(self, x: torch.Tensor, time_valid: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """x [N, T, F], time_valid [N, T] -> e [N, T, H_e], h [N, T, H]."""
+    def forward(self, x: torch.Tensor, time_valid: torch.Tensor, h0: torch.Tensor | None = None
+                ) -> tuple[torch.Tensor, torch.Tensor]:
+        """x [N, T, F], time_valid [N, T], h0 [N, H] the GRU state before step 0 (None: zeros)
+        -> e [N, T, H_e], h [N, T, H]."""
         N, T, _ = x.shape
         x = (self.transform(x) - self.mean) / self.std
         e = x.new_zeros(N, T, self.embed_dim)
         e[time_valid] = self.embed(x[time_valid])  # only real steps: batch norm never sees padding
         if self.gru is None:
             return e, e
-        h, _ = self.gru(e)  # causal: trailing padding cannot reach real steps
+        h, _ = self.gru(e, None if h0 is None else h0[None])  # causal: trailing padding cannot reach real steps
         return e, h
 
     def transform(self, x: torch.Tensor) -> torch.Tensor:
@@ -163,10 +177,20 @@ class ScoreHead(nn.Module):
 
 
 @dataclass
+class State:
+    """The GRU states after a batch's last step, packed as the forward pass packs real elements
+    (batch-major, then element): what a stream carries from one model step to the next."""
+
+    h_g: torch.Tensor | None  # [N, H] per real goal; None without a goal encoder or a GRU
+    h_l: torch.Tensor | None  # [N, H] per real lane; None without a lane branch or a GRU
+
+
+@dataclass
 class Output:
     goal_logp: torch.Tensor  # [B, T, G] log beta; -inf on padded goals
     lane_logp: torch.Tensor | None  # [B, T, L] log alpha; None without a lane branch
     unmapped_logp: torch.Tensor | None = None  # [B, T] log alpha of the unmapped slot; None without one
+    state: State | None = None  # the GRU states after the last step (every step of the batch must be real)
 
 
 class IntentModel(nn.Module):
@@ -199,14 +223,16 @@ class IntentModel(nn.Module):
                 enc.mean.copy_(torch.as_tensor(mean))
                 enc.std.copy_(torch.as_tensor(std).clamp_min(1e-3))
 
-    def forward(self, batch: Batch) -> Output:
+    def forward(self, batch: Batch, state: State | None = None) -> Output:
+        """Scores of every step; `state` continues the GRUs from an earlier call's `Output.state`."""
         B, T, L, _ = batch.lane_x.shape
         G = batch.goal_x.shape[2]
         cfg = self.config
         bg, ig = batch.goal_valid.nonzero(as_tuple=True)  # [N] packed goals
         parts_g: dict[str, torch.Tensor] = {}
         if self.goal_encoder is not None:
-            e_g, h_g = self.goal_encoder(batch.goal_x[bg, :, ig], batch.time_valid[bg])  # [N, T, H]
+            e_g, h_g = self.goal_encoder(batch.goal_x[bg, :, ig], batch.time_valid[bg],
+                                         None if state is None else state.h_g)  # [N, T, H]
             parts_g = {"e_g": e_g, "h_g": h_g}
         lane_logp = unmapped_logp = None
         if self.lane_encoder is not None:
@@ -214,7 +240,8 @@ class IntentModel(nn.Module):
             slot = torch.full((B, G), -1, dtype=torch.long, device=bg.device)
             slot[bg, ig] = torch.arange(len(bg), device=bg.device)
             lane_goal = slot[bl, batch.lane_goal_index[bl, il]]  # [N] packed goal of each lane
-            e_l, h_l = self.lane_encoder(batch.lane_x[bl, :, il], batch.time_valid[bl])  # [N, T, H]
+            e_l, h_l = self.lane_encoder(batch.lane_x[bl, :, il], batch.time_valid[bl],
+                                         None if state is None else state.h_l)  # [N, T, H]
             parts_l = {"e_l": e_l, "h_l": h_l, **{k: v[lane_goal] for k, v in parts_g.items()}}
             score_l = self.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [N, T]
             dense = score_l.new_full((B, T, L), float("-inf"))
@@ -229,7 +256,10 @@ class IntentModel(nn.Module):
         score_g = self.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1))  # [N, T]
         dense_g = score_g.new_full((B, T, G), float("-inf"))
         dense_g[bg, :, ig] = score_g
-        return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp, unmapped_logp=unmapped_logp)
+        last = State(h_g=parts_g["h_g"][:, -1] if "h_g" in parts_g and cfg.temporal else None,
+                     h_l=h_l[:, -1] if self.lane_encoder is not None and cfg.temporal else None)
+        return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp, unmapped_logp=unmapped_logp,
+                      state=last)
 
 
 def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:

@@ -36,6 +36,7 @@ from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import output_dir
+from simgen.config import NON_NEGATIVE, Range, check_fields
 from simgen.dataset import (SPLIT_ALIASES, Manifest, check_id, frames_table, read_frames, read_manifest, read_map,
                             sorted_columns, trajectory_frames, write_manifest, write_shard)
 
@@ -67,11 +68,12 @@ class NoiseSpec:
     drop_prob: float = 0.05
 
     def check(self) -> "NoiseSpec":
-        if not (self.position_sigma_m >= 0 and self.heading_sigma_deg >= 0):
-            raise InputError(f"noise sigmas must be >= 0 (got {self.position_sigma_m} m, {self.heading_sigma_deg} deg)")
-        if not 0 <= self.drop_prob < 1:
-            raise InputError(f"drop probability must be in [0, 1) (got {self.drop_prob})")
+        check_fields(self, NOISE_RANGES, lambda name: "--" + name.replace("_", "-"))
         return self
+
+
+NOISE_RANGES: dict[str, Range] = {"position_sigma_m": NON_NEGATIVE, "heading_sigma_deg": NON_NEGATIVE,
+                                  "drop_prob": Range(0.0, 1.0, hi_open=True)}  # 1 would drop every frame
 
 
 # --- pure transformations ----------------------------------------------------------------------

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from netgen.errors import InputError
-from netgen.io import atomic_write_text
+from netgen.io import atomic_write_text, holds_output
 from intent.augment import add_perception_noise, load_tracks
 from intent.baselines import KNNBaseline
 from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
@@ -125,6 +125,8 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         start_epoch, best_score = int(payload["epoch"]) + 1, float(payload["best_score"])
     elif last_path.exists() or best_path.exists():
         raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
+    else:  # a folder that is not a run is never written into
+        holds_output(out_dir, _holds_run_config, "training run (config.json + last.pt)")
 
     tc = config.train
     torch.set_num_threads(tc.threads)
@@ -226,6 +228,15 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
         print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
               f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
     return row
+
+
+def _holds_run_config(out_dir: Path) -> bool:
+    """Whether out_dir holds a run's config.json: a run stopped before its first checkpoint starts over there."""
+    try:
+        data = json.loads((out_dir / "config.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(data, dict) and {"model", "train", "features"} <= set(data)
 
 
 def _draw_windows(rng: np.random.Generator, in_zone: np.ndarray, n: int, focus_share: float) -> np.ndarray:

@@ -11,6 +11,7 @@ from collections.abc import Callable, Mapping, Sequence
 from netgen.errors import InputError
 
 EXIT_BAD_INPUT = 2
+EXIT_FAILURE = 1
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -52,7 +53,8 @@ def config_from_args(args: argparse.Namespace, config_cls: type):
 
 
 def run_cli(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> int:
-    """Parse argv, call the chosen subcommand's `func(args) -> int | None`, map InputError to exit 2.
+    """Parse argv, call the chosen subcommand's `func(args) -> int | None`, map InputError to exit 2 and a
+    failing disk (OSError) to exit 1, each as one line.
 
     Libraries raise; only here does an error become a message and an exit code.
     """
@@ -69,3 +71,7 @@ def run_cli(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> int:
     except KeyboardInterrupt:
         print(f"{parser.prog}: interrupted; finished files are kept", file=sys.stderr)
         return 130
+    except OSError as exc:  # disk full, permissions: the machine's fault, not the input's; nothing half-written stays
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"{parser.prog}: error: {where}{exc.strerror or exc}; finished files are kept", file=sys.stderr)
+        return EXIT_FAILURE

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
-from collections.abc import Iterator
-from contextlib import contextmanager
+from collections.abc import Callable, Collection, Iterator
+from contextlib import contextmanager, suppress
 from pathlib import Path
 
 from netgen.errors import InputError
@@ -53,3 +54,65 @@ def output_dir(out_dir: Path) -> Iterator[Path]:
             if d.is_dir() and not any(d.iterdir()):
                 d.rmdir()
         raise
+
+
+def holds_output(path: Path, is_ours: Callable[[Path], bool], what: str) -> bool:
+    """Whether `path` holds one of our outputs (`what`, e.g. "dataset"); InputError for anything else
+    there but an empty folder, so that no command writes into (or replaces) what is not its own."""
+    path = Path(path)
+    if not path.exists():
+        return False
+    if not path.is_dir():
+        raise InputError(f"{path}: exists and is not a folder")
+    if is_ours(path):
+        return True
+    if any(path.iterdir()):
+        raise InputError(f"{path}: not empty and holds no {what}; nothing written (choose another --out)")
+    return False
+
+
+@contextmanager
+def replaced_folder(target: Path, owned: Collection[str]) -> Iterator[Path]:
+    """Yield an empty hidden folder beside `target`; if the block succeeds it becomes `target`.
+
+    Entries of the old target not named in `owned` are carried over into the new one; the old
+    folder is deleted only after the swap. On any failure (or interrupt) the old target is as it
+    was and the staging folder is gone.
+    """
+    target = Path(target).resolve()  # a link is followed: the folder it names is replaced, not the link
+    with output_dir(target.parent) as parent:
+        stage = Path(tempfile.mkdtemp(prefix=f".{target.name}.new-", dir=parent))
+        try:
+            yield stage
+            _swap(stage, target, owned)
+        finally:
+            shutil.rmtree(stage, ignore_errors=True)
+
+
+def _swap(stage: Path, target: Path, owned: Collection[str]) -> None:
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(stage, 0o777 & ~umask)  # mkdtemp folders are private; the output is not
+    if not target.exists():
+        os.replace(stage, target)
+        return
+    carried: list[str] = []
+    trash = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=target.parent))
+    try:
+        for entry in sorted(target.iterdir()):
+            if entry.name not in owned and not (stage / entry.name).exists():
+                os.replace(entry, stage / entry.name)
+                carried.append(entry.name)
+        os.replace(target, trash)  # onto the empty trash folder: Linux renames a folder over an empty one
+        try:
+            os.replace(stage, target)
+        except BaseException:
+            os.replace(trash, target)
+            raise
+    except BaseException:
+        for name in carried:
+            os.replace(stage / name, target / name)
+        with suppress(OSError):
+            trash.rmdir()  # only while empty: it may hold the old output if putting that back failed
+        raise
+    shutil.rmtree(trash, ignore_errors=True)

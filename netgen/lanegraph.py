@@ -460,6 +460,14 @@ def build_intersections(graph: LaneGraph, *, source: str, id_prefix: str, cfg: B
     return out
 
 
+def build_cluster(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str,
+                  cfg: BuildConfig = BuildConfig()) -> Intersection | None:
+    """One intersection from the connector lanes a source names as one junction (no re-clustering);
+    None when no entrance of it reaches `cfg.min_goals_per_entrance` exits."""
+    return _build_one(_with_stubs(graph, set(cluster)), set(cluster), source=source, intersection_id=intersection_id,
+                      cfg=cfg)
+
+
 def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str, cfg: BuildConfig) -> Intersection | None:
     lanes = graph.lanes
     paths = _paths(graph, cluster)

@@ -19,8 +19,6 @@ import io
 import json
 import os
 import re
-import shutil
-import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
@@ -30,12 +28,13 @@ from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_fi
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
 from netgen.intersection import Intersection
-from netgen.io import output_dir
+from netgen.io import holds_output, replaced_folder
 from netgen.sumo_xml import iter_net_elements
 
 CATALOGUE_SCHEMA_VERSION = 1
 CATALOGUE_JSON = "catalogue.json"
 CATALOGUE_CSV = "catalogue.csv"
+GENERATOR = "netgen library"
 SPLITS = ("train", "val", "test")
 ARM_GAP_DEG = 20.0  # exit/entrance directions closer than this belong to the same arm (road)
 
@@ -294,36 +293,30 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
     unknown = sorted(set(config.cities) - {c.name for c in CITIES})
     if unknown:
         raise InputError(f"--cities: unknown {', '.join(unknown)} (known: {', '.join(c.name for c in CITIES)})")
-    if out.exists() and not out.is_dir():
-        raise InputError(f"{out}: exists and is not a folder")
-    with output_dir(out.resolve().parent) as parent:
-        # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one.
-        stage = Path(tempfile.mkdtemp(prefix=f".{out.resolve().name}.build-", dir=parent))
-        try:
-            raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
-            labels = assign_splits(raw, counts, config.seed)
-            entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)
-            doc = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": "netgen library",
-                   "config": _config_dict(config), "intersections": [asdict(e) for e in entries]}
-            (stage / CATALOGUE_JSON).write_text(json.dumps(doc, indent=1) + "\n")
-            (stage / CATALOGUE_CSV).write_text(catalogue_csv(entries))
-            _swap_in(stage, out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV))
-        finally:
-            shutil.rmtree(stage, ignore_errors=True)
+    holds_output(out, is_library, f"network library ({CATALOGUE_JSON} of {GENERATOR})")
+    # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one;
+    # what else the folder holds (its README) is carried over.
+    with replaced_folder(out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV)) as stage:
+        raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
+        labels = assign_splits(raw, counts, config.seed)
+        entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)
+        doc = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": GENERATOR,
+               "config": _config_dict(config), "intersections": [asdict(e) for e in entries]}
+        (stage / CATALOGUE_JSON).write_text(json.dumps(doc, indent=1) + "\n")
+        (stage / CATALOGUE_CSV).write_text(catalogue_csv(entries))
+        for d in (stage / "synth", stage / "real"):  # mkdtemp folders are private; the library is for everyone
+            for sub in [d, *d.iterdir()] if d.is_dir() else []:
+                os.chmod(sub, 0o755)
     return entries
 
 
-def _swap_in(stage: Path, out: Path, names: tuple[str, ...]) -> None:
-    trash = Path(tempfile.mkdtemp(prefix=".old-", dir=stage))
-    out.mkdir(exist_ok=True)
-    for name in names:
-        if (out / name).exists():
-            os.replace(out / name, trash / name)
-        if (stage / name).exists():  # e.g. no real/ when --real-count 0
-            os.replace(stage / name, out / name)
-    for d in (out / "synth", out / "real"):  # mkdtemp folders are private; the library is for everyone
-        for sub in [d, *d.iterdir()] if d.is_dir() else []:
-            os.chmod(sub, 0o755)
+def is_library(folder: Path) -> bool:
+    """Whether folder holds a catalogue written by `netgen library` (a hand-made catalogue is not replaced)."""
+    try:
+        data = json.loads((Path(folder) / CATALOGUE_JSON).read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(data, dict) and data.get("generator") == GENERATOR
 
 
 # --- reading and stats ---------------------------------------------------------------------------

@@ -59,6 +59,12 @@ def _load_cached(path: Path, mtime_ns: int) -> _Net:
         net = sumolib.net.readNet(str(path), withInternal=True)
     except Exception as exc:  # sumolib raises SAX, KeyError, ValueError ... on broken nets
         raise InputError(f"{path}: malformed SUMO network ({type(exc).__name__}: {exc})") from None
+    # sumolib makes a node for every end an edge names, but only a <junction> element gives it a
+    # position and a type: without one, any use of the node fails deep inside sumolib.
+    undeclared = sorted(n.getID() for n in net.getNodes() if n.getType() is None)
+    if undeclared:
+        raise InputError(f"{path}: malformed SUMO network (edges end at {len(undeclared)} node(s) without a "
+                         f"<junction> element, e.g. {undeclared[0]!r})")
     return _Net(net=net, path=path, lefthand=attrs.get("lefthand", "false").lower() == "true")
 
 

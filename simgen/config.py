@@ -9,12 +9,110 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
+import numbers
 import typing
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields, replace
 
 from netgen.errors import InputError
 
 STEP_LENGTH_S = 0.04  # 25 Hz, as the paper's data
+
+
+# --- allowed ranges of numeric settings (shared by every config of the project) ----------------
+
+
+def _num(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() else repr(x)
+
+
+@dataclass(frozen=True)
+class Range:
+    """The values a numeric setting may take: finite, in [lo, hi] (open where said); `items`: a tuple of
+    (min, max) such values."""
+
+    lo: float | None = None
+    hi: float | None = None
+    integer: bool = False
+    lo_open: bool = False
+    hi_open: bool = False
+    items: tuple[int, int] | None = None
+
+    def __contains__(self, value) -> bool:
+        if self.items is not None:
+            return (isinstance(value, tuple) and self.items[0] <= len(value) <= self.items[1]
+                    and all(v in replace(self, items=None) for v in value))
+        if isinstance(value, bool) or not isinstance(value, numbers.Integral if self.integer else numbers.Real):
+            return False
+        if not isinstance(value, numbers.Integral) and not math.isfinite(value):
+            return False
+        if self.lo is not None and (value <= self.lo if self.lo_open else value < self.lo):
+            return False
+        return self.hi is None or (value < self.hi if self.hi_open else value <= self.hi)
+
+    def __str__(self) -> str:
+        if self.items is not None:
+            return f"{self.items[0]} to {self.items[1]} values, each {replace(self, items=None)}"
+        kind = "an integer " if self.integer else ""
+        if self.lo is not None and self.hi is not None:
+            return (f"{kind}in {'(' if self.lo_open else '['}{_num(self.lo)}, {_num(self.hi)}"
+                    f"{')' if self.hi_open else ']'}")
+        kind = kind or "a finite number "
+        if self.lo is not None:
+            return f"{kind}{'>' if self.lo_open else '>='} {_num(self.lo)}"
+        if self.hi is not None:
+            return f"{kind}{'<' if self.hi_open else '<='} {_num(self.hi)}"
+        return kind.strip()
+
+
+POSITIVE = Range(0.0, lo_open=True)
+NON_NEGATIVE = Range(0.0)
+SHARE = Range(0.0, 1.0)
+COUNT = Range(0, integer=True)  # 0 is allowed (it means "none" or "all" where the field says so)
+AT_LEAST_ONE = Range(1, integer=True)
+SEED = Range(0, 2**32 - 1, integer=True)  # what numpy and torch both accept
+
+
+class RangeError(InputError, ValueError):
+    """A setting outside its Range; `name` is what the message calls it (a field, a flag or a file key).
+
+    A ValueError too, so that config dataclasses raise it from __post_init__ as they raise other bad values."""
+
+    def __init__(self, name: str, allowed: Range | str, value) -> None:
+        self.name, self.allowed, self.value = name, allowed, value
+        super().__init__(f"{name} must be {allowed}, got {value!r}")
+
+    def named(self, name: str) -> "RangeError":
+        return RangeError(name, self.allowed, self.value)
+
+
+def check_range(name: str, value, allowed: Range):
+    """`value` if it is in `allowed`, else RangeError naming it `name`."""
+    if value not in allowed:
+        raise RangeError(name, allowed, value)
+    return value
+
+
+def check_fields(obj, ranges: Mapping[str, Range], name: Callable[[str], str] = str) -> None:
+    """Every field of `obj` named in `ranges` (dotted for nested configs) within its Range; `name(field)`
+    is what a message calls it."""
+    for key, allowed in ranges.items():
+        check_range(name(key), _get(obj, key), allowed)
+
+
+def check_order(obj, pairs: tuple[tuple[str, str], ...], name: Callable[[str], str] = str) -> None:
+    """Each (low, high) pair of fields with low <= high."""
+    for lo_key, hi_key in pairs:
+        lo, hi = (_get(obj, k) for k in (lo_key, hi_key))
+        if lo > hi:
+            raise RangeError(name(lo_key), f"<= {name(hi_key)} ({hi!r})", lo)
+
+
+def _get(obj, dotted: str):
+    for part in dotted.split("."):
+        obj = getattr(obj, part)
+    return obj
 
 
 @dataclass(frozen=True)
@@ -165,16 +263,13 @@ def add_config_arguments(parser: argparse.ArgumentParser) -> None:
         "preset's value (shown for `paper`).")
     paper = PRESETS["paper"]
     for name, kind in _scalar_fields(RunConfig):
-        flag = "--" + name.replace("_", "-")
         dest = "cfg__" + name.replace(".", "__")
-        value = paper
-        for part in name.split("."):
-            value = getattr(value, part)
+        value = _get(paper, name)
         if kind is bool:
-            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=None,
+            group.add_argument(flag(name), dest=dest, action=argparse.BooleanOptionalAction, default=None,
                                help=f"(paper: {value})")
         else:
-            group.add_argument(flag, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
+            group.add_argument(flag(name), dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
                                help=f"(paper: {value})")
 
 
@@ -200,22 +295,58 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
     return cfg
 
 
+# Every numeric field of RunConfig (dotted: its nested configs), checked before a run starts.
+RUN_RANGES: dict[str, Range] = {
+    "seed": SEED,
+    "step_length_s": Range(0.0, 1.0, lo_open=True),
+    "trajectories_train": COUNT,
+    "trajectories_val": COUNT,
+    "trajectories_test": COUNT,
+    "min_per_intersection": AT_LEAST_ONE,
+    "max_intersections": COUNT,
+    "sim_time_cap_s": POSITIVE,
+    "stall_s": POSITIVE,
+    "pre_entry_s": NON_NEGATIVE,
+    "pre_entry_m": NON_NEGATIVE,
+    "max_pre_entry_s": NON_NEGATIVE,
+    "max_junction_standing_s": POSITIVE,
+    "approach_m": NON_NEGATIVE,
+    "traffic.flow_per_movement_vph_min": POSITIVE,
+    "traffic.flow_per_movement_vph_max": POSITIVE,
+    "traffic.demand_window_s": POSITIVE,
+    "traffic.depart_speed_frac_min": SHARE,
+    "traffic.depart_speed_frac_max": SHARE,
+    "traffic.speed_factor_mean": POSITIVE,
+    "traffic.speed_factor_std": NON_NEGATIVE,
+    "traffic.sigma_min": SHARE,  # Krauss imperfection
+    "traffic.sigma_max": SHARE,
+    "traffic.tau_s_min": POSITIVE,
+    "traffic.tau_s_max": POSITIVE,
+    "traffic.lateral_resolution_m": POSITIVE,
+    "traffic.max_speed_lat_mps_min": POSITIVE,
+    "traffic.max_speed_lat_mps_max": POSITIVE,
+    "traffic.turn_alignment_share": SHARE,
+    "traffic.turn_alignment_m_min": NON_NEGATIVE,
+    "traffic.turn_alignment_m_max": NON_NEGATIVE,
+    "traffic.lane_change_share": SHARE,
+    "traffic.exit_margin_m": NON_NEGATIVE,
+    "noise.position_std_m": NON_NEGATIVE,
+    "noise.heading_std_rad": NON_NEGATIVE,
+    "noise.drop_prob": Range(0.0, 1.0, hi_open=True),  # 1 would drop every frame
+}
+RUN_ORDERED = tuple((f"traffic.{k}_min", f"traffic.{k}_max") for k in (
+    "flow_per_movement_vph", "depart_speed_frac", "sigma", "tau_s", "max_speed_lat_mps", "turn_alignment_m"))
+
+
+def flag(name: str) -> str:
+    """The `simgen run` option of a (dotted) RunConfig field."""
+    return "--" + name.replace("_", "-")
+
+
 def check_config(cfg: RunConfig) -> None:
-    if cfg.step_length_s <= 0:
-        raise InputError(f"--step-length-s must be > 0, got {cfg.step_length_s}")
-    t = cfg.traffic
-    if not 0 < t.flow_per_movement_vph_min <= t.flow_per_movement_vph_max:
-        raise InputError("--traffic.flow-per-movement-vph-min/max: need 0 < min <= max")
-    if not 0.0 <= t.lane_change_share <= 1.0:
-        raise InputError("--traffic.lane-change-share must be in [0, 1]")
-    if not 0.0 <= t.turn_alignment_share <= 1.0:
-        raise InputError("--traffic.turn-alignment-share must be in [0, 1]")
-    if not 0.0 <= t.turn_alignment_m_min <= t.turn_alignment_m_max:
-        raise InputError("--traffic.turn-alignment-m-min/max: need 0 <= min <= max")
-    if not cfg.max_junction_standing_s > 0:
-        raise InputError(f"--max-junction-standing-s must be > 0, got {cfg.max_junction_standing_s}")
-    if not 0.0 <= cfg.noise.drop_prob < 1.0:
-        raise InputError("--noise.drop-prob must be in [0, 1)")
+    """Every numeric field in its range (RUN_RANGES) and every min <= its max; the message names the flag."""
+    check_fields(cfg, RUN_RANGES, flag)
+    check_order(cfg, RUN_ORDERED, flag)
 
 
 def config_from_dict(data: dict) -> RunConfig:

@@ -55,7 +55,9 @@ FRAME_SCHEMA = pa.schema([
     pa.field("is_curved", pa.bool_(), nullable=False),
 ])
 
-_SAFE_ID = re.compile(r"^[A-Za-z0-9_.\-]+$")
+# No leading dot: hidden names in frames/ and maps/ are the temporaries of a write (netgen.io.atomic_path).
+_SAFE_ID = re.compile(r"^[A-Za-z0-9_\-][A-Za-z0-9_.\-]*$")
+SAFE_ID_RULE = "letters, digits, _ . - only, not starting with ."
 
 
 @dataclass
@@ -119,8 +121,9 @@ def trajectory_frames(traj_start: np.ndarray, keep: np.ndarray) -> tuple[np.ndar
 
 
 def check_id(intersection_id: str) -> str:
-    if not _SAFE_ID.match(intersection_id):
-        raise ValueError(f"intersection id {intersection_id!r} is not file-name safe")
+    """The id itself if it can name a file in frames/ and maps/; InputError (it comes from some input) if not."""
+    if not isinstance(intersection_id, str) or not _SAFE_ID.match(intersection_id):
+        raise InputError(f"intersection id {intersection_id!r} is not file-name safe: {SAFE_ID_RULE}")
     return intersection_id
 
 
@@ -144,13 +147,41 @@ def read_manifest(data_dir: Path) -> Manifest:
         data = json.loads(path.read_text())
     except json.JSONDecodeError as exc:
         raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: malformed manifest: a JSON {_json_type(data)}, expected an object")
     version = data.get("schema_version")
     if version != DATASET_SCHEMA_VERSION:
         raise InputError(f"{path}: dataset schema version {version!r}, this version reads {DATASET_SCHEMA_VERSION}")
     try:
-        return Manifest(**data)
+        manifest = Manifest(**data)
     except TypeError as exc:
         raise InputError(f"{path}: malformed manifest ({exc})") from None
+    problem = _shape_problem(manifest)
+    if problem:
+        raise InputError(f"{path}: {problem}")
+    return manifest
+
+
+def _json_type(value) -> str:
+    return {type(None): "null", list: "array", dict: "object", str: "string", bool: "boolean"}.get(
+        type(value), "number")
+
+
+def _shape_problem(manifest: Manifest) -> str | None:
+    """What makes a parsed manifest unusable (wrong JSON types, an unsafe id), or None."""
+    for name in ("config", "intersections", "dropped"):
+        value = getattr(manifest, name)
+        if not isinstance(value, dict):
+            return f"malformed manifest: {name!r} is {_json_type(value)}, expected an object"
+    step = manifest.step_length_s
+    if isinstance(step, bool) or not isinstance(step, (int, float)) or not 0 < step < float("inf"):
+        return f"malformed manifest: step_length_s {step!r} is not a positive number"
+    for iid, info in manifest.intersections.items():
+        if not _SAFE_ID.match(iid):
+            return f"intersection id {iid!r} is not file-name safe: {SAFE_ID_RULE}"
+        if not isinstance(info, dict) or not isinstance(info.get("split"), str):
+            return f"malformed manifest: intersection {iid} is not an object with a split"
+    return None
 
 
 def write_shard(data_dir: Path, intersection: Intersection, table: pa.Table, *, map_text: str | None = None
@@ -180,18 +211,22 @@ def frames_table(columns: dict[str, np.ndarray | list]) -> pa.Table:
     return pa.Table.from_arrays(arrays, schema=FRAME_SCHEMA)
 
 
-def read_frames(data_dir: Path, intersection_id: str) -> pa.Table:
+def read_frames(data_dir: Path, intersection_id: str, columns: list[str] | None = None) -> pa.Table:
+    """One shard's frames, `columns` (default: all of FRAME_SCHEMA) in that order; InputError if unreadable."""
     path = shard_path(data_dir, intersection_id)
+    names = list(columns or FRAME_SCHEMA.names)
     if not path.is_file():
         raise InputError(f"{path}: shard missing")
     try:
-        table = pq.read_table(path)
+        shard = pq.ParquetFile(path)
+        found = set(shard.schema_arrow.names)
+        table = shard.read(columns=[n for n in names if n in found])
     except Exception as exc:  # pyarrow raises several types for corrupt files
         raise InputError(f"{path}: unreadable Parquet shard ({exc})") from None
-    missing = set(FRAME_SCHEMA.names) - set(table.column_names)
+    missing = set(names) - found
     if missing:
         raise InputError(f"{path}: missing columns {sorted(missing)}")
-    return table.select(FRAME_SCHEMA.names)
+    return table.select(names)
 
 
 def read_map(data_dir: Path, intersection_id: str) -> Intersection:
@@ -243,3 +278,12 @@ def trajectories(table: pa.Table) -> list[Trajectory]:
             is_curved=bool(cols["is_curved"][a]),
         ))
     return out
+
+
+def holds_dataset(data_dir: Path) -> bool:
+    """Whether data_dir holds a manifest.json of this layout (a dataset of ours, finished or not)."""
+    try:
+        data = json.loads((Path(data_dir) / "manifest.json").read_text())
+    except (OSError, ValueError):  # missing, unreadable, not JSON, not UTF-8
+        return False
+    return isinstance(data, dict) and {"schema_version", "generator", "intersections"} <= set(data)

@@ -2,28 +2,42 @@
 
 Each intersection is one task with its own seed (from the run seed and its id), so the files do
 not depend on the number of workers or the order tasks finish in. Shards appear atomically; the
-manifest is rewritten after each one, so a killed run resumes where it stopped.
+manifest is rewritten after each one, so a killed run resumes where it stopped. On Ctrl-C the
+intersections in progress are finished and listed before the run stops.
+
+A rerun resumes only a dataset made with the same configuration from the same library content: the
+manifest keeps a sha256 of the catalogue and of every network file the run reads, and the
+`--networks` path only as information. A manifest from before those hashes (path only) resumes when
+its path names the same folder; the hashes of the library as it is now are added to it.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import multiprocessing
+import os
+import signal
 import sys
+import threading
 import time
 from collections import Counter
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
 from tqdm import tqdm
 
 from netgen.errors import InputError
+from netgen.io import holds_output
 from simgen.config import VEHICLE_CLASSES, RunConfig
-from simgen.dataset import Manifest, read_manifest, shard_path, write_manifest
+from simgen.dataset import Manifest, holds_dataset, read_manifest, shard_path, write_manifest
 from simgen.generate import IntersectionResult, generate_intersection
-from simgen.library import IntersectionJob, read_library, select
+from simgen.library import CATALOGUE_NAME, IntersectionJob, read_library, select
 
 GENERATOR = "simgen"
 
@@ -51,11 +65,28 @@ class RunSummary:
         return not self.failed
 
 
-def manifest_config(cfg: RunConfig, networks_dir: Path) -> dict:
+def manifest_config(cfg: RunConfig, networks_dir: Path, jobs: list[IntersectionJob]) -> dict:
     """The full configuration as the manifest keeps it (JSON types, so a re-read compares equal)."""
     data = {"run": cfg.to_dict(), "vehicle_classes": [dataclasses.asdict(c) for c in VEHICLE_CLASSES],
-            "networks": str(networks_dir)}
+            "networks": str(networks_dir), "library": library_digest(networks_dir, jobs)}
     return json.loads(json.dumps(data))
+
+
+def library_digest(networks_dir: Path, jobs: list[IntersectionJob]) -> dict:
+    """sha256 of the catalogue (None without one) and of each network file the jobs read, by path in the library."""
+    root = Path(networks_dir)
+    catalogue = root / CATALOGUE_NAME
+    nets = {Path(os.path.relpath(j.net_path, root)).as_posix(): j.net_path for j in jobs}
+    return {"catalogue_sha256": _sha256(catalogue) if catalogue.is_file() else None,
+            "nets_sha256": {name: _sha256(path) for name, path in sorted(nets.items())}}
+
+
+def _sha256(path: Path) -> str | None:
+    """None for a missing file: the intersection that needs it fails, as it would without the hash."""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except FileNotFoundError:
+        return None
 
 
 def targets(jobs: list[IntersectionJob], cfg: RunConfig) -> dict[str, int]:
@@ -64,21 +95,48 @@ def targets(jobs: list[IntersectionJob], cfg: RunConfig) -> dict[str, int]:
     return {j.intersection_id: cfg.target_for(j.split, per_split[j.split]) for j in jobs}
 
 
-def _open_manifest(out_dir: Path, cfg: RunConfig, config: dict) -> Manifest:
+def config_differences(old: dict, new: dict) -> list[str]:
+    """What differs between a manifest's config and this run's, in words (the networks path is not compared)."""
+    old_run = old.get("run") if isinstance(old.get("run"), dict) else {}
+    diff = sorted(k for k in set(old_run) | set(new["run"]) if old_run.get(k) != new["run"].get(k))
+    if old.get("vehicle_classes") != new["vehicle_classes"]:
+        diff.append("vehicle_classes")
+    lib_old, lib_new = old.get("library"), new["library"]
+    if not isinstance(lib_old, dict):
+        return diff + ["library (not recorded)"]
+    if lib_old.get("catalogue_sha256") != lib_new["catalogue_sha256"]:
+        diff.append(f"{CATALOGUE_NAME} content")
+    nets_old = lib_old.get("nets_sha256") if isinstance(lib_old.get("nets_sha256"), dict) else {}
+    nets = sorted(n for n in set(nets_old) | set(lib_new["nets_sha256"])
+                  if nets_old.get(n) != lib_new["nets_sha256"].get(n))
+    if nets:
+        diff.append(f"network files {', '.join(nets[:3])}" + (f" and {len(nets) - 3} more" if len(nets) > 3 else ""))
+    return diff
+
+
+def _open_manifest(out_dir: Path, cfg: RunConfig, config: dict, networks_dir: Path) -> Manifest:
     from simgen.simulate import sumo_version
 
-    if (out_dir / "manifest.json").is_file():
-        manifest = read_manifest(out_dir)
-        if manifest.generator != GENERATOR or manifest.config != config:
-            old = manifest.config.get("run", {}) if isinstance(manifest.config, dict) else {}
-            diff = sorted(k for k in set(old) | set(config["run"]) if old.get(k) != config["run"].get(k))
-            if manifest.config.get("networks") != config["networks"]:
-                diff.append("networks")
-            raise InputError(f"{out_dir}: holds a dataset made with another configuration "
-                             f"(differs in {', '.join(diff) or 'generator'}); choose another --out")
-        return manifest
-    return Manifest(generator=GENERATOR, generator_version=generator_version(), config=config,
-                    seed=cfg.seed, step_length_s=cfg.step_length_s, sumo_version=sumo_version())
+    if not (out_dir / "manifest.json").is_file():
+        return Manifest(generator=GENERATOR, generator_version=generator_version(), config=config,
+                        seed=cfg.seed, step_length_s=cfg.step_length_s, sumo_version=sumo_version())
+    manifest = read_manifest(out_dir)
+    if manifest.generator != GENERATOR:
+        raise InputError(f"{out_dir}: holds a dataset made by {manifest.generator!r}, not {GENERATOR}; "
+                         "choose another --out")
+    old = manifest.config
+    if "library" not in old and "networks" in old:  # from before the hashes: the path as the old rule had it
+        if Path(str(old["networks"])).resolve() != Path(networks_dir).resolve():
+            raise InputError(f"{out_dir}: made by an older simgen that recorded its library by path only "
+                             f"({old['networks']}), not {networks_dir}; resume it with that --networks "
+                             "or choose another --out")
+        old = {**old, "library": config["library"]}
+    diff = config_differences(old, config)
+    if diff:
+        raise InputError(f"{out_dir}: holds a dataset made with another configuration "
+                         f"(differs in {'; '.join(diff)}); choose another --out")
+    manifest.config = old
+    return manifest
 
 
 def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int = 1) -> RunSummary:
@@ -87,12 +145,11 @@ def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int = 1) -> 
     networks_dir, out_dir = Path(networks_dir), Path(out_dir)
     jobs = select(read_library(networks_dir), cfg.max_intersections)
     wanted = targets(jobs, cfg)
-    config = manifest_config(cfg, networks_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise InputError(f"{out_dir}: exists and is not a folder")
-    manifest = _open_manifest(out_dir, cfg, config)
+    holds_output(out_dir, holds_dataset, "dataset (manifest.json)")  # refuses a folder of anything else
+    config = manifest_config(cfg, networks_dir, jobs)
+    manifest = _open_manifest(out_dir, cfg, config, networks_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    _remove_stale_temporaries(out_dir)
+    _remove_stale_temporaries(out_dir)  # only in a dataset of ours, or in a folder that was empty
     finished = {i for i in manifest.intersections if shard_path(out_dir, i).is_file()}
     todo = [j for j in jobs if j.intersection_id not in finished]
     write_manifest(out_dir, manifest)
@@ -112,8 +169,7 @@ def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int = 1) -> 
         bar.set_postfix(trajectories=sum(i["trajectories"] for i in manifest.intersections.values()))
 
     try:
-        for result in _execute(todo, cfg, wanted, out_dir, workers):
-            accept(result)
+        _execute(todo, cfg, wanted, out_dir, workers, accept)
     finally:
         bar.close()
     infos = [manifest.intersections[j.intersection_id] for j in jobs if j.intersection_id in manifest.intersections]
@@ -136,25 +192,90 @@ def _total_dropped(manifest: Manifest) -> dict[str, int]:
     return dict(sorted(total.items()))
 
 
-def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int], out_dir: Path, workers: int):
-    """Yield each intersection's result as it completes: in this process, or in a spawn pool."""
+def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int], out_dir: Path, workers: int,
+             accept: Callable[[IntersectionResult], None]) -> None:
+    """Run every job and `accept` each result as it completes: in this process, or in a spawn pool.
+
+    With a pool, the first Ctrl-C starts nothing new: the intersections in progress finish and are
+    accepted, then KeyboardInterrupt goes on. A second Ctrl-C stops them (and the workers) at once.
+    """
     if workers <= 1 or len(todo) <= 1:
         for job in todo:
-            yield generate_intersection(job, cfg, wanted[job.intersection_id], out_dir)
+            accept(generate_intersection(job, cfg, wanted[job.intersection_id], out_dir))
         return
     ctx = multiprocessing.get_context("spawn")  # libsumo: one simulation per (fresh) process
-    with ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx) as pool:
-        pending = {pool.submit(generate_intersection, j, cfg, wanted[j.intersection_id], out_dir): j for j in todo}
+    waiting = list(reversed(todo))
+    pending: dict[Future, IntersectionJob] = {}
+    n_workers = min(workers, len(todo))
+    told = False
+    with _first_interrupt_deferred() as interrupted:
+        # No more jobs in the pool than workers: one queued behind them would still run after Ctrl-C.
+        pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_stop_at_second_interrupt)
+        ended = False
         try:
-            while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in done:
-                    job = pending.pop(fut)
+            while pending or (waiting and not interrupted()):
+                while waiting and len(pending) < n_workers and not interrupted():
+                    job = waiting.pop()
                     try:
-                        yield fut.result()
-                    except Exception as exc:  # a worker that died (SUMO crash) fails its task only
-                        yield IntersectionResult(job.intersection_id, job.split,
-                                                 error=f"worker died: {type(exc).__name__}: {exc}")
+                        pending[pool.submit(generate_intersection, job, cfg, wanted[job.intersection_id],
+                                            out_dir)] = job
+                    except BrokenProcessPool as exc:
+                        accept(_died(job, exc))
+                if interrupted() and pending and not told:
+                    told = True
+                    print(f"simgen run: interrupted; finishing the {len(pending)} intersection(s) in progress "
+                          "(Ctrl-C again to stop them)", file=sys.stderr)
+                done, _ = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    accept(_result(fut, pending.pop(fut)))
+            ended = True
         finally:
-            for fut in pending:
-                fut.cancel()
+            pool.shutdown(wait=ended, cancel_futures=True)
+    if interrupted():
+        raise KeyboardInterrupt
+
+
+@contextmanager
+def _first_interrupt_deferred() -> Iterator[Callable[[], bool]]:
+    """Inside: a first Ctrl-C only sets the flag the yielded callable reads; a second raises KeyboardInterrupt."""
+    hits: list[int] = []
+
+    def handler(signum, frame) -> None:
+        hits.append(signum)
+        if len(hits) > 1:
+            raise KeyboardInterrupt
+
+    if threading.current_thread() is not threading.main_thread():  # only the main thread gets signals
+        yield lambda: False
+        return
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield lambda: bool(hits)
+    finally:
+        signal.signal(signal.SIGINT, previous if previous is not None else signal.default_int_handler)
+
+
+_interrupts = 0
+
+
+def _stop_at_second_interrupt() -> None:
+    """Worker initializer: a Ctrl-C (which reaches the whole process group) stops a worker only the second time."""
+    signal.signal(signal.SIGINT, _count_interrupt)
+
+
+def _count_interrupt(signum, frame) -> None:
+    global _interrupts
+    _interrupts += 1
+    if _interrupts > 1:
+        raise KeyboardInterrupt
+
+
+def _result(fut: Future, job: IntersectionJob) -> IntersectionResult:
+    try:
+        return fut.result()
+    except Exception as exc:  # a worker that died (SUMO crash) fails its task only
+        return _died(job, exc)
+
+
+def _died(job: IntersectionJob, exc: BaseException) -> IntersectionResult:
+    return IntersectionResult(job.intersection_id, job.split, error=f"worker died: {type(exc).__name__}: {exc}")

@@ -12,10 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
-import pyarrow.parquet as pq
 
 from netgen.intersection import Intersection
-from simgen.dataset import SPLITS, read_manifest, read_map, shard_path
+from simgen.dataset import SPLITS, read_frames, read_manifest, read_map
 
 
 @dataclass(frozen=True)
@@ -44,7 +43,7 @@ def dataset_stats(data_dir, seq_len_s: float = 2.0, seq_stride_s: float = 1.0) -
         ids = sorted(i for i, info in manifest.intersections.items() if info["split"] == split)
         straight = curved = sequences = frames = 0
         for iid in ids:
-            table = pq.read_table(shard_path(data_dir, iid), columns=["trajectory_id", "is_curved"])
+            table = read_frames(data_dir, iid, ["trajectory_id", "is_curved"])
             tids = table.column("trajectory_id")
             counts = pc.value_counts(tids)
             lengths = counts.field("counts").to_numpy()
@@ -122,7 +121,7 @@ def choice_stats(data_dir, window_s: float = 3.0) -> list[ChoiceStats]:
     for split in [s for s in (*SPLITS, "all") if any(i["split"] == s for i in manifest.intersections.values())]:
         counts = np.zeros(6, dtype=np.int64)  # frames, 1, 2, 3+, upstream, stopped
         for iid in sorted(i for i, info in manifest.intersections.items() if info["split"] == split):
-            table = pq.read_table(shard_path(data_dir, iid), columns=["source_lane_id", "time_to_entry_s", "speed_mps"])
+            table = read_frames(data_dir, iid, ["source_lane_id", "time_to_entry_s", "speed_mps"])
             tte = table.column("time_to_entry_s").to_numpy()
             near = (tte > 0) & (tte <= window_s)
             n_exits = open_exits(table.column("source_lane_id").filter(pa.array(near)), read_map(data_dir, iid))

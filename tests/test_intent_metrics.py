@@ -104,3 +104,25 @@ def test_more_trajectories_of_the_same_kind_give_a_narrower_interval():
     assert width(40, 30) > 3 * width(1000, 1)
     assert width(40, 30) == pytest.approx(width(40, 1), abs=0.03)
     assert 0.15 < width(40, 30) < 0.35  # about 4 sd of a binomial over 40: 4 * sqrt(0.16 / 40) = 0.25
+
+
+def test_inside_the_junction_has_an_interval_of_its_own():
+    from intent.data import IntersectionFeatures
+    from intent.evaluate import FramePredictions
+    from intent.metrics import summarize
+
+    # Two trajectories of four frames, two before the entry and two inside. Trajectory 0 is right
+    # only inside, trajectory 1 only before: inside, resampling gives 0, 0.5 or 1.
+    n, g = 8, 2
+    feats = IntersectionFeatures(
+        intersection_id="j", lane_x=np.zeros((n, 1, 2), np.float32), goal_x=np.zeros((n, g, 2), np.float32),
+        lane_goal_index=np.array([0]), traj_start=np.array([0, 4, 8]), trajectory_ids=np.array(["a", "b"]),
+        goal_label=np.array([0, 0]), lane_label=np.full(n, -1), is_curved=np.array([False, False]),
+        dist_to_entry_m=np.tile(np.array([10.0, 5.0, -1.0, -5.0], np.float32), 2),
+        time_to_entry_s=np.tile(np.array([1.0, 0.5, -0.1, -0.5], np.float32), 2), lag=1)
+    top = np.array([1, 1, 0, 0, 0, 0, 1, 1])
+    goal_prob = np.eye(g, dtype=np.float32)[top] * 0.8 + 0.1
+    r = summarize([FramePredictions(feats, goal_prob, None)], split="unseen", model="maam")
+    assert r["goal_recall_in_junction"] == 0.5
+    assert r["goal_recall_in_junction_ci95"] == [0.0, 1.0]
+    assert r["lane_recall_in_junction_ci95"] is None

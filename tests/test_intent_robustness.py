@@ -210,7 +210,7 @@ def test_robust_bad_input_one_line_exit_2(data, checkpoint, tmp_path, capsys):
         (["--data", str(data), "--checkpoint", str(tmp_path / "none.pt")], "checkpoint missing"),
         (["--data", str(data), "--checkpoint", ckpt, "--split", "everything"], "unknown split 'everything'"),
         (["--data", str(data), "--checkpoint", ckpt, "--variants", "clean,fog"], "unknown variant 'fog'"),
-        (["--data", str(data), "--checkpoint", ckpt, "--drop-prob", "1.5"], "drop probability"),
+        (["--data", str(data), "--checkpoint", ckpt, "--drop-prob", "1.5"], "--drop-prob must be in [0, 1)"),
     ]
     for args, message in cases:
         assert main(["robust", *args, "--no-progress"]) == 2

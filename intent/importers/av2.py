@@ -20,7 +20,8 @@ from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
 from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds, with_links_both_ways
-from intent.importers.matching import NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE, match_all
+from intent.importers.matching import (NON_FINITE_STATE, NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE,
+                                       match_all)
 from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
@@ -157,6 +158,10 @@ def _tracks_by_id(ids: np.ndarray, t_s: np.ndarray, xy_m: np.ndarray, heading: n
             continue
         if type_map[kind] is None:
             dropped[NOT_A_VEHICLE] = dropped.get(NOT_A_VEHICLE, 0) + 1
+            continue
+        state = (t_s[a:b], xy_m[a:b], heading[a:b]) + (() if speed is None else (speed[a:b],))
+        if not all(np.isfinite(v).all() for v in state):
+            dropped[NON_FINITE_STATE] = dropped.get(NON_FINITE_STATE, 0) + 1  # NaN slips through every test below
             continue
         if np.any(np.diff(t_s[a:b]) <= 0):
             dropped[TIMESTAMPS_OUT_OF_ORDER] = dropped.get(TIMESTAMPS_OUT_OF_ORDER, 0) + 1  # repeated timestamps

@@ -1,4 +1,4 @@
-"""`intent import interaction|av2`: real-world data into the dataset layout (every intent command reads it)."""
+"""`intent import interaction|av2|commonroad`: real-world data into the dataset layout (every intent command reads it)."""
 
 from __future__ import annotations
 
@@ -8,13 +8,14 @@ import typing
 from collections.abc import Sequence
 from pathlib import Path
 
-from intent.importers.config import Av2ImportConfig, InteractionImportConfig
+from intent.importers.config import Av2ImportConfig, CommonRoadImportConfig, InteractionImportConfig
 from netgen.cli_util import run_cli
 
 
 def register(subparsers) -> None:
-    """Add `import` with its `interaction` and `av2` subcommands to an argparse subparsers object."""
-    p = subparsers.add_parser("import", help="import real-world tracks and maps (INTERACTION/Lanelet2, Argoverse 2)",
+    """Add `import` with its `interaction`, `av2` and `commonroad` subcommands to an argparse subparsers object."""
+    p = subparsers.add_parser("import", help="import real-world tracks and maps (INTERACTION/Lanelet2, Argoverse 2, "
+                              "CommonRoad)",
                               description="Import real-world data into the dataset layout of `simgen run` "
                               "(map-model JSON, Parquet frames, manifest with split 'all').")
     sub = p.add_subparsers(title="sources", metavar="SOURCE")
@@ -33,6 +34,13 @@ def register(subparsers) -> None:
     _common(pa)
     _add_config_args(pa, Av2ImportConfig)
     pa.set_defaults(func=_run_av2)
+    pc = sub.add_parser("commonroad", help="CommonRoad scenarios (lanelet network, intersections, dynamic obstacles)",
+                        description="Every *.xml or *.xml.xz CommonRoad scenario under --scenarios: each <intersection> "
+                        "element becomes an intersection, each vehicle obstacle a track.")
+    pc.add_argument("--scenarios", type=Path, required=True, help="folder of CommonRoad scenario files, or one file")
+    _common(pc)
+    _add_config_args(pc, CommonRoadImportConfig)
+    pc.set_defaults(func=_run_commonroad)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -103,6 +111,14 @@ def _run_av2(args) -> int:
 
     cfg = _config_from_args(Av2ImportConfig, args)
     _report(import_av2(args.logs, args.out, cfg, overwrite=args.overwrite, progress=args.progress), args.out)
+    return 0
+
+
+def _run_commonroad(args) -> int:
+    from intent.importers.commonroad import import_commonroad
+
+    cfg = _config_from_args(CommonRoadImportConfig, args)
+    _report(import_commonroad(args.scenarios, args.out, cfg, overwrite=args.overwrite, progress=args.progress), args.out)
     return 0
 
 

@@ -1,9 +1,9 @@
 """INTERACTION-format data -> dataset: `maps/<scenario>.osm` (Lanelet2) + `recorded_trackfiles/<scenario>/vehicle_tracks_NNN.csv`.
 
 Track x/y are in the map's UTM-at-origin-(0, 0) frame; one scenario per map. Per-track problems (agent
-types, out-of-order timestamps, tracks off the map, unmatched tracks) are counted in the manifest;
-file-level ones (missing columns, a map without intersections, maps and tracks that do not belong
-together) stop the import with one line.
+types, out-of-order timestamps, NaN or empty values, tracks off the map, unmatched tracks) are counted
+in the manifest; file-level ones (missing columns, a map without intersections, maps and tracks that do
+not belong together) stop the import with one line.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from tqdm import tqdm
 from intent.importers.config import InteractionImportConfig
 from netgen.lanelet2_map import read_lanelet2
 from netgen.lanegraph import build_intersections
-from intent.importers.matching import (NOT_A_VEHICLE, OUTSIDE_MAP, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE,
-                                       match_all)
+from intent.importers.matching import (NON_FINITE_STATE, NOT_A_VEHICLE, OUTSIDE_MAP, TIMESTAMPS_OUT_OF_ORDER,
+                                       UNKNOWN_AGENT_TYPE, match_all)
 from intent.importers.tracks import Track, split_at_gaps
 from intent.importers.writer import write_import
 from netgen.errors import InputError
@@ -69,7 +69,8 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
         raise InputError(f"{path}: missing columns {', '.join(missing)} (INTERACTION format: {','.join(TRACK_COLUMNS)})")
     try:
         c = {k: table.column(k).to_numpy(zero_copy_only=False) for k in TRACK_COLUMNS}
-        frame = c["frame_id"].astype(np.int64)
+        frame_f = c["frame_id"].astype(float)  # an empty cell reads as NaN, which int64 cannot hold
+        frame = np.where(np.isfinite(frame_f), frame_f, 0).astype(np.int64)
         t_s = c["timestamp_ms"].astype(float) / 1000.0
         xy = np.stack([c["x"], c["y"]], axis=1).astype(float)
         psi = c["psi_rad"].astype(float)
@@ -78,7 +79,8 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
         raise InputError(f"{path}: non-numeric values in frame_id/timestamp_ms/x/y/vx/vy/psi_rad") from None
     ids = c["track_id"].astype(str)
     order = np.lexsort((frame, ids))
-    ids, frame, t_s, xy, psi, speed, kinds = ids[order], frame[order], t_s[order], xy[order], psi[order], speed[order], c["agent_type"][order]
+    ids, frame, frame_f, t_s, xy, psi, speed, kinds = (ids[order], frame[order], frame_f[order], t_s[order], xy[order],
+                                                       psi[order], speed[order], c["agent_type"][order])
     starts, ends = run_bounds(ids)
     out = []
     for a, b in zip(starts, ends):
@@ -88,6 +90,10 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
             continue
         if AGENT_TYPES[kind] is None:
             _count(dropped, NOT_A_VEHICLE)
+            continue
+        state = (frame_f[a:b], t_s[a:b], xy[a:b], psi[a:b], speed[a:b])
+        if not all(np.isfinite(v).all() for v in state):
+            _count(dropped, NON_FINITE_STATE)  # a comparison with NaN is False: it slips through every test below
             continue
         if np.any(np.diff(t_s[a:b]) <= 0) or np.any(np.diff(frame[a:b]) <= 0):
             _count(dropped, TIMESTAMPS_OUT_OF_ORDER)  # time must grow with frame_id

@@ -12,8 +12,10 @@ lane, or its exit lane; None elsewhere (further upstream, off the mapped lanes).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
+import shapely
 
 from intent.importers.tracks import Track
 from netgen.geometry import project_to_polyline, segments_cross, wrap_angle
@@ -24,6 +26,7 @@ from netgen.lanegraph import LaneGraph, lane_index_at, unbranched_upstream
 NOT_A_VEHICLE = "not_a_vehicle"
 UNKNOWN_AGENT_TYPE = "unknown_agent_type"
 TIMESTAMPS_OUT_OF_ORDER = "timestamps_out_of_order"
+NON_FINITE_STATE = "non_finite_state"  # a NaN or inf time, position, heading or speed (a hole in the source)
 OUTSIDE_MAP = "outside_map"
 NOT_AT_INTERSECTION = "not_at_intersection"
 NO_EXIT_CROSSED = "no_exit_crossed"
@@ -45,6 +48,11 @@ class MatchConfig:
     max_upstream_m: float = 60.0        # frames further than this before the junction entry are cut
     min_frames_before_entry: int = 5    # a trajectory must be seen this many frames before it enters
     min_frames: int = 10
+    # Real tracks start anywhere (short recordings, occlusions). With this on, a track first seen
+    # inside the junction is kept where its label is still known: it crosses an exit's goal line, so
+    # the goal is what it did, and its virtual lane is the one it follows (the same fit as above).
+    # Its entry time is taken back along the lane at its first speed (at least 1 m/s).
+    keep_started_inside: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,14 +73,21 @@ class Match:
 
 
 def _closest_approach_m(xy_m: np.ndarray, inter: Intersection) -> float:
-    """Smallest distance from any track point to any virtual lane point (lanes are finely resampled)."""
-    pts = np.concatenate([v.centerline_xy_m[::4] for v in inter.lanes], axis=0)  # [P, 2], every ~2 m
-    lo, hi = pts.min(axis=0) - 50.0, pts.max(axis=0) + 50.0
-    xy_m = xy_m[np.all((xy_m >= lo) & (xy_m <= hi), axis=1)]
-    if len(xy_m) == 0:
+    """Smallest distance from any track point to any virtual lane centerline."""
+    lines = _lane_lines(inter)
+    lo, hi = lines.bounds[:2], lines.bounds[2:]
+    near = np.all((xy_m >= np.subtract(lo, 50.0)) & (xy_m <= np.add(hi, 50.0)), axis=1)
+    if not near.any():
         return float("inf")
-    d2 = np.sum((xy_m[:, None, :] - pts[None, :, :]) ** 2, axis=2)  # [T, P]
-    return float(np.sqrt(d2.min()))
+    return float(shapely.distance(lines, shapely.multipoints(xy_m[near])))
+
+
+@lru_cache(maxsize=64)
+def _lane_lines(inter: Intersection) -> shapely.MultiLineString:
+    """The intersection's virtual lanes as one prepared geometry (built once per intersection, not per track)."""
+    lines = shapely.MultiLineString([v.centerline_xy_m for v in inter.lanes])
+    shapely.prepare(lines)
+    return lines
 
 
 def _goal_crossing(xy_m: np.ndarray, inter: Intersection, margin_m: float) -> tuple[int, str] | None:
@@ -136,7 +151,7 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     _, lateral, _, lane, s = ok[0]
     dist_to_entry = lane.entry_s_m - s
     before = np.flatnonzero(dist_to_entry > 0)
-    if dist_to_entry[0] <= 0 or len(before) < cfg.min_frames_before_entry:
+    if (dist_to_entry[0] <= 0 or len(before) < cfg.min_frames_before_entry) and not cfg.keep_started_inside:
         return STARTS_INSIDE_JUNCTION
     start = int(np.argmax(dist_to_entry <= cfg.max_upstream_m))
     if end - start < cfg.min_frames:
@@ -147,6 +162,8 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     if i > 0 and dist_to_entry[i] <= 0 < dist_to_entry[i - 1]:
         frac = dist_to_entry[i - 1] / (dist_to_entry[i - 1] - dist_to_entry[i])
         t_entry = t[i - 1] + frac * (t[i] - t[i - 1])
+    elif i == 0:  # first seen inside: back along the lane at its first speed
+        t_entry = t[0] + dist_to_entry[0] / max(float(track.speed_mps[0]), 1.0)
     else:
         t_entry = t[i]
     cut = slice(start, end)

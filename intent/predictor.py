@@ -1,0 +1,322 @@
+"""Online intention prediction: a trained model (`Predictor`) streamed over one junction (`Stream`).
+
+    predictor = Predictor.pretrained()                # or Predictor.from_checkpoint("runs/maam/best.pt")
+    stream = predictor.stream(load_intersection("net.net.xml"))
+    out = stream.update(t_s, {"veh7": (x_m, y_m, heading_rad)})   # {vehicle_id: Prediction}
+
+The model steps every 1 / model_rate_hz seconds (0.2 s), whatever the input rate. Each frame
+continues the *chain* of the vehicle's frame one model step before it (the nearest one within
+STEP_TOLERANCE of a step; none: the frame starts a chain, with change features 0), as evaluation
+runs every phase of a trajectory. A chain keeps the GRU states of its live history chunks, exactly
+the chunks `intent.batch.history_refs` cuts: one starts every `hop` steps and lives `window_steps`
+steps, and a step is predicted by the oldest live one. So a prediction has seen at most the
+history the model was trained on, stepping frame by frame gives the probabilities of `intent eval`,
+and an update costs O(vehicles in it): features of the new frame only, one GRU step per live
+chunk, all vehicles of the update in one batched forward pass. Where the input rate does not
+divide the model step (12 Hz, jittery clocks), the chain steps at the nearest frame and the change
+features divide by the true elapsed time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import shapely
+import torch
+
+from netgen.errors import InputError
+from netgen.intersection import Intersection
+from intent.batch import Batch
+from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
+                             lane_state, lane_vectors, project_to_polylines, state_change_per_s)
+from intent.model import State, goal_log_probs
+
+STEP_TOLERANCE = 0.3  # of a model step: how far from one step back a frame may lie to continue its chain
+SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane is outside the junction's scope
+MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
+MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
+PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
+
+
+class PredictionError(InputError):
+    """A problem with the input of a prediction (a track, a map, a checkpoint): the message says which."""
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """One vehicle at one frame: probabilities over the junction's exits and virtual lanes."""
+
+    t_s: float
+    goals: dict[str, float]  # goal id -> probability, sums to 1
+    lanes: dict[str, float]  # virtual lane id -> probability; empty for a model without a lane branch
+    unmapped: float | None = None  # mass of "the driven connector is not in the map", for a model with that slot
+
+
+@dataclass
+class _Frame:
+    """What later frames of a vehicle need of this one: its time, state and chain."""
+
+    t_s: float
+    xy_m: np.ndarray  # [2]
+    heading_rad: float
+    lane: np.ndarray  # [L, 3] LANE_STATE
+    goal: np.ndarray  # [G, 4] GOAL_STATE
+    step: int  # model steps since the chain began
+    chunks: dict[int, State]  # first step of each live history chunk -> its GRU states after this frame
+
+
+@dataclass
+class _Vehicle:
+    frames: list[_Frame] = field(default_factory=list)  # the last model step or so, oldest first
+
+
+class Predictor:
+    """A trained model and the feature and history settings it was trained with."""
+
+    def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None):
+        from intent.baselines import KNNBaseline
+
+        if isinstance(model, KNNBaseline):
+            raise PredictionError("the kNN baseline has no streaming predictor; use a neural model")
+        self.model = model.eval()
+        self.config = config
+        self.readout = goal_readout or config.model.goal_readout
+        self.step_s = 1.0 / config.features.model_rate_hz
+        self.span_steps = config.features.rate_span_steps
+        self.window_steps = config.train.window_steps
+        self.hop = max(1, self.window_steps // 2)
+        self.temporal = bool(config.model.temporal)
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None) -> "Predictor":
+        from intent.checkpoint import load_model
+
+        model, config, _ = load_model(Path(path))
+        return cls(model, config, goal_readout=goal_readout)
+
+    @classmethod
+    def pretrained(cls) -> "Predictor":
+        """The model shipped with the package (intent/models/, see its model card)."""
+        if not PRETRAINED.is_file():
+            raise PredictionError(f"{PRETRAINED}: the pretrained model is not installed with this package")
+        return cls.from_checkpoint(PRETRAINED)
+
+    def stream(self, junction: Intersection, *, scope_m: float = SCOPE_M, max_gap_s: float = MAX_GAP_S) -> "Stream":
+        return Stream(self, junction, scope_m=scope_m, max_gap_s=max_gap_s)
+
+    def predict_track(self, junction: Intersection, timestamps_s, xy_m, heading_rad=None
+                      ) -> tuple[np.ndarray, np.ndarray]:
+        """One vehicle's whole track: [N, G] goal and [N, L] lane probabilities (NaN rows outside the scope)."""
+        t = np.asarray(timestamps_s, dtype=float)
+        xy = np.asarray(xy_m, dtype=float).reshape(-1, 2)
+        h = None if heading_rad is None else np.asarray(heading_rad, dtype=float)
+        if len(t) != len(xy) or (h is not None and len(h) != len(t)):
+            raise PredictionError(f"track: {len(t)} timestamps, {len(xy)} positions"
+                                  + ("" if h is None else f", {len(h)} headings") + ": they must be as many")
+        if np.any(np.diff(t) <= 0):
+            raise PredictionError("track: timestamps must increase strictly")
+        stream = self.stream(junction, max_gap_s=math.inf)
+        goals = np.full((len(t), len(junction.goals)), np.nan)
+        lanes = np.full((len(t), len(junction.lanes)), np.nan)
+        for k in range(len(t)):
+            state = (xy[k, 0], xy[k, 1]) if h is None else (xy[k, 0], xy[k, 1], h[k])
+            out = stream.update(float(t[k]), {"track": state}).get("track")
+            if out is not None:
+                goals[k] = list(out.goals.values())
+                lanes[k] = list(out.lanes.values()) if out.lanes else np.nan
+        return goals, lanes
+
+
+class Stream:
+    """Frame-by-frame predictions for the vehicles at one junction (see the module docstring)."""
+
+    def __init__(self, predictor: Predictor, junction: Intersection, *, scope_m: float, max_gap_s: float):
+        if not junction.lanes or not junction.goals:
+            raise PredictionError(f"{junction.intersection_id}: an intersection without virtual lanes or goals")
+        self.p = predictor
+        self.junction = junction
+        self.arrays = JunctionArrays.of(junction)
+        self.goal_ids = [g.goal_id for g in junction.goals]
+        self.lane_ids = [v.lane_id for v in junction.lanes]
+        self.lane_goal_index = torch.as_tensor(junction.lane_goal_index, dtype=torch.long)
+        self.lane_tree = shapely.STRtree([shapely.LineString(v.centerline_xy_m) for v in junction.lanes])
+        self.scope_m = scope_m
+        self.max_gap_s = max_gap_s
+        self.vehicles: dict[str, _Vehicle] = {}
+        self.skipped: dict[str, int] = {}  # reason -> updates of a vehicle that gave no prediction
+        self.t_s: float | None = None
+
+    def update(self, t_s: float, states: Mapping[str, tuple]) -> dict[str, Prediction]:
+        """Predict every vehicle of this frame in the junction's scope: {vehicle_id: (x_m, y_m[, heading_rad])}.
+
+        A vehicle with a bad state (not finite, time not after its last frame) is skipped and counted
+        in `skipped`; vehicles outside the scope get no prediction and are forgotten, as are vehicles
+        not seen for `max_gap_s`.
+        """
+        t_s = float(t_s)
+        if not math.isfinite(t_s):
+            raise PredictionError(f"update: timestamp {t_s} is not finite")
+        self.t_s = t_s
+        ids, xy, heading = self._accept(t_s, states)
+        for vid in [v for v, veh in self.vehicles.items() if t_s - veh.frames[-1].t_s > self.max_gap_s]:
+            del self.vehicles[vid]
+        if not ids:
+            return {}
+        lane = lane_state(self.arrays, xy, heading)  # [V, L, 3]
+        goal = goal_state(self.arrays, xy, heading)  # [V, G, 4]
+        frames = [self._frame(vid, t_s, xy[i], heading[i], lane[i], goal[i]) for i, vid in enumerate(ids)]
+        probs = self._forward(ids, frames)
+        out = {}
+        for vid, frame, (g, l, u) in zip(ids, frames, probs):
+            veh = self.vehicles.setdefault(vid, _Vehicle())
+            veh.frames.append(frame)
+            keep = t_s - (self.p.span_steps + STEP_TOLERANCE) * self.p.step_s
+            veh.frames = [f for f in veh.frames if f.t_s >= keep]
+            out[vid] = Prediction(t_s, dict(zip(self.goal_ids, g.tolist())),
+                                  dict(zip(self.lane_ids, l.tolist())) if l is not None else {},
+                                  None if u is None else float(u))
+        return out
+
+    def _skip(self, reason: str) -> None:
+        self.skipped[reason] = self.skipped.get(reason, 0) + 1
+
+    def _accept(self, t_s: float, states: Mapping[str, tuple]) -> tuple[list[str], np.ndarray, np.ndarray]:
+        """The vehicles of an update that get a prediction, their positions [V, 2] and headings [V]."""
+        ids, xy, heading = [], [], []
+        for vid, state in states.items():
+            vid = str(vid)
+            try:
+                x, y = float(state[0]), float(state[1])
+                h = float(state[2]) if len(state) > 2 and state[2] is not None else None
+            except (TypeError, ValueError, IndexError):
+                self._skip("malformed_state")
+                continue
+            veh = self.vehicles.get(vid)
+            if not (math.isfinite(x) and math.isfinite(y)) or (h is not None and not math.isfinite(h)):
+                self._skip("non_finite_state")
+                continue
+            if veh is not None and t_s <= veh.frames[-1].t_s:
+                self._skip("time_not_increasing")
+                continue
+            if h is None:
+                h = self._heading_from_motion(veh, np.array([x, y]))
+            ids.append(vid)
+            xy.append((x, y))
+            heading.append(np.nan if h is None else h)
+        if not ids:
+            return [], np.zeros((0, 2)), np.zeros(0)
+        xy_a, heading_a = np.array(xy, dtype=float), np.array(heading, dtype=float)
+        unknown = np.isnan(heading_a)
+        if unknown.any():  # a first frame without a heading: take the nearest virtual lane's direction
+            _, d, tangent = project_to_polylines(xy_a[unknown], self.arrays.lines_xy_m, self.arrays.seg_valid)
+            heading_a[unknown] = tangent[np.arange(unknown.sum()), np.abs(d).argmin(axis=1)]
+        near, _ = self.lane_tree.query(shapely.points(xy_a), predicate="dwithin", distance=self.scope_m)
+        inside = np.zeros(len(ids), dtype=bool)
+        inside[near] = True
+        for vid in np.array(ids, dtype=object)[~inside]:
+            self.vehicles.pop(vid, None)
+            self._skip("outside_scope")
+        return [v for v, k in zip(ids, inside) if k], xy_a[inside], heading_a[inside]
+
+    def _heading_from_motion(self, veh: _Vehicle | None, xy: np.ndarray) -> float | None:
+        """The direction of the motion since the last frame; the last heading while standing; None for a new vehicle."""
+        if veh is None:
+            return None
+        last = veh.frames[-1]
+        d = xy - last.xy_m
+        return float(np.arctan2(d[1], d[0])) if np.hypot(*d) >= MIN_MOTION_M else last.heading_rad
+
+    def _back(self, vid: str, t_s: float, steps: int) -> _Frame | None:
+        """The vehicle's frame nearest `steps` model steps before t_s, if one lies within the tolerance:
+        STEP_TOLERANCE of a step, and less than half the time since its last frame (so at 25 Hz a frame
+        4 input periods back does not pass for 5)."""
+        veh = self.vehicles.get(vid)
+        if veh is None:
+            return None
+        want = t_s - steps * self.p.step_s
+        tol = min(STEP_TOLERANCE * self.p.step_s, 0.49 * (t_s - veh.frames[-1].t_s))
+        best = min(veh.frames, key=lambda f: abs(f.t_s - want))
+        return best if abs(best.t_s - want) <= tol else None
+
+    def _frame(self, vid, t_s, xy, heading, lane, goal) -> _Frame:
+        prev = self._back(vid, t_s, 1)
+        step = 0 if prev is None else prev.step + 1
+        return _Frame(t_s, xy, float(heading), lane, goal, step, {} if prev is None else prev.chunks)
+
+    def _forward(self, ids: list[str], frames: list[_Frame]) -> list[tuple]:
+        """One batched model step for every (vehicle, live history chunk); each frame's probabilities."""
+        p, n_l, n_g = self.p, len(self.lane_ids), len(self.goal_ids)
+        lane_x, goal_x, items = [], [], []  # items: (frame index, chunk start, previous State or None)
+        for i, (vid, f) in enumerate(zip(ids, frames)):
+            base = self._back(vid, f.t_s, p.span_steps)
+            if base is None:
+                dl, dg = np.zeros_like(f.lane), np.zeros_like(f.goal)
+            else:
+                dt = f.t_s - base.t_s
+                dl = state_change_per_s(f.lane, base.lane, dt, LANE_STATE_ANGLES)
+                dg = state_change_per_s(f.goal, base.goal, dt, GOAL_STATE_ANGLES)
+            lx, gx = lane_vectors(f.lane, dl), goal_vectors(f.goal, dg)
+            if p.temporal:
+                live = {c: s for c, s in f.chunks.items() if f.step - c < p.window_steps}
+                if f.step % p.hop == 0:
+                    live[f.step] = None
+            else:
+                live = {0: None}
+            f.chunks = live
+            for c, s in live.items():
+                items.append((i, c, s))
+                lane_x.append(lx)
+                goal_x.append(gx)
+        b = len(items)
+        batch = Batch(
+            lane_x=torch.as_tensor(np.stack(lane_x)[:, None], dtype=torch.float32),  # [B, 1, L, F]
+            goal_x=torch.as_tensor(np.stack(goal_x)[:, None], dtype=torch.float32),  # [B, 1, G, F]
+            lane_valid=torch.ones(b, n_l, dtype=torch.bool), goal_valid=torch.ones(b, n_g, dtype=torch.bool),
+            lane_goal_index=self.lane_goal_index.expand(b, n_l), time_valid=torch.ones(b, 1, dtype=torch.bool),
+            goal_label=torch.zeros(b, dtype=torch.long), lane_label=torch.full((b, 1), -1, dtype=torch.long),
+            lane_unmapped=torch.zeros(b, 1, dtype=torch.bool), before_entry=torch.zeros(b, 1, dtype=torch.bool))
+        state = self._stack_states([s for _, _, s in items], n_l, n_g) if p.temporal else None
+        with torch.no_grad():
+            out = p.model(batch, state)
+            goal = goal_log_probs(out, batch, p.readout)[:, 0].exp().numpy()  # [B, G]
+        lane = None if out.lane_logp is None else out.lane_logp[:, 0].exp().numpy()  # [B, L]
+        slot = None if out.unmapped_logp is None else out.unmapped_logp[:, 0].exp().numpy()  # [B]
+        if p.temporal:
+            for k, (i, c, _) in enumerate(items):
+                frames[i].chunks[c] = State(
+                    h_g=None if out.state.h_g is None else out.state.h_g[k * n_g:(k + 1) * n_g],
+                    h_l=None if out.state.h_l is None else out.state.h_l[k * n_l:(k + 1) * n_l])
+        result = []
+        for i, f in enumerate(frames):
+            used = self._used_chunk(f.step) if p.temporal else 0
+            k = next(k for k, (j, c, _) in enumerate(items) if j == i and c == used)
+            g = goal[k]
+            if not np.all(np.isfinite(g)):
+                raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
+            result.append((g, None if lane is None else lane[k], None if slot is None else slot[k]))
+        return result
+
+    def _used_chunk(self, step: int) -> int:
+        """The history chunk whose prediction counts at chain step `step` (intent.batch.history_refs)."""
+        w, hop = self.p.window_steps, self.p.hop
+        return 0 if step < w else ((step - w) // hop + 1) * hop
+
+    @staticmethod
+    def _stack_states(states: list[State | None], n_l: int, n_g: int) -> State | None:
+        """The items' GRU states packed as the model packs elements; zeros where a chunk starts."""
+        known = next((s for s in states if s is not None), None)
+        if known is None:
+            return None
+
+        def stack(part: str, n: int) -> torch.Tensor | None:
+            ref = getattr(known, part)
+            if ref is None:
+                return None
+            zero = ref.new_zeros(n, ref.shape[-1])
+            return torch.cat([zero if s is None else getattr(s, part) for s in states])
+
+        return State(h_g=stack("h_g", n_g), h_l=stack("h_l", n_l))
