@@ -22,7 +22,7 @@ from netgen.errors import InputError
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
-from simgen.config import COUNT, NON_NEGATIVE, SEED, Range, check_range
+from netgen.config import COUNT, NON_NEGATIVE, SEED, Range, check_range
 from simgen.dataset import read_map
 from simgen.stats import lane_codes, lane_exits
 

@@ -12,7 +12,7 @@ from pathlib import Path
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
-from simgen.config import SEED, Range, check_range
+from netgen.config import SEED, Range, check_range
 from intent.ceiling import CEILING_RANGES
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S

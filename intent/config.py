@@ -14,9 +14,9 @@ import typing
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
-from netgen.cli_util import config_field
+from netgen.config import config_field
 from netgen.errors import InputError
-from simgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
+from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
 from intent.features import FeatureConfig
 from intent.model import VARIANTS, ModelConfig
 

@@ -22,7 +22,7 @@ from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import goal_log_probs
-from simgen.config import NON_NEGATIVE, check_range
+from netgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
 

@@ -22,10 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from netgen.cli_util import config_field
+from netgen.config import config_field
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from simgen.config import Range, check_fields
+from netgen.config import Range, check_fields
 
 FEATURE_SET_VERSION = 1
 LANE_FEATURES = ("s_m", "d_m", "sin_rel_heading", "cos_rel_heading", "ds_mps", "dd_mps", "drel_heading_radps")

@@ -19,8 +19,8 @@ from dataclasses import dataclass, replace
 import torch
 from torch import nn
 
-from netgen.cli_util import config_field
-from simgen.config import NON_NEGATIVE, Range, check_fields
+from netgen.config import config_field
+from netgen.config import NON_NEGATIVE, Range, check_fields
 from intent.batch import Batch
 from intent.features import GOAL_FEATURES, LANE_FEATURES
 

@@ -36,7 +36,7 @@ from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import output_dir
-from simgen.config import NON_NEGATIVE, Range, check_fields
+from netgen.config import NON_NEGATIVE, Range, check_fields
 from simgen.dataset import (SPLIT_ALIASES, Manifest, check_id, frames_table, read_frames, read_manifest, read_map,
                             sorted_columns, trajectory_frames, write_manifest, write_shard)
 

@@ -25,11 +25,6 @@ class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return super()._get_help_string(action)
 
 
-def config_field(default, help_text: str):
-    """A config dataclass field whose --help text lives beside its default."""
-    return dataclasses.field(default=default, metadata={"help": help_text})
-
-
 def add_config_options(parser: argparse.ArgumentParser, config_cls: type,
                        parsers: Mapping[str, Callable[[str], object]] | None = None) -> None:
     """One --option per field of a config dataclass (help from `config_field`); bool fields get --x/--no-x.

@@ -24,7 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
 from netgen.intersection import Intersection

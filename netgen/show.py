@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, point_at_s
 from netgen.intersection import Intersection

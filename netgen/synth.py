@@ -25,7 +25,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_field, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.io import output_dir

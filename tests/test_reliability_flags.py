@@ -33,7 +33,8 @@ from lanelet2_fixtures import write_scenario
 from netgen.errors import InputError
 from netgen.lanegraph import BuildConfig
 from simgen import cli as simgen_cli
-from simgen.config import RUN_RANGES, RangeError, RunConfig as SimRunConfig, _scalar_fields, check_config
+from netgen.config import RangeError
+from simgen.config import RUN_RANGES, RunConfig as SimRunConfig, _scalar_fields, check_config
 from simgen.dataset import read_frames, read_manifest
 
 FAST = ["--epochs", "1", "--batch-size", "32", "--window-steps", "8", "--window-stride-steps", "8",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from netgen.lanegraph import BuildConfig
-from simgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, Range, check_fields
+from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, Range, check_fields
 from intent.importers.matching import MatchConfig
 
 _ANGLE_DEG = Range(0.0, 180.0)
