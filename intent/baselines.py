@@ -13,7 +13,8 @@ from torch import nn
 
 from intent.batch import Batch
 from intent.data import IntersectionFeatures
-from intent.model import ModelConfig, Output
+from intent.model import Output
+from intent.model_config import ModelConfig
 
 _QUERY_CHUNK = 4096
 

@@ -60,7 +60,8 @@ def check_finite_weights(path: Path, state_dict) -> None:
 def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
     """Rebuild the model a checkpoint describes and load its weights; (model, config, payload)."""
     from intent.baselines import KNNBaseline
-    from intent.model import VARIANTS, build_model
+    from intent.model import build_model
+    from intent.model_config import VARIANTS
 
     payload = read_checkpoint(path)
     try:  # also bounds the sizes the config declares, before a model of that size is built

@@ -17,7 +17,7 @@ from intent.ceiling import CEILING_RANGES
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
-from intent.model import READOUTS, VARIANTS
+from intent.model_config import READOUTS, VARIANTS
 from intent.robustness import NOISE_RANGES
 
 

@@ -18,7 +18,7 @@ from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
 from intent.features import FeatureConfig
-from intent.model import VARIANTS, ModelConfig
+from intent.model_config import VARIANTS, ModelConfig
 
 
 @dataclass(frozen=True)

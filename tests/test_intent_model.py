@@ -15,7 +15,8 @@ from intent.config import resolve
 from intent.data import load_split
 from intent.evaluate import predict
 from intent.features import FeatureConfig
-from intent.model import VARIANTS, ModelConfig, Output, build_model, goal_log_probs
+from intent.model import Output, build_model, goal_log_probs
+from intent.model_config import VARIANTS, ModelConfig
 from intent.train import intent_loss
 from intent_fixtures import make_junction, trajectory_columns, write_fixture_dataset
 from simgen.dataset import Manifest, frames_table, write_manifest, write_shard

@@ -27,7 +27,7 @@ from intent.features import FeatureConfig
 from intent.importers.av2 import Av2Source, read_scenario_tracks
 from intent.importers.config import Av2ImportConfig, InteractionImportConfig
 from intent.importers.matching import NON_FINITE_STATE, MatchConfig
-from intent.model import ModelConfig
+from intent.model_config import ModelConfig
 from intent_fixtures import write_fixture_dataset
 from lanelet2_fixtures import write_scenario
 from netgen.errors import InputError
