@@ -134,14 +134,21 @@ LANE_STATE_ANGLES = np.array([False, False, True])
 GOAL_STATE_ANGLES = np.array([False, False, True, False])
 
 
-def lane_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
-    """[T, L, 3] (LANE_STATE) of T points on every virtual lane: Frenet s from the goal line, d, heading to the lane."""
+def project_to_lanes(j: JunctionArrays, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Frenet (s along the centerline, d, tangent heading) of T points on every virtual lane; three [T, L]."""
     parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], j.lines_xy_m, j.seg_valid)
              for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
-    s_m = np.concatenate([p[0] for p in parts]) - j.exit_s_m[None]  # [T, L]
-    d_m = np.concatenate([p[1] for p in parts])
-    rel = wrap_angle(heading_rad[:, None] - np.concatenate([p[2] for p in parts]))  # [T, L]
-    return np.stack([s_m, d_m, rel], axis=-1)
+    return tuple(np.concatenate([p[k] for p in parts]) for k in range(3))
+
+
+def lane_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray,
+               projected: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """[T, L, 3] (LANE_STATE) of T points on every virtual lane: Frenet s from the goal line, d, heading to the lane.
+
+    `projected`: project_to_lanes(j, xy_m), where the caller has it already."""
+    s_m, d_m, tangent = project_to_lanes(j, xy_m) if projected is None else projected
+    rel = wrap_angle(heading_rad[:, None] - tangent)  # [T, L]
+    return np.stack([s_m - j.exit_s_m[None], d_m, rel], axis=-1)
 
 
 def goal_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:

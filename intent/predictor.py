@@ -25,18 +25,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import shapely
 import torch
 
 from netgen.errors import InputError
+from netgen.geometry import arc_length_m
 from netgen.intersection import Intersection
 from intent.batch import Batch
 from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
-                             lane_state, lane_vectors, project_to_polylines, state_change_per_s)
+                             lane_state, lane_vectors, project_to_lanes, state_change_per_s)
 from intent.model import State, goal_log_probs
 
 STEP_TOLERANCE = 0.3  # of a model step: how far from one step back a frame may lie to continue its chain
-SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane is outside the junction's scope
+SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane (or beyond its ends) is outside the scope
 MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
 MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
 PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
@@ -143,7 +143,7 @@ class Stream:
         self.goal_ids = [g.goal_id for g in junction.goals]
         self.lane_ids = [v.lane_id for v in junction.lanes]
         self.lane_goal_index = torch.as_tensor(junction.lane_goal_index, dtype=torch.long)
-        self.lane_tree = shapely.STRtree([shapely.LineString(v.centerline_xy_m) for v in junction.lanes])
+        self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
         self.scope_m = scope_m
         self.max_gap_s = max_gap_s
         self.vehicles: dict[str, _Vehicle] = {}
@@ -166,7 +166,21 @@ class Stream:
             del self.vehicles[vid]
         if not ids:
             return {}
-        lane = lane_state(self.arrays, xy, heading)  # [V, L, 3]
+        s_m, d_m, tangent = projected = project_to_lanes(self.arrays, xy)  # [V, L] each
+        unknown = np.isnan(heading)
+        if unknown.any():  # a first frame without a heading: the nearest virtual lane's direction
+            heading[unknown] = tangent[unknown, np.abs(d_m[unknown]).argmin(axis=1)]
+        # In scope: within scope_m of some virtual lane, between its ends.
+        inside = ((np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m)
+                  & (s_m <= self.lane_length_m[None] + self.scope_m)).any(axis=1)
+        for vid in np.array(ids, dtype=object)[~inside]:
+            self.vehicles.pop(vid, None)
+            self._skip("outside_scope")
+        ids = [v for v, k in zip(ids, inside) if k]
+        if not ids:
+            return {}
+        xy, heading = xy[inside], heading[inside]
+        lane = lane_state(self.arrays, xy, heading, tuple(a[inside] for a in projected))  # [V, L, 3]
         goal = goal_state(self.arrays, xy, heading)  # [V, G, 4]
         frames = [self._frame(vid, t_s, xy[i], heading[i], lane[i], goal[i]) for i, vid in enumerate(ids)]
         probs = self._forward(ids, frames)
@@ -209,18 +223,7 @@ class Stream:
             heading.append(np.nan if h is None else h)
         if not ids:
             return [], np.zeros((0, 2)), np.zeros(0)
-        xy_a, heading_a = np.array(xy, dtype=float), np.array(heading, dtype=float)
-        unknown = np.isnan(heading_a)
-        if unknown.any():  # a first frame without a heading: take the nearest virtual lane's direction
-            _, d, tangent = project_to_polylines(xy_a[unknown], self.arrays.lines_xy_m, self.arrays.seg_valid)
-            heading_a[unknown] = tangent[np.arange(unknown.sum()), np.abs(d).argmin(axis=1)]
-        near, _ = self.lane_tree.query(shapely.points(xy_a), predicate="dwithin", distance=self.scope_m)
-        inside = np.zeros(len(ids), dtype=bool)
-        inside[near] = True
-        for vid in np.array(ids, dtype=object)[~inside]:
-            self.vehicles.pop(vid, None)
-            self._skip("outside_scope")
-        return [v for v, k in zip(ids, inside) if k], xy_a[inside], heading_a[inside]
+        return ids, np.array(xy, dtype=float), np.array(heading, dtype=float)
 
     def _heading_from_motion(self, veh: _Vehicle | None, xy: np.ndarray) -> float | None:
         """The direction of the motion since the last frame; the last heading while standing; None for a new vehicle."""
@@ -291,9 +294,9 @@ class Stream:
                     h_g=None if out.state.h_g is None else out.state.h_g[k * n_g:(k + 1) * n_g],
                     h_l=None if out.state.h_l is None else out.state.h_l[k * n_l:(k + 1) * n_l])
         result = []
+        item_of = {(i, c): k for k, (i, c, _) in enumerate(items)}
         for i, f in enumerate(frames):
-            used = self._used_chunk(f.step) if p.temporal else 0
-            k = next(k for k, (j, c, _) in enumerate(items) if j == i and c == used)
+            k = item_of[(i, self._used_chunk(f.step) if p.temporal else 0)]
             g = goal[k]
             if not np.all(np.isfinite(g)):
                 raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")

@@ -1,39 +1,56 @@
-"""The paper's Figure 5 for one trajectory: junction, trajectory, goal and lane probabilities over time."""
+"""The paper's Figure 5 for one trajectory: junction, trajectory, goal and lane probabilities over time.
+
+Only that trajectory is read and featurized, and the probabilities come from the streaming predictor, frame
+by frame, as a vehicle would compute them (the same numbers as `intent eval`).
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+import pyarrow.compute as pc
 import torch
 
 from netgen.errors import InputError
 from netgen.io import atomic_path
-from simgen.dataset import read_manifest, read_map
-from intent.checkpoint import load_model
-from intent.data import load_split
-from intent.evaluate import predict, select_trajectories
+from simgen.dataset import read_frames, read_manifest, read_map, sorted_columns
+from intent.predictor import Predictor
+
+
+def find_trajectory(data_dir: Path, trajectory_id: str) -> tuple[str, dict[str, np.ndarray]]:
+    """(intersection id, the trajectory's frame columns in frame order), reading one column of each shard
+    until it is found (its own intersection first: ids usually start with it)."""
+    manifest = read_manifest(data_dir)
+    ids = sorted(manifest.intersections, key=lambda i: (not trajectory_id.startswith(f"{i}/"), i))
+    for iid in ids:
+        if pc.any(pc.equal(read_frames(data_dir, iid, ["trajectory_id"]).column(0), trajectory_id)).as_py():
+            table = read_frames(data_dir, iid)
+            table = table.filter(pc.equal(table.column("trajectory_id"), trajectory_id))
+            cols, _ = sorted_columns(table)
+            return iid, cols
+    raise InputError(f"{data_dir}: no trajectory {trajectory_id!r} in {len(manifest.intersections)} intersections")
 
 
 def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_path: Path) -> dict:
-    """Draw the figure; returns the final-frame prediction for the caller to print."""
-    model, config, _ = load_model(checkpoint)
-    torch.set_num_threads(config.train.threads)
-    manifest = read_manifest(data_dir)
-    # The id's prefix is not guaranteed to name its intersection: search the split "all".
-    for feats in load_split(data_dir, "all", config.features, progress=False):
-        hit = np.flatnonzero(feats.trajectory_ids == trajectory_id)
-        if len(hit):
-            break
+    """Draw the figure from the streaming predictor over that one trajectory; returns its final-frame prediction."""
+    predictor = Predictor.from_checkpoint(checkpoint)
+    torch.set_num_threads(1)  # one vehicle: a model step is a few small matrices
+    iid, col = find_trajectory(Path(data_dir), trajectory_id)
+    intersection = read_map(data_dir, iid)
+    xy = np.stack([col["x_m"], col["y_m"]], axis=1).astype(float)
+    goal_prob, lane_prob = predictor.predict_track(intersection, col["timestamp_s"], xy, col["heading_rad"])
+    if predictor.config.model.lane_inputs:
+        unmapped_prob = 1.0 - lane_prob.sum(axis=1) if predictor.config.model.unmapped_lane else None
     else:
-        raise InputError(f"{data_dir}: no trajectory {trajectory_id!r} in {len(manifest.intersections)} intersections")
-    one = select_trajectories(feats, hit)
-    pred = predict(model, [one], history_steps=config.train.window_steps, progress=False)[0]
-    intersection = read_map(data_dir, feats.intersection_id)
-    from simgen.dataset import read_frames, trajectories
-
-    traj = next(t for t in trajectories(read_frames(data_dir, feats.intersection_id)) if t.trajectory_id == trajectory_id)
-    t_s = traj.timestamp_s - traj.timestamp_s[0]
+        lane_prob = unmapped_prob = None
+    goal_index = {g.goal_id: j for j, g in enumerate(intersection.goals)}
+    lane_index = {v.lane_id: i for i, v in enumerate(intersection.lanes)}
+    true_goal = goal_index[col["goal_id"][0]]
+    label = col["lane_label_id"][0]
+    true_lane = lane_index.get(label, -1) if label is not None else -1
+    t_s = col["timestamp_s"] - col["timestamp_s"][0]
+    config = predictor.config
 
     import matplotlib
 
@@ -45,7 +62,6 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     ax_goal = fig.add_subplot(2, 2, 3)
     ax_lane = fig.add_subplot(2, 2, 4)
     colors = plt.get_cmap("tab10")
-    true_goal = int(one.goal_label[0])
     ax_map.fill(*intersection.outline_xy_m.T, color="0.92", zorder=0)
     for i, lane in enumerate(intersection.lanes):
         j = int(intersection.lane_goal_index[i])
@@ -60,11 +76,11 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
                     lw=3 if j == true_goal else 1.5)
         ax_map.text(*(goal.origin_xy_m + 3 * np.array([np.cos(goal.heading_rad), np.sin(goal.heading_rad)])),
                     f"g{j}", fontsize=9, weight="bold", color=colors(j % 10))
-    ax_map.plot(*traj.xy_m.T, "r-", lw=1.5, label="trajectory")
-    ax_map.plot(*traj.xy_m[0], "gs", ms=8, label="start")
-    ax_map.plot(*traj.xy_m[-1], "g*", ms=12, label="end")
+    ax_map.plot(*xy.T, "r-", lw=1.5, label="trajectory")
+    ax_map.plot(*xy[0], "gs", ms=8, label="start")
+    ax_map.plot(*xy[-1], "g*", ms=12, label="end")
     pad = 15.0
-    lo, hi = traj.xy_m.min(0) - pad, traj.xy_m.max(0) + pad
+    lo, hi = xy.min(0) - pad, xy.max(0) + pad
     span = max(hi - lo) / 2
     mid = (lo + hi) / 2
     ax_map.set_xlim(mid[0] - 1.8 * span, mid[0] + 1.8 * span)
@@ -72,24 +88,22 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     ax_map.set_aspect("equal")
     ax_map.legend(loc="upper right", fontsize=8)
     # Trajectory ids start with the intersection id; a line break keeps long real-data ids inside the figure.
-    ax_map.set_title(f"{trajectory_id}\ntrue goal g{true_goal}"
-                     + (f", lane {int(one.lane_label[-1])}" if one.lane_label[-1] >= 0 else "")
+    ax_map.set_title(f"{trajectory_id}\ntrue goal g{true_goal}" + (f", lane {true_lane}" if true_lane >= 0 else "")
                      + f"  ({config.model.name})")
-    for j in range(pred.goal_prob.shape[1]):
-        ax_goal.plot(t_s, pred.goal_prob[:, j], color=colors(j % 10), lw=2.5 if j == true_goal else 1, label=f"g{j}")
+    for j in range(goal_prob.shape[1]):
+        ax_goal.plot(t_s, goal_prob[:, j], color=colors(j % 10), lw=2.5 if j == true_goal else 1, label=f"g{j}")
     ax_goal.set_title("goal intention")
     ax_goal.set_xlabel("time [s]")
     ax_goal.set_ylabel("probability")
     ax_goal.set_ylim(-0.02, 1.02)
     ax_goal.legend(fontsize=7, ncol=2)
-    if pred.lane_prob is not None:
-        true_lane = int(one.lane_label[-1])
-        for i in range(pred.lane_prob.shape[1]):
+    if lane_prob is not None:
+        for i in range(lane_prob.shape[1]):
             j = int(intersection.lane_goal_index[i])
-            ax_lane.plot(t_s, pred.lane_prob[:, i], color=colors(j % 10), lw=2.5 if i == true_lane else 0.8,
-                         label=str(i) if pred.lane_prob[:, i].max() > 0.05 else None)
-        if pred.unmapped_prob is not None:
-            ax_lane.plot(t_s, pred.unmapped_prob, "k--", lw=1.5, label="unmapped")
+            ax_lane.plot(t_s, lane_prob[:, i], color=colors(j % 10), lw=2.5 if i == true_lane else 0.8,
+                         label=str(i) if np.nanmax(lane_prob[:, i], initial=0.0) > 0.05 else None)
+        if unmapped_prob is not None:
+            ax_lane.plot(t_s, unmapped_prob, "k--", lw=1.5, label="unmapped")
         ax_lane.legend(fontsize=7, ncol=2, title="lane (colour: its goal)", title_fontsize=7)
     else:
         ax_lane.text(0.5, 0.5, "model predicts no lanes", ha="center", transform=ax_lane.transAxes)
@@ -101,5 +115,6 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     with atomic_path(out_path) as tmp:
         fig.savefig(tmp, dpi=110, format=out_path.suffix.lstrip(".") or "png")
     plt.close(fig)
-    return {"trajectory": trajectory_id, "intersection": feats.intersection_id, "true_goal": true_goal,
-            "final_goal": int(pred.goal_prob[-1].argmax()), "frames": len(t_s)}
+    last = goal_prob[np.isfinite(goal_prob).all(axis=1)]
+    return {"trajectory": trajectory_id, "intersection": iid, "true_goal": true_goal,
+            "final_goal": int(last[-1].argmax()) if len(last) else None, "frames": len(t_s)}

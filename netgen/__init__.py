@@ -9,6 +9,7 @@ from netgen.intersection import (
     VirtualLane,
     intersections_equal,
 )
+from netgen.load import load_intersection
 
 __all__ = [
     "ControlType",
@@ -18,4 +19,5 @@ __all__ = [
     "Intersection",
     "VirtualLane",
     "intersections_equal",
+    "load_intersection",
 ]
