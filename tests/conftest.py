@@ -49,3 +49,15 @@ def four_arm_net(tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def skewed_t_net(tmp_path_factory) -> Path:
     return junction(tmp_path_factory.mktemp("skewt"), "skewt", SKEWED_T, control="traffic_light")
+
+
+@pytest.fixture
+def one_torch_thread():
+    """One torch thread: a test's model steps are a few small matrices, and extra threads on a shared
+    two-core machine only spin against other jobs (and make learning tests depend on the load)."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)

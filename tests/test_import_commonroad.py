@@ -10,7 +10,7 @@ import pytest
 from shapely.geometry import Point, Polygon
 
 from intent.importers.commonroad import INEXACT_STATE, import_commonroad
-from intent.importers.matching import NOT_A_VEHICLE
+from intent.importers.tracks import NOT_A_VEHICLE
 from netgen.commonroad_map import commonroad_intersections, read_commonroad_map
 from netgen.errors import InputError
 from simgen.dataset import read_frames, read_manifest

@@ -24,13 +24,7 @@ from simgen.dataset import Manifest, frames_table, write_manifest, write_shard
 NEURAL = [n for n in VARIANTS if n != "knn"]
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    """Two threads on a shared two-core machine spin against other jobs; tests use one."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 @pytest.fixture(scope="module")

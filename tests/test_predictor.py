@@ -16,13 +16,7 @@ from simgen.dataset import read_frames, read_map, sorted_columns
 from tests.intent_fixtures import write_fixture_dataset
 
 
-@pytest.fixture(autouse=True)
-def one_thread():
-    """One model step is a few small matrices: extra threads only wait for each other (and flake under load)."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0) -> Predictor:

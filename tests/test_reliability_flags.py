@@ -26,7 +26,8 @@ from intent.evaluate import predict
 from intent.features import FeatureConfig
 from intent.importers.av2 import Av2Source, read_scenario_tracks
 from intent.importers.config import Av2ImportConfig, InteractionImportConfig
-from intent.importers.matching import NON_FINITE_STATE, MatchConfig
+from intent.importers.matching import MatchConfig
+from intent.importers.tracks import NON_FINITE_STATE
 from intent.model_config import ModelConfig
 from intent_fixtures import write_fixture_dataset
 from lanelet2_fixtures import write_scenario

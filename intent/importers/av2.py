@@ -20,9 +20,8 @@ from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
 from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds, with_links_both_ways
-from intent.importers.matching import (NON_FINITE_STATE, NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER, UNKNOWN_AGENT_TYPE,
-                                       match_all)
-from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
+from intent.importers.matching import match_all
+from intent.importers.tracks import Track, count, speed_from_positions, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import write_import
 from netgen.errors import InputError
 from netgen.intersection import Intersection
@@ -153,18 +152,9 @@ def _tracks_by_id(ids: np.ndarray, t_s: np.ndarray, xy_m: np.ndarray, heading: n
     out = []
     for a, b in zip(starts, ends):
         kind = str(types[a])
-        if kind not in type_map:
-            dropped[UNKNOWN_AGENT_TYPE] = dropped.get(UNKNOWN_AGENT_TYPE, 0) + 1
+        if vehicle_class_of(kind, type_map, dropped) is None:
             continue
-        if type_map[kind] is None:
-            dropped[NOT_A_VEHICLE] = dropped.get(NOT_A_VEHICLE, 0) + 1
-            continue
-        state = (t_s[a:b], xy_m[a:b], heading[a:b]) + (() if speed is None else (speed[a:b],))
-        if not all(np.isfinite(v).all() for v in state):
-            dropped[NON_FINITE_STATE] = dropped.get(NON_FINITE_STATE, 0) + 1  # NaN slips through every test below
-            continue
-        if np.any(np.diff(t_s[a:b]) <= 0):
-            dropped[TIMESTAMPS_OUT_OF_ORDER] = dropped.get(TIMESTAMPS_OUT_OF_ORDER, 0) + 1  # repeated timestamps
+        if not usable_states(t_s[a:b], (xy_m[a:b], heading[a:b]) + (() if speed is None else (speed[a:b],)), dropped):
             continue
         v = speed_from_positions(t_s[a:b], xy_m[a:b]) if speed is None else speed[a:b]
         track = Track(str(ids[a]), kind, type_map[kind], t_s[a:b], xy_m[a:b], heading[a:b], v)
@@ -221,13 +211,13 @@ def import_av2(logs_dir: Path, out_dir: Path, cfg: Av2ImportConfig = Av2ImportCo
         tracks = read_sensor_tracks(src, cfg.include_ego, dropped) if src.kind == "sensor" else read_scenario_tracks(src, dropped)
         if not inters:
             # A log away from any junction: its vehicles are counted, the log is not an error.
-            dropped["no_intersection_in_map"] = dropped.get("no_intersection_in_map", 0) + len(tracks)
+            count(dropped, "no_intersection_in_map", len(tracks))
             continue
         ms, d = match_all(tracks, inters, cfg.match, graph)
         intersections.extend(inters)
         matches.extend(ms)
         for k, v in d.items():
-            dropped[k] = dropped.get(k, 0) + v
+            count(dropped, k, v)
         sources.update({i.intersection_id: str(src.tracks_path.parent) for i in inters})
     return write_import(out_dir, generator="intent import av2", config=cfg, step_length_s=STEP_S, sources=sources,
                         intersections=intersections, matches=matches, dropped=dropped, overwrite=overwrite)

@@ -16,9 +16,8 @@ import numpy as np
 from tqdm import tqdm
 
 from intent.importers.config import CommonRoadImportConfig
-from intent.importers.matching import (NON_FINITE_STATE, NOT_A_VEHICLE, TIMESTAMPS_OUT_OF_ORDER,
-                                       UNKNOWN_AGENT_TYPE, match_all)
-from intent.importers.tracks import Track, speed_from_positions, split_at_gaps
+from intent.importers.matching import match_all
+from intent.importers.tracks import Track, count, speed_from_positions, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import check_import_out, write_import
 from netgen.commonroad_map import commonroad_intersections, parse_scenario, read_commonroad_map
 from netgen.errors import InputError
@@ -65,27 +64,19 @@ def read_obstacle_tracks(root: ET.Element, scenario_id: str, step_s: float, drop
     out = []
     for ob in root.iter("dynamicObstacle"):
         kind = (ob.findtext("type") or "").strip()
-        if kind not in OBSTACLE_TYPES:
-            dropped[UNKNOWN_AGENT_TYPE] = dropped.get(UNKNOWN_AGENT_TYPE, 0) + 1
-            continue
-        if OBSTACLE_TYPES[kind] is None:
-            dropped[NOT_A_VEHICLE] = dropped.get(NOT_A_VEHICLE, 0) + 1
+        if vehicle_class_of(kind, OBSTACLE_TYPES, dropped) is None:
             continue
         states = [s for s in (ob.find("initialState"), *ob.findall("trajectory/state")) if s is not None]
         rows = [(_exact(s, "time"), _point(s), _exact(s, "orientation"), _exact(s, "velocity")) for s in states]
         if not rows or any(r[0] is None or r[1] is None or r[2] is None for r in rows):
-            dropped[INEXACT_STATE] = dropped.get(INEXACT_STATE, 0) + 1
+            count(dropped, INEXACT_STATE)
             continue
         rows.sort(key=lambda r: r[0])
         t_s = np.array([r[0] for r in rows]) * step_s
         xy = np.array([r[1] for r in rows], dtype=float)
         heading = np.array([r[2] for r in rows])
         speed = np.array([np.nan if r[3] is None else r[3] for r in rows])
-        if not (np.isfinite(t_s).all() and np.isfinite(xy).all() and np.isfinite(heading).all()):
-            dropped[NON_FINITE_STATE] = dropped.get(NON_FINITE_STATE, 0) + 1
-            continue
-        if np.any(np.diff(t_s) <= 0):
-            dropped[TIMESTAMPS_OUT_OF_ORDER] = dropped.get(TIMESTAMPS_OUT_OF_ORDER, 0) + 1  # repeated time steps
+        if not usable_states(t_s, (xy, heading), dropped):
             continue
         if not np.isfinite(speed).all():  # velocity is optional in the format; recover it from the positions
             speed = speed_from_positions(t_s, xy)
@@ -111,13 +102,13 @@ def import_commonroad(scenarios_dir: Path, out_dir: Path, cfg: CommonRoadImportC
         inters = commonroad_intersections(m, cfg.build)
         tracks = read_obstacle_tracks(root, m.benchmark_id, m.step_s, dropped)
         if not inters:
-            dropped["no_intersection_in_map"] = dropped.get("no_intersection_in_map", 0) + len(tracks)
+            count(dropped, "no_intersection_in_map", len(tracks))
             continue
         ms, d = match_all(tracks, inters, cfg.match, m.graph)
         intersections.extend(inters)
         matches.extend(ms)
         for k, v in d.items():
-            dropped[k] = dropped.get(k, 0) + v
+            count(dropped, k, v)
         sources.update({i.intersection_id: str(path) for i in inters})
     return write_import(out_dir, generator="intent import commonroad", config=cfg, step_length_s=step_s or 0.1,
                         sources=sources, intersections=intersections, matches=matches, dropped=dropped,

@@ -19,9 +19,8 @@ from tqdm import tqdm
 from intent.importers.config import InteractionImportConfig
 from netgen.lanelet2_map import read_lanelet2
 from netgen.lanegraph import build_intersections
-from intent.importers.matching import (NON_FINITE_STATE, NOT_A_VEHICLE, OUTSIDE_MAP, TIMESTAMPS_OUT_OF_ORDER,
-                                       UNKNOWN_AGENT_TYPE, match_all)
-from intent.importers.tracks import Track, split_at_gaps
+from intent.importers.matching import OUTSIDE_MAP, match_all
+from intent.importers.tracks import TIMESTAMPS_OUT_OF_ORDER, Track, count, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import write_import
 from netgen.errors import InputError
 from simgen.dataset import run_bounds
@@ -85,26 +84,16 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
     out = []
     for a, b in zip(starts, ends):
         kind = str(kinds[a])
-        if kind not in AGENT_TYPES:
-            _count(dropped, UNKNOWN_AGENT_TYPE)
+        if vehicle_class_of(kind, AGENT_TYPES, dropped) is None:
             continue
-        if AGENT_TYPES[kind] is None:
-            _count(dropped, NOT_A_VEHICLE)
+        if not usable_states(t_s[a:b], (frame_f[a:b], xy[a:b], psi[a:b], speed[a:b]), dropped):
             continue
-        state = (frame_f[a:b], t_s[a:b], xy[a:b], psi[a:b], speed[a:b])
-        if not all(np.isfinite(v).all() for v in state):
-            _count(dropped, NON_FINITE_STATE)  # a comparison with NaN is False: it slips through every test below
-            continue
-        if np.any(np.diff(t_s[a:b]) <= 0) or np.any(np.diff(frame[a:b]) <= 0):
-            _count(dropped, TIMESTAMPS_OUT_OF_ORDER)  # time must grow with frame_id
+        if np.any(np.diff(frame[a:b]) <= 0):
+            count(dropped, TIMESTAMPS_OUT_OF_ORDER)  # time must grow with frame_id
             continue
         track = Track(f"{scenario}/{path.stem}/{ids[a]}", kind, AGENT_TYPES[kind], t_s[a:b], xy[a:b], psi[a:b], speed[a:b])
         out.extend(split_at_gaps(track, NOMINAL_STEP_S))
     return out
-
-
-def _count(dropped: dict[str, int], reason: str, n: int = 1) -> None:
-    dropped[reason] = dropped.get(reason, 0) + n
 
 
 def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
@@ -124,11 +113,11 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
             if tracks and not on_map:
                 raise InputError(f"{f}: none of its {len(tracks)} tracks lies on map {map_path.name} "
                                  f"(map x {lo[0]:.0f}..{hi[0]:.0f}, y {lo[1]:.0f}..{hi[1]:.0f}): map and tracks do not match")
-            _count(dropped, OUTSIDE_MAP, len(tracks) - len(on_map))
+            count(dropped, OUTSIDE_MAP, len(tracks) - len(on_map))
             ms, d = match_all(on_map, inters, cfg.match, m.graph)
             matches.extend(ms)
             for k, v in d.items():
-                _count(dropped, k, v)
+                count(dropped, k, v)
         intersections.extend(inters)
         sources.update({i.intersection_id: str(map_path) for i in inters})
     dropped = {k: v for k, v in dropped.items() if v}

@@ -17,16 +17,13 @@ from functools import lru_cache
 import numpy as np
 import shapely
 
-from intent.importers.tracks import Track
+from intent.importers.tracks import Track, count
 from netgen.geometry import project_to_polyline, segments_cross, wrap_angle
 from netgen.intersection import Intersection, VirtualLane
 from netgen.lanegraph import LaneGraph, lane_index_at, unbranched_upstream
 
-# Drop reasons (manifest `dropped` keys), in the order a track is checked.
-NOT_A_VEHICLE = "not_a_vehicle"
-UNKNOWN_AGENT_TYPE = "unknown_agent_type"
-TIMESTAMPS_OUT_OF_ORDER = "timestamps_out_of_order"
-NON_FINITE_STATE = "non_finite_state"  # a NaN or inf time, position, heading or speed (a hole in the source)
+# Drop reasons of map matching (manifest `dropped` keys), in the order a track is checked; those of a
+# source's own tracks are in intent.importers.tracks.
 OUTSIDE_MAP = "outside_map"
 NOT_AT_INTERSECTION = "not_at_intersection"
 NO_EXIT_CROSSED = "no_exit_crossed"
@@ -194,5 +191,5 @@ def match_all(tracks: list[Track], intersections: list[Intersection], cfg: Match
                 reasons.append(result)
         if not found:
             reason = max(reasons, key=lambda r: _DEPTH[r]) if reasons else NOT_AT_INTERSECTION
-            dropped[reason] = dropped.get(reason, 0) + 1
+            count(dropped, reason)
     return matches, dropped

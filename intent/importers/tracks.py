@@ -9,6 +9,11 @@ import numpy as np
 # The vehicle classes of the dataset layout (docs/dataset.md), as `simgen run` writes them.
 VEHICLE_CLASSES = ("car", "van", "truck", "bus", "motorcycle")
 MAX_GAP_FACTOR = 1.5  # a step longer than this many nominal steps splits a track
+# Drop reasons of a source's tracks before any map matching (intent.importers.matching adds the rest).
+NOT_A_VEHICLE = "not_a_vehicle"
+UNKNOWN_AGENT_TYPE = "unknown_agent_type"
+TIMESTAMPS_OUT_OF_ORDER = "timestamps_out_of_order"
+NON_FINITE_STATE = "non_finite_state"  # a NaN or inf time, position, heading or speed (a hole in the source)
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,3 +50,31 @@ def split_at_gaps(track: Track, step_s: float) -> list[Track]:
                          timestamp_s=track.timestamp_s[a:b], xy_m=track.xy_m[a:b], heading_rad=track.heading_rad[a:b],
                          speed_mps=track.speed_mps[a:b]))
     return out
+
+
+def count(dropped: dict[str, int], reason: str, n: int = 1) -> None:
+    """Add n tracks dropped for `reason` to a manifest's `dropped` counts."""
+    dropped[reason] = dropped.get(reason, 0) + n
+
+
+def vehicle_class_of(kind: str, type_map: dict[str, str | None], dropped: dict[str, int]) -> str | None:
+    """Our vehicle class of a source's agent type; None, with the drop counted, for unknown types and non-vehicles."""
+    if kind not in type_map:
+        count(dropped, UNKNOWN_AGENT_TYPE)
+        return None
+    if type_map[kind] is None:
+        count(dropped, NOT_A_VEHICLE)
+    return type_map[kind]
+
+
+def usable_states(timestamp_s: np.ndarray, arrays: tuple[np.ndarray, ...], dropped: dict[str, int]) -> bool:
+    """Whether a track's time and state arrays are finite and its time increases; else the drop counted.
+
+    NaN must be caught first: a comparison with it is False, so it slips through every later test."""
+    if not (np.isfinite(timestamp_s).all() and all(np.isfinite(a).all() for a in arrays)):
+        count(dropped, NON_FINITE_STATE)
+        return False
+    if np.any(np.diff(timestamp_s) <= 0):
+        count(dropped, TIMESTAMPS_OUT_OF_ORDER)
+        return False
+    return True
