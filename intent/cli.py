@@ -122,6 +122,15 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_export(args: argparse.Namespace) -> int:
+    from intent.onnx_export import export_onnx
+
+    check_output_file(args.out, "--out")
+    meta = export_onnx(args.checkpoint, args.out, goal_readout=args.goal_readout)
+    print(json.dumps({"out": str(args.out), **meta}))
+    return 0
+
+
 def _cmd_report(args: argparse.Namespace) -> int:
     from intent.report import ALL_MODELS, format_report, run_report
 
@@ -239,6 +248,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=1, help="torch threads (one model step is a few small matrices)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_predict)
+
+    p = sub.add_parser("export", help="the per-step network as ONNX (one model step; GRU states in and out)",
+                       description="Write one model step of a checkpoint as ONNX for a C++ or ROS consumer: the new "
+                       "frame's lane and goal features and the GRU states in, the probabilities and the next states "
+                       "out (intent/onnx_export.py documents the tensors; the file's metadata the streaming rules). "
+                       "Needs the [deploy] extra (onnx).")
+    p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
+    p.add_argument("--out", type=Path, required=True, help="ONNX file to write")
+    p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
+    p.set_defaults(func=_cmd_export)
 
     p = sub.add_parser("report", help="train or load every model and print Tables II, III and IV")
     p.add_argument("--data", type=Path, required=True)
