@@ -1,11 +1,13 @@
 """Latency of the streaming predictor: microseconds per vehicle per frame, features and network together.
 
-    python benchmarks/bench_predict.py [--checkpoint CK] [--vehicles 1,10,100,1000] [--frames 60] [--json OUT]
+    python benchmarks/bench_predict.py [--checkpoint CK] [--vehicles 1,10,100,1000] [--backends torch,onnxruntime]
+                                       [--frames 60] [--json OUT]
 
 For a 4-arm junction (synth_0_000, 20 virtual lanes) and a 6-arm one (synth_0_004, 42) of the
 shipped library, V vehicles drive along random virtual lanes at 8 to 14 m/s, fed to
 `Stream.update` at 25 Hz, one update per frame with every vehicle in it. Prints p50 and p99 of
-(update wall time / V) over the timed frames, on 1 torch thread, after a warm-up of 10 frames.
+(update wall time / V) over the timed frames, on 1 thread, after a warm-up of 10 frames, for the
+torch backend and the exported step network in onnxruntime.
 Without --checkpoint a freshly initialised MAAM of the default configuration is timed (the same
 arithmetic as a trained one).
 """
@@ -20,6 +22,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from intent.checkpoint import load_model
 from intent.config import resolve
 from intent.model import build_model
 from intent.predictor import Predictor
@@ -71,28 +74,31 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--checkpoint", type=Path, help="a run's best.pt (default: a fresh default MAAM)")
     ap.add_argument("--vehicles", default="1,10,100,1000", help="comma-separated vehicle counts")
+    ap.add_argument("--backends", default="torch,onnxruntime", help="comma-separated: torch, onnxruntime")
     ap.add_argument("--frames", type=int, default=60, help="timed frames per count")
     ap.add_argument("--json", type=Path, help="write the figures here")
     args = ap.parse_args()
     torch.set_num_threads(1)
     if args.checkpoint is not None:
-        predictor = Predictor.from_checkpoint(args.checkpoint)
+        model, config = load_model(args.checkpoint)[:2]
     else:
         config = resolve("maam", None)
         torch.manual_seed(0)
-        predictor = Predictor(build_model(config.model), config)
+        model = build_model(config.model)
     rows = []
-    for name, path in JUNCTIONS.items():
-        junction = load_intersection(path)
-        for n in (int(v) for v in args.vehicles.split(",") if v):
-            row = {"junction": name, "lanes": len(junction.lanes), "goals": len(junction.goals),
-                   **bench(predictor, junction, n, args.frames)}
-            rows.append(row)
-            print(f"{name} ({row['lanes']} lanes, {row['goals']} exits) {n:5d} vehicles: "
-                  f"p50 {row['p50_us_per_vehicle']:8.1f} us, p99 {row['p99_us_per_vehicle']:8.1f} us per vehicle "
-                  f"({row['p50_ms_per_update']:.2f} ms per update)", flush=True)
+    for backend in (b for b in args.backends.split(",") if b):
+        predictor = Predictor(model, config, backend=backend)
+        for name, path in JUNCTIONS.items():
+            junction = load_intersection(path)
+            for n in (int(v) for v in args.vehicles.split(",") if v):
+                row = {"backend": backend, "junction": name, "lanes": len(junction.lanes), "goals": len(junction.goals),
+                       **bench(predictor, junction, n, args.frames)}
+                rows.append(row)
+                print(f"{backend:12s} {name} ({row['lanes']} lanes, {row['goals']} exits) {n:5d} vehicles: "
+                      f"p50 {row['p50_us_per_vehicle']:8.1f} us, p99 {row['p99_us_per_vehicle']:8.1f} us per vehicle "
+                      f"({row['p50_ms_per_update']:.2f} ms per update)", flush=True)
     if args.json is not None:
-        args.json.write_text(json.dumps({"threads": 1, "backend": "torch", "rows": rows}, indent=1))
+        args.json.write_text(json.dumps({"threads": 1, "rows": rows}, indent=1))
 
 
 if __name__ == "__main__":

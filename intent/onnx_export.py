@@ -83,42 +83,50 @@ class StepNetwork(nn.Module):
         return out if unmapped is None else (*out, unmapped)
 
 
-def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = None) -> dict:
-    """Write the checkpoint's step network as ONNX (atomically); returns what the file's metadata says."""
-    from intent.checkpoint import load_model
-
-    model, config, _ = load_model(Path(checkpoint))
-    if not isinstance(model, IntentModel):
-        raise InputError(f"{checkpoint}: model {config.model.name!r} is not a neural network; nothing to export")
-    readout = goal_readout or config.model.goal_readout
-    net = StepNetwork(model, readout)
-    H, L, G, B = config.model.hidden, 5, 3, 2
+def export_to(f, model: IntentModel, goal_readout: str) -> list[str]:
+    """Export the step network of `model` to a path or binary file object; returns its output names."""
+    net = StepNetwork(model, goal_readout)
+    H, L, G, B = model.config.hidden, 5, 3, 2
     lane_goal = torch.zeros(L, G)
     lane_goal[torch.arange(L), torch.arange(L) % G] = 1.0
     args = (torch.zeros(B, L, len(LANE_FEATURES)), torch.zeros(B, G, len(GOAL_FEATURES)), torch.zeros(B, L, H),
             torch.zeros(B, G, H), lane_goal)
     outputs = ["goal_prob", "lane_prob", "h_lane_next", "h_goal_next"] + (
-        ["unmapped_prob"] if config.model.unmapped_lane else [])
+        ["unmapped_prob"] if model.config.unmapped_lane else [])
     axes = {"lane_x": {0: "B", 1: "L"}, "goal_x": {0: "B", 1: "G"}, "h_lane": {0: "B", 1: "L"},
             "h_goal": {0: "B", 1: "G"}, "lane_goal": {0: "L", 1: "G"}, "goal_prob": {0: "B", 1: "G"},
             "lane_prob": {0: "B", 1: "L"}, "h_lane_next": {0: "B", 1: "L"}, "h_goal_next": {0: "B", 1: "G"},
             "unmapped_prob": {0: "B"}}
-    meta = {"intent_model": config.model.name, "goal_readout": readout, "hidden": str(H),
-            "lane_features": ",".join(LANE_FEATURES), "goal_features": ",".join(GOAL_FEATURES),
-            "model_rate_hz": str(config.features.model_rate_hz), "rate_span_steps": str(config.features.rate_span_steps),
-            "window_steps": str(config.train.window_steps), "hop_steps": str(max(1, config.train.window_steps // 2)),
-            "intent_config": json.dumps(config.to_dict())}
+    torch.onnx.export(net, args, f, dynamo=False, opset_version=OPSET,
+                      input_names=["lane_x", "goal_x", "h_lane", "h_goal", "lane_goal"], output_names=outputs,
+                      dynamic_axes={k: v for k, v in axes.items() if k in outputs or k in (
+                          "lane_x", "goal_x", "h_lane", "h_goal", "lane_goal")})
+    return outputs
+
+
+def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = None) -> dict:
+    """Write the checkpoint's step network as ONNX (atomically); returns what the file's metadata says."""
     import warnings
+
+    from intent.checkpoint import load_model
 
     try:
         import onnx
     except ImportError:
         raise InputError("intent export needs the onnx package: pip install 'openset-intersection-intent[deploy]'") from None
+    model, config, _ = load_model(Path(checkpoint))
+    if not isinstance(model, IntentModel):
+        raise InputError(f"{checkpoint}: model {config.model.name!r} is not a neural network; nothing to export")
+    readout = goal_readout or config.model.goal_readout
+    StepNetwork(model, readout)  # refuses what cannot be exported before anything is written
+    meta = {"intent_model": config.model.name, "goal_readout": readout, "hidden": str(config.model.hidden),
+            "lane_features": ",".join(LANE_FEATURES), "goal_features": ",".join(GOAL_FEATURES),
+            "model_rate_hz": str(config.features.model_rate_hz), "rate_span_steps": str(config.features.rate_span_steps),
+            "window_steps": str(config.train.window_steps), "hop_steps": str(max(1, config.train.window_steps // 2)),
+            "intent_config": json.dumps(config.to_dict())}
     with atomic_path(Path(out_path)) as tmp, warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notices
-        torch.onnx.export(net, args, str(tmp), dynamo=False, opset_version=OPSET,
-                          input_names=["lane_x", "goal_x", "h_lane", "h_goal", "lane_goal"], output_names=outputs,
-                          dynamic_axes={k: v for k, v in axes.items() if k != "unmapped_prob" or len(outputs) == 5})
+        export_to(str(tmp), model, readout)
         proto = onnx.load(str(tmp))
         for key, value in meta.items():
             proto.metadata_props.add(key=key, value=value)

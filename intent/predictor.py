@@ -42,6 +42,29 @@ MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the ve
 PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
 
 
+BACKENDS = ("torch", "onnxruntime")
+
+
+def _onnx_session(model: torch.nn.Module, readout: str):
+    """An onnxruntime session of the model's step network, exported in memory, on one thread."""
+    import io
+    import warnings
+
+    try:
+        import onnxruntime
+    except ImportError:
+        raise PredictionError("backend 'onnxruntime' needs the [deploy] extra (onnx, onnxruntime)") from None
+    from intent.onnx_export import export_to
+
+    buf = io.BytesIO()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        export_to(buf, model, readout)
+    options = onnxruntime.SessionOptions()
+    options.intra_op_num_threads = options.inter_op_num_threads = 1
+    return onnxruntime.InferenceSession(buf.getvalue(), options, providers=["CPUExecutionProvider"])
+
+
 class PredictionError(InputError):
     """A problem with the input of a prediction (a track, a map, a checkpoint): the message says which."""
 
@@ -77,14 +100,19 @@ class _Vehicle:
 class Predictor:
     """A trained model and the feature and history settings it was trained with."""
 
-    def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None):
+    def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch"):
+        """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
+        [deploy] extra), several times faster on the small batches of a few vehicles."""
         from intent.baselines import KNNBaseline
 
         if isinstance(model, KNNBaseline):
             raise PredictionError("the kNN baseline has no streaming predictor; use a neural model")
+        if backend not in BACKENDS:
+            raise PredictionError(f"backend {backend!r}: choose from {', '.join(BACKENDS)}")
         self.model = model.eval()
         self.config = config
         self.readout = goal_readout or config.model.goal_readout
+        self.session = _onnx_session(model, self.readout) if backend == "onnxruntime" else None
         self.step_s = 1.0 / config.features.model_rate_hz
         self.span_steps = config.features.rate_span_steps
         self.window_steps = config.train.window_steps
@@ -92,18 +120,19 @@ class Predictor:
         self.temporal = bool(config.model.temporal)
 
     @classmethod
-    def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None) -> "Predictor":
+    def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch"
+                        ) -> "Predictor":
         from intent.checkpoint import load_model
 
         model, config, _ = load_model(Path(path))
-        return cls(model, config, goal_readout=goal_readout)
+        return cls(model, config, goal_readout=goal_readout, backend=backend)
 
     @classmethod
-    def pretrained(cls) -> "Predictor":
+    def pretrained(cls, *, backend: str = "torch") -> "Predictor":
         """The model shipped with the package (intent/models/, see its model card)."""
         if not PRETRAINED.is_file():
             raise PredictionError(f"{PRETRAINED}: the pretrained model is not installed with this package")
-        return cls.from_checkpoint(PRETRAINED)
+        return cls.from_checkpoint(PRETRAINED, backend=backend)
 
     def stream(self, junction: Intersection, *, scope_m: float = SCOPE_M, max_gap_s: float = MAX_GAP_S) -> "Stream":
         return Stream(self, junction, scope_m=scope_m, max_gap_s=max_gap_s)
@@ -143,6 +172,7 @@ class Stream:
         self.goal_ids = [g.goal_id for g in junction.goals]
         self.lane_ids = [v.lane_id for v in junction.lanes]
         self.lane_goal_index = torch.as_tensor(junction.lane_goal_index, dtype=torch.long)
+        self.lane_goal = np.eye(len(junction.goals), dtype=np.float32)[junction.lane_goal_index]  # [L, G] one-hot
         self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
         self.scope_m = scope_m
         self.max_gap_s = max_gap_s
@@ -252,7 +282,7 @@ class Stream:
 
     def _forward(self, ids: list[str], frames: list[_Frame]) -> list[tuple]:
         """One batched model step for every (vehicle, live history chunk); each frame's probabilities."""
-        p, n_l, n_g = self.p, len(self.lane_ids), len(self.goal_ids)
+        p = self.p
         lane_x, goal_x, items = [], [], []  # items: (frame index, chunk start, previous State or None)
         for i, (vid, f) in enumerate(zip(ids, frames)):
             base = self._back(vid, f.t_s, p.span_steps)
@@ -274,25 +304,13 @@ class Stream:
                 items.append((i, c, s))
                 lane_x.append(lx)
                 goal_x.append(gx)
-        b = len(items)
-        batch = Batch(
-            lane_x=torch.as_tensor(np.stack(lane_x)[:, None], dtype=torch.float32),  # [B, 1, L, F]
-            goal_x=torch.as_tensor(np.stack(goal_x)[:, None], dtype=torch.float32),  # [B, 1, G, F]
-            lane_valid=torch.ones(b, n_l, dtype=torch.bool), goal_valid=torch.ones(b, n_g, dtype=torch.bool),
-            lane_goal_index=self.lane_goal_index.expand(b, n_l), time_valid=torch.ones(b, 1, dtype=torch.bool),
-            goal_label=torch.zeros(b, dtype=torch.long), lane_label=torch.full((b, 1), -1, dtype=torch.long),
-            lane_unmapped=torch.zeros(b, 1, dtype=torch.bool), before_entry=torch.zeros(b, 1, dtype=torch.bool))
-        state = self._stack_states([s for _, _, s in items], n_l, n_g) if p.temporal else None
-        with torch.no_grad():
-            out = p.model(batch, state)
-            goal = goal_log_probs(out, batch, p.readout)[:, 0].exp().numpy()  # [B, G]
-        lane = None if out.lane_logp is None else out.lane_logp[:, 0].exp().numpy()  # [B, L]
-        slot = None if out.unmapped_logp is None else out.unmapped_logp[:, 0].exp().numpy()  # [B]
+        lane_x, goal_x = np.stack(lane_x).astype(np.float32), np.stack(goal_x).astype(np.float32)  # [B, L|G, F]
+        states = [st for _, _, st in items]
+        run = self._run_onnx if p.session is not None else self._run_torch
+        goal, lane, slot, h_l, h_g = run(lane_x, goal_x, states)
         if p.temporal:
             for k, (i, c, _) in enumerate(items):
-                frames[i].chunks[c] = State(
-                    h_g=None if out.state.h_g is None else out.state.h_g[k * n_g:(k + 1) * n_g],
-                    h_l=None if out.state.h_l is None else out.state.h_l[k * n_l:(k + 1) * n_l])
+                frames[i].chunks[c] = State(h_g=None if h_g is None else h_g[k], h_l=None if h_l is None else h_l[k])
         result = []
         item_of = {(i, c): k for k, (i, c, _) in enumerate(items)}
         for i, f in enumerate(frames):
@@ -302,6 +320,35 @@ class Stream:
                 raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
             result.append((g, None if lane is None else lane[k], None if slot is None else slot[k]))
         return result
+
+    def _run_torch(self, lane_x: np.ndarray, goal_x: np.ndarray, states: list[State | None]) -> tuple:
+        """(goal [B, G], lane [B, L] | None, slot [B] | None, h_l [B, L, H] | None, h_g [B, G, H] | None)."""
+        p, (b, n_l, _), n_g = self.p, lane_x.shape, goal_x.shape[1]
+        batch = Batch(
+            lane_x=torch.from_numpy(lane_x[:, None]), goal_x=torch.from_numpy(goal_x[:, None]),  # [B, 1, L|G, F]
+            lane_valid=torch.ones(b, n_l, dtype=torch.bool), goal_valid=torch.ones(b, n_g, dtype=torch.bool),
+            lane_goal_index=self.lane_goal_index.expand(b, n_l), time_valid=torch.ones(b, 1, dtype=torch.bool),
+            goal_label=torch.zeros(b, dtype=torch.long), lane_label=torch.full((b, 1), -1, dtype=torch.long),
+            lane_unmapped=torch.zeros(b, 1, dtype=torch.bool), before_entry=torch.zeros(b, 1, dtype=torch.bool))
+        state = self._stack_states(states, n_l, n_g) if p.temporal else None
+        with torch.no_grad():
+            out = p.model(batch, state)
+            goal = goal_log_probs(out, batch, p.readout)[:, 0].exp().numpy()  # [B, G]
+        lane = None if out.lane_logp is None else out.lane_logp[:, 0].exp().numpy()  # [B, L]
+        slot = None if out.unmapped_logp is None else out.unmapped_logp[:, 0].exp().numpy()  # [B]
+        h = out.state if p.temporal else State(None, None)
+        return (goal, lane, slot, None if h.h_l is None else h.h_l.reshape(b, n_l, -1),
+                None if h.h_g is None else h.h_g.reshape(b, n_g, -1))
+
+    def _run_onnx(self, lane_x: np.ndarray, goal_x: np.ndarray, states: list[State | None]) -> tuple:
+        """As _run_torch, through the exported step network (intent.onnx_export) in onnxruntime."""
+        n_l, n_g, hidden = lane_x.shape[1], goal_x.shape[1], self.p.config.model.hidden
+        zero_l, zero_g = torch.zeros(n_l, hidden), torch.zeros(n_g, hidden)
+        feed = {"lane_x": lane_x, "goal_x": goal_x, "lane_goal": self.lane_goal,
+                "h_lane": torch.stack([zero_l if st is None else st.h_l for st in states]).numpy(),
+                "h_goal": torch.stack([zero_g if st is None else st.h_g for st in states]).numpy()}
+        goal, lane, h_l, h_g, *slot = self.p.session.run(None, feed)
+        return goal, lane, slot[0] if slot else None, torch.from_numpy(h_l), torch.from_numpy(h_g)
 
     def _used_chunk(self, step: int) -> int:
         """The history chunk whose prediction counts at chain step `step` (intent.batch.history_refs)."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib.util
+
 import numpy as np
 import pytest
 import torch
@@ -19,21 +21,26 @@ from tests.intent_fixtures import write_fixture_dataset
 pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
-def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0) -> Predictor:
+def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend: str = "torch") -> Predictor:
     config = with_train(resolve(name, None), window_steps=window_steps)
     torch.manual_seed(seed)
     model = build_model(config.model)
     for enc in (model.lane_encoder, model.goal_encoder):  # a realistic scale, so that features matter
         if enc is not None:
             enc.std.fill_(10.0)
-    return Predictor(model, config)
+    return Predictor(model, config, backend=backend)
 
 
-@pytest.mark.parametrize("name,window_steps", [("maam", 8), ("maam", 3), ("mlp", 8)])
-def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps):
+NO_ORT = importlib.util.find_spec("onnxruntime") is None
+
+
+@pytest.mark.parametrize("name,window_steps,backend", [
+    ("maam", 8, "torch"), ("maam", 3, "torch"), ("mlp", 8, "torch"),
+    pytest.param("maam", 8, "onnxruntime", marks=pytest.mark.skipif(NO_ORT, reason="the [deploy] extra is not installed"))])
+def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps, backend):
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1, step_s=0.04)
     f = select_trajectories(load_split(data, "test", FeatureConfig(), progress=False)[0], np.array([0, 1, 2]))
-    p = _predictor(name, window_steps)
+    p = _predictor(name, window_steps, backend=backend)
     (expected,) = predict(p.model, [f], history_steps=window_steps, progress=False)
     junction = read_map(data, f.intersection_id)
     col, offsets = sorted_columns(read_frames(data, f.intersection_id))
