@@ -41,7 +41,11 @@ def _cmd_validate(args: argparse.Namespace) -> int:
 
 
 def _cmd_stats(args: argparse.Namespace) -> int:
+    from netgen.config import POSITIVE, check_range
     from simgen.stats import choice_stats, dataset_stats, format_choices, format_table
+
+    for flag in ("seq_len_s", "seq_stride_s", "choice_window_s"):
+        check_range("--" + flag.replace("_", "-"), getattr(args, flag), POSITIVE)
 
     rows = dataset_stats(args.data, args.seq_len_s, args.seq_stride_s)
     print(format_table(rows, args.seq_len_s, args.seq_stride_s))

@@ -76,6 +76,12 @@ def test_simgen_run_refuses_a_number_out_of_range_before_writing(tmp_path, capsy
     assert not out.exists()
 
 
+@pytest.mark.parametrize("flag", ["--seq-len-s", "--seq-stride-s", "--choice-window-s"])
+def test_simgen_stats_refuses_a_window_that_is_not_positive(tmp_path, capsys, flag):
+    assert simgen_cli.main(["stats", str(tmp_path), flag, "0"]) == 2
+    assert "must be a finite number > 0" in _one_line_naming(capsys, flag)
+
+
 def test_simgen_run_refuses_a_minimum_above_its_maximum(tmp_path, capsys):
     assert simgen_cli.main(["run", "--networks", str(tmp_path), "--out", str(tmp_path / "out"),
                             "--traffic.tau-s-min", "2.0"]) == 2
