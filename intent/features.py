@@ -53,6 +53,54 @@ def model_lag(step_length_s: float, config: FeatureConfig) -> int:
     return max(1, int(round(1.0 / (step_length_s * config.model_rate_hz))))
 
 
+@dataclass(frozen=True, eq=False)
+class Segments:
+    """The segments of L padded polylines with what every projection onto them reuses ([M = L*S] arrays)."""
+
+    n_lines: int
+    n_seg: int
+    ref: np.ndarray  # [2] centre coordinates: map frames can be UTM (1e6 m)
+    a: np.ndarray  # [M, 2] segment starts, about ref
+    seg: np.ndarray  # [M, 2]
+    seg_len2: np.ndarray  # [M]
+    seg_len2_safe: np.ndarray  # [M], 1 where a segment has length 0
+    lo: np.ndarray  # [M] clip range of the projection parameter: each line's ends extend to infinity
+    hi: np.ndarray
+    valid: np.ndarray  # [M] real segments
+    n_real: np.ndarray  # [L]
+    s0: np.ndarray  # [M] arc length at each segment's start
+    a32: np.ndarray  # float32 copies and sums of the segment-choosing products
+    seg32: np.ndarray
+    a_dot_seg32: np.ndarray
+    a_sq32: np.ndarray
+    len2_safe32: np.ndarray
+    len2_32: np.ndarray
+    lo32: np.ndarray
+    hi32: np.ndarray
+
+    @classmethod
+    def of(cls, lines_xy_m: np.ndarray, seg_valid: np.ndarray) -> "Segments":
+        n_lines, n_seg = seg_valid.shape
+        ref = lines_xy_m[:, 0].mean(axis=0)
+        a = (lines_xy_m[:, :-1] - ref).reshape(-1, 2)
+        seg = np.diff(lines_xy_m, axis=1).reshape(-1, 2)
+        seg_len2 = np.sum(seg**2, axis=1)
+        seg_len2_safe = np.where(seg_len2 > 0, seg_len2, 1.0)
+        lo = np.zeros((n_lines, n_seg))
+        hi = np.ones((n_lines, n_seg))
+        lo[:, 0] = -np.inf
+        hi[np.arange(n_lines), seg_valid.sum(axis=1) - 1] = np.inf
+        lo, hi = lo.reshape(-1), hi.reshape(-1)
+        seg_len = np.sqrt(seg_len2)
+        s0 = np.concatenate([np.zeros((n_lines, 1)), np.cumsum(seg_len.reshape(n_lines, n_seg), axis=1)[:, :-1]],
+                            axis=1).reshape(-1)
+        a32, seg32 = a.astype(np.float32), seg.astype(np.float32)
+        return cls(n_lines, n_seg, ref, a, seg, seg_len2, seg_len2_safe, lo, hi, seg_valid.reshape(-1),
+                   seg_valid.sum(axis=1), s0, a32, seg32, np.sum(a32 * seg32, axis=1), np.sum(a32**2, axis=1),
+                   seg_len2_safe.astype(np.float32), seg_len2.astype(np.float32), lo.astype(np.float32),
+                   hi.astype(np.float32))
+
+
 def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np.ndarray
                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Frenet (s, d, tangent heading) of (T, 2) points on L padded polylines (L, P, 2) at once.
@@ -61,43 +109,33 @@ def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np
     netgen.geometry.project_to_polyline, each line's first and last real segments extend to
     infinity. Returns three (T, L) arrays.
     """
-    n_lines, n_seg = seg_valid.shape
-    ref = lines_xy_m[:, 0].mean(axis=0)  # centre coordinates: map frames can be UTM (1e6 m)
-    x = xy_m - ref  # [T, 2]
-    a = (lines_xy_m[:, :-1] - ref).reshape(-1, 2)  # [M = L*S, 2] segment starts
-    seg = np.diff(lines_xy_m, axis=1).reshape(-1, 2)  # [M, 2]
-    seg_len2 = np.sum(seg**2, axis=1)
-    seg_len2_safe = np.where(seg_len2 > 0, seg_len2, 1.0)
-    lo = np.zeros((n_lines, n_seg))
-    hi = np.ones((n_lines, n_seg))
-    lo[:, 0] = -np.inf
-    hi[np.arange(n_lines), seg_valid.sum(axis=1) - 1] = np.inf
-    lo, hi = lo.reshape(-1), hi.reshape(-1)
+    return project_to_segments(xy_m, Segments.of(lines_xy_m, seg_valid))
+
+
+def project_to_segments(xy_m: np.ndarray, g: Segments) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """project_to_polylines with the polylines' segment arrays computed once (Segments.of)."""
+    x = xy_m - g.ref  # [T, 2]
     # Choosing the segment: |x - a - t*seg|^2 expanded into float32 matrix products over all
     # [T, M] pairs (no [T, L, S, 2] temporaries); the chosen segment is then redone in float64.
-    x32, a32, seg32 = x.astype(np.float32), a.astype(np.float32), seg.astype(np.float32)
-    x_seg = x32 @ seg32.T - np.sum(a32 * seg32, axis=1)  # [T, M] = (x - a) . seg
-    t = np.clip(x_seg / seg_len2_safe.astype(np.float32), lo.astype(np.float32), hi.astype(np.float32))
-    dist2 = np.sum(x32**2, axis=1)[:, None] - 2.0 * (x32 @ a32.T) + np.sum(a32**2, axis=1)  # [T, M]
-    dist2 += t * (t * seg_len2.astype(np.float32) - 2.0 * x_seg)
-    dist2[:, ~seg_valid.reshape(-1)] = np.inf
-    k = np.argmin(dist2.reshape(len(x), n_lines, n_seg), axis=2)  # [T, L]
+    x32 = x.astype(np.float32)
+    x_seg = x32 @ g.seg32.T - g.a_dot_seg32  # [T, M] = (x - a) . seg
+    t = np.clip(x_seg / g.len2_safe32, g.lo32, g.hi32)
+    dist2 = np.sum(x32**2, axis=1)[:, None] - 2.0 * (x32 @ g.a32.T) + g.a_sq32  # [T, M]
+    dist2 += t * (t * g.len2_32 - 2.0 * x_seg)
+    dist2[:, ~g.valid] = np.inf
+    k = np.argmin(dist2.reshape(len(x), g.n_lines, g.n_seg), axis=2)  # [T, L]
     # float32 can only confuse near-tied neighbours: pick among k-1, k, k+1 again in float64
-    n_real = seg_valid.sum(axis=1)  # [L]
-    cand = np.clip(k[..., None] + np.array([-1, 0, 1]), 0, (n_real - 1)[None, :, None])  # [T, L, 3]
-    mc = np.arange(n_lines)[None, :, None] * n_seg + cand
-    rel_c = x[:, None, None, :] - a[mc]  # [T, L, 3, 2]
-    t_c = np.clip(np.sum(rel_c * seg[mc], axis=3) / seg_len2_safe[mc], lo[mc], hi[mc])
-    best = np.argmin(np.sum((rel_c - t_c[..., None] * seg[mc]) ** 2, axis=3), axis=2)  # [T, L]
+    cand = np.clip(k[..., None] + np.array([-1, 0, 1]), 0, (g.n_real - 1)[None, :, None])  # [T, L, 3]
+    mc = np.arange(g.n_lines)[None, :, None] * g.n_seg + cand
+    rel_c = x[:, None, None, :] - g.a[mc]  # [T, L, 3, 2]
+    t_c = np.clip(np.sum(rel_c * g.seg[mc], axis=3) / g.seg_len2_safe[mc], g.lo[mc], g.hi[mc])
+    best = np.argmin(np.sum((rel_c - t_c[..., None] * g.seg[mc]) ** 2, axis=3), axis=2)  # [T, L]
     m = np.take_along_axis(mc, best[..., None], axis=2)[..., 0]  # [T, L] flat segment index
     tk = np.take_along_axis(t_c, best[..., None], axis=2)[..., 0]
-    rel = x[:, None, :] - a[m]  # [T, L, 2]
-    seg_len = np.sqrt(seg_len2)
-    s0 = np.concatenate([np.zeros((n_lines, 1)), np.cumsum(seg_len.reshape(n_lines, n_seg), axis=1)[:, :-1]],
-                        axis=1).reshape(-1)
-    s_m = s0[m] + tk * seg_len[m]
-    tangent = seg[m] / np.sqrt(seg_len2_safe[m])[..., None]  # [T, L, 2]
-    r = rel - tk[..., None] * seg[m]
+    rel = x[:, None, :] - g.a[m]  # [T, L, 2]
+    s_m = g.s0[m] + tk * np.sqrt(g.seg_len2[m])
+    tangent = g.seg[m] / np.sqrt(g.seg_len2_safe[m])[..., None]  # [T, L, 2]
+    r = rel - tk[..., None] * g.seg[m]
     d_m = tangent[..., 0] * r[..., 1] - tangent[..., 1] * r[..., 0]
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
@@ -111,6 +149,7 @@ class JunctionArrays:
     exit_s_m: np.ndarray  # [L] arc length of each lane's goal-line crossing
     goal_origin_xy_m: np.ndarray  # [G, 2]
     goal_heading_rad: np.ndarray  # [G]
+    segments: Segments  # the centerlines' segments, for project_to_segments
 
     @classmethod
     def of(cls, intersection: Intersection) -> "JunctionArrays":
@@ -124,7 +163,7 @@ class JunctionArrays:
             seg_valid[i, :len(x) - 1] = True
         return cls(out, seg_valid, np.array([v.exit_s_m for v in intersection.lanes]),
                    np.stack([g.origin_xy_m for g in intersection.goals]),
-                   np.array([g.heading_rad for g in intersection.goals]))
+                   np.array([g.heading_rad for g in intersection.goals]), Segments.of(out, seg_valid))
 
 
 # The per-frame quantities whose per-second changes complete the features; which of them are angles.
@@ -136,8 +175,7 @@ GOAL_STATE_ANGLES = np.array([False, False, True, False])
 
 def project_to_lanes(j: JunctionArrays, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Frenet (s along the centerline, d, tangent heading) of T points on every virtual lane; three [T, L]."""
-    parts = [project_to_polylines(xy_m[i:i + _CHUNK_FRAMES], j.lines_xy_m, j.seg_valid)
-             for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
+    parts = [project_to_segments(xy_m[i:i + _CHUNK_FRAMES], j.segments) for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
     return tuple(np.concatenate([p[k] for p in parts]) for k in range(3))
 
 
