@@ -23,12 +23,12 @@ from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_fr
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.io import output_dir
+from netgen.lanelet2_net import convert_lanelet2, is_lanelet2
 from netgen.sumo_net import VEHICLE_CLASS
 # run_netconvert and stable_header are also imported from here (netgen.lanelet2_net).
-from netgen.sumo_tools import SumoRejects, check_loads_in_sumo, run_netconvert, stable_header
+from netgen.sumo_tools import NET_NAME, SumoRejects, check_loads_in_sumo, run_netconvert, stable_header
 from netgen.sumo_xml import check_sumo_net, iter_net_elements, root_element
 
-NET_NAME = "net.net.xml"
 BOUNDARY_VERTICES = 32  # the cut circle as a polygon; 32 sides lie within 0.5 % of the radius
 
 OSM_SUFFIXES = (".osm", ".osm.xml", ".osm.gz", ".osm.xml.gz")
@@ -140,7 +140,6 @@ def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportCon
     source = Path(source)
     fmt = source_format(source)
     if fmt == "osm":
-        from netgen.lanelet2_net import convert_lanelet2, is_lanelet2  # it imports this module
 
         if is_lanelet2(source):  # Lanelet2 maps share the .osm suffix but netconvert cannot read them
             return convert_lanelet2(source, out_dir)

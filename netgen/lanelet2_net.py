@@ -24,8 +24,7 @@ from netgen.lanegraph import LaneGraph, MapLane, cluster_connectors, derive_conn
 from netgen.lanelet2_map import read_lanelet2
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m
-from netgen.importer import NET_NAME
-from netgen.sumo_tools import run_netconvert, stable_header
+from netgen.sumo_tools import NET_NAME, run_netconvert, stable_header
 from netgen.intersection import ControlType
 
 NODE_MERGE_M = 1.0  # lanelet end points closer than this share a SUMO node

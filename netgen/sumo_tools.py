@@ -10,6 +10,7 @@ from pathlib import Path
 from netgen.errors import InputError
 
 TOOL_TIMEOUT_S = 600
+NET_NAME = "net.net.xml"  # the file every netgen command that builds a network writes in its --out folder
 _GENERATED_ON = re.compile(r"<!-- generated on [^\n]*? by ")
 
 

@@ -17,7 +17,7 @@ from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
 from simgen.dataset import is_curved, run_bounds
 from simgen.demand import VehiclePlan
-from simgen.simulate import Recording
+from simgen.recording import Recording
 
 # SUMO draws a vehicle as a rectangle behind its front bumper along its heading, so a long vehicle's
 # centre cuts the corner of a tight turn and can pass just beside the goal line's ends.

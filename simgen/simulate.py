@@ -11,7 +11,7 @@ from __future__ import annotations
 import gc
 from collections import Counter
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from itertools import chain, compress, islice
 from pathlib import Path
 
@@ -20,6 +20,8 @@ import numpy as np
 from netgen.intersection import Intersection, VirtualLane
 from simgen.config import RunConfig
 from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of
+from simgen.label import match_virtual_lane
+from simgen.recording import Recording
 
 # libsumo.constants values, fixed by the TraCI protocol (importing libsumo here would load SUMO).
 VAR_POSITION = 0x42
@@ -234,30 +236,6 @@ def add_demand(sumo, plans: list[VehiclePlan], route_prefix: str = "r") -> None:
             lc.append(("lcTurnAlignmentDistance", p.turn_alignment_m))
         for name, value in lc:
             sumo.vehicle.setParameter(p.vehicle_id, f"laneChangeModel.{name}", f"{value:.3f}")
-
-
-@dataclass(frozen=True, eq=False)
-class Recording:
-    """The subscribed vehicle-steps of the finished vehicles, flattened; rows grouped by vehicle, in
-    time order.
-
-    Arrays are (N,) or (N, 2) over vehicle-steps. `finished` lists the vehicles that reached
-    their arrival point without a collision or teleport, in arrival order; only they are labelled,
-    so the rows of the others (still driving at the end, collided, teleported) are left out.
-    """
-
-    vehicle_ids: np.ndarray  # (N,) str
-    time_s: np.ndarray
-    front_xy_m: np.ndarray  # (N, 2) SUMO's position: the middle of the front bumper
-    angle_deg: np.ndarray  # SUMO compass angle
-    speed_mps: np.ndarray
-    lane_ids: np.ndarray  # (N,) str
-    finished: tuple[str, ...]
-    collided: frozenset[str]
-    teleported: frozenset[str]
-    sim_time_s: float
-    steps: int
-    added: tuple[VehiclePlan, ...] = ()  # vehicles the run added to the demand (see `record`)
 
 
 def recording_radius_m(intersection: Intersection, lane_info: dict[str, LaneInfo], pre_entry_s: float,
@@ -477,7 +455,6 @@ def _driven_lane(per_step: list[dict], vehicle_id: str, lanes: tuple[VirtualLane
                  via_owner: dict[str, VirtualLane], max_steps: int) -> VirtualLane | None:
     """The virtual lane a just-arrived vehicle drove, from its last recorded lanes back to the lane
     before the junction (at most `max_steps` back); the labeller decides again at the end."""
-    from simgen.label import match_virtual_lane
 
     seen: list[str] = []
     inside = False
