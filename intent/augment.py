@@ -22,7 +22,7 @@ from simgen.dataset import read_map
 from intent.batch import Batch, SequenceRef
 from intent.data import IntersectionFeatures, frame_columns
 from intent.features import goal_features, lane_features
-from intent.robustness import add_noise
+from intent.perception_noise import add_noise
 
 
 @dataclass(frozen=True, eq=False)

@@ -13,12 +13,12 @@ from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from netgen.config import SEED, Range, check_range
-from intent.ceiling import CEILING_RANGES
+from intent.studies.ceiling import CEILING_RANGES
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
 from intent.model_config import READOUTS, VARIANTS
-from intent.robustness import NOISE_RANGES
+from intent.studies.robustness import NOISE_RANGES
 
 
 # The numeric options of eval, robust and ceiling (argparse dest -> allowed values); train and report
@@ -132,7 +132,7 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
-    from intent.report import ALL_MODELS, format_report, run_report
+    from intent.studies.report import ALL_MODELS, format_report, run_report
 
     models = tuple(m for m in args.models.split(",") if m) if args.models else ALL_MODELS
     unknown = [m for m in models if m not in VARIANTS]
@@ -152,7 +152,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_robust(args: argparse.Namespace) -> int:
-    from intent.robustness import NoiseSpec, format_robustness, run_robustness
+    from intent.studies.robustness import NoiseSpec, format_robustness, run_robustness
 
     check_options(args, ("json",))
     variants = tuple(v for v in args.variants.split(",") if v)
@@ -169,7 +169,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
 
 
 def _cmd_ceiling(args: argparse.Namespace) -> int:
-    from intent.ceiling import format_ceiling, run_ceiling
+    from intent.studies.ceiling import format_ceiling, run_ceiling
 
     check_options(args, ("json",))
     result = run_ceiling(args.data, args.split, history_s=args.history_s, max_time_to_entry_s=args.max_time_to_entry_s,

@@ -8,7 +8,7 @@ import numpy as np
 import pyarrow as pa
 import pytest
 
-from intent.ceiling import ChoiceRows, frame_correct, load_rows, run_ceiling, source_lane_index, summarize_ceiling
+from intent.studies.ceiling import ChoiceRows, frame_correct, load_rows, run_ceiling, source_lane_index, summarize_ceiling
 from intent.cli import main
 from intent_fixtures import write_fixture_dataset
 from netgen.geometry import wrap_angle

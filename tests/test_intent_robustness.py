@@ -12,7 +12,8 @@ import torch
 
 from intent.cli import main
 from intent.features import FeatureConfig, model_lag
-from intent.robustness import (NoiseSpec, add_noise, drop_frames, interpolate_angle, perturb_frames, resample_frames,
+from intent.perception_noise import add_noise
+from intent.studies.robustness import (NoiseSpec, drop_frames, interpolate_angle, perturb_frames, resample_frames,
                                resample_index, write_variant, _missing_lane_transform)
 from intent_fixtures import write_fixture_dataset
 from netgen.geometry import wrap_angle
@@ -136,7 +137,7 @@ def test_missing_lane_variant_holds_each_trajectory_once_without_its_lane(data, 
 
 def test_10hz_variant_manifest_sets_the_lag(data, tmp_path, monkeypatch):
     from intent.data import load_split
-    from intent.robustness import _resample_transform
+    from intent.studies.robustness import _resample_transform
 
     manifest = write_variant(data, tmp_path / "10", "10hz", ["y3t"], _resample_transform, step_length_s=0.1,
                              params={})
@@ -219,7 +220,7 @@ def test_robust_bad_input_one_line_exit_2(data, checkpoint, tmp_path, capsys):
 
 
 def test_missing_lane_groups_skip_what_has_no_lane_to_remove():
-    from intent.robustness import missing_lane_groups
+    from intent.studies.robustness import missing_lane_groups
     from intent_fixtures import make_junction
 
     t3 = make_junction("t3", [0.0, np.pi / 2, np.pi])

@@ -37,6 +37,7 @@ from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import output_dir
 from netgen.config import NON_NEGATIVE, Range, check_fields
+from intent.perception_noise import add_noise
 from simgen.dataset import (SPLIT_ALIASES, Manifest, check_id, frames_table, read_frames, read_manifest, read_map,
                             sorted_columns, trajectory_frames, write_manifest, write_shard)
 
@@ -149,18 +150,6 @@ def resample_frames(cols: Columns, traj_start: np.ndarray, step_s: float = RESAM
     # a new sensor clock: frames count the 10 Hz samples
     out["frame"] = (np.arange(len(ts)) - np.repeat(new_start[:-1], np.diff(new_start))).astype(np.int32)
     return out, new_start
-
-
-def add_noise(xy_m: np.ndarray, heading_rad: np.ndarray, rng: np.random.Generator, *,
-              position_sigma_m: float | np.ndarray, heading_sigma_rad: float | np.ndarray
-              ) -> tuple[np.ndarray, np.ndarray]:
-    """White Gaussian noise on (N, 2) positions and (N,) headings (wrapped); sigma 0 leaves them as they are.
-
-    A sigma may be an array that broadcasts against the noise: (N, 1) for positions, (N,) for headings."""
-    n = len(xy_m)
-    xy = np.asarray(xy_m, dtype=float) + rng.normal(0.0, position_sigma_m, size=(n, 2))
-    heading = wrap_angle(np.asarray(heading_rad, dtype=float) + rng.normal(0.0, heading_sigma_rad, size=n))
-    return xy, heading
 
 
 def drop_frames(traj_start: np.ndarray, drop_prob: float, rng: np.random.Generator) -> np.ndarray:
