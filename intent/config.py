@@ -62,19 +62,19 @@ class TrainConfig:
     # cost 0.078 on a missing centerline and 0.012 on the Argoverse 2 tracks (README).
     drop_goal_from_entry: bool = config_field(False,
                                               "windows drawn without their driven lane learn the goal only "
-                                              "from the junction entry on")
+                                              "from the junction entry on", experimental=True)
     # Simulated tracks are exact, real ones come from a tracker (paper Fig. 5b). This share of training
     # windows gets white noise on its positions and headings, with sigmas drawn per window between 0
     # and these maxima, and its features recomputed from the noisy points (intent.augment). Not in
     # the paper; off by default because real tracks are smoothed by their tracker: on the paper
     # preset, 0.3 cost 0.027 of clean goal recall and gained 0.110 under 0.3 m / 2 degree noise.
-    noise_share: float = config_field(0.0, "share of windows given white position and heading noise")
-    noise_max_position_sigma_m: float = config_field(0.5, "largest position noise sigma of a noisy window [m]")
-    noise_max_heading_sigma_deg: float = config_field(4.0, "largest heading noise sigma of a noisy window [deg]")
+    noise_share: float = config_field(0.0, "share of windows given white position and heading noise", experimental=True)
+    noise_max_position_sigma_m: float = config_field(0.5, "largest position noise sigma of a noisy window [m]", experimental=True)
+    noise_max_heading_sigma_deg: float = config_field(4.0, "largest heading noise sigma of a noisy window [deg]", experimental=True)
     # Weights are validated and saved as an exponential moving average over Adam steps with this decay
     # (0: the raw weights). Not in the paper.
     ema_decay: float = config_field(0.0,
-                                    "validate and save a moving average of the weights with this decay (0: the weights)")
+                                    "validate and save a moving average of the weights with this decay (0: the weights)", experimental=True)
     val_max_trajectories: int = config_field(100, "trajectories in the fixed validation subset of each epoch (0: all)")
     seed: int = config_field(0, "seed of the initial weights and the window draws")
     threads: int = config_field(2, "torch threads")
@@ -177,7 +177,9 @@ def flag(section: str, name: str) -> str:
 def add_config_flags(parser: argparse.ArgumentParser) -> None:
     """One flag per config field, generated from the dataclasses (no hand-kept lists)."""
     for section, (cls, _) in _SECTIONS.items():
-        group = parser.add_argument_group(f"{section} overrides ({cls.__name__})")
+        group = parser.add_argument_group(
+            f"{section} overrides ({cls.__name__})", "research switches, off by default, are accepted too but not "
+            "listed: see configs/experiments/ and docs/results.md" if section == "train" else None)
         hints = typing.get_type_hints(cls)
         for f in fields(cls):
             if section == "model" and f.name == "name":
@@ -187,7 +189,7 @@ def add_config_flags(parser: argparse.ArgumentParser) -> None:
             kind = hints[f.name]
             dest = f"cfg__{section}__{f.name}"
             shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
-            text = f"{f.metadata['help']} (default {shown})"
+            text = argparse.SUPPRESS if f.metadata.get("experimental") else f"{f.metadata['help']} (default {shown})"
             if kind is bool:
                 group.add_argument(option, dest=dest, action=argparse.BooleanOptionalAction, default=None, help=text)
             elif typing.get_origin(kind) is tuple:

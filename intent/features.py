@@ -41,7 +41,7 @@ class FeatureConfig:
     model_rate_hz: float = config_field(5.0, "the GRU's step rate [Hz]: 25 Hz data steps every 5 frames, 10 Hz every 2")
     # Changes are taken over this many model steps: white position noise of sigma gives rates of
     # about sigma * sqrt(2) / span, so a longer span averages tracker noise out (the paper: 1).
-    rate_span_steps: int = config_field(1, "model steps the change features are taken over")
+    rate_span_steps: int = config_field(1, "model steps the change features are taken over", experimental=True)
 
     def __post_init__(self) -> None:
         check_fields(self, {"model_rate_hz": Range(0.0, 100.0, lo_open=True),

@@ -33,18 +33,19 @@ class ModelConfig:
     # "lanes" and "both" are not in the paper. On complete simulated maps they beat "goal"; where the
     # driven connector is missing from the map they follow the lane that is left, and on the real
     # Argoverse 2 tracks they score lower (README, Goal readout).
-    goal_readout: str = config_field("goal", "where the exit probabilities come from: goal, lanes or both")
+    goal_readout: str = config_field("goal", "where the exit probabilities come from: goal, lanes or both",
+                                     experimental=True)
     # A learned slot in the lane softmax for "the driven connector is not in the map", trained on the
     # windows whose driven lane was removed (TrainConfig.drop_driven_lane_share). Its mass is handed
     # to the goal attention by the "lanes" and "both" readouts. Not in the paper.
     unmapped_lane: bool = config_field(False,
-                                       "one more lane-softmax element meaning 'the driven connector is not in the map'")
+                                       "one more lane-softmax element meaning 'the driven connector is not in the map'", experimental=True)
     # The lane standardisation spans every lane of the junction, so d's std is some 25 m and a vehicle's
     # offset within its own lane (tenths of a metre, where a driver rides for a turn) is lost in it.
     # Squashing d and its rate first keeps that resolution near the lane. Not in the paper.
     lane_lateral_log_m: float = config_field(
         0.0, "lane features d and its rate pass through sign(x) log(1 + |x| / S) before standardisation "
-        "(S in m and m/s); 0: raw, the paper")
+        "(S in m and m/s); 0: raw, the paper", experimental=True)
     knn_k: int = config_field(9, "neighbours of the kNN baseline")
     knn_max_samples: int = config_field(10000,
                                         "training (frame, element) samples the kNN baseline keeps (its query cost)")

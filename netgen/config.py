@@ -13,9 +13,11 @@ from dataclasses import dataclass, replace
 from netgen.errors import InputError
 
 
-def config_field(default, help_text: str):
-    """A config dataclass field whose --help text lives beside its default."""
-    return dataclasses.field(default=default, metadata={"help": help_text})
+def config_field(default, help_text: str, *, experimental: bool = False):
+    """A config dataclass field whose --help text lives beside its default. `experimental`: a research
+    switch, off by default; it is accepted on the command line and in config files but not listed in
+    the main --help (the studies that use it: configs/experiments/, docs/results.md)."""
+    return dataclasses.field(default=default, metadata={"help": help_text, "experimental": experimental})
 
 
 # --- allowed ranges of numeric settings (shared by every config of the project) ----------------

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("netgen", "simgen", "intent")
 
@@ -56,3 +58,27 @@ def test_the_command_lines_load_without_torch():
     code = "import sys, intent.cli, simgen.cli, netgen.cli; print('torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_research_switches_leave_the_main_help_but_their_study_files_still_set_them(capsys):
+    import dataclasses
+
+    from intent.cli import build_parser
+    from intent.config import TrainConfig, resolve
+    from intent.features import FeatureConfig
+    from intent.model_config import ModelConfig
+
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["train", "--help"])
+    shown = capsys.readouterr().out
+    experimental = [f for cls in (TrainConfig, ModelConfig, FeatureConfig) for f in dataclasses.fields(cls)
+                    if f.metadata.get("experimental")]
+    assert len(experimental) == 9
+    for f in experimental:
+        assert f.name.replace("_", "-") not in shown, f.name
+        assert f.default in (False, 0, 0.0, 1, "goal") or f.name.startswith("noise_max")  # off by default
+    studies = sorted((ROOT / "configs" / "experiments").glob("*.toml"))
+    assert len(studies) >= 6
+    for path in studies:
+        config = resolve("maam", path)
+        assert config.to_dict() != resolve("maam", None).to_dict(), path.name  # each file changes something
