@@ -294,7 +294,7 @@ def test_every_config_flag_says_what_it_sets(capsys):
     with pytest.raises(SystemExit):
         main(["train", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    for flag, words in (("--feat-rate-span-steps INT", "model steps the change features are taken over (default 1)"),
+    for flag, words in (("--feat-model-rate-hz FLOAT", "the GRU's step rate [Hz]"),
                         ("--arch-lane-inputs A,B,..", "lane attention inputs (eq. 5)"),
                         ("--drop-driven-lane-share FLOAT", "driven virtual lane removed from the map (default 0.2)")):
         assert words in text.rsplit(flag, 1)[1].split(" --", 1)[0]  # the last mention is the option's own line
