@@ -40,8 +40,6 @@ SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane (or beyond 
 MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
 MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
 PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
-
-
 BACKENDS = ("torch", "onnxruntime")
 
 
