@@ -35,7 +35,7 @@ class TrainConfig:
     goal_pos_weight: float = config_field(4.0, "binary cross-entropy weight of the true goal")
     # A window is the GRU's whole history, in training and in evaluation (intent.batch.history_refs).
     # 8 model steps are 1.6 s at the 5 Hz model rate; 16 and 24 did no better on the paper preset
-    # (README) and took about 1.8 and 2.5 times as long to train.
+    # (docs/results.md) and took about 1.8 and 2.5 times as long to train.
     window_steps: int = config_field(8, "model steps per training window, the GRU's whole history")
     window_stride_steps: int = config_field(4, "model steps between the starts of a trajectory's windows")
     # An "epoch" is a fresh random draw of this many windows (0: all windows, each once). The `paper`
@@ -59,7 +59,7 @@ class TrainConfig:
     # mapped, so a goal target there teaches the model to doubt complete maps: it picked exits the
     # vehicle's lane does not lead to. With this on, those windows learn the goal from the entry on.
     # Off by default: on the paper preset (3 seeds) it gained 0.012 goal recall on complete maps and
-    # cost 0.078 on a missing centerline and 0.012 on the Argoverse 2 tracks (README).
+    # cost 0.078 on a missing centerline and 0.012 on the Argoverse 2 tracks (docs/results.md).
     drop_goal_from_entry: bool = config_field(False,
                                               "windows drawn without their driven lane learn the goal only "
                                               "from the junction entry on", experimental=True)

@@ -32,7 +32,7 @@ class ModelConfig:
     # (the paper), "lanes" the lane attention's mass per exit, "both" their normalised geometric mean.
     # "lanes" and "both" are not in the paper. On complete simulated maps they beat "goal"; where the
     # driven connector is missing from the map they follow the lane that is left, and on the real
-    # Argoverse 2 tracks they score lower (README, Goal readout).
+    # Argoverse 2 tracks they score lower (docs/results.md, Goal readout).
     goal_readout: str = config_field("goal", "where the exit probabilities come from: goal, lanes or both",
                                      experimental=True)
     # A learned slot in the lane softmax for "the driven connector is not in the map", trained on the
