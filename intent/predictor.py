@@ -281,28 +281,28 @@ class Stream:
     def _forward(self, ids: list[str], frames: list[_Frame]) -> list[tuple]:
         """One batched model step for every (vehicle, live history chunk); each frame's probabilities."""
         p = self.p
-        lane_x, goal_x, items = [], [], []  # items: (frame index, chunk start, previous State or None)
-        for i, (vid, f) in enumerate(zip(ids, frames)):
-            base = self._back(vid, f.t_s, p.span_steps)
-            if base is None:
-                dl, dg = np.zeros_like(f.lane), np.zeros_like(f.goal)
-            else:
-                dt = f.t_s - base.t_s
-                dl = state_change_per_s(f.lane, base.lane, dt, LANE_STATE_ANGLES)
-                dg = state_change_per_s(f.goal, base.goal, dt, GOAL_STATE_ANGLES)
-            lx, gx = lane_vectors(f.lane, dl), goal_vectors(f.goal, dg)
+        # The change features of every vehicle at once: now against its frame span_steps back (itself, i.e.
+        # change 0, where it has none).
+        bases = [self._back(vid, f.t_s, p.span_steps) or f for vid, f in zip(ids, frames)]
+        dt = np.array([f.t_s - b.t_s for f, b in zip(frames, bases)])
+        dt = np.where(dt > 0, dt, 1.0)[:, None, None]  # [V, 1, 1]
+        lane_now, goal_now = np.stack([f.lane for f in frames]), np.stack([f.goal for f in frames])  # [V, L|G, Q]
+        lane_x = lane_vectors(lane_now, state_change_per_s(lane_now, np.stack([b.lane for b in bases]), dt,
+                                                           LANE_STATE_ANGLES))  # [V, L, F]
+        goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.stack([b.goal for b in bases]), dt,
+                                                           GOAL_STATE_ANGLES))  # [V, G, F]
+        items = []  # (frame index, chunk start, previous State or None)
+        for i, f in enumerate(frames):
             if p.temporal:
-                live = {c: s for c, s in f.chunks.items() if f.step - c < p.window_steps}
+                live = {c: st for c, st in f.chunks.items() if f.step - c < p.window_steps}
                 if f.step % p.hop == 0:
                     live[f.step] = None
             else:
                 live = {0: None}
             f.chunks = live
-            for c, s in live.items():
-                items.append((i, c, s))
-                lane_x.append(lx)
-                goal_x.append(gx)
-        lane_x, goal_x = np.stack(lane_x).astype(np.float32), np.stack(goal_x).astype(np.float32)  # [B, L|G, F]
+            items += [(i, c, st) for c, st in live.items()]
+        rows = np.array([i for i, _, _ in items])
+        lane_x, goal_x = lane_x[rows].astype(np.float32), goal_x[rows].astype(np.float32)  # [B, L|G, F]
         states = [st for _, _, st in items]
         run = self._run_onnx if p.session is not None else self._run_torch
         goal, lane, slot, h_l, h_g = run(lane_x, goal_x, states)
