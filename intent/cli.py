@@ -99,9 +99,9 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     import pyarrow.compute as pc
     import torch
 
-    from intent.export import check_predictions_path
+    from intent.export import check_predictions_path, write_tables
     from intent.predictor import Predictor
-    from intent.track_files import predict_file, read_tracks, write_predictions_table
+    from intent.track_files import predict_file, read_tracks
     from netgen.load import load_intersection
 
     check_options(args, ("out",))
@@ -111,9 +111,9 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     predictor = Predictor.pretrained() if args.checkpoint is None else Predictor.from_checkpoint(args.checkpoint)
     torch.set_num_threads(args.threads)
     table, skipped = predict_file(predictor, junction, tracks, progress=args.progress)
-    write_predictions_table(args.out, table, {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
-                                              "junction": junction.intersection_id, "tracks": str(args.tracks),
-                                              "goal_readout": predictor.readout, "skipped": skipped})
+    write_tables(args.out, [table], {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
+                                     "junction": junction.intersection_id, "tracks": str(args.tracks),
+                                     "goal_readout": predictor.readout, "skipped": skipped})
     frames = table.num_rows and pc.sum(pc.equal(table.column("kind"), "goal")).as_py() // len(junction.goals)
     vehicles = len(pc.unique(table.column("trajectory_id")))
     dropped = ", ".join(f"{k} {v}" for k, v in skipped.items()) or "none"

@@ -37,45 +37,56 @@ PREDICTIONS_SCHEMA = pa.schema([
 ])
 
 
+def candidate_table(intersection: Intersection, frames: dict[str, np.ndarray], goal_prob: np.ndarray,
+                    lane_prob: np.ndarray | None = None, unmapped_prob: np.ndarray | None = None, *,
+                    goal_label: np.ndarray | None = None, lane_label: np.ndarray | None = None,
+                    reach: np.ndarray | None = None) -> pa.Table:
+    """The PREDICTIONS_SCHEMA rows of N frames at one intersection: goals, then lanes, then the unmapped slot.
+
+    `frames`: the per-frame columns known ([N] arrays: trajectory_id, frame, timestamp_s, and for labelled
+    data time_to_entry_s, dist_to_entry_m); the others are null. Probabilities are [N, G], [N, L], [N];
+    labels [N] indices (-1: none), `reach` [N, G] (frame_lane_exits); None where unknown.
+    """
+    n = len(goal_prob)
+    goal_ids = np.array([g.goal_id for g in intersection.goals], dtype=object)
+    lane_goal = np.asarray(intersection.lane_goal_index)
+    blocks = [("goal", goal_ids, goal_ids, goal_prob, goal_label, reach)]
+    if lane_prob is not None:
+        blocks.append(("lane", np.array([v.lane_id for v in intersection.lanes], dtype=object), goal_ids[lane_goal],
+                       lane_prob, lane_label, None if reach is None else reach[:, lane_goal]))
+    if unmapped_prob is not None:
+        none = np.array([None], dtype=object)
+        blocks.append(("unmapped_lane", none, none, unmapped_prob[:, None], None, None))
+    columns: dict[str, list] = {name: [] for name in PREDICTIONS_SCHEMA.names}
+    for kind, candidates, exits, prob, label, on_lane in blocks:
+        k = len(candidates)
+        per_row = {"intersection_id": np.full(n * k, intersection.intersection_id, dtype=object),
+                   **{name: np.repeat(values, k) for name, values in frames.items()},
+                   "kind": np.full(n * k, kind, dtype=object), "candidate_id": np.tile(candidates, n),
+                   "goal_id": np.tile(exits, n), "prob": np.asarray(prob, dtype=np.float32).reshape(-1)}
+        for name in PREDICTIONS_SCHEMA.names:
+            kind_of = PREDICTIONS_SCHEMA.field(name).type
+            if name in per_row:
+                columns[name].append(pa.array(per_row[name], type=kind_of))
+            elif name == "is_label" and label is not None:
+                is_label = np.tile(np.arange(k), n) == np.repeat(label, k)
+                columns[name].append(pa.array(is_label, mask=np.repeat(label < 0, k)))
+            elif name == "on_lane" and on_lane is not None:
+                columns[name].append(pa.array(on_lane.reshape(-1), mask=np.repeat(~reach.any(1), k)))
+            else:
+                columns[name].append(pa.nulls(n * k, kind_of))
+    return pa.table({name: pa.concat_arrays(parts) for name, parts in columns.items()}, schema=PREDICTIONS_SCHEMA)
+
+
 def predictions_table(pred: FramePredictions, intersection: Intersection, frame: np.ndarray,
                       timestamp_s: np.ndarray) -> pa.Table:
     """One intersection's predictions; `frame` and `timestamp_s` [N] are its frames in feature order."""
     f = pred.feats
-    n = len(f.goal_x)
-    goal_ids = np.array([g.goal_id for g in intersection.goals], dtype=object)
-    lane_ids = np.array([v.lane_id for v in intersection.lanes], dtype=object)
-    traj_ids = np.repeat(f.trajectory_ids.astype(object), np.diff(f.traj_start))  # [N]
-    goal_label = np.repeat(f.goal_label, np.diff(f.traj_start))  # [N]
-    reach = pred.lane_exits  # [N, G] or None
-    blocks = [("goal", goal_ids, goal_ids, pred.goal_prob, goal_label, reach)]
-    if pred.lane_prob is not None:
-        blocks.append(("lane", lane_ids, goal_ids[f.lane_goal_index], pred.lane_prob, f.lane_label,
-                       None if reach is None else reach[:, f.lane_goal_index]))
-    if pred.unmapped_prob is not None:
-        none = np.array([None], dtype=object)
-        blocks.append(("unmapped_lane", none, none, pred.unmapped_prob[:, None], None, None))
-    columns: dict[str, list] = {name: [] for name in PREDICTIONS_SCHEMA.names}
-    for kind, candidates, exits, prob, label, on_lane in blocks:
-        k = len(candidates)
-        per_frame = {"intersection_id": np.full(n * k, f.intersection_id, dtype=object),
-                     "trajectory_id": np.repeat(traj_ids, k), "frame": np.repeat(frame, k),
-                     "timestamp_s": np.repeat(timestamp_s, k), "time_to_entry_s": np.repeat(f.time_to_entry_s, k),
-                     "dist_to_entry_m": np.repeat(f.dist_to_entry_m, k), "kind": np.full(n * k, kind, dtype=object),
-                     "candidate_id": np.tile(candidates, n), "goal_id": np.tile(exits, n),
-                     "prob": np.asarray(prob, dtype=np.float32).reshape(-1)}
-        for name, values in per_frame.items():
-            columns[name].append(values)
-        if label is None:
-            columns["is_label"].append(pa.nulls(n * k, pa.bool_()))
-        else:
-            is_label = np.tile(np.arange(k), n) == np.repeat(label, k)
-            columns["is_label"].append(pa.array(is_label, mask=np.repeat(label < 0, k)))
-        if on_lane is None:
-            columns["on_lane"].append(pa.nulls(n * k, pa.bool_()))
-        else:
-            columns["on_lane"].append(pa.array(on_lane.reshape(-1), mask=np.repeat(~reach.any(1), k)))
-    return pa.table({name: pa.concat_arrays([pa.array(v, type=PREDICTIONS_SCHEMA.field(name).type) for v in parts])
-                     for name, parts in columns.items()}, schema=PREDICTIONS_SCHEMA)
+    per_traj = np.diff(f.traj_start)
+    frames = {"trajectory_id": np.repeat(f.trajectory_ids.astype(object), per_traj), "frame": frame,
+              "timestamp_s": timestamp_s, "time_to_entry_s": f.time_to_entry_s, "dist_to_entry_m": f.dist_to_entry_m}
+    return candidate_table(intersection, frames, pred.goal_prob, pred.lane_prob, pred.unmapped_prob,
+                           goal_label=np.repeat(f.goal_label, per_traj), lane_label=f.lane_label, reach=pred.lane_exits)
 
 
 def check_predictions_path(path: Path) -> None:
@@ -99,14 +110,22 @@ def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions],
 
     An existing file is replaced only if it is a predictions file (check_predictions_path).
     """
+    def tables():
+        for pred in preds:
+            col = frame_columns(data_dir, pred.feats, ("frame", "timestamp_s"))
+            yield predictions_table(pred, read_map(data_dir, pred.feats.intersection_id), col["frame"], col["timestamp_s"])
+
+    return write_tables(path, tables(), provenance)
+
+
+def write_tables(path: Path, tables, provenance: dict) -> int:
+    """PREDICTIONS_SCHEMA tables (a row group each) under a temporary name, then renamed, `provenance` in the
+    schema metadata (`intent`); only a predictions file of ours is replaced. Returns the rows written."""
     check_predictions_path(path)
     schema = PREDICTIONS_SCHEMA.with_metadata({"intent": json.dumps(provenance)})
     rows = 0
     with atomic_path(Path(path)) as tmp, pq.ParquetWriter(tmp, schema) as writer:
-        for pred in preds:
-            col = frame_columns(data_dir, pred.feats, ("frame", "timestamp_s"))
-            table = predictions_table(pred, read_map(data_dir, pred.feats.intersection_id), col["frame"],
-                                      col["timestamp_s"])
+        for table in tables:
             writer.write_table(table.replace_schema_metadata(schema.metadata))
             rows += table.num_rows
     return rows

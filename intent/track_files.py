@@ -9,7 +9,6 @@ would see them. The output has the predictions schema of `intent eval --predicti
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -21,7 +20,6 @@ import pyarrow.parquet as pq
 
 from netgen.errors import InputError
 from netgen.intersection import Intersection
-from netgen.io import atomic_path
 from intent.predictor import Predictor
 
 TRACK_COLUMNS = ("vehicle_id", "timestamp_s", "x_m", "y_m")
@@ -99,50 +97,14 @@ def predict_file(predictor: Predictor, junction: Intersection, tracks: dict[str,
 
 
 def _table(junction: Intersection, rows: list) -> pa.Table:
-    """The predictions schema from (vehicle, frame, time, Prediction) rows: goals, then lanes, then the slot."""
-    from intent.export import PREDICTIONS_SCHEMA
+    """The predictions schema from (vehicle, frame, time, Prediction) rows."""
+    from intent.export import candidate_table
 
     n = len(rows)
-    vid = np.array([r[0] for r in rows], dtype=object)
-    frame = np.array([r[1] for r in rows], dtype=np.int32)
-    t_s = np.array([r[2] for r in rows], dtype=float)
-    goal_ids = np.array([g.goal_id for g in junction.goals], dtype=object)
-    blocks = [("goal", goal_ids, goal_ids, np.array([list(r[3].goals.values()) for r in rows]).reshape(n, len(goal_ids)))]
-    if n and rows[0][3].lanes:
-        blocks.append(("lane", np.array([v.lane_id for v in junction.lanes], dtype=object),
-                       np.array([v.goal_id for v in junction.lanes], dtype=object),
-                       np.array([list(r[3].lanes.values()) for r in rows])))
-    if n and rows[0][3].unmapped is not None:
-        none = np.array([None], dtype=object)
-        blocks.append(("unmapped_lane", none, none, np.array([[r[3].unmapped] for r in rows])))
-    parts: dict[str, list] = {name: [] for name in PREDICTIONS_SCHEMA.names}
-    for kind, cand, goal, prob in blocks:
-        k = len(cand)
-        parts["trajectory_id"].append(np.repeat(vid, k))
-        parts["frame"].append(np.repeat(frame, k))
-        parts["timestamp_s"].append(np.repeat(t_s, k))
-        parts["kind"].append(np.full(n * k, kind, dtype=object))
-        parts["candidate_id"].append(np.tile(cand, n))
-        parts["goal_id"].append(np.tile(goal, n))
-        parts["prob"].append(prob.reshape(-1).astype(np.float32))
-    total = sum(len(p) for p in parts["prob"])
-    columns = {}
-    for name in PREDICTIONS_SCHEMA.names:
-        kind = PREDICTIONS_SCHEMA.field(name).type
-        if name == "intersection_id":
-            columns[name] = pa.array(np.full(total, junction.intersection_id, dtype=object), type=kind)
-        elif parts[name]:
-            columns[name] = pa.array(np.concatenate(parts[name]), type=kind)
-        else:
-            columns[name] = pa.nulls(total, type=kind)
-    return pa.table(columns, schema=PREDICTIONS_SCHEMA)
-
-
-def write_predictions_table(path: Path, table: pa.Table, provenance: dict) -> None:
-    """The table under a temporary name, then renamed; provenance in the schema metadata (`intent`)."""
-    from intent.export import check_predictions_path
-
-    check_predictions_path(path)  # only a predictions file of ours is replaced
-    table = table.replace_schema_metadata({"intent": json.dumps(provenance)})
-    with atomic_path(Path(path)) as tmp:
-        pq.write_table(table, tmp)
+    first = rows[0][3] if rows else None
+    frames = {"trajectory_id": np.array([r[0] for r in rows], dtype=object),
+              "frame": np.array([r[1] for r in rows], dtype=np.int32), "timestamp_s": np.array([r[2] for r in rows])}
+    goal = np.array([list(r[3].goals.values()) for r in rows]).reshape(n, len(junction.goals))
+    lane = np.array([list(r[3].lanes.values()) for r in rows]) if first is not None and first.lanes else None
+    slot = np.array([r[3].unmapped for r in rows]) if first is not None and first.unmapped is not None else None
+    return candidate_table(junction, frames, goal, lane, slot)
