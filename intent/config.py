@@ -16,6 +16,7 @@ from pathlib import Path
 
 from netgen.config import config_field
 from netgen.errors import InputError
+from netgen.options import Leaf, add_options, given_options, type_metavar
 from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
 from intent.features import FeatureConfig
 from intent.model_config import VARIANTS, ModelConfig
@@ -139,6 +140,7 @@ BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "drop_goal_from_entry": F
 
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}
+_SKIPPED = {"model": {"name"}, "features": set(), "train": set()}  # the model's name is chosen by --model
 
 
 def _sections(data) -> dict:
@@ -180,24 +182,13 @@ def add_config_flags(parser: argparse.ArgumentParser) -> None:
         group = parser.add_argument_group(
             f"{section} overrides ({cls.__name__})", "research switches, off by default, are accepted too but not "
             "listed: see configs/experiments/ and docs/results.md" if section == "train" else None)
-        hints = typing.get_type_hints(cls)
-        for f in fields(cls):
-            if section == "model" and f.name == "name":
-                continue  # chosen by --model
-            option = flag(section, f.name)
-            default = f.default
-            kind = hints[f.name]
-            dest = f"cfg__{section}__{f.name}"
-            shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
-            text = argparse.SUPPRESS if f.metadata.get("experimental") else f"{f.metadata['help']} (default {shown})"
-            if kind is bool:
-                group.add_argument(option, dest=dest, action=argparse.BooleanOptionalAction, default=None, help=text)
-            elif typing.get_origin(kind) is tuple:
-                inner = typing.get_args(kind)[0]
-                group.add_argument(option, dest=dest, default=None, metavar="A,B,..",
-                                   type=lambda s, t=inner: tuple(t(x) for x in s.split(",") if x), help=text)
-            else:
-                group.add_argument(option, dest=dest, type=kind, default=None, metavar=kind.__name__.upper(), help=text)
+        add_options(group, cls(), flag=lambda name, s=section: flag(s, name), help=_help, metavar=type_metavar,
+                    overrides=True, section=section, skip=_SKIPPED[section])
+
+
+def _help(leaf: Leaf) -> str:
+    shown = ",".join(map(str, leaf.default)) if isinstance(leaf.default, tuple) else leaf.default
+    return f"{leaf.field.metadata['help']} (default {shown})"
 
 
 def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace | None = None) -> RunConfig:
@@ -224,11 +215,10 @@ def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace 
         values["train"].update(data)
     flagged: set[str] = set()
     if args is not None:
-        for key, value in vars(args).items():
-            if key.startswith("cfg__") and value is not None:
-                _, section, name = key.split("__")
-                values[section][name] = value
-                flagged.add(f"{section}.{name}")
+        for section, (cls, _) in _SECTIONS.items():
+            given = given_options(args, cls(), section=section, skip=_SKIPPED[section])
+            values[section].update(given)
+            flagged.update(f"{section}.{name}" for name in given)
     try:
         return RunConfig.from_dict(values)
     except RangeError as exc:  # named `section.field`: say it as the user typed it, a flag or a file key

@@ -20,7 +20,7 @@ import torch
 from netgen.errors import InputError
 from intent.batch import collate, history_refs
 from intent.data import IntersectionFeatures, frame_columns, load_split
-from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
+from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, layout_of, summarize
 from intent.model import goal_log_probs
 from netgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
@@ -141,7 +141,9 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
     except InputError as exc:
         raise InputError(f"{checkpoint}: {exc}") from None
     preds = [replace(p, lane_exits=frame_lane_exits(data_dir, p.feats)) for p in preds]
-    result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s)
+    layouts = {p.feats.intersection_id: layout_of(read_map(data_dir, p.feats.intersection_id).meta) for p in preds}
+    result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s,
+                       layouts=layouts)
     return {**result, "goal_readout": readout}, preds
 
 

@@ -60,23 +60,21 @@ class Segments:
     n_lines: int
     n_seg: int
     ref: np.ndarray  # [2] centre coordinates: map frames can be UTM (1e6 m)
-    a: np.ndarray  # [M, 2] segment starts, about ref
-    seg: np.ndarray  # [M, 2]
-    seg_len2: np.ndarray  # [M]
-    seg_len2_safe: np.ndarray  # [M], 1 where a segment has length 0
-    lo: np.ndarray  # [M] clip range of the projection parameter: each line's ends extend to infinity
-    hi: np.ndarray
-    valid: np.ndarray  # [M] real segments
-    n_real: np.ndarray  # [L]
-    s0: np.ndarray  # [M] arc length at each segment's start
-    a32: np.ndarray  # float32 copies and sums of the segment-choosing products
-    seg32: np.ndarray
+    n_real: np.ndarray  # [L] real segments of each line (padding only at the end)
+    # float32 copies and sums of the segment-choosing products, [M]: a segment starts (about ref),
+    # seg its vector, lo..hi the clip range of the projection parameter (each line's ends extend to
+    # infinity); len2_safe is 1 where a segment has length 0, a_sq inf on padding (its distance is inf)
+    two_a32: np.ndarray  # [M, 2] 2 a: the doubled product 2 x . a is exact
+    seg32: np.ndarray  # [M, 2]
     a_dot_seg32: np.ndarray
     a_sq32: np.ndarray
     len2_safe32: np.ndarray
     len2_32: np.ndarray
     lo32: np.ndarray
     hi32: np.ndarray
+    # [M, 9] in float64, what the refinement of the chosen segment reads: a, seg, len2_safe, lo, hi,
+    # the arc length at the segment's start, len2
+    pack64: np.ndarray
 
     @classmethod
     def of(cls, lines_xy_m: np.ndarray, seg_valid: np.ndarray) -> "Segments":
@@ -95,10 +93,10 @@ class Segments:
         s0 = np.concatenate([np.zeros((n_lines, 1)), np.cumsum(seg_len.reshape(n_lines, n_seg), axis=1)[:, :-1]],
                             axis=1).reshape(-1)
         a32, seg32 = a.astype(np.float32), seg.astype(np.float32)
-        return cls(n_lines, n_seg, ref, a, seg, seg_len2, seg_len2_safe, lo, hi, seg_valid.reshape(-1),
-                   seg_valid.sum(axis=1), s0, a32, seg32, np.sum(a32 * seg32, axis=1), np.sum(a32**2, axis=1),
+        return cls(n_lines, n_seg, ref, seg_valid.sum(axis=1), 2 * a32, seg32, np.sum(a32 * seg32, axis=1),
+                   np.where(seg_valid.reshape(-1), np.sum(a32**2, axis=1), np.float32(np.inf)),
                    seg_len2_safe.astype(np.float32), seg_len2.astype(np.float32), lo.astype(np.float32),
-                   hi.astype(np.float32))
+                   hi.astype(np.float32), np.column_stack([a, seg, seg_len2_safe, lo, hi, s0, seg_len2]))
 
 
 def project_to_polylines(xy_m: np.ndarray, lines_xy_m: np.ndarray, seg_valid: np.ndarray
@@ -117,25 +115,35 @@ def project_to_segments(xy_m: np.ndarray, g: Segments) -> tuple[np.ndarray, np.n
     x = xy_m - g.ref  # [T, 2]
     # Choosing the segment: |x - a - t*seg|^2 expanded into float32 matrix products over all
     # [T, M] pairs (no [T, L, S, 2] temporaries); the chosen segment is then redone in float64.
+    # In place where it keeps the values: a stream projects a few points at a time, and then these
+    # passes over the [T, M] arrays are most of its feature work. np.clip with array bounds takes
+    # several times as long as maximum and minimum.
     x32 = x.astype(np.float32)
-    x_seg = x32 @ g.seg32.T - g.a_dot_seg32  # [T, M] = (x - a) . seg
-    t = np.clip(x_seg / g.len2_safe32, g.lo32, g.hi32)
-    dist2 = np.sum(x32**2, axis=1)[:, None] - 2.0 * (x32 @ g.a32.T) + g.a_sq32  # [T, M]
-    dist2 += t * (t * g.len2_32 - 2.0 * x_seg)
-    dist2[:, ~g.valid] = np.inf
+    x_seg = x32 @ g.seg32.T
+    x_seg -= g.a_dot_seg32  # [T, M] = (x - a) . seg
+    t = x_seg / g.len2_safe32
+    np.minimum(np.maximum(t, g.lo32, out=t), g.hi32, out=t)
+    dist2 = x32 @ g.two_a32.T  # 2 x . a, exactly twice x . a
+    np.subtract(np.sum(x32**2, axis=1)[:, None], dist2, out=dist2)
+    dist2 += g.a_sq32  # [T, M] |x - a|^2, inf on padding
+    x_seg *= 2.0
+    w = t * g.len2_32
+    w -= x_seg
+    w *= t
+    dist2 += w  # + t (t |seg|^2 - 2 (x - a) . seg)
     k = np.argmin(dist2.reshape(len(x), g.n_lines, g.n_seg), axis=2)  # [T, L]
     # float32 can only confuse near-tied neighbours: pick among k-1, k, k+1 again in float64
-    cand = np.clip(k[..., None] + np.array([-1, 0, 1]), 0, (g.n_real - 1)[None, :, None])  # [T, L, 3]
-    mc = np.arange(g.n_lines)[None, :, None] * g.n_seg + cand
-    rel_c = x[:, None, None, :] - g.a[mc]  # [T, L, 3, 2]
-    t_c = np.clip(np.sum(rel_c * g.seg[mc], axis=3) / g.seg_len2_safe[mc], g.lo[mc], g.hi[mc])
-    best = np.argmin(np.sum((rel_c - t_c[..., None] * g.seg[mc]) ** 2, axis=3), axis=2)  # [T, L]
-    m = np.take_along_axis(mc, best[..., None], axis=2)[..., 0]  # [T, L] flat segment index
-    tk = np.take_along_axis(t_c, best[..., None], axis=2)[..., 0]
-    rel = x[:, None, :] - g.a[m]  # [T, L, 2]
-    s_m = g.s0[m] + tk * np.sqrt(g.seg_len2[m])
-    tangent = g.seg[m] / np.sqrt(g.seg_len2_safe[m])[..., None]  # [T, L, 2]
-    r = rel - tk[..., None] * g.seg[m]
+    cand = np.minimum(np.maximum(k[..., None] + np.array([-1, 0, 1]), 0), (g.n_real - 1)[None, :, None])  # [T, L, 3]
+    p = g.pack64[np.arange(g.n_lines)[None, :, None] * g.n_seg + cand]  # [T, L, 3, 9] (Segments.pack64)
+    a, seg = p[..., 0:2], p[..., 2:4]
+    rel_c = x[:, None, None, :] - a  # [T, L, 3, 2]
+    t_c = np.minimum(np.maximum(np.sum(rel_c * seg, axis=3) / p[..., 4], p[..., 5]), p[..., 6])
+    best = np.argmin(np.sum((rel_c - t_c[..., None] * seg) ** 2, axis=3), axis=2)  # [T, L]
+    rows, lines = np.arange(len(x))[:, None], np.arange(g.n_lines)[None, :]
+    q, tk = p[rows, lines, best], t_c[rows, lines, best]  # [T, L, 9] the chosen segment, [T, L]
+    s_m = q[..., 7] + tk * np.sqrt(q[..., 8])
+    tangent = q[..., 2:4] / np.sqrt(q[..., 4])[..., None]  # [T, L, 2]
+    r = x[:, None, :] - q[..., 0:2] - tk[..., None] * q[..., 2:4]
     d_m = tangent[..., 0] * r[..., 1] - tangent[..., 1] * r[..., 0]
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
@@ -173,10 +181,14 @@ LANE_STATE_ANGLES = np.array([False, False, True])
 GOAL_STATE_ANGLES = np.array([False, False, True, False])
 
 
-def project_to_lanes(j: JunctionArrays, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Frenet (s along the centerline, d, tangent heading) of T points on every virtual lane; three [T, L]."""
-    parts = [project_to_segments(xy_m[i:i + _CHUNK_FRAMES], j.segments) for i in range(0, max(len(xy_m), 1), _CHUNK_FRAMES)]
-    return tuple(np.concatenate([p[k] for p in parts]) for k in range(3))
+def project_to_lanes(j: JunctionArrays, xy_m: np.ndarray, chunk_frames: int = _CHUNK_FRAMES
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Frenet (s along the centerline, d, tangent heading) of T points on every virtual lane; three [T, L].
+
+    The points go `chunk_frames` at a time (the same values for any chunk size)."""
+    parts = [project_to_segments(xy_m[i:i + chunk_frames], j.segments)
+             for i in range(0, max(len(xy_m), 1), chunk_frames)]
+    return parts[0] if len(parts) == 1 else tuple(np.concatenate([p[k] for p in parts]) for k in range(3))
 
 
 def lane_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray,
@@ -185,8 +197,12 @@ def lane_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray,
 
     `projected`: project_to_lanes(j, xy_m), where the caller has it already."""
     s_m, d_m, tangent = project_to_lanes(j, xy_m) if projected is None else projected
-    rel = wrap_angle(heading_rad[:, None] - tangent)  # [T, L]
-    return np.stack([s_m - j.exit_s_m[None], d_m, rel], axis=-1)
+    # Filled in place rather than stacked here and in the functions below: a stream calls them for a
+    # few points, where np.stack's own overhead is most of the cost.
+    out = np.empty(s_m.shape + (len(LANE_STATE),))
+    out[..., 0], out[..., 1] = s_m - j.exit_s_m[None], d_m
+    out[..., 2] = wrap_angle(heading_rad[:, None] - tangent)
+    return out
 
 
 def goal_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> np.ndarray:
@@ -195,8 +211,11 @@ def goal_state(j: JunctionArrays, xy_m: np.ndarray, heading_rad: np.ndarray) -> 
     rel_xy = xy_m[:, None, :] - j.goal_origin_xy_m[None]  # [T, G, 2]
     x_m = rel_xy[..., 0] * cos_g + rel_xy[..., 1] * sin_g  # [T, G]
     y_m = -rel_xy[..., 0] * sin_g + rel_xy[..., 1] * cos_g
-    rel = wrap_angle(heading_rad[:, None] - j.goal_heading_rad[None])
-    return np.stack([x_m, y_m, rel, np.hypot(x_m, y_m)], axis=-1)
+    out = np.empty(x_m.shape + (len(GOAL_STATE),))
+    out[..., 0], out[..., 1] = x_m, y_m
+    out[..., 2] = wrap_angle(heading_rad[:, None] - j.goal_heading_rad[None])
+    out[..., 3] = np.hypot(x_m, y_m)
+    return out
 
 
 def state_change_per_s(now: np.ndarray, before: np.ndarray, dt_s, angles: np.ndarray) -> np.ndarray:
@@ -208,16 +227,20 @@ def state_change_per_s(now: np.ndarray, before: np.ndarray, dt_s, angles: np.nda
 
 def lane_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
     """[..., L, 7] LANE_FEATURES from LANE_STATE and its per-second change."""
-    rel = state[..., 2]
-    return np.stack([state[..., 0], state[..., 1], np.sin(rel), np.cos(rel), change[..., 0], change[..., 1],
-                     change[..., 2]], axis=-1)
+    out = np.empty(state.shape[:-1] + (len(LANE_FEATURES),), dtype=np.result_type(state, change))
+    out[..., 0:2] = state[..., 0:2]
+    out[..., 2], out[..., 3] = np.sin(state[..., 2]), np.cos(state[..., 2])
+    out[..., 4:7] = change
+    return out
 
 
 def goal_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
     """[..., G, 9] GOAL_FEATURES from GOAL_STATE and its per-second change."""
-    rel = state[..., 2]
-    return np.stack([state[..., 0], state[..., 1], np.sin(rel), np.cos(rel), state[..., 3], change[..., 0],
-                     change[..., 1], change[..., 2], change[..., 3]], axis=-1)
+    out = np.empty(state.shape[:-1] + (len(GOAL_FEATURES),), dtype=np.result_type(state, change))
+    out[..., 0:2] = state[..., 0:2]
+    out[..., 2], out[..., 3], out[..., 4] = np.sin(state[..., 2]), np.cos(state[..., 2]), state[..., 3]
+    out[..., 5:9] = change
+    return out
 
 
 def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, traj_key: np.ndarray,

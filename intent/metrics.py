@@ -164,9 +164,16 @@ def _binned(o: dict, key: str, edges, has_lane: bool) -> list[dict]:
     return rows
 
 
+def layout_of(meta: dict) -> str:
+    """The class an intersection is reported in: one node, a roundabout, or another cluster of nodes."""
+    return {"roundabout": "roundabout", None: "single node"}.get(meta.get("cluster"), "multi-node")
+
+
 def summarize(predictions, *, split: str, model: str,
-              max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S) -> dict:
-    """The evaluation result (the --json content)."""
+              max_time_to_entry_s: float | None = HEADLINE_MAX_TIME_TO_ENTRY_S,
+              layouts: dict[str, str] | None = None) -> dict:
+    """The evaluation result (the --json content); `layouts` ({intersection id: `layout_of`}) adds
+    `by_layout`, the window and inside-the-junction figures per class."""
     o = frame_outcomes(predictions)
     has_lane = bool(o["lane_labelled"].any()) and all(p.lane_prob is not None for p in predictions)
     every_frame = _pair(o, np.ones(len(o["goal_ok"]), dtype=bool), has_lane)
@@ -198,6 +205,16 @@ def summarize(predictions, *, split: str, model: str,
     per_junction = {}
     for jid in sorted(set(o["junction"])):
         per_junction[jid] = _pair(o, o["junction"] == jid, has_lane)
+    by_layout = []
+    if layouts is not None:
+        layout = np.array([layouts.get(j, "single node") for j in o["junction"]], dtype=object)
+        for name in sorted(set(layout)):
+            sel = layout == name
+            by_layout.append({"layout": name, "intersections": len(set(o["junction"][sel])), **_pair(o, sel, has_lane),
+                              "goal_recall_ci95": trajectory_bootstrap_ci(o["goal_ok"][sel], o["trajectory"][sel]),
+                              "inside": _pair(o, sel & in_j, has_lane),
+                              "goal_recall_in_junction_ci95": trajectory_bootstrap_ci(o["goal_ok"][sel & in_j],
+                                                                                      o["trajectory"][sel & in_j])})
     return {
         "split": split, "model": model,
         "goal_recall": head["goal_recall"], "lane_recall": head["lane_recall"],
@@ -219,6 +236,7 @@ def summarize(predictions, *, split: str, model: str,
         "lane_recall_in_junction_ci95": trajectory_bootstrap_ci(o["lane_ok"][lab & in_j], o["trajectory"][lab & in_j])
         if has_lane else None,
         "per_intersection": per_junction,
+        "by_layout": by_layout,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
         "by_open_exits": open_exits,
@@ -257,6 +275,15 @@ def format_summary(r: dict) -> str:
              f"lane {_interval(r.get('lane_recall_in_junction_ci95'))}",
              f"{'every stored frame':24s} {_fmt(r['goal_recall_every_frame']):>7s} "
              f"{_fmt(r['lane_recall_every_frame']):>7s} {r['frames_every_frame']:>9d}", ""]
+    if r.get("by_layout"):
+        lines.append(f"by layout {'':14s} {'goal':>7s} {'lane':>7s} {'frames':>9s}  goal 95 % | inside: goal, lane, 95 %")
+        for row in r["by_layout"]:
+            inner = row["inside"]
+            lines.append(f"  {row['layout'] + ' (' + str(row['intersections']) + ')':22s} {_fmt(row['goal_recall']):>7s} "
+                         f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
+                         f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} "
+                         f"{_interval(row['goal_recall_in_junction_ci95'])}")
+        lines.append("")
     for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):
         lines.append(f"{key.replace('_', ' ')} (> 0: before entry)")
         for row in r[key]:

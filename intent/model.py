@@ -198,3 +198,117 @@ def build_model(config: ModelConfig) -> IntentModel:
     if config.name == "knn":
         raise ValueError("knn is not a neural model; see intent.baselines")
     return IntentModel(config)
+
+
+class StepNetwork(nn.Module):
+    """One model step of an IntentModel for V vehicles at one junction, dense over its L lanes and G goals.
+
+    A vehicle's live history chunks (intent.predictor) all see the same new frame, so what depends on
+    the frame alone (the element embeddings, the GRUs' input projections) is computed once per
+    vehicle, the GRUs' hidden projections once per continuing chunk (none for a chunk that starts
+    here: its state is 0), and the attentions only for the chunk whose prediction counts. Inputs and
+    outputs are documented in intent.onnx_export, which exports this module. The weights are
+    rearranged at construction (a snapshot: build it again after changing the model).
+    """
+
+    def __init__(self, model: IntentModel, goal_readout: str):
+        super().__init__()
+        cfg = model.config
+        if not self.supports(cfg):
+            raise ValueError(f"model {cfg.name!r}: the step network needs a GRU, a lane branch and a goal encoder "
+                             "(maam, stl, l-gl, gl-l)")
+        model = model.eval()
+        self.readout = goal_readout
+        self.goal_inputs = cfg.goal_inputs
+        self.lane_encoder, self.goal_encoder = _StepEncoder(model.lane_encoder), _StepEncoder(model.goal_encoder)
+        self.unmapped_logit = model.unmapped_logit
+        dims = {"h_l": model.lane_encoder.hidden_dim, "e_l": model.lane_encoder.embed_dim,
+                "h_g": model.goal_encoder.hidden_dim, "e_g": model.goal_encoder.embed_dim}
+        # The lane head's first layer on cat(inputs) is the sum of one layer per input, so the goal
+        # inputs go through it per goal (G rows) rather than once copied to every lane (L rows).
+        first = model.lane_head.net[0]
+        cols = torch.split(first.weight.detach(), [dims[n] for n in cfg.lane_inputs], dim=1)
+        self.lane_first = {n: w.t().contiguous() for n, w in zip(cfg.lane_inputs, cols)}  # input -> [dim, U]
+        self.lane_first_bias = first.bias.detach()
+        self.lane_rest = model.lane_head.net[1:]
+        self.goal_head = model.goal_head
+
+    @staticmethod
+    def supports(config: ModelConfig) -> bool:
+        return bool(config.temporal and config.uses_lanes and config.uses_goal_encoder)
+
+    def forward(self, lane_x, goal_x, h_lane, h_goal, chunk_vehicle, fresh_vehicle, readout, lane_goal):
+        # No reshapes of data-dependent sizes: every product keeps the [rows, elements, features] layout,
+        # so that the exported graph has no shape arithmetic (it costs more than the math for one vehicle).
+        e_l, h_l = self.lane_encoder(lane_x, h_lane, chunk_vehicle, fresh_vehicle)  # [V, L, E], [C, L, H]
+        e_g, h_g = self.goal_encoder(goal_x, h_goal, chunk_vehicle, fresh_vehicle)  # [V, G, E], [C, G, H]
+        lane_parts = {"e_l": e_l, "h_l": h_l.index_select(0, readout)}  # [V, L, *] of the chunk that counts
+        goal_parts = {"e_g": e_g, "h_g": h_g.index_select(0, readout)}  # [V, G, *]
+        pre = self.lane_first_bias  # the lane head's first layer, [V, L, U]
+        for name, w in self.lane_first.items():
+            if name in lane_parts:
+                pre = pre + torch.matmul(lane_parts[name], w)
+        per_goal = [torch.matmul(goal_parts[n], w) for n, w in self.lane_first.items() if n in goal_parts]
+        if per_goal:
+            pre = pre + torch.matmul(lane_goal, sum(per_goal[1:], per_goal[0]))  # [L, G] @ [V, G, U]
+        score_l = self.lane_rest(pre)[..., 0]  # [V, L]
+        unmapped = None
+        if self.unmapped_logit is None:
+            alpha = torch.softmax(score_l, dim=-1)  # [V, L]
+        else:
+            p = torch.softmax(torch.cat([score_l, torch.zeros_like(score_l[:, :1]) + self.unmapped_logit], dim=-1), dim=-1)
+            alpha, unmapped = p[:, :-1], p[:, -1]  # [V, L], [V]
+        # P: each exit's alpha-weighted sum of its lanes' states, [V, G, L] @ [V, L, H]
+        goal_parts["P"] = torch.matmul((alpha[..., None] * lane_goal).transpose(1, 2), lane_parts["h_l"])
+        score_g = self.goal_head(torch.cat([goal_parts[n] for n in self.goal_inputs], dim=-1))  # [V, G]
+        if self.readout == "goal":
+            goal = torch.softmax(score_g, dim=-1)
+        else:  # goal_log_probs, densely
+            goal_logp = torch.log_softmax(score_g, dim=-1)
+            mass = alpha @ lane_goal  # [V, G]
+            if unmapped is not None:
+                mass = mass + unmapped[:, None] * goal_logp.exp()
+            lanes = torch.log(mass.clamp_min(1e-12))
+            goal = lanes.exp() if self.readout == "lanes" else torch.softmax(0.5 * (goal_logp + lanes), dim=-1)
+        out = (goal, alpha, h_l, h_g)
+        return out if unmapped is None else (*out, unmapped)
+
+
+class _StepEncoder(nn.Module):
+    """An ElementEncoder's MLP and one step of its GRU, with the weights rearranged for StepNetwork."""
+
+    def __init__(self, enc: ElementEncoder):
+        super().__init__()
+        self.squash_scale = enc.squash_scale if enc.squash_cols else 0.0
+        self.squash = torch.zeros(len(enc.mean), dtype=torch.bool)  # [F] the columns through signed_log1p
+        self.squash[list(enc.squash_cols)] = True
+        first = enc.embed[0]
+        # the standardisation folded into the first layer: W (x - mean) / std + b = (W / std) x + b - (W / std) mean
+        self.in_w = first.weight.detach() / enc.std  # [U, F]
+        self.in_b = first.bias.detach() - self.in_w @ enc.mean
+        self.embed_rest = enc.embed[1:]
+        gru, H = enc.gru, enc.gru.hidden_size
+        w_ih, w_hh = gru.weight_ih_l0.detach(), gru.weight_hh_l0.detach()  # [3H, E], [3H, H]: gates r, z, n
+        b_ih, b_hh = gru.bias_ih_l0.detach(), gru.bias_hh_l0.detach()
+        # r and z add the input and hidden projections, so their biases add up; n keeps b_hn inside r * (.)
+        self.rz_in_w, self.rz_b = w_ih[:2 * H], b_ih[:2 * H] + b_hh[:2 * H]  # [2H, E], [2H]
+        self.n_in_w, self.n_in_b = w_ih[2 * H:], b_ih[2 * H:]  # [H, E], [H]
+        self.rz_hid_w = w_hh[:2 * H]  # [2H, H]
+        self.n_hid_w, self.n_hid_b = w_hh[2 * H:], b_hh[2 * H:]  # [H, H], [H]
+        self.hidden = H
+
+    def forward(self, x, h, chunk_vehicle, fresh_vehicle):
+        """x [V, K, F], h [B, K, H] -> e [V, K, E], the states after the step [B + F, K, H]: continuing chunks,
+        then the new ones."""
+        linear = nn.functional.linear
+        if self.squash_scale:
+            x = torch.where(self.squash, signed_log1p(x, self.squash_scale), x)
+        e = self.embed_rest(linear(x, self.in_w, self.in_b))  # [V, K, E]
+        gi_rz, gi_n = linear(e, self.rz_in_w, self.rz_b), linear(e, self.n_in_w, self.n_in_b)  # [V, K, 2H | H]
+        H = self.hidden  # split by this constant rather than chunk(2): no size arithmetic in the exported graph
+        r, z = torch.sigmoid(gi_rz.index_select(0, chunk_vehicle) + linear(h, self.rz_hid_w)).split(H, dim=-1)
+        n = torch.tanh(torch.addcmul(gi_n.index_select(0, chunk_vehicle), r, linear(h, self.n_hid_w, self.n_hid_b)))
+        continuing = torch.addcmul(n, z, h - n)  # (1 - z) n + z h, [B, K, H]
+        r, z = torch.sigmoid(gi_rz.index_select(0, fresh_vehicle)).split(H, dim=-1)  # h = 0: the hidden projections
+        n = torch.tanh(torch.addcmul(gi_n.index_select(0, fresh_vehicle), r, self.n_hid_b))  # are their biases
+        return e, torch.cat([continuing, n - z * n])

@@ -1,18 +1,25 @@
 """`intent export`: the per-step network as ONNX, for a C++ or ROS consumer that streams it.
 
-One call is one model step (0.2 s) for B items at one junction of L virtual lanes and G exits:
+One call is one model step (0.2 s) of V vehicles at one junction of L virtual lanes and G exits,
+whose B continuing history chunks (GRU states) go on and F new ones start at this frame:
 
-    inputs   lane_x [B, L, 7], goal_x [B, G, 9]   the features of the new frame (intent.features)
-             h_lane [B, L, H], h_goal [B, G, H]   each item's GRU states before it (zeros at a chain's start)
+    inputs   lane_x [V, L, 7], goal_x [V, G, 9]   each vehicle's features of the new frame (intent.features)
+             h_lane [B, L, H], h_goal [B, G, H]   the GRU states of the continuing chunks before the step
+             chunk_vehicle [B] int64              the vehicle (row of lane_x) of each continuing chunk
+             fresh_vehicle [F] int64              the vehicle of each chunk that starts here (state 0)
+             readout [V] int64                    each vehicle's chunk whose prediction counts, a row of
+                                                  the states out (continuing chunks first, then new ones)
              lane_goal [L, G]                     1 where lane l leads to exit g (the junction's map)
-    outputs  goal_prob [B, G], lane_prob [B, L]   as the run's goal readout gives them
-             h_lane_next, h_goal_next             the states to feed back at the next step
-             unmapped_prob [B]                    only for a model with the unmapped-lane slot
+    outputs  goal_prob [V, G], lane_prob [V, L]   as the run's goal readout gives them
+             h_lane_next [B + F, L, H],           the states after the step, to feed back at the
+             h_goal_next [B + F, G, H]            chunk's next step
+             unmapped_prob [V]                    only for a model with the unmapped-lane slot
 
-The same modules and weights as `IntentModel.forward`, written densely for one junction (every lane
-and goal real) so that the graph has no data-dependent shapes. The streaming rules (which frame
-continues which chain, history chunks of `window_steps` started every `hop` steps) are those of
-intent.predictor; the file's metadata carries what a consumer needs to follow them.
+The same modules and weights as `IntentModel.forward` (intent.model.StepNetwork), written densely
+for one junction (every lane and goal real) so that the graph has no data-dependent shapes. The
+streaming rules (which frame continues which chain, history chunks of `window_steps` started every
+`hop` steps, the oldest live one read out) are those of intent.predictor; the file's metadata carries
+what a consumer needs to follow them.
 """
 
 from __future__ import annotations
@@ -21,86 +28,33 @@ import json
 from pathlib import Path
 
 import torch
-from torch import nn
 
 from netgen.errors import InputError
 from netgen.io import atomic_path
 from intent.features import GOAL_FEATURES, LANE_FEATURES
-from intent.model import ElementEncoder, IntentModel, signed_log1p
+from intent.model import IntentModel, StepNetwork
 
 OPSET = 17
-
-
-class StepNetwork(nn.Module):
-    """One model step of an IntentModel over dense per-junction tensors (shapes in the module docstring)."""
-
-    def __init__(self, model: IntentModel, goal_readout: str):
-        super().__init__()
-        cfg = model.config
-        if not (cfg.temporal and cfg.uses_lanes and model.goal_encoder is not None):
-            raise InputError(f"model {cfg.name!r}: export needs a GRU, a lane branch and a goal encoder "
-                             "(maam, stl, l-gl, gl-l)")
-        self.model = model.eval()
-        self.readout = goal_readout
-
-    @staticmethod
-    def _encode(enc: ElementEncoder, x: torch.Tensor, h0: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """x [B, K, F], h0 [B, K, H] -> e [B, K, H_e], h [B, K, H] (one GRU step)."""
-        B, K, F = x.shape
-        if enc.squash_scale and enc.squash_cols:
-            cols = torch.zeros(F, dtype=torch.bool)
-            cols[list(enc.squash_cols)] = True
-            x = torch.where(cols, signed_log1p(x, enc.squash_scale), x)
-        z = (x - enc.mean) / enc.std
-        e = enc.embed(z.reshape(B * K, F)).reshape(B, K, -1)
-        h, _ = enc.gru(e.reshape(B * K, 1, -1), h0.reshape(1, B * K, -1))
-        return e, h.reshape(B, K, -1)
-
-    def forward(self, lane_x, goal_x, h_lane, h_goal, lane_goal):
-        m, cfg = self.model, self.model.config
-        B, L, _ = lane_x.shape
-        e_g, h_g = self._encode(m.goal_encoder, goal_x, h_goal)  # [B, G, H]
-        e_l, h_l = self._encode(m.lane_encoder, lane_x, h_lane)  # [B, L, H]
-        parts_l = {"e_l": e_l, "h_l": h_l, "e_g": torch.einsum("bgh,lg->blh", e_g, lane_goal),
-                   "h_g": torch.einsum("bgh,lg->blh", h_g, lane_goal)}
-        score_l = m.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [B, L]
-        unmapped = None
-        if m.unmapped_logit is None:
-            lane_logp = torch.log_softmax(score_l, dim=-1)
-        else:
-            logp = torch.log_softmax(torch.cat([score_l, m.unmapped_logit.expand(B, 1)], dim=-1), dim=-1)
-            lane_logp, unmapped = logp[:, :L], logp[:, L].exp()
-        alpha = lane_logp.exp()  # [B, L]
-        parts_g = {"e_g": e_g, "h_g": h_g, "P": torch.einsum("bl,blh,lg->bgh", alpha, h_l, lane_goal)}
-        goal_logp = torch.log_softmax(m.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1)), dim=-1)
-        if self.readout != "goal":  # intent.model.goal_log_probs, densely
-            mass = alpha @ lane_goal  # [B, G]
-            if unmapped is not None:
-                mass = mass + unmapped[:, None] * goal_logp.exp()
-            lanes = torch.log(mass.clamp_min(1e-12))
-            goal_logp = lanes if self.readout == "lanes" else torch.log_softmax(0.5 * (goal_logp + lanes), dim=-1)
-        out = (goal_logp.exp(), alpha, h_l, h_g)
-        return out if unmapped is None else (*out, unmapped)
 
 
 def export_to(f, model: IntentModel, goal_readout: str) -> list[str]:
     """Export the step network of `model` to a path or binary file object; returns its output names."""
     net = StepNetwork(model, goal_readout)
-    H, L, G, B = model.config.hidden, 5, 3, 2
+    H, L, G, V = model.config.hidden, 5, 3, 2
     lane_goal = torch.zeros(L, G)
     lane_goal[torch.arange(L), torch.arange(L) % G] = 1.0
-    args = (torch.zeros(B, L, len(LANE_FEATURES)), torch.zeros(B, G, len(GOAL_FEATURES)), torch.zeros(B, L, H),
-            torch.zeros(B, G, H), lane_goal)
+    chunk_vehicle, fresh_vehicle = torch.tensor([0, 1, 1]), torch.tensor([0])  # B = 3 continuing chunks, F = 1 new
+    args = (torch.zeros(V, L, len(LANE_FEATURES)), torch.zeros(V, G, len(GOAL_FEATURES)), torch.zeros(3, L, H),
+            torch.zeros(3, G, H), chunk_vehicle, fresh_vehicle, torch.tensor([3, 1]), lane_goal)
+    inputs = ["lane_x", "goal_x", "h_lane", "h_goal", "chunk_vehicle", "fresh_vehicle", "readout", "lane_goal"]
     outputs = ["goal_prob", "lane_prob", "h_lane_next", "h_goal_next"] + (
         ["unmapped_prob"] if model.config.unmapped_lane else [])
-    axes = {"lane_x": {0: "B", 1: "L"}, "goal_x": {0: "B", 1: "G"}, "h_lane": {0: "B", 1: "L"},
-            "h_goal": {0: "B", 1: "G"}, "lane_goal": {0: "L", 1: "G"}, "goal_prob": {0: "B", 1: "G"},
-            "lane_prob": {0: "B", 1: "L"}, "h_lane_next": {0: "B", 1: "L"}, "h_goal_next": {0: "B", 1: "G"},
-            "unmapped_prob": {0: "B"}}
-    torch.onnx.export(net, args, f, dynamo=False, opset_version=OPSET,
-                      input_names=["lane_x", "goal_x", "h_lane", "h_goal", "lane_goal"], output_names=outputs,
-                      dynamic_axes={k: v for k, v in axes.items() if k in outputs or k in (
-                          "lane_x", "goal_x", "h_lane", "h_goal", "lane_goal")})
+    axes = {"lane_x": {0: "V", 1: "L"}, "goal_x": {0: "V", 1: "G"}, "h_lane": {0: "B", 1: "L"},
+            "h_goal": {0: "B", 1: "G"}, "chunk_vehicle": {0: "B"}, "fresh_vehicle": {0: "F"}, "readout": {0: "V"},
+            "lane_goal": {0: "L", 1: "G"}, "goal_prob": {0: "V", 1: "G"}, "lane_prob": {0: "V", 1: "L"},
+            "h_lane_next": {0: "C", 1: "L"}, "h_goal_next": {0: "C", 1: "G"}, "unmapped_prob": {0: "V"}}
+    torch.onnx.export(net, args, f, dynamo=False, opset_version=OPSET, input_names=inputs, output_names=outputs,
+                      dynamic_axes={k: v for k, v in axes.items() if k in outputs or k in inputs})
     return outputs
 
 
@@ -118,7 +72,9 @@ def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = 
     if not isinstance(model, IntentModel):
         raise InputError(f"{checkpoint}: model {config.model.name!r} is not a neural network; nothing to export")
     readout = goal_readout or config.model.goal_readout
-    StepNetwork(model, readout)  # refuses what cannot be exported before anything is written
+    if not StepNetwork.supports(config.model):  # refused before anything is written
+        raise InputError(f"model {config.model.name!r}: export needs a GRU, a lane branch and a goal encoder "
+                         "(maam, stl, l-gl, gl-l)")
     meta = {"intent_model": config.model.name, "goal_readout": readout, "hidden": str(config.model.hidden),
             "lane_features": ",".join(LANE_FEATURES), "goal_features": ",".join(GOAL_FEATURES),
             "model_rate_hz": str(config.features.model_rate_hz), "rate_span_steps": str(config.features.rate_span_steps),

@@ -12,7 +12,9 @@ the chunks `intent.batch.history_refs` cuts: one starts every `hop` steps and li
 steps, and a step is predicted by the oldest live one. So a prediction has seen at most the
 history the model was trained on, stepping frame by frame gives the probabilities of `intent eval`,
 and an update costs O(vehicles in it): features of the new frame only, one GRU step per live
-chunk, all vehicles of the update in one batched forward pass. Where the input rate does not
+chunk, all vehicles of the update in one batched forward pass (intent.model.StepNetwork: what a
+vehicle's chunks share, the embeddings and GRU input projections of its frame, is computed once,
+the attentions only for the chunk that counts). Where the input rate does not
 divide the model step (12 Hz, jittery clocks), the chain steps at the nearest frame and the change
 features divide by the true elapsed time.
 """
@@ -33,7 +35,7 @@ from netgen.intersection import Intersection
 from intent.batch import Batch
 from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
                              lane_state, lane_vectors, project_to_lanes, state_change_per_s)
-from intent.model import State, goal_log_probs
+from intent.model import State, StepNetwork, goal_log_probs
 
 STEP_TOLERANCE = 0.3  # of a model step: how far from one step back a frame may lie to continue its chain
 SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane (or beyond its ends) is outside the scope
@@ -41,6 +43,9 @@ MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
 MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
 PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
 BACKENDS = ("torch", "onnxruntime")
+# Vehicles projected onto the lanes at a time: the [chunk, segments] temporaries of a few thousand
+# densely sampled segments then stay in a core's cache (2.5x faster at 100 vehicles than all at once).
+PROJECT_CHUNK = 16
 
 
 def _onnx_session(model: torch.nn.Module, readout: str):
@@ -87,7 +92,19 @@ class _Frame:
     lane: np.ndarray  # [L, 3] LANE_STATE
     goal: np.ndarray  # [G, 4] GOAL_STATE
     step: int  # model steps since the chain began
-    chunks: dict[int, State]  # first step of each live history chunk -> its GRU states after this frame
+    chunks: dict[int, tuple]  # first step of each live history chunk -> its GRU states after this frame,
+    # (h_lane [L, H] | None, h_goal [G, H] | None) float32
+
+
+@dataclass
+class _Plan:
+    """The history chunks one update steps, as the step network's index inputs (intent.onnx_export)."""
+
+    keys: list[tuple[int, int]]  # (frame index, chunk start) of each row of the states out: continuing, then new
+    states: list[tuple]  # the continuing chunks' states before the step: (h_lane [L, H], h_goal [G, H])
+    chunk_vehicle: np.ndarray  # [B] frame index of each continuing chunk
+    fresh_vehicle: np.ndarray  # [F] frame index of each chunk that starts here
+    readout: np.ndarray  # [V] row of the states out whose prediction counts for each frame
 
 
 @dataclass
@@ -100,7 +117,8 @@ class Predictor:
 
     def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch"):
         """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
-        [deploy] extra), several times faster on the small batches of a few vehicles."""
+        [deploy] extra), the faster: 2 to 4 times on one vehicle (less overhead a call), 1.2 to 1.5 times
+        on a hundred (benchmarks/bench_predict.py)."""
         from intent.baselines import KNNBaseline
 
         if isinstance(model, KNNBaseline):
@@ -110,6 +128,12 @@ class Predictor:
         self.model = model.eval()
         self.config = config
         self.readout = goal_readout or config.model.goal_readout
+        # The step network computes one step of the live history chunks with what they share computed once
+        # (intent.model.StepNetwork); the variants it does not cover run the model's own forward pass.
+        self.step_network = StepNetwork(model, self.readout) if StepNetwork.supports(config.model) else None
+        if backend == "onnxruntime" and self.step_network is None:
+            raise PredictionError(f"model {config.model.name!r}: backend 'onnxruntime' needs a GRU, a lane branch "
+                                  "and a goal encoder; use backend 'torch'")
         self.session = _onnx_session(model, self.readout) if backend == "onnxruntime" else None
         self.step_s = 1.0 / config.features.model_rate_hz
         self.span_steps = config.features.rate_span_steps
@@ -171,6 +195,7 @@ class Stream:
         self.lane_ids = [v.lane_id for v in junction.lanes]
         self.lane_goal_index = torch.as_tensor(junction.lane_goal_index, dtype=torch.long)
         self.lane_goal = np.eye(len(junction.goals), dtype=np.float32)[junction.lane_goal_index]  # [L, G] one-hot
+        self.lane_goal_t = torch.from_numpy(self.lane_goal)
         self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
         self.scope_m = scope_m
         self.max_gap_s = max_gap_s
@@ -194,7 +219,7 @@ class Stream:
             del self.vehicles[vid]
         if not ids:
             return {}
-        s_m, d_m, tangent = projected = project_to_lanes(self.arrays, xy)  # [V, L] each
+        s_m, d_m, tangent = projected = project_to_lanes(self.arrays, xy, PROJECT_CHUNK)  # [V, L] each
         unknown = np.isnan(heading)
         if unknown.any():  # a first frame without a heading: the nearest virtual lane's direction
             heading[unknown] = tangent[unknown, np.abs(d_m[unknown]).argmin(axis=1)]
@@ -279,92 +304,108 @@ class Stream:
         return _Frame(t_s, xy, float(heading), lane, goal, step, {} if prev is None else prev.chunks)
 
     def _forward(self, ids: list[str], frames: list[_Frame]) -> list[tuple]:
-        """One batched model step for every (vehicle, live history chunk); each frame's probabilities."""
+        """One batched model step for every vehicle and its live history chunks; each frame's probabilities."""
         p = self.p
         # The change features of every vehicle at once: now against its frame span_steps back (itself, i.e.
         # change 0, where it has none).
         bases = [self._back(vid, f.t_s, p.span_steps) or f for vid, f in zip(ids, frames)]
         dt = np.array([f.t_s - b.t_s for f, b in zip(frames, bases)])
         dt = np.where(dt > 0, dt, 1.0)[:, None, None]  # [V, 1, 1]
-        lane_now, goal_now = np.stack([f.lane for f in frames]), np.stack([f.goal for f in frames])  # [V, L|G, Q]
-        lane_x = lane_vectors(lane_now, state_change_per_s(lane_now, np.stack([b.lane for b in bases]), dt,
-                                                           LANE_STATE_ANGLES))  # [V, L, F]
-        goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.stack([b.goal for b in bases]), dt,
-                                                           GOAL_STATE_ANGLES))  # [V, G, F]
-        items = []  # (frame index, chunk start, previous State or None)
+        # (np.array of a list of arrays: np.stack's own overhead is most of the cost for a few vehicles)
+        lane_now, goal_now = np.array([f.lane for f in frames]), np.array([f.goal for f in frames])  # [V, L|G, Q]
+        lane_x = lane_vectors(lane_now, state_change_per_s(lane_now, np.array([b.lane for b in bases]), dt,
+                                                           LANE_STATE_ANGLES)).astype(np.float32)  # [V, L, F]
+        goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.array([b.goal for b in bases]), dt,
+                                                           GOAL_STATE_ANGLES)).astype(np.float32)  # [V, G, F]
+        plan = self._plan(frames)
+        run = self._run_model if p.step_network is None else self._run_onnx if p.session is not None else self._run_step
+        goal, lane, slot, h_l, h_g = run(lane_x, goal_x, plan)
+        for f in frames:
+            f.chunks = {}
+        if p.temporal:
+            for r, (i, c) in enumerate(plan.keys):
+                frames[i].chunks[c] = (None if h_l is None else h_l[r], None if h_g is None else h_g[r])
+        if not np.all(np.isfinite(goal)):
+            raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
+        return [(goal[i], None if lane is None else lane[i], None if slot is None else slot[i])
+                for i in range(len(frames))]
+
+    def _plan(self, frames: list[_Frame]) -> _Plan:
+        """Which history chunks this update steps: those of each frame's chain still live, and one that starts
+        every `hop` steps (without a GRU, every frame is a chunk of its own)."""
+        p = self.p
+        continuing, fresh = [], []
         for i, f in enumerate(frames):
             if p.temporal:
-                live = {c: st for c, st in f.chunks.items() if f.step - c < p.window_steps}
+                continuing += [(i, c, st) for c, st in f.chunks.items() if f.step - c < p.window_steps]
                 if f.step % p.hop == 0:
-                    live[f.step] = None
+                    fresh.append((i, f.step))
             else:
-                live = {0: None}
-            f.chunks = live
-            items += [(i, c, st) for c, st in live.items()]
-        rows = np.array([i for i, _, _ in items])
-        lane_x, goal_x = lane_x[rows].astype(np.float32), goal_x[rows].astype(np.float32)  # [B, L|G, F]
-        states = [st for _, _, st in items]
-        run = self._run_onnx if p.session is not None else self._run_torch
-        goal, lane, slot, h_l, h_g = run(lane_x, goal_x, states)
-        if p.temporal:
-            for k, (i, c, _) in enumerate(items):
-                frames[i].chunks[c] = State(h_g=None if h_g is None else h_g[k], h_l=None if h_l is None else h_l[k])
-        result = []
-        item_of = {(i, c): k for k, (i, c, _) in enumerate(items)}
-        for i, f in enumerate(frames):
-            k = item_of[(i, self._used_chunk(f.step) if p.temporal else 0)]
-            g = goal[k]
-            if not np.all(np.isfinite(g)):
-                raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
-            result.append((g, None if lane is None else lane[k], None if slot is None else slot[k]))
-        return result
+                fresh.append((i, 0))
+        keys = [(i, c) for i, c, _ in continuing] + fresh
+        row = {k: r for r, k in enumerate(keys)}
+        used = [(i, self._used_chunk(f.step) if p.temporal else 0) for i, f in enumerate(frames)]
+        return _Plan(keys, [st for _, _, st in continuing], np.array([i for i, _, _ in continuing], dtype=np.int64),
+                     np.array([i for i, _ in fresh], dtype=np.int64), np.array([row[k] for k in used], dtype=np.int64))
 
-    def _run_torch(self, lane_x: np.ndarray, goal_x: np.ndarray, states: list[State | None]) -> tuple:
-        """(goal [B, G], lane [B, L] | None, slot [B] | None, h_l [B, L, H] | None, h_g [B, G, H] | None)."""
-        p, (b, n_l, _), n_g = self.p, lane_x.shape, goal_x.shape[1]
+    def _states_before(self, plan: _Plan, part: int, n: int) -> np.ndarray:
+        """[B, n, H] the continuing chunks' states of one element kind (0 lanes, 1 goals)."""
+        hidden = self.p.config.model.hidden
+        if not plan.states:
+            return np.zeros((0, n, hidden), dtype=np.float32)
+        return np.array([st[part] for st in plan.states])
+
+    def _run_step(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
+        """(goal [V, G], lane [V, L] | None, slot [V] | None, h_l [C, L, H] | None, h_g [C, G, H] | None) of
+        the step network (intent.model.StepNetwork) in torch; C = continuing chunks, then new ones."""
+        inputs = (lane_x, goal_x, self._states_before(plan, 0, lane_x.shape[1]),
+                  self._states_before(plan, 1, goal_x.shape[1]), plan.chunk_vehicle, plan.fresh_vehicle, plan.readout)
+        with torch.inference_mode():
+            goal, lane, h_l, h_g, *slot = self.p.step_network(*map(torch.from_numpy, inputs), self.lane_goal_t)
+        return goal.numpy(), lane.numpy(), slot[0].numpy() if slot else None, h_l.numpy(), h_g.numpy()
+
+    def _run_onnx(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
+        """As _run_step, through the exported step network (intent.onnx_export) in onnxruntime."""
+        feed = {"lane_x": lane_x, "goal_x": goal_x, "h_lane": self._states_before(plan, 0, lane_x.shape[1]),
+                "h_goal": self._states_before(plan, 1, goal_x.shape[1]), "chunk_vehicle": plan.chunk_vehicle,
+                "fresh_vehicle": plan.fresh_vehicle, "readout": plan.readout, "lane_goal": self.lane_goal}
+        goal, lane, h_l, h_g, *slot = self.p.session.run(None, feed)
+        return goal, lane, slot[0] if slot else None, h_l, h_g
+
+    def _run_model(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
+        """As _run_step, through the model's own forward pass, for the variants the step network does not
+        cover (no GRU, no lane branch or no goal encoder): every chunk is an item of its own."""
+        p, rows = self.p, np.concatenate([plan.chunk_vehicle, plan.fresh_vehicle])
+        lane_x, goal_x = lane_x[rows][:, None], goal_x[rows][:, None]  # [C, 1, L|G, F]
+        c, n_l, n_g = len(rows), lane_x.shape[2], goal_x.shape[2]
         batch = Batch(
-            lane_x=torch.from_numpy(lane_x[:, None]), goal_x=torch.from_numpy(goal_x[:, None]),  # [B, 1, L|G, F]
-            lane_valid=torch.ones(b, n_l, dtype=torch.bool), goal_valid=torch.ones(b, n_g, dtype=torch.bool),
-            lane_goal_index=self.lane_goal_index.expand(b, n_l), time_valid=torch.ones(b, 1, dtype=torch.bool),
-            goal_label=torch.zeros(b, dtype=torch.long), lane_label=torch.full((b, 1), -1, dtype=torch.long),
-            lane_unmapped=torch.zeros(b, 1, dtype=torch.bool), before_entry=torch.zeros(b, 1, dtype=torch.bool))
-        state = self._stack_states(states, n_l, n_g) if p.temporal else None
+            lane_x=torch.from_numpy(lane_x), goal_x=torch.from_numpy(goal_x),
+            lane_valid=torch.ones(c, n_l, dtype=torch.bool), goal_valid=torch.ones(c, n_g, dtype=torch.bool),
+            lane_goal_index=self.lane_goal_index.expand(c, n_l), time_valid=torch.ones(c, 1, dtype=torch.bool),
+            goal_label=torch.zeros(c, dtype=torch.long), lane_label=torch.full((c, 1), -1, dtype=torch.long),
+            lane_unmapped=torch.zeros(c, 1, dtype=torch.bool), before_entry=torch.zeros(c, 1, dtype=torch.bool))
+        state = self._model_state(plan, n_l, n_g) if p.temporal else None
         with torch.no_grad():
             out = p.model(batch, state)
-            goal = goal_log_probs(out, batch, p.readout)[:, 0].exp().numpy()  # [B, G]
-        lane = None if out.lane_logp is None else out.lane_logp[:, 0].exp().numpy()  # [B, L]
-        slot = None if out.unmapped_logp is None else out.unmapped_logp[:, 0].exp().numpy()  # [B]
+            goal = goal_log_probs(out, batch, p.readout)[plan.readout, 0].exp().numpy()  # [V, G]
+        lane = None if out.lane_logp is None else out.lane_logp[plan.readout, 0].exp().numpy()  # [V, L]
+        slot = None if out.unmapped_logp is None else out.unmapped_logp[plan.readout, 0].exp().numpy()  # [V]
         h = out.state if p.temporal else State(None, None)
-        return (goal, lane, slot, None if h.h_l is None else h.h_l.reshape(b, n_l, -1),
-                None if h.h_g is None else h.h_g.reshape(b, n_g, -1))
+        return (goal, lane, slot, None if h.h_l is None else h.h_l.reshape(c, n_l, -1).numpy(),
+                None if h.h_g is None else h.h_g.reshape(c, n_g, -1).numpy())
 
-    def _run_onnx(self, lane_x: np.ndarray, goal_x: np.ndarray, states: list[State | None]) -> tuple:
-        """As _run_torch, through the exported step network (intent.onnx_export) in onnxruntime."""
-        n_l, n_g, hidden = lane_x.shape[1], goal_x.shape[1], self.p.config.model.hidden
-        zero_l, zero_g = torch.zeros(n_l, hidden), torch.zeros(n_g, hidden)
-        feed = {"lane_x": lane_x, "goal_x": goal_x, "lane_goal": self.lane_goal,
-                "h_lane": torch.stack([zero_l if st is None else st.h_l for st in states]).numpy(),
-                "h_goal": torch.stack([zero_g if st is None else st.h_g for st in states]).numpy()}
-        goal, lane, h_l, h_g, *slot = self.p.session.run(None, feed)
-        return goal, lane, slot[0] if slot else None, torch.from_numpy(h_l), torch.from_numpy(h_g)
+    def _model_state(self, plan: _Plan, n_l: int, n_g: int) -> State:
+        """The chunks' GRU states packed as the model packs elements ([C * L|G, H]); zeros where a chunk starts."""
+        def part(k: int, n: int, present: bool) -> torch.Tensor | None:
+            if not present:
+                return None
+            new = np.zeros((len(plan.fresh_vehicle), n, self.p.config.model.hidden), dtype=np.float32)
+            return torch.from_numpy(np.concatenate([self._states_before(plan, k, n), new]).reshape(-1, new.shape[-1]))
+
+        model = self.p.model
+        return State(h_g=part(1, n_g, model.goal_encoder is not None), h_l=part(0, n_l, model.lane_encoder is not None))
 
     def _used_chunk(self, step: int) -> int:
         """The history chunk whose prediction counts at chain step `step` (intent.batch.history_refs)."""
         w, hop = self.p.window_steps, self.p.hop
         return 0 if step < w else ((step - w) // hop + 1) * hop
-
-    @staticmethod
-    def _stack_states(states: list[State | None], n_l: int, n_g: int) -> State | None:
-        """The items' GRU states packed as the model packs elements; zeros where a chunk starts."""
-        known = next((s for s in states if s is not None), None)
-        if known is None:
-            return None
-
-        def stack(part: str, n: int) -> torch.Tensor | None:
-            ref = getattr(known, part)
-            if ref is None:
-                return None
-            zero = ref.new_zeros(n, ref.shape[-1])
-            return torch.cat([zero if s is None else getattr(s, part) for s in states])
-
-        return State(h_g=stack("h_g", n_g), h_l=stack("h_l", n_l))

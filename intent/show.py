@@ -13,7 +13,9 @@ import pyarrow.compute as pc
 import torch
 
 from netgen.errors import InputError
+from netgen.geometry import offset_polyline
 from netgen.io import atomic_path
+from netgen.show import CLUSTER_PATH_GAP_M
 from simgen.dataset import read_frames, read_manifest, read_map, sorted_columns
 from intent.predictor import Predictor
 
@@ -63,10 +65,14 @@ def show_trajectory(data_dir: Path, trajectory_id: str, checkpoint: Path, out_pa
     ax_lane = fig.add_subplot(2, 2, 4)
     colors = plt.get_cmap("tab10")
     ax_map.fill(*intersection.outline_xy_m.T, color="0.92", zorder=0)
+    cluster = "cluster" in intersection.meta
     for i, lane in enumerate(intersection.lanes):
         j = int(intersection.lane_goal_index[i])
         c = colors(j % 10)
-        ax_map.plot(*lane.centerline_xy_m.T, ":", color=c, lw=1)
+        line = lane.centerline_xy_m
+        if cluster:  # a ring or inner road carries paths to several exits: side by side, as netgen show draws them
+            line = offset_polyline(line, CLUSTER_PATH_GAP_M * (j - (len(intersection.goals) - 1) / 2))
+        ax_map.plot(*line.T, ":", color=c, lw=1)
         mid = lane.centerline_xy_m[np.searchsorted(np.cumsum(np.r_[0, np.linalg.norm(np.diff(
             lane.centerline_xy_m, axis=0), axis=1)]), 0.5 * (lane.entry_s_m + lane.exit_s_m))
             .clip(0, len(lane.centerline_xy_m) - 1)]

@@ -14,6 +14,7 @@ import copy
 import json
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -107,8 +108,23 @@ class WeightAverage:
                 avg.copy_(raw)  # counters (batch norm's num_batches_tracked)
 
 
-def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = False, progress: bool = True) -> dict:
-    """Train one model; returns the last epoch's log row."""
+def _pooled(per_dir: list[tuple[Path, list[IntersectionFeatures]]]) -> list[IntersectionFeatures]:
+    """The intersections of several datasets in one list; InputError where two share an id."""
+    seen: dict[str, Path] = {}
+    for d, feats in per_dir:
+        for f in feats:
+            if f.intersection_id in seen:
+                raise InputError(f"{d}: intersection {f.intersection_id!r} is also in {seen[f.intersection_id]}; "
+                                 "datasets trained on together need distinct intersection ids")
+            seen[f.intersection_id] = d
+    return [f for _, feats in per_dir for f in feats]
+
+
+def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, resume: bool = False,
+          progress: bool = True) -> dict:
+    """Train one model on one dataset or several together (their train and val splits pooled);
+    returns the last epoch's log row."""
+    data_dirs = [Path(data_dir)] if isinstance(data_dir, (str, Path)) else [Path(d) for d in data_dir]
     out_dir = Path(out_dir)
     last_path, best_path = out_dir / "last.pt", out_dir / "best.pt"
     start_epoch, best_score, payload = 1, -1.0, None
@@ -131,9 +147,10 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
     tc = config.train
     torch.set_num_threads(tc.threads)
     torch.manual_seed(tc.seed)
-    train_feats = load_split(data_dir, "train", config.features, progress=progress)
-    val_feats = subset(load_split(data_dir, "val", config.features, progress=progress), tc.val_max_trajectories,
-                       tc.seed)
+    per_dir = [(d, load_split(d, "train", config.features, progress=progress)) for d in data_dirs]
+    train_feats = _pooled(per_dir)
+    val_feats = subset(_pooled([(d, load_split(d, "val", config.features, progress=progress)) for d in data_dirs]),
+                       tc.val_max_trajectories, tc.seed)
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / "config.json", json.dumps(config.to_dict(), indent=1))
     log_path = out_dir / "metrics.jsonl"
@@ -169,7 +186,7 @@ def train(data_dir: Path, out_dir: Path, config: RunConfig, *, resume: bool = Fa
     windows = training_windows(train_feats, tc.window_steps, tc.window_stride_steps)
     in_zone = window_in_zone(train_feats, windows, tc.window_steps, tc.focus_time_to_entry_s)
     max_lag = max(f.lag for f in train_feats)
-    tracks = load_tracks(data_dir, train_feats) if tc.noise_share > 0 else None
+    tracks = {k: v for d, feats in per_dir for k, v in load_tracks(d, feats).items()} if tc.noise_share > 0 else None
     from tqdm import tqdm
 
     row: dict = {}

@@ -3,10 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
-import typing
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 
 from netgen.errors import InputError
 
@@ -23,28 +21,6 @@ class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         if isinstance(action.default, tuple):
             return f"{action.help} (default: {','.join(map(str, action.default))})"
         return super()._get_help_string(action)
-
-
-def add_config_options(parser: argparse.ArgumentParser, config_cls: type,
-                       parsers: Mapping[str, Callable[[str], object]] | None = None) -> None:
-    """One --option per field of a config dataclass (help from `config_field`); bool fields get --x/--no-x.
-
-    `parsers` names the type of the fields whose annotation cannot parse a string (e.g. tuples).
-    """
-    hints = typing.get_type_hints(config_cls)
-    for f in dataclasses.fields(config_cls):
-        flag, help_text = f"--{f.name.replace('_', '-')}", f.metadata.get("help")
-        if hints[f.name] is bool:
-            parser.add_argument(flag, dest=f.name, default=f.default, action=argparse.BooleanOptionalAction,
-                                help=help_text)
-        else:
-            kind = (parsers or {}).get(f.name, hints[f.name])
-            parser.add_argument(flag, dest=f.name, type=kind, default=f.default, help=help_text)
-
-
-def config_from_args(args: argparse.Namespace, config_cls: type):
-    """The config dataclass filled from the options `add_config_options` added."""
-    return config_cls(**{f.name: getattr(args, f.name) for f in dataclasses.fields(config_cls)})
 
 
 def run_cli(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> int:

@@ -19,7 +19,8 @@ import shapely
 
 from netgen.errors import InputError
 from netgen.intersection import ControlType, Intersection
-from netgen.lanegraph import (BuildConfig, LaneGraph, MapLane, build_cluster, centerline_from_bounds, derive_connectors,
+from netgen.lanegraph import (BuildConfig, LaneGraph, MapLane, build_cluster, centerline_from_bounds, cluster_connectors,
+                              derive_connectors,
                               with_links_both_ways)
 
 # Lanelet types cars do not drive on (CommonRoad 2020a laneletType values).
@@ -139,12 +140,24 @@ def _junction_lanelets(lanes: dict[str, MapLane], named: set[str], inside: set[s
 
 def commonroad_intersections(m: CommonRoadMap, cfg: BuildConfig = BuildConfig()) -> list[Intersection]:
     """One map-model intersection per `<intersection>` element (id `cr_<benchmark>_<element id>`) that
-    reaches >= 2 exits from an entrance."""
+    reaches >= 2 exits from an entrance; elements joined by lanelets shorter than `cfg.fill_gaps_m`
+    (the rule of every map source, netgen.intersection.CLUSTER_JOIN_M) are one (`<id>-<id>`)."""
     prefix = "cr_" + "".join(c if c.isalnum() or c in "_.-" else "_" for c in m.benchmark_id)
+    owner = {lanelet: e for e, lanelets in m.intersections.items() for lanelet in lanelets}
+    groups = cluster_connectors(m.graph, set(owner), cfg.fill_gaps_m)
+    # Elements that share a group are one intersection: its lanelets, theirs and the gap lanelets between.
+    joined = {e: {e} for e in m.intersections}
+    for group in groups:
+        members = set().union(*(joined[owner[c]] for c in group if c in owner))
+        for e in members:
+            joined[e] = members
     out = []
-    for element_id in sorted(m.intersections, key=lambda k: (len(k), k)):
-        inter = build_cluster(m.graph, set(m.intersections[element_id]), source=f"commonroad:{m.path.name}#{element_id}",
-                              intersection_id=f"{prefix}_{element_id}", cfg=cfg)
+    for members in {tuple(sorted(v, key=lambda k: (len(k), k))) for v in joined.values()}:
+        named = set().union(*(m.intersections[e] for e in members))
+        lanelets = named | {c for g in groups if named.intersection(g) for c in g if c not in owner}
+        name = "-".join(members)
+        inter = build_cluster(m.graph, lanelets, source=f"commonroad:{m.path.name}#{name}",
+                              intersection_id=f"{prefix}_{name}", cfg=cfg, parts=len(members))
         if inter is not None:
             out.append(inter)
-    return out
+    return sorted(out, key=lambda i: (len(i.intersection_id), i.intersection_id))

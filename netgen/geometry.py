@@ -116,3 +116,16 @@ def segments_cross(p_xy_m: np.ndarray, q_xy_m: np.ndarray) -> np.ndarray:
     o3 = orient(c[None], d[None], a)
     o4 = orient(c[None], d[None], b)
     return (o1 * o2 <= 0) & (o3 * o4 <= 0) & ~((o1 == 0) & (o2 == 0))
+
+
+def offset_polyline(xy_m: np.ndarray, offset_m: float) -> np.ndarray:
+    """(P, 2) the polyline moved `offset_m` to its left (negative: right), mitred at vertices."""
+    seg = np.diff(xy_m, axis=0)
+    seg = seg / np.linalg.norm(seg, axis=1, keepdims=True)  # [P-1, 2]
+    normals = np.stack([-seg[:, 1], seg[:, 0]], axis=1)
+    vert = np.vstack([normals[:1], normals[:-1] + normals[1:], normals[-1:]])  # [P, 2]
+    vert = vert / np.linalg.norm(vert, axis=1, keepdims=True)
+    # Mitre: scale by 1/cos of half the turn so parallel segments stay offset_m apart.
+    cos_half = np.ones(len(xy_m))
+    cos_half[1:-1] = np.clip(np.sum(vert[1:-1] * normals[:-1], axis=1), 0.5, 1.0)
+    return xy_m + offset_m * vert / cos_half[:, None]

@@ -19,13 +19,15 @@ from pathlib import Path
 
 import numpy as np
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter
+from netgen.options import add_options, read_options
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.io import output_dir
 from netgen.lanelet2_net import convert_lanelet2, is_lanelet2
 from netgen.sumo_net import VEHICLE_CLASS
 # run_netconvert and stable_header are also imported from here (netgen.lanelet2_net).
+from netgen.sumo_cluster import is_cluster_spec
 from netgen.sumo_tools import NET_NAME, SumoRejects, check_loads_in_sumo, run_netconvert, stable_header
 from netgen.sumo_xml import check_sumo_net, iter_net_elements, root_element
 
@@ -225,6 +227,8 @@ def _cut_once(net_path: Path, junction_id: str, out_dir: Path, config: CutConfig
     net_path = Path(net_path)
     if not config.radius_m > 0:
         raise InputError(f"--radius-m {config.radius_m}: must be positive")
+    if is_cluster_spec(junction_id):
+        return _cut_cluster(net_path, junction_id, out_dir, config, header)
     center = junction_xy_m(net_path, junction_id)
     if not _has_choice(net_path, junction_id):
         raise InputError(f"{net_path}: junction {junction_id!r}: no entrance reaches two exits (no choice to predict)")
@@ -246,6 +250,25 @@ def _cut_once(net_path: Path, junction_id: str, out_dir: Path, config: CutConfig
         return _netconvert_to(out / NET_NAME, cut_args(net_path, center, config), net_path, check, header)
 
 
+def _cut_cluster(net_path: Path, spec: str, out_dir: Path, config: CutConfig, header: dict[str, str] | None) -> Path:
+    """A cut around a cluster of nodes (`netgen.sumo_cluster`): centred on the cluster, which must
+    read as the same intersection with a choice afterwards."""
+    from netgen.sumo_net import read_intersection
+
+    center = read_intersection(net_path, spec).center_xy_m
+
+    def check(tmp_net: Path) -> None:
+        try:
+            read_intersection(tmp_net, spec)
+        except InputError as exc:
+            raise InputError(f"{net_path}: cluster {spec!r} does not survive the cut (radius {config.radius_m:g} m): "
+                             f"{str(exc).split(': ', 1)[-1]}") from None
+        check_loads_in_sumo(tmp_net, net_path)
+
+    with output_dir(out_dir) as out:
+        return _netconvert_to(out / NET_NAME, cut_args(net_path, center, config), net_path, check, header)
+
+
 # --- command line --------------------------------------------------------------------------------
 
 
@@ -260,7 +283,7 @@ def register(subparsers) -> None:
         formatter_class=DefaultsHelpFormatter)
     imp.add_argument("source", type=Path, metavar="FILE", help="the OSM or OpenDRIVE file")
     imp.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder (gets net.net.xml)")
-    add_config_options(imp, ImportConfig)
+    add_options(imp, ImportConfig())
     imp.set_defaults(func=_cmd_import)
 
     cut = subparsers.add_parser(
@@ -271,19 +294,22 @@ def register(subparsers) -> None:
         "SUMO. Example: netgen cut city.net.xml --junction 1560223254 --out networks/real/j1",
         formatter_class=DefaultsHelpFormatter)
     cut.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
-    cut.add_argument("--junction", required=True, metavar="ID", help="the SUMO junction id at the centre")
+    cut.add_argument("--junction", required=True, metavar="ID",
+                     help="the SUMO junction at the centre: a node id, or a cluster of nodes (A,B,C; "
+                     "roundabout:A for the <roundabout> holding A; around:A:R:D for A and the nodes within R m "
+                     "joined by roads shorter than D m)")
     cut.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder (gets net.net.xml)")
-    add_config_options(cut, CutConfig)
+    add_options(cut, CutConfig())
     cut.set_defaults(func=_cmd_cut)
 
 
 def _cmd_import(args: argparse.Namespace) -> int:
-    net = import_network(args.source, args.out, config_from_args(args, ImportConfig))
+    net = import_network(args.source, args.out, read_options(args, ImportConfig()))
     print(f"wrote {net} ({_count_junctions(net)} junctions)")
     return 0
 
 
 def _cmd_cut(args: argparse.Namespace) -> int:
-    net = cut_network(args.net, args.junction, args.out, config_from_args(args, CutConfig))
+    net = cut_network(args.net, args.junction, args.out, read_options(args, CutConfig()))
     print(f"wrote {net} ({_count_junctions(net)} junctions around {args.junction})")
     return 0

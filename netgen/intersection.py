@@ -18,6 +18,10 @@ import numpy as np
 from netgen.io import atomic_write_text
 
 MAP_SCHEMA_VERSION = 1
+# The rule that makes several map junctions one intersection, in every map source: junctions joined
+# by a road (a lane, in lane graphs) shorter than this are one intersection, as are the nodes of a
+# roundabout. Its exits are then only the roads that leave the cluster.
+CLUSTER_JOIN_M = 20.0
 
 
 class ControlType(str, Enum):

@@ -17,7 +17,7 @@ import shapely
 from shapely.geometry import Polygon
 
 from netgen.geometry import arc_length_m, dedupe_polyline, polyline_heading_rad, project_to_polyline, resample_polyline, wrap_angle
-from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,7 +53,9 @@ class BuildConfig:
     same_road_gap_m: float = 8.0     # ... if their facing bounds are at most this far apart (islands)
     min_goals_per_entrance: int = 2  # a junction needs an entrance that reaches this many exits
     uturn_heading_deg: float = 150.0
-    fill_gaps_m: float = 20.0        # derived connectors only: short lanes between connectors join them
+    # Short lanes between connectors join them, whatever the source: junctions that close are one
+    # intersection (netgen.intersection.CLUSTER_JOIN_M, the rule of every map source).
+    fill_gaps_m: float = CLUSTER_JOIN_M
 
 
 @dataclass
@@ -198,8 +200,8 @@ class _UnionFind:
 def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: float = 0.0) -> list[list[str]]:
     """Group connector lanes into junctions: linked, sharing an entrance or exit lane, or overlapping.
 
-    With fill_gaps_m > 0 (connectors derived from geometry), lanes shorter than that with every
-    predecessor and successor a connector are connector pieces too.
+    With fill_gaps_m > 0, lanes shorter than that with every predecessor and successor a connector are
+    connector pieces too: two junctions that close are one intersection.
     """
     lanes = graph.lanes
     connectors = set(connectors)
@@ -449,26 +451,56 @@ def build_intersections(graph: LaneGraph, *, source: str, id_prefix: str, cfg: B
     flagged = connectors is not None or any(v.is_connector is not None for v in lanes.values())
     if connectors is None:
         connectors = {i for i, v in lanes.items() if v.is_connector} if flagged else derive_connectors(graph)
-    groups = cluster_connectors(graph, connectors, 0.0 if flagged else cfg.fill_gaps_m)
+    groups = cluster_connectors(graph, connectors, cfg.fill_gaps_m)
+    separate = {c: k for k, g in enumerate(cluster_connectors(graph, connectors, 0.0)) for c in g}  # before joining
     if flagged:  # the source's own connectors (AV2 maps are cropped around the route); derived ones are never cut off
         graph = _with_stubs(graph, {c for g in groups for c in g})
     out: list[Intersection] = []
     for group in groups:
-        inter = _build_one(graph, set(group), source=source, intersection_id=f"{id_prefix}_j{len(out)}", cfg=cfg)
+        inter = _build_one(graph, set(group), source=source, intersection_id=f"{id_prefix}_j{len(out)}", cfg=cfg,
+                           parts=len({separate[c] for c in group if c in separate}))
         if inter is not None:
             out.append(inter)
     return out
 
 
 def build_cluster(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str,
-                  cfg: BuildConfig = BuildConfig()) -> Intersection | None:
-    """One intersection from the connector lanes a source names as one junction (no re-clustering);
-    None when no entrance of it reaches `cfg.min_goals_per_entrance` exits."""
+                  cfg: BuildConfig = BuildConfig(), parts: int = 1) -> Intersection | None:
+    """One intersection from the connector lanes a source names as one junction (or `parts` junctions
+    joined; no re-clustering); None when no entrance of it reaches `cfg.min_goals_per_entrance` exits."""
     return _build_one(_with_stubs(graph, set(cluster)), set(cluster), source=source, intersection_id=intersection_id,
-                      cfg=cfg)
+                      cfg=cfg, parts=parts)
 
 
-def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str, cfg: BuildConfig) -> Intersection | None:
+def cluster_kind(graph: LaneGraph, cluster: set[str], parts: int) -> str | None:
+    """"roundabout" where the connectors form a ring (a cycle of successors), "nodes" where the
+    intersection joins `parts` > 1 junctions, else None (one junction): the map model's `meta["cluster"]`."""
+    lanes = graph.lanes
+    state: dict[str, int] = {}  # 1: on the current walk, 2: done
+
+    def cycles_from(start: str) -> bool:
+        stack = [(start, iter(lanes[start].successors))]
+        state[start] = 1
+        while stack:
+            node, it = stack[-1]
+            nxt = next((s for s in it if s in cluster), None)
+            if nxt is None:
+                state[node] = 2
+                stack.pop()
+            elif state.get(nxt) == 1:
+                return True
+            elif nxt not in state:
+                state[nxt] = 1
+                stack.append((nxt, iter(lanes[nxt].successors)))
+        return False
+
+    if any(c not in state and cycles_from(c) for c in sorted(cluster)):
+        return "roundabout"
+    return "nodes" if parts > 1 else None
+
+
+def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str, cfg: BuildConfig,
+               parts: int = 1) -> Intersection | None:
     lanes = graph.lanes
     paths = _paths(graph, cluster)
     if not paths:
@@ -525,4 +557,4 @@ def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection
         driving_side=graph.driving_side, center_xy_m=np.array([hull.centroid.x, hull.centroid.y]),
         outline_xy_m=np.asarray(hull.exterior.coords)[:-1] if hull.geom_type == "Polygon" else np.asarray(hull.coords),
         entrances=tuple(entrances), goals=tuple(g for g in goals if g.goal_id in used), lanes=tuple(vlanes),
-        meta={"connector_count": len(cluster)})
+        meta={"connector_count": len(cluster), **({"cluster": kind} if (kind := cluster_kind(graph, cluster, parts)) else {})})

@@ -25,7 +25,7 @@ from netgen.lanelet2_map import read_lanelet2
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m
 from netgen.sumo_tools import NET_NAME, run_netconvert, stable_header
-from netgen.intersection import ControlType
+from netgen.intersection import CLUSTER_JOIN_M, ControlType
 
 NODE_MERGE_M = 1.0  # lanelet end points closer than this share a SUMO node
 
@@ -106,7 +106,7 @@ def plain_xml(graph: LaneGraph) -> tuple[str, str, str, int]:
     lanes = graph.lanes
     connectors = derive_connectors(graph) if all(v.is_connector is None for v in lanes.values()) else \
         {i for i, v in lanes.items() if v.is_connector}
-    clusters = cluster_connectors(graph, connectors, fill_gaps_m=20.0)
+    clusters = cluster_connectors(graph, connectors, fill_gaps_m=CLUSTER_JOIN_M)
     in_cluster = {c: k for k, g in enumerate(clusters) for c in g}
     road_ids = sorted(i for i in lanes if i not in in_cluster)
     groups = _parallel_groups(graph, road_ids)

@@ -24,7 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter
+from netgen.options import add_options, read_options
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
@@ -357,7 +358,10 @@ def stats_table(entries: list[CatalogueEntry]) -> str:
         return "".join(f"{sum(1 for e in entries if keep(e) and c in ('all', e.split)):>7}" for c in cols)
 
     lines = [f"{'':<24}" + "".join(f"{c:>7}" for c in cols)]
-    for title, key in (("exits", lambda e: e.exits), ("control", lambda e: e.control), ("source", lambda e: e.source)):
+    groups = [("exits", lambda e: e.exits), ("control", lambda e: e.control), ("source", lambda e: e.source)]
+    if all(e.source == "synthetic" and e.origin != "netgen synth" for e in entries):
+        groups.append(("layout", lambda e: e.origin))  # a multi-node library: roundabouts, split junctions
+    for title, key in groups:
         lines.append(title)
         for value in sorted({key(e) for e in entries}):
             lines.append(f"  {value!s:<22}" + counts(lambda e, k=key, v=value: k(e) == v))
@@ -381,7 +385,7 @@ def register(subparsers) -> None:
         "eclipse-sumo, assign the train/val/test split by intersection and write catalogue.json and "
         "catalogue.csv. The new library replaces the old one only once all of it is built.",
         formatter_class=DefaultsHelpFormatter)
-    add_config_options(p, LibraryConfig, parsers={"cities": _names, "excluded_road_types": _names})
+    add_options(p, LibraryConfig(), parsers={"cities": _names, "excluded_road_types": _names})
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=True, help="progress bars")
     p.set_defaults(func=_cmd_library)
 
@@ -395,7 +399,7 @@ def register(subparsers) -> None:
 
 
 def _cmd_library(args: argparse.Namespace) -> int:
-    config = config_from_args(args, LibraryConfig)
+    config = read_options(args, LibraryConfig())
     entries = build_library(config, progress=args.progress)
     print(f"wrote {len(entries)} intersections to {config.out / CATALOGUE_JSON}")
     print(stats_table(entries))

@@ -15,10 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
+from netgen.cli_util import DefaultsHelpFormatter
+from netgen.options import add_options, read_options
 from netgen.config import config_field
 from netgen.errors import InputError
-from netgen.geometry import arc_length_m, point_at_s
+from netgen.geometry import arc_length_m, offset_polyline, point_at_s
 from netgen.intersection import Intersection
 from netgen.io import atomic_path
 
@@ -28,6 +29,7 @@ BOUNDARY_COLOR = "black"  # goal line end on the road boundary (paper Fig. 1: bl
 SEPARATOR_COLOR = "#1f4fd1"  # goal line end on the direction separator (paper Fig. 1: blue)
 TITLE_ID_CHARS = 40
 CONNECTOR_MARGIN_M = 12.0  # how much of the approach and exit to draw around each connector
+CLUSTER_PATH_GAP_M = 0.7  # a cluster's paths to neighbouring exits are drawn this far apart
 
 
 def goal_colors(count: int) -> list:
@@ -80,13 +82,18 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
     for poly in road_polygons or ():
         ax.add_patch(Polygon(poly, closed=True, facecolor=ROAD_FACE, edgecolor="none", zorder=0))
     outline = intersection.outline_xy_m.reshape(-1, 2)
+    cluster = "cluster" in intersection.meta
     if len(outline) >= 3:
+        # A cluster's outline is its convex hull: under the roads, so that a ring or inner road shows.
         ax.add_patch(Polygon(outline, closed=True, facecolor=JUNCTION_FACE, edgecolor="#555555",
-                             linewidth=0.8, zorder=1))
+                             linewidth=0.8, zorder=-1 if cluster else 1))
 
     goal_of = intersection.lane_goal_index
+    n_goals = len(intersection.goals)
     for i, (v, j) in enumerate(zip(intersection.lanes, goal_of)):
         part = _slice_by_arc(v.centerline_xy_m, v.entry_s_m - CONNECTOR_MARGIN_M, v.exit_s_m + CONNECTOR_MARGIN_M)
+        if cluster:  # paths to different exits share a ring or inner road: side by side, one offset per exit
+            part = offset_polyline(part, CLUSTER_PATH_GAP_M * (j - (n_goals - 1) / 2))
         ax.plot(part[:, 0], part[:, 1], linestyle=(0, (1.5, 1.5)), color=colors[j], linewidth=1.4, zorder=3)
         if label_lanes:
             # Stagger labels along the connector so lanes sharing a path do not print on top of each other.
@@ -161,15 +168,20 @@ def catalogue_item(net_path: Path) -> dict | None:
 
 
 def pick_junction(net_path: Path, junction_id: str | None) -> str:
-    """The junction to draw: the given one, else the library catalogue's, else `C`, else the only intersection."""
+    """The junction to draw: the given one, else the library catalogue's, else the cluster a
+    `netgen synth` junction.json names, else `C`, else the only intersection (a roundabout counts as one)."""
     from netgen.sumo_net import discover_intersections
+    from netgen.synth_cluster import synth_cluster_junction
 
     if junction_id is not None:
         return junction_id
     listed = catalogue_junction(net_path)
     if listed is not None:
         return listed
-    found = discover_intersections(net_path)
+    drawn = synth_cluster_junction(net_path)
+    if drawn is not None:
+        return drawn
+    found = discover_intersections(net_path, clusters=True)
     if "C" in found:
         return "C"
     if len(found) == 1:
@@ -222,13 +234,14 @@ def register(subparsers) -> None:
         formatter_class=DefaultsHelpFormatter)
     p.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
     p.add_argument("--junction", metavar="ID", default=None,
-                   help="SUMO junction id (default: the library catalogue's, else C, else the only intersection)")
+                   help="SUMO junction id, or a cluster of nodes (A,B,C; roundabout:A; around:A:R:D) "
+                   "(default: the library catalogue's, else C, else the only intersection)")
     p.add_argument("-o", "--out", type=Path, required=True, metavar="FIG", help="image file (.png, .pdf, .svg)")
-    add_config_options(p, ShowConfig)
+    add_options(p, ShowConfig())
     p.set_defaults(func=_cmd_show)
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
-    out = render(args.net, args.out, args.junction, config_from_args(args, ShowConfig))
+    out = render(args.net, args.out, args.junction, read_options(args, ShowConfig()))
     print(f"wrote {out}")
     return 0

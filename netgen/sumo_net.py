@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import shapely
 
 from netgen.errors import InputError
 from netgen.geometry import (
@@ -22,13 +23,15 @@ from netgen.geometry import (
     resample_polyline,
     wrap_angle,
 )
-from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.sumo_cluster import inner_edges, near_clusters, resolve_cluster, roundabout_specs
 from netgen.sumo_xml import check_sumo_net
 
 VEHICLE_CLASS = "passenger"
 CENTERLINE_STEP_M = 1.0
 UPSTREAM_M = 60.0  # a vehicle 5 s / 60 m before the junction still has a Frenet frame on its lane
 DOWNSTREAM_M = 30.0
+UTURN_HEADING_DEG = 150.0  # through inner roads, an exit this far from the entrance's heading turns round
 
 _CONTROL = {
     "priority": ControlType.PRIORITY,
@@ -118,17 +121,144 @@ def _exits_per_entrance(node, include_uturns: bool) -> dict[str, set[str]]:
     return reach
 
 
-def discover_intersections(net_path: Path) -> list[str]:
-    """Ids of the junctions where a vehicle has a choice: some entrance reaches >= 2 exits (u-turns aside)."""
+def discover_intersections(net_path: Path, *, clusters: bool = False) -> list[str]:
+    """Junction specs of the places where a vehicle has a choice: some entrance reaches >= 2 exits (u-turns aside).
+
+    Plain node ids by default. With `clusters`, the rule of `CLUSTER_JOIN_M` applies: each
+    `<roundabout>` is one spec (`roundabout:NODE`), nodes joined by roads shorter than
+    CLUSTER_JOIN_M are one (`A,B,...`), and their nodes are not listed on their own.
+    """
     loaded = load_net(net_path)
+    clustered: set[str] = set()
     found = []
+    if clusters:
+        specs = roundabout_specs(loaded.net)
+        for spec in specs:
+            clustered |= set(resolve_cluster(loaded.net, spec, str(loaded.path)).node_ids)
+        for group in near_clusters(loaded.net, CLUSTER_JOIN_M):
+            if not clustered & set(group):
+                specs.append(",".join(group))
+                clustered |= set(group)
+        for spec in specs:
+            nodes = resolve_cluster(loaded.net, spec, str(loaded.path)).node_ids
+            if _has_choice(_cluster_paths(loaded.net, nodes, include_uturns=False)):
+                found.append(spec)
     for node in loaded.net.getNodes():
-        if node.getType() in ("internal", "dead_end"):
+        if node.getType() in ("internal", "dead_end") or node.getID() in clustered:
             continue
         reach = _exits_per_entrance(node, include_uturns=False)
         if any(len(exits) >= 2 for exits in reach.values()):
             found.append(node.getID())
     return sorted(found)
+
+
+@dataclass(frozen=True, eq=False)
+class _Path:
+    """One way through a cluster: entrance lane -> connectors and inner roads -> exit lane (sumolib lanes)."""
+
+    from_lane: object
+    to_lane: object
+    via: tuple  # internal lanes and inner-road lanes, in driving order
+    shapes: tuple[np.ndarray, ...]  # the connector's pieces, a lane change on an inner road blended in
+    inner_edge_ids: tuple[str, ...]
+    direction: str  # SUMO's direction of the last connection ("t": turning round)
+    lane_changes: int
+
+    @property
+    def length_m(self) -> float:
+        return float(sum(arc_length_m(s)[-1] for s in self.shapes if len(s) > 1))
+
+
+MAX_INNER_EDGES = 16  # a path through more inner roads than this is a tour of the cluster, not a way through
+
+
+def _vehicle_lanes(edge) -> list:
+    return [l for l in edge.getLanes() if l.allows(VEHICLE_CLASS)]
+
+
+def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A lane change along an inner road: from lane `a`'s start to lane `b`'s end, by arc-length fraction."""
+    n = max(len(a), len(b), 2)
+    q = np.linspace(0.0, 1.0, n)
+
+    def at(xy):
+        s = arc_length_m(xy)
+        f = s / max(s[-1], 1e-9)
+        return np.stack([np.interp(q, f, xy[:, 0]), np.interp(q, f, xy[:, 1])], axis=1)
+
+    w = q[:, None]
+    return (1.0 - w) * at(a) + w * at(b)
+
+
+def _cluster_paths(net, node_ids, include_uturns: bool) -> list[_Path]:
+    """Every way through the cluster, one per (entrance lane, exit lane, inner roads driven): the one
+    with the fewest lane changes, then the shortest. A single node gives its connections."""
+    inside = set(node_ids)
+
+    def side(edge) -> str:
+        a, b = edge.getFromNode().getID() in inside, edge.getToNode().getID() in inside
+        return "inner" if a and b else "exit" if a else "entry" if b else "out"
+
+    best: dict[tuple, _Path] = {}
+
+    def walk(start, cur, via, shapes, edges, changes) -> None:
+        on_inner = side(cur.getEdge()) == "inner"
+        # On an inner road a vehicle may change lanes before its next connection.
+        for lane in [cur] + ([l for l in _vehicle_lanes(cur.getEdge()) if l is not cur] if on_inner else []):
+            if not on_inner:
+                lane_via, lane_shapes, extra = via, shapes, 0
+            elif lane is cur:
+                lane_via, lane_shapes, extra = via + (cur,), shapes + (_lane_shape(cur),), 0
+            else:
+                lane_via, lane_shapes = via + (cur, lane), shapes + (_blend(_lane_shape(cur), _lane_shape(lane)),)
+                extra = abs(lane.getIndex() - cur.getIndex())
+            for con in lane.getOutgoing():
+                to_lane = con.getToLane()
+                to_edge = to_lane.getEdge()
+                if to_edge.getFunction() != "" or not to_lane.allows(VEHICLE_CLASS):
+                    continue
+                where = side(to_edge)
+                # Turning round at a node inside the cluster is not a way through it.
+                if con.getDirection() == "t" and (edges or where == "inner"):
+                    continue
+                chain = _via_chain(net, con)
+                step_via = lane_via + tuple(chain)
+                step_shapes = lane_shapes + tuple(_lane_shape(v) for v in chain)
+                if where == "exit":
+                    path = _Path(start, to_lane, step_via, step_shapes, edges, con.getDirection(), changes + extra)
+                    key = (start.getID(), to_lane.getID(), edges)
+                    old = best.get(key)
+                    if old is None or (path.lane_changes, path.length_m) < (old.lane_changes, old.length_m):
+                        best[key] = path
+                elif where == "inner" and to_edge.getID() not in edges and len(edges) < MAX_INNER_EDGES:
+                    walk(start, to_lane, step_via, step_shapes, edges + (to_edge.getID(),), changes + extra)
+
+    for edge in sorted(_normal_edges(e for n in sorted(inside) for e in net.getNode(n).getIncoming()),
+                       key=lambda e: e.getID()):
+        if side(edge) != "entry":
+            continue
+        for lane in _vehicle_lanes(edge):
+            walk(lane, lane, (), (), (), 0)
+    paths = list(best.values())
+    return [p for p in paths if include_uturns or not _is_uturn(p)]
+
+
+def _is_uturn(path: _Path) -> bool:
+    """Turning round: SUMO says so at a single connection; through inner roads, the exit runs back
+    beside the entrance (heading reversed)."""
+    if not path.inner_edge_ids:
+        return path.direction == "t"
+    h_in = polyline_heading_rad(_lane_shape(path.from_lane), "end")
+    h_out = polyline_heading_rad(_lane_shape(path.to_lane), "start")
+    return bool(abs(wrap_angle(h_out - h_in)) > np.deg2rad(UTURN_HEADING_DEG))
+
+
+def _has_choice(paths: list[_Path]) -> bool:
+    reach: dict[str, set[str]] = {}
+    for p in paths:
+        if not _is_uturn(p):
+            reach.setdefault(p.from_lane.getEdge().getID(), set()).add(p.to_lane.getEdge().getID())
+    return any(len(exits) >= 2 for exits in reach.values())
 
 
 def _walk(lane, length_m: float, upstream: bool) -> np.ndarray:
@@ -190,22 +320,27 @@ def _cross_line(lanes, at: str, lefthand: bool) -> tuple[np.ndarray, float]:
 
 def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str | None = None,
                       include_uturns: bool = True, source: str | None = None) -> Intersection:
-    """One junction of a `.net.xml(.gz)` as an Intersection (virtual lanes, exit goals, entrances)."""
+    """One intersection of a `.net.xml(.gz)` (virtual lanes, exit goals, entrances).
+
+    `junction_id` is a node id or a cluster spec (`netgen.sumo_cluster`: `A,B`, `roundabout:A`,
+    `around:A:R:D`); a cluster's virtual lanes run from the roads entering it to the roads leaving it.
+    """
     loaded = load_net(net_path)
     net = loaded.net
-    if not net.hasNode(junction_id):
-        raise InputError(f"{loaded.path}: no junction {junction_id!r}")
-    node = net.getNode(junction_id)
-    reach = _exits_per_entrance(node, include_uturns=False)
-    if not any(len(exits) >= 2 for exits in reach.values()):
+    cluster = resolve_cluster(net, junction_id, str(loaded.path))
+    nodes = [net.getNode(n) for n in cluster.node_ids]
+    paths = _cluster_paths(net, cluster.node_ids, include_uturns=True)
+    if not paths and not cluster.is_single:
+        raise InputError(f"{loaded.path}: junction {junction_id!r}: no road both enters and leaves the cluster")
+    if not _has_choice(paths):
         raise InputError(f"{loaded.path}: junction {junction_id!r}: no entrance reaches two exits "
                          "(no choice to predict)")
+    paths = [p for p in paths if include_uturns or not _is_uturn(p)]
     lefthand = loaded.lefthand
-    center = np.asarray(node.getCoord()[:2], dtype=float)
+    center, outline = _footprint(net, cluster, nodes)
 
-    connections = [(a, b, c) for a, b, c in _connections(node) if include_uturns or c.getDirection() != "t"]
-    exit_edges = sorted({b.getEdge() for _, b, _ in connections}, key=lambda e: e.getID())
-    entry_edges = sorted({a.getEdge() for a, _, _ in connections}, key=lambda e: e.getID())
+    exit_edges = sorted({p.to_lane.getEdge() for p in paths}, key=lambda e: e.getID())
+    entry_edges = sorted({p.from_lane.getEdge() for p in paths}, key=lambda e: e.getID())
 
     def around(xy: np.ndarray) -> float:  # goals and entrances ordered counter-clockwise from east
         d = xy - center
@@ -213,7 +348,7 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
 
     goals = []
     for edge in exit_edges:
-        lanes = [l for l in edge.getLanes() if l.allows(VEHICLE_CLASS)]
+        lanes = _vehicle_lanes(edge)
         line, heading = _cross_line(lanes, "start", lefthand)
         goals.append(ExitGoal(goal_id=edge.getID(), road_id=edge.getID(), line_xy_m=line,
                               heading_rad=heading, lane_count=len(lanes)))
@@ -221,59 +356,94 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
 
     entrances = []
     for edge in entry_edges:
-        lanes = [l for l in edge.getLanes() if l.allows(VEHICLE_CLASS)]
+        lanes = _vehicle_lanes(edge)
         line, heading = _cross_line(lanes, "end", lefthand)
         entrances.append(Entrance(entrance_id=edge.getID(), road_id=edge.getID(), line_xy_m=line,
                                   heading_rad=heading, lane_ids=tuple(l.getID() for l in lanes)))
     entrances.sort(key=lambda e: (around(e.line_xy_m.mean(axis=0)), e.entrance_id))
 
-    lanes = []
-    for from_lane, to_lane, con in connections:
-        via = _via_chain(net, con)
-        incoming = _lane_shape(from_lane)
-        connector = np.concatenate([_lane_shape(v) for v in via]) if via else np.zeros((0, 2))
-        outgoing = _lane_shape(to_lane)
-        before = _walk(from_lane, UPSTREAM_M - arc_length_m(incoming)[-1], upstream=True)
-        after = _walk(to_lane, DOWNSTREAM_M - arc_length_m(outgoing)[-1], upstream=False)
-        raw = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing, after]))
-        entry_s = float(arc_length_m(dedupe_polyline(np.concatenate([before, incoming])))[-1])
-        # The goal line is where the outgoing lane begins: measure the connector on the chained line.
-        upto_exit = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing[:1]]))
-        exit_s = float(arc_length_m(upto_exit)[-1])
-        centerline = resample_polyline(raw, CENTERLINE_STEP_M)
-        # Where the network ends short of DOWNSTREAM_M, prolong straight so crossing the goal is defined.
-        tail = DOWNSTREAM_M - (arc_length_m(centerline)[-1] - exit_s)
-        if tail > 0:
-            centerline = resample_polyline(extend_polyline(centerline, 0.0, tail), CENTERLINE_STEP_M)
-        lanes.append(VirtualLane(
-            lane_id=f"{from_lane.getID()}>{to_lane.getID()}",
-            goal_id=to_lane.getEdge().getID(),
-            entrance_id=from_lane.getEdge().getID(),
-            from_lane_id=from_lane.getID(),
-            to_lane_id=to_lane.getID(),
-            via_ids=tuple(v.getID() for v in via),
-            centerline_xy_m=centerline,
-            entry_s_m=entry_s,
-            exit_s_m=exit_s,
-            is_uturn=con.getDirection() == "t",
-        ))
+    lanes = [_virtual_lane(p, lane_id) for p, lane_id in zip(paths, _path_ids(paths))]
     goal_order = {g.goal_id: j for j, g in enumerate(goals)}
     entrance_order = {e.entrance_id: k for k, e in enumerate(entrances)}
     lanes.sort(key=lambda v: (goal_order[v.goal_id], entrance_order[v.entrance_id], v.lane_id))
 
-    outline = np.asarray(node.getShape(), dtype=float)[:, :2] if node.getShape() else center[None]
+    types = [n.getType() for n in nodes]
+    if cluster.is_single:
+        meta = {"sumo_type": types[0]}
+    else:
+        meta = {"cluster": cluster.kind, "sumo_types": sorted(set(types)),
+                "inner_edges": [e.getID() for e in inner_edges(net, cluster.node_ids)]}
+    controls = sorted((_CONTROL.get(t, ControlType.OTHER) for t in types), key=lambda c: c.value)
+    control = max(controls, key=controls.count)  # most nodes' control (a roundabout's ring is all priority)
     return Intersection(
         intersection_id=intersection_id or junction_id,
         source=source or f"sumo:{loaded.path.name}",
-        junction_ids=(junction_id,),
-        control=_CONTROL.get(node.getType(), ControlType.OTHER),
+        junction_ids=cluster.node_ids,
+        control=control,
         driving_side=DrivingSide.LEFT if lefthand else DrivingSide.RIGHT,
         center_xy_m=center,
         outline_xy_m=outline,
         entrances=tuple(entrances),
         goals=tuple(goals),
         lanes=tuple(lanes),
-        meta={"sumo_type": node.getType()},
+        meta=meta,
+    )
+
+
+def _footprint(net, cluster, nodes) -> tuple[np.ndarray, np.ndarray]:
+    """Centre and outline (P, 2): a single node's own; a cluster's, the convex hull of its nodes and inner roads."""
+    if cluster.is_single:
+        node = nodes[0]
+        center = np.asarray(node.getCoord()[:2], dtype=float)
+        return center, (np.asarray(node.getShape(), dtype=float)[:, :2] if node.getShape() else center[None])
+    pts = [np.asarray(n.getShape() or [n.getCoord()], dtype=float)[:, :2] for n in nodes]
+    pts += [_lane_shape(l) for e in inner_edges(net, cluster.node_ids) for l in e.getLanes()]
+    hull = shapely.MultiPoint(np.concatenate(pts)).convex_hull
+    outline = np.asarray(hull.exterior.coords)[:-1] if hull.geom_type == "Polygon" else np.asarray(hull.coords)
+    return np.array([hull.centroid.x, hull.centroid.y]), outline
+
+
+def _path_ids(paths: list[_Path]) -> list[str]:
+    """`FROM>TO`; where inner roads give more than one way between the same two lanes, the shortest
+    keeps the plain id and the others get `~2`, `~3` ..."""
+    groups: dict[str, list[int]] = {}
+    for k, p in enumerate(paths):
+        groups.setdefault(f"{p.from_lane.getID()}>{p.to_lane.getID()}", []).append(k)
+    ids = [""] * len(paths)
+    for base, members in groups.items():
+        members.sort(key=lambda k: (paths[k].length_m, paths[k].inner_edge_ids))
+        for rank, k in enumerate(members):
+            ids[k] = base if rank == 0 else f"{base}~{rank + 1}"
+    return ids
+
+
+def _virtual_lane(path: _Path, lane_id: str) -> VirtualLane:
+    incoming = _lane_shape(path.from_lane)
+    connector = np.concatenate(path.shapes) if path.shapes else np.zeros((0, 2))
+    outgoing = _lane_shape(path.to_lane)
+    before = _walk(path.from_lane, UPSTREAM_M - arc_length_m(incoming)[-1], upstream=True)
+    after = _walk(path.to_lane, DOWNSTREAM_M - arc_length_m(outgoing)[-1], upstream=False)
+    raw = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing, after]))
+    entry_s = float(arc_length_m(dedupe_polyline(np.concatenate([before, incoming])))[-1])
+    # The goal line is where the outgoing lane begins: measure the connector on the chained line.
+    upto_exit = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing[:1]]))
+    exit_s = float(arc_length_m(upto_exit)[-1])
+    centerline = resample_polyline(raw, CENTERLINE_STEP_M)
+    # Where the network ends short of DOWNSTREAM_M, prolong straight so crossing the goal is defined.
+    tail = DOWNSTREAM_M - (arc_length_m(centerline)[-1] - exit_s)
+    if tail > 0:
+        centerline = resample_polyline(extend_polyline(centerline, 0.0, tail), CENTERLINE_STEP_M)
+    return VirtualLane(
+        lane_id=lane_id,
+        goal_id=path.to_lane.getEdge().getID(),
+        entrance_id=path.from_lane.getEdge().getID(),
+        from_lane_id=path.from_lane.getID(),
+        to_lane_id=path.to_lane.getID(),
+        via_ids=tuple(v.getID() for v in path.via),
+        centerline_xy_m=centerline,
+        entry_s_m=entry_s,
+        exit_s_m=exit_s,
+        is_uturn=_is_uturn(path),
     )
 
 

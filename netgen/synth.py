@@ -12,7 +12,6 @@ junction centre outwards along the arm. Driving is on the right; lane index 0 is
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
@@ -25,10 +24,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from netgen.cli_util import DefaultsHelpFormatter, add_config_options, config_from_args
 from netgen.config import config_field
 from netgen.errors import InputError
-from netgen.geometry import wrap_angle
+from netgen.geometry import offset_polyline, wrap_angle
 from netgen.io import output_dir
 from netgen.sumo_tools import run_netconvert, stable_header
 
@@ -311,19 +309,6 @@ def arm_centerline_xy_m(arm: ArmSpec, step_m: float = 5.0) -> np.ndarray:
         xy = np.stack([s * math.cos(heading), s * math.sin(heading)], axis=1)
     left = np.array([-math.sin(heading), math.cos(heading)])
     return xy + arm.stagger_m * left
-
-
-def offset_polyline(xy_m: np.ndarray, offset_m: float) -> np.ndarray:
-    """(P, 2) the polyline moved `offset_m` to its left (negative: right), mitred at vertices."""
-    seg = np.diff(xy_m, axis=0)
-    seg = seg / np.linalg.norm(seg, axis=1, keepdims=True)  # [P-1, 2]
-    normals = np.stack([-seg[:, 1], seg[:, 0]], axis=1)
-    vert = np.vstack([normals[:1], normals[:-1] + normals[1:], normals[-1:]])  # [P, 2]
-    vert = vert / np.linalg.norm(vert, axis=1, keepdims=True)
-    # Mitre: scale by 1/cos of half the turn so parallel segments stay offset_m apart.
-    cos_half = np.ones(len(xy_m))
-    cos_half[1:-1] = np.clip(np.sum(vert[1:-1] * normals[:-1], axis=1), 0.5, 1.0)
-    return xy_m + offset_m * vert / cos_half[:, None]
 
 
 def arm_half_width_m(arm: ArmSpec) -> float:
@@ -639,25 +624,3 @@ def build_synth_library(count: int, seed: int, out_dir: Path, config: SynthConfi
 def _config_dict(config: SynthConfig) -> dict:
     """The knobs a junction depends on (not count or out, so its bytes do not depend on them)."""
     return {f.name: getattr(config, f.name) for f in fields(config) if f.name not in ("count", "out")}
-
-
-# --- command line --------------------------------------------------------------------------------
-
-def register(subparsers) -> None:
-    """Add `synth` to the netgen command line; every SynthConfig field is an option."""
-    p = subparsers.add_parser(
-        "synth", help="build N diverse single-junction SUMO networks from a seed",
-        description="Draw N single-junction networks (2..6 roads, irregular angles, 1..4 lanes per direction, "
-        "one-way arms, medians, curved and staggered approaches, dedicated/shared turn lanes, four control types) "
-        "and build each with netconvert into OUT/synth_<seed>_<index>/ (plain XML, net.net.xml, junction.json). "
-        "Deterministic: the same seed and options give the same bytes, and junction i does not depend on --count.",
-        formatter_class=DefaultsHelpFormatter)
-    add_config_options(p, SynthConfig)
-    p.set_defaults(func=_run)
-
-
-def _run(args: argparse.Namespace) -> int:
-    config = config_from_args(args, SynthConfig)
-    paths = build_synth_library(config.count, config.seed, config.out, config)
-    print(f"wrote {len(paths)} junction{'s' if len(paths) != 1 else ''} to {config.out}")
-    return 0

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import typing
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field
 
-from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, check_fields, check_order, get_dotted
+from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, check_fields, check_order
 from netgen.errors import InputError
+from netgen.options import add_options, long_flag, read_options, type_metavar
 
 STEP_LENGTH_S = 0.04  # 25 Hz, as the paper's data
 
@@ -148,16 +148,7 @@ def preset(name: str) -> RunConfig:
 
 # --- command-line overrides, generated from the dataclass fields (no hand-kept lists) ----------
 
-_NESTED = {"traffic": TrafficConfig, "noise": NoiseConfig}
-
-
-def _scalar_fields(cls, prefix: str = ""):
-    hints = typing.get_type_hints(cls)
-    for f in fields(cls):
-        if f.name in _NESTED:
-            yield from _scalar_fields(_NESTED[f.name], f"{prefix}{f.name}.")
-        elif f.name != "preset":
-            yield f"{prefix}{f.name}", hints[f.name]
+_CHOSEN_BY_PRESET = {"preset"}  # --preset, not an override
 
 
 def add_config_arguments(parser: argparse.ArgumentParser) -> None:
@@ -165,36 +156,13 @@ def add_config_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group(
         "configuration overrides", "Every field of simgen.config.RunConfig (see docs/dataset.md); unset = the "
         "preset's value (shown for `paper`).")
-    paper = PRESETS["paper"]
-    for name, kind in _scalar_fields(RunConfig):
-        dest = "cfg__" + name.replace(".", "__")
-        value = get_dotted(paper, name)
-        if kind is bool:
-            group.add_argument(flag(name), dest=dest, action=argparse.BooleanOptionalAction, default=None,
-                               help=f"(paper: {value})")
-        else:
-            group.add_argument(flag(name), dest=dest, type=kind, default=None, metavar=kind.__name__.upper(),
-                               help=f"(paper: {value})")
+    add_options(group, PRESETS["paper"], help=lambda leaf: f"(paper: {leaf.default})",
+                metavar=type_metavar, overrides=True, skip=_CHOSEN_BY_PRESET)
 
 
 def config_from_args(args: argparse.Namespace) -> RunConfig:
     """The chosen preset with every command-line override applied."""
-    cfg = preset(args.preset)
-    top: dict = {}
-    nested: dict[str, dict] = {k: {} for k in _NESTED}
-    for name, _kind in _scalar_fields(RunConfig):
-        value = getattr(args, "cfg__" + name.replace(".", "__"), None)
-        if value is None:
-            continue
-        if "." in name:
-            group, key = name.split(".", 1)
-            nested[group][key] = value
-        else:
-            top[name] = value
-    for group, values in nested.items():
-        if values:
-            top[group] = replace(getattr(cfg, group), **values)
-    cfg = replace(cfg, **top)
+    cfg = read_options(args, preset(args.preset), skip=_CHOSEN_BY_PRESET)
     check_config(cfg)
     return cfg
 
@@ -242,15 +210,10 @@ RUN_ORDERED = tuple((f"traffic.{k}_min", f"traffic.{k}_max") for k in (
     "flow_per_movement_vph", "depart_speed_frac", "sigma", "tau_s", "max_speed_lat_mps", "turn_alignment_m"))
 
 
-def flag(name: str) -> str:
-    """The `simgen run` option of a (dotted) RunConfig field."""
-    return "--" + name.replace("_", "-")
-
-
 def check_config(cfg: RunConfig) -> None:
     """Every numeric field in its range (RUN_RANGES) and every min <= its max; the message names the flag."""
-    check_fields(cfg, RUN_RANGES, flag)
-    check_order(cfg, RUN_ORDERED, flag)
+    check_fields(cfg, RUN_RANGES, long_flag)
+    check_order(cfg, RUN_ORDERED, long_flag)
 
 
 def config_from_dict(data: dict) -> RunConfig:

@@ -81,6 +81,16 @@ def edge_of(lane_id: str) -> str:
     return lane_id.rsplit("_", 1)[0]
 
 
+def inner_roads(lane_ids) -> tuple[str, ...]:
+    """The normal edges among connector pieces (a cluster's inner roads; none at a single node),
+    each run of one edge once, in driving order."""
+    roads: list[str] = []
+    for piece in lane_ids:
+        if not piece.startswith(":") and (not roads or roads[-1] != edge_of(piece)):
+            roads.append(edge_of(piece))
+    return tuple(roads)
+
+
 def index_of(lane_id: str) -> int:
     return int(lane_id.rsplit("_", 1)[1])
 
@@ -90,8 +100,9 @@ def _uniform(rng: np.random.Generator, bounds: tuple[float, float]) -> float:
 
 
 def _departure_times(rng: np.random.Generator, lanes: tuple[VirtualLane, ...], cfg: TrafficConfig,
-                     horizon_s: float) -> list[tuple[float, int]]:
-    """(depart time, virtual lane index) of every arrival of every lane's Poisson stream, by time."""
+                     horizon_s: float, entrance_scale: dict[str, float] | None = None) -> list[tuple[float, int]]:
+    """(depart time, virtual lane index) of every arrival of every lane's Poisson stream, by time;
+    `entrance_scale` scales the rates of an entrance's streams (1 where it is not named)."""
     n_windows = max(1, int(np.ceil(horizon_s / cfg.demand_window_s)))
     entrances = sorted({v.entrance_id for v in lanes})
     log_lo, log_hi = np.log(cfg.flow_per_movement_vph_min), np.log(cfg.flow_per_movement_vph_max)
@@ -101,7 +112,7 @@ def _departure_times(rng: np.random.Generator, lanes: tuple[VirtualLane, ...], c
     events = []
     for li, lane in enumerate(lanes):
         for w in range(n_windows):
-            rate_per_s = flow_vph[row[lane.entrance_id], w] / 3600.0
+            rate_per_s = flow_vph[row[lane.entrance_id], w] / 3600.0 * (entrance_scale or {}).get(lane.entrance_id, 1.0)
             t0 = w * cfg.demand_window_s
             n = rng.poisson(rate_per_s * cfg.demand_window_s)
             times = np.sort(t0 + rng.uniform(0.0, cfg.demand_window_s, size=n))
@@ -130,6 +141,18 @@ def _pick_class(rng: np.random.Generator, allowed: frozenset[str], uturn: bool) 
     return ok[int(rng.choice(len(ok), p=shares / shares.sum()))]
 
 
+def cluster_entrance_scale(intersection: Intersection, lanes: tuple[VirtualLane, ...]) -> dict[str, float]:
+    """Per entrance of a cluster, the share of the per-movement rate its streams get: entering lanes
+    over movements, so an entrance's total stays that of one movement per lane. Through a cluster an
+    entrance lane has a stream to every exit (a roundabout's lane to all of them) and the ring or
+    inner roads carry them all: at full rate they lock up. Empty for a single node (unchanged there)."""
+    if "cluster" not in intersection.meta:
+        return {}
+    entering = {e.entrance_id: len(e.lane_ids) for e in intersection.entrances}
+    movements = Counter(v.entrance_id for v in lanes)
+    return {e: min(1.0, entering.get(e, 1) / n) for e, n in movements.items()}
+
+
 def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], approach: dict[str, Approach],
                 after_exit: dict[str, tuple[str, ...]], cfg: TrafficConfig, rng: np.random.Generator,
                 horizon_s: float, max_vehicles: int) -> list[VehiclePlan]:
@@ -140,7 +163,7 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
     """
     lanes = tuple(v for v in intersection.lanes if v.from_lane_id in approach and v.from_lane_id in lane_info
                   and v.to_lane_id in lane_info and v.to_lane_id in after_exit)
-    events = _departure_times(rng, lanes, cfg, horizon_s)
+    events = _departure_times(rng, lanes, cfg, horizon_s, cluster_entrance_scale(intersection, lanes))
     # The earliest departures, plus the first few of every lane's stream, so that no movement is
     # left out by a slow stream.
     firsts = Counter()
@@ -180,7 +203,7 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
         plans.append(VehiclePlan(
             vehicle_id=f"v{k:05d}",
             planned_lane_id=lane.lane_id,
-            route_edges=(*way.edges, edge_of(lane.to_lane_id), *after_exit[lane.to_lane_id]),
+            route_edges=(*way.edges, *inner_roads(lane.via_ids), edge_of(lane.to_lane_id), *after_exit[lane.to_lane_id]),
             depart_lane_index=index_of(depart_lane),
             arrival_lane=arrival_lane,
             arrival_pos_m=arrival_pos,

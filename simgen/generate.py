@@ -13,11 +13,11 @@ from netgen.intersection import Intersection
 from simgen.config import VEHICLE_CLASSES, RunConfig
 from simgen.dataset import FRAME_SCHEMA, frames_table, write_shard
 from simgen.demand import plan_demand
-from simgen.label import Labelled, label_recording
+from simgen.label import Labelled, PathMatcher, label_recording
 from simgen.library import IntersectionJob, stable_seed
 from simgen.noise import perceive
 from simgen.simulate import (add_demand, approaches, fix_traffic_lights, intersection_lane_ids, lane_infos, record,
-                             recording_radius_m, sumo_session)
+                             recording_node, recording_radius_m, sumo_session)
 
 
 @dataclass(frozen=True)
@@ -115,13 +115,14 @@ def _generate(job: IntersectionJob, cfg: RunConfig, target: int, out_dir: Path) 
         if not plans:
             raise RuntimeError("no vehicle could be planned (no virtual lane known to the simulation)")
         add_demand(sumo, plans)
-        radius_m = recording_radius_m(intersection, lanes, cfg.pre_entry_s, cfg.pre_entry_m)
+        node, offset_m = recording_node(sumo, intersection)
+        radius_m = recording_radius_m(intersection, lanes, cfg.pre_entry_s, cfg.pre_entry_m) + offset_m
         keepers: dict[str, list] = {}
         for p in plans:
             if not p.changes_lanes:
                 keepers.setdefault(p.planned_lane_id, []).append(p)
-        rec = record(sumo, job.junction_id, radius_m, cfg.step_length_s, target, cfg.sim_time_cap_s,
-                     {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s, intersection.lanes, keepers,
+        rec = record(sumo, node, radius_m, cfg.step_length_s, target, cfg.sim_time_cap_s,
+                     {p.vehicle_id: p.planned_lane_id for p in plans}, cfg.stall_s, PathMatcher.of(intersection), keepers,
                      cfg.traffic.exit_margin_m)
     plans = plans + list(rec.added)
     by_id = {p.vehicle_id: p for p in plans}

@@ -10,13 +10,14 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
 from simgen.dataset import is_curved, run_bounds
-from simgen.demand import VehiclePlan
+from simgen.demand import VehiclePlan, edge_of, inner_roads
 from simgen.recording import Recording
 
 # SUMO draws a vehicle as a rectangle behind its front bumper along its heading, so a long vehicle's
@@ -103,6 +104,68 @@ def match_virtual_lane(driven: list[str], lanes: tuple[VirtualLane, ...]) -> Vir
     if after in normal and after != vl.to_lane_id:
         return None
     return vl
+
+
+@dataclass(frozen=True, eq=False)
+class PathMatcher:
+    """Which virtual lane a vehicle's driven lanes make, at one intersection (one node or a cluster)."""
+
+    lanes: tuple[VirtualLane, ...]
+    node_ids: tuple[str, ...] = ()
+    inner_edges: frozenset[str] = frozenset()
+
+    @classmethod
+    def of(cls, intersection: Intersection) -> "PathMatcher":
+        return cls(intersection.lanes, tuple(intersection.junction_ids),
+                   frozenset(intersection.meta.get("inner_edges", ())))
+
+    @property
+    def is_cluster(self) -> bool:
+        return len(self.node_ids) > 1
+
+    def inside(self, lane_id: str) -> bool:
+        """A lane between the entrance and exit lanes: a connector piece, or any lane of an inner road."""
+        if not self.is_cluster:
+            return lane_id in self._via
+        if lane_id.startswith(":"):
+            node = lane_id[1:].rsplit("_", 2)[0]
+            return node in self._nodes
+        return edge_of(lane_id) in self.inner_edges
+
+    def match(self, driven: list[str]) -> VirtualLane | None:
+        """The virtual lane driven (see `match_virtual_lane`); through a cluster, by `_match_through`."""
+        return self._match_through(driven) if self.is_cluster else match_virtual_lane(driven, self.lanes)
+
+    def _match_through(self, driven: list[str]) -> VirtualLane | None:
+        """Through a cluster a vehicle may change lanes on inner roads, or circle a ring more than
+        once: the lane before its first lane inside and the first lane after it name the virtual
+        lane (it is labelled by where it leaves). Where inner roads give two ways between those
+        lanes, the one whose inner roads end the vehicle's own is taken."""
+        inside = [self.inside(x) for x in driven]
+        if True not in inside:
+            return None
+        i = inside.index(True)
+        j = next((k for k in range(i, len(driven)) if not inside[k]), None)
+        if i == 0 or j is None:
+            return None
+        ways = [vl for vl in self.lanes if vl.from_lane_id == driven[i - 1] and vl.to_lane_id == driven[j]]
+        if len(ways) <= 1:
+            return ways[0] if ways else None
+        roads = inner_roads(driven[i:j])
+        own = {vl.lane_id: inner_roads(vl.via_ids) for vl in ways}
+        exact = [vl for vl in ways if own[vl.lane_id] == roads]
+        if exact:
+            return exact[0]
+        tails = [vl for vl in ways if own[vl.lane_id] and roads[-len(own[vl.lane_id]):] == own[vl.lane_id]]
+        return max(tails, key=lambda vl: len(own[vl.lane_id])) if tails else None
+
+    @cached_property
+    def _via(self) -> frozenset[str]:
+        return frozenset(v for vl in self.lanes for v in vl.via_ids)
+
+    @cached_property
+    def _nodes(self) -> frozenset[str]:
+        return frozenset(self.node_ids)
 
 
 def line_crossings(xy_m: np.ndarray, line_xy_m: np.ndarray, heading_rad: float,
@@ -204,7 +267,7 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
         k = int(gaps[-1]) + 1
         time_s, front_xy_m, angle_deg, speed_mps, lane_ids = (
             time_s[k:], front_xy_m[k:], angle_deg[k:], speed_mps[k:], lane_ids[k:])
-    lane = match_virtual_lane(driven_lanes(lane_ids), intersection.lanes)
+    lane = PathMatcher.of(intersection).match(driven_lanes(lane_ids))
     if lane is None:
         return None, "no_virtual_lane"
     heading = sumo_angle_to_heading_rad(angle_deg)

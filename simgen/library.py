@@ -4,7 +4,8 @@
 `{"id": ..., "net": <path relative to the catalogue's folder>, "junction": <SUMO junction id>,
 "split": "train" | "val" | "test", ...}`; extra keys are ignored. A folder without a catalogue
 contributes every junction that `netgen.sumo_net.discover_intersections` finds in each
-`*.net.xml(.gz)` below it, all in split "train".
+`*.net.xml(.gz)` below it (a `<roundabout>` as one), or the cluster a multi-node `netgen synth`
+junction.json names, all in split "train". "junction" may be a cluster spec (`netgen.sumo_cluster`).
 """
 
 from __future__ import annotations
@@ -85,6 +86,7 @@ def _from_catalogue(path: Path) -> list[IntersectionJob]:
 
 
 def _discover(root: Path) -> list[IntersectionJob]:
+    from netgen.synth_cluster import synth_cluster_junction
     from netgen.sumo_net import discover_intersections
 
     nets = sorted(p for p in root.rglob("*") if p.name.endswith((".net.xml", ".net.xml.gz")))
@@ -93,7 +95,11 @@ def _discover(root: Path) -> list[IntersectionJob]:
     jobs = []
     for net in nets:
         stem = net.name.split(".net.xml")[0]
-        for junction in discover_intersections(net):
+        drawn = synth_cluster_junction(net)  # a multi-node `netgen synth` junction names its cluster
+        if drawn:
+            jobs.append(IntersectionJob(safe_id(net.parent.name), net, drawn, "train"))
+            continue
+        for junction in discover_intersections(net, clusters=True):
             jobs.append(IntersectionJob(safe_id(f"{stem}__{junction}"), net, junction, "train"))
     return jobs
 

@@ -20,7 +20,7 @@ import numpy as np
 from netgen.intersection import Intersection, VirtualLane
 from simgen.config import RunConfig
 from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of
-from simgen.label import match_virtual_lane
+from simgen.label import PathMatcher
 from simgen.recording import Recording
 
 # libsumo.constants values, fixed by the TraCI protocol (importing libsumo here would load SUMO).
@@ -167,7 +167,8 @@ def approaches(sumo, intersection: Intersection, min_approach_m: float, min_exit
     Returns the approaches by entrance lane and the edges after each exit lane.
     """
     graph = _LaneGraph(sumo)
-    junction_edges = {g.goal_id for g in intersection.goals} | {e.entrance_id for e in intersection.entrances}
+    junction_edges = {g.goal_id for g in intersection.goals} | {e.entrance_id for e in intersection.entrances} \
+        | set(intersection.meta.get("inner_edges", ()))
     edge = sumo.lane.getEdgeID
     ways = {}
     for entrance in intersection.entrances:
@@ -253,14 +254,25 @@ def recording_radius_m(intersection: Intersection, lane_info: dict[str, LaneInfo
     return reach + max(pre_entry_m, pre_entry_s * v_fast) + margin_m
 
 
+def recording_node(sumo, intersection: Intersection) -> tuple[str, float]:
+    """The node to record around (of a cluster, the one nearest its centre) and how far it lies
+    from the intersection's centre, in metres, which the recording radius must add."""
+    if len(intersection.junction_ids) == 1:
+        return intersection.junction_ids[0], 0.0
+    dist = {n: float(np.linalg.norm(np.asarray(sumo.junction.getPosition(n)) - intersection.center_xy_m))
+            for n in intersection.junction_ids}
+    node = min(sorted(dist), key=dist.get)
+    return node, dist[node]
+
+
 def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target: int, time_cap_s: float,
-           planned_lane: dict[str, str], stall_s: float = 300.0, lanes: tuple[VirtualLane, ...] = (),
+           planned_lane: dict[str, str], stall_s: float = 300.0, matcher: PathMatcher | None = None,
            keepers: dict[str, list[VehiclePlan]] | None = None, exit_margin_m: float = 8.0) -> Recording:
     """Step until `target` vehicles (and a few spare, as labelling may still drop some) have finished
     cleanly and every planned virtual lane has one of them, or the demand is exhausted, or the cap,
     or nobody has arrived for `stall_s` (a gridlock).
 
-    With the map's virtual `lanes`, a planned lane also needs a finished vehicle that drove it, not
+    With a `matcher` (the map's virtual lanes), a planned lane also needs a finished vehicle that drove it, not
     just one routed along it: SUMO picks the lanes itself, and where several lanes of an entrance
     lead to the same exit it may send every vehicle through one of them. `keepers[lane]` are the
     lane's vehicles not sent to change lanes. Once `HOLD_AFTER_MISSES` of them have finished through
@@ -272,7 +284,8 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     Where SUMO drives every planned lane before three of its vehicles have missed it, none of this
     happens and the run is the same as without it.
 
-    One context subscription on the junction reports every vehicle within `radius_m` of it per step.
+    One context subscription on the junction (for a cluster, one of its nodes) reports every vehicle
+    within `radius_m` of it per step.
     """
     sumo.simulation.subscribe(list(SIM_VARS))
     sumo.junction.subscribeContext(junction_id, CMD_GET_VEHICLE_VARIABLE, radius_m, list(VEHICLE_VARS))
@@ -286,7 +299,8 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     n_steps = int(round(time_cap_s / step_length_s))
     uncovered = set(planned_lane.values())
     planned_lane = dict(planned_lane)
-    cover = _Coverage(sumo, lanes, keepers or {}, set(uncovered) if lanes else set(), step_length_s, exit_margin_m)
+    cover = _Coverage(sumo, matcher or PathMatcher(()), keepers or {}, set(uncovered) if matcher else set(),
+                      step_length_s, exit_margin_m)
     stall_steps = int(round(stall_s / step_length_s))
     spare = target + target // 20 + 1
     n_clean = 0  # arrived without a collision or teleport (an arrived vehicle cannot have one later)
@@ -337,12 +351,11 @@ RESERVE_HEADWAY_S = 4.0  # between the copies of one batch, which all start on t
 class _Coverage:
     """Which planned virtual lanes a finished vehicle has driven yet, and what is done for the rest."""
 
-    def __init__(self, sumo, lanes: tuple[VirtualLane, ...], keepers: dict[str, list[VehiclePlan]],
+    def __init__(self, sumo, matcher: PathMatcher, keepers: dict[str, list[VehiclePlan]],
                  undriven: set[str], step_length_s: float, exit_margin_m: float) -> None:
-        self.sumo, self.lanes, self.undriven = sumo, lanes, undriven
+        self.sumo, self.matcher, self.undriven = sumo, matcher, undriven
         self.keepers = {lane: list(plans) for lane, plans in keepers.items()}
-        self.via_owner = {via: vl for vl in lanes for via in vl.via_ids}
-        self.by_id = {vl.lane_id: vl for vl in lanes}
+        self.by_id = {vl.lane_id: vl for vl in matcher.lanes}
         self.exit_margin_m = exit_margin_m
         self.keeper_ids = {p.vehicle_id for ps in keepers.values() for p in ps}
         self.max_back = int(round(60.0 / step_length_s))
@@ -359,7 +372,7 @@ class _Coverage:
         for ids in self.on_the_way.values():
             ids.difference_update(all_arrived)
         for v in clean if self.undriven else ():
-            vl = _driven_lane(per_step, v, self.lanes, self.via_owner, self.max_back)
+            vl = _driven_lane(per_step, v, self.matcher, self.max_back)
             drove, meant = (vl.lane_id if vl is not None else None), planned_lane.get(v)
             if drove in self.undriven:
                 self.undriven.discard(drove)
@@ -451,8 +464,7 @@ class _Coverage:
                 pass
 
 
-def _driven_lane(per_step: list[dict], vehicle_id: str, lanes: tuple[VirtualLane, ...],
-                 via_owner: dict[str, VirtualLane], max_steps: int) -> VirtualLane | None:
+def _driven_lane(per_step: list[dict], vehicle_id: str, matcher: PathMatcher, max_steps: int) -> VirtualLane | None:
     """The virtual lane a just-arrived vehicle drove, from its last recorded lanes back to the lane
     before the junction (at most `max_steps` back); the labeller decides again at the end."""
 
@@ -467,11 +479,11 @@ def _driven_lane(per_step: list[dict], vehicle_id: str, lanes: tuple[VirtualLane
         lane = row[VAR_LANE_ID]
         if not seen or seen[-1] != lane:
             seen.append(lane)
-        if lane in via_owner:
+        if matcher.inside(lane):
             inside = True
         elif inside:
             break
-    return match_virtual_lane(seen[::-1], lanes)
+    return matcher.match(seen[::-1])
 
 
 @contextmanager

@@ -9,6 +9,7 @@ virtual lane's centerline at constant speed with small lateral and heading noise
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -160,13 +161,16 @@ def fixture_junctions() -> dict[str, tuple[Intersection, str]]:
 
 
 def write_fixture_dataset(data_dir: Path, *, n_per_lane: int = 4, step_s: float = 0.04, seed: int = 0,
-                          **kwargs) -> Path:
-    """A complete dataset folder (manifest, maps, frames) built from fixture_junctions()."""
+                          id_prefix: str = "", **kwargs) -> Path:
+    """A complete dataset folder (manifest, maps, frames) built from fixture_junctions(), their ids
+    prefixed with `id_prefix`."""
     rng = np.random.default_rng(seed)
     data_dir = Path(data_dir)
     manifest = Manifest(generator="intent-fixture", generator_version="1", config={"n_per_lane": n_per_lane},
                         seed=seed, step_length_s=step_s)
     for iid, (junction, split) in fixture_junctions().items():
+        iid = id_prefix + iid
+        junction = replace(junction, intersection_id=iid)
         cols = trajectory_columns(junction, rng, n_per_lane, step_s, **kwargs)
         write_shard(data_dir, junction, frames_table(cols))
         manifest.intersections[iid] = {"split": split, "trajectories": len(set(cols["trajectory_id"])),

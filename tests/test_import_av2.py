@@ -113,7 +113,9 @@ def test_every_virtual_lane_runs_through_intersection_segments(av2_dir):
     for inter in av2_intersections(src, Av2ImportConfig()):
         assert {v.goal_id for v in inter.lanes} == {g.goal_id for g in inter.goals}
         for v in inter.lanes:
-            assert all(raw[c]["is_intersection"] for c in v.via_ids)
+            # ... or a lane under 20 m between two junctions, which makes them one intersection
+            gaps = [c for c in v.via_ids if not raw[c]["is_intersection"]]
+            assert not gaps or inter.meta["cluster"] == "nodes"
             assert v.entry_s_m == pytest.approx(50.0, abs=1.0)
 
 

@@ -183,14 +183,18 @@ REAL = Path(__file__).resolve().parents[2] / "shared" / "realdata" / "commonroad
 @pytest.mark.skipif(not REAL.is_dir(), reason="../shared/realdata/commonroad-ngsim is not on this machine")
 @pytest.mark.parametrize("name", ["USA_Lanker-1_10_T-1", "USA_Lanker-2_6_T-1", "USA_Peach-3_1_T-1"])
 def test_real_junctions_have_their_goal_lines_on_the_edge(name):
-    """NGSIM junctions: the four-arm crossings get four exits, and no goal line lies between the stop lines."""
+    """NGSIM junctions: the four-arm crossings get four exits, and no goal line lies between the stop lines.
+    Each <intersection> element is in one intersection; Peachtree's, joined by lanelets under 20 m, two by two."""
     m = read_commonroad_map(REAL / f"{name}.xml.xz")
     inters = commonroad_intersections(m)
-    assert len(inters) == len(m.intersections)
+    elements = [e for i in inters for e in i.intersection_id.rsplit("_", 1)[1].split("-")]
+    assert sorted(elements) == sorted(m.intersections)
+    assert len(inters) == (2 if name.startswith("USA_Peach") else len(m.intersections))
+    assert all((i.meta.get("cluster") == "nodes") == ("-" in i.intersection_id.rsplit("_", 1)[1]) for i in inters)
     for inter in inters:
         area = Polygon(inter.outline_xy_m).buffer(-3.0)
         assert not any(area.contains(Point(*g.line_xy_m.mean(axis=0))) for g in inter.goals), inter.intersection_id
-    assert max(len(i.goals) for i in inters) == 4
+    assert max(len(i.goals) for i in inters) >= 4
 
 
 def test_a_full_disk_is_one_line_and_leaves_no_half_dataset(tmp_path, monkeypatch, capsys):

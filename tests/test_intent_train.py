@@ -62,6 +62,23 @@ def test_resume_continues_and_rerun_refuses(run, data, capsys):
     assert main(["train", "--data", str(data), "--out", str(run), *args, "--resume", "--lr", "0.01"]) == 2
 
 
+def test_two_datasets_train_together_and_a_shared_id_is_refused(data, tmp_path, capsys):
+    other = write_fixture_dataset(tmp_path / "other", n_per_lane=1, id_prefix="b_")
+    out = tmp_path / "both"
+    assert main(["train", "--data", str(data), "--data", str(other), "--out", str(out), *FAST]) == 0
+    model, cfg, _ = load_model(out / "best.pt")
+    assert cfg.model.name == "maam"
+    # the pooled training split: both datasets' train intersections
+    from intent.data import load_split
+    from intent.train import _pooled
+    pooled = _pooled([(d, load_split(d, "train", cfg.features, progress=False)) for d in (data, other)])
+    assert sorted(f.intersection_id for f in pooled) == ["b_t3a", "b_x4a", "t3a", "x4a"]
+    capsys.readouterr()
+    assert main(["train", "--data", str(data), "--data", str(data), "--out", str(tmp_path / "twice"), *FAST]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "intersection 't3a' is also in" in err
+
+
 def test_weight_average_follows_the_weights_with_a_ramped_decay():
     raw = torch.nn.Linear(1, 1)
     with torch.no_grad():

@@ -82,6 +82,36 @@ def test_a_whole_track_in_memory_gives_arrays_and_derives_a_missing_heading(tmp_
     assert np.abs(no_heading[5:] - goals[5:]).max() < 0.2
 
 
+@pytest.mark.parametrize("backend", ["torch", pytest.param("onnxruntime", marks=pytest.mark.skipif(
+    NO_ORT, reason="the [deploy] extra is not installed"))])
+def test_a_vehicle_gets_the_same_probabilities_alone_and_among_many(tmp_path, backend):
+    """Batching all vehicles of an update (projection chunks, one step network call over their chunks)
+    does not mix them: 24 vehicles together, more than one projection chunk, as each alone."""
+    data = write_fixture_dataset(tmp_path / "data", n_per_lane=1)
+    junction = read_map(data, load_split(data, "test", FeatureConfig(), progress=False)[0].intersection_id)
+    rng = np.random.default_rng(0)
+    tracks = {}  # vehicle -> [frames, 3] along a random lane at 10 m/s, 25 Hz, starting at a random arc length
+    for k in range(24):
+        line = junction.lanes[rng.integers(len(junction.lanes))].centerline_xy_m
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+        q = rng.uniform(0.0, 0.5 * s[-1]) + 10.0 * 0.04 * np.arange(30)
+        xy = np.stack([np.interp(q, s, line[:, 0]), np.interp(q, s, line[:, 1])], axis=1)
+        d = np.gradient(xy, axis=0)
+        tracks[f"v{k}"] = np.column_stack([xy, np.arctan2(d[:, 1], d[:, 0])])
+    p = _predictor(backend=backend)
+    together = p.stream(junction)
+    alone = {vid: p.stream(junction) for vid in tracks}
+    for f in range(30):
+        out = together.update(0.04 * f, {vid: tuple(tr[f]) for vid, tr in tracks.items()})
+        for vid, tr in tracks.items():
+            one = alone[vid].update(0.04 * f, {vid: tuple(tr[f])})
+            assert set(one) == ({vid} if vid in out else set())
+            if one:
+                np.testing.assert_allclose(list(out[vid].goals.values()), list(one[vid].goals.values()), atol=1e-5)
+                np.testing.assert_allclose(list(out[vid].lanes.values()), list(one[vid].lanes.values()), atol=1e-5)
+    assert len(out) > 16
+
+
 def test_vehicles_outside_the_scope_or_with_bad_states_get_no_prediction(tmp_path):
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1)
     feats = load_split(data, "test", FeatureConfig(), progress=False)

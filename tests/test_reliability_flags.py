@@ -35,7 +35,8 @@ from netgen.errors import InputError
 from netgen.lanegraph import BuildConfig
 from simgen import cli as simgen_cli
 from netgen.config import RangeError
-from simgen.config import RUN_RANGES, RunConfig as SimRunConfig, _scalar_fields, check_config
+from netgen.options import leaves
+from simgen.config import RUN_RANGES, RunConfig as SimRunConfig, check_config
 from simgen.dataset import read_frames, read_manifest
 
 FAST = ["--epochs", "1", "--batch-size", "32", "--window-steps", "8", "--window-stride-steps", "8",
@@ -89,7 +90,7 @@ def test_simgen_run_refuses_a_minimum_above_its_maximum(tmp_path, capsys):
 
 
 def test_every_numeric_simgen_field_has_a_range_that_refuses_nan():
-    numeric = [name for name, kind in _scalar_fields(SimRunConfig) if kind is not bool]
+    numeric = [leaf.name for leaf in leaves(SimRunConfig(), skip={"preset"}) if leaf.kind is not bool]
     assert sorted(numeric) == sorted(RUN_RANGES)
     for name in numeric:
         group, _, key = name.rpartition(".")

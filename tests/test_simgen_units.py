@@ -17,7 +17,7 @@ from simgen.cli import build_parser
 from simgen.config import NoiseConfig, TrafficConfig, config_from_args
 from simgen.demand import Approach, LaneInfo, plan_demand
 from simgen.label import (centre_from_front, goal_crossings, is_curved, label_vehicle, longest_standing_s,
-                          match_virtual_lane, standing_runs)
+                          PathMatcher, match_virtual_lane, standing_runs)
 from simgen.library import read_library, select, stable_seed
 from simgen.noise import perceive
 from simgen.simulate import VAR_LANE_ID, _driven_lane
@@ -59,18 +59,18 @@ def test_the_driven_lanes_map_back_to_the_virtual_lane():
 def test_the_lane_a_just_arrived_vehicle_drove_is_read_back_from_the_recorded_steps():
     """Coverage asks this of each vehicle as it arrives: the walk back from its last recorded step
     stops at the lane before the junction, so an earlier lane change does not matter."""
-    via_owner = {via: vl for vl in LANES for via in vl.via_ids}
+    matcher = PathMatcher(LANES, ("J",))
 
     def steps(*lanes_of_v):  # one per-step subscription dict per lane; "w" is another vehicle
         return [{"w": {VAR_LANE_ID: "B_0"}, **({"v": {VAR_LANE_ID: lane}} if lane else {})} for lane in lanes_of_v]
 
-    drove = _driven_lane(steps("A_0", "A_1", "A_1", ":J_1_0", ":J_7_0", "Y_0", "Y_0"), "v", LANES, via_owner, 100)
+    drove = _driven_lane(steps("A_0", "A_1", "A_1", ":J_1_0", ":J_7_0", "Y_0", "Y_0"), "v", matcher, 100)
     assert drove.lane_id == "A_1>Y_0"
     # steps after it left the recording radius (or arrived) are skipped, not read as a gap
-    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", None, None), "v", LANES, via_owner, 100).lane_id == "A_0>X_0"
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", None, None), "v", matcher, 100).lane_id == "A_0>X_0"
     # a walk too short to reach the connector names no lane; an unknown vehicle neither
-    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", "X_0", "X_0"), "v", LANES, via_owner, 2) is None
-    assert _driven_lane(steps("A_0", ":J_0_0", "X_0"), "u", LANES, via_owner, 100) is None
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0", "X_0", "X_0"), "v", matcher, 2) is None
+    assert _driven_lane(steps("A_0", ":J_0_0", "X_0"), "u", matcher, 100) is None
 
 
 def _goal(line, heading) -> ExitGoal:

@@ -14,7 +14,7 @@ import pytest
 import shapely
 import sumolib
 
-from netgen import synth
+from netgen import synth, synth_cli
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m
@@ -143,7 +143,7 @@ def test_netconvert_failure_is_input_error_and_leaves_nothing(tmp_path):
 
 def test_cli(tmp_path, capsys):
     parser = argparse.ArgumentParser(prog="netgen")
-    synth.register(parser.add_subparsers())
+    synth_cli.register(parser.add_subparsers())
     assert run_cli(parser, ["synth", "--count", "1", "--seed", "3", "--out", str(tmp_path)]) == 0
     meta = json.loads((tmp_path / "synth_3_000/junction.json").read_text())
     assert meta["config"]["seed"] == 3 and meta["config"]["min_arm_length_m"] == 150.0

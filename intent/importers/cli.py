@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
-import typing
 from collections.abc import Sequence
 from pathlib import Path
 
-from intent.importers.config import Av2ImportConfig, CommonRoadImportConfig, InteractionImportConfig
+from intent.importers.config import Av2ImportConfig, CommonRoadImportConfig, InteractionImportConfig, flag
 from netgen.cli_util import run_cli
+from netgen.options import add_options, read_options, type_metavar
 
 
 def register(subparsers) -> None:
@@ -50,45 +49,10 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=True, help="progress bars on stderr")
 
 
-def _flat_fields(cls) -> list[tuple[tuple[str, ...], dataclasses.Field, type]]:
-    """(path, field, type) of every leaf field; nested config dataclasses are flattened."""
-    hints = typing.get_type_hints(cls)
-    out = []
-    for f in dataclasses.fields(cls):
-        t = hints[f.name]
-        if dataclasses.is_dataclass(t):
-            out += [((f.name, *path), g, gt) for path, g, gt in _flat_fields(t)]
-        else:
-            out.append(((f.name,), f, t))
-    return out
-
-
 def _add_config_args(p: argparse.ArgumentParser, cls) -> None:
-    defaults = cls()
     group = p.add_argument_group("configuration (defaults shown; saved in the manifest)")
-    for path, f, t in _flat_fields(cls):
-        default = defaults
-        for name in path:
-            default = getattr(default, name)
-        flag = "--" + path[-1].replace("_", "-")
-        dest = "cfg__" + "__".join(path)
-        if t is bool:
-            group.add_argument(flag, dest=dest, action=argparse.BooleanOptionalAction, default=default)
-        else:
-            group.add_argument(flag, dest=dest, type=t, default=default, metavar=t.__name__.upper(),
-                               help=f"default {default}")
-
-
-def _config_from_args(cls, args: argparse.Namespace, prefix: tuple[str, ...] = ()):
-    hints = typing.get_type_hints(cls)
-    kwargs = {}
-    for f in dataclasses.fields(cls):
-        t = hints[f.name]
-        if dataclasses.is_dataclass(t):
-            kwargs[f.name] = _config_from_args(t, args, (*prefix, f.name))
-        else:
-            kwargs[f.name] = getattr(args, "cfg__" + "__".join((*prefix, f.name)))
-    return cls(**kwargs)
+    add_options(group, cls(), flag=flag, metavar=type_metavar,
+                help=lambda leaf: None if leaf.kind is bool else f"default {leaf.default}")
 
 
 def _report(manifest, out: Path) -> None:
@@ -100,7 +64,7 @@ def _report(manifest, out: Path) -> None:
 def _run_interaction(args) -> int:
     from intent.importers.interaction import import_interaction
 
-    cfg = _config_from_args(InteractionImportConfig, args)
+    cfg = read_options(args, InteractionImportConfig())
     _report(import_interaction(args.maps, args.tracks, args.out, cfg, overwrite=args.overwrite,
                                        progress=args.progress), args.out)
     return 0
@@ -109,7 +73,7 @@ def _run_interaction(args) -> int:
 def _run_av2(args) -> int:
     from intent.importers.av2 import import_av2
 
-    cfg = _config_from_args(Av2ImportConfig, args)
+    cfg = read_options(args, Av2ImportConfig())
     _report(import_av2(args.logs, args.out, cfg, overwrite=args.overwrite, progress=args.progress), args.out)
     return 0
 
@@ -117,7 +81,7 @@ def _run_av2(args) -> int:
 def _run_commonroad(args) -> int:
     from intent.importers.commonroad import import_commonroad
 
-    cfg = _config_from_args(CommonRoadImportConfig, args)
+    cfg = read_options(args, CommonRoadImportConfig())
     _report(import_commonroad(args.scenarios, args.out, cfg, overwrite=args.overwrite, progress=args.progress), args.out)
     return 0
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 from netgen.lanegraph import BuildConfig
 from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, Range, check_fields
+from netgen.options import long_flag
 from intent.importers.matching import MatchConfig
 
 _ANGLE_DEG = Range(0.0, 180.0)
@@ -28,9 +29,14 @@ IMPORT_RANGES: dict[str, Range] = {
 }
 
 
+def flag(name: str) -> str:
+    """The import option of a (dotted) field: its bare name, `--near-m` for `match.near_m`."""
+    return long_flag(name.rpartition(".")[2])
+
+
 def _check(cfg) -> None:
     """Before any file is read: RangeError (an InputError) naming the flag, e.g. `--near-m`."""
-    check_fields(cfg, IMPORT_RANGES, lambda name: "--" + name.split(".")[-1].replace("_", "-"))
+    check_fields(cfg, IMPORT_RANGES, flag)
 
 
 @dataclass(frozen=True)
