@@ -196,7 +196,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("train", help="train one model on a dataset's train split, validating on val")
     p.add_argument("--data", type=Path, required=True, action="append",
                    help="dataset folder (manifest.json, maps/, frames/); repeat it to train on several together")
-    p.add_argument("--out", type=Path, required=True, help="run folder (runs/NAME): checkpoints, config, metrics")
+    p.add_argument("--out", type=Path, required=True,
+                   help="run folder (runs/NAME): checkpoints, config, metrics, the datasets it used (data.json)")
     p.add_argument("--model", default="maam", choices=list(VARIANTS), help="model variant (default maam)")
     p.add_argument("--config", type=Path, help="TOML file of overrides (train keys, [model], [features])")
     p.add_argument("--resume", action=argparse.BooleanOptionalAction, default=False,

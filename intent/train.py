@@ -108,6 +108,9 @@ class WeightAverage:
                 avg.copy_(raw)  # counters (batch norm's num_batches_tracked)
 
 
+DATA_RECORD = "data.json"  # beside config.json: the dataset folders a run was trained on, in order
+
+
 def _pooled(per_dir: list[tuple[Path, list[IntersectionFeatures]]]) -> list[IntersectionFeatures]:
     """The intersections of several datasets in one list; InputError where two share an id."""
     seen: dict[str, Path] = {}
@@ -139,6 +142,10 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
             raise InputError(f"{last_path}: --resume with a different configuration "
                              "(only --epochs and --threads may change)")
         start_epoch, best_score = int(payload["epoch"]) + 1, float(payload["best_score"])
+        recorded = _recorded_data(out_dir)
+        if recorded is not None and recorded != [str(d.resolve()) for d in data_dirs]:
+            raise InputError(f"{out_dir / DATA_RECORD}: --resume with other --data than the run was trained on "
+                             f"({', '.join(recorded)})")
     elif last_path.exists() or best_path.exists():
         raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
     else:  # a folder that is not a run is never written into
@@ -153,6 +160,7 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
                        tc.val_max_trajectories, tc.seed)
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / "config.json", json.dumps(config.to_dict(), indent=1))
+    atomic_write_text(out_dir / DATA_RECORD, json.dumps({"data": [str(d.resolve()) for d in data_dirs]}, indent=1))
     log_path = out_dir / "metrics.jsonl"
 
     if config.model.name == "knn":
@@ -245,6 +253,14 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
         print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
               f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
     return row
+
+
+def _recorded_data(out_dir: Path) -> list[str] | None:
+    """The dataset folders a run folder records it was trained on; None for a run from before the record."""
+    try:
+        return list(json.loads((out_dir / DATA_RECORD).read_text())["data"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def _holds_run_config(out_dir: Path) -> bool:

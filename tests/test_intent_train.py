@@ -68,6 +68,10 @@ def test_two_datasets_train_together_and_a_shared_id_is_refused(data, tmp_path, 
     assert main(["train", "--data", str(data), "--data", str(other), "--out", str(out), *FAST]) == 0
     model, cfg, _ = load_model(out / "best.pt")
     assert cfg.model.name == "maam"
+    assert json.loads((out / "data.json").read_text())["data"] == [str(data.resolve()), str(other.resolve())]
+    # resuming on other data would mix them: refused
+    assert main(["train", "--data", str(data), "--out", str(out), *FAST, "--resume"]) == 2
+    assert "other --data than the run was trained on" in capsys.readouterr().err
     # the pooled training split: both datasets' train intersections
     from intent.data import load_split
     from intent.train import _pooled
