@@ -390,3 +390,23 @@ def test_cache_dir_keeps_the_dataset_untouched(tmp_path, monkeypatch):
     again = load_split(data, "test", FeatureConfig(), progress=False)  # from the cache
     assert not (data / ".intent_cache").exists() and list((tmp_path / "cache").rglob("*.npz"))
     np.testing.assert_array_equal(first[0].lane_x, again[0].lane_x)
+
+
+def test_report_tables_give_roundabouts_their_own_rows():
+    from intent.studies.report import format_report, layout_figures
+
+    def result(single, ring):
+        r = {"frame_window": "w", "goal_recall": 0.5, "by_layout": [
+            {"layout": "single node", "goal_recall": single, "inside": {"goal_recall": single + 0.1}},
+            {"layout": "roundabout", "goal_recall": ring, "inside": {"goal_recall": ring + 0.1}}]}
+        return {**r, **layout_figures(r)}
+
+    text = format_report({"data": "d", "split": "unseen", "real": {},
+                          "models": {"maam": result(0.8, 0.4), "goal-only": result(0.7, 0.3)}})
+    assert "| | goal-only | maam |" in text  # the ablation table, Table IV
+    assert "| Goal, roundabout | 0.300 | 0.400 |" in text
+    assert "| Goal inside the junction, roundabout | 0.400 | 0.500 |" in text
+    assert "| Goal, single node | 0.700 | 0.800 |" in text
+    # single-node data only: no layout rows
+    plain = format_report({"data": "d", "split": "unseen", "real": {}, "models": {"maam": {"frame_window": "w"}}})
+    assert "roundabout" not in plain and "single node" not in plain

@@ -55,12 +55,14 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
             train_s = time.time() - t0
             result, _ = evaluate_checkpoint(data_dir, split, best, progress=progress, threads=config.train.threads)
             result.pop("per_intersection")
+            result.update(layout_figures(result))
             last = run_dir / "last.pt"
             epochs = int(read_checkpoint(last if last.is_file() else best)["epoch"])  # trained, not planned
             sim_runs.append({**result, "seed": seed, "epochs": epochs, "train_seconds_this_run": round(train_s, 1)})
             for real in real_dirs:
                 r, _ = evaluate_checkpoint(real, "all", best, progress=progress, threads=config.train.threads)
                 r.pop("per_intersection")
+                r.update(layout_figures(r))
                 real_runs[str(real)].append({**r, "seed": seed})
         results["models"][name] = over_seeds(sim_runs)
         for real, runs in real_runs.items():
@@ -70,6 +72,34 @@ def run_report(data_dir: Path, out_dir: Path, configs: dict[str, RunConfig], *, 
     text = format_report(results)
     atomic_write_text(out_dir / "report.md", text + "\n")
     return results
+
+
+LAYOUTS = ("single node", "roundabout", "multi-node")  # intent.metrics.layout_of
+
+
+def _layout_key(layout: str) -> str:
+    return layout.replace(" ", "_").replace("-", "_")
+
+
+def layout_figures(result: dict) -> dict:
+    """The window's and inside-the-junction goal recall per layout as flat figures, which over_seeds
+    averages (it takes scalars only): `goal_recall_roundabout`, `goal_recall_in_junction_roundabout`, ..."""
+    out = {}
+    for row in result.get("by_layout", []):
+        key = _layout_key(row["layout"])
+        out[f"goal_recall_{key}"] = row["goal_recall"]
+        out[f"goal_recall_in_junction_{key}"] = row["inside"]["goal_recall"]
+    return out
+
+
+def _layout_rows(source: dict) -> tuple[tuple[str, str], ...]:
+    """Rows per layout, where some model's result holds a layout other than single nodes."""
+    present = [l for l in LAYOUTS if any(f"goal_recall_{_layout_key(l)}" in r for r in source.values())]
+    if present in ([], ["single node"]):
+        return ()
+    return tuple(row for l in present for row in ((f"Goal, {l}", f"goal_recall_{_layout_key(l)}"),
+                                                  (f"Goal inside the junction, {l}",
+                                                   f"goal_recall_in_junction_{_layout_key(l)}")))
 
 
 def over_seeds(runs: list[dict]) -> dict:
@@ -121,15 +151,17 @@ def format_report(results: dict) -> str:
                 ("Lane, every stored frame", "lane_recall_every_frame"),
                 ("Goal top-1 off the vehicle's lane, before entry", "goal_off_lane_before_entry"),
                 ("Epochs trained", "epochs"))
-    case_rows = (("Straight case", "goal_recall_straight"), ("Curved case", "goal_recall_curved"))
+    case_rows = (("Straight case", "goal_recall_straight"), ("Curved case", "goal_recall_curved")) + _layout_rows(sim)
     lines += _table("Table II: recall on the simulated test set (unseen intersections)", TABLE2_MODELS, sim_rows, sim)
     # the paper's Table IV is on real data; on the simulated set the ablations get every row
     lines += _table("Table IV: ablations on the simulated test set", TABLE4_MODELS, sim_rows + case_rows, sim)
     if not results["real"]:
         lines += _table("Table III: goal recall by case on the simulated test set (no real data given)",
                         TABLE2_MODELS, case_rows, sim)
-    real_rows = (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall")) + case_rows
     for real, source in results["real"].items():
+        real_rows = (("Goal intention", "goal_recall"), ("Lane intention", "lane_recall"),
+                     ("Straight case", "goal_recall_straight"), ("Curved case", "goal_recall_curved")) \
+            + _layout_rows(source)
         lines += _table(f"Table III: goal recall on {real} (no fine tuning)", TABLE2_MODELS, real_rows, source)
         lines += _table(f"Table IV: ablations on {real}", TABLE4_MODELS, real_rows, source)
     return "\n".join(lines)
