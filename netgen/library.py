@@ -312,13 +312,13 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
     return entries
 
 
-def is_library(folder: Path) -> bool:
-    """Whether folder holds a catalogue written by `netgen library` (a hand-made catalogue is not replaced)."""
+def is_library(folder: Path, generator: str = GENERATOR) -> bool:
+    """Whether folder holds a catalogue written by `generator` (a hand-made catalogue is not replaced)."""
     try:
         data = json.loads((Path(folder) / CATALOGUE_JSON).read_text())
     except (OSError, ValueError):
         return False
-    return isinstance(data, dict) and data.get("generator") == GENERATOR
+    return isinstance(data, dict) and data.get("generator") == generator
 
 
 # --- reading and stats ---------------------------------------------------------------------------

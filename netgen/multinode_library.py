@@ -27,7 +27,7 @@ from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.io import holds_output, replaced_folder
 from netgen.library import (CATALOGUE_CSV, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, CatalogueEntry, assign_splits,
-                            catalogue_csv, describe, stats_table)
+                            catalogue_csv, describe, is_library, stats_table)
 from netgen.synth import SynthConfig
 
 GENERATOR = "netgen multinode"
@@ -48,11 +48,7 @@ class MultinodeLibraryConfig:
 
 
 def is_multinode_library(folder: Path) -> bool:
-    try:
-        data = json.loads((Path(folder) / CATALOGUE_JSON).read_text())
-    except (OSError, ValueError):
-        return False
-    return isinstance(data, dict) and data.get("generator") == GENERATOR
+    return is_library(folder, GENERATOR)
 
 
 def build_multinode_library(config: MultinodeLibraryConfig, progress: bool = True) -> list[CatalogueEntry]:

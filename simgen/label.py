@@ -259,15 +259,17 @@ def label_vehicle(trajectory_id: str, plan: VehiclePlan, time_s: np.ndarray, fro
                   angle_deg: np.ndarray, speed_mps: np.ndarray, lane_ids: np.ndarray,
                   intersection: Intersection, step_length_s: float, pre_entry_s: float,
                   pre_entry_m: float, max_pre_entry_s: float = 20.0,
-                  max_junction_standing_s: float = 60.0) -> tuple[Labelled | None, str | None]:
-    """One vehicle's labelled trajectory, or None and the reason it was dropped."""
+                  max_junction_standing_s: float = 60.0,
+                  matcher: PathMatcher | None = None) -> tuple[Labelled | None, str | None]:
+    """One vehicle's labelled trajectory, or None and the reason it was dropped (`matcher`: the
+    intersection's, built once per recording)."""
     # A road that leaves the recording circle and comes back leaves a gap: keep the last stretch.
     gaps = np.flatnonzero(np.diff(time_s) > 1.5 * step_length_s)
     if len(gaps):
         k = int(gaps[-1]) + 1
         time_s, front_xy_m, angle_deg, speed_mps, lane_ids = (
             time_s[k:], front_xy_m[k:], angle_deg[k:], speed_mps[k:], lane_ids[k:])
-    lane = PathMatcher.of(intersection).match(driven_lanes(lane_ids))
+    lane = (matcher or PathMatcher.of(intersection)).match(driven_lanes(lane_ids))
     if lane is None:
         return None, "no_virtual_lane"
     heading = sumo_angle_to_heading_rad(angle_deg)
@@ -329,6 +331,7 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
     starts, ends = run_bounds(rec.vehicle_ids)
     bounds = dict(zip(rec.vehicle_ids[starts], zip(starts, ends)))
     out = []
+    matcher = PathMatcher.of(intersection)
     for vid in rec.finished:
         if vid not in bounds:
             dropped["never_recorded"] += 1
@@ -337,7 +340,7 @@ def label_recording(rec: Recording, plans: dict[str, VehiclePlan], intersection:
         labelled, why = label_vehicle(
             f"{intersection.intersection_id}:{vid}", plans[vid], rec.time_s[a:b], rec.front_xy_m[a:b],
             rec.angle_deg[a:b], rec.speed_mps[a:b], rec.lane_ids[a:b], intersection, step_length_s,
-            pre_entry_s, pre_entry_m, max_pre_entry_s, max_junction_standing_s)
+            pre_entry_s, pre_entry_m, max_pre_entry_s, max_junction_standing_s, matcher)
         if labelled is None:
             dropped[why] += 1
         else:
