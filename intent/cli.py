@@ -12,7 +12,7 @@ from pathlib import Path
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
-from netgen.config import SEED, Range, check_range
+from netgen.config import AT_LEAST_ONE, SEED, Range, check_range
 from intent.studies.ceiling import CEILING_RANGES
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
@@ -181,6 +181,17 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_roundtrip(args: argparse.Namespace) -> int:
+    from intent.studies.roundtrip import RoundTripConfig, format_round_trips, run_round_trips
+
+    check_range("--trajectories", args.trajectories, AT_LEAST_ONE)
+    cfg = RoundTripConfig(trajectories=args.trajectories, seed=args.seed, checkpoint=str(args.checkpoint or ""))
+    result = run_round_trips(args.maps, args.out, cfg, progress=args.progress)
+    print(format_round_trips(result))
+    print(f"wrote {args.out / 'roundtrip.json'}")
+    return 0
+
+
 _READOUT_HELP = ("read the exit probabilities from the goal attention (goal, the paper), the lane attention's mass "
                  "per exit (lanes) or their geometric mean (both); default: the run's --arch-goal-readout")
 
@@ -317,7 +328,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_ceiling)
 
-    importers_cli.register(sub)  # intent import interaction|av2
+    p = sub.add_parser(
+        "roundtrip", help="check the real-data importers on simulated traffic: map -> SUMO -> simgen -> map format -> import",
+        description="For each Lanelet2 (.osm) or CommonRoad (.xml, .xml.xz) map: convert it to SUMO (netgen import), "
+        "drive it with simgen at 10 Hz without noise, write the traffic beside the map in the map's own format "
+        "(INTERACTION CSV, CommonRoad XML), import it back (intent import interaction|commonroad), and compare "
+        "track for track: kept, same goal, same virtual lane, and the checkpoint's recall on both datasets. "
+        "Writes OUT/<map>/ (net, sim, export, imported) and OUT/roundtrip.json.")
+    p.add_argument("maps", type=Path, nargs="+", metavar="MAP", help="Lanelet2 or CommonRoad map files")
+    p.add_argument("--out", type=Path, required=True, metavar="DIR", help="work and result folder")
+    p.add_argument("--trajectories", type=int, default=200, help="simulated trajectories per map (default 200)")
+    p.add_argument("--seed", type=int, default=0, help="simgen seed (default 0)")
+    p.add_argument("--checkpoint", type=Path, help="model scored on both sides (default: the shipped MAAM)")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_roundtrip)
+
+    importers_cli.register(sub)  # intent import interaction|av2|commonroad
     return parser
 
 

@@ -24,9 +24,9 @@ from netgen.options import add_options, read_options
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.io import output_dir
-from netgen.lanelet2_net import convert_lanelet2, is_lanelet2
+from netgen.lanegraph_net import convert_commonroad, convert_lanelet2, is_lanelet2
 from netgen.sumo_net import VEHICLE_CLASS
-# run_netconvert and stable_header are also imported from here (netgen.lanelet2_net).
+# run_netconvert and stable_header are also imported from here (netgen.lanegraph_net).
 from netgen.sumo_cluster import is_cluster_spec
 from netgen.sumo_tools import NET_NAME, SumoRejects, check_loads_in_sumo, run_netconvert, stable_header
 from netgen.sumo_xml import check_sumo_net, iter_net_elements, root_element
@@ -35,6 +35,7 @@ BOUNDARY_VERTICES = 32  # the cut circle as a polygon; 32 sides lie within 0.5 %
 
 OSM_SUFFIXES = (".osm", ".osm.xml", ".osm.gz", ".osm.xml.gz")
 OPENDRIVE_SUFFIXES = (".xodr", ".xodr.gz")
+COMMONROAD_SUFFIXES = (".xml", ".xml.xz")  # checked after the OSM ones (.osm.xml)
 
 
 def junction_xy_m(net_path: Path, junction_id: str) -> np.ndarray:
@@ -107,7 +108,9 @@ def source_format(path: Path) -> str:
         return "osm"
     if name.endswith(OPENDRIVE_SUFFIXES):
         return "opendrive"
-    raise InputError(f"{path}: unknown map format (expected {', '.join(OSM_SUFFIXES + OPENDRIVE_SUFFIXES)})")
+    if name.endswith(COMMONROAD_SUFFIXES):
+        return "commonroad"
+    raise InputError(f"{path}: unknown map format (expected {', '.join(OSM_SUFFIXES + OPENDRIVE_SUFFIXES + COMMONROAD_SUFFIXES)})")
 
 
 def import_args(source: Path, fmt: str, config: ImportConfig) -> list[str]:
@@ -138,13 +141,15 @@ def _count_junctions(net_path: Path) -> int:
 
 
 def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportConfig()) -> Path:
-    """Convert an OSM or OpenDRIVE file into `out_dir/net.net.xml`; returns its path."""
+    """Convert an OSM, OpenDRIVE, Lanelet2 or CommonRoad file into `out_dir/net.net.xml`; returns its path."""
     source = Path(source)
     fmt = source_format(source)
-    if fmt == "osm":
-
-        if is_lanelet2(source):  # Lanelet2 maps share the .osm suffix but netconvert cannot read them
-            return convert_lanelet2(source, out_dir)
+    if fmt == "commonroad":  # a lanelet network, rebuilt as plain XML like Lanelet2 (netgen.lanegraph_net)
+        with output_dir(out_dir) as out:
+            return convert_commonroad(source, out)
+    if fmt == "osm" and is_lanelet2(source):  # Lanelet2 maps share the .osm suffix but netconvert cannot read them
+        with output_dir(out_dir) as out:
+            return convert_lanelet2(source, out)
     tag, _ = root_element(source)
     expected = "osm" if fmt == "osm" else "OpenDRIVE"
     if tag != expected:
@@ -275,13 +280,15 @@ def _cut_cluster(net_path: Path, spec: str, out_dir: Path, config: CutConfig, he
 def register(subparsers) -> None:
     """Add `import` and `cut` to the netgen command line."""
     imp = subparsers.add_parser(
-        "import", help="convert an OSM (.osm, .osm.xml, .gz), Lanelet2 (.osm) or OpenDRIVE (.xodr) map into a SUMO network",
+        "import", help="convert an OSM (.osm, .osm.xml, .gz), Lanelet2 (.osm), OpenDRIVE (.xodr) or CommonRoad "
+        "(.xml, .xml.xz) map into a SUMO network",
         description="Run netconvert with vetted options (junction joining, roundabout and ramp guessing, "
         "signals) and write DIR/net.net.xml. OSM is projected to UTM. A Lanelet2 map (.osm with lanelet relations) "
-        "is rebuilt as plain XML (one edge per road, one connection per connector lanelet) first. The result must load in SUMO; on any "
+        "or a CommonRoad scenario's lanelet network is rebuilt as plain XML (one edge per road, one connection per "
+        "connector lanelet, lane_ids.json naming each SUMO lane's lanelet) first. The result must load in SUMO; on any "
         "failure nothing is written. Example: netgen import city.osm --out networks/city",
         formatter_class=DefaultsHelpFormatter)
-    imp.add_argument("source", type=Path, metavar="FILE", help="the OSM or OpenDRIVE file")
+    imp.add_argument("source", type=Path, metavar="FILE", help="the OSM, Lanelet2, OpenDRIVE or CommonRoad file")
     imp.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder (gets net.net.xml)")
     add_options(imp, ImportConfig())
     imp.set_defaults(func=_cmd_import)

@@ -1,4 +1,4 @@
-"""Lanelet2 maps -> SUMO networks through the real netconvert (netgen.lanelet2_net)."""
+"""Lanelet2 maps -> SUMO networks through the real netconvert (netgen.lanegraph_net)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 
 from lanelet2_fixtures import ARMS, out_lanelet_id, write_osm
 from netgen.errors import InputError
-from netgen.lanelet2_net import convert_lanelet2, is_lanelet2
+from netgen.lanegraph_net import convert_lanelet2, is_lanelet2
 from netgen.sumo_net import discover_intersections, read_intersection
 
 REALDATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "realdata"

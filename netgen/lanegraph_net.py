@@ -1,4 +1,4 @@
-"""Lanelet2 maps -> SUMO plain XML -> netconvert, so simgen can drive on real Lanelet2 geometry.
+"""Lane-graph maps (Lanelet2, CommonRoad) -> SUMO plain XML -> netconvert, so simgen can drive on real geometry.
 
 Each chain of road lanelets between junctions becomes SUMO edges: lanelets side by side in the same
 direction (sharing a bound) form one multi-lane edge (lane 0 = rightmost). Every junction (a cluster
@@ -7,10 +7,13 @@ a connection whose internal-lane shape is the connector's centre line. Coordinat
 metric frame (offset normalisation off), so the SUMO network overlays the Lanelet2 map model and tracks.
 Limits: lanelets that split or merge along a road (lane additions) are kept as separate edges joined
 at a plain node, and regulatory elements other than traffic lights are not carried over.
+Beside the network, `lane_ids.json` names the map lane of every SUMO road lane (`e12_1` -> `13`), so
+that labels on the SUMO network can be compared with labels on the map (intent.studies.roundtrip).
 """
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import tempfile
@@ -20,6 +23,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from netgen.commonroad_map import commonroad_intersections, read_commonroad_map
 from netgen.lanegraph import LaneGraph, MapLane, cluster_connectors, derive_connectors
 from netgen.lanelet2_map import read_lanelet2
 from netgen.errors import InputError
@@ -28,6 +32,11 @@ from netgen.sumo_tools import NET_NAME, run_netconvert, stable_header
 from netgen.intersection import CLUSTER_JOIN_M, ControlType
 
 NODE_MERGE_M = 1.0  # lanelet end points closer than this share a SUMO node
+# Lanes of one direction with an unmapped strip between them (a channelising island, a lane the map
+# leaves out) are one road if the strip is at most this wide along their whole length: one SUMO edge
+# whose lanes keep their own shapes, so that SUMO sees the exits the map model sees.
+GAP_JOIN_M = 4.0
+LANE_IDS_NAME = "lane_ids.json"
 
 
 @dataclass(frozen=True)
@@ -101,15 +110,77 @@ def _parallel_groups(graph: LaneGraph, road_ids: list[str]) -> list[list[str]]:
     return sorted(out)
 
 
-def plain_xml(graph: LaneGraph) -> tuple[str, str, str, int]:
-    """(nodes, edges, connections) plain-XML texts and the number of junction nodes."""
+@dataclass(frozen=True)
+class PlainNetwork:
+    """A lane graph as SUMO plain XML: the three file texts, the junction count and the lane names."""
+
+    nodes: str
+    edges: str
+    connections: str
+    junctions: int
+    lane_ids: dict[str, str]  # SUMO road lane id -> the map lane it was built from
+
+
+def _side_gap_m(right: MapLane, left: MapLane, n: int = 11) -> float | None:
+    """Largest distance from `right`'s left bound to `left`'s right bound at n points along both, if
+    `left` runs beside it on its left in the same direction; None if it does not."""
+    def at(xy: np.ndarray) -> np.ndarray:
+        s = arc_length_m(xy)
+        q = np.linspace(0.0, s[-1], n)
+        return np.stack([np.interp(q, s, xy[:, k]) for k in range(2)], axis=1)  # [n, 2]
+
+    a, b = at(right.left_xy_m), at(left.right_xy_m)
+    ta, tb = np.gradient(a, axis=0), np.gradient(b, axis=0)
+    if np.any(np.sum(ta * tb, axis=1) <= np.cos(np.radians(20.0)) * np.linalg.norm(ta, axis=1) * np.linalg.norm(tb, axis=1)):
+        return None
+    normal = np.stack([-ta[:, 1], ta[:, 0]], axis=1) / np.linalg.norm(ta, axis=1, keepdims=True)  # [n, 2] to the left
+    if np.any(np.sum((b - a) * normal, axis=1) < -0.05):
+        return None
+    return float(np.max(np.linalg.norm(b - a, axis=1)))
+
+
+def _join_across_gaps(graph: LaneGraph, groups: list[list[str]], in_cluster: dict[str, int]) -> list[list[str]]:
+    """Groups of one direction side by side with a strip of at most GAP_JOIN_M between them, leaving and
+    reaching the same junctions, become one group (rightmost lane first)."""
     lanes = graph.lanes
-    connectors = derive_connectors(graph) if all(v.is_connector is None for v in lanes.values()) else \
-        {i for i, v in lanes.items() if v.is_connector}
-    clusters = cluster_connectors(graph, connectors, fill_gaps_m=CLUSTER_JOIN_M)
+
+    def ends(g: list[str]) -> tuple:
+        r = lanes[g[0]]
+        return (tuple(sorted({in_cluster[p] for p in r.predecessors if p in in_cluster})),
+                tuple(sorted({in_cluster[q] for q in r.successors if q in in_cluster})))
+
+    groups = [list(g) for g in groups]
+    joined = True
+    while joined:
+        joined = False
+        for i, a in enumerate(groups):
+            for j, b in enumerate(groups):
+                if i == j or ends(a) != ends(b) or ends(a) == ((), ()):
+                    continue
+                gap = _side_gap_m(lanes[a[-1]], lanes[b[0]])
+                if gap is not None and gap <= GAP_JOIN_M:
+                    groups[i] = a + b
+                    del groups[j]
+                    joined = True
+                    break
+            if joined:
+                break
+    return groups
+
+
+def plain_xml(graph: LaneGraph, clusters: list[set[str]] | None = None) -> PlainNetwork:
+    """The plain-XML network of a lane graph: one SUMO node per junction (`clusters`: the connector
+    lanelets of each, by default the lane-graph rule's clusters), one edge per road."""
+    lanes = graph.lanes
+    if clusters is None:
+        connectors = derive_connectors(graph) if all(v.is_connector is None for v in lanes.values()) else \
+            {i for i, v in lanes.items() if v.is_connector}
+        clusters = cluster_connectors(graph, connectors, fill_gaps_m=CLUSTER_JOIN_M)
+    clusters = [sorted(c) for c in clusters]
     in_cluster = {c: k for k, g in enumerate(clusters) for c in g}
     road_ids = sorted(i for i in lanes if i not in in_cluster)
-    groups = _parallel_groups(graph, road_ids)
+    groups = _join_across_gaps(graph, _parallel_groups(graph, road_ids), in_cluster)
+    gapped = {tuple(g) for g in groups if not all(_same(lanes[a].left_xy_m, lanes[b].right_xy_m) for a, b in zip(g, g[1:]))}
 
     nodes: list[tuple[str, np.ndarray, str]] = []
     for k, g in enumerate(clusters):
@@ -154,7 +225,9 @@ def plain_xml(graph: LaneGraph) -> tuple[str, str, str, int]:
         shape = ls[-1].left_xy_m  # spreadType right: lanes lie to the right of the shape
         edge_lines.append(f'  <edge id="{e.edge_id}" from="{e.from_node}" to="{e.to_node}" numLanes="{len(ls)}" '
                           f'speed="13.89" shape="{_fmt(shape)}" spreadType="right">')
-        edge_lines += [f'    <lane index="{k}" width="{_width_m(l):.2f}"/>' for k, l in enumerate(ls)]
+        # Across a strip the lanes are not where spreading from the edge shape would put them: their own shapes.
+        own = (lambda l: f' shape="{_fmt(l.centerline_xy_m)}"') if e.lanes in gapped else (lambda l: "")
+        edge_lines += [f'    <lane index="{k}" width="{_width_m(l):.2f}"{own(l)}/>' for k, l in enumerate(ls)]
         edge_lines.append("  </edge>")
     con_lines = []
     seen = set()
@@ -176,7 +249,8 @@ def plain_xml(graph: LaneGraph) -> tuple[str, str, str, int]:
                 attrs += f" shape={quoteattr(_fmt(mid))}"
             con_lines.append(f"  <connection {attrs}/>")
     wrap = lambda tag, body: f"<{tag}>\n" + "\n".join(body) + f"\n</{tag}>\n"
-    return wrap("nodes", node_lines), wrap("edges", edge_lines), wrap("connections", con_lines), len(clusters)
+    return PlainNetwork(wrap("nodes", node_lines), wrap("edges", edge_lines), wrap("connections", con_lines),
+                        len(clusters), {f"{e}_{k}": lid for lid, (e, k) in sorted(lane_edge.items())})
 
 
 def _paths_from(graph: LaneGraph, start: str, in_cluster: dict[str, int], max_depth: int = 12) -> list[list[str]]:
@@ -200,28 +274,55 @@ def _paths_from(graph: LaneGraph, start: str, in_cluster: dict[str, int], max_de
 
 
 def convert_lanelet2(osm_path: Path, out_dir: Path, projection: str = "auto") -> Path:
-    """Lanelet2 .osm -> out_dir/net.net.xml (plain XML sources kept beside it); returns the network path."""
-    osm_path, out_dir = Path(osm_path), Path(out_dir)
-    m = read_lanelet2(osm_path, projection)
-    nodes, edges, cons, n_junctions = plain_xml(m.graph)
-    if n_junctions == 0:
-        raise InputError(f"{osm_path}: no junction (no lanelets branch or cross) to build a SUMO network around")
+    """Lanelet2 .osm -> out_dir/net.net.xml (plain XML sources and lane_ids.json beside it); returns its path."""
+    return convert_lane_graph(read_lanelet2(osm_path, projection).graph, osm_path, out_dir, "lanelet2")
+
+
+def convert_commonroad(scenario_path: Path, out_dir: Path) -> Path:
+    """CommonRoad scenario (.xml, .xml.xz) -> out_dir/net.net.xml: its lanelet network, as convert_lanelet2,
+    with one SUMO node per intersection of the map model (its `<intersection>` elements, joined by the
+    common rule), so that the SUMO junctions are the importer's intersections."""
+    m = read_commonroad_map(scenario_path)
+    clusters = [set(i.junction_ids) for i in commonroad_intersections(m)]
+    return convert_lane_graph(m.graph, scenario_path, out_dir, "commonroad", clusters)
+
+
+def convert_lane_graph(graph: LaneGraph, subject: Path, out_dir: Path, prefix: str,
+                       clusters: list[set[str]] | None = None) -> Path:
+    """A map's lane graph -> out_dir/net.net.xml through netconvert; `subject` (the map file) names errors."""
+    subject, out_dir = Path(subject), Path(out_dir)
+    plain = plain_xml(graph, clusters)
+    if plain.junctions == 0:
+        raise InputError(f"{subject}: no junction (no lanelets branch or cross) to build a SUMO network around")
     out_dir.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=".lanelet2-", dir=out_dir))
+    work = Path(tempfile.mkdtemp(prefix=f".{prefix}-", dir=out_dir))
+    sources = {f"{prefix}.nod.xml": plain.nodes, f"{prefix}.edg.xml": plain.edges, f"{prefix}.con.xml": plain.connections,
+               LANE_IDS_NAME: json.dumps(plain.lane_ids, indent=1) + "\n"}
     try:
-        for name, text in (("lanelet2.nod.xml", nodes), ("lanelet2.edg.xml", edges), ("lanelet2.con.xml", cons)):
+        for name, text in sources.items():
             (work / name).write_text(text)
-        run_netconvert(["--node-files", "lanelet2.nod.xml", "--edge-files", "lanelet2.edg.xml",
-                        "--connection-files", "lanelet2.con.xml", "--offset.disable-normalization", "true",
+        run_netconvert(["--node-files", f"{prefix}.nod.xml", "--edge-files", f"{prefix}.edg.xml",
+                        "--connection-files", f"{prefix}.con.xml", "--offset.disable-normalization", "true",
                         "--no-turnarounds", "true", "--junctions.corner-detail", "5", "--no-warnings", "true",
-                        "--output-file", NET_NAME], osm_path, cwd=work)
+                        "--output-file", NET_NAME], subject, cwd=work)
         produced = work / NET_NAME
         if not produced.is_file():
-            raise InputError(f"{osm_path}: netconvert wrote no network")
+            raise InputError(f"{subject}: netconvert wrote no network")
         stable_header(produced)
-        for name in ("lanelet2.nod.xml", "lanelet2.edg.xml", "lanelet2.con.xml"):
+        for name in sources:
             os.replace(work / name, out_dir / name)
         os.replace(produced, out_dir / NET_NAME)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return out_dir / NET_NAME
+
+
+def read_lane_ids(net_dir: Path) -> dict[str, str]:
+    """The SUMO lane -> map lane names a conversion wrote beside its network; {} where there are none."""
+    path = Path(net_dir) / LANE_IDS_NAME
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        return {}
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{path}: unreadable lane names ({exc})") from None
