@@ -67,7 +67,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--networks", type=Path, required=True, help="network library folder")
     p.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
     p.add_argument("--preset", default="paper",
-                   help=f"size of the dataset: {', '.join(PRESETS)} (default: paper, as the paper's Table I)")
+                   help=f"one of {', '.join(PRESETS)}: paper = the paper's Table I (default), small = a few junctions "
+                   "for a quick look, calibrated = paper with drivers moved toward real tracks")
     p.add_argument("--workers", type=int, default=1,
                    help="worker processes, one simulation each (the output does not depend on it)")
     add_config_arguments(p)
@@ -84,6 +85,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--choice-window-s", type=float, default=3.0,
                    help="approach window of the second table: exits still open from the vehicle's lane")
     p.set_defaults(func=_cmd_stats)
+
+    from simgen.compare import register as register_compare  # local: keeps `simgen --help` light
+    from simgen.export import register as register_export
+    register_compare(sub)
+    register_export(sub)
     return parser
 
 
