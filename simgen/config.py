@@ -76,6 +76,11 @@ class TrafficConfig:
     turn_alignment_share: float = 0.0
     turn_alignment_m_min: float = 10.0
     turn_alignment_m_max: float = 50.0
+    # Where in the lane: a share of the drivers hold an offset from the lane centre ~ N(mean, std) m
+    # (SUMO's numeric latAlignment, positive to the left) instead of a named alignment; share 0 is off.
+    lateral_offset_share: float = 0.0
+    lateral_offset_m_mean: float = 0.15
+    lateral_offset_m_std: float = 0.3
     # Share of vehicles inserted on a different lane of their approach, so that they change lanes
     # before the junction (their label is the lane they finally take).
     lane_change_share: float = 0.25
@@ -137,6 +142,13 @@ PRESETS: dict[str, RunConfig] = {
     "paper": RunConfig(preset="paper"),
     "small": RunConfig(preset="small", trajectories_train=24, trajectories_val=8, trajectories_test=8,
                        min_per_intersection=8, max_intersections=4, sim_time_cap_s=300.0),
+    # `paper` with drivers moved toward the real tracks (docs/experiments/sim_vs_real.md): a share ride
+    # off the lane centre, left of it on average, and on the turning side before a turn; fewer queues;
+    # the recorded state noisy, as a tracker's is.
+    "calibrated": RunConfig(preset="calibrated",
+                            traffic=TrafficConfig(flow_per_movement_vph_max=400.0, turn_alignment_share=0.4,
+                                                  lateral_offset_share=0.7),
+                            noise=NoiseConfig(enabled=True)),
 }
 
 
@@ -200,6 +212,9 @@ RUN_RANGES: dict[str, Range] = {
     "traffic.turn_alignment_share": SHARE,
     "traffic.turn_alignment_m_min": NON_NEGATIVE,
     "traffic.turn_alignment_m_max": NON_NEGATIVE,
+    "traffic.lateral_offset_share": SHARE,
+    "traffic.lateral_offset_m_mean": Range(-2.0, 2.0),
+    "traffic.lateral_offset_m_std": NON_NEGATIVE,
     "traffic.lane_change_share": SHARE,
     "traffic.exit_margin_m": NON_NEGATIVE,
     "noise.position_std_m": NON_NEGATIVE,

@@ -67,7 +67,7 @@ class VehiclePlan:
     speed_factor: float
     sigma: float
     tau_s: float
-    lat_alignment: str
+    lat_alignment: str  # a SUMO latAlignment name, or an offset from the lane centre in m ("0.15", left > 0)
     max_speed_lat_mps: float
     lc_assertive: float
     lc_speed_gain: float
@@ -233,4 +233,9 @@ def plan_demand(intersection: Intersection, lane_info: dict[str, LaneInfo], appr
         aligns = rng.random(len(plans)) < cfg.turn_alignment_share
         align_m = np.round(rng.uniform(cfg.turn_alignment_m_min, cfg.turn_alignment_m_max, size=len(plans)))
         plans = [replace(p, turn_alignment_m=float(a)) if on else p for p, a, on in zip(plans, align_m, aligns)]
+    if cfg.lateral_offset_share > 0.0 and plans:
+        # Last of all, for the same reason; clipped so that a car still fits in a 3 m lane.
+        offsets = rng.random(len(plans)) < cfg.lateral_offset_share
+        offset_m = np.clip(rng.normal(cfg.lateral_offset_m_mean, cfg.lateral_offset_m_std, size=len(plans)), -0.6, 0.6)
+        plans = [replace(p, lat_alignment=f"{d:.2f}") if on else p for p, d, on in zip(plans, offset_m, offsets)]
     return plans

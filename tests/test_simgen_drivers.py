@@ -75,3 +75,29 @@ def test_lane_change_parameters_drawn_per_vehicle_reach_sumo(plain):
     # SUMO reads the value back with 2 decimals
     assert all(float(sumo_value) == pytest.approx(drawn, abs=0.006) for drawn, sumo_value in assertive.values())
     assert len({round(d, 3) for d, _ in assertive.values()}) > 1
+
+
+@pytest.mark.slow
+def test_a_drawn_lateral_offset_holds_drivers_off_the_lane_centre_and_leaves_the_other_draws(tee):
+    net, intersection = tee
+    base = preset("small")
+    plain = replace(base, traffic=replace(base.traffic, lane_change_share=0.0))
+    offset = replace(plain, traffic=replace(plain.traffic, lateral_offset_share=1.0, lateral_offset_m_mean=0.4,
+                                            lateral_offset_m_std=0.0))
+    with sumo_session(net, 1, plain) as sumo:
+        before, _ = plan_in_session(sumo, intersection, plain, 12, np.random.default_rng(1))
+    seen: list[float] = []
+    with sumo_session(net, 1, offset) as sumo:
+        plans, _ = plan_in_session(sumo, intersection, offset, 12, np.random.default_rng(1))
+        assert [replace(p, lat_alignment="") for p in plans] == [replace(p, lat_alignment="") for p in before]
+        assert {p.lat_alignment for p in plans} == {"0.40"}
+        add_demand(sumo, plans)
+        length_m = sumo.lane.getLength("W2C_0")
+        for _ in range(2500):
+            sumo.simulationStep()
+            for vid in sumo.vehicle.getIDList():
+                if sumo.vehicle.getLaneID(vid) == "W2C_0" and 5.0 < length_m - sumo.vehicle.getLanePosition(vid) < 25.0:
+                    seen.append(sumo.vehicle.getLateralLanePosition(vid))
+            if sumo.simulation.getMinExpectedNumber() == 0:
+                break
+    assert len(seen) > 50 and np.median(seen) == pytest.approx(0.4, abs=0.05)  # left of the centre
