@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from intent.cli import main as intent_main
 from intent.importers.interaction import read_track_file
 from intent.studies.roundtrip import RoundTripConfig, compare_labels, round_trip
 from lanelet2_fixtures import write_osm
@@ -14,6 +15,7 @@ from netgen.errors import InputError
 from netgen.importer import import_network
 from netgen.lanegraph_net import read_lane_ids
 from netgen.sumo_net import read_intersection
+from simgen.cli import main as simgen_main
 from simgen.dataset import Trajectory
 from simgen.export import interaction_table
 from test_import_commonroad import write_cross_scenario
@@ -88,9 +90,15 @@ def test_simulated_traffic_imported_back_keeps_its_labels(tmp_path, source):
     assert imp["goal_recall_ci95"][0] <= sim["goal_recall"] <= imp["goal_recall_ci95"][1]
     report = json.loads((tmp_path / "rt" / "sim" / "manifest.json").read_text())
     assert report["config"]["run"]["noise"]["enabled"] is False
+    # the same export from the command line
+    assert simgen_main(["export", "--data", str(tmp_path / "rt" / "sim"), "--map", str(map_path),
+                        "--out", str(tmp_path / "cli")]) == 0
+    assert any((tmp_path / "cli").rglob("track_ids.json"))
 
 
-def test_a_map_of_another_format_is_refused(tmp_path):
+def test_a_map_of_another_format_is_one_line_and_exit_code_2(tmp_path, capsys):
     (tmp_path / "city.xodr").write_text("<OpenDRIVE/>")
     with pytest.raises(InputError, match="city.xodr: tracks go beside a Lanelet2 .* or CommonRoad"):
         round_trip(tmp_path / "city.xodr", tmp_path / "rt")
+    assert intent_main(["roundtrip", str(tmp_path / "city.xodr"), "--out", str(tmp_path / "rt")]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
