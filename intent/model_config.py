@@ -7,11 +7,13 @@ whether there is a GRU, whether the lane attention is trained.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from netgen.config import NON_NEGATIVE, Range, check_fields, config_field
 
 _INPUTS = ("h_g", "e_g", "h_l", "e_l", "P")
 READOUTS = ("goal", "lanes", "both")
+PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"  # the shipped MAAM (models/README.md)
 
 
 @dataclass(frozen=True)

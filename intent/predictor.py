@@ -36,12 +36,12 @@ from intent.batch import Batch
 from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
                              lane_state, lane_vectors, project_to_lanes, state_change_per_s)
 from intent.model import State, StepNetwork, goal_log_probs
+from intent.model_config import PRETRAINED  # re-exported: intent.predictor.PRETRAINED is public
 
 STEP_TOLERANCE = 0.3  # of a model step: how far from one step back a frame may lie to continue its chain
 SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane (or beyond its ends) is outside the scope
 MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
 MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
-PRETRAINED = Path(__file__).resolve().parent / "models" / "maam_paper.pt"
 BACKENDS = ("torch", "onnxruntime")
 # Vehicles projected onto the lanes at a time: the [chunk, segments] temporaries of a few thousand
 # densely sampled segments then stay in a core's cache (2.5x faster at 100 vehicles than all at once).

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from intent.model_config import PRETRAINED
 from intent.studies.robustness import select_trajectories, write_variant
 from netgen.errors import InputError
 from netgen.importer import import_network
@@ -34,7 +35,6 @@ from simgen.config import preset
 from simgen.dataset import read_frames, read_manifest, read_map, trajectories
 from simgen.export import Exported, track_format, write_commonroad, write_interaction
 
-PRETRAINED = Path(__file__).resolve().parents[1] / "models" / "maam_paper.pt"  # as intent.predictor's, torch-free
 AGREE, GOAL_DIFFERS, LANE_DIFFERS = "agree", "goal_differs", "lane_differs"
 ONLY_ELSEWHERE = "kept_only_at_a_neighbour"
 
