@@ -1,11 +1,11 @@
-"""`netgen`: make, import, cut, inspect and catalogue SUMO intersection networks."""
+"""`netgen`: make, import, cut, harvest, inspect and catalogue SUMO intersection networks."""
 
 from __future__ import annotations
 
 import argparse
 from collections.abc import Sequence
 
-from netgen import importer, library, multinode_library, show, synth_cli
+from netgen import harvest, importer, library, multinode_library, show, synth_cli
 from netgen.cli_util import run_cli
 
 
@@ -17,7 +17,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
     # Each module owns its subcommands: register(sub) adds them with func=... defaults.
-    for module in (synth_cli, importer, show, library, multinode_library):
+    for module in (synth_cli, importer, harvest, show, library, multinode_library):
         module.register(sub)
     return parser
 

@@ -136,7 +136,10 @@ def _check_connected(net, node_ids: tuple[str, ...], where: str) -> None:
 
 
 def near_clusters(net, max_road_m: float) -> list[tuple[str, ...]]:
-    """Groups of two or more junction nodes joined by roads shorter than `max_road_m` (ids sorted)."""
+    """Groups of two or more junction nodes joined by car roads shorter than `max_road_m` (ids sorted).
+
+    Only roads a passenger car may drive join: a footway or cycle path between two junctions of a city
+    network does not make them one intersection (and the cut, which keeps car roads, would split them)."""
     nodes = [n.getID() for n in net.getNodes() if n.getType() not in ("internal", "dead_end")]
     parent = {n: n for n in nodes}
 
@@ -148,7 +151,8 @@ def near_clusters(net, max_road_m: float) -> list[tuple[str, ...]]:
 
     for e in net.getEdges(withInternal=False):
         a, b = e.getFromNode().getID(), e.getToNode().getID()
-        if a != b and a in parent and b in parent and e.getLength() < max_road_m:
+        car_road = e.getFunction() == "" and any(lane.allows("passenger") for lane in e.getLanes())
+        if car_road and a != b and a in parent and b in parent and e.getLength() < max_road_m:
             ra, rb = find(a), find(b)
             if ra != rb:
                 parent[max(ra, rb)] = min(ra, rb)

@@ -242,3 +242,22 @@ def test_a_cluster_entrance_gets_one_movement_s_rate_per_lane(ring_net):
     # One entering lane and four ways out of it (the full circle too): a quarter of the rate each.
     assert cluster_entrance_scale(it, it.lanes) == {e: 0.25 for e in ("E_in", "N_in", "S_in", "W_in")}
     assert cluster_entrance_scale(read_intersection(ring_net, "RS"), ()) == {}  # a single node: unchanged
+
+
+def _twin_tees(tmp: Path, link_allow: str) -> Path:
+    """Two tees 15 m apart (A west, B east), each with car arms north and south and one outwards; the
+    road between them allows `link_allow` only."""
+    nodes = ['<node id="A" x="0" y="0" type="priority"/>', '<node id="B" x="15" y="0" type="priority"/>']
+    edges = [f'<edge id="ab" from="A" to="B" numLanes="1" speed="13.9" allow="{link_allow}"/>',
+             f'<edge id="ba" from="B" to="A" numLanes="1" speed="13.9" allow="{link_allow}"/>']
+    for node, x, out in (("A", 0.0, -150.0), ("B", 15.0, 165.0)):
+        for arm, (ax, ay) in {"N": (x, 150.0), "S": (x, -150.0), "O": (out, 0.0)}.items():
+            nodes.append(f'<node id="{node}{arm}" x="{ax}" y="{ay}" type="dead_end"/>')
+            edges.append(f'<edge id="{node}{arm}_in" from="{node}{arm}" to="{node}" numLanes="1" speed="13.9"/>')
+            edges.append(f'<edge id="{node}{arm}_out" from="{node}" to="{node}{arm}" numLanes="1" speed="13.9"/>')
+    return build_net(tmp, f"twin_{link_allow}", "\n".join(nodes), "\n".join(edges), ["--no-turnarounds", "true"])
+
+
+def test_only_a_car_road_joins_two_junctions_into_one_intersection(tmp_path):
+    assert discover_intersections(_twin_tees(tmp_path, "passenger"), clusters=True) == ["A,B"]
+    assert discover_intersections(_twin_tees(tmp_path, "pedestrian"), clusters=True) == ["A", "B"]
