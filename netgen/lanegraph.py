@@ -124,17 +124,29 @@ def lane_index_at(graph: LaneGraph, xy_m: np.ndarray, lane_ids) -> np.ndarray:
     centerline wins. Ids the graph does not hold (stubs for cropped lanes) never match.
     """
     xy_m = np.asarray(xy_m, dtype=float).reshape(-1, 2)
-    offset = np.full((len(lane_ids), len(xy_m)), np.inf)  # [L, T] |d| from each lane's centerline, inf outside it
-    for k, lane_id in enumerate(lane_ids):
-        lane = graph.lanes.get(lane_id)
-        if lane is None or not len(xy_m):
-            continue
-        inside = shapely.intersects_xy(lane.polygon, xy_m[:, 0], xy_m[:, 1])  # a point on a bound counts
-        if inside.any():
-            offset[k, inside] = np.abs(project_to_polyline(xy_m[inside], lane.centerline_xy_m)[1])
-    if not len(lane_ids):
-        return np.full(len(xy_m), -1, dtype=np.int64)
-    return np.where(np.isfinite(offset.min(axis=0)), offset.argmin(axis=0), -1)
+    out = np.full(len(xy_m), -1, dtype=np.int64)
+    known = [k for k, lane_id in enumerate(lane_ids) if lane_id in graph.lanes]
+    if not known or not len(xy_m):
+        return out
+    polygons = [graph.lanes[lane_ids[k]].polygon for k in known]
+    bounds = shapely.bounds(polygons)  # [K, 4]: a point outside a lane's box is outside the lane
+    in_box = np.all((xy_m[None] >= bounds[:, None, :2]) & (xy_m[None] <= bounds[:, None, 2:]), axis=2)  # [K, T]
+    lane, pt = np.nonzero(in_box)
+    inside = np.zeros_like(in_box)
+    # a point on a bound counts
+    inside[lane, pt] = shapely.intersects_xy(np.asarray(polygons, dtype=object)[lane], xy_m[pt, 0], xy_m[pt, 1])
+    held = inside.sum(axis=0)
+    out[held == 1] = np.asarray(known)[np.argmax(inside[:, held == 1], axis=0)]
+    # Only points inside several lanes need the centerlines: the nearest wins, the first on a tie.
+    shared = np.flatnonzero(held > 1)
+    if len(shared):
+        offset = np.full((len(known), len(shared)), np.inf)  # [K, T'] |d| from each centerline, inf outside the lane
+        for i in np.flatnonzero(inside[:, shared].any(axis=1)):
+            cols = np.flatnonzero(inside[i, shared])
+            line = graph.lanes[lane_ids[known[i]]].centerline_xy_m
+            offset[i, cols] = np.abs(project_to_polyline(xy_m[shared[cols]], line)[1])
+        out[shared] = np.asarray(known)[offset.argmin(axis=0)]
+    return out
 
 
 def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]:

@@ -6,7 +6,8 @@ over the junction); the kept frames run from at most `max_upstream_m` before the
 first frame past the goal line. A track that cannot be matched gets a drop reason instead. Given the
 source's lane graph, each kept frame also gets the lane it lies on (`frame_lanes`): an entrance lane of
 the junction (also on the unbranched segments just before it), a connector of the matched virtual
-lane, or its exit lane; None elsewhere (further upstream, off the mapped lanes).
+lane, or its exit lane; None elsewhere (further upstream, off the mapped lanes). The fast paths (pruned
+projections, bounding boxes, distance bounds) give the plain measurements' results value for value.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import numpy as np
 import shapely
 
 from intent.importers.tracks import Track, count
-from netgen.geometry import project_to_polyline, segments_cross, wrap_angle
+from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection, VirtualLane
 from netgen.lanegraph import LaneGraph, lane_index_at, unbranched_upstream
 
@@ -32,6 +33,11 @@ NO_LANE_FITS = "no_lane_fits"
 TOO_SHORT = "too_short"
 # How bad a failure is, for a track near several junctions: report the one it got furthest at.
 _DEPTH = {NOT_AT_INTERSECTION: 0, NO_EXIT_CROSSED: 1, STARTS_INSIDE_JUNCTION: 2, NO_LANE_FITS: 3, TOO_SHORT: 4}
+# The fast paths below decide what the plain measurements would, with bounds: segments per bounding
+# circle of the projection's pruning, and the slack of every bound (relative to the coordinates'
+# magnitude), far above float64 rounding and far below any map's scale.
+_BLOCK = 8
+_TOL_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -87,60 +93,285 @@ def _lane_lines(inter: Intersection) -> shapely.MultiLineString:
     return lines
 
 
-def _goal_crossing(xy_m: np.ndarray, inter: Intersection, margin_m: float) -> tuple[int, str] | None:
-    """(step k: between frames k and k+1, goal id) of the first goal line crossed along its heading."""
-    best: tuple[int, str] | None = None
-    step = np.diff(xy_m, axis=0)  # [T-1, 2]
+@lru_cache(maxsize=64)
+def _lane_box(inter: Intersection) -> tuple[np.ndarray, np.ndarray, float]:
+    """Lower-left and upper-right corners of the virtual lanes' bounding box, and the slack of distances
+    measured near them (_TOL_M relative to the coordinates)."""
+    bounds = np.asarray(_lane_lines(inter).bounds, dtype=float)
+    return bounds[:2], bounds[2:], _TOL_M * (1.0 + float(np.max(np.abs(bounds))))
+
+
+def _box(xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lower-left and upper-right corners of a track's points (computed once per track)."""
+    if not len(xy_m):
+        return np.full(2, np.inf), np.full(2, -np.inf)
+    return xy_m.min(axis=0), xy_m.max(axis=0)
+
+
+def _passes(xy_m: np.ndarray, inter: Intersection, near_m: float, box: tuple[np.ndarray, np.ndarray]) -> bool:
+    """Whether `_closest_approach_m(xy_m, inter) <= near_m`, measured only where the answer is close."""
+    # Distances are decided with a margin far above their rounding (and far below any track's
+    # noise); only a track within that margin of near_m takes the full measurement.
+    lo, hi, margin = _lane_box(inter)
+    if near_m + margin >= 50.0:  # _closest_approach_m looks no further out
+        return _closest_approach_m(xy_m, inter) <= near_m
+    lo, hi = lo - (near_m + margin), hi + (near_m + margin)
+    if box[0][0] > hi[0] or box[0][1] > hi[1] or box[1][0] < lo[0] or box[1][1] < lo[1]:
+        return False
+    pts = xy_m[np.all((xy_m >= lo) & (xy_m <= hi), axis=1)]
+    if not len(pts):
+        return False
+    lines = _lane_lines(inter)
+    # A track that passes usually does so along many frames: a few of them settle it.
+    if shapely.dwithin(lines, shapely.points(pts[::8]), near_m - margin).any():
+        return True
+    points = shapely.points(pts)
+    if shapely.dwithin(lines, points, near_m - margin).any():
+        return True
+    if not shapely.dwithin(lines, points, near_m + margin).any():
+        return False
+    return _closest_approach_m(xy_m, inter) <= near_m
+
+
+@lru_cache(maxsize=64)
+def _goal_lines(inter: Intersection, margin_m: float) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """([G, 2, 2] goal lines prolonged by margin_m at both ends, [G, 2] exit directions, goal ids)."""
+    lines, heads = [], []
     for g in inter.goals:
         a, b = g.line_xy_m
         u = (b - a) / max(np.linalg.norm(b - a), 1e-9)
-        line = np.stack([a - margin_m * u, b + margin_m * u])
-        along = step @ np.array([np.cos(g.heading_rad), np.sin(g.heading_rad)]) > 0
-        hits = np.flatnonzero(segments_cross(xy_m, line) & along)
-        if len(hits) and (best is None or hits[0] < best[0]):
-            best = (int(hits[0]), g.goal_id)
-    return best
+        lines.append(np.stack([a - margin_m * u, b + margin_m * u]))
+        heads.append(np.array([np.cos(g.heading_rad), np.sin(g.heading_rad)]))
+    return np.array(lines).reshape(-1, 2, 2), np.array(heads).reshape(-1, 2), tuple(g.goal_id for g in inter.goals)
 
 
-def _lane_fit(track: Track, end: int, lane: VirtualLane) -> tuple[float, float, np.ndarray, np.ndarray]:
-    """Mean |d| and mean heading error inside the junction, and s, d over frames [0, end)."""
-    s, d, tangent = project_to_polyline(track.xy_m[:end], lane.centerline_xy_m)
-    inside = (s >= lane.entry_s_m) & (s <= lane.exit_s_m)
-    if not inside.any():
-        inside = np.abs(s - 0.5 * (lane.entry_s_m + lane.exit_s_m)) == np.min(np.abs(s - 0.5 * (lane.entry_s_m + lane.exit_s_m)))
-    lateral = float(np.mean(np.abs(d[inside])))
-    heading_err = float(np.mean(np.abs(wrap_angle(track.heading_rad[:end][inside] - tangent[inside]))))
-    return lateral, heading_err, s, d
+def _goal_crossing(xy_m: np.ndarray, inter: Intersection, margin_m: float,
+                   box: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[int, str] | None:
+    """(step k: between frames k and k+1, goal id) of the first goal line crossed along its heading."""
+    lines, heads, ids = _goal_lines(inter, margin_m)
+    lo, hi = box or _box(xy_m)
+    # A step can cross only a line whose box meets the track's (1 m spare is far beyond rounding).
+    near = np.flatnonzero(np.all((lines.min(axis=1) <= hi + 1.0) & (lines.max(axis=1) >= lo - 1.0), axis=1))
+    if not len(near) or len(xy_m) < 2:
+        return None
+    step = np.diff(xy_m, axis=0)  # [T-1, 2]
+    # One matrix product per goal, as a [T-1, G] product can round a step's sign otherwise.
+    along = np.stack([step @ heads[g] > 0 for g in near], axis=1)
+    # netgen.geometry.segments_cross for all goals at once, with the same operations: orient(p, q, r)
+    # = (q - p) x (r - p), and (r - p) = -(p - r) exactly.
+    c0, c1, d0, d1 = lines[near, 0, 0], lines[near, 0, 1], lines[near, 1, 0], lines[near, 1, 1]
+    e0, e1 = xy_m[:, 0, None] - c0, xy_m[:, 1, None] - c1  # [T, G'] p - c
+    f0, f1 = xy_m[:-1, 0, None] - d0, xy_m[:-1, 1, None] - d1  # [T-1, G'] a - d
+    s0, s1 = step[:, 0, None], step[:, 1, None]
+    o1 = s1 * e0[:-1] - s0 * e1[:-1]  # orient(a, b, c)
+    o2 = s1 * f0 - s0 * f1  # orient(a, b, d)
+    o34 = (d0 - c0) * e1 - (d1 - c1) * e0  # orient(c, d, p) for every point p
+    o3, o4 = o34[:-1], o34[1:]
+    hits = (o1 * o2 <= 0) & (o3 * o4 <= 0) & ~((o1 == 0) & (o2 == 0)) & along  # [T-1, G']
+    first = np.where(hits.any(axis=0), np.argmax(hits, axis=0), len(step))
+    g = int(np.argmin(first))  # the earliest step; the first goal of the map where two share it
+    return (int(first[g]), ids[near[g]]) if first[g] < len(step) else None
 
 
-def frame_lanes(graph: LaneGraph, inter: Intersection, lane: VirtualLane, xy_m: np.ndarray, upstream_m: float) -> np.ndarray:
-    """(T,) object: the lane under each frame of a track matched to `lane`; None where none of them."""
+@dataclass(frozen=True, eq=False)
+class _Lines:
+    """netgen.geometry.project_to_polyline's per-segment arrays of L polylines, end to end ([M], one
+    array per coordinate for fast gathers), and circles around each line's inner segments in runs of
+    _BLOCK ([L, B], padded: `has`); built once per intersection."""
+
+    ax: np.ndarray  # segment starts
+    ay: np.ndarray
+    sx: np.ndarray  # segment vectors
+    sy: np.ndarray
+    seg_len: np.ndarray
+    seg_len_safe: np.ndarray
+    seg_len_safe2: np.ndarray
+    s0: np.ndarray  # arc length at each segment's start, along its own line
+    head: np.ndarray  # [L] each line's first segment
+    tail: np.ndarray  # [L] its last
+    first: np.ndarray  # [L, B] first segment of each run
+    stop: np.ndarray  # [L, B] one past its last
+    cx: np.ndarray  # [L, B] circle centres
+    cy: np.ndarray
+    radius: np.ndarray  # [L, B], inf on padding
+    has: np.ndarray  # [L, B] real runs
+    tol_m: np.ndarray  # [L]
+    finite: bool  # all coordinates finite (else nothing is pruned)
+
+    @classmethod
+    def of(cls, lines_xy_m: list[np.ndarray]) -> "_Lines":
+        cols, runs, head, tol = [], [], [], []
+        offset = 0
+        for line in lines_xy_m:
+            seg = np.diff(line, axis=0)
+            seg_len = np.linalg.norm(seg, axis=1)
+            seg_len_safe = np.where(seg_len > 0, seg_len, 1.0)
+            cols.append((line[:-1, 0], line[:-1, 1], seg[:, 0], seg[:, 1], seg_len, seg_len_safe, seg_len_safe**2,
+                         np.concatenate([[0.0], np.cumsum(seg_len)[:-1]])))
+            tol.append(_TOL_M * (1.0 + float(np.max(np.abs(line)))))
+            # The end segments (they extend to infinity) are always candidates; the inner ones by run.
+            first = np.arange(1, len(seg) - 1, _BLOCK)
+            stop = np.minimum(first + _BLOCK, len(seg) - 1)
+            centre, radius = np.zeros((0, 2)), np.zeros(0)
+            if len(first):  # a run's vertices: first..stop, the last shared with the next run
+                ends = line[stop]
+                body = line[first[0]:stop[-1]]
+                at = first - first[0]
+                lo = np.minimum(np.minimum.reduceat(body, at, axis=0), ends)
+                hi = np.maximum(np.maximum.reduceat(body, at, axis=0), ends)
+                centre = 0.5 * (lo + hi)
+                dist = np.linalg.norm(body - np.repeat(centre, stop - first, axis=0), axis=1)
+                radius = np.maximum(np.maximum.reduceat(dist, at), np.linalg.norm(ends - centre, axis=1)) + tol[-1]
+            runs.append((first + offset, stop + offset, centre, radius))
+            head.append(offset)
+            offset += len(seg)
+        n_runs = max(1, max(len(r[0]) for r in runs))
+        table = np.zeros((5, len(runs), n_runs))
+        table[3] = np.inf
+        has = np.zeros((len(runs), n_runs), dtype=bool)
+        for i, (first, stop, centre, radius) in enumerate(runs):
+            b = len(first)
+            table[:, i, :b] = first, stop, centre[:, 0], centre[:, 1], radius
+            has[i, :b] = True
+        head = np.array(head, dtype=np.int64)
+        tail = head + np.array([len(c[0]) for c in cols]) - 1
+        flat = [np.concatenate([c[k] for c in cols]) for k in range(8)]
+        return cls(*flat, head, tail, table[0].astype(np.int64), table[1].astype(np.int64), table[2], table[3],
+                   table[4], has, np.array(tol), bool(all(np.isfinite(line).all() for line in lines_xy_m)))
+
+    def windows(self, xy_m: np.ndarray, sel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """[N, L'] start and stop of the inner segments of each line in `sel` that can hold a point's
+        nearest segment (with the end segments); any other segment is further away by more than tol_m."""
+        if not (self.finite and np.isfinite(xy_m).all()):  # no bounds hold: every segment is a candidate
+            return np.broadcast_to(self.head[sel] + 1, (len(xy_m), len(sel))), np.broadcast_to(
+                np.maximum(self.tail[sel], self.head[sel] + 1), (len(xy_m), len(sel)))
+        dx, dy = xy_m[:, 0, None, None] - self.cx[sel], xy_m[:, 1, None, None] - self.cy[sel]
+        dc = np.sqrt(dx * dx + dy * dy)  # [N, L', B] (np.hypot takes several times as long)
+        # Each circle holds a vertex, so the line comes within min(dc + r) of the point; a run whose
+        # circle lies further away than that cannot hold its nearest segment.
+        radius = self.radius[sel]
+        reach = np.min(dc + radius, axis=2)
+        cand = (dc - radius <= (reach + self.tol_m[sel])[..., None]) & self.has[sel]
+        lo, hi = np.argmax(cand, axis=2), cand.shape[2] - 1 - np.argmax(cand[..., ::-1], axis=2)
+        line = np.arange(len(sel))
+        start = self.first[sel][line, lo]
+        return start, np.where(cand.any(axis=2), self.stop[sel][line, hi], start)
+
+
+def _project(xy_m: np.ndarray, g: _Lines, sel: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """netgen.geometry.project_to_polyline (s, d, tangent heading) of (N, 2) points on each line in
+    `sel`, [N, L'] each, value for value; evaluated on the candidate segments only (_Lines.windows)."""
+    x = np.atleast_2d(np.asarray(xy_m, dtype=float)).reshape(-1, 2)
+    n, n_lines = len(x), len(sel)
+    if not n * n_lines:
+        return np.zeros((3, n, n_lines))
+    start, stop = g.windows(x, sel)
+    # One run per point and line, end to end: its first segment, its window, its last segment.
+    size = (stop - start).ravel() + 2
+    ends = np.cumsum(size)
+    begins = ends - size
+    j = np.repeat(start.ravel() - 1 - begins, size) + np.arange(ends[-1])
+    j[begins] = np.tile(g.head[sel], n)
+    j[ends - 1] = np.tile(g.tail[sel], n)
+    x0, x1 = np.repeat(np.repeat(x[:, 0], n_lines), size), np.repeat(np.repeat(x[:, 1], n_lines), size)
+    ax, ay, sx, sy = np.take(g.ax, j), np.take(g.ay, j), np.take(g.sx, j), np.take(g.sy, j)
+    # The float64 operations of project_to_polyline, so that every value comes out the same.
+    t = ((x0 - ax) * sx + (x1 - ay) * sy) / np.take(g.seg_len_safe2, j)
+    first, last = t[begins], t[ends - 1]
+    np.minimum(np.maximum(t, 0.0, out=t), 1.0, out=t)
+    # The first and last segments extend to infinity (a one-segment line both ways).
+    several = np.tile(g.tail[sel] > g.head[sel], n)
+    t[begins] = np.where(several, np.minimum(first, 1.0), first)
+    t[ends - 1] = np.where(several, np.maximum(last, 0.0), last)
+    foot0, foot1 = ax + t * sx, ay + t * sy
+    dist2 = (x0 - foot0) ** 2 + (x1 - foot1) ** 2
+    if not (g.finite and np.isfinite(x).all()):
+        dist2[np.isnan(dist2)] = -np.inf  # argmin takes the first NaN
+    # The first nearest of each run (runs ascend by segment, as argmin takes the lowest on a tie).
+    hit = np.flatnonzero(dist2 == np.repeat(np.minimum.reduceat(dist2, begins), size))
+    c = hit[np.searchsorted(hit, begins)]
+    k, tk = j[c], t[c]
+    s_m = np.take(g.s0, k) + tk * np.take(g.seg_len, k)
+    safe = np.take(g.seg_len_safe, k)
+    tan0, tan1 = np.take(g.sx, k) / safe, np.take(g.sy, k) / safe
+    r0, r1 = x0[c] - foot0[c], x1[c] - foot1[c]
+    shape = (n, n_lines)
+    return (s_m.reshape(shape), (tan0 * r1 - tan1 * r0).reshape(shape), np.arctan2(tan1, tan0).reshape(shape))
+
+
+@lru_cache(maxsize=64)
+def _lane_segments(inter: Intersection) -> tuple[_Lines, dict[str, np.ndarray]]:
+    """The virtual lanes' _Lines, and goal id -> the indices of its lanes (in inter.lanes order)."""
+    lines = _Lines.of([np.asarray(v.centerline_xy_m, dtype=float) for v in inter.lanes])
+    of_goal: dict[str, list[int]] = {}
+    for i, v in enumerate(inter.lanes):
+        of_goal.setdefault(v.goal_id, []).append(i)
+    return lines, {g: np.array(ix, dtype=np.int64) for g, ix in of_goal.items()}
+
+
+def _lane_fits(track: Track, end: int, inter: Intersection, goal_id: str
+               ) -> list[tuple[float, float, VirtualLane, np.ndarray]]:
+    """Per virtual lane of the goal (inter.lanes_of order): mean |d| and mean heading error inside the
+    junction, and s over frames [0, end)."""
+    lines, of_goal = _lane_segments(inter)
+    sel = of_goal.get(goal_id, np.zeros(0, dtype=np.int64))
+    if not len(sel):
+        return []
+    s, d, tangent = (np.ascontiguousarray(a.T) for a in _project(track.xy_m[:end], lines, sel))  # [L', N]
+    lanes = [inter.lanes[i] for i in sel]
+    entry, exit_ = np.array([[v.entry_s_m] for v in lanes]), np.array([[v.exit_s_m] for v in lanes])
+    inside = (s >= entry) & (s <= exit_)
+    lateral, heading_err = np.abs(d), np.abs(wrap_angle(track.heading_rad[:end] - tangent))
+    out = []
+    for col, lane in enumerate(lanes):
+        mask = inside[col]
+        if not mask.any():
+            mid = np.abs(s[col] - 0.5 * (lane.entry_s_m + lane.exit_s_m))
+            mask = mid == np.min(mid)
+        # Means of the selected frames one lane at a time: a mean over a masked [L', N] array would
+        # add in another order.
+        out.append((float(np.mean(lateral[col][mask])), float(np.mean(heading_err[col][mask])), lane, s[col]))
+    return out
+
+
+def approach_names(graph: LaneGraph, inter: Intersection, upstream_m: float) -> dict[str, str]:
+    """Each entrance lane of the junction, and each unbranched piece up to upstream_m before it -> that
+    entrance lane (the part of frame_lanes that is the same for every track)."""
+    name = {e: e for e in sorted({v.from_lane_id for v in inter.lanes})}
+    for entrance in list(name):
+        name.update({p: entrance for p in unbranched_upstream(graph, entrance, upstream_m) if p not in name})
+    return name
+
+
+def frame_lanes(graph: LaneGraph, inter: Intersection, lane: VirtualLane, xy_m: np.ndarray, upstream_m: float,
+                approach: dict[str, str] | None = None) -> np.ndarray:
+    """(T,) object: the lane under each frame of a track matched to `lane`; None where none of them.
+    `approach`: approach_names(graph, inter, upstream_m), where the caller keeps it."""
     # A vehicle may change lanes on the approach, so every entrance lane is a candidate, and so are the
     # unbranched pieces before it (AV2 cuts lanes into short segments): they are the same lane of
     # the driver's, leading to the same exits. Inside the junction only the connectors it was matched
     # to are candidates, as overlapping connectors would be a guess.
-    name = {e: e for e in sorted({v.from_lane_id for v in inter.lanes})}
-    for entrance in list(name):
-        name.update({p: entrance for p in unbranched_upstream(graph, entrance, upstream_m) if p not in name})
+    name = dict(approach_names(graph, inter, upstream_m) if approach is None else approach)
     name.update({p: p for p in (*lane.via_ids, lane.to_lane_id)})
     pieces = list(name)
     return np.array([*(name[p] for p in pieces), None], dtype=object)[lane_index_at(graph, xy_m, pieces)]
 
 
-def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: LaneGraph | None = None) -> Match | str:
+def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: LaneGraph | None = None,
+                approach: dict[str, str] | None = None, box: tuple[np.ndarray, np.ndarray] | None = None) -> Match | str:
     """Match one track to one intersection, or say why it cannot be (a drop reason); `graph` (the map the
-    intersection was built from) gives each frame its lane, else every frame's lane is None."""
-    if _closest_approach_m(track.xy_m, inter) > cfg.near_m:
+    intersection was built from) gives each frame its lane, else every frame's lane is None. A caller may
+    keep `approach` (approach_names(graph, inter, cfg.max_upstream_m)) and `box` (_box(track.xy_m))."""
+    box = box or _box(track.xy_m)
+    if not _passes(track.xy_m, inter, cfg.near_m, box):
         return NOT_AT_INTERSECTION
-    crossing = _goal_crossing(track.xy_m, inter, cfg.goal_line_margin_m)
+    crossing = _goal_crossing(track.xy_m, inter, cfg.goal_line_margin_m, box)
     if crossing is None:
         return NO_EXIT_CROSSED
     k_exit, goal_id = crossing
     end = k_exit + 2  # keep the first frame past the goal line
-    fits = []
-    for lane in inter.lanes_of(goal_id):
-        lateral, heading_err, s, d = _lane_fit(track, end, lane)
-        fits.append((lateral + 2.0 * heading_err, lateral, heading_err, lane, s))
+    fits = [(lateral + 2.0 * heading_err, lateral, heading_err, lane, s)
+            for lateral, heading_err, lane, s in _lane_fits(track, end, inter, goal_id)]
     fits.sort(key=lambda f: (f[0], f[3].lane_id))
     ok = [f for f in fits if f[1] <= cfg.max_lateral_m and f[2] <= np.radians(cfg.max_heading_err_deg)]
     if not ok:
@@ -166,7 +397,7 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     cut = slice(start, end)
     kept = Track(track_id=track.track_id, agent_type=track.agent_type, vehicle_class=track.vehicle_class,
                  timestamp_s=t[cut], xy_m=track.xy_m[cut], heading_rad=track.heading_rad[cut], speed_mps=track.speed_mps[cut])
-    source = frame_lanes(graph, inter, lane, kept.xy_m, cfg.max_upstream_m) if graph is not None else \
+    source = frame_lanes(graph, inter, lane, kept.xy_m, cfg.max_upstream_m, approach) if graph is not None else \
         np.full(len(kept.xy_m), None, dtype=object)
     return Match(track=kept, intersection_id=inter.intersection_id, goal_id=goal_id, lane_id=lane.lane_id,
                  entrance_id=lane.entrance_id, dist_to_entry_m=dist_to_entry[cut], time_to_entry_s=t_entry - t[cut],
@@ -179,11 +410,15 @@ def match_all(tracks: list[Track], intersections: list[Intersection], cfg: Match
     are counted by reason."""
     matches: list[Match] = []
     dropped: dict[str, int] = {}
+    approach: dict[int, dict[str, str]] = {}  # per intersection, once per call rather than per match
     for track in tracks:
         reasons = []
         found = False
-        for inter in intersections:
-            result = match_track(track, inter, cfg, graph)
+        box = _box(track.xy_m)
+        for k, inter in enumerate(intersections):
+            if graph is not None and k not in approach:
+                approach[k] = approach_names(graph, inter, cfg.max_upstream_m)
+            result = match_track(track, inter, cfg, graph, approach.get(k), box)
             if isinstance(result, Match):
                 matches.append(result)
                 found = True

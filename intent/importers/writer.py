@@ -24,22 +24,37 @@ DATASET_ENTRIES = ("manifest.json", "maps", "frames", ".intent_cache")
 
 def trajectory_columns(m: Match) -> dict[str, np.ndarray | list]:
     """FRAME_SCHEMA columns of one matched trajectory (real data: recorded = true state)."""
-    t = m.track
-    n = len(t.timestamp_s)
-    accel = np.gradient(t.speed_mps, t.timestamp_s) if n > 1 else np.zeros(n)
-    curved = is_curved(t.heading_rad)
+    return shard_columns([m])
+
+
+def shard_columns(ms: list[Match]) -> dict[str, np.ndarray]:
+    """FRAME_SCHEMA columns of matched trajectories, one after the other (real data: recorded = true state)."""
+    n = np.array([len(m.track.timestamp_s) for m in ms])
+    starts = np.cumsum(n) - n
+
+    def joined(arrays) -> np.ndarray:
+        return np.concatenate(list(arrays)) if ms else np.zeros(0)
+
+    def each(values) -> np.ndarray:  # one value per trajectory, repeated over its frames
+        return np.repeat(np.array(list(values), dtype=object), n)
+
+    xy = joined(m.track.xy_m for m in ms).reshape(-1, 2)
+    heading = joined(m.track.heading_rad for m in ms)
+    curved = [is_curved(m.track.heading_rad) for m in ms]
     return {
-        "intersection_id": [m.intersection_id] * n,
-        "trajectory_id": [f"{m.intersection_id}/{t.track_id}"] * n,
-        "frame": np.arange(n, dtype=np.int32),
-        "timestamp_s": t.timestamp_s,
-        "x_m": t.xy_m[:, 0], "y_m": t.xy_m[:, 1], "heading_rad": t.heading_rad,
-        "speed_mps": t.speed_mps, "accel_mps2": accel,
-        "x_true_m": t.xy_m[:, 0], "y_true_m": t.xy_m[:, 1], "heading_true_rad": t.heading_rad,
-        "source_lane_id": m.source_lane_ids,
-        "dist_to_entry_m": m.dist_to_entry_m, "time_to_entry_s": m.time_to_entry_s,
-        "goal_id": [m.goal_id] * n, "lane_label_id": [m.lane_id] * n,
-        "vehicle_class": [t.vehicle_class] * n, "is_curved": np.full(n, curved),
+        "intersection_id": each(m.intersection_id for m in ms),
+        "trajectory_id": each(f"{m.intersection_id}/{m.track.track_id}" for m in ms),
+        "frame": (np.arange(int(n.sum())) - np.repeat(starts, n)).astype(np.int32),
+        "timestamp_s": joined(m.track.timestamp_s for m in ms),
+        "x_m": xy[:, 0], "y_m": xy[:, 1], "heading_rad": heading,
+        "speed_mps": joined(m.track.speed_mps for m in ms),
+        "accel_mps2": joined(np.gradient(m.track.speed_mps, m.track.timestamp_s) if len(m.track.timestamp_s) > 1
+                             else np.zeros(len(m.track.timestamp_s)) for m in ms),
+        "x_true_m": xy[:, 0], "y_true_m": xy[:, 1], "heading_true_rad": heading,
+        "source_lane_id": joined(np.asarray(m.source_lane_ids, dtype=object) for m in ms),
+        "dist_to_entry_m": joined(m.dist_to_entry_m for m in ms), "time_to_entry_s": joined(m.time_to_entry_s for m in ms),
+        "goal_id": each(m.goal_id for m in ms), "lane_label_id": each(m.lane_id for m in ms),
+        "vehicle_class": each(m.track.vehicle_class for m in ms), "is_curved": np.repeat(np.array(curved, dtype=bool), n),
     }
 
 
@@ -74,13 +89,13 @@ def write_import(out_dir: Path, *, generator: str, config, step_length_s: float,
             ms = sorted(by_inter.get(inter.intersection_id, []), key=lambda m: m.track.track_id)
             if not ms:
                 continue
-            cols = [trajectory_columns(m) for m in ms]
-            table = frames_table({k: np.concatenate([np.asarray(c[k]) for c in cols]) for k in cols[0]})
+            cols = shard_columns(ms)
+            table = frames_table(cols)
             write_shard(stage, inter, table)
             manifest.intersections[inter.intersection_id] = {
                 "split": "all", "source": sources.get(inter.intersection_id, inter.source),
                 "trajectories": len(ms), "frames": int(table.num_rows),
-                "curved": (curved := int(sum(bool(c["is_curved"][0]) for c in cols))), "straight": len(ms) - curved,
+                "curved": (curved := int(np.sum(cols["is_curved"][cols["frame"] == 0]))), "straight": len(ms) - curved,
                 "goals": len(inter.goals), "virtual_lanes": len(inter.lanes),
                 "virtual_lanes_driven": len({m.lane_id for m in ms})}
         write_manifest(stage, manifest)
