@@ -22,6 +22,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+import shapely
 
 from netgen.commonroad_map import commonroad_intersections, read_commonroad_map
 from netgen.lanegraph import LaneGraph, MapLane, cluster_connectors, derive_connectors
@@ -139,6 +140,15 @@ def _side_gap_m(right: MapLane, left: MapLane, n: int = 11) -> float | None:
     return float(np.max(np.linalg.norm(b - a, axis=1)))
 
 
+def _area(graph: LaneGraph, cluster: list[str]) -> np.ndarray:
+    """The junction's outline (P, 2): the outer ring of its connector lanelets' union, so that SUMO's
+    junction covers what the map's does and edges begin and end where its lanelets do."""
+    area = shapely.union_all([graph.lanes[c].polygon for c in cluster]).buffer(0.05)
+    if area.geom_type != "Polygon":
+        area = area.convex_hull
+    return np.asarray(area.simplify(0.2).exterior.coords)[:-1]
+
+
 def _join_across_gaps(graph: LaneGraph, groups: list[list[str]], in_cluster: dict[str, int]) -> list[list[str]]:
     """Groups of one direction side by side with a strip of at most GAP_JOIN_M between them, leaving and
     reaching the same junctions, become one group (rightmost lane first)."""
@@ -180,7 +190,6 @@ def plain_xml(graph: LaneGraph, clusters: list[set[str]] | None = None) -> Plain
     in_cluster = {c: k for k, g in enumerate(clusters) for c in g}
     road_ids = sorted(i for i in lanes if i not in in_cluster)
     groups = _join_across_gaps(graph, _parallel_groups(graph, road_ids), in_cluster)
-    gapped = {tuple(g) for g in groups if not all(_same(lanes[a].left_xy_m, lanes[b].right_xy_m) for a, b in zip(g, g[1:]))}
 
     nodes: list[tuple[str, np.ndarray, str]] = []
     for k, g in enumerate(clusters):
@@ -217,7 +226,8 @@ def plain_xml(graph: LaneGraph, clusters: list[set[str]] | None = None) -> Plain
         for k, lid in enumerate(g):
             lane_edge[lid] = (e.edge_id, k)
 
-    node_lines = [f'  <node id="{nid}" x="{p[0]:.2f}" y="{p[1]:.2f}" type="{kind}"/>' for nid, p, kind in nodes]
+    node_lines = [f'  <node id="{nid}" x="{p[0]:.2f}" y="{p[1]:.2f}" type="{kind}" shape="{_fmt(_area(graph, g))}"/>'
+                  for (nid, p, kind), g in zip(nodes, clusters)]
     node_lines += [f'  <node id="n{j}" x="{p[0]:.2f}" y="{p[1]:.2f}" type="priority"/>' for j, p in enumerate(plain)]
     edge_lines = []
     for e in edges:
@@ -225,9 +235,10 @@ def plain_xml(graph: LaneGraph, clusters: list[set[str]] | None = None) -> Plain
         shape = ls[-1].left_xy_m  # spreadType right: lanes lie to the right of the shape
         edge_lines.append(f'  <edge id="{e.edge_id}" from="{e.from_node}" to="{e.to_node}" numLanes="{len(ls)}" '
                           f'speed="13.89" shape="{_fmt(shape)}" spreadType="right">')
-        # Across a strip the lanes are not where spreading from the edge shape would put them: their own shapes.
-        own = (lambda l: f' shape="{_fmt(l.centerline_xy_m)}"') if e.lanes in gapped else (lambda l: "")
-        edge_lines += [f'    <lane index="{k}" width="{_width_m(l):.2f}"{own(l)}/>' for k, l in enumerate(ls)]
+        # Every lane keeps its lanelet's centre line: spread from the edge shape, a lane across a strip, or
+        # one of a lanelet that widens, would not lie where the map's lane does.
+        edge_lines += [f'    <lane index="{k}" width="{_width_m(l):.2f}" shape="{_fmt(l.centerline_xy_m)}"/>'
+                       for k, l in enumerate(ls)]
         edge_lines.append("  </edge>")
     con_lines = []
     seen = set()

@@ -11,7 +11,9 @@ from intent.cli import main as intent_main
 from intent.importers.interaction import read_track_file
 from intent.studies.roundtrip import RoundTripConfig, compare_labels, round_trip
 from lanelet2_fixtures import write_osm
+from netgen.commonroad_map import read_commonroad_map
 from netgen.errors import InputError
+from netgen.geometry import arc_length_m
 from netgen.importer import import_network
 from netgen.lanegraph_net import read_lane_ids
 from netgen.sumo_net import read_intersection
@@ -21,6 +23,7 @@ from simgen.export import interaction_table
 from test_import_commonroad import write_cross_scenario
 
 import pyarrow.csv as pacsv
+import sumolib
 
 
 def _trajectory(tid: str, n: int, t0_s: float, kind: str = "car") -> Trajectory:
@@ -69,6 +72,12 @@ def test_a_commonroad_map_becomes_one_sumo_junction_per_intersection_with_its_la
     lane_ids = read_lane_ids(tmp_path / "net")
     assert sorted(lane_ids[g.goal_id + "_0"] for g in inter.goals) == ["outE", "outN", "outS", "outW"]
     assert len(inter.lanes) == 12
+    # SUMO's junction covers what the map's does: no road lane is cut back, each keeps its lanelet's line
+    lanelets = read_commonroad_map(scenario).graph.lanes
+    for lane in sumolib.net.readNet(str(net)).getEdge(inter.goals[0].goal_id).getLanes():
+        centre = lanelets[lane_ids[lane.getID()]].centerline_xy_m
+        assert lane.getLength() == pytest.approx(arc_length_m(centre)[-1], abs=0.1)
+        np.testing.assert_allclose(lane.getShape()[0], centre[0], atol=0.05)
 
 
 @pytest.mark.parametrize("source", ["lanelet2", "commonroad"])
