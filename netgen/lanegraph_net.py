@@ -1,10 +1,13 @@
 """Lane-graph maps (Lanelet2, CommonRoad) -> SUMO plain XML -> netconvert, so simgen can drive on real geometry.
 
 Each chain of road lanelets between junctions becomes SUMO edges: lanelets side by side in the same
-direction (sharing a bound) form one multi-lane edge (lane 0 = rightmost). Every junction (a cluster
-of connector lanelets, as the importers find them) becomes one SUMO node; each connector path becomes
-a connection whose internal-lane shape is the connector's centre line. Coordinates stay in the map's
-metric frame (offset normalisation off), so the SUMO network overlays the Lanelet2 map model and tracks.
+direction (sharing a bound, or with a strip of at most GAP_JOIN_M between them) form one multi-lane
+edge (lane 0 = rightmost), each lane with its lanelet's centre line as its shape. Every junction (a
+cluster of connector lanelets, as the importers find them; for CommonRoad, each intersection of the
+map model) becomes one SUMO node whose shape is the connectors' area, so netconvert cuts no road back
+and SUMO's entries and goal lines lie where the map model's do; each connector path becomes a
+connection whose internal-lane shape is the connector's centre line. Coordinates stay in the map's
+metric frame (offset normalisation off), so the SUMO network overlays the map model and tracks.
 Limits: lanelets that split or merge along a road (lane additions) are kept as separate edges joined
 at a plain node, and regulatory elements other than traffic lights are not carried over.
 Beside the network, `lane_ids.json` names the map lane of every SUMO road lane (`e12_1` -> `13`), so
