@@ -1,20 +1,37 @@
-"""simgen's cost over a bare libsumo run of the same demand, and trajectories per second per core.
+"""simgen's cost over a bare libsumo run of the same demand, trajectories per second per core, and
+the Ray backend's against local workers.
 
     python benchmarks/bench_simgen.py                       # overhead ratio on a built-in 4-arm junction
     python benchmarks/bench_simgen.py --networks networks/  # ... on the library's first intersection
     python benchmarks/bench_simgen.py --networks networks/ --throughput 8   # + paper preset on 8 of them
+    python benchmarks/bench_simgen.py --networks networks/ --backends       # local vs Ray, 1 and 2 workers
 
 The ratio compares, on the same network, seed and demand: simgen's whole per-intersection work
 (read the map, plan and add the demand, simulate with subscriptions, label, write the shard)
 against the same simulation stepped for as long with nothing recorded. Runs alternate and the
 fastest of `--repeat` is kept for each, as the machine may be shared.
+
+`--backends` runs `simgen run` on `--preset` (default small) with local worker processes and as Ray
+tasks, at 1 and 2 workers, and gives trajectories per second and the ratio Ray / local. Ray runs
+against a cluster already up (`ray start --head --num-cpus W`, started here for each W and not
+timed), as a cluster is used: each run connects as a new job, ships the networks, starts its
+workers and sends every shard back, all of that timed. Once per W it also times a run that starts
+its own local cluster (`--backend ray` without an address). Every Ray run's files are checked to be
+the local run's bytes.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import signal
+import socket
+import subprocess
+import sys
 import tempfile
 import time
+from contextlib import contextmanager
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -89,16 +106,80 @@ def overhead(job: IntersectionJob, target: int, repeat: int) -> None:
 def throughput(networks: Path, n: int, workers: int) -> None:
     from simgen.run import run
 
-    cfg = preset("paper")
-    from dataclasses import replace
-
-    cfg = replace(cfg, max_intersections=n)
+    cfg = replace(preset("paper"), max_intersections=n)
     with tempfile.TemporaryDirectory() as tmp:
         summary = run(networks, Path(tmp) / "data", cfg, workers=workers)
     per_core = summary.trajectories / summary.wall_s / workers
     print(f"paper preset on {summary.done} intersections ({len(summary.failed)} failed), {workers} worker(s): "
           f"{summary.trajectories} trajectories, {summary.frames} frames in {summary.wall_s:.1f} s "
           f"-> {per_core:.2f} trajectories/s/core")
+
+
+def _files(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+@contextmanager
+def ray_head(cpus: int):
+    """`ray start --head --num-cpus CPUS --block` on a free port, its address; stopped at the end."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    with tempfile.NamedTemporaryFile("w+", suffix=".log") as log:
+        proc = subprocess.Popen([str(Path(sys.executable).with_name("ray")), "start", "--head", f"--port={port}",
+                                 f"--num-cpus={cpus}", "--include-dashboard=false", "--disable-usage-stats",
+                                 "--block"], stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            deadline = time.monotonic() + 120
+            while "Ray runtime started" not in Path(log.name).read_text():
+                if proc.poll() is not None or time.monotonic() > deadline:
+                    raise SystemExit(f"bench_simgen: ray start failed:\n{Path(log.name).read_text()}")
+                time.sleep(0.2)
+            yield f"127.0.0.1:{port}"
+        finally:
+            proc.terminate()
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+
+
+def backends(networks: Path, preset_name: str, n_intersections: int, repeat: int) -> None:
+    from simgen.ray_backend import RayOptions
+    from simgen.run import run
+
+    cfg = preset(preset_name)
+    if n_intersections:
+        cfg = replace(cfg, max_intersections=n_intersections)
+    print(f"simgen run --preset {preset_name}{f' --max-intersections {n_intersections}' if n_intersections else ''}"
+          f" on {networks}, best of {repeat} (runs alternate); load average before: "
+          f"{', '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    best: dict[tuple[str, int], float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for w in (1, 2):
+            walls: dict[str, list[float]] = {"local": [], "ray": []}
+            with ray_head(w) as address:
+                for k in range(repeat):
+                    local = run(networks, Path(tmp) / f"local{w}_{k}", cfg, workers=w)
+                    walls["local"].append(local.wall_s)
+                    on_ray = run(networks, Path(tmp) / f"ray{w}_{k}", cfg, workers=w, ray=RayOptions(address))
+                    walls["ray"].append(on_ray.wall_s)
+                    same = _files(Path(tmp) / f"local{w}_{k}") == _files(Path(tmp) / f"ray{w}_{k}")
+                    if not same or local.failed or on_ray.failed:
+                        raise SystemExit(f"bench_simgen: Ray and local runs differ (same bytes: {same}; failed: "
+                                         f"{local.failed or on_ray.failed})")
+            cold = run(networks, Path(tmp) / f"cold{w}", cfg, workers=w, ray=RayOptions())
+            trajectories = local.trajectories
+            for name, v in walls.items():
+                best[(name, w)] = min(v)
+                print(f"{name:5s} {w} worker(s): {trajectories / min(v):6.2f} trajectories/s  (wall {min(v):.1f} s "
+                      f"best; runs {', '.join(f'{x:.1f}' for x in v)})")
+            print(f"ray   {w} worker(s), starting its own local cluster: {cold.trajectories / cold.wall_s:6.2f} "
+                  f"trajectories/s (wall {cold.wall_s:.1f} s, one run)")
+            print(f"ratio {w} worker(s): Ray / local throughput {best[('local', w)] / best[('ray', w)]:.3f} "
+                  f"(overhead {best[('ray', w)] / best[('local', w)] - 1:+.1%}{'; target <= +10%' if w == 2 else ''})"
+                  f"; same bytes: yes")
+    print(f"load average after: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 def main() -> None:
@@ -110,7 +191,17 @@ def main() -> None:
     parser.add_argument("--throughput", type=int, default=0, metavar="N",
                         help="also run the paper preset on N library intersections and report trajectories/s/core")
     parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--backends", action="store_true",
+                        help="only compare local workers and Ray tasks at 1 and 2 workers on --preset "
+                        "(needs --networks)")
+    parser.add_argument("--preset", default="small", help="preset of --backends")
+    parser.add_argument("--max-intersections", type=int, default=0, help="for --backends: instead of the preset's")
     args = parser.parse_args()
+    if args.backends:
+        if args.networks is None:
+            raise SystemExit("bench_simgen: --backends needs --networks")
+        backends(args.networks, args.preset, args.max_intersections, args.repeat)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         if args.networks is None:
             job = IntersectionJob("builtin_4arm", builtin_net(Path(tmp)), "C", "train")

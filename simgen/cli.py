@@ -12,14 +12,21 @@ from simgen.config import PRESETS, add_config_arguments, config_from_args
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from netgen.config import POSITIVE, check_range
+    from netgen.errors import InputError
+    from simgen.ray_backend import CONNECT_TIMEOUT_S, RayOptions
     from simgen.run import run
 
     cfg = config_from_args(args)
-    if args.workers < 1:
-        from netgen.errors import InputError
-
+    if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers must be >= 1, got {args.workers}")
-    summary = run(args.networks, args.out, cfg, workers=args.workers)
+    if args.ray_timeout_s is not None:
+        check_range("--ray-timeout-s", args.ray_timeout_s, POSITIVE)
+    for flag, value in (("--ray-address", args.ray_address), ("--ray-timeout-s", args.ray_timeout_s)):
+        if value is not None and args.backend != "ray":
+            raise InputError(f"{flag} needs --backend ray")
+    ray = RayOptions(args.ray_address, args.ray_timeout_s or CONNECT_TIMEOUT_S) if args.backend == "ray" else None
+    summary = run(args.networks, args.out, cfg, workers=args.workers, ray=ray)
     print(f"simgen run: {summary.done} intersections written ({summary.resumed} already there), "
           f"{len(summary.failed)} failed; {summary.trajectories} trajectories, {summary.frames} frames; "
           f"{summary.wall_s:.1f} s -> {args.out}")
@@ -69,8 +76,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--preset", default="paper",
                    help=f"one of {', '.join(PRESETS)}: paper = the paper's Table I (default), small = a few junctions "
                    "for a quick look, calibrated = paper with drivers moved toward real tracks")
-    p.add_argument("--workers", type=int, default=1,
-                   help="worker processes, one simulation each (the output does not depend on it)")
+    p.add_argument("--workers", type=int,
+                   help="simulations at once (the output does not depend on it): local worker processes "
+                   "(default 1), or Ray tasks (default: the cluster's CPUs)")
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="where the simulations run: local worker processes (default), or Ray tasks on a cluster "
+                   "(the [ray] extra); both write the same files")
+    p.add_argument("--ray-address", metavar="HOST:PORT",
+                   help="the head of a running Ray cluster, as `ray start --head` prints it (auto: Ray's own "
+                   "discovery); default: start a local Ray cluster of --workers CPUs")
+    p.add_argument("--ray-timeout-s", type=float,
+                   help="seconds to wait for the Ray head at --ray-address to answer (default 10)")
     add_config_arguments(p)
     p.set_defaults(func=_cmd_run)
 

@@ -1,9 +1,14 @@
 """`simgen run`: every intersection of the library, in parallel processes, resumable, summarised.
 
 Each intersection is one task with its own seed (from the run seed and its id), so the files do
-not depend on the number of workers or the order tasks finish in. Shards appear atomically; the
-manifest is rewritten after each one, so a killed run resumes where it stopped. On Ctrl-C the
-intersections in progress are finished and listed before the run stops.
+not depend on the number of workers, the backend or the order tasks finish in. Shards appear
+atomically; the manifest is rewritten after each one, so a killed run resumes where it stopped. On
+Ctrl-C the intersections in progress are finished and listed before the run stops.
+
+Two backends run the tasks: local worker processes (`_execute`), which write their shard into the
+dataset themselves, or Ray tasks on a cluster (`simgen.ray_backend`), which send the shard's bytes
+back for this process to write. Either way each finished intersection goes through one path,
+`run`'s `finish`: its files (where a worker sent them), then its manifest entry, then the progress bar.
 
 A rerun resumes only a dataset made with the same configuration from the same library content: the
 manifest keeps a sha256 of the catalogue and of every network file the run reads, and the
@@ -29,15 +34,19 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tqdm import tqdm
 
 from netgen.errors import InputError
-from netgen.io import holds_output
+from netgen.io import atomic_path, holds_output
 from simgen.config import VEHICLE_CLASSES, RunConfig
-from simgen.dataset import Manifest, holds_dataset, read_manifest, shard_path, write_manifest
+from simgen.dataset import Manifest, holds_dataset, map_path, read_manifest, shard_path, write_manifest
 from simgen.generate import IntersectionResult, generate_intersection
 from simgen.library import CATALOGUE_NAME, IntersectionJob, read_library, select
+
+if TYPE_CHECKING:
+    from simgen.ray_backend import RayOptions
 
 GENERATOR = "simgen"
 
@@ -49,6 +58,15 @@ def generator_version() -> str:
         return version("openset-intersection-intent")
     except PackageNotFoundError:
         return "0.1.0"
+
+
+@dataclass(frozen=True)
+class ShippedFiles:
+    """An intersection's files as a worker without our filesystem sends them back: the bytes its
+    `write_shard` wrote (the map JSON, the frames Parquet), for this process to put in the dataset."""
+
+    map_json: bytes
+    shard_parquet: bytes
 
 
 @dataclass(frozen=True)
@@ -139,8 +157,15 @@ def _open_manifest(out_dir: Path, cfg: RunConfig, config: dict, networks_dir: Pa
     return manifest
 
 
-def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int = 1) -> RunSummary:
-    """Generate (or finish generating) the dataset; failed intersections are reported, not raised."""
+def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int | None = None,
+        ray: "RayOptions | None" = None) -> RunSummary:
+    """Generate (or finish generating) the dataset; failed intersections are reported, not raised.
+
+    `ray`: run the intersections as Ray tasks (`simgen.ray_backend.RayOptions`); None = local worker
+    processes. `workers`: local processes (None = 1), or Ray tasks at once (None = the cluster's CPUs).
+    A Ray worker that died on every try of its task raises `ray_backend.WorkerLost` at the end, after
+    every other intersection is written.
+    """
     t0 = time.perf_counter()
     networks_dir, out_dir = Path(networks_dir), Path(out_dir)
     jobs = select(read_library(networks_dir), cfg.max_intersections)
@@ -148,34 +173,66 @@ def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int = 1) -> 
     holds_output(out_dir, holds_dataset, "dataset (manifest.json)")  # refuses a folder of anything else
     config = manifest_config(cfg, networks_dir, jobs)
     manifest = _open_manifest(out_dir, cfg, config, networks_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    _remove_stale_temporaries(out_dir)  # only in a dataset of ours, or in a folder that was empty
     finished = {i for i in manifest.intersections if shard_path(out_dir, i).is_file()}
     todo = [j for j in jobs if j.intersection_id not in finished]
-    write_manifest(out_dir, manifest)
-    failed: dict[str, str] = {}
-    bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="intersection", desc="simgen run",
-               disable=None, file=sys.stderr)
-
-    def accept(result: IntersectionResult) -> None:
-        bar.update(1)
-        if result.error is not None:
-            failed[result.intersection_id] = result.error
-            bar.write(f"simgen run: {result.intersection_id}: FAILED: {result.error}", file=sys.stderr)
-            return
-        manifest.intersections[result.intersection_id] = result.info
-        manifest.dropped = _total_dropped(manifest)
+    with _backend(ray, workers, bool(todo)) as execute:  # a cluster that does not answer: nothing written
+        out_dir.mkdir(parents=True, exist_ok=True)
+        _remove_stale_temporaries(out_dir)  # only in a dataset of ours, or in a folder that was empty
         write_manifest(out_dir, manifest)
-        bar.set_postfix(trajectories=sum(i["trajectories"] for i in manifest.intersections.values()))
+        failed: dict[str, str] = {}
+        bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="intersection", desc="simgen run",
+                   disable=None, file=sys.stderr)
 
-    try:
-        _execute(todo, cfg, wanted, out_dir, workers, accept)
-    finally:
-        bar.close()
+        def finish(result: IntersectionResult, shipped: ShippedFiles | None = None) -> None:
+            """One intersection done, whichever backend ran it: its files (if sent back), its manifest entry."""
+            bar.update(1)
+            if result.error is not None:
+                failed[result.intersection_id] = result.error
+                bar.write(f"simgen run: {result.intersection_id}: FAILED: {result.error}", file=sys.stderr)
+                return
+            if shipped is not None:
+                _write_shipped(out_dir, result.intersection_id, shipped)
+            manifest.intersections[result.intersection_id] = result.info
+            manifest.dropped = _total_dropped(manifest)
+            write_manifest(out_dir, manifest)
+            bar.set_postfix(trajectories=sum(i["trajectories"] for i in manifest.intersections.values()))
+
+        try:
+            execute(todo, cfg, wanted, out_dir, finish)
+        finally:
+            bar.close()
     infos = [manifest.intersections[j.intersection_id] for j in jobs if j.intersection_id in manifest.intersections]
     return RunSummary(done=len(infos), resumed=len(jobs) - len(todo), failed=failed,
                       trajectories=sum(i["trajectories"] for i in infos), frames=sum(i["frames"] for i in infos),
                       wall_s=time.perf_counter() - t0)
+
+
+Finish = Callable[..., None]  # finish(result, shipped=None): one intersection done
+Execute = Callable[[list[IntersectionJob], RunConfig, dict[str, int], Path, Finish], None]
+
+
+@contextmanager
+def _backend(ray: "RayOptions | None", workers: int | None, needed: bool) -> Iterator[Execute]:
+    """The chosen backend's `execute(todo, cfg, wanted, out_dir, finish)`, connected (Ray) only if work is left."""
+    if ray is None:
+        n = workers or 1
+        yield lambda todo, cfg, wanted, out_dir, finish: _execute(todo, cfg, wanted, out_dir, n, finish)
+        return
+    from simgen import ray_backend
+
+    if not needed:
+        yield lambda *args: None
+        return
+    with ray_backend.connected(ray, workers) as in_flight:
+        yield lambda todo, cfg, wanted, out_dir, finish: ray_backend.execute(todo, cfg, wanted, in_flight, finish)
+
+
+def _write_shipped(out_dir: Path, intersection_id: str, shipped: ShippedFiles) -> None:
+    """Put a worker's files where its `write_shard` would have: the map, then the shard, each atomically."""
+    for path, data in ((map_path(out_dir, intersection_id), shipped.map_json),
+                       (shard_path(out_dir, intersection_id), shipped.shard_parquet)):
+        with atomic_path(path) as tmp:
+            tmp.write_bytes(data)
 
 
 def _remove_stale_temporaries(out_dir: Path) -> None:
@@ -193,15 +250,15 @@ def _total_dropped(manifest: Manifest) -> dict[str, int]:
 
 
 def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int], out_dir: Path, workers: int,
-             accept: Callable[[IntersectionResult], None]) -> None:
-    """Run every job and `accept` each result as it completes: in this process, or in a spawn pool.
+             finish: Finish) -> None:
+    """Run every job and `finish` each result as it completes: in this process, or in a spawn pool.
 
     With a pool, the first Ctrl-C starts nothing new: the intersections in progress finish and are
-    accepted, then KeyboardInterrupt goes on. A second Ctrl-C stops them (and the workers) at once.
+    finished, then KeyboardInterrupt goes on. A second Ctrl-C stops them (and the workers) at once.
     """
     if workers <= 1 or len(todo) <= 1:
         for job in todo:
-            accept(generate_intersection(job, cfg, wanted[job.intersection_id], out_dir))
+            finish(generate_intersection(job, cfg, wanted[job.intersection_id], out_dir))
         return
     ctx = multiprocessing.get_context("spawn")  # libsumo: one simulation per (fresh) process
     waiting = list(reversed(todo))
@@ -220,14 +277,14 @@ def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int]
                         pending[pool.submit(generate_intersection, job, cfg, wanted[job.intersection_id],
                                             out_dir)] = job
                     except BrokenProcessPool as exc:
-                        accept(_died(job, exc))
+                        finish(_died(job, exc))
                 if interrupted() and pending and not told:
                     told = True
                     print(f"simgen run: interrupted; finishing the {len(pending)} intersection(s) in progress "
                           "(Ctrl-C again to stop them)", file=sys.stderr)
                 done, _ = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
                 for fut in done:
-                    accept(_result(fut, pending.pop(fut)))
+                    finish(_result(fut, pending.pop(fut)))
             ended = True
         finally:
             pool.shutdown(wait=ended, cancel_futures=True)
