@@ -3,7 +3,7 @@
 A task needs no filesystem shared with this process (the driver): the network file it simulates
 travels with it through Ray's object store (each file put once, however many intersections it
 holds), and the task simulates into a temporary folder of its own node and sends back the bytes
-`write_shard` wrote there (`simgen.run.ShippedFiles`) with its manifest entry. The driver writes them
+`write_shard` wrote there (`simgen.workers.ShippedFiles`) with its manifest entry. The driver writes them
 through the same `finish` as the local backend's results, so both give the same files.
 
 Ray reruns a task whose worker process or node died (`MAX_RETRIES`); what such a try had written lay
@@ -168,7 +168,7 @@ def versions() -> tuple[str, ...]:
     import numpy
     import pyarrow
 
-    from simgen.run import generator_version
+    from simgen.workers import generator_version
     from simgen.simulate import sumo_version
 
     return (f"simgen {generator_version()}", f"SUMO {sumo_version()}", f"pyarrow {pyarrow.__version__}",
@@ -183,7 +183,7 @@ def simulate_shipped(job: IntersectionJob, net_bytes: bytes, cfg: RunConfig, tar
     and the files it wrote read back; nothing is left on the worker (the folder of one killed mid-task
     goes at the next task on that node).
     """
-    from simgen.run import ShippedFiles
+    from simgen.workers import ShippedFiles
 
     _remove_folders_of_dead_workers()
     with tempfile.TemporaryDirectory(prefix=f"{_TMP_PREFIX}{os.getpid()}-") as tmp:
@@ -229,7 +229,7 @@ def execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int],
     import ray
     from ray.exceptions import RayError, RayTaskError
 
-    from simgen.run import _first_interrupt_deferred
+    from simgen.workers import first_interrupt_deferred
 
     task = ray.remote(simulate_shipped).options(num_cpus=1, max_retries=MAX_RETRIES, retry_exceptions=False)
     here = versions()
@@ -239,7 +239,7 @@ def execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int],
     lost: dict[str, str] = {}
     n_done = 0
     told = ended = False
-    with _first_interrupt_deferred() as interrupted, _without_ray_notices():
+    with first_interrupt_deferred() as interrupted, _without_ray_notices():
         try:
             while pending or (waiting and not interrupted()):
                 while waiting and len(pending) < in_flight and not interrupted():

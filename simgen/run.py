@@ -23,9 +23,7 @@ import hashlib
 import json
 import multiprocessing
 import os
-import signal
 import sys
-import threading
 import time
 from collections import Counter
 from collections.abc import Callable, Iterator
@@ -44,29 +42,12 @@ from simgen.config import VEHICLE_CLASSES, RunConfig
 from simgen.dataset import Manifest, holds_dataset, map_path, read_manifest, shard_path, write_manifest
 from simgen.generate import IntersectionResult, generate_intersection
 from simgen.library import CATALOGUE_NAME, IntersectionJob, read_library, select
+from simgen.workers import ShippedFiles, first_interrupt_deferred, generator_version, stop_at_second_interrupt
 
 if TYPE_CHECKING:
     from simgen.ray_backend import RayOptions
 
 GENERATOR = "simgen"
-
-
-def generator_version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("openset-intersection-intent")
-    except PackageNotFoundError:
-        return "0.1.0"
-
-
-@dataclass(frozen=True)
-class ShippedFiles:
-    """An intersection's files as a worker without our filesystem sends them back: the bytes its
-    `write_shard` wrote (the map JSON, the frames Parquet), for this process to put in the dataset."""
-
-    map_json: bytes
-    shard_parquet: bytes
 
 
 @dataclass(frozen=True)
@@ -265,9 +246,9 @@ def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int]
     pending: dict[Future, IntersectionJob] = {}
     n_workers = min(workers, len(todo))
     told = False
-    with _first_interrupt_deferred() as interrupted:
+    with first_interrupt_deferred() as interrupted:
         # No more jobs in the pool than workers: one queued behind them would still run after Ctrl-C.
-        pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_stop_at_second_interrupt)
+        pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=stop_at_second_interrupt)
         ended = False
         try:
             while pending or (waiting and not interrupted()):
@@ -289,41 +270,6 @@ def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int]
         finally:
             pool.shutdown(wait=ended, cancel_futures=True)
     if interrupted():
-        raise KeyboardInterrupt
-
-
-@contextmanager
-def _first_interrupt_deferred() -> Iterator[Callable[[], bool]]:
-    """Inside: a first Ctrl-C only sets the flag the yielded callable reads; a second raises KeyboardInterrupt."""
-    hits: list[int] = []
-
-    def handler(signum, frame) -> None:
-        hits.append(signum)
-        if len(hits) > 1:
-            raise KeyboardInterrupt
-
-    if threading.current_thread() is not threading.main_thread():  # only the main thread gets signals
-        yield lambda: False
-        return
-    previous = signal.signal(signal.SIGINT, handler)
-    try:
-        yield lambda: bool(hits)
-    finally:
-        signal.signal(signal.SIGINT, previous if previous is not None else signal.default_int_handler)
-
-
-_interrupts = 0
-
-
-def _stop_at_second_interrupt() -> None:
-    """Worker initializer: a Ctrl-C (which reaches the whole process group) stops a worker only the second time."""
-    signal.signal(signal.SIGINT, _count_interrupt)
-
-
-def _count_interrupt(signum, frame) -> None:
-    global _interrupts
-    _interrupts += 1
-    if _interrupts > 1:
         raise KeyboardInterrupt
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from netgen import harvest as harvest_module
-from netgen import library, synth
+from netgen import library, library_cli, synth
 from netgen.cli import main
 from netgen.errors import InputError
 from netgen.harvest import layout_of, layout_signature
@@ -146,7 +146,7 @@ def test_bad_large_settings_are_one_line_and_write_nothing(large, tmp_path, caps
 
 def test_library_without_a_preset_builds_as_before(tmp_path, monkeypatch, capsys):
     calls = []
-    monkeypatch.setattr(library, "build_library", lambda config, progress: calls.append(config) or [])
+    monkeypatch.setattr(library_cli, "build_library", lambda config, progress: calls.append(config) or [])
     assert main(["library", "--out", str(tmp_path / "lib"), "--no-progress"]) == 0
     assert calls == [LibraryConfig(out=tmp_path / "lib")]
     # The shipped catalogue is what these defaults write: no field was added to (or changed in) LibraryConfig.
