@@ -41,6 +41,22 @@ FOUR_ARM = [("E", 200, 0, 2, 2), ("N", 0, 200, 1, 1), ("W", -200, 0, 2, 2), ("S"
 SKEWED_T = [("E", 200, 0, 1, 1), ("W", -200, 0, 1, 1), ("S", -100, -173.2, 1, 1)]
 
 
+def three_junction_library(root: Path) -> Path:
+    """A catalogue of three tiny junctions (a tee, a skewed tee with a signal, a wye), one in the test split."""
+    import json
+
+    for name, arms, control in (("tee", [("E", 80, 0), ("W", -80, 0), ("S", 0, -80)], "priority"),
+                                ("skew", [("E", 90, 0), ("W", -90, 0), ("S", -40, -75)], "traffic_light"),
+                                ("wye", [("E", 80, 0), ("W", -80, 0), ("N", 30, 75)], "priority")):
+        junction(root / name, name, [(a, x, y, 1, 1) for a, x, y in arms], control)
+    (root / "catalogue.json").write_text(json.dumps([
+        {"id": "a_tee", "net": "tee/tee.net.xml", "junction": "C", "split": "train"},
+        {"id": "b_skew", "net": "skew/skew.net.xml", "junction": "C", "split": "test"},
+        {"id": "c_wye", "net": "wye/wye.net.xml", "junction": "C", "split": "train"},
+    ]))
+    return root
+
+
 @pytest.fixture(scope="session")
 def four_arm_net(tmp_path_factory) -> Path:
     return junction(tmp_path_factory.mktemp("four"), "four", FOUR_ARM)

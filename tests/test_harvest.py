@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from conftest import SKEWED_T, build_net, junction
+from test_import_cut import CROSS_OSM  # a cross of two residential streets in Berlin
 from netgen import harvest as harvest_module
 from netgen.cli_util import run_cli
 from netgen.config import RangeError
@@ -253,20 +254,6 @@ def test_library_test_junctions_are_not_harvested_again(city, tmp_path):
     report = harvest(city, tmp_path / "out", HarvestConfig(exclude_library=(str(lib),)))
     assert report.dropped["duplicate_of_library_test"] == 2
     assert [e.junction for e in report.entries] == ["J2"]
-
-
-# A cross of two residential streets, about 200 m arms, in Berlin.
-CROSS_OSM = """<?xml version="1.0" encoding="UTF-8"?>
-<osm version="0.6" generator="netgen-test">
-  <node id="1" lat="52.5000" lon="13.4000"/>
-  <node id="2" lat="52.5018" lon="13.4000"/>
-  <node id="3" lat="52.4982" lon="13.4000"/>
-  <node id="4" lat="52.5000" lon="13.4030"/>
-  <node id="5" lat="52.5000" lon="13.3970"/>
-  <way id="10"><nd ref="3"/><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way>
-  <way id="11"><nd ref="5"/><nd ref="1"/><nd ref="4"/><tag k="highway" v="residential"/></way>
-</osm>
-"""
 
 
 def test_an_osm_map_is_converted_once_and_cut_from_the_converted_network(tmp_path, monkeypatch):

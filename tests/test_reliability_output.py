@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import junction
+from conftest import three_junction_library
 from intent.cli import main as intent_main
 from intent.export import write_predictions
 from intent.importers import writer
@@ -135,16 +135,7 @@ def test_a_failed_overwrite_keeps_the_old_dataset(tmp_path, monkeypatch):
 def library(tmp_path_factory) -> Path:
     """Three tiny junctions: with two workers, one is still waiting when the first finishes."""
     root = tmp_path_factory.mktemp("nets") / "library"
-    for name, arms, control in (("tee", [("E", 80, 0), ("W", -80, 0), ("S", 0, -80)], "priority"),
-                                ("skew", [("E", 90, 0), ("W", -90, 0), ("S", -40, -75)], "traffic_light"),
-                                ("wye", [("E", 80, 0), ("W", -80, 0), ("N", 30, 75)], "priority")):
-        junction(root / name, name, [(a, x, y, 1, 1) for a, x, y in arms], control)
-    (root / "catalogue.json").write_text(json.dumps([
-        {"id": "a_tee", "net": "tee/tee.net.xml", "junction": "C", "split": "train"},
-        {"id": "b_skew", "net": "skew/skew.net.xml", "junction": "C", "split": "test"},
-        {"id": "c_wye", "net": "wye/wye.net.xml", "junction": "C", "split": "train"},
-    ]))
-    return root
+    return three_junction_library(root)
 
 
 @pytest.fixture(scope="module")

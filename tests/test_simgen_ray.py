@@ -8,7 +8,6 @@ file through Ray's object store and sends its shard back the same way (see simge
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import socket
@@ -25,7 +24,7 @@ import pytest
 
 import ray  # noqa: F401  (the [ray] extra; `dev` holds it, so CI runs these tests)
 
-from conftest import junction
+from conftest import three_junction_library
 from simgen import ray_backend
 from simgen.cli import main
 from simgen.dataset import read_manifest
@@ -54,16 +53,7 @@ def _free_port() -> int:
 @pytest.fixture(scope="module")
 def library(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("nets") / "library"
-    for name, arms, control in (("tee", [("E", 80, 0), ("W", -80, 0), ("S", 0, -80)], "priority"),
-                                ("skew", [("E", 90, 0), ("W", -90, 0), ("S", -40, -75)], "traffic_light"),
-                                ("wye", [("E", 80, 0), ("W", -80, 0), ("N", 30, 75)], "priority")):
-        junction(root / name, name, [(a, x, y, 1, 1) for a, x, y in arms], control)
-    (root / "catalogue.json").write_text(json.dumps([
-        {"id": "a_tee", "net": "tee/tee.net.xml", "junction": "C", "split": "train"},
-        {"id": "b_skew", "net": "skew/skew.net.xml", "junction": "C", "split": "test"},
-        {"id": "c_wye", "net": "wye/wye.net.xml", "junction": "C", "split": "train"},
-    ]))
-    return root
+    return three_junction_library(root)
 
 
 @pytest.fixture(scope="module")
