@@ -132,13 +132,15 @@ def window_ref(feats: list[IntersectionFeatures], row: np.ndarray, window_steps:
     return SequenceRef(f, int(row[1]), frames)
 
 
-def history_refs(f: IntersectionFeatures, history_steps: int | None) -> list[tuple[SequenceRef, int]]:
+def history_refs(f: IntersectionFeatures, history_steps: int | None, overlap: bool = True
+                 ) -> list[tuple[SequenceRef, int]]:
     """Chunks that predict every frame once, each from at most `history_steps` model steps of history.
 
     Returns (chunk, keep) pairs: the chunk's predictions count from its step `keep` on. A trajectory
     is run at every phase; each phase's chain is cut into chunks of `history_steps` steps overlapping
     by `history_steps - hop`, so a counted prediction has seen between `history_steps - hop + 1` and
     `history_steps` steps (fewer only near the trajectory's start), as the training windows did.
+    `overlap=False` cuts the chains end to end (keep 0), for a model that scores each step alone.
     `None` runs each chain whole (one chunk per trajectory phase).
     """
     refs = []
@@ -147,7 +149,7 @@ def history_refs(f: IntersectionFeatures, history_steps: int | None) -> list[tup
         for p in range(min(f.lag, b - a)):
             chain = np.arange(a + p, b, f.lag)
             steps = len(chain) if history_steps is None else history_steps
-            hop = max(1, steps // 2)
+            hop = max(1, steps // 2) if overlap else steps
             refs.append((SequenceRef(f, tr, chain[:steps]), 0))
             for start in range(hop, len(chain) - steps + hop, hop):
                 refs.append((SequenceRef(f, tr, chain[start:start + steps]), steps - hop))

@@ -27,6 +27,7 @@ from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
 
 EVAL_SEQUENCES_PER_BATCH = 1024
+NON_TEMPORAL_CHUNK_STEPS = 32  # model steps per chunk of a model without a GRU: bounds a batch's memory
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,10 +49,15 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
-        # A model without a GRU (knn, mlp) scores each step alone: whole chains give the same
-        # predictions as one-step chunks, from far fewer Python objects.
-        history = history_steps if getattr(model.config, "temporal", True) else None
-        refs = sorted(history_refs(f, history), key=lambda rk: len(rk[0].frames))  # little padding
+        # A model without a GRU (knn, mlp) scores each step alone: chains cut end to end give the same
+        # predictions as one-step chunks, from far fewer Python objects. Not whole chains: a batch of
+        # them is as long as its longest (a vehicle queued for minutes), over every lane of a big
+        # roundabout, and an MLP evaluation of the multi-node split ran out of 24 GB so.
+        if getattr(model.config, "temporal", True):
+            refs = history_refs(f, history_steps)
+        else:
+            refs = history_refs(f, NON_TEMPORAL_CHUNK_STEPS, overlap=False)
+        refs = sorted(refs, key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
         unmapped_prob = np.zeros(len(f.lane_x), dtype=np.float32)
