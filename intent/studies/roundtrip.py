@@ -73,18 +73,17 @@ def write_catalogue(net_dir: Path, name: str) -> list[str]:
 
 def simulated_labels(sim_dir: Path, lane_ids: dict[str, str]) -> dict[str, dict]:
     """simgen trajectory id -> its intersection, goal and lane, and the lanelets they were built from."""
+    edge_lanelets: dict[str, list[str]] = {}  # SUMO edge -> the lanelets of its lanes
+    for sumo_lane, lanelet in sorted(lane_ids.items()):
+        edge_lanelets.setdefault(sumo_lane.rsplit("_", 1)[0], []).append(lanelet)
     out = {}
-    manifest = read_manifest(sim_dir)
-    for iid in sorted(manifest.intersections):
-        inter = read_map(sim_dir, iid)
-        lanes = {v.lane_id: v for v in inter.lanes}
+    for iid in sorted(read_manifest(sim_dir).intersections):
+        lanes = {v.lane_id: v for v in read_map(sim_dir, iid).lanes}
         for t in trajectories(read_frames(sim_dir, iid)):
             lane = lanes.get(t.lane_label_id or "")
             out[t.trajectory_id] = {
-                "intersection_id": iid, "goal_id": t.goal_id, "lane_id": t.lane_label_id,
-                "goal_lanelets": sorted(v for k, v in lane_ids.items() if k.rsplit("_", 1)[0] == t.goal_id),
-                "lane_lanelets": None if lane is None else [lane_ids.get(lane.from_lane_id), lane_ids.get(lane.to_lane_id)],
-                "frames": len(t.timestamp_s)}
+                "intersection_id": iid, "goal_lanelets": sorted(edge_lanelets.get(t.goal_id, [])),
+                "lane_lanelets": None if lane is None else [lane_ids.get(lane.from_lane_id), lane_ids.get(lane.to_lane_id)]}
     return out
 
 
@@ -92,8 +91,7 @@ def imported_labels(imp_dir: Path, source_track) -> dict[str, list[dict]]:
     """simgen trajectory id -> its imported trajectories (one per intersection it was matched to);
     `source_track(track id)` names the simgen trajectory of an imported track id."""
     out: dict[str, list[dict]] = {}
-    manifest = read_manifest(imp_dir)
-    for iid in sorted(manifest.intersections):
+    for iid in sorted(read_manifest(imp_dir).intersections):
         inter = read_map(imp_dir, iid)
         goals = {g.goal_id: g for g in inter.goals}
         lanes = {v.lane_id: v for v in inter.lanes}
@@ -101,9 +99,8 @@ def imported_labels(imp_dir: Path, source_track) -> dict[str, list[dict]]:
             track = t.trajectory_id[len(iid) + 1:]  # the writer names trajectories <intersection>/<track id>
             lane = lanes[t.lane_label_id]
             out.setdefault(source_track(track), []).append({
-                "intersection_id": iid, "goal_id": t.goal_id, "lane_id": t.lane_label_id,
-                "goal_lanelets": goals[t.goal_id].road_id.split(","),
-                "lane_lanelets": [lane.from_lane_id, lane.to_lane_id], "frames": len(t.timestamp_s)})
+                "intersection_id": iid, "goal_lanelets": goals[t.goal_id].road_id.split(","),
+                "lane_lanelets": [lane.from_lane_id, lane.to_lane_id]})
     return out
 
 
@@ -142,10 +139,11 @@ def compare_labels(sim: dict[str, dict], imported: dict[str, list[dict]], drop_r
             "disagreeing": sorted(t for t, o in outcome.items() if o in (GOAL_DIFFERS, LANE_DIFFERS))}
 
 
-def drop_reasons(kind: str, exported_dir: Path, map_path: Path, names: dict[str, str]
+def drop_reasons(kind: str, exported_dir: Path, map_path: Path, names: dict[str, str], kept: set[str]
                  ) -> tuple[dict[str, str], dict[str, float]]:
-    """simgen trajectory id -> the importer's reason for every exported track it matched to no intersection;
-    and for those that crossed no exit, how far short of the nearest goal line of the map the track ends (m)."""
+    """simgen trajectory id -> the importer's reason for every exported track it matched to no intersection
+    (those in `kept` it did match, and are not matched again); and for those that crossed no exit, how far
+    short of the nearest goal line of the map the track ends (m)."""
     from intent.importers.matching import _DEPTH, NO_EXIT_CROSSED, match_track
 
     if kind == "interaction":
@@ -175,9 +173,11 @@ def drop_reasons(kind: str, exported_dir: Path, map_path: Path, names: dict[str,
         graph, match_cfg = m.graph, cfg.match
     out, short = {}, {}
     for t in tracks:
+        tid = names[_source_number(kind, t.track_id)]
+        if tid in kept:
+            continue
         results = [match_track(t, i, match_cfg, graph) for i in inters]
         if all(isinstance(r, str) for r in results):
-            tid = names[_source_number(kind, t.track_id)]
             out[tid] = max(results, key=lambda r: _DEPTH[r]) if results else "no_intersection"
             if out[tid] == NO_EXIT_CROSSED:
                 short[tid] = _short_of_goal_m(t.xy_m[-1], [g for i in inters for g in i.goals])
@@ -191,7 +191,7 @@ def _short_of_goal_m(xy_m, goals) -> float:
         a, b = g.line_xy_m
         u = (b - a) / max(float(np.linalg.norm(b - a)), 1e-9)
         along = float((xy_m - a) @ u)
-        off = float(np.hypot(max(0.0, -along, along - float(np.linalg.norm(b - a))), 0.0))
+        off = max(0.0, -along, along - float(np.linalg.norm(b - a)))  # beyond the line's ends
         ahead = float((a - xy_m) @ np.array([np.cos(g.heading_rad), np.sin(g.heading_rad)]))
         if best is None or abs(ahead) + off < best[0]:
             best = (abs(ahead) + off, ahead)
@@ -266,7 +266,7 @@ def round_trip(map_path: Path, work_dir: Path, cfg: RoundTripConfig = RoundTripC
     names = exported.track_ids
     sim = simulated_labels(work_dir / "sim", read_lane_ids(work_dir / "net"))
     imported = imported_labels(work_dir / "imported", lambda track: names[_source_number(kind, track)])
-    reasons, short = drop_reasons(kind, work_dir / "export", map_path, names)
+    reasons, short = drop_reasons(kind, work_dir / "export", map_path, names, set(imported))
     labels = compare_labels(sim, imported, reasons)
     sim_manifest = read_manifest(work_dir / "sim")
     write_variant(work_dir / "sim", work_dir / "sim_kept", "kept by the importer", sorted(sim_manifest.intersections),
@@ -281,7 +281,7 @@ def round_trip(map_path: Path, work_dir: Path, cfg: RoundTripConfig = RoundTripC
         "imported_without_tracks": manifest.config.get("intersections_without_tracks", []),
         "dropped": dict(sorted(manifest.dropped.items())), "dropped_by_track": dict(sorted(by_reason.items())),
         # simgen stops one frame past SUMO's goal line; where the map's own line lies a little further
-        # (netconvert trims exit edges to its junction shape), the exported track ends short of it
+        # on, the exported track ends short of it
         "no_exit_crossed_short_of_goal_m": {"max": short_m[-1], "median": short_m[len(short_m) // 2]} if short_m else None,
         "labels": labels,
         # "simulated_kept": the simulated trajectories the importer kept, as simgen labelled them
