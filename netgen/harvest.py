@@ -44,7 +44,7 @@ from netgen.config import COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, Ran
     config_field
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network, import_network
-from netgen.intersection import CLUSTER_JOIN_M, Intersection
+from netgen.intersection import Intersection
 from netgen.io import atomic_write_text, holds_output, output_dir
 from netgen.library import (ARM_GAP_DEG, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, SPLITS, CatalogueEntry,
                             assign_splits, describe, read_catalogue, real_entry_id, stats_table, sumo_home)
@@ -91,13 +91,18 @@ class HarvestConfig:
         check_fields(self, {"min_exits": Range(2, integer=True), "radius_m": POSITIVE, "max": COUNT, "seed": SEED,
                             "angle_bin_deg": Range(0.0, 180.0, lo_open=True), "library_match_m": NON_NEGATIVE,
                             "val_share": SHARE, "test_share": SHARE}, long_flag)
-        if self.val_share + self.test_share > 1.0:
-            raise RangeError("--val-share + --test-share", "<= 1", self.val_share + self.test_share)
-        unknown = sorted(set(self.exclude_splits) - set(SPLITS))
-        if unknown:
-            raise InputError(f"--exclude-splits: unknown split {unknown[0]!r} (known: {', '.join(SPLITS)})")
+        check_split_options(self)
         if not re.fullmatch(r"[A-Za-z0-9_.-]*", self.name):
             raise InputError(f"--name {self.name!r}: only letters, digits, '_', '.' and '-' (it names folders)")
+
+
+def check_split_options(config) -> None:
+    """The checks of --val-share, --test-share and --exclude-splits shared with `netgen library --preset large`."""
+    if config.val_share + config.test_share > 1.0:
+        raise RangeError("--val-share + --test-share", "<= 1", config.val_share + config.test_share)
+    unknown = sorted(set(config.exclude_splits) - set(SPLITS))
+    if unknown:
+        raise InputError(f"--exclude-splits: unknown split {unknown[0]!r} (known: {', '.join(SPLITS)})")
 
 
 # --- the layout signature ------------------------------------------------------------------------
@@ -378,28 +383,34 @@ class HarvestReport:
     entries: list[CatalogueEntry]
 
 
-def is_harvest(folder: Path) -> bool:
-    """Whether folder holds a harvest.json of `netgen harvest`."""
+def written_by(path: Path, generator: str) -> bool:
+    """Whether path is a JSON object written by `generator` (a state file such as harvest.json)."""
     try:
-        data = json.loads((Path(folder) / HARVEST_JSON).read_text())
+        data = json.loads(Path(path).read_text())
     except (OSError, ValueError):
         return False
-    return isinstance(data, dict) and data.get("generator") == GENERATOR
+    return isinstance(data, dict) and data.get("generator") == generator
+
+
+def is_harvest(folder: Path) -> bool:
+    """Whether folder holds a harvest.json of `netgen harvest`."""
+    return written_by(Path(folder) / HARVEST_JSON, GENERATOR)
 
 
 def _config_dict(config: HarvestConfig) -> dict:
     return json.loads(json.dumps(asdict(config)))  # tuples as lists, as they read back
 
 
-def _refusal(out: Path, old: dict, new: dict) -> str | None:
-    """Why a harvest folder cannot be resumed with this run (None if it can)."""
-    if old.get("source", {}).get("sha256") != new["source"]["sha256"]:
-        return f"{out}: holds a harvest of another source ({old.get('source', {}).get('name')})"
+def resume_refusal(out: Path, old: dict, new: dict, what: str = "a harvest") -> str | None:
+    """Why a folder holding `what` (state `old`) cannot be resumed with state `new` (None if it can); the source
+    is compared only where `new` names one."""
+    if "source" in new and old.get("source", {}).get("sha256") != new["source"]["sha256"]:
+        return f"{out}: holds {what} of another source ({old.get('source', {}).get('name')})"
     if old.get("config") != new["config"]:
         differ = [long_flag(k) for k in new["config"] if (old.get("config") or {}).get(k) != new["config"][k]]
-        return f"{out}: holds a harvest with other settings ({', '.join(differ) or 'unknown ones'})"
+        return f"{out}: holds {what} with other settings ({', '.join(differ) or 'unknown ones'})"
     if old.get("excluded") != new["excluded"]:
-        return f"{out}: holds a harvest that excluded other library junctions (--exclude-library changed)"
+        return f"{out}: holds {what} that excluded other library junctions (--exclude-library changed)"
     return None
 
 
@@ -446,7 +457,7 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
     state = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": GENERATOR, "config": _config_dict(config),
              "source": {"name": source.name, "sha256": _sha256(source)}, "excluded": catalogues}
     old = json.loads((out / HARVEST_JSON).read_text()) if resumed else {}
-    if resumed and (why := _refusal(out, old, state)):
+    if resumed and (why := resume_refusal(out, old, state)):
         raise InputError(f"{why}; nothing written (choose another --out)")
     staged = None
     try:
@@ -457,7 +468,8 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
         else:  # converted outside DIR, so that a source with nothing to harvest leaves nothing behind
             staged = Path(tempfile.mkdtemp(prefix="netgen-harvest-"))
             net = import_network(source, staged / SOURCE_DIR)
-        candidates = survey(net, config, excluded, _sha256(net))
+        net_sha256 = state["source"]["sha256"] if net == source else _sha256(net)
+        candidates = survey(net, config, excluded, net_sha256)
         counts = {r: sum(c.reason == r for c in candidates) for r in REASONS}
         pending = {c.spec: c for c in candidates if c.reason is None}
         if not pending:
@@ -478,7 +490,8 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
         if staged is not None:
             shutil.rmtree(staged, ignore_errors=True)
 
-    kept, not_drawn = _cut_in_order(net, out, pending, ids, state, counts, config, progress)
+    shown, header = _shown_source(net, out)
+    kept, not_drawn = _cut_in_order(net, out, pending, ids, state, counts, config, header, progress)
     if not kept:
         # Nothing of value is left: drop our own files, so that no half harvest stays behind.
         shutil.rmtree(out / SOURCE_DIR, ignore_errors=True)
@@ -487,7 +500,7 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
             out.rmdir()
         first = next(iter(state["failed"].values()), "")
         raise InputError(f"{source}: no intersection left: all {counts['netconvert_failure']} cuts failed ({first})")
-    entries = _catalogue_entries(kept, ids, out, _shown_source(net, out)[0], config)
+    entries = _catalogue_entries(kept, ids, out, shown, config)
     state.update(state="complete", counts={"found": len(candidates), "kept": len(kept), "dropped": counts,
                                            NOT_DRAWN: not_drawn})
     _write_state(out, state)
@@ -501,14 +514,14 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
 
 
 def _cut_in_order(net: Path, out: Path, pending: dict[str, Candidate], ids: dict[str, str], state: dict,
-                  counts: dict[str, int], config: HarvestConfig, progress: bool) -> tuple[list[Candidate], int]:
+                  counts: dict[str, int], config: HarvestConfig, header: dict[str, str],
+                  progress: bool) -> tuple[list[Candidate], int]:
     """Meet the candidates in the seeded order, cutting each whose layout is new; (kept, how many were not drawn).
 
     Counts duplicates and failures into `counts`; each new failure is recorded in harvest.json at once.
     """
     from tqdm import tqdm
 
-    _, header = _shown_source(net, out)
     cut_config = CutConfig(radius_m=config.radius_m)
     kept: list[Candidate] = []
     taken: set[str] = set()
@@ -545,6 +558,13 @@ def _cut_in_order(net: Path, out: Path, pending: dict[str, Candidate], ids: dict
     return kept, not_drawn
 
 
+def catalogue_row(ident: str, source: str, origin: str, net: str, junction: str, inter: Intersection,
+                  signature: str, command: str) -> dict:
+    """A catalogue entry before its split, with its layout signature (also `netgen library --preset large`'s)."""
+    return {"id": ident, "source": source, "origin": origin, "net": net, "junction": junction, **describe(inter),
+            "command": command, "layout": signature, "signature": signature_id(signature)}
+
+
 def _catalogue_entries(kept: list[Candidate], ids: dict[str, str], out: Path, shown: str,
                        config: HarvestConfig) -> list[dict]:
     """Catalogue rows of the kept junctions, read back from their cuts, split by intersection, in id order."""
@@ -554,11 +574,9 @@ def _catalogue_entries(kept: list[Candidate], ids: dict[str, str], out: Path, sh
     for cand in kept:
         ident = ids[cand.spec]
         inter = read_intersection(out / ident / NET_NAME, cand.spec, intersection_id=ident)
-        raw.append({"id": ident, "source": "real", "origin": shown, "net": f"{ident}/{NET_NAME}",
-                    "junction": cand.spec, **describe(inter),
-                    "command": f"netgen cut {shown} --junction {cand.spec} --radius-m {config.radius_m:g} "
-                               f"--out {ident}",
-                    "layout": cand.signature, "signature": signature_id(cand.signature)})
+        raw.append(catalogue_row(ident, "real", shown, f"{ident}/{NET_NAME}", cand.spec, inter, cand.signature,
+                                 f"netgen cut {shown} --junction {cand.spec} --radius-m {config.radius_m:g} "
+                                 f"--out {ident}"))
     raw.sort(key=lambda r: r["id"])
     labels = assign_splits(raw, split_counts(len(raw), config.val_share, config.test_share), config.seed)
     names = [f.name for f in fields(CatalogueEntry)]

@@ -368,6 +368,3 @@ def stats_table(entries: list[CatalogueEntry]) -> str:
     vl = {c: [e.virtual_lanes for e in entries if c in ("all", e.split)] for c in cols}
     lines.append(f"{'virtual lanes (mean)':<24}" + "".join(f"{(np.mean(v) if v else 0):>7.1f}" for v in vl.values()))
     return "\n".join(lines)
-
-
-# --- command line --------------------------------------------------------------------------------

@@ -23,13 +23,13 @@ import shutil
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-from netgen.config import AT_LEAST_ONE, COUNT, POSITIVE, SEED, SHARE, Range, RangeError, check_fields, config_field
+from netgen.config import AT_LEAST_ONE, COUNT, POSITIVE, SEED, SHARE, Range, check_fields, config_field
 from netgen.errors import InputError
-from netgen.harvest import HarvestConfig, excluded_junctions, harvest, layout_of, layout_signature, signature_id, \
-    split_counts
+from netgen.harvest import HarvestConfig, catalogue_row, check_split_options, excluded_junctions, harvest, layout_of, \
+    layout_signature, resume_refusal, split_counts, written_by
 from netgen.io import atomic_write_text, holds_output, output_dir
 from netgen.library import (CATALOGUE_CSV, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, CITIES, GENERATOR as SHIPPED,
-                            SPLITS, CatalogueEntry, assign_splits, catalogue_csv, describe, sumo_home)
+                            SPLITS, CatalogueEntry, assign_splits, catalogue_csv, sumo_home)
 from netgen.options import long_flag
 
 GENERATOR = "netgen library --preset large"
@@ -61,11 +61,7 @@ class LargeLibraryConfig:
     def __post_init__(self) -> None:
         check_fields(self, {"seed": SEED, "total": AT_LEAST_ONE, "synthetic_first": COUNT, "radius_m": POSITIVE,
                             "min_exits": Range(2, integer=True), "val_share": SHARE, "test_share": SHARE}, long_flag)
-        if self.val_share + self.test_share > 1.0:
-            raise RangeError("--val-share + --test-share", "<= 1", self.val_share + self.test_share)
-        splits = sorted(set(self.exclude_splits) - set(SPLITS))
-        if splits:
-            raise InputError(f"--exclude-splits: unknown split {splits[0]!r} (known: {', '.join(SPLITS)})")
+        check_split_options(self)
         unknown = sorted(set(self.cities) - {c.name for c in CITIES})
         if unknown:
             raise InputError(f"--cities: unknown {', '.join(unknown)} (known: {', '.join(c.name for c in CITIES)})")
@@ -100,11 +96,7 @@ class LargeReport:
 
 def is_large_library(folder: Path) -> bool:
     """Whether folder holds a build.json of this command (finished or not)."""
-    try:
-        data = json.loads((Path(folder) / BUILD_JSON).read_text())
-    except (OSError, ValueError):
-        return False
-    return isinstance(data, dict) and data.get("generator") == GENERATOR
+    return written_by(Path(folder) / BUILD_JSON, GENERATOR)
 
 
 def _config_dict(config: LargeLibraryConfig) -> dict:
@@ -148,12 +140,6 @@ def _signature(net: Path, junction: str, ident: str):
     return inter, layout_signature(layout_of(inter))
 
 
-def _entry(ident: str, source: str, origin: str, net: str, junction: str, inter, signature: str,
-           command: str) -> dict:
-    return {"id": ident, "source": source, "origin": origin, "net": net, "junction": junction, **describe(inter),
-            "command": command, "layout": signature, "signature": signature_id(signature)}
-
-
 def _harvested(out: Path, config: LargeLibraryConfig, screen: Screen, progress: bool) -> tuple[list[dict], dict]:
     """Harvest every city (resuming), then screen what each kept against the test layouts and each other."""
     home = sumo_home().resolve()
@@ -174,9 +160,9 @@ def _harvested(out: Path, config: LargeLibraryConfig, screen: Screen, progress: 
             if screen.reason(sig) is None:
                 kept += 1
                 net = (folder / e.net).relative_to(out).as_posix()
-                raw.append(_entry(e.id, "real", by_name[city].description, net, e.junction, inter, sig,
-                                  f"netgen cut {shown} --junction {e.junction} --radius-m {config.radius_m:g} "
-                                  f"--out real/{city}/{e.id}"))
+                command = (f"netgen cut {shown} --junction {e.junction} --radius-m {config.radius_m:g} "
+                           f"--out real/{city}/{e.id}")
+                raw.append(catalogue_row(e.id, "real", by_name[city].description, net, e.junction, inter, sig, command))
         per_city[city] = {"found": report.found, "harvested": report.kept, "kept": kept,
                           "harvest_dropped": report.dropped}
     dropped = {r: screen.dropped[r] - before[r] for r in REASONS}
@@ -227,8 +213,8 @@ def _synthetic(out: Path, config: LargeLibraryConfig, screen: Screen, needed: in
             shutil.rmtree(target, ignore_errors=True)
             continue
         os.chmod(target, 0o755)  # mkdtemp made it private; the library is for everyone
-        raw.append(_entry(name, "synthetic", "netgen synth", f"synth/{name}/net.net.xml", CENTER_NODE_ID, inter, sig,
-                          f"netgen synth --seed {config.seed} --count {index} --out synth"))
+        raw.append(catalogue_row(name, "synthetic", "netgen synth", f"synth/{name}/net.net.xml", CENTER_NODE_ID,
+                                 inter, sig, f"netgen synth --seed {config.seed} --count {index} --out synth"))
         bar.update(1)
         bar.set_postfix(dropped=drawn - len(raw))
     bar.close()
@@ -252,13 +238,8 @@ def build_large_library(config: LargeLibraryConfig, progress: bool = True) -> La
     state = {"schema_version": CATALOGUE_SCHEMA_VERSION, "generator": GENERATOR, "config": _config_dict(config),
              "excluded": catalogues}
     old = json.loads((out / BUILD_JSON).read_text()) if resumed else {}
-    if resumed and old.get("config") != state["config"]:
-        differ = [long_flag(k) for k in state["config"] if (old.get("config") or {}).get(k) != state["config"][k]]
-        raise InputError(f"{out}: holds a large library with other settings ({', '.join(differ) or 'unknown ones'});"
-                         f" nothing written (choose another --out)")
-    if resumed and old.get("excluded") != catalogues:
-        raise InputError(f"{out}: holds a large library that excluded other library junctions (--exclude-library "
-                         f"changed); nothing written (choose another --out)")
+    if resumed and (why := resume_refusal(out, old, state, "a large library")):
+        raise InputError(f"{why}; nothing written (choose another --out)")
     state.update(state="running", synthetic_dropped=dict(old.get("synthetic_dropped", {})))
     with output_dir(out):
         atomic_write_text(out / BUILD_JSON, json.dumps(state, indent=1) + "\n")
