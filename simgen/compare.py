@@ -24,6 +24,7 @@ C turn classes, B time bins.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import sys
@@ -64,6 +65,11 @@ _COLUMNS = ["trajectory_id", "frame", "timestamp_s", "x_m", "y_m", "heading_rad"
 _LEVELS = np.linspace(0.0, 1.0, 201)  # the CDF curves are drawn through these quantiles
 
 
+def _bin_edges_s() -> np.ndarray:
+    """[B+1] the profiles' time-to-entry bin edges, 0 to WINDOW_S."""
+    return np.arange(0.0, WINDOW_S + BIN_S / 2, BIN_S)
+
+
 @dataclass(frozen=True, eq=False)
 class Samples:
     """Window frames of one dataset: [N] arrays, and per trajectory [R] its class (index into TURN_CLASSES)."""
@@ -80,6 +86,7 @@ class Samples:
         """[N] class c's frames where the quantity is defined."""
         return (self.traj_class[self.traj] == c) & np.isfinite(self.values[quantity])
 
+    @functools.cache  # asked for the same class and quantity by the distances, the sides, the profiles, the figure
     def of_class(self, c: int, quantity: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(values, weights, time to entry) of class c's finite frames; weights sum to 1 per trajectory."""
         keep = self.in_class(c, quantity)
@@ -222,15 +229,15 @@ def intersection_samples(data_dir: Path, intersection_id: str) -> tuple[dict[str
     n = len(frames)
     offset, heading_err, position = np.full(n, np.nan), np.full(n, np.nan), np.full(n, np.nan)
     cls = np.full(n, -1, dtype=np.int64)
-    ids_all = cols["trajectory_id"]
+    ids = cols["trajectory_id"][frames]  # [N]
     has_label = np.not_equal(label, None)  # [N] a null label reads back as None
-    skipped = {"no_window_frames": int(len(np.unique(ids_all)) - len(np.unique(ids_all[frames]))),
-               "no_lane_label": int(len(np.unique(ids_all[frames][~has_label]))), "label_not_in_map": 0}
+    skipped = {"no_window_frames": int(len(offsets) - 1 - len(np.unique(ids))),  # offsets: [R+1], sorted ids
+               "no_lane_label": int(len(np.unique(ids[~has_label]))), "label_not_in_map": 0}
     for lane_id in np.unique(label[has_label]):
         rows = np.flatnonzero(label == lane_id)
         lane = lanes.get(lane_id)
         if lane is None:
-            skipped["label_not_in_map"] += int(len(np.unique(ids_all[frames[rows]])))
+            skipped["label_not_in_map"] += int(len(np.unique(ids[rows])))
             continue
         xy = np.stack([cols["x_m"][frames[rows]], cols["y_m"][frames[rows]]], axis=1)  # [n, 2]
         _, d, tangent = project_to_polyline(xy, approach_line(lane))
@@ -239,7 +246,7 @@ def intersection_samples(data_dir: Path, intersection_id: str) -> tuple[dict[str
         position[rows] = d / half_width.get(lane.entrance_id, np.nan)
         cls[rows] = turn_classes(np.array([lane_turn_rad(lane)]), np.array([lane.is_uturn]))[0]
     keep = cls >= 0
-    return ({"trajectory_id": ids_all[frames][keep], "time_to_entry_s": tte[frames][keep], "class": cls[keep],
+    return ({"trajectory_id": ids[keep], "time_to_entry_s": tte[frames][keep], "class": cls[keep],
              "speed_mps": speed[frames][keep], "decel_mps2": decel[frames][keep], "offset_m": offset[keep],
              "heading_error_rad": heading_err[keep], "lane_position": position[keep]}, skipped)
 
@@ -287,7 +294,7 @@ def _side(s: Samples, c: int, quantity: str) -> dict:
 def compare(sim: Samples, reals: list[Samples]) -> dict:
     """Per real dataset, turn class and quantity: Wasserstein-1 to the simulation, counts and medians;
     and per dataset the quartiles per time-to-entry bin."""
-    edges = np.arange(0.0, WINDOW_S + BIN_S / 2, BIN_S)
+    edges = _bin_edges_s()
     names = _unique_names([sim, *reals])
     out = {"window_s": WINDOW_S, "bin_edges_s": edges.round(3).tolist(), "rate_span_s": RATE_SPAN_S,
            "turn_classes": {"straight_max_deg": STRAIGHT_MAX_DEG, "uturn_min_deg": UTURN_DEG},
@@ -355,7 +362,7 @@ def plot_comparison(sim: Samples, reals: list[Samples], path: Path) -> Path:
     fig = Figure(figsize=(3.6 * len(TURN_CLASSES), 2.3 * len(rows)))
     FigureCanvasAgg(fig)
     axes = fig.subplots(len(rows), len(TURN_CLASSES), squeeze=False)
-    edges = np.arange(0.0, WINDOW_S + BIN_S / 2, BIN_S)
+    edges = _bin_edges_s()
     mids = 0.5 * (edges[1:] + edges[:-1])
     for c, cls in enumerate(TURN_CLASSES):
         for r, row in enumerate(rows):

@@ -22,13 +22,13 @@ import pyarrow.csv as pacsv
 
 from netgen.errors import InputError
 from netgen.io import atomic_path, atomic_write_text
-from simgen.dataset import Trajectory, read_frames, read_manifest, trajectories
+from simgen.dataset import Manifest, Trajectory, read_frames, read_manifest, trajectories
 
 TRACK_IDS_NAME = "track_ids.json"
 # Our vehicle classes in the sources' vocabularies (neither has a van); box sizes are nominal, the
 # importers do not read them.
-INTERACTION_TYPES = {"car": "car", "van": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle"}
-COMMONROAD_TYPES = {"car": "car", "van": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle"}
+# Both sources name their types alike.
+SOURCE_TYPES = {"car": "car", "van": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle"}
 BOX_M = {"car": (4.5, 1.8), "van": (5.2, 2.0), "truck": (8.0, 2.5), "bus": (12.0, 2.5), "motorcycle": (2.2, 0.8)}
 
 
@@ -54,9 +54,10 @@ def track_format(map_path: Path) -> str:
     raise InputError(f"{map_path}: tracks go beside a Lanelet2 (.osm) or CommonRoad (.xml, .xml.xz) map only")
 
 
-def dataset_trajectories(data_dir: Path, split: str = "all") -> list[Trajectory]:
-    """Every trajectory of a dataset's split ("all": every split), sorted by trajectory id."""
-    manifest = read_manifest(data_dir)
+def dataset_trajectories(data_dir: Path, split: str = "all", manifest: Manifest | None = None) -> list[Trajectory]:
+    """Every trajectory of a dataset's split ("all": every split), sorted by trajectory id;
+    `manifest`: the dataset's, when the caller has read it already."""
+    manifest = manifest or read_manifest(data_dir)
     ids = sorted(i for i, v in manifest.intersections.items() if split == "all" or v.get("split") == split)
     if not ids:
         raise InputError(f"{data_dir}: no intersection in split {split!r}")
@@ -78,7 +79,7 @@ def interaction_table(trajs: list[Trajectory], step_s: float) -> tuple[pa.Table,
         "track_id": np.repeat(np.arange(1, len(trajs) + 1), n),
         "frame_id": np.rint(t_s / step_s).astype(np.int64) + 1,
         "timestamp_ms": np.rint(t_s * 1000.0).astype(np.int64),
-        "agent_type": np.repeat(np.array([INTERACTION_TYPES[k] for k in kinds], dtype=object), n),
+        "agent_type": np.repeat(np.array([SOURCE_TYPES[k] for k in kinds], dtype=object), n),
         "x": np.round(xy[:, 0], 3), "y": np.round(xy[:, 1], 3),
         "vx": np.round(speed * np.cos(psi), 3), "vy": np.round(speed * np.sin(psi), 3),
         "psi_rad": np.round(psi, 4), "length": box[:, 0], "width": box[:, 1],
@@ -93,8 +94,8 @@ def write_interaction(data_dir: Path, map_path: Path, out_dir: Path, split: str 
     if not map_path.is_file():
         raise InputError(f"{map_path}: no such map file")
     scenario = map_path.name.split(".")[0]
-    step_s = read_manifest(data_dir).step_length_s
-    table, names = interaction_table(dataset_trajectories(data_dir, split), step_s)
+    manifest = read_manifest(data_dir)
+    table, names = interaction_table(dataset_trajectories(data_dir, split, manifest), manifest.step_length_s)
     with atomic_path(out_dir / "maps" / f"{scenario}.osm") as tmp:
         shutil.copyfile(map_path, tmp)
     tracks = out_dir / "recorded_trackfiles" / scenario
@@ -110,14 +111,15 @@ def write_commonroad(data_dir: Path, scenario_path: Path, out_dir: Path, split: 
 
     scenario_path, out_dir = Path(scenario_path), Path(out_dir)
     root = parse_scenario(scenario_path)
-    step_s = read_manifest(data_dir).step_length_s
+    manifest = read_manifest(data_dir)
+    step_s = manifest.step_length_s
     for ob in root.findall("dynamicObstacle"):
         root.remove(ob)
     root.set("timeStepSize", f"{step_s:g}")
     used = [int(e.get("id")) for e in root.iter() if (e.get("id") or "").lstrip("-").isdigit()]
     first = max(used, default=0) + 1  # CommonRoad ids are unique over the whole scenario
     names = {}
-    for k, t in enumerate(dataset_trajectories(data_dir, split)):
+    for k, t in enumerate(dataset_trajectories(data_dir, split, manifest)):
         oid = str(first + k)
         names[oid] = t.trajectory_id
         root.append(_obstacle(oid, t, step_s))
@@ -131,14 +133,13 @@ def write_commonroad(data_dir: Path, scenario_path: Path, out_dir: Path, split: 
 
 def _obstacle(oid: str, t: Trajectory, step_s: float) -> ET.Element:
     ob = ET.Element("dynamicObstacle", id=oid)
-    ET.SubElement(ob, "type").text = COMMONROAD_TYPES[t.vehicle_class]
+    ET.SubElement(ob, "type").text = SOURCE_TYPES[t.vehicle_class]
     shape = ET.SubElement(ET.SubElement(ob, "shape"), "rectangle")
     length, width = BOX_M[t.vehicle_class]
     ET.SubElement(shape, "length").text = f"{length:g}"
     ET.SubElement(shape, "width").text = f"{width:g}"
     steps = np.rint(t.timestamp_s / step_s).astype(int)
-    states = [_state("initialState", steps[0], t.xy_m[0], t.heading_rad[0], t.speed_mps[0])]
-    ob.append(states[0])
+    ob.append(_state("initialState", steps[0], t.xy_m[0], t.heading_rad[0], t.speed_mps[0]))
     traj = ET.SubElement(ob, "trajectory")
     for k in range(1, len(steps)):
         traj.append(_state("state", steps[k], t.xy_m[k], t.heading_rad[k], t.speed_mps[k]))
@@ -162,7 +163,6 @@ def read_track_ids(folder: Path) -> dict[str, str]:
         return json.loads(path.read_text())
     except (OSError, ValueError) as exc:
         raise InputError(f"{path}: unreadable track names ({exc})") from None
-
 
 
 def register(subparsers) -> None:

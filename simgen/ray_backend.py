@@ -31,11 +31,16 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy
+import pyarrow
+
 from netgen.errors import InputError
 from simgen.config import RunConfig
 from simgen.dataset import map_path, shard_path
 from simgen.generate import IntersectionResult, generate_intersection
 from simgen.library import IntersectionJob
+from simgen.simulate import sumo_version
+from simgen.workers import ShippedFiles, first_interrupt_deferred, generator_version
 
 MAX_RETRIES = 3  # tries after the first, for a task whose worker process or node died
 CONNECT_TIMEOUT_S = 10.0
@@ -165,12 +170,6 @@ def _first_line(exc: BaseException) -> str:
 
 def versions() -> tuple[str, ...]:
     """What the bytes of a shard depend on beside the seed and config: a node that differs writes other files."""
-    import numpy
-    import pyarrow
-
-    from simgen.workers import generator_version
-    from simgen.simulate import sumo_version
-
     return (f"simgen {generator_version()}", f"SUMO {sumo_version()}", f"pyarrow {pyarrow.__version__}",
             f"numpy {numpy.__version__}")
 
@@ -183,8 +182,6 @@ def simulate_shipped(job: IntersectionJob, net_bytes: bytes, cfg: RunConfig, tar
     and the files it wrote read back; nothing is left on the worker (the folder of one killed mid-task
     goes at the next task on that node).
     """
-    from simgen.workers import ShippedFiles
-
     _remove_folders_of_dead_workers()
     with tempfile.TemporaryDirectory(prefix=f"{_TMP_PREFIX}{os.getpid()}-") as tmp:
         net = Path(tmp) / "net" / job.net_path.name
@@ -228,8 +225,6 @@ def execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int],
     completes; WorkerLost at the end if some task's worker died on every try."""
     import ray
     from ray.exceptions import RayError, RayTaskError
-
-    from simgen.workers import first_interrupt_deferred
 
     task = ray.remote(simulate_shipped).options(num_cpus=1, max_retries=MAX_RETRIES, retry_exceptions=False)
     here = versions()
