@@ -13,7 +13,7 @@ from netgen.cli_util import run_cli
 from netgen.errors import InputError
 from netgen.io import atomic_write_text
 from netgen.config import AT_LEAST_ONE, SEED, Range, check_range
-from intent.studies.ceiling import CEILING_RANGES
+from intent.studies.ceiling import CEILING_RANGES, DEFAULT_INPUTS, INPUT_GROUPS, MODEL_INPUTS
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from intent.importers import cli as importers_cli
@@ -174,7 +174,7 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     check_options(args, ("json",))
     result = run_ceiling(args.data, args.split, history_s=args.history_s, max_time_to_entry_s=args.max_time_to_entry_s,
                          seed=args.seed, max_train_frames=args.max_train_frames, fit_data_dir=args.fit_data,
-                         progress=args.progress)
+                         inputs=tuple(g for g in args.inputs.split(",") if g), progress=args.progress)
     print(format_ceiling(result))
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(result, indent=1))
@@ -324,6 +324,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-train-frames", type=int, default=200_000,
                    help="fit on at most this many train frames, drawn with --seed (0: all)")
     p.add_argument("--seed", type=int, default=0, help="seed of the train-frame draw and of the trees")
+    p.add_argument("--inputs", default=",".join(DEFAULT_INPUTS), metavar="G,G,...",
+                   help=f"the trees' input groups, of {', '.join(INPUT_GROUPS)} (default: %(default)s; "
+                   f"{','.join(MODEL_INPUTS)} is what MAAM reads per candidate)")
     p.add_argument("--json", type=Path, help="write the result as JSON here")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_ceiling)

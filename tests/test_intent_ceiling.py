@@ -8,9 +8,10 @@ import numpy as np
 import pyarrow as pa
 import pytest
 
-from intent.studies.ceiling import ChoiceRows, frame_correct, load_rows, run_ceiling, source_lane_index, summarize_ceiling
+from intent.studies.ceiling import (MODEL_INPUTS, ChoiceRows, candidate_lanes, frame_correct, load_rows, run_ceiling,
+                                    summarize_ceiling)
 from intent.cli import main
-from intent_fixtures import write_fixture_dataset
+from intent_fixtures import make_junction, write_fixture_dataset
 from netgen.geometry import wrap_angle
 
 
@@ -36,9 +37,23 @@ def test_one_row_per_exit_the_shared_lane_leads_to(tmp_path):
     assert rows.window_frames > len(rows.open_exits)  # the window also holds the frames inside the junction
 
 
-def test_source_lane_index_takes_the_first_lane_from_each_lane():
-    index = source_lane_index(pa.array(["a", "b", None, "a", "z"]), ["b", "a", "a"])
-    assert index.tolist() == [1, 0, -1, 1, -1]
+def test_candidate_lanes_are_the_first_lane_from_each_lane_to_each_exit():
+    y3t = make_junction("y", [0.0, 2.0, 4.0])  # lanes in0_0>out1_0, in0_0>out2_0, in1_0>out0_0, ...
+    index = candidate_lanes(pa.array(["in0_0", None, "in2_0", "zz"]), y3t)
+    assert index.tolist() == [[-1, 0, 1], [-1, -1, -1], [4, 5, -1], [-1, -1, -1]]
+
+
+def test_model_inputs_are_each_candidates_lane_and_goal_features_over_the_history(tmp_path):
+    data = write_fixture_dataset(tmp_path / "d", n_per_lane=2, speed_of=lambda lane: 10.0)
+    rows = load_rows(data, "test", history_s=1.6, max_time_to_entry_s=3.0, inputs=MODEL_INPUTS, progress=False)
+    assert rows.x.shape[1] == 5 * 7 + 5 * 9 + 1  # lane and goal features now and 4 steps back, open exits
+    ds_now = rows.x[:, 4]  # the speed along the candidate's lane, from positions with 0.1 m of noise
+    assert abs(np.median(ds_now) - 10.0) < 0.1
+    goal_x_now = rows.x[:, 35:37]
+    assert not np.allclose(goal_x_now[0::2], goal_x_now[1::2])  # each candidate's own goal frame
+    with_connector = load_rows(data, "test", history_s=1.6, max_time_to_entry_s=3.0,
+                               inputs=(*MODEL_INPUTS, "connector"), progress=False)
+    assert (with_connector.x[:, -1] > 5).all()  # each candidate's connector, entry to goal line [m]
 
 
 def test_frame_correct_takes_the_best_candidate_of_each_frame():
@@ -76,3 +91,6 @@ def test_cli_writes_json_and_refuses_a_negative_history(tmp_path, capsys):
     assert main(["ceiling", "--data", str(data), "--history-s", "-1", "--no-progress"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--history-s" in err[0]
+    assert main(["ceiling", "--data", str(data), "--inputs", "speed,wheels", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--inputs" in err[0]

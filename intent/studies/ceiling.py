@@ -7,6 +7,9 @@ are the vehicle's speed and acceleration every 0.4 s over the last `history_s`, 
 and heading in its lane, its distance to the entry, and each candidate exit's goal features. Every
 other frame of the headline window is then counted as right, which gives a generous bound on
 what any model scores over the window, given what the reference finds in the shared-lane frames.
+
+`inputs` picks the trees' inputs by group (INPUT_GROUPS); MODEL_INPUTS are what MAAM itself reads
+per candidate, so fitting on them and on them plus one group tells which inputs the model lacks.
 """
 
 from __future__ import annotations
@@ -24,11 +27,19 @@ from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from netgen.config import COUNT, NON_NEGATIVE, SEED, Range, check_range
 from simgen.dataset import read_map
-from simgen.stats import lane_codes, lane_exits
+from simgen.stats import lane_codes
 
 HISTORY_SPACING_S = 0.4
 LANE_STATE = (1, 2, 3, 5)  # d_m, sin / cos of the relative heading, dd_mps (intent.features.LANE_FEATURES)
 TIME_BINS_S = ((0.0, 1.0), (1.0, 2.0), (2.0, 3.0))
+# Input groups, per (frame, candidate exit) row: speed and acceleration every 0.4 s; the frame's lane
+# state now (LANE_STATE); its distance to the entry; the candidate's goal features now; how many exits
+# the lane leads to; the candidate's own virtual lane (the one from the frame's lane to that exit):
+# all 7 lane features and all 9 goal features every 0.4 s, as MAAM's encoders see them; that
+# connector's length (entry to goal line).
+INPUT_GROUPS = ("speed", "lane", "entry", "goal", "open", "lane_history", "goal_history", "connector")
+DEFAULT_INPUTS = ("speed", "lane", "entry", "goal", "open")
+MODEL_INPUTS = ("lane_history", "goal_history", "open")
 
 
 @dataclass(frozen=True)
@@ -43,31 +54,51 @@ class ChoiceRows:
     window_frames: int  # frames of the headline window these frames came from, every other kind included
 
 
-def source_lane_index(source_lane_id: pa.Array, from_lane_ids: list[str]) -> np.ndarray:
-    """[N] index of the first virtual lane that starts on each frame's lane, -1 where none does (or null)."""
-    first: dict[str, int] = {}
-    for i, lane in enumerate(from_lane_ids):
-        first.setdefault(lane, i)
+def candidate_lanes(source_lane_id: pa.Array, intersection) -> np.ndarray:
+    """[N, G] index of the first virtual lane from each frame's lane to goal g, -1 where none does (or null)."""
     distinct, codes = lane_codes(source_lane_id)
-    return np.array([first.get(v, -1) for v in distinct] + [-1], dtype=np.int64)[codes]  # last: null
+    row_of = {lane: k for k, lane in enumerate(distinct)}
+    table = np.full((len(distinct) + 1, len(intersection.goals)), -1, dtype=np.int64)  # last row: null
+    for i, (v, g) in enumerate(zip(intersection.lanes, intersection.lane_goal_index)):
+        k = row_of.get(v.from_lane_id)
+        if k is not None and table[k, g] < 0:
+            table[k, g] = i
+    return table[codes]
 
 
-def choice_rows(f: IntersectionFeatures, exits: np.ndarray, lane_index: np.ndarray, speed_mps: np.ndarray,
-                accel_mps2: np.ndarray, *, history_s: float, max_time_to_entry_s: float) -> ChoiceRows:
-    """The reference's rows of one intersection: `exits` [N, G] from simgen.stats.lane_exits, the
-    rest per frame in f's frame order."""
+def choice_rows(f: IntersectionFeatures, cand_lane: np.ndarray, connector_m: np.ndarray, speed_mps: np.ndarray,
+                accel_mps2: np.ndarray, *, history_s: float, max_time_to_entry_s: float,
+                inputs: tuple[str, ...] = DEFAULT_INPUTS) -> ChoiceRows:
+    """The reference's rows of one intersection: `cand_lane` [N, G] from candidate_lanes and the rest
+    per frame in f's frame order; `connector_m` [L] each lane's entry-to-goal-line length."""
     window = f.time_to_entry_s <= max_time_to_entry_s
+    exits = cand_lane >= 0
     open_exits = exits.sum(1)
     sel = np.flatnonzero(window & (f.dist_to_entry_m > 0) & (open_exits >= 2))
     traj_start = np.repeat(f.traj_start[:-1], np.diff(f.traj_start))[sel]
     step = 2 * f.lag  # frames per HISTORY_SPACING_S (f.lag frames per 0.2 s model step)
     offsets = step * np.arange(int(round(history_s / HISTORY_SPACING_S)) + 1)
     past = np.maximum(sel[:, None] - offsets[None], traj_start[:, None])  # [S, H], clipped to the track's start
-    vehicle = np.concatenate([speed_mps[past], accel_mps2[past], f.lane_x[sel, lane_index[sel]][:, LANE_STATE],
-                              f.dist_to_entry_m[sel, None]], axis=1)  # [S, 2H + 5]
     frame, goal = np.nonzero(exits[sel])  # [R] each frame's candidate exits
+    # the frame's own lane: the first virtual lane from it (the lane features' d and heading are alike on all)
+    lane_index = np.where(exits, cand_lane, len(f.lane_goal_index)).min(1)
+    lane = cand_lane[sel[frame], goal]  # [R] the candidate's virtual lane
+
+    def history(x: np.ndarray, element: np.ndarray) -> np.ndarray:  # x [N, K, F] -> [R, H * F]
+        return x[past[frame], element[:, None]].reshape(len(frame), past.shape[1] * x.shape[2])
+
+    parts = {
+        "speed": lambda: np.concatenate([speed_mps[past], accel_mps2[past]], axis=1)[frame],  # [R, 2H]
+        "lane": lambda: f.lane_x[sel, lane_index[sel]][:, LANE_STATE][frame],
+        "entry": lambda: f.dist_to_entry_m[sel, None][frame],
+        "goal": lambda: f.goal_x[sel[frame], goal],
+        "open": lambda: open_exits[sel][frame, None],
+        "lane_history": lambda: history(f.lane_x, lane),  # [R, 7H]
+        "goal_history": lambda: history(f.goal_x, goal),  # [R, 9H]
+        "connector": lambda: connector_m[lane, None],
+    }
+    x = np.concatenate([parts[g]() for g in inputs], axis=1)
     goal_label = np.repeat(f.goal_label, np.diff(f.traj_start))[sel]
-    x = np.concatenate([vehicle[frame], f.goal_x[sel[frame], goal], open_exits[sel][frame, None]], axis=1)
     return ChoiceRows(x=x.astype(np.float32), is_goal=goal == goal_label[frame], frame=frame,
                       open_exits=open_exits[sel], time_to_entry_s=f.time_to_entry_s[sel],
                       window_frames=int(window.sum()))
@@ -84,18 +115,17 @@ def concat(rows: list[ChoiceRows]) -> ChoiceRows:
 
 
 def load_rows(data_dir: Path, split: str, *, history_s: float, max_time_to_entry_s: float,
-              progress: bool = True) -> ChoiceRows:
+              inputs: tuple[str, ...] = DEFAULT_INPUTS, progress: bool = True) -> ChoiceRows:
     """The reference's rows of every intersection of a split (features from intent's cache)."""
     out = []
     for f in load_split(data_dir, split, FeatureConfig(), progress=progress):
         col = frame_columns(data_dir, f, ("source_lane_id", "speed_mps", "accel_mps2"))
         intersection = read_map(data_dir, f.intersection_id)
         source = pa.array(col["source_lane_id"], type=pa.string())
-        exits = lane_exits(source, intersection)
-        index = source_lane_index(source, [v.from_lane_id for v in intersection.lanes])
-        out.append(choice_rows(f, exits, index, col["speed_mps"].astype(np.float32),
-                               col["accel_mps2"].astype(np.float32), history_s=history_s,
-                               max_time_to_entry_s=max_time_to_entry_s))
+        connector_m = np.array([v.exit_s_m - v.entry_s_m for v in intersection.lanes])
+        out.append(choice_rows(f, candidate_lanes(source, intersection), connector_m,
+                               col["speed_mps"].astype(np.float32), col["accel_mps2"].astype(np.float32),
+                               history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, inputs=inputs))
     return concat(out)
 
 
@@ -157,13 +187,18 @@ CEILING_RANGES: dict[str, Range] = {"history_s": Range(0.0, 60.0), "max_time_to_
 
 def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
                 max_time_to_entry_s: float = HEADLINE_MAX_TIME_TO_ENTRY_S, seed: int = 0,
-                max_train_frames: int = 200_000, fit_data_dir: Path | None = None, progress: bool = True) -> dict:
+                max_train_frames: int = 200_000, fit_data_dir: Path | None = None,
+                inputs: tuple[str, ...] = DEFAULT_INPUTS, progress: bool = True) -> dict:
     """Fit the reference on the train split of fit_data_dir (default: data_dir) and score `split` of data_dir."""
+    unknown = [g for g in inputs if g not in INPUT_GROUPS]
+    if unknown or not inputs or len(set(inputs)) != len(inputs):
+        raise InputError(f"--inputs: {','.join(inputs) or 'nothing'} is not a list of distinct groups of "
+                         f"{', '.join(INPUT_GROUPS)}")
     for name, value in (("history_s", history_s), ("max_time_to_entry_s", max_time_to_entry_s),
                         ("max_train_frames", max_train_frames), ("seed", seed)):
         check_range("--" + name.replace("_", "-"), value, CEILING_RANGES[name])
     _trees()  # a missing install fails before the features are read
-    kw = dict(history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, progress=progress)
+    kw = dict(history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, inputs=inputs, progress=progress)
     test = load_rows(data_dir, split, **kw)  # first: a bad split fails before the train split is read
     train = load_rows(fit_data_dir or data_dir, "train", **kw)
     if progress:
@@ -177,7 +212,7 @@ def run_ceiling(data_dir: Path, split: str, *, history_s: float = 1.6,
                                max_time_to_entry_s=max_time_to_entry_s)
     fitted = min(len(train.open_exits), max_train_frames or len(train.open_exits))
     return {**result, "data": str(data_dir), "fit_data": str(fit_data_dir or data_dir),
-            "max_train_frames": max_train_frames, "train_frames": fitted, "seed": seed}
+            "max_train_frames": max_train_frames, "train_frames": fitted, "seed": seed, "inputs": list(inputs)}
 
 
 def format_ceiling(r: dict) -> str:
@@ -186,8 +221,8 @@ def format_ceiling(r: dict) -> str:
             return "   -  "
         return f"{s['goal_recall']:.3f} (chance {s['chance']:.3f}, {s['frames']} frames)"
 
-    lines = [f"reference: gradient-boosted trees, {r['history_s']:g} s of history, fitted on {r['train_frames']} "
-             f"shared-lane approach frames of train; split {r['split']}",
+    lines = [f"reference: gradient-boosted trees on {'+'.join(r['inputs'])}, {r['history_s']:g} s of history, fitted "
+             f"on {r['train_frames']} shared-lane approach frames of train; split {r['split']}",
              f"lane leads to 2 exits:    {cell(r['by_open_exits']['2'])}",
              f"lane leads to 3 or more:  {cell(r['by_open_exits']['3+'])}"]
     for b in r["by_time_to_entry_s"]:
