@@ -11,7 +11,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 import torch
 
-from intent.data import IntersectionFeatures
+from intent.data import IntersectionFeatures, release_pages
 
 
 @dataclass
@@ -44,8 +44,10 @@ class SequenceRef:
     frames: np.ndarray  # [T] frame indices into feats' stacked arrays
 
 
-def collate(items: list[SequenceRef]) -> Batch:
-    """Pad a list of sequences (from any intersections) into one Batch."""
+def collate(items: list[SequenceRef], *, release: bool = False) -> Batch:
+    """Pad a list of sequences (from any intersections) into one Batch. With `release`, the pages of an
+    intersection's memory-mapped features are handed back as soon as its items are copied, so a batch
+    keeps at most one intersection's touched pages resident (intent.data.release_pages)."""
     b = len(items)
     t = max(len(it.frames) for it in items)
     n_l = max(it.feats.lane_x.shape[1] for it in items)
@@ -61,18 +63,25 @@ def collate(items: list[SequenceRef]) -> Batch:
     goal_label = np.zeros(b, dtype=np.int64)
     lane_label = np.full((b, t), -1, dtype=np.int64)
     before_entry = np.zeros((b, t), dtype=bool)
+    by_junction: dict[int, list[int]] = {}  # item indices per intersection; each row is filled on its own
     for i, it in enumerate(items):
-        f = it.feats
-        k, L, G = len(it.frames), f.lane_x.shape[1], f.goal_x.shape[1]
-        lane_x[i, :k, :L] = f.lane_x[it.frames]
-        goal_x[i, :k, :G] = f.goal_x[it.frames]
-        lane_valid[i, :L] = True
-        goal_valid[i, :G] = True
-        lane_goal_index[i, :L] = f.lane_goal_index
-        time_valid[i, :k] = True
-        goal_label[i] = f.goal_label[it.traj]
-        lane_label[i, :k] = f.lane_label[it.frames]
-        before_entry[i, :k] = f.time_to_entry_s[it.frames] > 0
+        by_junction.setdefault(id(it.feats), []).append(i)
+    for members in by_junction.values():
+        for i in members:
+            it = items[i]
+            f = it.feats
+            k, L, G = len(it.frames), f.lane_x.shape[1], f.goal_x.shape[1]
+            lane_x[i, :k, :L] = f.lane_x[it.frames]
+            goal_x[i, :k, :G] = f.goal_x[it.frames]
+            lane_valid[i, :L] = True
+            goal_valid[i, :G] = True
+            lane_goal_index[i, :L] = f.lane_goal_index
+            time_valid[i, :k] = True
+            goal_label[i] = f.goal_label[it.traj]
+            lane_label[i, :k] = f.lane_label[it.frames]
+            before_entry[i, :k] = f.time_to_entry_s[it.frames] > 0
+        if release:
+            release_pages([items[members[0]].feats])
     lane_unmapped = np.zeros((b, t), dtype=bool)
     return Batch(*(torch.from_numpy(a) for a in (lane_x, goal_x, lane_valid, goal_valid, lane_goal_index,
                                                  time_valid, goal_label, lane_label, lane_unmapped,

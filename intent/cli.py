@@ -206,7 +206,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("train", help="train one model on a dataset's train split, validating on val")
     p.add_argument("--data", type=Path, required=True, action="append",
-                   help="dataset folder (manifest.json, maps/, frames/); repeat it to train on several together")
+                   help="dataset folder (manifest.json, maps/, frames/), or a text file that lists dataset folders, "
+                   "one a line (relative to the file; # starts a comment); repeat it to train on several together")
     p.add_argument("--out", type=Path, required=True,
                    help="run folder (runs/NAME): checkpoints, config, metrics, the datasets it used (data.json)")
     p.add_argument("--model", default="maam", choices=list(VARIANTS), help="model variant (default maam)")

@@ -1,32 +1,41 @@
 """A dataset split as per-intersection feature arrays, computed once and cached beside the data.
 
-Reads only through simgen.dataset. The cache lives in DATA/.intent_cache/<feature key>/<id>.npz, or
+Reads only through simgen.dataset. The cache lives in DATA/.intent_cache/<feature key>/<id>/, or
 under $INTENT_CACHE_DIR/<dataset folder name>-<path hash>/ when that is set (for datasets that must
-not be written to), and is keyed by the shard's and map's size and modification time, so a
-regenerated shard is recomputed; where the cache cannot be written, features stay in memory.
+not be written to): one .npy file per array and stamp.json, keyed by the shard's and map's size and
+modification time, so a regenerated shard is recomputed. The large per-frame arrays (lane_x, goal_x)
+are read through read-only memory maps, so a split need not fit in memory (release_pages hands
+touched pages back); where the cache cannot be written, features stay in memory.
 """
 
 from __future__ import annotations
 
+import errno
 import hashlib
-import io
 import json
+import mmap
 import os
+import shutil
 import sys
+import tempfile
+import zipfile
+from collections.abc import Iterable
+from contextlib import suppress
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 
 from netgen.errors import InputError
-from netgen.io import atomic_path
 from simgen.dataset import map_path, read_frames, read_manifest, read_map, shard_path, sorted_columns
 from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_features, lane_features, model_lag
 
 
 @dataclass(frozen=True, eq=False)
 class IntersectionFeatures:
-    """All trajectories of one intersection; N frames stacked, n trajectories (offsets `traj_start`)."""
+    """All trajectories of one intersection; N frames stacked, n trajectories (offsets `traj_start`).
+
+    lane_x and goal_x may be read-only memory maps of the feature cache: read them, never write."""
 
     intersection_id: str
     lane_x: np.ndarray  # [N, L, F] float32
@@ -57,6 +66,12 @@ class IntersectionFeatures:
 
 _ARRAYS = ("lane_x", "goal_x", "lane_goal_index", "traj_start", "trajectory_ids", "goal_label", "lane_label",
            "is_curved", "dist_to_entry_m", "time_to_entry_s")
+_PER_FRAME = ("lane_x", "goal_x", "lane_label", "dist_to_entry_m", "time_to_entry_s")
+# Read through memory maps: some 97 % of a split's bytes. Each map holds a file descriptor, so the
+# small per-frame arrays stay in memory (a 1,000-junction split would need 5,000 descriptors otherwise).
+_MAPPED = ("lane_x", "goal_x")
+_PER_TRAJECTORY = ("trajectory_ids", "goal_label", "is_curved")
+STAMP = "stamp.json"  # beside the .npy files of one intersection: what they were computed from
 
 
 def feature_key(config: FeatureConfig) -> str:
@@ -66,25 +81,64 @@ def feature_key(config: FeatureConfig) -> str:
     return f"v{FEATURE_SET_VERSION}-" + "-".join(f"{k}{v}" for k, v in sorted(items.items()))
 
 
-def load_split(data_dir: Path, split: str, config: FeatureConfig, *, progress: bool = True
+def load_split(data_dir: Path, split: str, config: FeatureConfig, *, progress: bool = True, mapped: bool = True
                ) -> list[IntersectionFeatures]:
-    """Features of every intersection in a split (train/val/test, unseen/seen, all)."""
+    """Features of every intersection in a split (train/val/test, unseen/seen, all).
+
+    With `mapped` lane_x and goal_x are read-only memory maps of the cache; without, or where the
+    cache cannot be written, they are in memory."""
     data_dir = Path(data_dir)
     manifest = read_manifest(data_dir)
     ids = manifest.ids_in(split)
     if not ids:
         raise InputError(f"{data_dir}: split {split!r} has no intersections")
     lag = model_lag(manifest.step_length_s, config)
+    if mapped:
+        _allow_open_files()
     from tqdm import tqdm
 
     out = []
     for iid in tqdm(ids, desc=f"features {split}", unit="junction", disable=not progress, file=sys.stderr):
-        feats = _cached(data_dir, iid, config, lag)
+        feats = _cached(data_dir, iid, config, lag, mapped)
         if feats.n_trajectories:
             out.append(feats)
     if not out:
         raise InputError(f"{data_dir}: split {split!r} has no trajectories")
     return out
+
+
+def release_pages(feats: Iterable[IntersectionFeatures]) -> None:
+    """Drop the pages of feats' memory-mapped arrays from this process's resident memory.
+
+    Touched pages of a map stay resident until it is unmapped; dropped ones are read again (from the
+    page cache, same bytes) when next touched. A no-op for arrays in memory."""
+    if not hasattr(mmap, "MADV_DONTNEED"):  # not on every platform; memory is then the kernel's business
+        return
+    for f in feats:
+        for name in _MAPPED:
+            m = _mapping(getattr(f, name))
+            if m is not None:
+                m.madvise(mmap.MADV_DONTNEED)
+
+
+def _mapping(a: np.ndarray) -> mmap.mmap | None:
+    """The memory map an array (or the array it is a view of) reads from; None for one in memory."""
+    while isinstance(a, np.ndarray):
+        a = a.base
+    return a if isinstance(a, mmap.mmap) else None
+
+
+def _allow_open_files() -> None:
+    """Raise this process's soft limit on open files to its hard limit: every map holds a descriptor,
+    two per intersection, and the usual soft limit of 1,024 is some 500 intersections."""
+    try:
+        import resource
+    except ImportError:  # not on Windows
+        return
+    soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+    if hard != resource.RLIM_INFINITY and soft < hard:
+        with suppress(ValueError, OSError):  # a sandbox may refuse: maps then fail with "Too many open files"
+            resource.setrlimit(resource.RLIMIT_NOFILE, (hard, hard))
 
 
 def cache_root(data_dir: Path) -> Path:
@@ -105,26 +159,81 @@ def _stamp(data_dir: Path, iid: str) -> dict:
     return stamps
 
 
-def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> IntersectionFeatures:
-    stamp = _stamp(data_dir, iid)
-    path = cache_root(data_dir) / feature_key(config) / f"{iid}.npz"
-    if path.is_file():
+def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: bool) -> IntersectionFeatures:
+    folder = cache_root(data_dir) / feature_key(config)
+    meta = {"stamp": _stamp(data_dir, iid), "lag": lag}
+    arrays = _read_cache(folder / iid, meta, mapped)
+    if arrays is None:
+        # a cache of the earlier one-.npz format is converted, not recomputed
+        arrays = _read_npz(folder / f"{iid}.npz", meta)
+        if arrays is None:
+            feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps)
+            arrays = {k: getattr(feats, k) for k in _ARRAYS}
         try:
-            with np.load(path, allow_pickle=False) as z:
-                if json.loads(str(z["stamp"])) == stamp and int(z["lag"]) == lag:
-                    return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps,
-                                                **{k: z[k] for k in _ARRAYS})
-        except (OSError, ValueError, KeyError):
-            pass  # a damaged cache file is recomputed
-    feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps)
+            _write_cache(folder / iid, meta, arrays)
+        except OSError:
+            pass  # read-only dataset: keep the features in memory only
+        else:  # read back: even the run that fills the cache holds no more of it in memory than later runs
+            arrays = _read_cache(folder / iid, meta, mapped) or arrays
+    return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps, **arrays)
+
+
+def _read_cache(path: Path, meta: dict, mapped: bool) -> dict[str, np.ndarray] | None:
+    """One intersection's cached arrays (per-frame ones as read-only maps if `mapped`); None where the
+    cache is missing, was computed from other files, or is damaged."""
     try:
-        with atomic_path(path) as tmp:
-            buf = io.BytesIO()
-            np.savez(buf, stamp=json.dumps(stamp), lag=lag, **{k: getattr(feats, k) for k in _ARRAYS})
-            tmp.write_bytes(buf.getvalue())
-    except OSError:
-        pass  # read-only dataset: keep the features in memory only
-    return feats
+        if json.loads((path / STAMP).read_text()) != meta:
+            return None
+        arrays = {k: np.load(path / f"{k}.npy", mmap_mode="r" if mapped and k in _MAPPED else None,
+                             allow_pickle=False) for k in _ARRAYS}
+    except OSError as exc:
+        if exc.errno in (errno.EMFILE, errno.ENFILE):  # out of file descriptors: the cache is fine, the process not
+            raise
+        return None  # a missing or unreadable file
+    except ValueError:  # a truncated or garbled file (json and numpy raise ValueError)
+        return None
+    return arrays if _consistent(arrays) else None
+
+
+def _consistent(a: dict[str, np.ndarray]) -> bool:
+    """Whether the arrays agree on the frame, trajectory and lane counts (a damaged cache may not)."""
+    start = a["traj_start"]
+    if start.ndim != 1 or len(start) == 0 or a["lane_x"].ndim != 3 or a["goal_x"].ndim != 3:
+        return False
+    return (all(len(a[k]) == start[-1] for k in _PER_FRAME)
+            and all(len(a[k]) == len(start) - 1 for k in _PER_TRAJECTORY)
+            and a["lane_x"].shape[1] == len(a["lane_goal_index"]))
+
+
+def _read_npz(path: Path, meta: dict) -> dict[str, np.ndarray] | None:
+    """The arrays of a cache file of the earlier format (all arrays in one .npz), if still valid."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if json.loads(str(z["stamp"])) == meta["stamp"] and int(z["lag"]) == meta["lag"]:
+                return {k: z[k] for k in _ARRAYS}
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        pass  # missing or damaged: recomputed
+    return None
+
+
+def _write_cache(path: Path, meta: dict, arrays: dict[str, np.ndarray]) -> None:
+    """Write one intersection's arrays as path/<name>.npy plus its stamp, all or nothing: into a
+    temporary folder beside `path`, renamed to it at the end (a stale `path` is moved away first)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    try:
+        for k in _ARRAYS:
+            np.save(tmp / f"{k}.npy", arrays[k], allow_pickle=False)
+        (tmp / STAMP).write_text(json.dumps(meta))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp folders are private; the cache is not
+        if path.exists():  # a folder is not renamed over a non-empty one: the stale one goes aside first
+            os.replace(path, tmp.with_suffix(".old"))
+        os.replace(tmp, path)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+        shutil.rmtree(tmp.with_suffix(".old"), ignore_errors=True)
 
 
 def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...]) -> dict[str, np.ndarray]:

@@ -19,7 +19,7 @@ import torch
 
 from netgen.errors import InputError
 from intent.batch import collate, history_refs
-from intent.data import IntersectionFeatures, frame_columns, load_split
+from intent.data import IntersectionFeatures, frame_columns, load_split, release_pages
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, layout_of, summarize
 from intent.model import goal_log_probs
 from netgen.config import NON_NEGATIVE, check_range
@@ -76,6 +76,7 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
                     lane_prob[r.frames[keep:]] = lp[b, keep:len(r.frames)]
                 if um is not None:
                     unmapped_prob[r.frames[keep:]] = um[b, keep:len(r.frames)]
+        release_pages([f])  # a split read through maps holds one intersection's pages at a time
         pred = FramePredictions(f, goal_prob, lane_prob if has_lane else None, unmapped_prob if has_slot else None)
         check_finite(pred)
         out.append(pred)

@@ -14,7 +14,7 @@ import copy
 import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +27,7 @@ from intent.baselines import KNNBaseline
 from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
 from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
-from intent.data import IntersectionFeatures, load_split
+from intent.data import IntersectionFeatures, load_split, release_pages
 from intent.evaluate import predict, subset
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
@@ -61,17 +61,49 @@ def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Ten
     return loss, parts
 
 
+NORMALIZATION_FRAMES = 5000  # frames sampled per intersection for the feature statistics
+
+
 def _normalization(model: IntentModel, feats: list[IntersectionFeatures], seed: int) -> None:
+    """Feature means and stds over sampled frames of every intersection, one intersection in memory at a
+    time: the same float32 figures, bit for bit, as np.mean and np.std of all samples concatenated."""
+    counts, sums = [0, 0], [None, None]  # [lane, goal] rows and column sums
+    for rows in _normalization_samples(model, feats, seed):  # pass 1: sums, as np.mean's
+        counts = [n + len(x) for n, x in zip(counts, rows)]
+        sums = [_ordered_sum(acc, x) for acc, x in zip(sums, rows)]
+    means = [_divide(s, n) for s, n in zip(sums, counts)]
+    squares = [None, None]
+    for rows in _normalization_samples(model, feats, seed):  # pass 2, the same draws: squared deviations, as np.std's
+        squares = [_ordered_sum(acc, np.square(x - m)) for acc, x, m in zip(squares, rows, means)]
+    lane_std, goal_std = (np.sqrt(_divide(s, n)) for s, n in zip(squares, counts))
+    model.set_normalization(means[0], lane_std, means[1], goal_std)
+
+
+def _normalization_samples(model: IntentModel, feats: list[IntersectionFeatures], seed: int
+                           ) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """Per intersection, the lane rows [n L, F] and goal rows [n G, F] of its sampled frames."""
     rng = np.random.default_rng(seed)
-    lanes, goals = [], []
     for f in feats:
-        idx = rng.choice(len(f.lane_x), min(len(f.lane_x), 5000), replace=False)
-        lanes.append(f.lane_x[idx].reshape(-1, f.lane_x.shape[2]))
-        goals.append(f.goal_x[idx].reshape(-1, f.goal_x.shape[2]))
-    lanes, goals = np.concatenate(lanes), np.concatenate(goals)
-    if model.lane_encoder is not None:  # statistics of the features as the encoder sees them
-        lanes = model.lane_encoder.transform(torch.from_numpy(lanes)).numpy()
-    model.set_normalization(lanes.mean(0), lanes.std(0), goals.mean(0), goals.std(0))
+        idx = rng.choice(len(f.lane_x), min(len(f.lane_x), NORMALIZATION_FRAMES), replace=False)
+        lanes = f.lane_x[idx].reshape(-1, f.lane_x.shape[2])  # a copy: fancy indexing
+        if model.lane_encoder is not None:  # statistics of the features as the encoder sees them
+            lanes = model.lane_encoder.transform(torch.from_numpy(lanes)).numpy()  # elementwise: chunks as the whole
+        yield lanes, f.goal_x[idx].reshape(-1, f.goal_x.shape[2])
+        release_pages([f])
+
+
+def _ordered_sum(acc: np.ndarray | None, rows: np.ndarray) -> np.ndarray:
+    """acc + rows[0] + rows[1] + ... [F], in that order. numpy sums a C-contiguous [M, F > 1] array
+    over axis 0 row after row (pairwise only along a contiguous axis), so the sums of chunks chained
+    so equal the sum of their concatenation bit for bit (tests/test_intent_stream.py holds it)."""
+    if len(rows) == 0:
+        return acc
+    return np.add.reduce(rows if acc is None else np.concatenate([acc[None], rows]), axis=0)
+
+
+def _divide(total: np.ndarray, count: int) -> np.ndarray:
+    """total / count as np.mean and np.std divide (by an intp count, into the float32 sum)."""
+    return np.true_divide(total, np.intp(count), out=total.copy(), casting="unsafe")
 
 
 def _validate(model, val_feats: list[IntersectionFeatures], config: RunConfig) -> dict:
@@ -123,11 +155,41 @@ def _pooled(per_dir: list[tuple[Path, list[IntersectionFeatures]]]) -> list[Inte
     return [f for _, feats in per_dir for f in feats]
 
 
+def dataset_folders(paths: Path | Sequence[Path]) -> list[Path]:
+    """The dataset folders `paths` name: each a dataset folder, or a text file that lists them."""
+    paths = [paths] if isinstance(paths, (str, Path)) else paths
+    return [d for p in map(Path, paths) for d in (_listed_folders(p) if p.is_file() else [p])]
+
+
+def _listed_folders(list_path: Path) -> list[Path]:
+    """The folders a dataset list names, one a line (relative to the list's folder; # starts a comment);
+    InputError naming the list where a folder is missing or none is named."""
+    try:
+        lines = list_path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{list_path}: cannot read it as a list of dataset folders ({exc})") from None
+    out = []
+    for n, line in enumerate(lines, 1):
+        entry = line.split("#", 1)[0].strip()
+        if not entry:
+            continue
+        folder = list_path.parent / entry  # an absolute entry stays as it is
+        if not folder.is_dir():
+            what = "is not a folder" if folder.exists() else "does not exist"
+            raise InputError(f"{list_path}: line {n}: dataset folder {folder} {what}; nothing trained")
+        out.append(folder)
+    if not out:
+        raise InputError(f"{list_path}: the dataset list names no folder; nothing trained")
+    return out
+
+
 def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, resume: bool = False,
-          progress: bool = True) -> dict:
-    """Train one model on one dataset or several together (their train and val splits pooled);
-    returns the last epoch's log row."""
-    data_dirs = [Path(data_dir)] if isinstance(data_dir, (str, Path)) else [Path(d) for d in data_dir]
+          progress: bool = True, mapped: bool = True) -> dict:
+    """Train one model on one dataset or several together (their train and val splits pooled; a text
+    file lists dataset folders, see dataset_folders); returns the last epoch's log row.
+
+    `mapped`: read the features through memory maps of the cache (False: all in memory; the same model)."""
+    data_dirs = dataset_folders(data_dir)
     out_dir = Path(out_dir)
     last_path, best_path = out_dir / "last.pt", out_dir / "best.pt"
     start_epoch, best_score, payload = 1, -1.0, None
@@ -154,10 +216,10 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
     tc = config.train
     torch.set_num_threads(tc.threads)
     torch.manual_seed(tc.seed)
-    per_dir = [(d, load_split(d, "train", config.features, progress=progress)) for d in data_dirs]
+    per_dir = [(d, load_split(d, "train", config.features, progress=progress, mapped=mapped)) for d in data_dirs]
     train_feats = _pooled(per_dir)
-    val_feats = subset(_pooled([(d, load_split(d, "val", config.features, progress=progress)) for d in data_dirs]),
-                       tc.val_max_trajectories, tc.seed)
+    val_feats = subset(_pooled([(d, load_split(d, "val", config.features, progress=progress, mapped=mapped))
+                                for d in data_dirs]), tc.val_max_trajectories, tc.seed)
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / "config.json", json.dumps(config.to_dict(), indent=1))
     atomic_write_text(out_dir / DATA_RECORD, json.dumps({"data": [str(d.resolve()) for d in data_dirs]}, indent=1))
@@ -193,6 +255,7 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
 
     windows = training_windows(train_feats, tc.window_steps, tc.window_stride_steps)
     in_zone = window_in_zone(train_feats, windows, tc.window_steps, tc.focus_time_to_entry_s)
+    release_pages(train_feats)  # from here on, only a batch's windows are resident at a time
     max_lag = max(f.lag for f in train_feats)
     tracks = {k: v for d, feats in per_dir for k, v in load_tracks(d, feats).items()} if tc.noise_share > 0 else None
     from tqdm import tqdm
@@ -216,7 +279,7 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
             sel = slice(i * tc.batch_size, (i + 1) * tc.batch_size)
             refs = [window_ref(train_feats, windows[w], tc.window_steps, int(p) % train_feats[windows[w][0]].lag)
                     for w, p in zip(order[sel], phases[sel])]
-            batch = collate(refs)
+            batch = collate(refs, release=True)  # the batch holds copies; the maps' pages go back
             if config.model.uses_lanes:
                 batch = drop_driven_lane(batch, dropped[sel])
             if tracks is not None:

@@ -388,7 +388,7 @@ def test_cache_dir_keeps_the_dataset_untouched(tmp_path, monkeypatch):
     monkeypatch.setenv("INTENT_CACHE_DIR", str(tmp_path / "cache"))
     first = load_split(data, "test", FeatureConfig(), progress=False)
     again = load_split(data, "test", FeatureConfig(), progress=False)  # from the cache
-    assert not (data / ".intent_cache").exists() and list((tmp_path / "cache").rglob("*.npz"))
+    assert not (data / ".intent_cache").exists() and list((tmp_path / "cache").rglob("*.npy"))
     np.testing.assert_array_equal(first[0].lane_x, again[0].lane_x)
 
 

@@ -1,0 +1,100 @@
+"""Peak memory and seconds of `intent train` with its features read through memory maps, and in memory.
+
+    python benchmarks/bench_train_memory.py --data data/paper [--data B ...] [--epochs 2] [--threads 1]
+    python benchmarks/bench_train_memory.py --data data/paper --in-memory   # + the in-memory path, and the ratio
+
+Each run trains MAAM (paper defaults but --epochs and --threads) in a child process, into a temporary
+run folder, and prints the child's peak resident memory (its own getrusage ru_maxrss, by os.wait4) and
+its wall seconds: in all, and of the epochs alone (metrics.jsonl); with both, whether they trained the
+same weights. Before them a child fills the feature cache where it is missing or of the earlier
+format (not measured), so both runs read the same cache. The machine may be shared: seconds vary
+more than memory.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def child(mode: str, data: list[Path], out: Path, epochs: int, threads: int) -> None:
+    """In the child: fill the cache (mode "cache") or train streaming ("mapped") or in memory ("memory")."""
+    from intent.config import RunConfig, resolve
+    from intent.data import load_split
+    from intent.train import dataset_folders, train
+
+    config = resolve("maam", None)
+    config = RunConfig.from_saved({**config.to_dict(), "train": {**config.to_dict()["train"], "epochs": epochs,
+                                                                 "threads": threads}})
+    if mode == "cache":
+        for d in dataset_folders(data):
+            for split in ("train", "val"):
+                load_split(d, split, config.features, progress=False, mapped=True)
+        return
+    train(data, out, config, progress=False, mapped=mode == "mapped")
+
+
+def measure(mode: str, args: argparse.Namespace, work: Path) -> dict:
+    """Run one child; its peak RSS [MiB], wall seconds, and the seconds its epochs logged."""
+    out = work / mode
+    cmd = [sys.executable, __file__, "--child", mode, "--out", str(out), "--epochs", str(args.epochs),
+           "--threads", str(args.threads), *(a for d in args.data for a in ("--data", str(d)))]
+    log = work / f"{mode}.log"
+    t0 = time.perf_counter()
+    with log.open("w") as fh:
+        proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(proc.pid, 0)  # this child's own rusage, not the max over all children
+    seconds = time.perf_counter() - t0
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        sys.exit(f"{mode} run failed ({proc.returncode}):\n{log.read_text()[-3000:]}")
+    metrics = out / "metrics.jsonl"
+    epochs_s = sum(json.loads(l)["seconds"] for l in metrics.read_text().splitlines()) if metrics.is_file() else 0.0
+    return {"peak_rss_mib": usage.ru_maxrss / 1024, "seconds": seconds, "epoch_seconds": epochs_s}  # ru_maxrss: KiB
+
+
+def same_weights(a: Path, b: Path) -> bool:
+    """Whether two runs' last.pt hold equal tensors (torch.equal), weights and buffers alike."""
+    import torch
+
+    x, y = (torch.load(r / "last.pt", weights_only=True)["state_dict"] for r in (a, b))
+    return x.keys() == y.keys() and all(torch.equal(x[k], y[k]) for k in x)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--data", type=Path, action="append", required=True, help="dataset folder or list (repeatable)")
+    p.add_argument("--epochs", type=int, default=2)
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--in-memory", action="store_true", help="also train with every feature in memory (as before)")
+    p.add_argument("--child", choices=["cache", "mapped", "memory"], help=argparse.SUPPRESS)
+    p.add_argument("--out", type=Path, help=argparse.SUPPRESS)
+    args = p.parse_args()
+    if args.child:
+        child(args.child, args.data, args.out, args.epochs, args.threads)
+        return
+    with tempfile.TemporaryDirectory(prefix="bench_train_memory.") as tmp:
+        warm = measure("cache", args, Path(tmp))
+        print(f"feature cache ready in {warm['seconds']:.1f} s (peak {warm['peak_rss_mib']:.0f} MiB, not counted)")
+        runs = {m: measure(m, args, Path(tmp)) for m in ("mapped", *(["memory"] if args.in_memory else []))}
+        same = same_weights(Path(tmp) / "mapped", Path(tmp) / "memory") if args.in_memory else None
+    names = ", ".join(str(d) for d in args.data)
+    for mode, r in runs.items():
+        print(f"{'memory-mapped' if mode == 'mapped' else 'in memory':13s} {names}, {args.epochs} epochs, "
+              f"{args.threads} threads: peak RSS {r['peak_rss_mib']:.0f} MiB, {r['seconds']:.1f} s "
+              f"({r['epoch_seconds']:.1f} s in epochs)")
+    if "memory" in runs:
+        m, a = runs["mapped"], runs["memory"]
+        print(f"mapped / in memory: peak RSS {m['peak_rss_mib'] / a['peak_rss_mib']:.2f}, "
+              f"seconds {m['seconds'] / a['seconds']:.2f}, epoch seconds {m['epoch_seconds'] / max(a['epoch_seconds'], 1e-9):.2f}; "
+              f"the same trained weights: {'yes' if same else 'NO'}")
+
+
+if __name__ == "__main__":
+    main()
