@@ -9,7 +9,7 @@ import torch
 from netgen.errors import InputError
 from netgen.io import atomic_path
 from intent.config import RunConfig
-from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, LANE_FEATURES
+from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, FeatureConfig, lane_feature_names
 
 FORMAT = "intent-checkpoint-v1"
 
@@ -19,7 +19,7 @@ def save_checkpoint(path: Path, model: torch.nn.Module, config: RunConfig, **ext
         "format": FORMAT,
         "model_name": config.model.name,
         "feature_set_version": FEATURE_SET_VERSION,
-        "feature_names": {"lane": list(LANE_FEATURES), "goal": list(GOAL_FEATURES)},
+        "feature_names": _feature_names(config.features),
         "config": config.to_dict(),
         "state_dict": model.state_dict(),
         **extra,
@@ -39,11 +39,15 @@ def read_checkpoint(path: Path) -> dict:
         raise InputError(f"{path}: not a readable checkpoint ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise InputError(f"{path}: not an intent checkpoint (format {payload.get('format') if isinstance(payload, dict) else None!r})")
-    if payload.get("feature_set_version") != FEATURE_SET_VERSION or payload.get("feature_names") != {
-            "lane": list(LANE_FEATURES), "goal": list(GOAL_FEATURES)}:
+    known = [_feature_names(FeatureConfig(lane_entry_s=e)) for e in (False, True)]
+    if payload.get("feature_set_version") != FEATURE_SET_VERSION or payload.get("feature_names") not in known:
         raise InputError(f"{path}: checkpoint of feature set {payload.get('feature_set_version')!r}, "
                          f"this version computes feature set {FEATURE_SET_VERSION}")
     return payload
+
+
+def _feature_names(config: FeatureConfig) -> dict:
+    return {"lane": list(lane_feature_names(config)), "goal": list(GOAL_FEATURES)}
 
 
 def check_finite_weights(path: Path, state_dict) -> None:
@@ -70,12 +74,14 @@ def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
         raise InputError(f"{path}: checkpoint config does not fit this version ({exc})") from None
     if config.model.name not in VARIANTS or payload.get("model_name") != config.model.name:
         raise InputError(f"{path}: checkpoint of unknown model {payload.get('model_name')!r}")
+    if payload["feature_names"] != _feature_names(config.features):
+        raise InputError(f"{path}: checkpoint's feature names do not match its feature config")
     check_finite_weights(path, payload.get("state_dict"))
     try:
         if config.model.name == "knn":
             model = KNNBaseline.from_state_dict(config.model, payload["state_dict"])
         else:
-            model = build_model(config.model)
+            model = build_model(config.model, lane_feature_names(config.features))
             model.load_state_dict(payload["state_dict"])
     except (RuntimeError, KeyError) as exc:
         first = str(exc).strip().splitlines()[0]

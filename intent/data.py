@@ -41,6 +41,7 @@ class IntersectionFeatures:
     time_to_entry_s: np.ndarray  # [N]
     lag: int  # frames per model step
     rate_span_steps: int = 1  # model steps the change features are taken over (FeatureConfig)
+    lane_entry_s: bool = False  # lane_x holds s_entry_m as an 8th feature (FeatureConfig)
 
     @property
     def n_trajectories(self) -> int:
@@ -113,10 +114,10 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int) -> Inters
             with np.load(path, allow_pickle=False) as z:
                 if json.loads(str(z["stamp"])) == stamp and int(z["lag"]) == lag:
                     return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps,
-                                                **{k: z[k] for k in _ARRAYS})
+                                                lane_entry_s=config.lane_entry_s, **{k: z[k] for k in _ARRAYS})
         except (OSError, ValueError, KeyError):
             pass  # a damaged cache file is recomputed
-    feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps)
+    feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s)
     try:
         with atomic_path(path) as tmp:
             buf = io.BytesIO()
@@ -135,7 +136,8 @@ def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...
     return col
 
 
-def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1) -> IntersectionFeatures:
+def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1, *,
+                         lane_entry_s: bool = False) -> IntersectionFeatures:
     """Read one intersection's map and frames, check them, and compute its features."""
     intersection = read_map(data_dir, iid)
     table = read_frames(data_dir, iid)
@@ -168,7 +170,8 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
                           dtype=np.int64)
     return IntersectionFeatures(
         intersection_id=iid,
-        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
+        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
+                             entry_s=lane_entry_s).astype(np.float32),
         goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
         lane_goal_index=intersection.lane_goal_index,
         traj_start=traj_start,
@@ -180,4 +183,5 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
         time_to_entry_s=col["time_to_entry_s"].astype(np.float32),
         lag=lag,
         rate_span_steps=rate_span_steps,
+        lane_entry_s=lane_entry_s,
     )

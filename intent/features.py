@@ -10,6 +10,10 @@ For one trajectory of T frames at an intersection with L virtual lanes and G exi
   x along the exit's travel direction), sin/cos of the heading relative to the exit direction,
   distance to the goal origin, and the per-second changes of x, y, relative heading and distance.
 
+With `FeatureConfig.lane_entry_s` the lane features gain an 8th, `s_entry_m`: s from the lane's
+entry line (negative before the junction). Lanes from one source lane share the upstream but not
+the connector's length, so without it a lane's s alone does not tell how far the entry is.
+
 Changes are taken over one *model step* of `lag` frames (or `FeatureConfig.rate_span_steps` of
 them) and divided by the elapsed time from the timestamps, so 10 Hz and 25 Hz data give the same
 values (the GRU then steps every `lag` frames, see `model_lag`). The first frames of a trajectory,
@@ -29,6 +33,7 @@ from netgen.config import Range, check_fields
 
 FEATURE_SET_VERSION = 1
 LANE_FEATURES = ("s_m", "d_m", "sin_rel_heading", "cos_rel_heading", "ds_mps", "dd_mps", "drel_heading_radps")
+LANE_ENTRY_FEATURE = "s_entry_m"
 GOAL_FEATURES = ("x_m", "y_m", "sin_rel_heading", "cos_rel_heading", "dist_m",
                  "dx_mps", "dy_mps", "drel_heading_radps", "ddist_mps")
 _CHUNK_FRAMES = 1024  # bounds the [T, L, S] projection temporaries to a few tens of MB
@@ -42,10 +47,17 @@ class FeatureConfig:
     # Changes are taken over this many model steps: white position noise of sigma gives rates of
     # about sigma * sqrt(2) / span, so a longer span averages tracker noise out (the paper: 1).
     rate_span_steps: int = config_field(1, "model steps the change features are taken over", experimental=True)
+    lane_entry_s: bool = config_field(False, "add s from the lane's entry line as an 8th lane feature",
+                                      experimental=True)
 
     def __post_init__(self) -> None:
         check_fields(self, {"model_rate_hz": Range(0.0, 100.0, lo_open=True),
                             "rate_span_steps": Range(1, 100, integer=True)})
+
+
+def lane_feature_names(config: FeatureConfig) -> tuple[str, ...]:
+    """The lane feature columns a configuration computes, in order."""
+    return LANE_FEATURES + ((LANE_ENTRY_FEATURE,) if config.lane_entry_s else ())
 
 
 def model_lag(step_length_s: float, config: FeatureConfig) -> int:
@@ -155,6 +167,7 @@ class JunctionArrays:
     lines_xy_m: np.ndarray  # [L, P, 2] virtual lane centerlines, padded with zero-length segments
     seg_valid: np.ndarray  # [L, P-1] real segments
     exit_s_m: np.ndarray  # [L] arc length of each lane's goal-line crossing
+    connector_m: np.ndarray  # [L] each connector's length, entry line to goal line
     goal_origin_xy_m: np.ndarray  # [G, 2]
     goal_heading_rad: np.ndarray  # [G]
     segments: Segments  # the centerlines' segments, for project_to_segments
@@ -170,6 +183,7 @@ class JunctionArrays:
             out[i, len(x):] = x[-1]  # zero-length padding segments, masked out by seg_valid
             seg_valid[i, :len(x) - 1] = True
         return cls(out, seg_valid, np.array([v.exit_s_m for v in intersection.lanes]),
+                   np.array([v.exit_s_m - v.entry_s_m for v in intersection.lanes]),
                    np.stack([g.origin_xy_m for g in intersection.goals]),
                    np.array([g.heading_rad for g in intersection.goals]), Segments.of(out, seg_valid))
 
@@ -225,12 +239,16 @@ def state_change_per_s(now: np.ndarray, before: np.ndarray, dt_s, angles: np.nda
     return dv / dt_s
 
 
-def lane_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
-    """[..., L, 7] LANE_FEATURES from LANE_STATE and its per-second change."""
-    out = np.empty(state.shape[:-1] + (len(LANE_FEATURES),), dtype=np.result_type(state, change))
+def lane_vectors(state: np.ndarray, change: np.ndarray, connector_m: np.ndarray | None = None) -> np.ndarray:
+    """[..., L, 7] LANE_FEATURES from LANE_STATE and its per-second change; [..., L, 8] with s_entry_m
+    where the lanes' `connector_m` [L] is given."""
+    n = len(LANE_FEATURES) + (connector_m is not None)
+    out = np.empty(state.shape[:-1] + (n,), dtype=np.result_type(state, change))
     out[..., 0:2] = state[..., 0:2]
     out[..., 2], out[..., 3] = np.sin(state[..., 2]), np.cos(state[..., 2])
     out[..., 4:7] = change
+    if connector_m is not None:
+        out[..., 7] = state[..., 0] + connector_m  # s from the goal line plus the connector: s from the entry
     return out
 
 
@@ -265,14 +283,16 @@ def _trajectory_key(n: int, trajectory_start: np.ndarray | None) -> np.ndarray:
 
 
 def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
-                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None) -> np.ndarray:
-    """Lane interaction features [T, L, 7] (LANE_FEATURES) of one trajectory.
+                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None, *,
+                  entry_s: bool = False) -> np.ndarray:
+    """Lane interaction features [T, L, 7] (LANE_FEATURES; 8 with `entry_s`) of one trajectory.
 
     Frames of several trajectories may be stacked: `trajectory_start` (n+1,) are their offsets.
     """
-    state = lane_state(JunctionArrays.of(intersection), xy_m, heading_rad)
+    j = JunctionArrays.of(intersection)
+    state = lane_state(j, xy_m, heading_rad)
     change = _changes_per_s(state, timestamp_s, lag, _trajectory_key(len(xy_m), trajectory_start), LANE_STATE_ANGLES)
-    return lane_vectors(state, change)
+    return lane_vectors(state, change, j.connector_m if entry_s else None)
 
 
 def goal_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,

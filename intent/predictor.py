@@ -137,6 +137,7 @@ class Predictor:
         self.session = _onnx_session(model, self.readout) if backend == "onnxruntime" else None
         self.step_s = 1.0 / config.features.model_rate_hz
         self.span_steps = config.features.rate_span_steps
+        self.entry_s = config.features.lane_entry_s
         self.window_steps = config.train.window_steps
         self.hop = max(1, self.window_steps // 2)
         self.temporal = bool(config.model.temporal)
@@ -314,7 +315,8 @@ class Stream:
         # (np.array of a list of arrays: np.stack's own overhead is most of the cost for a few vehicles)
         lane_now, goal_now = np.array([f.lane for f in frames]), np.array([f.goal for f in frames])  # [V, L|G, Q]
         lane_x = lane_vectors(lane_now, state_change_per_s(lane_now, np.array([b.lane for b in bases]), dt,
-                                                           LANE_STATE_ANGLES)).astype(np.float32)  # [V, L, F]
+                                                           LANE_STATE_ANGLES),
+                              self.arrays.connector_m if p.entry_s else None).astype(np.float32)  # [V, L, F]
         goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.array([b.goal for b in bases]), dt,
                                                            GOAL_STATE_ANGLES)).astype(np.float32)  # [V, G, F]
         plan = self._plan(frames)

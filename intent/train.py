@@ -29,6 +29,7 @@ from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
 from intent.data import IntersectionFeatures, load_split
 from intent.evaluate import predict, subset
+from intent.features import lane_feature_names
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
 
@@ -174,7 +175,7 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
         atomic_write_text(log_path, json.dumps(row) + "\n")
         return row
 
-    model = build_model(config.model)
+    model = build_model(config.model, lane_feature_names(config.features))
     _normalization(model, train_feats, tc.seed)
     optimizer = torch.optim.Adam(model.parameters(), lr=tc.lr)
     scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=tc.lr_decay_every, gamma=tc.lr_decay)

@@ -8,7 +8,8 @@ import pytest
 from netgen.geometry import project_to_polyline
 from netgen.intersection import ControlType, DrivingSide, ExitGoal, Intersection, VirtualLane
 from intent.data import feature_key, load_split
-from intent.features import (GOAL_FEATURES, LANE_FEATURES, FeatureConfig, goal_features, lane_features, model_lag,
+from intent.features import (GOAL_FEATURES, LANE_FEATURES, FeatureConfig, goal_features, lane_feature_names,
+                             lane_features, model_lag,
                              project_to_polylines)
 from intent_fixtures import write_fixture_dataset
 
@@ -43,6 +44,24 @@ def test_straight_lane_exact():
     np.testing.assert_allclose(f[1:, 5], -1.0, atol=1e-9)
     np.testing.assert_allclose(f[1:, 6], 0.0, atol=1e-12)
     np.testing.assert_array_equal(f[0, 4:], 0.0)  # causal: no earlier frame
+
+
+def test_the_entry_feature_is_s_from_the_entry_line_shared_by_lanes_from_one_source_lane():
+    bend = np.concatenate([STRAIGHT[:51], [[50.0, 10.0], [50.0, 60.0]]])  # turns left at x = 50
+    j = Intersection(
+        intersection_id="a", source="test", junction_ids=("a",), control=ControlType.PRIORITY,
+        driving_side=DrivingSide.RIGHT, center_xy_m=np.zeros(2), outline_xy_m=np.zeros((1, 2)), entrances=(),
+        goals=(ExitGoal("g", "g", np.array([[0.0, -3.0], [0.0, 0.0]]), 0.0, 1),),
+        lanes=(VirtualLane("straight", "g", "e", "f", "t", (), STRAIGHT, 40.0, 70.0),  # a 30 m connector
+               VirtualLane("left", "g", "e", "f", "t", (), bend, 40.0, 52.0)))  # a 12 m one
+    xy = np.array([[10.0, 0.0], [40.0, 0.0]])  # 30 m before the entry line, then on it
+    f = lane_features(j, xy, np.zeros(2), np.array([0.0, 1.0]), lag=1, entry_s=True)  # [T, L, 8]
+    assert f.shape == (2, 2, len(LANE_FEATURES) + 1)
+    np.testing.assert_allclose(f[:, :, 0], [[-60.0, -42.0], [-30.0, -12.0]])  # s from each goal line differs
+    np.testing.assert_allclose(f[:, :, 7], [[-30.0, -30.0], [0.0, 0.0]])  # s from the entry does not
+    np.testing.assert_array_equal(f[..., :7], lane_features(j, xy, np.zeros(2), np.array([0.0, 1.0]), lag=1))
+    assert lane_feature_names(FeatureConfig(lane_entry_s=True))[-1] == "s_entry_m"
+    assert feature_key(FeatureConfig(lane_entry_s=True)) != feature_key(FeatureConfig())
 
 
 def test_circular_arc():

@@ -252,6 +252,23 @@ def test_knn_and_mlp_through_the_same_command(data, tmp_path):
         assert json.loads(js.read_text())["model"] == name
 
 
+def test_the_entry_feature_trains_evaluates_and_predicts_from_its_checkpoint(data, tmp_path):
+    out = tmp_path / "entry"
+    assert main(["train", "--data", str(data), "--out", str(out), *FAST, "--epochs", "1", "--noise-share", "0.5",
+                 "--feat-lane-entry-s"]) == 0
+    model, config, _ = load_model(out / "best.pt")
+    assert config.features.lane_entry_s and model.lane_encoder.mean.shape == (8,)
+    js = tmp_path / "entry.json"
+    assert main(["eval", "--data", str(data), "--checkpoint", str(out / "best.pt"), "--json", str(js),
+                 "--no-progress"]) == 0
+    assert json.loads(js.read_text())["frames"] > 0
+    payload = torch.load(out / "best.pt", weights_only=True)
+    payload["feature_names"]["lane"] = payload["feature_names"]["lane"][:7]  # names of the other feature set
+    torch.save(payload, tmp_path / "mixed.pt")
+    with pytest.raises(InputError, match="feature names"):
+        load_model(tmp_path / "mixed.pt")
+
+
 def test_training_with_perception_noise_learns_from_other_features(data, tmp_path):
     loss = {}
     for share in ("0", "1"):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ import torch
 from intent.config import resolve, with_train
 from intent.data import load_split
 from intent.evaluate import predict, select_trajectories
-from intent.features import FeatureConfig
+from intent.features import FeatureConfig, lane_feature_names
 from intent.model import build_model
 from intent.predictor import Predictor, PredictionError
 from simgen.dataset import read_frames, read_map, sorted_columns
@@ -21,10 +22,11 @@ from tests.intent_fixtures import write_fixture_dataset
 pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
-def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend: str = "torch") -> Predictor:
-    config = with_train(resolve(name, None), window_steps=window_steps)
+def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend: str = "torch",
+               features: FeatureConfig = FeatureConfig()) -> Predictor:
+    config = replace(with_train(resolve(name, None), window_steps=window_steps), features=features)
     torch.manual_seed(seed)
-    model = build_model(config.model)
+    model = build_model(config.model, lane_feature_names(features))
     for enc in (model.lane_encoder, model.goal_encoder):  # a realistic scale, so that features matter
         if enc is not None:
             enc.std.fill_(10.0)
@@ -34,13 +36,15 @@ def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend
 NO_ORT = importlib.util.find_spec("onnxruntime") is None
 
 
-@pytest.mark.parametrize("name,window_steps,backend", [
-    ("maam", 8, "torch"), ("maam", 3, "torch"), ("mlp", 8, "torch"),
-    pytest.param("maam", 8, "onnxruntime", marks=pytest.mark.skipif(NO_ORT, reason="the [deploy] extra is not installed"))])
-def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps, backend):
+@pytest.mark.parametrize("name,window_steps,backend,entry_s", [
+    ("maam", 8, "torch", False), ("maam", 3, "torch", False), ("mlp", 8, "torch", False), ("maam", 8, "torch", True),
+    pytest.param("maam", 8, "onnxruntime", True,
+                 marks=pytest.mark.skipif(NO_ORT, reason="the [deploy] extra is not installed"))])
+def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps, backend, entry_s):
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1, step_s=0.04)
-    f = select_trajectories(load_split(data, "test", FeatureConfig(), progress=False)[0], np.array([0, 1, 2]))
-    p = _predictor(name, window_steps, backend=backend)
+    features = FeatureConfig(lane_entry_s=entry_s)
+    f = select_trajectories(load_split(data, "test", features, progress=False)[0], np.array([0, 1, 2]))
+    p = _predictor(name, window_steps, backend=backend, features=features)
     (expected,) = predict(p.model, [f], history_steps=window_steps, progress=False)
     junction = read_map(data, f.intersection_id)
     col, offsets = sorted_columns(read_frames(data, f.intersection_id))
