@@ -50,6 +50,7 @@ class IntersectionFeatures:
     time_to_entry_s: np.ndarray  # [N]
     lag: int  # frames per model step
     rate_span_steps: int = 1  # model steps the change features are taken over (FeatureConfig)
+    lane_entry_s: bool = False  # lane_x holds s_entry_m as an 8th feature (FeatureConfig)
 
     @property
     def n_trajectories(self) -> int:
@@ -167,7 +168,7 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
         # a cache of the earlier one-.npz format is converted, not recomputed
         arrays = _read_npz(folder / f"{iid}.npz", meta)
         if arrays is None:
-            feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps)
+            feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s)
             arrays = {k: getattr(feats, k) for k in _ARRAYS}
         try:
             _write_cache(folder / iid, meta, arrays)
@@ -175,7 +176,8 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
             pass  # read-only dataset: keep the features in memory only
         else:  # read back: even the run that fills the cache holds no more of it in memory than later runs
             arrays = _read_cache(folder / iid, meta, mapped) or arrays
-    return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps, **arrays)
+    return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps,
+                                lane_entry_s=config.lane_entry_s, **arrays)
 
 
 def _read_cache(path: Path, meta: dict, mapped: bool) -> dict[str, np.ndarray] | None:
@@ -244,7 +246,8 @@ def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...
     return col
 
 
-def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1) -> IntersectionFeatures:
+def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1, *,
+                         lane_entry_s: bool = False) -> IntersectionFeatures:
     """Read one intersection's map and frames, check them, and compute its features."""
     intersection = read_map(data_dir, iid)
     table = read_frames(data_dir, iid)
@@ -277,7 +280,8 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
                           dtype=np.int64)
     return IntersectionFeatures(
         intersection_id=iid,
-        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
+        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
+                             entry_s=lane_entry_s).astype(np.float32),
         goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
         lane_goal_index=intersection.lane_goal_index,
         traj_start=traj_start,
@@ -289,4 +293,5 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
         time_to_entry_s=col["time_to_entry_s"].astype(np.float32),
         lag=lag,
         rate_span_steps=rate_span_steps,
+        lane_entry_s=lane_entry_s,
     )

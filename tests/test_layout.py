@@ -73,7 +73,7 @@ def test_research_switches_leave_the_main_help_but_their_study_files_still_set_t
     shown = capsys.readouterr().out
     experimental = [f for cls in (TrainConfig, ModelConfig, FeatureConfig) for f in dataclasses.fields(cls)
                     if f.metadata.get("experimental")]
-    assert len(experimental) == 9
+    assert len(experimental) == 10
     for f in experimental:
         assert f.name.replace("_", "-") not in shown, f.name
         assert f.default in (False, 0, 0.0, 1, "goal") or f.name.startswith("noise_max")  # off by default
