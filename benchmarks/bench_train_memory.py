@@ -2,6 +2,7 @@
 
     python benchmarks/bench_train_memory.py --data data/paper [--data B ...] [--epochs 2] [--threads 1]
     python benchmarks/bench_train_memory.py --data data/paper --in-memory   # + the in-memory path, and the ratio
+    python benchmarks/bench_train_memory.py --data data/paper --replicate 13   # 13 copies of each train junction
 
 Each run trains MAAM (paper defaults but --epochs and --threads) in a child process, into a temporary
 run folder, and prints the child's peak resident memory (its own getrusage ru_maxrss, by os.wait4) and
@@ -9,6 +10,11 @@ its wall seconds: in all, and of the epochs alone (metrics.jsonl); with both, wh
 same weights. Before them a child fills the feature cache where it is missing or of the earlier
 format (not measured), so both runs read the same cache. The machine may be shared: seconds vary
 more than memory.
+
+--replicate K trains on a dataset of K copies of every train junction of one --data (links to its
+maps, shards and filled feature cache, under distinct ids; validation as it is), so how memory
+grows with the number of junctions can be read without simulating that many: the copies cost
+what distinct junctions of the same size would, and only their content repeats.
 """
 
 from __future__ import annotations
@@ -38,6 +44,35 @@ def child(mode: str, data: list[Path], out: Path, epochs: int, threads: int) -> 
                 load_split(d, split, config.features, progress=False, mapped=True)
         return
     train(data, out, config, progress=False, mapped=mode == "mapped")
+
+
+def replicated(data: Path, copies: int, work: Path) -> Path:
+    """A dataset in `work` of `copies` copies of data's train junctions (ids ID.copyK), linked, not copied."""
+    from intent.data import cache_root, feature_key
+    from intent.features import FeatureConfig
+    from simgen.dataset import read_manifest
+
+    manifest = json.loads((data / "manifest.json").read_text())
+    out = work / f"{data.name}_x{copies}"
+    key = feature_key(FeatureConfig())
+    cache_in, cache_out = cache_root(data) / key, out / ".intent_cache" / key
+    for sub in ("maps", "frames"):
+        (out / sub).mkdir(parents=True)
+    cache_out.mkdir(parents=True)
+    train_ids = set(read_manifest(data).ids_in("train"))
+    entries = {}
+    for iid, info in manifest["intersections"].items():
+        if info["split"] not in ("train", "val"):
+            continue
+        for k in range(copies if iid in train_ids else 1):
+            new = f"{iid}.copy{k}" if iid in train_ids else iid
+            entries[new] = info
+            # symlinks: the cache's stamp (size, mtime) follows them to the same files, so it stays valid
+            (out / "maps" / f"{new}.json").symlink_to((data / "maps" / f"{iid}.json").resolve())
+            (out / "frames" / f"{new}.parquet").symlink_to((data / "frames" / f"{iid}.parquet").resolve())
+            (cache_out / new).symlink_to((cache_in / iid).resolve())
+    (out / "manifest.json").write_text(json.dumps({**manifest, "intersections": entries}))
+    return out
 
 
 def measure(mode: str, args: argparse.Namespace, work: Path) -> dict:
@@ -73,6 +108,8 @@ def main() -> None:
     p.add_argument("--epochs", type=int, default=2)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--in-memory", action="store_true", help="also train with every feature in memory (as before)")
+    p.add_argument("--replicate", type=int, default=0, metavar="K",
+                   help="train on K copies of every train junction of one --data (a filled cache is made first)")
     p.add_argument("--child", choices=["cache", "mapped", "memory"], help=argparse.SUPPRESS)
     p.add_argument("--out", type=Path, help=argparse.SUPPRESS)
     args = p.parse_args()
@@ -82,6 +119,11 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="bench_train_memory.") as tmp:
         warm = measure("cache", args, Path(tmp))
         print(f"feature cache ready in {warm['seconds']:.1f} s (peak {warm['peak_rss_mib']:.0f} MiB, not counted)")
+        if args.replicate:
+            if len(args.data) != 1:
+                sys.exit("--replicate takes one --data")
+            args.data = [replicated(args.data[0], args.replicate, Path(tmp))]
+            print(f"{args.data[0].name}: {args.replicate} copies of each train junction")
         runs = {m: measure(m, args, Path(tmp)) for m in ("mapped", *(["memory"] if args.in_memory else []))}
         same = same_weights(Path(tmp) / "mapped", Path(tmp) / "memory") if args.in_memory else None
     names = ", ".join(str(d) for d in args.data)

@@ -51,7 +51,7 @@ def _mean(values: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_conf",
+                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_ok_lane_exits", "goal_conf",
                                               "goal_p_true", "lane_conf", "lane_p_true")}
     for p in predictions:
         f = p.feats
@@ -82,9 +82,13 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         if p.lane_exits is None:  # no lane recorded: no frame counts as on a lane
             cols["open_exits"].append(np.zeros(len(rows), dtype=np.int64))
             cols["goal_off_lane"].append(np.zeros(len(rows), dtype=bool))
+            cols["goal_ok_lane_exits"].append(np.zeros(len(rows), dtype=bool))
         else:
             cols["open_exits"].append(p.lane_exits.sum(1))
             cols["goal_off_lane"].append(p.lane_exits.any(1) & ~p.lane_exits[rows, top_goal])
+            # the top-1 among the exits the lane leads to: the choice intent ceiling's reference is scored on
+            among = np.where(p.lane_exits, p.goal_prob, -1.0).argmax(1)
+            cols["goal_ok_lane_exits"].append(p.lane_exits.any(1) & (among == goal_label))
     return {k: np.concatenate(v) for k, v in cols.items()}
 
 
@@ -198,7 +202,8 @@ def summarize(predictions, *, split: str, model: str,
     approach = o["dist"] > 0
     on_lane = approach & (o["open_exits"] > 0)  # off-lane shares count these frames only
     open_exits = [{"exits": name, **_pair(o, approach & sel, has_lane),
-                   "goal_off_lane": _mean(o["goal_off_lane"][on_lane & sel])}
+                   "goal_off_lane": _mean(o["goal_off_lane"][on_lane & sel]),
+                   "goal_recall_among_lane_exits": _mean(o["goal_ok_lane_exits"][on_lane & sel])}
                   for name, sel in (("1", o["open_exits"] == 1), ("2", o["open_exits"] == 2),
                                     ("3+", o["open_exits"] >= 3), ("unknown or upstream", o["open_exits"] == 0))]
     lab = o["lane_labelled"]
@@ -297,7 +302,8 @@ def format_summary(r: dict) -> str:
     for row in r["by_open_exits"]:
         lines.append(f"  {row['exits']:22s} {_fmt(row['goal_recall']):>7s} {_fmt(row['lane_recall']):>7s} "
                      f"{row['frames']:>9d}  p {_fmt(row['goal_confidence'])}"
-                     + ("" if row["goal_off_lane"] is None else f"  off lane {_fmt(row['goal_off_lane'])}"))
+                     + ("" if row["goal_off_lane"] is None else f"  off lane {_fmt(row['goal_off_lane'])}, "
+                        f"among its exits {_fmt(row['goal_recall_among_lane_exits'])}"))
     lines.append("")
     lines.append(f"calibration of the top-1 probability in the window {'':2s}{'NLL':>7s} {'ECE':>7s} {'mean p':>7s} {'recall':>7s}")
     for name in ("goal", "lane"):

@@ -74,6 +74,8 @@ def test_a_top1_exit_the_vehicles_lane_does_not_lead_to_counts_as_off_lane():
     assert {k: b["frames"] for k, b in rows.items()} == {"1": 1, "2": 2, "3+": 0, "unknown or upstream": 1}
     assert rows["2"]["goal_recall"] == 0.5 and rows["2"]["goal_off_lane"] == 0.5
     assert rows["1"]["goal_off_lane"] == 0.0 and rows["3+"]["goal_off_lane"] is None
+    # restricted to the exits its lane leads to, the off-lane frame picks exit 0 (0 and 1 tie; the first wins)
+    assert rows["2"]["goal_recall_among_lane_exits"] == 1.0 and rows["1"]["goal_recall_among_lane_exits"] == 1.0
     assert rows["unknown or upstream"]["goal_off_lane"] is None  # no lane: nothing to be off
     assert r["goal_off_lane_before_entry"] == pytest.approx(1 / 3)
     assert r["goal_recall_ci95"] == [0.5, 0.5]  # one trajectory: resampling it changes nothing
