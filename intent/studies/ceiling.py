@@ -22,6 +22,7 @@ import numpy as np
 import pyarrow as pa
 
 from netgen.errors import InputError
+from netgen.intersection import Intersection
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
@@ -54,7 +55,7 @@ class ChoiceRows:
     window_frames: int  # frames of the headline window these frames came from, every other kind included
 
 
-def candidate_lanes(source_lane_id: pa.Array, intersection) -> np.ndarray:
+def candidate_lanes(source_lane_id: pa.Array, intersection: Intersection) -> np.ndarray:
     """[N, G] index of the first virtual lane from each frame's lane to goal g, -1 where none does (or null)."""
     distinct, codes = lane_codes(source_lane_id)
     row_of = {lane: k for k, lane in enumerate(distinct)}
