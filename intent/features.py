@@ -183,7 +183,7 @@ class JunctionArrays:
             out[i, len(x):] = x[-1]  # zero-length padding segments, masked out by seg_valid
             seg_valid[i, :len(x) - 1] = True
         return cls(out, seg_valid, np.array([v.exit_s_m for v in intersection.lanes]),
-                   np.array([v.exit_s_m - v.entry_s_m for v in intersection.lanes]),
+                   np.array([v.connector_m for v in intersection.lanes]),
                    np.stack([g.origin_xy_m for g in intersection.goals]),
                    np.array([g.heading_rad for g in intersection.goals]), Segments.of(out, seg_valid))
 

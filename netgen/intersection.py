@@ -97,6 +97,11 @@ class VirtualLane:
     is_uturn: bool = False
 
     @property
+    def connector_m(self) -> float:
+        """The connector's length along the centerline, entry line to goal line."""
+        return self.exit_s_m - self.entry_s_m
+
+    @property
     def length_m(self) -> float:
         return float(np.sum(np.linalg.norm(np.diff(self.centerline_xy_m, axis=0), axis=1)))
 

@@ -98,7 +98,7 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
         if label_lanes:
             # Stagger labels along the connector so lanes sharing a path do not print on top of each other.
             frac = (0.5, 0.3, 0.7)[i % 3]
-            p = point_at_s(v.centerline_xy_m, v.entry_s_m + frac * (v.exit_s_m - v.entry_s_m))[0]
+            p = point_at_s(v.centerline_xy_m, v.entry_s_m + frac * v.connector_m)[0]
             ax.text(p[0], p[1], str(i), fontsize=6, color=colors[j], ha="center", va="center", zorder=6,
                     bbox=dict(boxstyle="round,pad=0.12", facecolor="white", edgecolor="none", alpha=0.8))
 

@@ -95,18 +95,22 @@ def lane_codes(source_lane_id: pa.Array | pa.ChunkedArray) -> tuple[list[str], n
     return distinct, lanes.indices.fill_null(len(distinct)).to_numpy()
 
 
-def lane_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
-    """[N, G] True where the lane a frame is on leads to goal g (goals in `intersection.goals` order);
-    a row is all False where no connector starts from that lane (upstream, inside the junction) or
-    the lane is not recorded (null)."""
+def candidate_lanes(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
+    """[N, G] index of the first virtual lane from each frame's lane to goal g (goals in
+    `intersection.goals` order), -1 where none does: upstream, inside the junction, or no lane recorded."""
     distinct, codes = lane_codes(source_lane_id)
-    goal_index = {g.goal_id: k for k, g in enumerate(intersection.goals)}
     row_of = {lane: k for k, lane in enumerate(distinct)}
-    per_lane = np.zeros((len(row_of) + 1, len(goal_index)), dtype=bool)  # last row: null, leads to no exit
-    for v in intersection.lanes:
-        if v.from_lane_id in row_of:
-            per_lane[row_of[v.from_lane_id], goal_index[v.goal_id]] = True
-    return per_lane[codes]
+    table = np.full((len(distinct) + 1, len(intersection.goals)), -1, dtype=np.int64)  # last row: null
+    for i, (v, g) in enumerate(zip(intersection.lanes, intersection.lane_goal_index)):
+        k = row_of.get(v.from_lane_id)
+        if k is not None and table[k, g] < 0:
+            table[k, g] = i
+    return table[codes]
+
+
+def lane_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:
+    """[N, G] True where the lane a frame is on leads to goal g (see candidate_lanes)."""
+    return candidate_lanes(source_lane_id, intersection) >= 0
 
 
 def open_exits(source_lane_id: pa.Array | pa.ChunkedArray, intersection: Intersection) -> np.ndarray:

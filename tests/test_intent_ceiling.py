@@ -8,11 +8,11 @@ import numpy as np
 import pyarrow as pa
 import pytest
 
-from intent.studies.ceiling import (MODEL_INPUTS, ChoiceRows, candidate_lanes, frame_correct, load_rows, run_ceiling,
-                                    summarize_ceiling)
+from intent.studies.ceiling import MODEL_INPUTS, ChoiceRows, frame_correct, load_rows, run_ceiling, summarize_ceiling
 from intent.cli import main
 from intent_fixtures import make_junction, write_fixture_dataset
 from netgen.geometry import wrap_angle
+from simgen.stats import candidate_lanes
 
 
 def _turn_speed_mps(lane) -> float:

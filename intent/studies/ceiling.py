@@ -22,13 +22,12 @@ import numpy as np
 import pyarrow as pa
 
 from netgen.errors import InputError
-from netgen.intersection import Intersection
 from intent.data import IntersectionFeatures, frame_columns, load_split
 from intent.features import FeatureConfig
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S
 from netgen.config import COUNT, NON_NEGATIVE, SEED, Range, check_range
 from simgen.dataset import read_map
-from simgen.stats import lane_codes
+from simgen.stats import candidate_lanes
 
 HISTORY_SPACING_S = 0.4
 LANE_STATE = (1, 2, 3, 5)  # d_m, sin / cos of the relative heading, dd_mps (intent.features.LANE_FEATURES)
@@ -53,18 +52,6 @@ class ChoiceRows:
     open_exits: np.ndarray  # [S] exits the frame's lane leads to (>= 2)
     time_to_entry_s: np.ndarray  # [S]
     window_frames: int  # frames of the headline window these frames came from, every other kind included
-
-
-def candidate_lanes(source_lane_id: pa.Array, intersection: Intersection) -> np.ndarray:
-    """[N, G] index of the first virtual lane from each frame's lane to goal g, -1 where none does (or null)."""
-    distinct, codes = lane_codes(source_lane_id)
-    row_of = {lane: k for k, lane in enumerate(distinct)}
-    table = np.full((len(distinct) + 1, len(intersection.goals)), -1, dtype=np.int64)  # last row: null
-    for i, (v, g) in enumerate(zip(intersection.lanes, intersection.lane_goal_index)):
-        k = row_of.get(v.from_lane_id)
-        if k is not None and table[k, g] < 0:
-            table[k, g] = i
-    return table[codes]
 
 
 def choice_rows(f: IntersectionFeatures, cand_lane: np.ndarray, connector_m: np.ndarray, speed_mps: np.ndarray,
@@ -123,7 +110,7 @@ def load_rows(data_dir: Path, split: str, *, history_s: float, max_time_to_entry
         col = frame_columns(data_dir, f, ("source_lane_id", "speed_mps", "accel_mps2"))
         intersection = read_map(data_dir, f.intersection_id)
         source = pa.array(col["source_lane_id"], type=pa.string())
-        connector_m = np.array([v.exit_s_m - v.entry_s_m for v in intersection.lanes])
+        connector_m = np.array([v.connector_m for v in intersection.lanes])
         out.append(choice_rows(f, candidate_lanes(source, intersection), connector_m,
                                col["speed_mps"].astype(np.float32), col["accel_mps2"].astype(np.float32),
                                history_s=history_s, max_time_to_entry_s=max_time_to_entry_s, inputs=inputs))
