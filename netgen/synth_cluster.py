@@ -11,6 +11,12 @@ netconvert like the single-node junctions of `netgen.synth`:
   opposite sides (a staggered crossing) or the same side;
 - `dual_crossing`: two divided roads crossing: four nodes, one per pair of carriageways.
 
+Two rules keep SUMO's traffic moving through a cluster (without them a quarter of the drawn
+virtual lanes of the multi-node library went undriven, lost to gridlocks; with them 14 %, mostly
+paths that change lanes on an inner road): the inner lane of a two-lane ring may leave at every
+exit (`ring_connections_xml`), and on a divided-road crossing the median segments have the right
+of way, so the vehicles between the carriageways clear the box first.
+
 The intersection is the whole cluster: `junction.json` names its nodes (`cluster_nodes`) and the
 junction spec (`netgen.sumo_cluster`) that `read_intersection` takes.
 """
@@ -33,7 +39,7 @@ from netgen.synth import SynthConfig, build_net, junction_rng
 
 CLUSTER_KINDS = ("roundabout", "split")
 SPLIT_LAYOUTS = ("staggered", "dual_crossing")
-CLUSTER_SYNTH_VERSION = 1
+CLUSTER_SYNTH_VERSION = 2  # 2: inner ring lanes exit, dual crossings give the median the right of way
 ARM_LENGTH_M = (170.0, 260.0)  # every approach leaves room for the 3 s window at 50 km/h and lane changes
 # Seed streams: junction i of kind k draws from (seed, offset + i), apart from the single-node junctions' (seed, i).
 _STREAM_OFFSET = {"roundabout": 100_000, "split": 200_000}
@@ -226,12 +232,15 @@ def draw_dual_crossing(rng: np.random.Generator, name: str) -> ClusterSpec:
     a = float(rng.uniform(0.0, math.pi))
     b = a + math.radians(rng.uniform(65.0, 115.0))
     width = float(rng.uniform(3.0, 3.6))
-    control = str(rng.choice(["priority", "allway_stop"]))
+    # Priority nodes only: four all-way stops around a median wait on each other in a cycle, a
+    # deadlock in SUMO from the first few vehicles on (each median segment yields to the next).
+    control = "priority"
     lanes = {"A": int(rng.integers(1, 3)), "B": int(rng.integers(1, 3))}
     medians = {"A": float(rng.uniform(8.0, 20.0)), "B": float(rng.uniform(8.0, 20.0))}
     heading = {"A": a, "B": b}
     speed = {"A": float(rng.uniform(13.0, 17.0)), "B": float(rng.uniform(11.0, 15.0))}
     prio = {"A": 3, "B": 2}
+    median_prio = 4  # above both roads: a vehicle on a median segment is never held by traffic entering the box
 
     def carriageway(road: str, sign: int) -> tuple[np.ndarray, np.ndarray]:
         """Point and direction of the carriageway running along +heading (sign 1) or against it (-1)."""
@@ -262,10 +271,11 @@ def draw_dual_crossing(rng: np.random.Generator, name: str) -> ClusterSpec:
             start, end = on[0][1] - length * d, on[1][1] + length * d
             tag = f"{road}{'p' if s > 0 else 'm'}"
             nodes += [PlainNode(f"{tag}0", _pt(start), "dead_end"), PlainNode(f"{tag}1", _pt(end), "dead_end")]
-            common = (lanes[road], speed[road], prio[road], width, "center")
-            edges += [PlainEdge(f"{tag}_in", f"{tag}0", on[0][0], common[0], _line(start, on[0][1]), *common[1:]),
-                      PlainEdge(f"{tag}_mid", on[0][0], on[1][0], common[0], _line(on[0][1], on[1][1]), *common[1:]),
-                      PlainEdge(f"{tag}_out", on[1][0], f"{tag}1", common[0], _line(on[1][1], end), *common[1:])]
+            n, v = lanes[road], speed[road]
+            edges += [PlainEdge(f"{tag}_in", f"{tag}0", on[0][0], n, _line(start, on[0][1]), v, prio[road], width, "center"),
+                      PlainEdge(f"{tag}_mid", on[0][0], on[1][0], n, _line(on[0][1], on[1][1]), v, median_prio, width,
+                                "center"),
+                      PlainEdge(f"{tag}_out", on[1][0], f"{tag}1", n, _line(on[1][1], end), v, prio[road], width, "center")]
     params = {"crossing_deg": round(math.degrees(b - a), 1), "lanes": lanes,
               "medians_m": {k: round(v, 2) for k, v in medians.items()}, "control": control}
     return ClusterSpec(name, "dual_crossing", tuple(nodes), tuple(edges), tuple(sorted(cluster)), None, params)
@@ -296,6 +306,29 @@ def plain_xml(spec: ClusterSpec) -> dict[str, str]:
             "net.edg.xml": head + "<edges>\n" + "\n".join(edges) + "\n</edges>\n"}
 
 
+def ring_connections_xml(net_path: Path, spec: ClusterSpec) -> str | None:
+    """Plain connections for every ring edge of a built two-lane roundabout: netconvert's, plus one from
+    the inner lane to each exit (None: no ring, or a one-lane ring).
+
+    netconvert lets only the outer lane leave; the ring segments between arms are a few metres long,
+    so a vehicle on the inner lane cannot change lanes before its exit, stops, and locks the ring.
+    A connection file replaces all of an edge's guessed connections, so the guessed ones are repeated.
+    """
+    import xml.etree.ElementTree as ET
+
+    if spec.ring is None or spec.params.get("ring_lanes", 1) < 2:
+        return None
+    ring = set(spec.ring[1])
+    root = ET.parse(net_path).getroot()
+    lanes = {e.get("id"): len(e.findall("lane")) for e in root.iter("edge") if e.get("function") != "internal"}
+    rows = {(c.get("from"), c.get("to"), int(c.get("fromLane")), int(c.get("toLane")))
+            for c in root.iter("connection") if c.get("from") in ring}
+    inner = spec.params["ring_lanes"] - 1
+    rows |= {(a, b, inner, lanes[b] - 1) for a, b, from_lane, _ in rows if b not in ring and from_lane == 0}
+    lines = [f'    <connection from="{a}" to="{b}" fromLane="{fl}" toLane="{tl}"/>' for a, b, fl, tl in sorted(rows)]
+    return "<connections>\n" + "\n".join(lines) + "\n</connections>\n"
+
+
 def cluster_problems(net_path: Path, spec: ClusterSpec) -> list[str]:
     """Why a built cluster is unusable (empty: fine): it does not read as one intersection with a choice."""
     from netgen.sumo_net import read_intersection
@@ -323,6 +356,10 @@ def build_cluster_junction(kind: str, index: int, out_dir: Path, config: SynthCo
                 for fname, text in plain_xml(spec).items():
                     (tmp / fname).write_text(text)
                 net = build_net(tmp, subject=final)
+                connections = ring_connections_xml(net, spec)
+                if connections is not None:
+                    (tmp / "net.con.xml").write_text(connections)
+                    net = build_net(tmp, subject=final)
                 problems = cluster_problems(net, spec)
                 if problems:
                     last = problems[0]

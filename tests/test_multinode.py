@@ -261,3 +261,32 @@ def _twin_tees(tmp: Path, link_allow: str) -> Path:
 def test_only_a_car_road_joins_two_junctions_into_one_intersection(tmp_path):
     assert discover_intersections(_twin_tees(tmp_path, "passenger"), clusters=True) == ["A,B"]
     assert discover_intersections(_twin_tees(tmp_path, "pedestrian"), clusters=True) == ["A", "B"]
+
+
+def _connections(net: Path) -> set[tuple[str, str, int]]:
+    import xml.etree.ElementTree as ET
+
+    return {(c.get("from"), c.get("to"), int(c.get("fromLane"))) for c in ET.parse(net).getroot().iter("connection")}
+
+
+def test_on_a_drawn_two_lane_ring_both_lanes_leave_at_every_exit(tmp_path):
+    # roundabout_0_004 of the library (seed 0): two ring lanes, ring segments a few metres long.
+    folder = build_cluster_junction("roundabout", 4, tmp_path, SynthConfig(seed=0))
+    meta = json.loads((folder / "junction.json").read_text())
+    assert meta["params"]["ring_lanes"] == 2
+    ring = {e["edge_id"] for e in meta["edges"] if e["edge_id"].startswith("ring")}
+    conns = _connections(folder / "net.net.xml")
+    exits = {(a, b) for a, b, _ in conns if a in ring and b not in ring}
+    assert exits and all((a, b, 0) in conns and (a, b, 1) in conns for a, b in exits)
+    # The ring itself still runs on in both lanes.
+    assert all((a, b, lane) in conns for a, b, _ in conns if a in ring and b in ring for lane in (0, 1))
+
+
+def test_on_a_drawn_divided_road_crossing_the_median_has_the_right_of_way(tmp_path):
+    folder = build_cluster_junction("split", 0, tmp_path, SynthConfig(seed=0))  # split_0_000 of the library
+    meta = json.loads((folder / "junction.json").read_text())
+    assert meta["layout"] == "dual_crossing"
+    prio = {e["edge_id"]: e["priority"] for e in meta["edges"]}
+    medians = [p for e, p in prio.items() if e.endswith("_mid")]
+    assert len(medians) == 4 and min(medians) > max(p for e, p in prio.items() if not e.endswith("_mid"))
+    assert {n["type"] for n in meta["nodes"] if n["node_id"] in meta["cluster_nodes"]} == {"priority"}

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -94,8 +95,16 @@
         <lane id=":R0_1_0" index="0" speed="6.34" length="9.22" width="3.14" shape="6.65,23.87 5.12,24.29 3.90,24.89 2.99,25.66 2.39,26.60 2.11,27.73 2.13,29.03 2.46,30.50"/>
     </edge>
     <edge id=":R0_2" function="internal">
-        <lane id=":R0_2_0" index="0" speed="6.81" length="14.29" width="3.14" shape="6.65,23.87 4.02,24.40 1.97,24.78 0.27,24.99 -1.31,25.00 -2.98,24.78 -4.99,24.30 -7.54,23.54"/>
-        <lane id=":R0_2_1" index="1" speed="6.81" length="14.29" width="3.14" shape="6.55,20.59 4.13,21.46 2.20,21.99 0.56,22.19 -0.99,22.11 -2.65,21.76 -4.61,21.18 -7.08,20.39"/>
+        <lane id=":R0_2_0" index="0" speed="6.81" length="14.47" width="3.14" shape="6.65,23.87 4.02,24.40 1.97,24.78 0.27,24.99 -1.31,25.00 -2.98,24.78 -4.99,24.30 -7.54,23.54"/>
+    </edge>
+    <edge id=":R0_3" function="internal">
+        <lane id=":R0_3_0" index="0" speed="7.61" length="2.52" width="3.14" shape="6.55,20.59 4.90,21.40 4.36,21.82"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="6.81" length="14.11" width="3.14" shape="6.55,20.59 4.13,21.46 2.20,21.99 0.56,22.19 -0.99,22.11 -2.65,21.76 -4.61,21.18 -7.08,20.39"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="7.61" length="9.57" width="3.14" shape="4.36,21.82 3.60,22.41 2.66,23.63 2.08,25.04 1.85,26.66 1.98,28.48 2.46,30.50"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="9.99" length="11.32" width="3.14" shape="-24.05,-20.45 -22.23,-19.89 -20.50,-19.54 -18.86,-19.40 -17.30,-19.47 -15.83,-19.75 -14.44,-20.24 -13.14,-20.94"/>
@@ -104,8 +113,16 @@
         <lane id=":R1_1_0" index="0" speed="6.42" length="8.90" width="3.14" shape="-22.57,-10.17 -22.10,-11.70 -21.91,-13.07 -21.99,-14.28 -22.35,-15.33 -22.99,-16.22 -23.91,-16.94 -25.11,-17.50"/>
     </edge>
     <edge id=":R1_2" function="internal">
-        <lane id=":R1_2_0" index="0" speed="6.81" length="14.48" width="3.14" shape="-22.57,-10.17 -21.57,-12.67 -20.65,-14.56 -19.69,-16.00 -18.58,-17.19 -17.20,-18.29 -15.43,-19.48 -13.14,-20.94"/>
-        <lane id=":R1_2_1" index="1" speed="6.81" length="14.48" width="3.14" shape="-20.00,-8.10 -19.04,-10.51 -18.17,-12.34 -17.27,-13.75 -16.23,-14.91 -14.92,-15.99 -13.23,-17.15 -11.04,-18.56"/>
+        <lane id=":R1_2_0" index="0" speed="6.81" length="14.77" width="3.14" shape="-22.57,-10.17 -21.57,-12.67 -20.65,-14.56 -19.69,-16.00 -18.58,-17.19 -17.20,-18.29 -15.43,-19.48 -13.14,-20.94"/>
+    </edge>
+    <edge id=":R1_3" function="internal">
+        <lane id=":R1_3_0" index="0" speed="7.43" length="3.32" width="3.14" shape="-20.00,-8.10 -19.48,-9.93 -19.40,-11.35"/>
+    </edge>
+    <edge id=":R1_4" function="internal">
+        <lane id=":R1_4_0" index="0" speed="6.81" length="14.20" width="3.14" shape="-20.00,-8.10 -19.04,-10.51 -18.17,-12.34 -17.27,-13.75 -16.23,-14.91 -14.92,-15.99 -13.23,-17.15 -11.04,-18.56"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="7.43" length="8.96" width="3.14" shape="-19.40,-11.35 -19.38,-11.59 -19.70,-13.09 -20.43,-14.43 -21.58,-15.61 -23.14,-16.64 -25.11,-17.50"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="6.96" length="8.60" width="3.14" shape="0.72,-29.88 0.85,-28.60 1.18,-27.46 1.72,-26.47 2.47,-25.63 3.42,-24.94 4.58,-24.39 5.94,-23.99"/>
@@ -114,8 +131,16 @@
         <lane id=":R2_1_0" index="0" speed="7.00" length="8.66" width="3.14" shape="-7.36,-23.62 -6.03,-24.08 -4.90,-24.68 -3.99,-25.42 -3.28,-26.31 -2.79,-27.33 -2.50,-28.51 -2.42,-29.82"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.81" length="13.28" width="3.14" shape="-7.36,-23.62 -4.94,-24.26 -3.05,-24.70 -1.47,-24.94 -0.00,-24.99 1.58,-24.85 3.49,-24.52 5.94,-23.99"/>
-        <lane id=":R2_2_1" index="1" speed="6.81" length="13.28" width="3.14" shape="-7.01,-20.47 -4.69,-21.08 -2.87,-21.50 -1.35,-21.73 0.06,-21.78 1.59,-21.64 3.42,-21.32 5.77,-20.82"/>
+        <lane id=":R2_2_0" index="0" speed="6.81" length="13.54" width="3.14" shape="-7.36,-23.62 -4.94,-24.26 -3.05,-24.70 -1.47,-24.94 -0.00,-24.99 1.58,-24.85 3.49,-24.52 5.94,-23.99"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="7.90" length="2.53" width="3.14" shape="-7.01,-20.47 -5.75,-20.97 -4.80,-21.67"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="6.81" length="13.01" width="3.14" shape="-7.01,-20.47 -4.69,-21.08 -2.87,-21.50 -1.35,-21.73 0.06,-21.78 1.59,-21.64 3.42,-21.32 5.77,-20.82"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="7.90" length="8.74" width="3.14" shape="-4.80,-21.67 -4.70,-21.75 -3.84,-22.81 -3.19,-24.14 -2.73,-25.76 -2.48,-27.65 -2.42,-29.82"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="6.39" length="9.21" width="3.14" shape="29.17,-9.18 27.70,-8.91 26.50,-8.42 25.58,-7.72 24.92,-6.80 24.55,-5.66 24.44,-4.31 24.61,-2.75"/>
@@ -124,8 +149,16 @@
         <lane id=":R3_1_0" index="0" speed="9.34" length="10.85" width="3.14" shape="19.05,-15.74 20.08,-14.67 21.23,-13.79 22.50,-13.11 23.90,-12.62 25.43,-12.32 27.08,-12.21 28.86,-12.30"/>
     </edge>
     <edge id=":R3_2" function="internal">
-        <lane id=":R3_2_0" index="0" speed="6.81" length="14.24" width="3.14" shape="19.05,-15.74 20.71,-13.67 21.90,-11.99 22.73,-10.52 23.31,-9.06 23.74,-7.41 24.14,-5.37 24.61,-2.75"/>
-        <lane id=":R3_2_1" index="1" speed="6.81" length="14.24" width="3.14" shape="16.30,-14.14 17.94,-12.16 19.21,-10.56 20.15,-9.15 20.81,-7.75 21.23,-6.16 21.46,-4.18 21.55,-1.63"/>
+        <lane id=":R3_2_0" index="0" speed="6.81" length="14.42" width="3.14" shape="19.05,-15.74 20.71,-13.67 21.90,-11.99 22.73,-10.52 23.31,-9.06 23.74,-7.41 24.14,-5.37 24.61,-2.75"/>
+    </edge>
+    <edge id=":R3_3" function="internal">
+        <lane id=":R3_3_0" index="0" speed="10.18" length="2.20" width="3.14" shape="16.30,-14.14 17.13,-13.40 18.10,-12.91"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="6.81" length="14.05" width="3.14" shape="16.30,-14.14 17.94,-12.16 19.21,-10.56 20.15,-9.15 20.81,-7.75 21.23,-6.16 21.46,-4.18 21.55,-1.63"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="10.18" length="10.86" width="3.14" shape="18.10,-12.91 18.29,-12.82 19.76,-12.40 21.56,-12.14 23.67,-12.03 26.10,-12.09 28.86,-12.30"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="B0d" priority="1">
@@ -224,30 +257,39 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="R0" type="priority" x="-1.47" y="23.17" incLanes="A0_in2_0 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_2_1" shape="-2.04,31.90 3.96,30.03 3.74,27.84 4.05,26.99 4.65,26.31 5.53,25.80 6.69,25.46 6.50,18.93 3.79,19.89 1.69,20.42 -0.12,20.53 -1.94,20.27 -4.08,19.69 -6.85,18.81 -7.77,25.11 -5.35,26.43 -4.33,27.44 -3.44,28.69 -2.67,30.18">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R0" type="priority" x="-1.47" y="23.17" incLanes="A0_in2_0 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_5_0 :R0_4_0" shape="-2.04,31.90 3.96,30.03 3.74,27.84 4.05,26.99 4.65,26.31 5.53,25.80 6.69,25.46 6.50,18.93 3.79,19.89 1.69,20.42 -0.12,20.53 -1.94,20.27 -4.08,19.69 -6.85,18.81 -7.77,25.11 -5.35,26.43 -4.33,27.44 -3.44,28.69 -2.67,30.18">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="-16.69" y="-16.15" incLanes="A1_in2_0 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_1_0 :R1_2_0 :R1_2_1" shape="-9.99,-17.37 -14.19,-22.13 -16.81,-21.10 -18.30,-20.95 -19.91,-21.03 -21.66,-21.36 -23.52,-21.93 -25.64,-16.02 -24.03,-14.98 -23.61,-14.25 -23.44,-13.37 -23.52,-12.36 -23.86,-11.20 -18.71,-7.07 -17.63,-9.77 -16.65,-11.74 -15.58,-13.22 -14.24,-14.48 -12.44,-15.78">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R1" type="priority" x="-16.69" y="-16.15" incLanes="A1_in2_0 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_1_0 :R1_2_0 :R1_5_0 :R1_4_0" shape="-9.99,-17.37 -14.19,-22.13 -16.81,-21.10 -18.30,-20.95 -19.91,-21.03 -21.66,-21.36 -23.52,-21.93 -25.64,-16.02 -24.03,-14.98 -23.61,-14.25 -23.44,-13.37 -23.52,-12.36 -23.86,-11.20 -18.71,-7.07 -17.63,-9.77 -16.65,-11.74 -15.58,-13.22 -14.24,-14.48 -12.44,-15.78">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-0.72" y="-23.21" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_2_1" shape="5.68,-19.23 6.02,-25.58 3.98,-26.43 3.26,-27.07 2.73,-27.87 2.41,-28.82 2.29,-29.92 -3.99,-29.79 -4.35,-27.67 -4.84,-26.83 -5.54,-26.14 -6.43,-25.60 -7.54,-25.20 -6.83,-18.86 -4.34,-19.86 -2.40,-20.39 -0.72,-20.50 0.99,-20.30 3.03,-19.85">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R2" type="priority" x="-0.72" y="-23.21" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_5_0 :R2_4_0" shape="5.68,-19.23 6.02,-25.58 3.98,-26.43 3.26,-27.07 2.73,-27.87 2.41,-28.82 2.29,-29.92 -3.99,-29.79 -4.35,-27.67 -4.84,-26.83 -5.54,-26.14 -6.43,-25.60 -7.54,-25.20 -6.83,-18.86 -4.34,-19.86 -2.40,-20.39 -0.72,-20.50 0.99,-20.30 3.03,-19.85">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R3" type="priority" x="20.99" y="-9.93" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_2_1" shape="19.98,-1.06 26.11,-3.29 26.15,-5.52 26.56,-6.34 27.22,-6.96 28.15,-7.39 29.33,-7.62 28.70,-13.87 25.29,-13.91 23.83,-14.25 22.53,-14.80 21.40,-15.56 20.43,-16.54 14.92,-13.34 16.76,-11.11 18.10,-9.36 19.01,-7.77 19.58,-6.06 19.88,-3.92">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R3" type="priority" x="20.99" y="-9.93" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_5_0 :R3_4_0" shape="19.98,-1.06 26.11,-3.29 26.15,-5.52 26.56,-6.34 27.22,-6.96 28.15,-7.39 29.33,-7.62 28.70,-13.87 25.29,-13.91 23.83,-14.25 22.53,-14.80 21.40,-15.56 20.43,-16.54 14.92,-13.34 16.76,-11.11 18.10,-9.36 19.01,-7.77 19.58,-6.06 19.88,-3.92">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
+
+    <junction id=":R0_5_0" type="internal" x="4.36" y="21.82" incLanes=":R0_3_0 ring3_0" intLanes=":R0_1_0 :R0_2_0"/>
+    <junction id=":R1_5_0" type="internal" x="-19.40" y="-11.35" incLanes=":R1_3_0 ring0_0" intLanes=":R1_1_0 :R1_2_0"/>
+    <junction id=":R2_5_0" type="internal" x="-4.80" y="-21.67" incLanes=":R2_3_0 ring1_0" intLanes=":R2_1_0 :R2_2_0"/>
+    <junction id=":R3_5_0" type="internal" x="18.10" y="-12.91" incLanes=":R3_3_0 ring2_0" intLanes=":R3_1_0 :R3_2_0"/>
 
     <connection from="A0_in" to="bypass0" fromLane="0" toLane="0" via=":B0d_0_0" dir="r" state="M"/>
     <connection from="A0_in" to="A0_in2" fromLane="0" toLane="0" via=":B0d_1_0" dir="s" state="M"/>
@@ -267,16 +309,20 @@
     <connection from="bypass3" to="A0_out" fromLane="0" toLane="0" via=":B3m_0_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out0" fromLane="0" toLane="0" via=":R1_1_0" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_2_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_2_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out0" fromLane="1" toLane="0" via=":R1_3_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out0" fromLane="0" toLane="0" via=":R2_1_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out0" fromLane="1" toLane="0" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_2_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_2_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_3_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_4_0" dir="s" state="M"/>
     <connection from="ring3" to="A0_out0" fromLane="0" toLane="0" via=":R0_1_0" dir="r" state="M"/>
     <connection from="ring3" to="ring0" fromLane="0" toLane="0" via=":R0_2_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_2_1" dir="s" state="M"/>
+    <connection from="ring3" to="A0_out0" fromLane="1" toLane="0" via=":R0_3_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_4_0" dir="s" state="M"/>
 
     <connection from=":B0d_0" to="bypass0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0d_1" to="A0_in2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -293,19 +339,27 @@
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_2" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_3" to="A0_out0" fromLane="0" toLane="0" via=":R0_5_0" dir="r" state="m"/>
+    <connection from=":R0_5" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_4" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_1" to="A1_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_2" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_2" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_3" to="A1_out0" fromLane="0" toLane="0" via=":R1_5_0" dir="r" state="m"/>
+    <connection from=":R1_5" to="A1_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_4" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_3" to="A2_out0" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m"/>
+    <connection from=":R2_5" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_2" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_2" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_3" to="A3_out" fromLane="0" toLane="0" via=":R3_5_0" dir="r" state="m"/>
+    <connection from=":R3_5" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_4" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3" edges="ring0 ring1 ring2 ring3"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -59,8 +60,16 @@
         <lane id=":R0_1_1" index="1" speed="8.55" length="11.35" width="3.13" shape="20.52,-4.55 20.96,-2.26 21.49,-0.27 22.12,1.40 22.84,2.76 23.67,3.81 24.59,4.55 25.62,4.98"/>
     </edge>
     <edge id=":R0_3" function="internal">
-        <lane id=":R0_3_0" index="0" speed="6.24" length="16.44" width="3.13" shape="20.52,-4.55 20.85,-1.74 20.94,0.89 20.78,3.34 20.37,5.62 19.72,7.72 18.83,9.64 17.69,11.39"/>
-        <lane id=":R0_3_1" index="1" speed="6.24" length="16.44" width="3.13" shape="17.13,-5.06 17.75,-2.67 18.05,-0.36 18.02,1.90 17.66,4.09 16.97,6.22 15.95,8.29 14.61,10.29"/>
+        <lane id=":R0_3_0" index="0" speed="6.24" length="16.64" width="3.13" shape="20.52,-4.55 20.85,-1.74 20.94,0.89 20.78,3.34 20.37,5.62 19.72,7.72 18.83,9.64 17.69,11.39"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="9.05" length="3.33" width="3.13" shape="17.13,-5.06 17.99,-2.74 18.37,-1.97"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="6.24" length="16.23" width="3.13" shape="17.13,-5.06 17.75,-2.67 18.05,-0.36 18.02,1.90 17.66,4.09 16.97,6.22 15.95,8.29 14.61,10.29"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="9.05" length="10.39" width="3.13" shape="18.37,-1.97 18.97,-0.72 20.07,1.00 21.28,2.44 22.61,3.58 24.06,4.42 25.62,4.98"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="9.05" length="11.41" width="3.13" shape="6.61,27.03 5.54,25.47 4.39,24.14 3.17,23.03 1.88,22.15 0.51,21.50 -0.93,21.07 -2.44,20.88"/>
@@ -71,20 +80,36 @@
         <lane id=":R1_2_1" index="1" speed="8.41" length="11.37" width="3.13" shape="16.00,13.62 14.52,15.66 13.34,17.50 12.46,19.14 11.88,20.59 11.60,21.84 11.62,22.89 11.93,23.74"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="6.24" length="20.46" width="3.13" shape="16.00,13.62 14.14,15.71 12.03,17.45 9.66,18.83 7.02,19.87 4.13,20.56 0.97,20.89 -2.44,20.88"/>
-        <lane id=":R1_4_1" index="1" speed="6.24" length="20.46" width="3.13" shape="14.44,10.51 12.32,12.94 10.07,14.90 7.68,16.38 5.14,17.39 2.47,17.92 -0.34,17.97 -3.29,17.55"/>
+        <lane id=":R1_4_0" index="0" speed="6.24" length="20.67" width="3.13" shape="16.00,13.62 14.14,15.71 12.03,17.45 9.66,18.83 7.02,19.87 4.13,20.56 0.97,20.89 -2.44,20.88"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="9.05" length="4.42" width="3.13" shape="14.44,10.51 12.94,12.67 12.09,14.24"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="6.24" length="20.26" width="3.13" shape="14.44,10.51 12.32,12.94 10.07,14.90 7.68,16.38 5.14,17.39 2.47,17.92 -0.34,17.97 -3.29,17.55"/>
+    </edge>
+    <edge id=":R1_7" function="internal">
+        <lane id=":R1_7_0" index="0" speed="9.05" length="9.96" width="3.13" shape="12.09,14.24 11.82,14.74 11.08,16.72 10.72,18.61 10.75,20.41 11.15,22.12 11.93,23.74"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.59" length="8.76" width="3.13" shape="-15.09,14.65 -16.08,13.61 -17.12,12.79 -18.19,12.19 -19.30,11.81 -20.45,11.65 -21.64,11.71 -22.86,11.99"/>
         <lane id=":R2_0_1" index="1" speed="8.38" length="10.82" width="3.13" shape="-15.09,14.65 -16.65,12.91 -18.10,11.49 -19.45,10.38 -20.69,9.57 -21.83,9.07 -22.86,8.88 -23.79,9.00"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.24" length="19.63" width="3.13" shape="-15.09,14.65 -16.90,12.28 -18.38,9.84 -19.52,7.31 -20.32,4.71 -20.78,2.03 -20.90,-0.73 -20.68,-3.58"/>
-        <lane id=":R2_2_1" index="1" speed="6.24" length="19.63" width="3.13" shape="-11.93,13.29 -14.17,11.12 -15.92,8.85 -17.19,6.46 -17.97,3.95 -18.26,1.34 -18.07,-1.38 -17.39,-4.21"/>
+        <lane id=":R2_2_0" index="0" speed="6.24" length="19.67" width="3.13" shape="-15.09,14.65 -16.90,12.28 -18.38,9.84 -19.52,7.31 -20.32,4.71 -20.78,2.03 -20.90,-0.73 -20.68,-3.58"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="9.05" length="3.33" width="3.13" shape="-11.93,13.29 -13.85,11.77 -14.59,11.29"/>
     </edge>
     <edge id=":R2_4" function="internal">
-        <lane id=":R2_4_0" index="0" speed="7.71" length="8.77" width="3.13" shape="-25.65,3.02 -24.50,2.56 -23.51,1.94 -22.65,1.16 -21.94,0.22 -21.38,-0.88 -20.96,-2.15 -20.68,-3.58"/>
-        <lane id=":R2_4_1" index="1" speed="9.05" length="13.03" width="3.13" shape="-24.72,6.01 -23.47,5.46 -22.28,4.60 -21.16,3.45 -20.12,1.99 -19.14,0.22 -18.23,-1.85 -17.39,-4.21"/>
+        <lane id=":R2_4_0" index="0" speed="6.24" length="19.59" width="3.13" shape="-11.93,13.29 -14.17,11.12 -15.92,8.85 -17.19,6.46 -17.97,3.95 -18.26,1.34 -18.07,-1.38 -17.39,-4.21"/>
+    </edge>
+    <edge id=":R2_7" function="internal">
+        <lane id=":R2_7_0" index="0" speed="9.05" length="9.81" width="3.13" shape="-14.59,11.29 -15.70,10.56 -17.47,9.64 -19.17,9.03 -20.78,8.72 -22.33,8.71 -23.79,9.00"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="7.71" length="8.77" width="3.13" shape="-25.65,3.02 -24.50,2.56 -23.51,1.94 -22.65,1.16 -21.94,0.22 -21.38,-0.88 -20.96,-2.15 -20.68,-3.58"/>
+        <lane id=":R2_5_1" index="1" speed="9.05" length="13.03" width="3.13" shape="-24.72,6.01 -23.47,5.46 -22.28,4.60 -21.16,3.45 -20.12,1.99 -19.14,0.22 -18.23,-1.85 -17.39,-4.21"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="9.05" length="13.07" width="3.13" shape="-2.41,-28.66 -1.23,-26.69 0.00,-24.95 1.28,-23.46 2.60,-22.20 3.96,-21.19 5.36,-20.41 6.82,-19.88"/>
@@ -94,8 +119,16 @@
         <lane id=":R3_2_0" index="0" speed="6.62" length="8.98" width="3.13" shape="-10.58,-18.13 -9.28,-19.07 -8.29,-20.06 -7.60,-21.09 -7.22,-22.16 -7.14,-23.27 -7.36,-24.43 -7.89,-25.62"/>
     </edge>
     <edge id=":R3_3" function="internal">
-        <lane id=":R3_3_0" index="0" speed="6.24" length="17.81" width="3.13" shape="-10.58,-18.13 -8.45,-19.29 -6.21,-20.15 -3.85,-20.71 -1.36,-20.96 1.24,-20.90 3.97,-20.54 6.82,-19.88"/>
-        <lane id=":R3_3_1" index="1" speed="6.24" length="17.81" width="3.13" shape="-9.81,-14.90 -7.39,-16.26 -4.98,-17.25 -2.58,-17.85 -0.19,-18.07 2.19,-17.92 4.55,-17.39 6.91,-16.48"/>
+        <lane id=":R3_3_0" index="0" speed="6.24" length="18.03" width="3.13" shape="-10.58,-18.13 -8.45,-19.29 -6.21,-20.15 -3.85,-20.71 -1.36,-20.96 1.24,-20.90 3.97,-20.54 6.82,-19.88"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="7.65" length="3.06" width="3.13" shape="-9.81,-14.90 -8.35,-16.03 -7.56,-16.96"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="6.24" length="17.59" width="3.13" shape="-9.81,-14.90 -7.39,-16.26 -4.98,-17.25 -2.58,-17.85 -0.19,-18.07 2.19,-17.92 4.55,-17.39 6.91,-16.48"/>
+    </edge>
+    <edge id=":R3_6" function="internal">
+        <lane id=":R3_6_0" index="0" speed="7.65" length="9.23" width="3.13" shape="-7.56,-16.96 -7.28,-17.29 -6.61,-18.69 -6.33,-20.22 -6.46,-21.89 -6.97,-23.69 -7.89,-25.62"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -149,82 +182,103 @@
     <junction id="A1" type="dead_end" x="98.22" y="166.38" incLanes="A1_out_0 A1_out_1" intLanes="" shape="98.22,166.38 103.55,163.09 98.22,166.38"/>
     <junction id="A2" type="dead_end" x="-239.04" y="74.30" incLanes="A2_out_0 A2_out_1" intLanes="" shape="-239.04,74.30 -237.18,80.28 -239.04,74.30"/>
     <junction id="A3" type="dead_end" x="-127.96" y="-245.04" incLanes="A3_out_0" intLanes="" shape="-127.96,-245.04 -130.70,-243.52 -127.96,-245.04"/>
-    <junction id="R0" type="priority" x="18.86" y="4.89" incLanes="A0_in_0 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_1_0 :R0_1_1 :R0_3_0 :R0_3_1" shape="24.47,9.53 26.76,0.42 24.46,-0.55 23.59,-1.27 22.92,-2.13 22.43,-3.15 22.14,-4.31 15.40,-5.31 16.10,-2.56 16.36,0.10 16.19,2.65 15.58,5.11 14.54,7.47 13.06,9.74 19.18,11.92 20.56,10.20 21.39,9.69 22.32,9.40 23.35,9.35">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00000" cont="0"/>
+    <junction id="R0" type="priority" x="18.86" y="4.89" incLanes="A0_in_0 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_1_0 :R0_1_1 :R0_3_0 :R0_6_0 :R0_5_0" shape="24.47,9.53 26.76,0.42 24.46,-0.55 23.59,-1.27 22.92,-2.13 22.43,-3.15 22.14,-4.31 15.40,-5.31 16.10,-2.56 16.36,0.10 16.19,2.65 15.58,5.11 14.54,7.47 13.06,9.74 19.18,11.92 20.56,10.20 21.39,9.69 22.32,9.40 23.35,9.35">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="000000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010001" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000000" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="6.72" y="18.28" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_4_1" shape="5.28,27.86 15.93,21.27 15.26,19.37 15.29,18.37 15.54,17.34 16.04,16.28 16.78,15.18 13.66,8.96 11.77,11.76 9.45,13.94 6.74,15.44 3.65,16.26 0.16,16.40 -3.72,15.86 -2.04,22.47 0.61,23.16 1.85,23.92 3.05,24.96 4.19,26.27">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
+    <junction id="R1" type="priority" x="6.72" y="18.28" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_7_0 :R1_6_0" shape="5.28,27.86 15.93,21.27 15.26,19.37 15.29,18.37 15.54,17.34 16.04,16.28 16.78,15.18 13.66,8.96 11.77,11.76 9.45,13.94 6.74,15.44 3.65,16.26 0.16,16.40 -3.72,15.86 -2.04,22.47 0.61,23.16 1.85,23.92 3.05,24.96 4.19,26.27">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-18.61" y="5.75" incLanes="ring1_0 ring1_1 A2_in_0 A2_in_1" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_7_0 :R2_4_0 :R2_5_0 :R2_5_1" shape="-16.59,15.29 -10.32,12.61 -12.83,10.12 -14.69,7.49 -15.90,4.70 -16.46,1.77 -16.37,-1.32 -15.64,-4.55 -22.31,-3.26 -22.95,-1.06 -23.51,-0.18 -24.22,0.54 -25.09,1.11 -26.11,1.53 -22.40,13.48 -20.26,13.22 -19.26,13.41 -18.32,13.82 -17.43,14.45">
+        <request index="0" response="0000000" foes="0000000" cont="0"/>
+        <request index="1" response="0000000" foes="0001000" cont="0"/>
+        <request index="2" response="0000000" foes="1101000" cont="0"/>
+        <request index="3" response="0000110" foes="0000110" cont="1"/>
+        <request index="4" response="0000000" foes="1000000" cont="0"/>
+        <request index="5" response="0000100" foes="0000100" cont="0"/>
+        <request index="6" response="0010100" foes="0010100" cont="0"/>
+    </junction>
+    <junction id="R3" type="priority" x="-2.59" y="-19.31" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_6_0 :R3_5_0" shape="6.96,-14.73 6.77,-21.52 4.10,-22.90 2.79,-24.06 1.49,-25.54 0.21,-27.32 -1.05,-29.42 -9.26,-24.86 -8.71,-22.97 -8.85,-22.09 -9.28,-21.26 -9.98,-20.48 -10.96,-19.74 -9.43,-13.29 -6.69,-14.79 -3.95,-15.79 -1.22,-16.28 1.51,-16.26 4.24,-15.75">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
         <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-18.61" y="5.75" incLanes="ring1_0 ring1_1 A2_in_0 A2_in_1" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_2_1 :R2_4_0 :R2_4_1" shape="-16.59,15.29 -10.32,12.61 -12.83,10.12 -14.69,7.49 -15.90,4.70 -16.46,1.77 -16.37,-1.32 -15.64,-4.55 -22.31,-3.26 -22.95,-1.06 -23.51,-0.18 -24.22,0.54 -25.09,1.11 -26.11,1.53 -22.40,13.48 -20.26,13.22 -19.26,13.41 -18.32,13.82 -17.43,14.45">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="110000" cont="0"/>
-        <request index="3" response="000000" foes="100000" cont="0"/>
-        <request index="4" response="000100" foes="000100" cont="0"/>
-        <request index="5" response="001100" foes="001100" cont="0"/>
-    </junction>
-    <junction id="R3" type="priority" x="-2.59" y="-19.31" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_3_1" shape="6.96,-14.73 6.77,-21.52 4.10,-22.90 2.79,-24.06 1.49,-25.54 0.21,-27.32 -1.05,-29.42 -9.26,-24.86 -8.71,-22.97 -8.85,-22.09 -9.28,-21.26 -9.98,-20.48 -10.96,-19.74 -9.43,-13.29 -6.69,-14.79 -3.95,-15.79 -1.22,-16.28 1.51,-16.26 4.24,-15.75">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
+
+    <junction id=":R0_6_0" type="internal" x="18.37" y="-1.97" incLanes=":R0_4_0 ring3_0" intLanes=":R0_1_1 :R0_3_0"/>
+    <junction id=":R1_7_0" type="internal" x="12.09" y="14.24" incLanes=":R1_5_0 ring0_0" intLanes=":R1_2_1 :R1_4_0"/>
+    <junction id=":R2_7_0" type="internal" x="-14.59" y="11.29" incLanes=":R2_3_0 ring1_0" intLanes=":R2_0_1 :R2_2_0"/>
+    <junction id=":R3_6_0" type="internal" x="-7.56" y="-16.96" incLanes=":R3_4_0 ring2_0" intLanes=":R3_2_0 :R3_3_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="1" toLane="1" via=":R1_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_4_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="1" toLane="1" via=":R2_4_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="1" toLane="1" via=":R2_5_1" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="0" toLane="0" via=":R3_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="1" toLane="1" via=":R3_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_2_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="1" via=":R1_2_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="1" via=":R1_5_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_6_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="1" via=":R2_0_1" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="1" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_2_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_3_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_3_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_4_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_5_0" dir="s" state="M"/>
     <connection from="ring3" to="A0_out" fromLane="0" toLane="0" via=":R0_1_0" dir="r" state="M"/>
     <connection from="ring3" to="A0_out" fromLane="0" toLane="1" via=":R0_1_1" dir="r" state="M"/>
     <connection from="ring3" to="ring0" fromLane="0" toLane="0" via=":R0_3_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_3_1" dir="s" state="M"/>
+    <connection from="ring3" to="A0_out" fromLane="1" toLane="1" via=":R0_4_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_5_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="A0_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_3" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_3" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_4" to="A0_out" fromLane="0" toLane="1" via=":R0_6_0" dir="r" state="m"/>
+    <connection from=":R0_6" to="A0_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R0_5" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="A1_out" fromLane="0" toLane="1" via=":R1_7_0" dir="r" state="m"/>
+    <connection from=":R1_7" to="A1_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_6" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R2_4" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":R2_4" to="ring2" fromLane="1" toLane="1" dir="r" state="M"/>
+    <connection from=":R2_3" to="A2_out" fromLane="0" toLane="1" via=":R2_7_0" dir="r" state="m"/>
+    <connection from=":R2_7" to="A2_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R3_2" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_3" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_3" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_4" to="A3_out" fromLane="0" toLane="0" via=":R3_6_0" dir="r" state="m"/>
+    <connection from=":R3_6" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_5" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3" edges="ring0 ring1 ring2 ring3"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -60,8 +61,16 @@
         <lane id=":R0_2_1" index="1" speed="8.27" length="11.99" width="3.35" shape="18.46,1.51 18.27,4.09 18.27,6.34 18.45,8.25 18.82,9.82 19.38,11.06 20.12,11.97 21.04,12.54"/>
     </edge>
     <edge id=":R0_4" function="internal">
-        <lane id=":R0_4_0" index="0" speed="6.00" length="20.39" width="3.35" shape="18.46,1.51 17.89,5.02 16.96,8.11 15.65,10.79 13.97,13.06 11.92,14.91 9.50,16.35 6.71,17.37"/>
-        <lane id=":R0_4_1" index="1" speed="6.00" length="20.39" width="3.35" shape="15.16,-0.57 15.16,2.65 14.69,5.51 13.74,8.00 12.33,10.12 10.45,11.88 8.09,13.27 5.27,14.29"/>
+        <lane id=":R0_4_0" index="0" speed="6.00" length="21.14" width="3.35" shape="18.46,1.51 17.89,5.02 16.96,8.11 15.65,10.79 13.97,13.06 11.92,14.91 9.50,16.35 6.71,17.37"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="9.30" length="3.79" width="3.35" shape="15.16,-0.57 15.47,2.41 15.61,3.18"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="6.00" length="19.65" width="3.35" shape="15.16,-0.57 15.16,2.65 14.69,5.51 13.74,8.00 12.33,10.12 10.45,11.88 8.09,13.27 5.27,14.29"/>
+    </edge>
+    <edge id=":R0_7" function="internal">
+        <lane id=":R0_7_0" index="0" speed="9.30" length="11.30" width="3.35" shape="15.61,3.18 15.95,5.02 16.61,7.26 17.45,9.14 18.47,10.64 19.67,11.78 21.04,12.54"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="8.52" length="9.70" width="3.35" shape="-0.49,24.42 -0.75,23.12 -1.21,21.91 -1.87,20.80 -2.72,19.80 -3.77,18.89 -5.01,18.09 -6.45,17.38"/>
@@ -70,19 +79,35 @@
         <lane id=":R1_1_0" index="0" speed="6.65" length="8.38" width="3.35" shape="6.52,17.42 5.38,17.85 4.44,18.44 3.71,19.21 3.19,20.16 2.87,21.27 2.75,22.56 2.84,24.02"/>
     </edge>
     <edge id=":R1_2" function="internal">
-        <lane id=":R1_2_0" index="0" speed="6.00" length="12.53" width="3.35" shape="6.52,17.42 4.14,18.09 2.25,18.61 0.67,18.92 -0.81,19.00 -2.37,18.80 -4.18,18.27 -6.45,17.38"/>
-        <lane id=":R1_2_1" index="1" speed="6.00" length="12.53" width="3.35" shape="5.08,14.34 3.01,14.90 1.38,15.28 -0.00,15.47 -1.28,15.44 -2.63,15.18 -4.21,14.66 -6.18,13.86"/>
+        <lane id=":R1_2_0" index="0" speed="6.00" length="13.42" width="3.35" shape="6.52,17.42 4.14,18.09 2.25,18.61 0.67,18.92 -0.81,19.00 -2.37,18.80 -4.18,18.27 -6.45,17.38"/>
+    </edge>
+    <edge id=":R1_3" function="internal">
+        <lane id=":R1_3_0" index="0" speed="7.41" length="1.96" width="3.35" shape="5.08,14.34 4.22,14.76 3.54,15.50"/>
+    </edge>
+    <edge id=":R1_4" function="internal">
+        <lane id=":R1_4_0" index="0" speed="6.00" length="11.65" width="3.35" shape="5.08,14.34 3.01,14.90 1.38,15.28 -0.00,15.47 -1.28,15.44 -2.63,15.18 -4.21,14.66 -6.18,13.86"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="7.41" length="8.68" width="3.35" shape="3.54,15.50 3.04,16.56 2.72,17.95 2.58,19.65 2.62,21.67 2.84,24.02"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.87" length="9.52" width="3.35" shape="-14.27,11.81 -15.36,10.57 -16.48,9.58 -17.62,8.84 -18.80,8.34 -20.00,8.09 -21.23,8.08 -22.49,8.31"/>
         <lane id=":R2_0_1" index="1" speed="8.69" length="11.79" width="3.35" shape="-14.27,11.81 -15.93,9.81 -17.47,8.16 -18.89,6.85 -20.20,5.89 -21.38,5.28 -22.45,5.01 -23.40,5.09"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.00" length="17.66" width="3.35" shape="-14.27,11.81 -15.89,9.51 -17.14,7.18 -18.02,4.82 -18.53,2.42 -18.68,-0.01 -18.45,-2.48 -17.86,-4.98"/>
-        <lane id=":R2_2_1" index="1" speed="6.00" length="17.66" width="3.35" shape="-10.52,10.94 -12.28,9.11 -13.63,7.13 -14.58,5.00 -15.13,2.73 -15.27,0.30 -15.01,-2.27 -14.35,-4.98"/>
+        <lane id=":R2_2_0" index="0" speed="6.00" length="17.91" width="3.35" shape="-14.27,11.81 -15.89,9.51 -17.14,7.18 -18.02,4.82 -18.53,2.42 -18.68,-0.01 -18.45,-2.48 -17.86,-4.98"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="9.30" length="3.81" width="3.35" shape="-10.52,10.94 -12.75,9.06 -13.47,8.53"/>
     </edge>
     <edge id=":R2_4" function="internal">
-        <lane id=":R2_4_0" index="0" speed="8.85" length="9.83" width="3.35" shape="-24.31,1.86 -23.01,1.40 -21.84,0.76 -20.80,-0.05 -19.88,-1.02 -19.08,-2.17 -18.41,-3.49 -17.86,-4.98"/>
+        <lane id=":R2_4_0" index="0" speed="6.00" length="17.41" width="3.35" shape="-10.52,10.94 -12.28,9.11 -13.63,7.13 -14.58,5.00 -15.13,2.73 -15.27,0.30 -15.01,-2.27 -14.35,-4.98"/>
+    </edge>
+    <edge id=":R2_6" function="internal">
+        <lane id=":R2_6_0" index="0" speed="9.30" length="10.87" width="3.35" shape="-13.47,8.53 -14.85,7.52 -16.82,6.33 -18.66,5.49 -20.37,5.01 -21.95,4.87 -23.40,5.09"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="8.85" length="9.83" width="3.35" shape="-24.31,1.86 -23.01,1.40 -21.84,0.76 -20.80,-0.05 -19.88,-1.02 -19.08,-2.17 -18.41,-3.49 -17.86,-4.98"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="6.35" length="7.02" width="3.35" shape="-6.89,-23.24 -6.50,-21.96 -6.04,-20.89 -5.49,-20.01 -4.87,-19.33 -4.16,-18.85 -3.37,-18.57 -2.50,-18.49"/>
@@ -91,8 +116,16 @@
         <lane id=":R3_1_0" index="0" speed="8.80" length="10.00" width="3.35" shape="-12.91,-13.30 -11.87,-14.50 -11.04,-15.73 -10.43,-17.00 -10.04,-18.30 -9.86,-19.64 -9.89,-21.02 -10.14,-22.43"/>
     </edge>
     <edge id=":R3_2" function="internal">
-        <lane id=":R3_2_0" index="0" speed="6.00" length="11.50" width="3.35" shape="-12.91,-13.30 -11.36,-14.89 -10.09,-16.13 -8.94,-17.06 -7.76,-17.71 -6.40,-18.14 -4.70,-18.38 -2.50,-18.49"/>
-        <lane id=":R3_2_1" index="1" speed="6.00" length="11.50" width="3.35" shape="-11.24,-10.21 -9.65,-11.77 -8.16,-13.07 -6.77,-14.10 -5.48,-14.88 -4.30,-15.40 -3.21,-15.65 -2.23,-15.65"/>
+        <lane id=":R3_2_0" index="0" speed="6.00" length="12.17" width="3.35" shape="-12.91,-13.30 -11.36,-14.89 -10.09,-16.13 -8.94,-17.06 -7.76,-17.71 -6.40,-18.14 -4.70,-18.38 -2.50,-18.49"/>
+    </edge>
+    <edge id=":R3_3" function="internal">
+        <lane id=":R3_3_0" index="0" speed="9.30" length="2.96" width="3.35" shape="-11.24,-10.21 -10.41,-11.29 -9.80,-12.60 -9.76,-12.75"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="6.00" length="10.83" width="3.35" shape="-11.24,-10.21 -9.65,-11.77 -8.16,-13.07 -6.77,-14.10 -5.48,-14.88 -4.30,-15.40 -3.21,-15.65 -2.23,-15.65"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="9.30" length="9.80" width="3.35" shape="-9.76,-12.75 -9.42,-14.12 -9.26,-15.87 -9.33,-17.83 -9.62,-20.02 -10.14,-22.43"/>
     </edge>
     <edge id=":R4_0" function="internal">
         <lane id=":R4_0_0" index="0" speed="9.30" length="14.47" width="3.35" shape="10.77,-24.73 10.89,-22.07 11.02,-19.98 11.26,-18.28 11.67,-16.75 12.34,-15.20 13.36,-13.40 14.81,-11.17"/>
@@ -103,8 +136,16 @@
         <lane id=":R4_2_1" index="1" speed="6.77" length="10.02" width="3.35" shape="-2.30,-18.49 -0.55,-18.64 0.93,-19.03 2.12,-19.64 3.03,-20.49 3.66,-21.57 4.01,-22.88 4.07,-24.42"/>
     </edge>
     <edge id=":R4_4" function="internal">
-        <lane id=":R4_4_0" index="0" speed="6.00" length="18.43" width="3.35" shape="-2.30,-18.49 1.00,-18.40 4.02,-17.99 6.75,-17.26 9.19,-16.21 11.35,-14.85 13.22,-13.17 14.81,-11.17"/>
-        <lane id=":R4_4_1" index="1" speed="6.00" length="18.43" width="3.35" shape="-2.03,-15.62 0.94,-15.09 3.63,-14.36 6.05,-13.44 8.20,-12.33 10.07,-11.03 11.66,-9.54 12.99,-7.86"/>
+        <lane id=":R4_4_0" index="0" speed="6.00" length="19.45" width="3.35" shape="-2.30,-18.49 1.00,-18.40 4.02,-17.99 6.75,-17.26 9.19,-16.21 11.35,-14.85 13.22,-13.17 14.81,-11.17"/>
+    </edge>
+    <edge id=":R4_5" function="internal">
+        <lane id=":R4_5_0" index="0" speed="7.16" length="2.59" width="3.35" shape="-2.03,-15.62 -0.30,-15.58 0.53,-15.80"/>
+    </edge>
+    <edge id=":R4_6" function="internal">
+        <lane id=":R4_6_0" index="0" speed="6.00" length="17.41" width="3.35" shape="-2.03,-15.62 0.94,-15.09 3.63,-14.36 6.05,-13.44 8.20,-12.33 10.07,-11.03 11.66,-9.54 12.99,-7.86"/>
+    </edge>
+    <edge id=":R4_7" function="internal">
+        <lane id=":R4_7_0" index="0" speed="7.16" length="10.08" width="3.35" shape="0.53,-15.80 1.14,-15.96 2.30,-16.78 3.17,-18.04 3.76,-19.73 4.06,-21.86 4.07,-24.42"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -168,93 +209,119 @@
     <junction id="A2" type="dead_end" x="-244.61" y="65.67" incLanes="A2_out_0 A2_out_1" intLanes="" shape="-244.61,65.67 -242.79,72.12 -244.61,65.67"/>
     <junction id="A3" type="dead_end" x="-54.16" y="-205.72" incLanes="A3_out_0" intLanes="" shape="-54.16,-205.72 -57.41,-204.91 -54.16,-205.72"/>
     <junction id="A4" type="dead_end" x="-1.89" y="-190.00" incLanes="A4_out_0 A4_out_1" intLanes="" shape="-1.89,-190.00 -8.58,-189.69 -1.89,-190.00"/>
-    <junction id="R0" type="priority" x="12.78" y="11.07" incLanes="A0_in_0 A0_in_1 ring4_0 ring4_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_4_1" shape="17.96,20.33 22.89,7.87 21.12,6.70 20.55,5.88 20.17,4.91 20.01,3.79 20.04,2.51 13.41,-1.68 13.34,2.56 12.53,6.12 10.97,8.97 8.65,11.14 5.58,12.61 1.76,13.39 6.83,19.07 9.17,18.51 10.96,18.28 12.47,18.37 13.96,18.76 15.70,19.42">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
-        <request index="5" response="000000" foes="000010" cont="0"/>
+    <junction id="R0" type="priority" x="12.78" y="11.07" incLanes="A0_in_0 A0_in_1 ring4_0 ring4_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_7_0 :R0_6_0" shape="17.96,20.33 22.89,7.87 21.12,6.70 20.55,5.88 20.17,4.91 20.01,3.79 20.04,2.51 13.41,-1.68 13.34,2.56 12.53,6.12 10.97,8.97 8.65,11.14 5.58,12.61 1.76,13.39 6.83,19.07 9.17,18.51 10.96,18.28 12.47,18.37 13.96,18.76 15.70,19.42">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="0.28" y="16.91" incLanes="A1_in_0 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_1_0 :R1_2_0 :R1_2_1" shape="-2.15,24.63 4.50,23.81 4.68,21.72 5.12,20.81 5.79,19.99 6.69,19.27 7.82,18.64 6.99,11.58 5.12,12.63 3.13,13.30 1.02,13.58 -1.21,13.48 -3.56,12.98 -6.04,12.10 -6.59,19.14 -4.33,20.50 -3.49,21.36 -2.85,22.33 -2.40,23.42">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R1" type="priority" x="0.28" y="16.91" incLanes="A1_in_0 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_1_0 :R1_2_0 :R1_5_0 :R1_4_0" shape="-2.15,24.63 4.50,23.81 4.68,21.72 5.12,20.81 5.79,19.99 6.69,19.27 7.82,18.64 6.99,11.58 5.12,12.63 3.13,13.30 1.02,13.58 -1.21,13.48 -3.56,12.98 -6.04,12.10 -6.59,19.14 -4.33,20.50 -3.49,21.36 -2.85,22.33 -2.40,23.42">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-16.84" y="1.50" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_2_1 :R2_4_0" shape="-16.08,12.23 -8.53,10.48 -10.90,8.02 -12.59,5.51 -13.60,2.95 -13.94,0.34 -13.60,-2.32 -12.59,-4.99 -19.61,-4.97 -20.75,-2.55 -21.54,-1.60 -22.47,-0.81 -23.54,-0.20 -24.76,0.25 -22.04,9.92 -19.87,9.76 -18.86,10.02 -17.89,10.52 -16.96,11.26">
-        <request index="0" response="00000" foes="00000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="00000" cont="0"/>
-        <request index="4" response="00100" foes="00100" cont="0"/>
+    <junction id="R2" type="priority" x="-16.84" y="1.50" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_6_0 :R2_4_0 :R2_5_0" shape="-16.08,12.23 -8.53,10.48 -10.90,8.02 -12.59,5.51 -13.60,2.95 -13.94,0.34 -13.60,-2.32 -12.59,-4.99 -19.61,-4.97 -20.75,-2.55 -21.54,-1.60 -22.47,-0.81 -23.54,-0.20 -24.76,0.25 -22.04,9.92 -19.87,9.76 -18.86,10.02 -17.89,10.52 -16.96,11.26">
+        <request index="0" response="000000" foes="000000" cont="0"/>
+        <request index="1" response="000000" foes="001000" cont="0"/>
+        <request index="2" response="000000" foes="101000" cont="0"/>
+        <request index="3" response="000110" foes="000110" cont="1"/>
+        <request index="4" response="000000" foes="000000" cont="0"/>
+        <request index="5" response="000100" foes="000100" cont="0"/>
     </junction>
-    <junction id="R3" type="priority" x="-6.69" y="-15.53" incLanes="A3_in_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_2_1" shape="1.87,-13.38 -0.33,-20.20 -2.68,-20.55 -3.59,-21.03 -4.32,-21.70 -4.88,-22.57 -5.26,-23.64 -11.76,-22.02 -11.53,-19.41 -11.75,-18.18 -12.19,-17.01 -12.86,-15.90 -13.75,-14.84 -10.41,-8.67 -8.92,-10.42 -7.21,-11.80 -5.27,-12.78 -3.11,-13.37 -0.73,-13.57">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R3" type="priority" x="-6.69" y="-15.53" incLanes="A3_in_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_5_0 :R3_4_0" shape="1.87,-13.38 -0.33,-20.20 -2.68,-20.55 -3.59,-21.03 -4.32,-21.70 -4.88,-22.57 -5.26,-23.64 -11.76,-22.02 -11.53,-19.41 -11.75,-18.18 -12.19,-17.01 -12.86,-15.90 -13.75,-14.84 -10.41,-8.67 -8.92,-10.42 -7.21,-11.80 -5.27,-12.78 -3.11,-13.37 -0.73,-13.57">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R4" type="priority" x="6.15" y="-15.75" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_4_1" shape="12.04,-6.14 15.70,-12.80 13.99,-14.82 13.01,-16.53 12.56,-18.16 12.46,-19.93 12.48,-22.07 12.44,-24.81 -0.95,-24.19 -1.29,-22.00 -1.80,-21.16 -2.55,-20.50 -3.52,-20.01 -4.72,-19.69 -6.52,-12.05">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
-        <request index="5" response="000000" foes="000010" cont="0"/>
+    <junction id="R4" type="priority" x="6.15" y="-15.75" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_7_0 :R4_6_0" shape="12.04,-6.14 15.70,-12.80 13.99,-14.82 13.01,-16.53 12.56,-18.16 12.46,-19.93 12.48,-22.07 12.44,-24.81 -0.95,-24.19 -1.29,-22.00 -1.80,-21.16 -2.55,-20.50 -3.52,-20.01 -4.72,-19.69 -6.52,-12.05">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
     </junction>
+
+    <junction id=":R0_7_0" type="internal" x="15.61" y="3.18" incLanes=":R0_5_0 ring4_0" intLanes=":R0_2_1 :R0_4_0"/>
+    <junction id=":R1_5_0" type="internal" x="3.54" y="15.50" incLanes=":R1_3_0 ring0_0" intLanes=":R1_1_0 :R1_2_0"/>
+    <junction id=":R2_6_0" type="internal" x="-13.47" y="8.53" incLanes=":R2_3_0 ring1_0" intLanes=":R2_0_1 :R2_2_0"/>
+    <junction id=":R3_5_0" type="internal" x="-9.76" y="-12.75" incLanes=":R3_3_0 ring2_0" intLanes=":R3_1_0 :R3_2_0"/>
+    <junction id=":R4_7_0" type="internal" x="0.53" y="-15.80" incLanes=":R4_5_0 ring3_0" intLanes=":R4_2_1 :R4_4_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="0" toLane="0" via=":R3_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A4_in" to="ring4" fromLane="0" toLane="0" via=":R4_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A4_in" to="ring4" fromLane="1" toLane="1" via=":R4_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_1_0" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_2_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_2_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="0" via=":R1_3_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="1" via=":R2_0_1" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="1" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_2_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_2_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_3_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_4_0" dir="s" state="M"/>
     <connection from="ring3" to="A4_out" fromLane="0" toLane="0" via=":R4_2_0" dir="r" state="M"/>
     <connection from="ring3" to="A4_out" fromLane="0" toLane="1" via=":R4_2_1" dir="r" state="M"/>
     <connection from="ring3" to="ring4" fromLane="0" toLane="0" via=":R4_4_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_4_1" dir="s" state="M"/>
+    <connection from="ring3" to="A4_out" fromLane="1" toLane="1" via=":R4_5_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_6_0" dir="s" state="M"/>
     <connection from="ring4" to="A0_out" fromLane="0" toLane="0" via=":R0_2_0" dir="r" state="M"/>
     <connection from="ring4" to="A0_out" fromLane="0" toLane="1" via=":R0_2_1" dir="r" state="M"/>
     <connection from="ring4" to="ring0" fromLane="0" toLane="0" via=":R0_4_0" dir="s" state="M"/>
-    <connection from="ring4" to="ring0" fromLane="1" toLane="1" via=":R0_4_1" dir="s" state="M"/>
+    <connection from="ring4" to="A0_out" fromLane="1" toLane="1" via=":R0_5_0" dir="r" state="m"/>
+    <connection from="ring4" to="ring0" fromLane="1" toLane="1" via=":R0_6_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_0" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_4" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_4" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_5" to="A0_out" fromLane="0" toLane="1" via=":R0_7_0" dir="r" state="m"/>
+    <connection from=":R0_7" to="A0_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R0_6" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_1" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_2" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_2" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_3" to="A1_out" fromLane="0" toLane="0" via=":R1_5_0" dir="r" state="m"/>
+    <connection from=":R1_5" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_4" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R2_4" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_3" to="A2_out" fromLane="0" toLane="1" via=":R2_6_0" dir="r" state="m"/>
+    <connection from=":R2_6" to="A2_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_2" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_2" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_3" to="A3_out" fromLane="0" toLane="0" via=":R3_5_0" dir="r" state="m"/>
+    <connection from=":R3_5" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_4" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_4" to="ring4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R4_4" to="ring4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R4_5" to="A4_out" fromLane="0" toLane="1" via=":R4_7_0" dir="r" state="m"/>
+    <connection from=":R4_7" to="A4_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R4_6" to="ring4" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3 R4" edges="ring0 ring1 ring2 ring3 ring4"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -58,8 +59,16 @@
         <lane id=":R0_1_0" index="0" speed="9.13" length="11.07" width="3.44" shape="23.09,10.84 22.52,12.22 22.20,13.64 22.12,15.10 22.29,16.59 22.71,18.13 23.37,19.70 24.28,21.32"/>
     </edge>
     <edge id=":R0_2" function="internal">
-        <lane id=":R0_2_0" index="0" speed="6.90" length="14.87" width="3.44" shape="23.09,10.84 21.84,13.34 20.84,15.31 19.91,16.88 18.87,18.18 17.54,19.35 15.75,20.52 13.31,21.83"/>
-        <lane id=":R0_2_1" index="1" speed="6.90" length="14.87" width="3.44" shape="20.26,8.83 19.05,11.22 18.07,13.10 17.15,14.58 16.12,15.81 14.82,16.92 13.08,18.03 10.74,19.27"/>
+        <lane id=":R0_2_0" index="0" speed="6.90" length="15.17" width="3.44" shape="23.09,10.84 21.84,13.34 20.84,15.31 19.91,16.88 18.87,18.18 17.54,19.35 15.75,20.52 13.31,21.83"/>
+    </edge>
+    <edge id=":R0_3" function="internal">
+        <lane id=":R0_3_0" index="0" speed="10.04" length="2.45" width="3.44" shape="20.26,8.83 19.91,9.92 19.88,11.23"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="6.90" length="14.57" width="3.44" shape="20.26,8.83 19.05,11.22 18.07,13.10 17.15,14.58 16.12,15.81 14.82,16.92 13.08,18.03 10.74,19.27"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="10.04" length="11.09" width="3.44" shape="19.88,11.23 20.15,12.78 20.72,14.57 21.60,16.58 22.79,18.84 24.28,21.32"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="9.49" length="11.58" width="3.44" shape="-30.97,-10.17 -29.06,-10.22 -27.30,-10.46 -25.70,-10.90 -24.25,-11.54 -22.97,-12.38 -21.84,-13.42 -20.86,-14.66"/>
@@ -69,8 +78,16 @@
         <lane id=":R1_2_0" index="0" speed="6.83" length="9.41" width="3.44" shape="-25.38,2.72 -25.56,1.16 -25.96,-0.16 -26.57,-1.26 -27.40,-2.12 -28.44,-2.74 -29.69,-3.14 -31.16,-3.30"/>
     </edge>
     <edge id=":R1_3" function="internal">
-        <lane id=":R1_3_0" index="0" speed="6.90" length="18.28" width="3.44" shape="-25.38,2.72 -25.52,-0.67 -25.54,-3.34 -25.35,-5.53 -24.87,-7.51 -24.01,-9.52 -22.71,-11.82 -20.86,-14.66"/>
-        <lane id=":R1_3_1" index="1" speed="6.90" length="18.28" width="3.44" shape="-21.87,3.13 -22.28,0.43 -22.35,-2.17 -22.06,-4.67 -21.43,-7.06 -20.44,-9.35 -19.11,-11.53 -17.42,-13.62"/>
+        <lane id=":R1_3_0" index="0" speed="6.90" length="18.52" width="3.44" shape="-25.38,2.72 -25.52,-0.67 -25.54,-3.34 -25.35,-5.53 -24.87,-7.51 -24.01,-9.52 -22.71,-11.82 -20.86,-14.66"/>
+    </edge>
+    <edge id=":R1_4" function="internal">
+        <lane id=":R1_4_0" index="0" speed="8.25" length="2.70" width="3.44" shape="-21.87,3.13 -22.38,1.48 -22.85,0.63"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="6.90" length="18.05" width="3.44" shape="-21.87,3.13 -22.28,0.43 -22.35,-2.17 -22.06,-4.67 -21.43,-7.06 -20.44,-9.35 -19.11,-11.53 -17.42,-13.62"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="8.25" length="9.63" width="3.44" shape="-22.85,0.63 -23.17,0.07 -24.23,-1.09 -25.55,-2.01 -27.15,-2.68 -29.02,-3.11 -31.16,-3.30"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.64" length="9.44" width="3.44" shape="-12.20,-28.42 -11.47,-27.32 -10.59,-26.43 -9.57,-25.75 -8.41,-25.28 -7.10,-25.02 -5.65,-24.98 -4.05,-25.14"/>
@@ -80,8 +97,16 @@
         <lane id=":R2_2_0" index="0" speed="7.57" length="9.42" width="3.44" shape="-19.49,-16.47 -18.54,-17.64 -17.85,-18.83 -17.42,-20.05 -17.24,-21.28 -17.31,-22.54 -17.65,-23.81 -18.24,-25.11"/>
     </edge>
     <edge id=":R2_3" function="internal">
-        <lane id=":R2_3_0" index="0" speed="6.90" length="17.55" width="3.44" shape="-19.49,-16.47 -17.20,-18.92 -15.33,-20.78 -13.64,-22.17 -11.91,-23.18 -9.88,-23.94 -7.34,-24.56 -4.05,-25.14"/>
-        <lane id=":R2_3_1" index="1" speed="6.90" length="17.55" width="3.44" shape="-17.31,-13.74 -15.22,-16.00 -13.52,-17.73 -11.98,-19.01 -10.40,-19.96 -8.55,-20.68 -6.23,-21.25 -3.21,-21.80"/>
+        <lane id=":R2_3_0" index="0" speed="6.90" length="18.30" width="3.44" shape="-19.49,-16.47 -17.20,-18.92 -15.33,-20.78 -13.64,-22.17 -11.91,-23.18 -9.88,-23.94 -7.34,-24.56 -4.05,-25.14"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="8.54" length="2.75" width="3.44" shape="-17.31,-13.74 -16.51,-14.86 -16.03,-16.15"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="6.90" length="16.79" width="3.44" shape="-17.31,-13.74 -15.22,-16.00 -13.52,-17.73 -11.98,-19.01 -10.40,-19.96 -8.55,-20.68 -6.23,-21.25 -3.21,-21.80"/>
+    </edge>
+    <edge id=":R2_6" function="internal">
+        <lane id=":R2_6_0" index="0" speed="8.54" length="9.42" width="3.44" shape="-16.03,-16.15 -15.85,-17.60 -15.98,-19.23 -16.43,-21.02 -17.18,-22.98 -18.24,-25.11"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="6.42" length="7.58" width="3.44" shape="10.61,-29.50 10.14,-28.24 9.88,-27.09 9.83,-26.03 10.01,-25.06 10.41,-24.20 11.02,-23.42 11.85,-22.74"/>
@@ -91,8 +116,16 @@
         <lane id=":R3_2_0" index="0" speed="9.55" length="11.37" width="3.44" shape="-3.86,-25.17 -2.38,-25.53 -1.00,-26.11 0.27,-26.92 1.45,-27.94 2.52,-29.18 3.48,-30.64 4.35,-32.33"/>
     </edge>
     <edge id=":R3_3" function="internal">
-        <lane id=":R3_3_0" index="0" speed="6.90" length="15.36" width="3.44" shape="-3.86,-25.17 -0.87,-25.67 1.53,-26.02 3.54,-26.14 5.36,-25.96 7.22,-25.38 9.31,-24.34 11.85,-22.74"/>
-        <lane id=":R3_3_1" index="1" speed="6.90" length="15.36" width="3.44" shape="-3.01,-21.83 -0.46,-22.24 1.58,-22.52 3.28,-22.59 4.84,-22.40 6.42,-21.88 8.20,-20.97 10.36,-19.60"/>
+        <lane id=":R3_3_0" index="0" speed="6.90" length="16.59" width="3.44" shape="-3.86,-25.17 -0.87,-25.67 1.53,-26.02 3.54,-26.14 5.36,-25.96 7.22,-25.38 9.31,-24.34 11.85,-22.74"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="10.22" length="2.06" width="3.44" shape="-3.01,-21.83 -2.17,-22.15 -1.26,-22.87"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="6.90" length="14.14" width="3.44" shape="-3.01,-21.83 -0.46,-22.24 1.58,-22.52 3.28,-22.59 4.84,-22.40 6.42,-21.88 8.20,-20.97 10.36,-19.60"/>
+    </edge>
+    <edge id=":R3_6" function="internal">
+        <lane id=":R3_6_0" index="0" speed="10.22" length="11.05" width="3.44" shape="-1.26,-22.87 -0.28,-23.98 0.77,-25.48 1.89,-27.37 3.08,-29.66 4.35,-32.33"/>
     </edge>
     <edge id=":R4_0" function="internal">
         <lane id=":R4_0_0" index="0" speed="6.42" length="7.25" width="3.44" shape="27.02,-15.88 25.91,-15.23 25.01,-14.52 24.32,-13.76 23.84,-12.94 23.58,-12.07 23.53,-11.14 23.69,-10.15"/>
@@ -103,8 +136,16 @@
         <lane id=":R4_2_1" index="1" speed="9.52" length="12.52" width="3.44" shape="12.02,-22.63 13.65,-21.69 15.30,-21.03 16.98,-20.66 18.67,-20.57 20.39,-20.76 22.12,-21.24 23.88,-22.01"/>
     </edge>
     <edge id=":R4_4" function="internal">
-        <lane id=":R4_4_0" index="0" speed="6.90" length="16.55" width="3.44" shape="12.02,-22.63 14.79,-20.88 17.06,-19.53 18.91,-18.33 20.42,-17.04 21.66,-15.41 22.73,-13.20 23.69,-10.15"/>
-        <lane id=":R4_4_1" index="1" speed="6.90" length="16.55" width="3.44" shape="10.53,-19.49 12.90,-17.99 14.84,-16.82 16.42,-15.78 17.71,-14.67 18.77,-13.26 19.68,-11.36 20.50,-8.74"/>
+        <lane id=":R4_4_0" index="0" speed="6.90" length="17.81" width="3.44" shape="12.02,-22.63 14.79,-20.88 17.06,-19.53 18.91,-18.33 20.42,-17.04 21.66,-15.41 22.73,-13.20 23.69,-10.15"/>
+    </edge>
+    <edge id=":R4_5" function="internal">
+        <lane id=":R4_5_0" index="0" speed="10.08" length="2.73" width="3.44" shape="10.53,-19.49 11.70,-18.94 13.11,-18.70"/>
+    </edge>
+    <edge id=":R4_6" function="internal">
+        <lane id=":R4_6_0" index="0" speed="6.90" length="15.28" width="3.44" shape="10.53,-19.49 12.90,-17.99 14.84,-16.82 16.42,-15.78 17.71,-14.67 18.77,-13.26 19.68,-11.36 20.50,-8.74"/>
+    </edge>
+    <edge id=":R4_7" function="internal">
+        <lane id=":R4_7_0" index="0" speed="10.08" length="11.38" width="3.44" shape="13.11,-18.70 14.77,-18.75 16.68,-19.11 18.84,-19.78 21.24,-20.74 23.88,-22.01"/>
     </edge>
     <edge id=":R5_0" function="internal">
         <lane id=":R5_0_0" index="0" speed="9.07" length="11.18" width="3.44" shape="32.41,-2.12 30.66,-1.41 29.13,-0.58 27.84,0.38 26.77,1.46 25.93,2.66 25.31,3.98 24.93,5.42"/>
@@ -114,8 +155,16 @@
         <lane id=":R5_1_1" index="1" speed="6.74" length="10.28" width="3.44" shape="23.74,-9.96 24.32,-8.25 25.07,-6.89 25.98,-5.88 27.05,-5.22 28.30,-4.92 29.70,-4.97 31.27,-5.37"/>
     </edge>
     <edge id=":R5_3" function="internal">
-        <lane id=":R5_3_0" index="0" speed="6.90" length="14.88" width="3.44" shape="23.74,-9.96 24.50,-7.16 25.08,-4.98 25.47,-3.16 25.66,-1.47 25.64,0.36 25.40,2.57 24.93,5.42"/>
-        <lane id=":R5_3_1" index="1" speed="6.90" length="14.88" width="3.44" shape="20.56,-8.55 21.23,-6.03 21.72,-4.06 22.04,-2.43 22.18,-0.90 22.13,0.74 21.88,2.73 21.45,5.30"/>
+        <lane id=":R5_3_0" index="0" speed="6.90" length="15.66" width="3.44" shape="23.74,-9.96 24.50,-7.16 25.08,-4.98 25.47,-3.16 25.66,-1.47 25.64,0.36 25.40,2.57 24.93,5.42"/>
+    </edge>
+    <edge id=":R5_4" function="internal">
+        <lane id=":R5_4_0" index="0" speed="7.47" length="3.16" width="3.44" shape="20.56,-8.55 21.18,-6.93 22.04,-5.80"/>
+    </edge>
+    <edge id=":R5_5" function="internal">
+        <lane id=":R5_5_0" index="0" speed="6.90" length="14.09" width="3.44" shape="20.56,-8.55 21.23,-6.03 21.72,-4.06 22.04,-2.43 22.18,-0.90 22.13,0.74 21.88,2.73 21.45,5.30"/>
+    </edge>
+    <edge id=":R5_6" function="internal">
+        <lane id=":R5_6_0" index="0" speed="7.47" length="9.73" width="3.44" shape="22.04,-5.80 22.11,-5.70 23.34,-4.86 24.87,-4.40 26.71,-4.34 28.84,-4.66 31.27,-5.37"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -191,48 +240,61 @@
     <junction id="A3" type="dead_end" x="94.37" y="-227.24" incLanes="A3_out_0" intLanes="" shape="94.37,-227.24 91.24,-228.66 94.37,-227.24"/>
     <junction id="A4" type="dead_end" x="188.69" y="-104.51" incLanes="A4_out_0 A4_out_1" intLanes="" shape="188.69,-104.51 185.55,-110.63 188.69,-104.51"/>
     <junction id="A5" type="dead_end" x="191.06" y="-59.50" incLanes="A5_out_0 A5_out_1" intLanes="" shape="191.06,-59.50 188.79,-65.99 191.06,-59.50"/>
-    <junction id="R0" type="priority" x="18.37" y="15.19" incLanes="A0_in_0 ring5_0 ring5_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_2_1" shape="19.92,24.08 25.73,20.40 24.22,17.28 23.88,15.82 23.81,14.42 24.02,13.10 24.51,11.85 18.83,7.82 17.79,10.63 16.79,12.68 15.63,14.20 14.14,15.43 12.14,16.62 9.45,17.99 14.55,23.05 16.58,22.12 17.51,22.13 18.37,22.46 19.17,23.11">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
-    </junction>
-    <junction id="R1" type="priority" x="-23.35" y="-4.80" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_3_0 :R1_3_1" shape="-15.60,-13.07 -22.58,-15.18 -24.54,-13.28 -25.83,-12.63 -27.32,-12.18 -29.02,-11.94 -30.93,-11.89 -31.21,-1.58 -29.01,-1.07 -28.23,-0.50 -27.65,0.29 -27.27,1.30 -27.11,2.53 -20.06,3.33 -20.50,0.27 -20.46,-2.66 -19.95,-5.46 -18.98,-8.13 -17.53,-10.66">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="R2" type="priority" x="-13.34" y="-19.76" incLanes="A2_in_0 A2_in_1 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_3_0 :R2_3_1" shape="-1.46,-20.33 -4.92,-26.75 -7.36,-26.73 -8.39,-27.04 -9.28,-27.56 -10.05,-28.30 -10.70,-29.24 -19.74,-24.28 -18.99,-22.01 -19.00,-20.92 -19.26,-19.86 -19.79,-18.83 -20.57,-17.83 -16.20,-12.35 -14.28,-14.82 -12.16,-16.83 -9.82,-18.39 -7.27,-19.49 -4.50,-20.14">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="R3" type="priority" x="2.34" y="-23.72" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_3_1" shape="12.66,-15.96 14.09,-23.32 12.38,-24.93 11.93,-25.81 11.75,-26.75 11.83,-27.74 12.18,-28.79 2.78,-33.04 0.95,-29.94 -0.11,-28.79 -1.26,-27.90 -2.50,-27.28 -3.84,-26.92 -3.92,-19.94 -0.60,-20.29 2.49,-20.24 5.36,-19.78 8.02,-18.91 10.45,-17.64">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="R4" type="priority" x="17.10" y="-16.60" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_4_1" shape="19.94,-4.15 25.81,-8.85 25.57,-11.24 25.79,-12.21 26.23,-13.06 26.91,-13.77 27.80,-14.35 21.53,-26.60 19.35,-25.58 17.34,-24.86 15.50,-24.43 13.83,-24.30 12.34,-24.45 11.02,-24.91 6.22,-19.37 9.54,-18.01 12.45,-16.18 14.94,-13.88 17.02,-11.11 18.69,-7.87">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
-        <request index="5" response="000000" foes="000010" cont="0"/>
-    </junction>
-    <junction id="R5" type="priority" x="23.82" y="-0.94" incLanes="A5_in_0 ring4_0 ring4_1" intLanes=":R5_0_0 :R5_1_0 :R5_1_1 :R5_3_0 :R5_3_1" shape="32.98,-0.50 29.57,-10.24 27.54,-10.00 26.63,-10.26 25.77,-10.77 24.97,-11.54 24.21,-12.59 16.76,-11.57 18.39,-8.60 19.56,-5.69 20.27,-2.86 20.53,-0.09 20.34,2.61 19.69,5.24 26.66,5.49 27.69,3.03 28.61,1.97 29.79,1.03 31.25,0.21">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
+    <junction id="R0" type="priority" x="18.37" y="15.19" incLanes="A0_in_0 ring5_0 ring5_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_5_0 :R0_4_0" shape="19.92,24.08 25.73,20.40 24.22,17.28 23.88,15.82 23.81,14.42 24.02,13.10 24.51,11.85 18.83,7.82 17.79,10.63 16.79,12.68 15.63,14.20 14.14,15.43 12.14,16.62 9.45,17.99 14.55,23.05 16.58,22.12 17.51,22.13 18.37,22.46 19.17,23.11">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
         <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
+    <junction id="R1" type="priority" x="-23.35" y="-4.80" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_3_0 :R1_6_0 :R1_5_0" shape="-15.60,-13.07 -22.58,-15.18 -24.54,-13.28 -25.83,-12.63 -27.32,-12.18 -29.02,-11.94 -30.93,-11.89 -31.21,-1.58 -29.01,-1.07 -28.23,-0.50 -27.65,0.29 -27.27,1.30 -27.11,2.53 -20.06,3.33 -20.50,0.27 -20.46,-2.66 -19.95,-5.46 -18.98,-8.13 -17.53,-10.66">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000010" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-13.34" y="-19.76" incLanes="A2_in_0 A2_in_1 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_3_0 :R2_6_0 :R2_5_0" shape="-1.46,-20.33 -4.92,-26.75 -7.36,-26.73 -8.39,-27.04 -9.28,-27.56 -10.05,-28.30 -10.70,-29.24 -19.74,-24.28 -18.99,-22.01 -19.00,-20.92 -19.26,-19.86 -19.79,-18.83 -20.57,-17.83 -16.20,-12.35 -14.28,-14.82 -12.16,-16.83 -9.82,-18.39 -7.27,-19.49 -4.50,-20.14">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000010" cont="0"/>
+    </junction>
+    <junction id="R3" type="priority" x="2.34" y="-23.72" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_6_0 :R3_5_0" shape="12.66,-15.96 14.09,-23.32 12.38,-24.93 11.93,-25.81 11.75,-26.75 11.83,-27.74 12.18,-28.79 2.78,-33.04 0.95,-29.94 -0.11,-28.79 -1.26,-27.90 -2.50,-27.28 -3.84,-26.92 -3.92,-19.94 -0.60,-20.29 2.49,-20.24 5.36,-19.78 8.02,-18.91 10.45,-17.64">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000010" cont="0"/>
+    </junction>
+    <junction id="R4" type="priority" x="17.10" y="-16.60" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_7_0 :R4_6_0" shape="19.94,-4.15 25.81,-8.85 25.57,-11.24 25.79,-12.21 26.23,-13.06 26.91,-13.77 27.80,-14.35 21.53,-26.60 19.35,-25.58 17.34,-24.86 15.50,-24.43 13.83,-24.30 12.34,-24.45 11.02,-24.91 6.22,-19.37 9.54,-18.01 12.45,-16.18 14.94,-13.88 17.02,-11.11 18.69,-7.87">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+    <junction id="R5" type="priority" x="23.82" y="-0.94" incLanes="A5_in_0 ring4_0 ring4_1" intLanes=":R5_0_0 :R5_1_0 :R5_1_1 :R5_3_0 :R5_6_0 :R5_5_0" shape="32.98,-0.50 29.57,-10.24 27.54,-10.00 26.63,-10.26 25.77,-10.77 24.97,-11.54 24.21,-12.59 16.76,-11.57 18.39,-8.60 19.56,-5.69 20.27,-2.86 20.53,-0.09 20.34,2.61 19.69,5.24 26.66,5.49 27.69,3.03 28.61,1.97 29.79,1.03 31.25,0.21">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="000000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010001" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000000" cont="0"/>
+    </junction>
+
+    <junction id=":R0_5_0" type="internal" x="19.88" y="11.23" incLanes=":R0_3_0 ring5_0" intLanes=":R0_1_0 :R0_2_0"/>
+    <junction id=":R1_6_0" type="internal" x="-22.85" y="0.63" incLanes=":R1_4_0 ring0_0" intLanes=":R1_2_0 :R1_3_0"/>
+    <junction id=":R2_6_0" type="internal" x="-16.03" y="-16.15" incLanes=":R2_4_0 ring1_0" intLanes=":R2_2_0 :R2_3_0"/>
+    <junction id=":R3_6_0" type="internal" x="-1.26" y="-22.87" incLanes=":R3_4_0 ring2_0" intLanes=":R3_2_0 :R3_3_0"/>
+    <junction id=":R4_7_0" type="internal" x="13.11" y="-18.70" incLanes=":R4_5_0 ring3_0" intLanes=":R4_2_1 :R4_4_0"/>
+    <junction id=":R5_6_0" type="internal" x="22.04" y="-5.80" incLanes=":R5_4_0 ring4_0" intLanes=":R5_1_1 :R5_3_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
@@ -246,55 +308,73 @@
     <connection from="A5_in" to="ring5" fromLane="0" toLane="0" via=":R5_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_2_0" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_3_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_3_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="0" via=":R1_4_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_5_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_2_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_3_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_3_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="0" via=":R2_4_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_5_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_2_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_3_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_3_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_4_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_5_0" dir="s" state="M"/>
     <connection from="ring3" to="A4_out" fromLane="0" toLane="0" via=":R4_2_0" dir="r" state="M"/>
     <connection from="ring3" to="A4_out" fromLane="0" toLane="1" via=":R4_2_1" dir="r" state="M"/>
     <connection from="ring3" to="ring4" fromLane="0" toLane="0" via=":R4_4_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_4_1" dir="s" state="M"/>
+    <connection from="ring3" to="A4_out" fromLane="1" toLane="1" via=":R4_5_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_6_0" dir="s" state="M"/>
     <connection from="ring4" to="A5_out" fromLane="0" toLane="0" via=":R5_1_0" dir="r" state="M"/>
     <connection from="ring4" to="A5_out" fromLane="0" toLane="1" via=":R5_1_1" dir="r" state="M"/>
     <connection from="ring4" to="ring5" fromLane="0" toLane="0" via=":R5_3_0" dir="s" state="M"/>
-    <connection from="ring4" to="ring5" fromLane="1" toLane="1" via=":R5_3_1" dir="s" state="M"/>
+    <connection from="ring4" to="A5_out" fromLane="1" toLane="1" via=":R5_4_0" dir="r" state="m"/>
+    <connection from="ring4" to="ring5" fromLane="1" toLane="1" via=":R5_5_0" dir="s" state="M"/>
     <connection from="ring5" to="A0_out" fromLane="0" toLane="0" via=":R0_1_0" dir="r" state="M"/>
     <connection from="ring5" to="ring0" fromLane="0" toLane="0" via=":R0_2_0" dir="s" state="M"/>
-    <connection from="ring5" to="ring0" fromLane="1" toLane="1" via=":R0_2_1" dir="s" state="M"/>
+    <connection from="ring5" to="A0_out" fromLane="1" toLane="0" via=":R0_3_0" dir="r" state="m"/>
+    <connection from="ring5" to="ring0" fromLane="1" toLane="1" via=":R0_4_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_2" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_3" to="A0_out" fromLane="0" toLane="0" via=":R0_5_0" dir="r" state="m"/>
+    <connection from=":R0_5" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_4" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_3" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_3" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_4" to="A1_out" fromLane="0" toLane="0" via=":R1_6_0" dir="r" state="m"/>
+    <connection from=":R1_6" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_2" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_3" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_3" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_4" to="A2_out" fromLane="0" toLane="0" via=":R2_6_0" dir="r" state="m"/>
+    <connection from=":R2_6" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R3_2" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_3" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_3" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_4" to="A3_out" fromLane="0" toLane="0" via=":R3_6_0" dir="r" state="m"/>
+    <connection from=":R3_6" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_5" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_4" to="ring4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R4_4" to="ring4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R4_5" to="A4_out" fromLane="0" toLane="1" via=":R4_7_0" dir="r" state="m"/>
+    <connection from=":R4_7" to="A4_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R4_6" to="ring4" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R5_0" to="ring5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R5_1" to="A5_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R5_1" to="A5_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R5_3" to="ring5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R5_3" to="ring5" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R5_4" to="A5_out" fromLane="0" toLane="1" via=":R5_6_0" dir="r" state="m"/>
+    <connection from=":R5_6" to="A5_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R5_5" to="ring5" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3 R4 R5" edges="ring0 ring1 ring2 ring3 ring4 ring5"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -111,19 +112,35 @@
         <lane id=":R0_2_0" index="0" speed="7.96" length="9.91" width="3.59" shape="18.56,15.95 17.59,17.13 16.88,18.35 16.42,19.61 16.22,20.92 16.27,22.27 16.57,23.66 17.13,25.10"/>
     </edge>
     <edge id=":R0_3" function="internal">
-        <lane id=":R0_3_0" index="0" speed="6.74" length="17.57" width="3.59" shape="18.56,15.95 16.23,18.43 14.33,20.36 12.61,21.81 10.84,22.87 8.79,23.59 6.21,24.06 2.86,24.33"/>
-        <lane id=":R0_3_1" index="1" speed="6.74" length="17.57" width="3.59" shape="16.33,13.07 14.85,14.99 13.19,16.64 11.37,18.01 9.37,19.11 7.21,19.94 4.88,20.49 2.37,20.76"/>
+        <lane id=":R0_3_0" index="0" speed="6.74" length="18.57" width="3.59" shape="18.56,15.95 16.23,18.43 14.33,20.36 12.61,21.81 10.84,22.87 8.79,23.59 6.21,24.06 2.86,24.33"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="9.54" length="2.65" width="3.59" shape="16.33,13.07 15.65,14.34 15.31,15.49"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="6.74" length="16.56" width="3.59" shape="16.33,13.07 14.85,14.99 13.19,16.64 11.37,18.01 9.37,19.11 7.21,19.94 4.88,20.49 2.37,20.76"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="9.54" length="9.95" width="3.59" shape="15.31,15.49 15.23,15.77 15.08,17.34 15.19,19.06 15.57,20.92 16.21,22.94 17.13,25.10"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="9.26" length="11.42" width="3.59" shape="2.66,24.34 1.21,24.55 -0.16,25.01 -1.46,25.72 -2.68,26.68 -3.83,27.89 -4.90,29.36 -5.89,31.08"/>
         <lane id=":R1_0_1" index="1" speed="9.54" length="13.36" width="3.59" shape="2.66,24.34 0.13,24.57 -2.12,24.96 -4.08,25.52 -5.76,26.25 -7.15,27.14 -8.26,28.20 -9.08,29.43"/>
     </edge>
     <edge id=":R1_2" function="internal">
-        <lane id=":R1_2_0" index="0" speed="6.74" length="17.82" width="3.59" shape="2.66,24.34 -0.77,24.55 -3.53,24.66 -5.83,24.57 -7.87,24.14 -9.89,23.26 -12.10,21.79 -14.70,19.62"/>
-        <lane id=":R1_2_1" index="1" speed="6.74" length="17.82" width="3.59" shape="2.17,20.77 -0.89,20.93 -3.33,20.98 -5.36,20.82 -7.16,20.35 -8.94,19.49 -10.89,18.12 -13.21,16.16"/>
+        <lane id=":R1_2_0" index="0" speed="6.74" length="18.83" width="3.59" shape="2.66,24.34 -0.77,24.55 -3.53,24.66 -5.83,24.57 -7.87,24.14 -9.89,23.26 -12.10,21.79 -14.70,19.62"/>
+    </edge>
+    <edge id=":R1_3" function="internal">
+        <lane id=":R1_3_0" index="0" speed="9.54" length="4.34" width="3.59" shape="2.17,20.77 0.24,21.04 -1.59,21.63 -2.00,21.85"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="7.28" length="9.26" width="3.59" shape="-12.27,27.78 -11.80,26.61 -11.60,25.44 -11.68,24.27 -12.02,23.11 -12.64,21.94 -13.54,20.78 -14.70,19.62"/>
+        <lane id=":R1_4_0" index="0" speed="6.74" length="16.80" width="3.59" shape="2.17,20.77 -0.89,20.93 -3.33,20.98 -5.36,20.82 -7.16,20.35 -8.94,19.49 -10.89,18.12 -13.21,16.16"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="9.54" length="10.55" width="3.59" shape="-2.00,21.85 -3.31,22.55 -4.91,23.78 -6.41,25.34 -7.80,27.22 -9.08,29.43"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="7.28" length="9.26" width="3.59" shape="-12.27,27.78 -11.80,26.61 -11.60,25.44 -11.68,24.27 -12.02,23.11 -12.64,21.94 -13.54,20.78 -14.70,19.62"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.94" length="9.98" width="3.59" shape="-22.24,-20.92 -20.92,-20.11 -19.59,-19.56 -18.27,-19.27 -16.94,-19.25 -15.61,-19.48 -14.27,-19.98 -12.94,-20.74"/>
@@ -132,8 +149,16 @@
         <lane id=":R2_1_0" index="0" speed="7.07" length="9.53" width="3.59" shape="-22.53,-9.62 -21.91,-11.06 -21.59,-12.42 -21.55,-13.70 -21.81,-14.90 -22.36,-16.01 -23.19,-17.05 -24.32,-18.00"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.74" length="14.76" width="3.59" shape="-22.53,-9.62 -21.26,-12.08 -20.23,-13.97 -19.27,-15.45 -18.22,-16.71 -16.93,-17.90 -15.22,-19.18 -12.94,-20.74"/>
-        <lane id=":R2_2_1" index="1" speed="6.74" length="14.76" width="3.59" shape="-19.51,-7.41 -18.64,-9.90 -17.80,-11.77 -16.88,-13.20 -15.78,-14.36 -14.40,-15.45 -12.65,-16.63 -10.42,-18.10"/>
+        <lane id=":R2_2_0" index="0" speed="6.74" length="14.98" width="3.59" shape="-22.53,-9.62 -21.26,-12.08 -20.23,-13.97 -19.27,-15.45 -18.22,-16.71 -16.93,-17.90 -15.22,-19.18 -12.94,-20.74"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="8.60" length="2.95" width="3.59" shape="-19.51,-7.41 -19.15,-9.05 -19.15,-10.32"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="6.74" length="14.53" width="3.59" shape="-19.51,-7.41 -18.64,-9.90 -17.80,-11.77 -16.88,-13.20 -15.78,-14.36 -14.40,-15.45 -12.65,-16.63 -10.42,-18.10"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="8.60" length="9.59" width="3.59" shape="-19.15,-10.32 -19.14,-10.65 -19.48,-12.21 -20.17,-13.72 -21.21,-15.19 -22.59,-16.62 -24.32,-18.00"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="6.53" length="9.13" width="3.59" shape="5.87,-29.99 5.38,-28.65 5.20,-27.41 5.34,-26.28 5.79,-25.24 6.56,-24.30 7.65,-23.46 9.05,-22.72"/>
@@ -142,8 +167,16 @@
         <lane id=":R3_1_0" index="0" speed="9.54" length="11.78" width="3.59" shape="-5.70,-23.75 -4.23,-24.23 -2.86,-24.91 -1.58,-25.81 -0.39,-26.92 0.71,-28.24 1.71,-29.78 2.63,-31.52"/>
     </edge>
     <edge id=":R3_2" function="internal">
-        <lane id=":R3_2_0" index="0" speed="6.74" length="14.44" width="3.59" shape="-5.70,-23.75 -2.98,-24.41 -0.82,-24.84 0.99,-25.03 2.66,-24.93 4.42,-24.54 6.48,-23.81 9.05,-22.72"/>
-        <lane id=":R3_2_1" index="1" speed="6.74" length="14.44" width="3.59" shape="-5.45,-20.11 -3.03,-20.71 -1.10,-21.12 0.51,-21.33 2.01,-21.29 3.58,-20.97 5.41,-20.35 7.71,-19.39"/>
+        <lane id=":R3_2_0" index="0" speed="6.74" length="15.27" width="3.59" shape="-5.70,-23.75 -2.98,-24.41 -0.82,-24.84 0.99,-25.03 2.66,-24.93 4.42,-24.54 6.48,-23.81 9.05,-22.72"/>
+    </edge>
+    <edge id=":R3_3" function="internal">
+        <lane id=":R3_3_0" index="0" speed="9.54" length="2.45" width="3.59" shape="-5.45,-20.11 -4.54,-20.53 -3.54,-21.35 -3.44,-21.46"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="6.74" length="13.61" width="3.59" shape="-5.45,-20.11 -3.03,-20.71 -1.10,-21.12 0.51,-21.33 2.01,-21.29 3.58,-20.97 5.41,-20.35 7.71,-19.39"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="9.54" length="11.79" width="3.59" shape="-3.44,-21.46 -2.46,-22.58 -1.31,-24.21 -0.08,-26.24 1.24,-28.68 2.63,-31.52"/>
     </edge>
     <edge id=":R4_0" function="internal">
         <lane id=":R4_0_0" index="0" speed="7.24" length="9.60" width="3.59" shape="26.90,-14.17 25.74,-13.55 24.82,-12.74 24.13,-11.76 23.68,-10.59 23.46,-9.25 23.47,-7.72 23.71,-6.02"/>
@@ -154,8 +187,16 @@
         <lane id=":R4_2_1" index="1" speed="9.54" length="15.21" width="3.59" shape="9.41,-22.56 11.97,-21.53 14.38,-20.76 16.64,-20.24 18.74,-19.99 20.69,-20.00 22.48,-20.27 24.13,-20.79"/>
     </edge>
     <edge id=":R4_4" function="internal">
-        <lane id=":R4_4_0" index="0" speed="6.74" length="21.90" width="3.59" shape="9.41,-22.56 12.65,-20.93 15.49,-19.05 17.93,-16.93 19.97,-14.57 21.62,-11.96 22.86,-9.11 23.71,-6.02"/>
-        <lane id=":R4_4_1" index="1" speed="6.74" length="21.90" width="3.59" shape="7.89,-19.31 10.69,-17.87 13.16,-16.16 15.30,-14.18 17.11,-11.94 18.59,-9.43 19.73,-6.65 20.54,-3.61"/>
+        <lane id=":R4_4_0" index="0" speed="6.74" length="22.79" width="3.59" shape="9.41,-22.56 12.65,-20.93 15.49,-19.05 17.93,-16.93 19.97,-14.57 21.62,-11.96 22.86,-9.11 23.71,-6.02"/>
+    </edge>
+    <edge id=":R4_5" function="internal">
+        <lane id=":R4_5_0" index="0" speed="9.54" length="3.99" width="3.59" shape="7.89,-19.31 9.74,-18.67 11.74,-18.32"/>
+    </edge>
+    <edge id=":R4_6" function="internal">
+        <lane id=":R4_6_0" index="0" speed="6.74" length="21.01" width="3.59" shape="7.89,-19.31 10.69,-17.87 13.16,-16.16 15.30,-14.18 17.11,-11.94 18.59,-9.43 19.73,-6.65 20.54,-3.61"/>
+    </edge>
+    <edge id=":R4_7" function="internal">
+        <lane id=":R4_7_0" index="0" speed="9.54" length="12.75" width="3.59" shape="11.74,-18.32 13.91,-18.25 16.22,-18.46 18.70,-18.95 21.34,-19.73 24.13,-20.79"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="B0d" priority="1">
@@ -294,40 +335,51 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="R0" type="priority" x="12.33" y="19.08" incLanes="A0_in2_0 A0_in2_1 ring4_0 ring4_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_3_0 :R0_3_1" shape="9.00,28.90 18.75,24.34 18.02,21.79 18.05,20.60 18.33,19.47 18.87,18.40 19.67,17.39 15.18,11.57 13.44,13.71 11.37,15.50 8.97,16.93 6.24,18.01 3.19,18.73 -0.20,19.10 3.39,26.10 5.88,26.31 6.89,26.69 7.75,27.24 8.45,27.98">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="R1" type="priority" x="-7.05" y="21.60" incLanes="ring0_0 ring0_1 A1_in2_0" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0" shape="2.63,26.14 4.32,18.58 1.12,19.03 -1.92,19.02 -4.80,18.55 -7.51,17.63 -10.07,16.25 -12.46,14.42 -15.42,21.29 -13.74,22.87 -13.34,23.77 -13.22,24.75 -13.40,25.81 -13.86,26.95 -4.30,31.90 -2.25,28.80 -1.13,27.69 0.06,26.88 1.31,26.36">
-        <request index="0" response="00000" foes="00000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="00000" cont="0"/>
-        <request index="4" response="00100" foes="00100" cont="0"/>
-    </junction>
-    <junction id="R2" type="priority" x="-17.05" y="-15.01" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_2_1" shape="-9.15,-16.77 -14.20,-22.05 -16.48,-21.09 -17.64,-21.01 -18.81,-21.20 -20.00,-21.66 -21.19,-22.38 -25.37,-16.54 -23.79,-14.87 -23.42,-13.93 -23.33,-12.92 -23.52,-11.84 -23.99,-10.69 -17.99,-6.29 -17.06,-8.71 -15.91,-10.87 -14.56,-12.75 -12.98,-14.36 -11.20,-15.69">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
-    </junction>
-    <junction id="R3" type="priority" x="0.47" y="-22.71" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_2_1" shape="8.81,-16.95 9.61,-24.44 7.77,-25.68 7.28,-26.43 7.07,-27.27 7.14,-28.21 7.50,-29.23 1.00,-32.28 -0.95,-29.00 -2.04,-27.76 -3.22,-26.77 -4.48,-26.04 -5.82,-25.57 -5.33,-18.30 -2.34,-18.98 -0.04,-19.34 1.89,-19.33 3.79,-18.94 5.98,-18.16">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
-    </junction>
-    <junction id="R4" type="priority" x="16.48" y="-15.64" incLanes="A4_in2_0 A4_in2_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_4_1" shape="18.95,-2.41 25.30,-7.22 25.19,-9.61 25.47,-10.55 25.96,-11.35 26.67,-12.01 27.60,-12.51 22.05,-25.76 19.52,-24.79 17.22,-24.11 15.15,-23.70 13.30,-23.57 11.68,-23.72 10.28,-24.14 5.24,-18.33 8.70,-17.07 11.69,-15.25 14.21,-12.88 16.26,-9.95 17.84,-6.46">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
+    <junction id="R0" type="priority" x="12.33" y="19.08" incLanes="A0_in2_0 A0_in2_1 ring4_0 ring4_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_3_0 :R0_6_0 :R0_5_0" shape="9.00,28.90 18.75,24.34 18.02,21.79 18.05,20.60 18.33,19.47 18.87,18.40 19.67,17.39 15.18,11.57 13.44,13.71 11.37,15.50 8.97,16.93 6.24,18.01 3.19,18.73 -0.20,19.10 3.39,26.10 5.88,26.31 6.89,26.69 7.75,27.24 8.45,27.98">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
         <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
+    <junction id="R1" type="priority" x="-7.05" y="21.60" incLanes="ring0_0 ring0_1 A1_in2_0" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_6_0 :R1_4_0 :R1_5_0" shape="2.63,26.14 4.32,18.58 1.12,19.03 -1.92,19.02 -4.80,18.55 -7.51,17.63 -10.07,16.25 -12.46,14.42 -15.42,21.29 -13.74,22.87 -13.34,23.77 -13.22,24.75 -13.40,25.81 -13.86,26.95 -4.30,31.90 -2.25,28.80 -1.13,27.69 0.06,26.88 1.31,26.36">
+        <request index="0" response="000000" foes="000000" cont="0"/>
+        <request index="1" response="000000" foes="001000" cont="0"/>
+        <request index="2" response="000000" foes="101000" cont="0"/>
+        <request index="3" response="000110" foes="000110" cont="1"/>
+        <request index="4" response="000000" foes="000000" cont="0"/>
+        <request index="5" response="000100" foes="000100" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-17.05" y="-15.01" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_5_0 :R2_4_0" shape="-9.15,-16.77 -14.20,-22.05 -16.48,-21.09 -17.64,-21.01 -18.81,-21.20 -20.00,-21.66 -21.19,-22.38 -25.37,-16.54 -23.79,-14.87 -23.42,-13.93 -23.33,-12.92 -23.52,-11.84 -23.99,-10.69 -17.99,-6.29 -17.06,-8.71 -15.91,-10.87 -14.56,-12.75 -12.98,-14.36 -11.20,-15.69">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
+    </junction>
+    <junction id="R3" type="priority" x="0.47" y="-22.71" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_5_0 :R3_4_0" shape="8.81,-16.95 9.61,-24.44 7.77,-25.68 7.28,-26.43 7.07,-27.27 7.14,-28.21 7.50,-29.23 1.00,-32.28 -0.95,-29.00 -2.04,-27.76 -3.22,-26.77 -4.48,-26.04 -5.82,-25.57 -5.33,-18.30 -2.34,-18.98 -0.04,-19.34 1.89,-19.33 3.79,-18.94 5.98,-18.16">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
+    </junction>
+    <junction id="R4" type="priority" x="16.48" y="-15.64" incLanes="A4_in2_0 A4_in2_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_2_1 :R4_4_0 :R4_7_0 :R4_6_0" shape="18.95,-2.41 25.30,-7.22 25.19,-9.61 25.47,-10.55 25.96,-11.35 26.67,-12.01 27.60,-12.51 22.05,-25.76 19.52,-24.79 17.22,-24.11 15.15,-23.70 13.30,-23.57 11.68,-23.72 10.28,-24.14 5.24,-18.33 8.70,-17.07 11.69,-15.25 14.21,-12.88 16.26,-9.95 17.84,-6.46">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+
+    <junction id=":R0_6_0" type="internal" x="15.31" y="15.49" incLanes=":R0_4_0 ring4_0" intLanes=":R0_2_0 :R0_3_0"/>
+    <junction id=":R1_6_0" type="internal" x="-2.00" y="21.85" incLanes=":R1_3_0 ring0_0" intLanes=":R1_0_1 :R1_2_0"/>
+    <junction id=":R2_5_0" type="internal" x="-19.15" y="-10.32" incLanes=":R2_3_0 ring1_0" intLanes=":R2_1_0 :R2_2_0"/>
+    <junction id=":R3_5_0" type="internal" x="-3.44" y="-21.46" incLanes=":R3_3_0 ring2_0" intLanes=":R3_1_0 :R3_2_0"/>
+    <junction id=":R4_7_0" type="internal" x="11.74" y="-18.32" incLanes=":R4_5_0 ring3_0" intLanes=":R4_2_1 :R4_4_0"/>
 
     <connection from="A0_in" to="bypass0" fromLane="0" toLane="0" via=":B0d_0_0" dir="r" state="M"/>
     <connection from="A0_in" to="A0_in2" fromLane="0" toLane="0" via=":B0d_1_0" dir="s" state="M"/>
@@ -337,7 +389,7 @@
     <connection from="A0_out0" to="A0_out" fromLane="0" toLane="0" via=":B4m_1_0" dir="s" state="m"/>
     <connection from="A1_in" to="bypass1" fromLane="0" toLane="0" via=":B1d_0_0" dir="r" state="M"/>
     <connection from="A1_in" to="A1_in2" fromLane="0" toLane="0" via=":B1d_1_0" dir="s" state="M"/>
-    <connection from="A1_in2" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A1_in2" to="ring1" fromLane="0" toLane="0" via=":R1_5_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_out0" to="A1_out" fromLane="0" toLane="0" via=":B0m_1_0" dir="s" state="m"/>
     <connection from="A1_out0" to="A1_out" fromLane="1" toLane="1" via=":B0m_1_1" dir="s" state="m"/>
     <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="m" visibility="9.00"/>
@@ -359,20 +411,25 @@
     <connection from="ring0" to="A1_out0" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out0" fromLane="0" toLane="1" via=":R1_0_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_2_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_2_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out0" fromLane="1" toLane="1" via=":R1_3_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out0" fromLane="0" toLane="0" via=":R2_1_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out0" fromLane="1" toLane="0" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_2_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_2_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_3_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_4_0" dir="s" state="M"/>
     <connection from="ring3" to="A4_out0" fromLane="0" toLane="0" via=":R4_2_0" dir="r" state="M"/>
     <connection from="ring3" to="A4_out0" fromLane="0" toLane="1" via=":R4_2_1" dir="r" state="M"/>
     <connection from="ring3" to="ring4" fromLane="0" toLane="0" via=":R4_4_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_4_1" dir="s" state="M"/>
+    <connection from="ring3" to="A4_out0" fromLane="1" toLane="1" via=":R4_5_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_6_0" dir="s" state="M"/>
     <connection from="ring4" to="A0_out0" fromLane="0" toLane="0" via=":R0_2_0" dir="r" state="M"/>
     <connection from="ring4" to="ring0" fromLane="0" toLane="0" via=":R0_3_0" dir="s" state="M"/>
-    <connection from="ring4" to="ring0" fromLane="1" toLane="1" via=":R0_3_1" dir="s" state="M"/>
+    <connection from="ring4" to="A0_out0" fromLane="1" toLane="0" via=":R0_4_0" dir="r" state="m"/>
+    <connection from="ring4" to="ring0" fromLane="1" toLane="1" via=":R0_5_0" dir="s" state="M"/>
 
     <connection from=":B0d_0" to="bypass0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B0d_1" to="A0_in2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -398,26 +455,36 @@
     <connection from=":R0_0" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_3" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_3" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_4" to="A0_out0" fromLane="0" toLane="0" via=":R0_6_0" dir="r" state="m"/>
+    <connection from=":R0_6" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_5" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="A1_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="A1_out0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_2" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_3" to="A1_out0" fromLane="0" toLane="1" via=":R1_6_0" dir="r" state="m"/>
+    <connection from=":R1_6" to="A1_out0" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_4" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_3" to="A2_out0" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m"/>
+    <connection from=":R2_5" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_2" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_2" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_3" to="A3_out" fromLane="0" toLane="0" via=":R3_5_0" dir="r" state="m"/>
+    <connection from=":R3_5" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_4" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_4" to="ring4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R4_4" to="ring4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R4_5" to="A4_out0" fromLane="0" toLane="1" via=":R4_7_0" dir="r" state="m"/>
+    <connection from=":R4_7" to="A4_out0" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R4_6" to="ring4" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3 R4" edges="ring0 ring1 ring2 ring3 ring4"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -55,24 +56,40 @@
         <lane id=":R0_0_0" index="0" speed="7.46" length="9.17" width="3.42" shape="7.65,24.15 6.24,24.66 5.04,25.31 4.05,26.10 3.26,27.02 2.69,28.09 2.32,29.29 2.16,30.64"/>
     </edge>
     <edge id=":R0_1" function="internal">
-        <lane id=":R0_1_0" index="0" speed="6.88" length="17.74" width="3.42" shape="7.65,24.15 4.46,25.04 1.93,25.61 -0.20,25.85 -2.18,25.76 -4.28,25.31 -6.76,24.51 -9.86,23.35"/>
-        <lane id=":R0_1_1" index="1" speed="6.88" length="17.74" width="3.42" shape="7.26,20.70 4.42,21.41 1.72,21.83 -0.83,21.98 -3.24,21.84 -5.51,21.43 -7.64,20.73 -9.62,19.76"/>
+        <lane id=":R0_1_0" index="0" speed="6.88" length="18.10" width="3.42" shape="7.65,24.15 4.46,25.04 1.93,25.61 -0.20,25.85 -2.18,25.76 -4.28,25.31 -6.76,24.51 -9.86,23.35"/>
+    </edge>
+    <edge id=":R0_2" function="internal">
+        <lane id=":R0_2_0" index="0" speed="8.43" length="2.76" width="3.42" shape="7.26,20.70 5.98,21.25 4.89,22.08"/>
     </edge>
     <edge id=":R0_3" function="internal">
-        <lane id=":R0_3_0" index="0" speed="7.59" length="9.42" width="3.42" shape="-4.67,30.38 -4.73,29.02 -5.02,27.78 -5.53,26.66 -6.28,25.66 -7.25,24.77 -8.44,24.00 -9.86,23.35"/>
-        <lane id=":R0_3_1" index="1" speed="9.22" length="14.29" width="3.42" shape="-1.25,30.51 -1.37,28.88 -1.85,27.28 -2.69,25.72 -3.88,24.18 -5.44,22.68 -7.35,21.20 -9.62,19.76"/>
+        <lane id=":R0_3_0" index="0" speed="6.88" length="17.38" width="3.42" shape="7.26,20.70 4.42,21.41 1.72,21.83 -0.83,21.98 -3.24,21.84 -5.51,21.43 -7.64,20.73 -9.62,19.76"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="8.43" length="9.18" width="3.42" shape="4.89,22.08 3.98,23.21 3.25,24.63 2.71,26.34 2.35,28.34 2.16,30.64"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="7.59" length="9.42" width="3.42" shape="-4.67,30.38 -4.73,29.02 -5.02,27.78 -5.53,26.66 -6.28,25.66 -7.25,24.77 -8.44,24.00 -9.86,23.35"/>
+        <lane id=":R0_4_1" index="1" speed="9.22" length="14.29" width="3.42" shape="-1.25,30.51 -1.37,28.88 -1.85,27.28 -2.69,25.72 -3.88,24.18 -5.44,22.68 -7.35,21.20 -9.62,19.76"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="9.22" length="14.71" width="3.42" shape="-23.20,10.18 -24.35,7.81 -25.46,6.09 -26.65,4.87 -28.01,3.96 -29.65,3.19 -31.67,2.39 -34.17,1.39"/>
         <lane id=":R1_0_1" index="1" speed="9.22" length="16.06" width="3.42" shape="-23.20,10.18 -24.32,7.46 -25.20,5.25 -26.05,3.46 -27.04,1.96 -28.37,0.67 -30.25,-0.54 -32.85,-1.76"/>
     </edge>
     <edge id=":R1_2" function="internal">
-        <lane id=":R1_2_0" index="0" speed="6.88" length="22.24" width="3.42" shape="-23.20,10.18 -24.26,7.25 -24.94,4.25 -25.23,1.19 -25.14,-1.92 -24.67,-5.10 -23.81,-8.33 -22.57,-11.62"/>
-        <lane id=":R1_2_1" index="1" speed="6.88" length="22.24" width="3.42" shape="-19.63,9.83 -20.87,6.49 -21.66,3.25 -21.99,0.13 -21.87,-2.88 -21.31,-5.78 -20.29,-8.57 -18.82,-11.25"/>
+        <lane id=":R1_2_0" index="0" speed="6.88" length="22.46" width="3.42" shape="-23.20,10.18 -24.26,7.25 -24.94,4.25 -25.23,1.19 -25.14,-1.92 -24.67,-5.10 -23.81,-8.33 -22.57,-11.62"/>
+    </edge>
+    <edge id=":R1_3" function="internal">
+        <lane id=":R1_3_0" index="0" speed="9.22" length="5.43" width="3.42" shape="-19.63,9.83 -21.03,6.82 -22.11,5.01"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="6.74" length="9.61" width="3.42" shape="-30.20,-8.07 -28.78,-7.61 -27.47,-7.48 -26.27,-7.66 -25.18,-8.17 -24.20,-9.00 -23.33,-10.15 -22.57,-11.62"/>
-        <lane id=":R1_4_1" index="1" speed="8.96" length="15.57" width="3.42" shape="-31.53,-4.92 -29.61,-4.35 -27.72,-4.27 -25.87,-4.69 -24.06,-5.59 -22.28,-6.99 -20.53,-8.87 -18.82,-11.25"/>
+        <lane id=":R1_4_0" index="0" speed="6.88" length="22.02" width="3.42" shape="-19.63,9.83 -20.87,6.49 -21.66,3.25 -21.99,0.13 -21.87,-2.88 -21.31,-5.78 -20.29,-8.57 -18.82,-11.25"/>
+    </edge>
+    <edge id=":R1_7" function="internal">
+        <lane id=":R1_7_0" index="0" speed="9.22" length="12.94" width="3.42" shape="-22.11,5.01 -22.35,4.59 -23.74,2.95 -25.34,1.68 -27.29,0.61 -29.75,-0.48 -32.85,-1.76"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="6.74" length="9.61" width="3.42" shape="-30.20,-8.07 -28.78,-7.61 -27.47,-7.48 -26.27,-7.66 -25.18,-8.17 -24.20,-9.00 -23.33,-10.15 -22.57,-11.62"/>
+        <lane id=":R1_5_1" index="1" speed="8.96" length="15.57" width="3.42" shape="-31.53,-4.92 -29.61,-4.35 -27.72,-4.27 -25.87,-4.69 -24.06,-5.59 -22.28,-6.99 -20.53,-8.87 -18.82,-11.25"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.92" length="9.91" width="3.42" shape="-11.92,-29.06 -11.04,-27.78 -10.06,-26.74 -8.97,-25.94 -7.78,-25.37 -6.49,-25.04 -5.08,-24.94 -3.58,-25.08"/>
@@ -81,8 +98,16 @@
         <lane id=":R2_1_0" index="0" speed="6.96" length="9.36" width="3.42" shape="-16.68,-19.11 -15.52,-20.15 -14.67,-21.24 -14.11,-22.36 -13.85,-23.54 -13.89,-24.75 -14.23,-26.01 -14.86,-27.31"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.88" length="14.47" width="3.42" shape="-16.68,-19.11 -14.54,-20.78 -12.84,-22.03 -11.38,-22.95 -9.93,-23.63 -8.29,-24.16 -6.24,-24.61 -3.58,-25.08"/>
-        <lane id=":R2_2_1" index="1" speed="6.88" length="14.47" width="3.42" shape="-15.00,-16.06 -13.20,-17.92 -11.67,-19.23 -10.25,-20.10 -8.79,-20.67 -7.11,-21.06 -5.05,-21.39 -2.46,-21.80"/>
+        <lane id=":R2_2_0" index="0" speed="6.88" length="14.68" width="3.42" shape="-16.68,-19.11 -14.54,-20.78 -12.84,-22.03 -11.38,-22.95 -9.93,-23.63 -8.29,-24.16 -6.24,-24.61 -3.58,-25.08"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="8.41" length="2.59" width="3.42" shape="-15.00,-16.06 -13.99,-17.39 -13.59,-18.22"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="6.88" length="14.27" width="3.42" shape="-15.00,-16.06 -13.20,-17.92 -11.67,-19.23 -10.25,-20.10 -8.79,-20.67 -7.11,-21.06 -5.05,-21.39 -2.46,-21.80"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="8.41" length="9.58" width="3.42" shape="-13.59,-18.22 -13.31,-18.82 -12.96,-20.34 -12.94,-21.94 -13.25,-23.64 -13.89,-25.43 -14.86,-27.31"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -122,59 +147,75 @@
     <junction id="A0" type="dead_end" x="-6.64" y="222.84" incLanes="A0_out_0" intLanes="" shape="-6.64,222.84 -3.22,222.97 -6.64,222.84"/>
     <junction id="A1" type="dead_end" x="-223.00" y="-83.40" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-223.00,-83.40 -225.65,-77.09 -223.00,-83.40"/>
     <junction id="A2" type="dead_end" x="-132.74" y="-229.91" incLanes="A2_out_0" intLanes="" shape="-132.74,-229.91 -135.68,-228.17 -132.74,-229.91"/>
-    <junction id="R0" type="priority" x="0.71" y="23.69" incLanes="ring2_0 ring2_1 A0_in_0 A0_in_1" intLanes=":R0_0_0 :R0_1_0 :R0_1_1 :R0_3_0 :R0_3_1" shape="7.85,25.87 7.06,18.98 3.89,19.74 0.89,20.12 -1.96,20.12 -4.63,19.74 -7.15,18.98 -9.49,17.85 -9.98,25.14 -7.92,26.35 -7.21,27.15 -6.72,28.08 -6.44,29.14 -6.38,30.32 3.87,30.70 4.38,28.51 4.94,27.64 5.70,26.91 6.67,26.32">
-        <request index="0" response="00000" foes="00000" cont="0"/>
-        <request index="1" response="00000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00010" foes="00010" cont="0"/>
-        <request index="4" response="00110" foes="00110" cont="0"/>
-    </junction>
-    <junction id="R1" type="priority" x="-23.70" y="0.22" incLanes="ring0_0 ring0_1 A1_in_0 A1_in_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_4_1" shape="-24.99,10.36 -17.81,9.65 -19.51,6.37 -20.46,3.02 -20.68,-0.39 -20.16,-3.88 -18.90,-7.43 -16.91,-11.05 -24.36,-11.80 -25.64,-9.93 -26.44,-9.43 -27.36,-9.22 -28.40,-9.29 -29.54,-9.65 -34.83,2.97 -32.30,3.95 -30.30,4.68 -28.70,5.44 -27.36,6.46 -26.17,8.01">
-        <request index="0" response="000000" foes="000000" cont="0"/>
-        <request index="1" response="000000" foes="000000" cont="0"/>
-        <request index="2" response="000000" foes="110000" cont="0"/>
+    <junction id="R0" type="priority" x="0.71" y="23.69" incLanes="ring2_0 ring2_1 A0_in_0 A0_in_1" intLanes=":R0_0_0 :R0_1_0 :R0_6_0 :R0_3_0 :R0_4_0 :R0_4_1" shape="7.85,25.87 7.06,18.98 3.89,19.74 0.89,20.12 -1.96,20.12 -4.63,19.74 -7.15,18.98 -9.49,17.85 -9.98,25.14 -7.92,26.35 -7.21,27.15 -6.72,28.08 -6.44,29.14 -6.38,30.32 3.87,30.70 4.38,28.51 4.94,27.64 5.70,26.91 6.67,26.32">
+        <request index="0" response="000000" foes="000100" cont="0"/>
+        <request index="1" response="000000" foes="110100" cont="0"/>
+        <request index="2" response="000011" foes="000011" cont="1"/>
         <request index="3" response="000000" foes="100000" cont="0"/>
-        <request index="4" response="000100" foes="000100" cont="0"/>
-        <request index="5" response="001100" foes="001100" cont="0"/>
+        <request index="4" response="000010" foes="000010" cont="0"/>
+        <request index="5" response="001010" foes="001010" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-9.55" y="-21.69" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_2_1" shape="-1.90,-20.16 -4.14,-26.72 -6.63,-26.78 -7.73,-27.19 -8.73,-27.85 -9.64,-28.76 -10.45,-29.93 -16.34,-26.44 -15.59,-24.31 -15.64,-23.32 -15.98,-22.37 -16.60,-21.48 -17.51,-20.63 -14.13,-14.47 -12.11,-16.55 -10.42,-17.92 -8.80,-18.77 -7.01,-19.30 -4.80,-19.70">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R1" type="priority" x="-23.70" y="0.22" incLanes="ring0_0 ring0_1 A1_in_0 A1_in_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_7_0 :R1_4_0 :R1_5_0 :R1_5_1" shape="-24.99,10.36 -17.81,9.65 -19.51,6.37 -20.46,3.02 -20.68,-0.39 -20.16,-3.88 -18.90,-7.43 -16.91,-11.05 -24.36,-11.80 -25.64,-9.93 -26.44,-9.43 -27.36,-9.22 -28.40,-9.29 -29.54,-9.65 -34.83,2.97 -32.30,3.95 -30.30,4.68 -28.70,5.44 -27.36,6.46 -26.17,8.01">
+        <request index="0" response="0000000" foes="0000000" cont="0"/>
+        <request index="1" response="0000000" foes="0001000" cont="0"/>
+        <request index="2" response="0000000" foes="1101000" cont="0"/>
+        <request index="3" response="0000110" foes="0000110" cont="1"/>
+        <request index="4" response="0000000" foes="1000000" cont="0"/>
+        <request index="5" response="0000100" foes="0000100" cont="0"/>
+        <request index="6" response="0010100" foes="0010100" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-9.55" y="-21.69" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_2_0 :R2_5_0 :R2_4_0" shape="-1.90,-20.16 -4.14,-26.72 -6.63,-26.78 -7.73,-27.19 -8.73,-27.85 -9.64,-28.76 -10.45,-29.93 -16.34,-26.44 -15.59,-24.31 -15.64,-23.32 -15.98,-22.37 -16.60,-21.48 -17.51,-20.63 -14.13,-14.47 -12.11,-16.55 -10.42,-17.92 -8.80,-18.77 -7.01,-19.30 -4.80,-19.70">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
 
-    <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_3_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_3_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="A1_in" to="ring1" fromLane="1" toLane="1" via=":R1_4_1" dir="r" state="m" visibility="9.00"/>
+    <junction id=":R0_6_0" type="internal" x="4.89" y="22.08" incLanes=":R0_2_0 ring2_0" intLanes=":R0_0_0 :R0_1_0"/>
+    <junction id=":R1_7_0" type="internal" x="-22.11" y="5.01" incLanes=":R1_3_0 ring0_0" intLanes=":R1_0_1 :R1_2_0"/>
+    <junction id=":R2_5_0" type="internal" x="-13.59" y="-18.22" incLanes=":R2_3_0 ring1_0" intLanes=":R2_1_0 :R2_2_0"/>
+
+    <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_4_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_5_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A1_in" to="ring1" fromLane="1" toLane="1" via=":R1_5_1" dir="r" state="m" visibility="9.00"/>
     <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="1" via=":R1_0_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_2_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_2_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="1" via=":R1_3_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_1_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="0" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A0_out" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="M"/>
     <connection from="ring2" to="ring0" fromLane="0" toLane="0" via=":R0_1_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring0" fromLane="1" toLane="1" via=":R0_1_1" dir="s" state="M"/>
+    <connection from="ring2" to="A0_out" fromLane="1" toLane="0" via=":R0_2_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring0" fromLane="1" toLane="1" via=":R0_3_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_1" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R0_3" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":R0_3" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
+    <connection from=":R0_2" to="A0_out" fromLane="0" toLane="0" via=":R0_6_0" dir="r" state="m"/>
+    <connection from=":R0_6" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_3" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_4" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_4" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_0" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="A1_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_2" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_3" to="A1_out" fromLane="0" toLane="1" via=":R1_7_0" dir="r" state="m"/>
+    <connection from=":R1_7" to="A1_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_4" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_3" to="A2_out" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m"/>
+    <connection from=":R2_5" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2" edges="ring0 ring1 ring2"/>
 

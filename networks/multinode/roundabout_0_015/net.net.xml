@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -60,8 +61,16 @@
         <lane id=":R0_2_1" index="1" speed="7.92" length="10.96" width="3.46" shape="22.63,4.47 22.18,6.62 21.96,8.53 21.98,10.20 22.23,11.64 22.72,12.84 23.45,13.81 24.41,14.53"/>
     </edge>
     <edge id=":R0_4" function="internal">
-        <lane id=":R0_4_0" index="0" speed="6.54" length="19.17" width="3.46" shape="22.63,4.47 21.73,7.41 20.57,10.12 19.13,12.61 17.44,14.89 15.47,16.94 13.24,18.77 10.74,20.38"/>
-        <lane id=":R0_4_1" index="1" speed="6.54" length="19.17" width="3.46" shape="19.50,4.08 18.12,7.14 16.68,9.84 15.18,12.16 13.62,14.10 12.01,15.67 10.33,16.87 8.60,17.69"/>
+        <lane id=":R0_4_0" index="0" speed="6.54" length="20.44" width="3.46" shape="22.63,4.47 21.73,7.41 20.57,10.12 19.13,12.61 17.44,14.89 15.47,16.94 13.24,18.77 10.74,20.38"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="8.02" length="3.31" width="3.46" shape="19.50,4.08 18.96,5.81 18.86,7.30"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="6.54" length="17.91" width="3.46" shape="19.50,4.08 18.12,7.14 16.68,9.84 15.18,12.16 13.62,14.10 12.01,15.67 10.33,16.87 8.60,17.69"/>
+    </edge>
+    <edge id=":R0_7" function="internal">
+        <lane id=":R0_7_0" index="0" speed="8.02" length="9.54" width="3.46" shape="18.86,7.30 18.84,7.47 19.14,9.04 19.84,10.54 20.95,11.95 22.47,13.28 24.41,14.53"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="8.79" length="11.24" width="3.46" shape="-6.41,29.04 -6.64,27.21 -7.05,25.55 -7.64,24.06 -8.42,22.74 -9.38,21.60 -10.53,20.62 -11.85,19.82"/>
@@ -72,19 +81,35 @@
         <lane id=":R1_2_1" index="1" speed="8.30" length="12.07" width="3.46" shape="9.13,21.18 6.77,22.12 4.78,23.10 3.17,24.11 1.94,25.16 1.08,26.25 0.60,27.38 0.49,28.54"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="6.54" length="21.06" width="3.46" shape="9.13,21.18 6.09,22.10 3.06,22.64 0.04,22.82 -2.96,22.62 -5.94,22.06 -8.90,21.12 -11.85,19.82"/>
-        <lane id=":R1_4_1" index="1" speed="6.54" length="21.06" width="3.46" shape="8.41,17.76 5.20,18.74 2.13,19.31 -0.80,19.48 -3.59,19.24 -6.25,18.59 -8.77,17.54 -11.16,16.09"/>
+        <lane id=":R1_4_0" index="0" speed="6.54" length="21.65" width="3.46" shape="9.13,21.18 6.09,22.10 3.06,22.64 0.04,22.82 -2.96,22.62 -5.94,22.06 -8.90,21.12 -11.85,19.82"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="8.79" length="4.29" width="3.46" shape="8.41,17.76 6.17,18.73 4.60,19.71"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="6.54" length="20.47" width="3.46" shape="8.41,17.76 5.20,18.74 2.13,19.31 -0.80,19.48 -3.59,19.24 -6.25,18.59 -8.77,17.54 -11.16,16.09"/>
+    </edge>
+    <edge id=":R1_7" function="internal">
+        <lane id=":R1_7_0" index="0" speed="8.79" length="10.24" width="3.46" shape="4.60,19.71 4.31,19.89 2.81,21.24 1.68,22.78 0.91,24.51 0.52,26.43 0.49,28.54"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="8.79" length="12.78" width="3.46" shape="-17.59,14.95 -18.62,13.78 -19.86,12.78 -21.29,11.94 -22.92,11.28 -24.76,10.78 -26.80,10.46 -29.03,10.30"/>
         <lane id=":R2_0_1" index="1" speed="8.79" length="14.38" width="3.46" shape="-17.59,14.95 -19.27,12.84 -20.92,11.05 -22.56,9.57 -24.18,8.41 -25.78,7.57 -27.36,7.05 -28.92,6.84"/>
     </edge>
     <edge id=":R2_2" function="internal">
-        <lane id=":R2_2_0" index="0" speed="6.54" length="18.54" width="3.46" shape="-17.59,14.95 -19.37,12.34 -20.81,9.77 -21.92,7.24 -22.68,4.74 -23.11,2.29 -23.19,-0.13 -22.94,-2.51"/>
-        <lane id=":R2_2_1" index="1" speed="6.54" length="18.54" width="3.46" shape="-14.05,13.64 -15.88,11.61 -17.35,9.46 -18.46,7.19 -19.21,4.80 -19.61,2.29 -19.64,-0.34 -19.32,-3.08"/>
+        <lane id=":R2_2_0" index="0" speed="6.54" length="18.77" width="3.46" shape="-17.59,14.95 -19.37,12.34 -20.81,9.77 -21.92,7.24 -22.68,4.74 -23.11,2.29 -23.19,-0.13 -22.94,-2.51"/>
+    </edge>
+    <edge id=":R2_3" function="internal">
+        <lane id=":R2_3_0" index="0" speed="8.79" length="4.74" width="3.46" shape="-14.05,13.64 -16.28,11.47 -17.49,10.39"/>
     </edge>
     <edge id=":R2_4" function="internal">
-        <lane id=":R2_4_0" index="0" speed="6.95" length="9.21" width="3.46" shape="-28.81,3.38 -27.52,3.30 -26.38,2.96 -25.39,2.37 -24.55,1.53 -23.86,0.44 -23.32,-0.91 -22.94,-2.51"/>
+        <lane id=":R2_4_0" index="0" speed="6.54" length="18.30" width="3.46" shape="-14.05,13.64 -15.88,11.61 -17.35,9.46 -18.46,7.19 -19.21,4.80 -19.61,2.29 -19.64,-0.34 -19.32,-3.08"/>
+    </edge>
+    <edge id=":R2_6" function="internal">
+        <lane id=":R2_6_0" index="0" speed="8.79" length="12.31" width="3.46" shape="-17.49,10.39 -18.12,9.83 -19.78,8.64 -21.47,7.82 -23.42,7.30 -25.83,7.00 -28.92,6.84"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="6.95" length="9.21" width="3.46" shape="-28.81,3.38 -27.52,3.30 -26.38,2.96 -25.39,2.37 -24.55,1.53 -23.86,0.44 -23.32,-0.91 -22.94,-2.51"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="6.80" length="8.49" width="3.46" shape="28.86,-0.30 27.52,-0.28 26.33,-0.05 25.30,0.39 24.41,1.04 23.68,1.91 23.10,2.99 22.68,4.28"/>
@@ -94,8 +119,16 @@
         <lane id=":R3_2_0" index="0" speed="8.79" length="11.49" width="3.46" shape="19.49,-12.25 20.37,-11.02 21.43,-9.96 22.65,-9.07 24.05,-8.35 25.63,-7.80 27.37,-7.42 29.29,-7.21"/>
     </edge>
     <edge id=":R3_3" function="internal">
-        <lane id=":R3_3_0" index="0" speed="6.54" length="16.53" width="3.46" shape="19.49,-12.25 20.82,-9.81 21.86,-7.40 22.61,-5.02 23.07,-2.65 23.23,-0.32 23.10,1.99 22.68,4.28"/>
-        <lane id=":R3_3_1" index="1" speed="6.54" length="16.53" width="3.46" shape="16.22,-10.97 17.67,-8.38 18.80,-5.95 19.60,-3.67 20.08,-1.55 20.23,0.42 20.06,2.23 19.57,3.89"/>
+        <lane id=":R3_3_0" index="0" speed="6.54" length="17.29" width="3.46" shape="19.49,-12.25 20.82,-9.81 21.86,-7.40 22.61,-5.02 23.07,-2.65 23.23,-0.32 23.10,1.99 22.68,4.28"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="8.79" length="2.42" width="3.46" shape="16.22,-10.97 16.94,-10.14 18.04,-9.41"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="6.54" length="15.76" width="3.46" shape="16.22,-10.97 17.67,-8.38 18.80,-5.95 19.60,-3.67 20.08,-1.55 20.23,0.42 20.06,2.23 19.57,3.89"/>
+    </edge>
+    <edge id=":R3_6" function="internal">
+        <lane id=":R3_6_0" index="0" speed="8.79" length="11.53" width="3.46" shape="18.04,-9.41 19.53,-8.78 21.40,-8.24 23.65,-7.80 26.28,-7.45 29.29,-7.21"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -149,82 +182,103 @@
     <junction id="A1" type="dead_end" x="13.93" y="240.00" incLanes="A1_out_0 A1_out_1" intLanes="" shape="13.93,240.00 20.83,239.50 13.93,240.00"/>
     <junction id="A2" type="dead_end" x="-253.50" y="-2.01" incLanes="A2_out_0 A2_out_1" intLanes="" shape="-253.50,-2.01 -253.72,4.91 -253.50,-2.01"/>
     <junction id="A3" type="dead_end" x="199.15" y="5.11" incLanes="A3_out_0" intLanes="" shape="199.15,5.11 199.37,1.66 199.15,5.11"/>
-    <junction id="R0" type="priority" x="17.32" y="12.51" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_4_1" shape="20.14,22.06 26.96,10.02 25.41,8.65 24.91,7.75 24.58,6.71 24.44,5.52 24.48,4.18 17.89,0.38 17.76,4.09 16.92,7.44 15.38,10.37 13.13,12.87 10.18,14.95 6.53,16.60 12.09,21.60 14.59,20.74 15.91,20.69 17.27,20.89 18.69,21.35">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
+    <junction id="R0" type="priority" x="17.32" y="12.51" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_7_0 :R0_6_0" shape="20.14,22.06 26.96,10.02 25.41,8.65 24.91,7.75 24.58,6.71 24.44,5.52 24.48,4.18 17.89,0.38 17.76,4.09 16.92,7.44 15.38,10.37 13.13,12.87 10.18,14.95 6.53,16.60 12.09,21.60 14.59,20.74 15.91,20.69 17.27,20.89 18.69,21.35">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+    <junction id="R1" type="priority" x="-1.76" y="21.30" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_7_0 :R1_6_0" shape="-8.13,29.16 5.67,28.17 5.94,25.91 6.41,24.97 7.11,24.18 8.04,23.52 9.19,23.00 8.95,15.42 5.60,16.98 2.28,17.84 -1.02,17.98 -4.30,17.43 -7.57,16.17 -10.81,14.21 -12.18,21.59 -10.12,23.25 -9.35,24.41 -8.77,25.78 -8.36,27.36">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-20.68" y="5.37" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_6_0 :R2_4_0 :R2_5_0" shape="-19.28,15.57 -12.25,12.98 -14.33,10.63 -15.93,8.12 -17.05,5.47 -17.68,2.67 -17.84,-0.27 -17.51,-3.37 -24.74,-2.22 -25.51,-0.04 -26.10,0.72 -26.85,1.26 -27.73,1.57 -28.76,1.65 -29.09,12.03 -26.77,12.19 -24.73,12.52 -22.96,13.03 -21.47,13.70 -20.24,14.55">
+        <request index="0" response="000000" foes="000000" cont="0"/>
+        <request index="1" response="000000" foes="001000" cont="0"/>
+        <request index="2" response="000000" foes="101000" cont="0"/>
+        <request index="3" response="000110" foes="000110" cont="1"/>
+        <request index="4" response="000000" foes="000000" cont="0"/>
+        <request index="5" response="000100" foes="000100" cont="0"/>
+    </junction>
+    <junction id="R3" type="priority" x="20.50" y="-6.02" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_6_0 :R3_5_0" shape="16.63,6.48 24.24,5.14 25.18,2.98 25.86,2.25 26.69,1.74 27.65,1.47 28.75,1.43 29.40,-8.93 25.76,-9.54 24.27,-10.11 23.00,-10.86 21.95,-11.79 21.12,-12.89 14.59,-10.33 16.13,-7.39 17.20,-4.51 17.78,-1.68 17.88,1.09 17.50,3.82">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
         <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="-1.76" y="21.30" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_4_1" shape="-8.13,29.16 5.67,28.17 5.94,25.91 6.41,24.97 7.11,24.18 8.04,23.52 9.19,23.00 8.95,15.42 5.60,16.98 2.28,17.84 -1.02,17.98 -4.30,17.43 -7.57,16.17 -10.81,14.21 -12.18,21.59 -10.12,23.25 -9.35,24.41 -8.77,25.78 -8.36,27.36">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
-        <request index="5" response="000000" foes="000010" cont="0"/>
-    </junction>
-    <junction id="R2" type="priority" x="-20.68" y="5.37" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_0_1 :R2_2_0 :R2_2_1 :R2_4_0" shape="-19.28,15.57 -12.25,12.98 -14.33,10.63 -15.93,8.12 -17.05,5.47 -17.68,2.67 -17.84,-0.27 -17.51,-3.37 -24.74,-2.22 -25.51,-0.04 -26.10,0.72 -26.85,1.26 -27.73,1.57 -28.76,1.65 -29.09,12.03 -26.77,12.19 -24.73,12.52 -22.96,13.03 -21.47,13.70 -20.24,14.55">
-        <request index="0" response="00000" foes="00000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="00000" cont="0"/>
-        <request index="4" response="00100" foes="00100" cont="0"/>
-    </junction>
-    <junction id="R3" type="priority" x="20.50" y="-6.02" incLanes="A3_in_0 A3_in_1 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_0_1 :R3_2_0 :R3_3_0 :R3_3_1" shape="16.63,6.48 24.24,5.14 25.18,2.98 25.86,2.25 26.69,1.74 27.65,1.47 28.75,1.43 29.40,-8.93 25.76,-9.54 24.27,-10.11 23.00,-10.86 21.95,-11.79 21.12,-12.89 14.59,-10.33 16.13,-7.39 17.20,-4.51 17.78,-1.68 17.88,1.09 17.50,3.82">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
+
+    <junction id=":R0_7_0" type="internal" x="18.86" y="7.30" incLanes=":R0_5_0 ring3_0" intLanes=":R0_2_1 :R0_4_0"/>
+    <junction id=":R1_7_0" type="internal" x="4.60" y="19.71" incLanes=":R1_5_0 ring0_0" intLanes=":R1_2_1 :R1_4_0"/>
+    <junction id=":R2_6_0" type="internal" x="-17.49" y="10.39" incLanes=":R2_3_0 ring1_0" intLanes=":R2_0_1 :R2_2_0"/>
+    <junction id=":R3_6_0" type="internal" x="18.04" y="-9.41" incLanes=":R3_4_0 ring2_0" intLanes=":R3_2_0 :R3_3_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="1" toLane="1" via=":R1_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="0" toLane="0" via=":R3_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="1" toLane="1" via=":R3_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_2_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="1" via=":R1_2_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="1" via=":R1_5_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_6_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="1" via=":R2_0_1" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_2_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_2_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="1" via=":R2_3_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_4_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_2_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_3_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_3_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_4_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_5_0" dir="s" state="M"/>
     <connection from="ring3" to="A0_out" fromLane="0" toLane="0" via=":R0_2_0" dir="r" state="M"/>
     <connection from="ring3" to="A0_out" fromLane="0" toLane="1" via=":R0_2_1" dir="r" state="M"/>
     <connection from="ring3" to="ring0" fromLane="0" toLane="0" via=":R0_4_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_4_1" dir="s" state="M"/>
+    <connection from="ring3" to="A0_out" fromLane="1" toLane="1" via=":R0_5_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_6_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_0" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_4" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_4" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_5" to="A0_out" fromLane="0" toLane="1" via=":R0_7_0" dir="r" state="m"/>
+    <connection from=":R0_7" to="A0_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R0_6" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="A1_out" fromLane="0" toLane="1" via=":R1_7_0" dir="r" state="m"/>
+    <connection from=":R1_7" to="A1_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_6" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_2" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_2" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R2_4" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_3" to="A2_out" fromLane="0" toLane="1" via=":R2_6_0" dir="r" state="m"/>
+    <connection from=":R2_6" to="A2_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R3_2" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_3" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_3" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_4" to="A3_out" fromLane="0" toLane="0" via=":R3_6_0" dir="r" state="m"/>
+    <connection from=":R3_6" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_5" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3" edges="ring0 ring1 ring2 ring3"/>
 

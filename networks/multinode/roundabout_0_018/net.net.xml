@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -73,19 +74,35 @@
         <lane id=":R0_2_1" index="1" speed="9.05" length="11.28" width="3.51" shape="15.67,2.45 15.56,3.34 15.35,4.98 15.10,7.05 14.86,9.25 14.70,11.29 14.68,12.86 14.86,13.65"/>
     </edge>
     <edge id=":R0_4" function="internal">
-        <lane id=":R0_4_0" index="0" speed="6.00" length="22.22" width="3.51" shape="15.67,2.45 15.12,5.98 14.04,8.97 12.44,11.41 10.32,13.32 7.67,14.69 4.50,15.52 0.80,15.81"/>
-        <lane id=":R0_4_1" index="1" speed="6.00" length="22.22" width="3.51" shape="12.33,-0.15 12.43,3.73 11.88,6.92 10.70,9.41 8.89,11.21 6.45,12.30 3.37,12.70 -0.35,12.40"/>
+        <lane id=":R0_4_0" index="0" speed="6.00" length="22.50" width="3.51" shape="15.67,2.45 15.12,5.98 14.04,8.97 12.44,11.41 10.32,13.32 7.67,14.69 4.50,15.52 0.80,15.81"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="9.05" length="6.96" width="3.51" shape="12.33,-0.15 12.43,2.55 12.28,4.76 12.08,6.63 12.07,6.79"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="6.00" length="21.94" width="3.51" shape="12.33,-0.15 12.43,3.73 11.88,6.92 10.70,9.41 8.89,11.21 6.45,12.30 3.37,12.70 -0.35,12.40"/>
+    </edge>
+    <edge id=":R0_7" function="internal">
+        <lane id=":R0_7_0" index="0" speed="9.05" length="7.69" width="3.51" shape="12.07,6.79 12.03,8.30 12.34,9.93 13.22,11.67 14.86,13.65"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="7.97" length="9.75" width="3.51" shape="-1.99,15.69 -3.70,15.50 -5.26,15.52 -6.65,15.73 -7.90,16.15 -8.98,16.76 -9.91,17.57 -10.68,18.59"/>
         <lane id=":R1_0_1" index="1" speed="8.83" length="12.15" width="3.51" shape="-1.99,15.69 -4.69,15.32 -7.03,15.12 -9.04,15.10 -10.71,15.25 -12.03,15.57 -13.02,16.07 -13.66,16.74"/>
     </edge>
     <edge id=":R1_2" function="internal">
-        <lane id=":R1_2_0" index="0" speed="6.00" length="17.34" width="3.51" shape="-1.99,15.69 -4.77,15.06 -7.26,14.10 -9.44,12.81 -11.32,11.20 -12.91,9.26 -14.20,6.99 -15.19,4.40"/>
-        <lane id=":R1_2_1" index="1" speed="6.00" length="17.34" width="3.51" shape="-0.55,12.37 -3.33,11.76 -5.74,10.90 -7.76,9.77 -9.41,8.39 -10.67,6.74 -11.55,4.84 -12.05,2.68"/>
+        <lane id=":R1_2_0" index="0" speed="6.00" length="18.42" width="3.51" shape="-1.99,15.69 -4.77,15.06 -7.26,14.10 -9.44,12.81 -11.32,11.20 -12.91,9.26 -14.20,6.99 -15.19,4.40"/>
+    </edge>
+    <edge id=":R1_3" function="internal">
+        <lane id=":R1_3_0" index="0" speed="9.05" length="4.59" width="3.51" shape="-0.55,12.37 -3.13,12.09 -5.12,12.10"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="9.05" length="10.94" width="3.51" shape="-16.64,14.89 -15.85,13.44 -15.25,11.98 -14.85,10.50 -14.64,9.00 -14.63,7.48 -14.81,5.95 -15.19,4.40"/>
+        <lane id=":R1_4_0" index="0" speed="6.00" length="16.26" width="3.51" shape="-0.55,12.37 -3.33,11.76 -5.74,10.90 -7.76,9.77 -9.41,8.39 -10.67,6.74 -11.55,4.84 -12.05,2.68"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="9.05" length="10.13" width="3.51" shape="-5.12,12.10 -5.48,12.11 -7.59,12.43 -9.46,13.05 -11.10,13.98 -12.50,15.21 -13.66,16.74"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="9.05" length="10.94" width="3.51" shape="-16.64,14.89 -15.85,13.44 -15.25,11.98 -14.85,10.50 -14.64,9.00 -14.63,7.48 -14.81,5.95 -15.19,4.40"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="9.05" length="11.68" width="3.51" shape="-18.05,-13.85 -16.20,-13.25 -14.65,-12.85 -13.26,-12.65 -11.90,-12.67 -10.46,-12.94 -8.79,-13.47 -6.79,-14.28"/>
@@ -95,8 +112,16 @@
         <lane id=":R2_1_1" index="1" speed="8.50" length="12.32" width="3.51" shape="-15.83,0.69 -15.85,-1.99 -16.01,-4.31 -16.34,-6.27 -16.81,-7.88 -17.45,-9.12 -18.23,-10.01 -19.17,-10.53"/>
     </edge>
     <edge id=":R2_3" function="internal">
-        <lane id=":R2_3_0" index="0" speed="6.00" length="18.02" width="3.51" shape="-15.83,0.69 -15.59,-2.36 -14.99,-5.10 -14.05,-7.54 -12.76,-9.68 -11.12,-11.52 -9.13,-13.05 -6.79,-14.28"/>
-        <lane id=":R2_3_1" index="1" speed="6.00" length="18.02" width="3.51" shape="-12.08,2.48 -12.26,-0.27 -12.00,-2.77 -11.32,-5.03 -10.21,-7.03 -8.67,-8.78 -6.69,-10.29 -4.29,-11.54"/>
+        <lane id=":R2_3_0" index="0" speed="6.00" length="18.59" width="3.51" shape="-15.83,0.69 -15.59,-2.36 -14.99,-5.10 -14.05,-7.54 -12.76,-9.68 -11.12,-11.52 -9.13,-13.05 -6.79,-14.28"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="9.05" length="4.56" width="3.51" shape="-12.08,2.48 -12.59,-0.50 -12.98,-1.98"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="6.00" length="17.44" width="3.51" shape="-12.08,2.48 -12.26,-0.27 -12.00,-2.77 -11.32,-5.03 -10.21,-7.03 -8.67,-8.78 -6.69,-10.29 -4.29,-11.54"/>
+    </edge>
+    <edge id=":R2_6" function="internal">
+        <lane id=":R2_6_0" index="0" speed="9.05" length="11.00" width="3.51" shape="-12.98,-1.98 -13.27,-3.12 -14.12,-5.35 -15.14,-7.21 -16.32,-8.69 -17.66,-9.80 -19.17,-10.53"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="7.46" length="9.28" width="3.51" shape="14.36,-16.23 13.58,-15.35 13.04,-14.36 12.74,-13.24 12.67,-12.01 12.84,-10.67 13.24,-9.20 13.88,-7.62"/>
@@ -106,8 +131,16 @@
         <lane id=":R3_1_1" index="1" speed="9.05" length="14.98" width="3.51" shape="-2.07,-15.70 0.69,-15.76 2.93,-15.66 4.81,-15.59 6.49,-15.69 8.14,-16.16 9.92,-17.14 11.99,-18.82"/>
     </edge>
     <edge id=":R3_3" function="internal">
-        <lane id=":R3_3_0" index="0" speed="6.00" length="18.74" width="3.51" shape="-2.07,-15.70 1.16,-15.72 4.08,-15.34 6.67,-14.58 8.95,-13.42 10.91,-11.88 12.56,-9.94 13.88,-7.62"/>
-        <lane id=":R3_3_1" index="1" speed="6.00" length="18.74" width="3.51" shape="-3.57,-11.78 -0.69,-12.25 1.94,-12.21 4.33,-11.67 6.47,-10.64 8.38,-9.10 10.03,-7.07 11.44,-4.53"/>
+        <lane id=":R3_3_0" index="0" speed="6.00" length="19.14" width="3.51" shape="-2.07,-15.70 1.16,-15.72 4.08,-15.34 6.67,-14.58 8.95,-13.42 10.91,-11.88 12.56,-9.94 13.88,-7.62"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="9.05" length="5.59" width="3.51" shape="-3.57,-11.78 -0.42,-12.49 1.89,-13.00"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="6.00" length="18.35" width="3.51" shape="-3.57,-11.78 -0.69,-12.25 1.94,-12.21 4.33,-11.67 6.47,-10.64 8.38,-9.10 10.03,-7.07 11.44,-4.53"/>
+    </edge>
+    <edge id=":R3_6" function="internal">
+        <lane id=":R3_6_0" index="0" speed="9.05" length="11.84" width="3.51" shape="1.89,-13.00 2.05,-13.03 4.06,-13.57 5.84,-14.25 7.60,-15.25 9.58,-16.72 11.99,-18.82"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -179,41 +212,50 @@
         <request index="1" response="001" foes="001" cont="0"/>
         <request index="2" response="001" foes="001" cont="0"/>
     </junction>
-    <junction id="R0" type="priority" x="9.39" y="10.52" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_4_1" shape="8.55,19.75 18.64,9.99 17.40,8.17 17.07,7.15 16.92,6.05 16.96,4.88 17.19,3.64 10.43,-1.64 10.51,3.33 9.69,7.11 7.96,9.68 5.32,11.06 1.78,11.24 -2.67,10.22 1.85,17.50 4.33,17.46 5.47,17.74 6.56,18.21 7.59,18.88">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
-        <request index="5" response="000000" foes="000010" cont="0"/>
+    <junction id="R0" type="priority" x="9.39" y="10.52" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_2_1 :R0_4_0 :R0_7_0 :R0_6_0" shape="8.55,19.75 18.64,9.99 17.40,8.17 17.07,7.15 16.92,6.05 16.96,4.88 17.19,3.64 10.43,-1.64 10.51,3.33 9.69,7.11 7.96,9.68 5.32,11.06 1.78,11.24 -2.67,10.22 1.85,17.50 4.33,17.46 5.47,17.74 6.56,18.21 7.59,18.88">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="-10.89" y="8.95" incLanes="ring0_0 ring0_1 A1_in_0" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0" shape="-3.26,17.27 2.33,10.30 -1.17,10.57 -4.12,10.13 -6.53,8.97 -8.39,7.10 -9.71,4.52 -10.48,1.23 -16.71,5.42 -16.30,8.23 -16.43,9.65 -16.77,11.08 -17.34,12.52 -18.13,13.96 -9.19,19.51 -7.72,17.97 -6.80,17.50 -5.75,17.22 -4.57,17.15">
-        <request index="0" response="00000" foes="00000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="00000" cont="0"/>
-        <request index="4" response="00100" foes="00100" cont="0"/>
+    <junction id="R1" type="priority" x="-10.89" y="8.95" incLanes="ring0_0 ring0_1 A1_in_0" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_6_0 :R1_4_0 :R1_5_0" shape="-3.26,17.27 2.33,10.30 -1.17,10.57 -4.12,10.13 -6.53,8.97 -8.39,7.10 -9.71,4.52 -10.48,1.23 -16.71,5.42 -16.30,8.23 -16.43,9.65 -16.77,11.08 -17.34,12.52 -18.13,13.96 -9.19,19.51 -7.72,17.97 -6.80,17.50 -5.75,17.22 -4.57,17.15">
+        <request index="0" response="000000" foes="000000" cont="0"/>
+        <request index="1" response="000000" foes="001000" cont="0"/>
+        <request index="2" response="000000" foes="101000" cont="0"/>
+        <request index="3" response="000110" foes="000110" cont="1"/>
+        <request index="4" response="000000" foes="000000" cont="0"/>
+        <request index="5" response="000100" foes="000100" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-10.48" y="-9.43" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_1_1 :R2_3_0 :R2_3_1" shape="-3.00,-10.12 -8.04,-15.66 -9.93,-14.89 -11.42,-14.45 -12.71,-14.32 -14.01,-14.46 -15.53,-14.87 -17.48,-15.52 -20.87,-5.55 -18.99,-4.45 -18.35,-3.66 -17.89,-2.70 -17.63,-1.58 -17.57,-0.30 -9.69,4.18 -11.04,0.61 -11.40,-2.48 -10.78,-5.09 -9.17,-7.24 -6.58,-8.91">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00000" cont="0"/>
+    <junction id="R2" type="priority" x="-10.48" y="-9.43" incLanes="A2_in_0 ring1_0 ring1_1" intLanes=":R2_0_0 :R2_1_0 :R2_1_1 :R2_3_0 :R2_6_0 :R2_5_0" shape="-3.00,-10.12 -8.04,-15.66 -9.93,-14.89 -11.42,-14.45 -12.71,-14.32 -14.01,-14.46 -15.53,-14.87 -17.48,-15.52 -20.87,-5.55 -18.99,-4.45 -18.35,-3.66 -17.89,-2.70 -17.63,-1.58 -17.57,-0.30 -9.69,4.18 -11.04,0.61 -11.40,-2.48 -10.78,-5.09 -9.17,-7.24 -6.58,-8.91">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="000000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010001" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000000" cont="0"/>
     </junction>
-    <junction id="R3" type="priority" x="7.24" y="-12.10" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_1_1 :R3_3_0 :R3_3_1" shape="10.13,-2.88 15.05,-9.10 14.09,-11.22 14.04,-12.21 14.26,-13.16 14.76,-14.07 15.55,-14.93 8.44,-22.71 6.67,-21.04 5.30,-19.77 4.07,-18.83 2.72,-18.17 0.99,-17.75 -1.38,-17.50 -4.42,-9.57 -0.85,-10.75 2.26,-11.01 4.91,-10.35 7.11,-8.78 8.85,-6.28">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="00000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00001" cont="0"/>
-        <request index="4" response="00000" foes="00000" cont="0"/>
+    <junction id="R3" type="priority" x="7.24" y="-12.10" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_1_1 :R3_3_0 :R3_6_0 :R3_5_0" shape="10.13,-2.88 15.05,-9.10 14.09,-11.22 14.04,-12.21 14.26,-13.16 14.76,-14.07 15.55,-14.93 8.44,-22.71 6.67,-21.04 5.30,-19.77 4.07,-18.83 2.72,-18.17 0.99,-17.75 -1.38,-17.50 -4.42,-9.57 -0.85,-10.75 2.26,-11.01 4.91,-10.35 7.11,-8.78 8.85,-6.28">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="000000" foes="000000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010001" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000000" cont="0"/>
     </junction>
+
+    <junction id=":R0_7_0" type="internal" x="12.07" y="6.79" incLanes=":R0_5_0 ring3_0" intLanes=":R0_2_1 :R0_4_0"/>
+    <junction id=":R1_6_0" type="internal" x="-5.12" y="12.10" incLanes=":R1_3_0 ring0_0" intLanes=":R1_0_1 :R1_2_0"/>
+    <junction id=":R2_6_0" type="internal" x="-12.98" y="-1.98" incLanes=":R2_4_0 ring1_0" intLanes=":R2_1_1 :R2_3_0"/>
+    <junction id=":R3_6_0" type="internal" x="1.89" y="-13.00" incLanes=":R3_4_0 ring2_0" intLanes=":R3_1_1 :R3_3_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="A0_out0" to="A0_out" fromLane="0" toLane="0" via=":B3m_1_0" dir="s" state="m"/>
     <connection from="A0_out0" to="A0_out" fromLane="1" toLane="1" via=":B3m_1_1" dir="s" state="m"/>
-    <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_5_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="bypass3" fromLane="0" toLane="0" via=":B3d_0_0" dir="r" state="M"/>
     <connection from="A3_in" to="A3_in2" fromLane="0" toLane="0" via=":B3d_1_0" dir="s" state="M"/>
@@ -222,19 +264,23 @@
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="1" via=":R1_0_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_2_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_2_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="1" via=":R1_3_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_1_0" dir="r" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="1" via=":R2_1_1" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_3_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_3_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="1" via=":R2_4_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_5_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="1" via=":R3_1_1" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_3_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_3_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="1" via=":R3_4_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_5_0" dir="s" state="M"/>
     <connection from="ring3" to="A0_out0" fromLane="0" toLane="0" via=":R0_2_0" dir="r" state="M"/>
     <connection from="ring3" to="A0_out0" fromLane="0" toLane="1" via=":R0_2_1" dir="r" state="M"/>
     <connection from="ring3" to="ring0" fromLane="0" toLane="0" via=":R0_4_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_4_1" dir="s" state="M"/>
+    <connection from="ring3" to="A0_out0" fromLane="1" toLane="1" via=":R0_5_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_6_0" dir="s" state="M"/>
 
     <connection from=":B3d_0" to="bypass3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B3d_1" to="A3_in2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -246,22 +292,30 @@
     <connection from=":R0_2" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_4" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_4" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_5" to="A0_out0" fromLane="0" toLane="1" via=":R0_7_0" dir="r" state="m"/>
+    <connection from=":R0_7" to="A0_out0" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R0_6" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="A1_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_2" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_3" to="A1_out" fromLane="0" toLane="1" via=":R1_6_0" dir="r" state="m"/>
+    <connection from=":R1_6" to="A1_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_4" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_0" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="A2_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R2_3" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_3" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_4" to="A2_out" fromLane="0" toLane="1" via=":R2_6_0" dir="r" state="m"/>
+    <connection from=":R2_6" to="A2_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R2_5" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R3_3" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_3" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_4" to="A3_out" fromLane="0" toLane="1" via=":R3_6_0" dir="r" state="m"/>
+    <connection from=":R3_6" to="A3_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R3_5" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3" edges="ring0 ring1 ring2 ring3"/>
 

@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -58,8 +59,16 @@
         <lane id=":R0_1_0" index="0" speed="7.34" length="9.10" width="3.00" shape="27.30,14.41 26.73,15.75 26.41,17.04 26.33,18.28 26.51,19.47 26.93,20.61 27.60,21.70 28.51,22.73"/>
     </edge>
     <edge id=":R0_2" function="internal">
-        <lane id=":R0_2_0" index="0" speed="7.67" length="13.54" width="3.00" shape="27.30,14.41 26.13,16.67 25.17,18.40 24.28,19.75 23.30,20.89 22.10,21.99 20.54,23.20 18.49,24.70"/>
-        <lane id=":R0_2_1" index="1" speed="7.67" length="13.54" width="3.00" shape="24.83,12.64 23.71,14.82 22.78,16.48 21.92,17.79 20.97,18.88 19.82,19.94 18.32,21.11 16.34,22.55"/>
+        <lane id=":R0_2_0" index="0" speed="7.67" length="13.79" width="3.00" shape="27.30,14.41 26.13,16.67 25.17,18.40 24.28,19.75 23.30,20.89 22.10,21.99 20.54,23.20 18.49,24.70"/>
+    </edge>
+    <edge id=":R0_3" function="internal">
+        <lane id=":R0_3_0" index="0" speed="8.19" length="2.45" width="3.00" shape="24.83,12.64 24.36,13.91 24.25,15.00"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="7.67" length="13.29" width="3.00" shape="24.83,12.64 23.71,14.82 22.78,16.48 21.92,17.79 20.97,18.88 19.82,19.94 18.32,21.11 16.34,22.55"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="8.19" length="9.07" width="3.00" shape="24.25,15.00 24.23,15.25 24.42,16.63 24.95,18.07 25.81,19.57 26.99,21.12 28.51,22.73"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="8.74" length="10.50" width="3.00" shape="-1.55,37.40 -1.97,35.81 -2.56,34.39 -3.32,33.14 -4.25,32.06 -5.34,31.15 -6.60,30.41 -8.03,29.84"/>
@@ -70,18 +79,34 @@
         <lane id=":R1_2_1" index="1" speed="7.88" length="11.06" width="3.00" shape="11.56,28.70 9.46,29.81 7.72,30.92 6.34,32.00 5.30,33.07 4.63,34.13 4.30,35.18 4.33,36.21"/>
     </edge>
     <edge id=":R1_4" function="internal">
-        <lane id=":R1_4_0" index="0" speed="7.67" length="20.22" width="3.00" shape="11.56,28.70 8.19,30.29 5.46,31.35 3.10,31.91 0.83,32.01 -1.60,31.68 -4.47,30.94 -8.03,29.84"/>
-        <lane id=":R1_4_1" index="1" speed="7.67" length="20.22" width="3.00" shape="11.12,25.57 7.84,27.12 5.19,28.16 2.89,28.72 0.68,28.82 -1.68,28.51 -4.47,27.80 -7.94,26.72"/>
+        <lane id=":R1_4_0" index="0" speed="7.67" length="20.50" width="3.00" shape="11.56,28.70 8.19,30.29 5.46,31.35 3.10,31.91 0.83,32.01 -1.60,31.68 -4.47,30.94 -8.03,29.84"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="8.71" length="4.62" width="3.00" shape="11.12,25.57 8.99,26.77 7.25,28.08"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="7.67" length="19.94" width="3.00" shape="11.12,25.57 7.84,27.12 5.19,28.16 2.89,28.72 0.68,28.82 -1.68,28.51 -4.47,27.80 -7.94,26.72"/>
+    </edge>
+    <edge id=":R1_7" function="internal">
+        <lane id=":R1_7_0" index="0" speed="8.71" length="9.08" width="3.00" shape="7.25,28.08 5.89,29.49 4.92,31.01 4.34,32.64 4.14,34.37 4.33,36.21"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="6.16" length="9.04" width="3.00" shape="-12.13,28.43 -13.58,27.85 -14.89,27.60 -16.04,27.68 -17.04,28.09 -17.89,28.83 -18.59,29.89 -19.14,31.29"/>
     </edge>
     <edge id=":R2_1" function="internal">
-        <lane id=":R2_1_0" index="0" speed="7.67" length="14.11" width="3.00" shape="-12.13,28.43 -14.52,27.29 -16.38,26.41 -17.87,25.61 -19.16,24.74 -20.41,23.64 -21.79,22.15 -23.44,20.11"/>
-        <lane id=":R2_1_1" index="1" speed="7.67" length="14.11" width="3.00" shape="-10.43,25.92 -12.85,25.10 -14.69,24.36 -16.13,23.57 -17.35,22.64 -18.51,21.45 -19.79,19.91 -21.37,17.89"/>
+        <lane id=":R2_1_0" index="0" speed="7.67" length="14.28" width="3.00" shape="-12.13,28.43 -14.52,27.29 -16.38,26.41 -17.87,25.61 -19.16,24.74 -20.41,23.64 -21.79,22.15 -23.44,20.11"/>
+    </edge>
+    <edge id=":R2_2" function="internal">
+        <lane id=":R2_2_0" index="0" speed="7.27" length="2.28" width="3.00" shape="-10.43,25.92 -12.19,25.52 -12.67,25.52"/>
     </edge>
     <edge id=":R2_3" function="internal">
-        <lane id=":R2_3_0" index="0" speed="9.49" length="10.84" width="3.00" shape="-22.01,30.42 -21.59,28.72 -21.38,27.08 -21.37,25.53 -21.57,24.06 -21.99,22.67 -22.61,21.35 -23.44,20.11"/>
+        <lane id=":R2_3_0" index="0" speed="7.67" length="13.95" width="3.00" shape="-10.43,25.92 -12.85,25.10 -14.69,24.36 -16.13,23.57 -17.35,22.64 -18.51,21.45 -19.79,19.91 -21.37,17.89"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="7.27" length="9.47" width="3.00" shape="-12.67,25.52 -13.78,25.51 -15.19,25.89 -16.44,26.66 -17.51,27.81 -18.41,29.36 -19.14,31.29"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="9.49" length="10.84" width="3.00" shape="-22.01,30.42 -21.59,28.72 -21.38,27.08 -21.37,25.53 -21.57,24.06 -21.99,22.67 -22.61,21.35 -23.44,20.11"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="8.99" length="10.55" width="3.00" shape="-35.18,-12.63 -33.46,-12.64 -31.88,-12.84 -30.44,-13.23 -29.12,-13.81 -27.94,-14.58 -26.89,-15.54 -25.97,-16.69"/>
@@ -90,8 +115,16 @@
         <lane id=":R3_1_0" index="0" speed="6.27" length="8.94" width="3.00" shape="-30.65,-3.58 -30.55,-5.12 -30.71,-6.44 -31.12,-7.53 -31.79,-8.40 -32.71,-9.03 -33.89,-9.45 -35.32,-9.63"/>
     </edge>
     <edge id=":R3_2" function="internal">
-        <lane id=":R3_2_0" index="0" speed="7.67" length="13.91" width="3.00" shape="-30.65,-3.58 -30.30,-6.18 -30.00,-8.19 -29.65,-9.83 -29.17,-11.29 -28.45,-12.79 -27.42,-14.52 -25.97,-16.69"/>
-        <lane id=":R3_2_1" index="1" speed="7.67" length="13.91" width="3.00" shape="-27.74,-2.70 -27.40,-5.21 -27.11,-7.16 -26.78,-8.74 -26.32,-10.16 -25.63,-11.60 -24.63,-13.28 -23.24,-15.38"/>
+        <lane id=":R3_2_0" index="0" speed="7.67" length="14.16" width="3.00" shape="-30.65,-3.58 -30.30,-6.18 -30.00,-8.19 -29.65,-9.83 -29.17,-11.29 -28.45,-12.79 -27.42,-14.52 -25.97,-16.69"/>
+    </edge>
+    <edge id=":R3_3" function="internal">
+        <lane id=":R3_3_0" index="0" speed="7.15" length="2.93" width="3.00" shape="-27.74,-2.70 -27.68,-4.44 -27.93,-5.61"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="7.67" length="13.67" width="3.00" shape="-27.74,-2.70 -27.40,-5.21 -27.11,-7.16 -26.78,-8.74 -26.32,-10.16 -25.63,-11.60 -24.63,-13.28 -23.24,-15.38"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="7.15" length="9.02" width="3.00" shape="-27.93,-5.61 -28.00,-5.93 -28.70,-7.17 -29.78,-8.16 -31.24,-8.90 -33.09,-9.39 -35.32,-9.63"/>
     </edge>
     <edge id=":R4_0" function="internal">
         <lane id=":R4_0_0" index="0" speed="6.79" length="8.84" width="3.00" shape="-9.90,-35.09 -9.54,-33.88 -8.99,-32.87 -8.23,-32.05 -7.27,-31.43 -6.11,-31.01 -4.75,-30.78 -3.19,-30.75"/>
@@ -101,8 +134,16 @@
         <lane id=":R4_2_0" index="0" speed="8.57" length="10.42" width="3.00" shape="-18.74,-24.53 -17.67,-25.54 -16.81,-26.65 -16.17,-27.88 -15.75,-29.23 -15.55,-30.69 -15.56,-32.26 -15.79,-33.95"/>
     </edge>
     <edge id=":R4_3" function="internal">
-        <lane id=":R4_3_0" index="0" speed="7.67" length="17.00" width="3.00" shape="-18.74,-24.53 -16.26,-26.51 -14.26,-27.99 -12.51,-29.07 -10.76,-29.81 -8.79,-30.28 -6.34,-30.57 -3.19,-30.75"/>
-        <lane id=":R4_3_1" index="1" speed="7.67" length="17.00" width="3.00" shape="-17.22,-21.91 -14.81,-23.81 -12.87,-25.23 -11.16,-26.25 -9.45,-26.93 -7.52,-27.37 -5.15,-27.63 -2.09,-27.79"/>
+        <lane id=":R4_3_0" index="0" speed="7.67" length="17.27" width="3.00" shape="-18.74,-24.53 -16.26,-26.51 -14.26,-27.99 -12.51,-29.07 -10.76,-29.81 -8.79,-30.28 -6.34,-30.57 -3.19,-30.75"/>
+    </edge>
+    <edge id=":R4_4" function="internal">
+        <lane id=":R4_4_0" index="0" speed="9.39" length="2.22" width="3.00" shape="-17.22,-21.91 -16.39,-22.79 -15.92,-23.68"/>
+    </edge>
+    <edge id=":R4_5" function="internal">
+        <lane id=":R4_5_0" index="0" speed="7.67" length="16.74" width="3.00" shape="-17.22,-21.91 -14.81,-23.81 -12.87,-25.23 -11.16,-26.25 -9.45,-26.93 -7.52,-27.37 -5.15,-27.63 -2.09,-27.79"/>
+    </edge>
+    <edge id=":R4_6" function="internal">
+        <lane id=":R4_6_0" index="0" speed="9.39" length="10.42" width="3.00" shape="-15.92,-23.68 -15.77,-23.96 -15.36,-25.40 -15.16,-27.12 -15.16,-29.11 -15.37,-31.39 -15.79,-33.95"/>
     </edge>
     <edge id=":R5_0" function="internal">
         <lane id=":R5_0_0" index="0" speed="8.08" length="9.82" width="3.00" shape="31.74,-18.93 30.66,-17.83 29.83,-16.67 29.22,-15.46 28.86,-14.19 28.73,-12.87 28.84,-11.49 29.18,-10.07"/>
@@ -111,8 +152,16 @@
         <lane id=":R5_1_0" index="0" speed="6.55" length="8.87" width="3.00" shape="21.91,-21.71 23.05,-20.72 24.18,-20.03 25.30,-19.65 26.42,-19.57 27.53,-19.80 28.63,-20.32 29.73,-21.16"/>
     </edge>
     <edge id=":R5_2" function="internal">
-        <lane id=":R5_2_0" index="0" speed="7.67" length="13.73" width="3.00" shape="21.91,-21.71 23.73,-19.88 25.11,-18.43 26.15,-17.15 26.97,-15.87 27.68,-14.39 28.38,-12.52 29.18,-10.07"/>
-        <lane id=":R5_2_1" index="1" speed="7.67" length="13.73" width="3.00" shape="19.44,-19.94 21.19,-18.18 22.53,-16.77 23.54,-15.55 24.33,-14.31 25.01,-12.88 25.69,-11.08 26.46,-8.72"/>
+        <lane id=":R5_2_0" index="0" speed="7.67" length="13.98" width="3.00" shape="21.91,-21.71 23.73,-19.88 25.11,-18.43 26.15,-17.15 26.97,-15.87 27.68,-14.39 28.38,-12.52 29.18,-10.07"/>
+    </edge>
+    <edge id=":R5_3" function="internal">
+        <lane id=":R5_3_0" index="0" speed="7.42" length="2.77" width="3.00" shape="19.44,-19.94 20.69,-18.93 21.74,-18.44"/>
+    </edge>
+    <edge id=":R5_4" function="internal">
+        <lane id=":R5_4_0" index="0" speed="7.67" length="13.48" width="3.00" shape="19.44,-19.94 21.19,-18.18 22.53,-16.77 23.54,-15.55 24.33,-14.31 25.01,-12.88 25.69,-11.08 26.46,-8.72"/>
+    </edge>
+    <edge id=":R5_5" function="internal">
+        <lane id=":R5_5_0" index="0" speed="7.42" length="8.89" width="3.00" shape="21.74,-18.44 22.01,-18.31 23.41,-18.09 24.88,-18.26 26.42,-18.83 28.04,-19.79 29.73,-21.16"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -185,50 +234,63 @@
     <junction id="A3" type="dead_end" x="-274.01" y="-22.47" incLanes="A3_out_0" intLanes="" shape="-274.01,-22.47 -274.15,-19.47 -274.01,-22.47"/>
     <junction id="A4" type="dead_end" x="-49.22" y="-214.73" incLanes="A4_out_0" intLanes="" shape="-49.22,-214.73 -52.17,-214.16 -49.22,-214.73"/>
     <junction id="A5" type="dead_end" x="211.75" y="-183.48" incLanes="A5_out_0" intLanes="" shape="211.75,-183.48 209.74,-185.71 211.75,-183.48"/>
-    <junction id="R0" type="priority" x="22.51" y="18.99" incLanes="A0_in_0 ring5_0 ring5_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_2_1" shape="25.38,25.96 29.56,21.66 28.18,19.72 27.88,18.68 27.84,17.60 28.05,16.47 28.53,15.29 23.60,11.75 22.34,14.20 21.31,15.98 20.29,17.36 19.09,18.56 17.48,19.86 15.26,21.48 19.56,25.77 21.64,24.76 22.63,24.66 23.58,24.82 24.50,25.26">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R0" type="priority" x="22.51" y="18.99" incLanes="A0_in_0 ring5_0 ring5_1" intLanes=":R0_0_0 :R0_1_0 :R0_2_0 :R0_5_0 :R0_4_0" shape="25.38,25.96 29.56,21.66 28.18,19.72 27.88,18.68 27.84,17.60 28.05,16.47 28.53,15.29 23.60,11.75 22.34,14.20 21.31,15.98 20.29,17.36 19.09,18.56 17.48,19.86 15.26,21.48 19.56,25.77 21.64,24.76 22.63,24.66 23.58,24.82 24.50,25.26">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="1.42" y="29.41" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_4_1" shape="-3.02,37.70 8.74,35.31 8.73,33.00 9.10,32.08 9.74,31.31 10.63,30.69 11.77,30.23 10.90,24.01 7.20,25.74 4.27,26.79 1.70,27.22 -0.91,27.06 -3.97,26.36 -7.89,25.16 -8.08,31.40 -5.72,32.67 -4.79,33.62 -4.03,34.77 -3.44,36.13">
-        <request index="0" response="010000" foes="010000" cont="0"/>
-        <request index="1" response="110000" foes="110000" cont="0"/>
-        <request index="2" response="000000" foes="000000" cont="0"/>
-        <request index="3" response="000000" foes="000000" cont="0"/>
-        <request index="4" response="000000" foes="000011" cont="0"/>
+    <junction id="R1" type="priority" x="1.42" y="29.41" incLanes="A1_in_0 A1_in_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_2_1 :R1_4_0 :R1_7_0 :R1_6_0" shape="-3.02,37.70 8.74,35.31 8.73,33.00 9.10,32.08 9.74,31.31 10.63,30.69 11.77,30.23 10.90,24.01 7.20,25.74 4.27,26.79 1.70,27.22 -0.91,27.06 -3.97,26.36 -7.89,25.16 -8.08,31.40 -5.72,32.67 -4.79,33.62 -4.03,34.77 -3.44,36.13">
+        <request index="0" response="0010000" foes="0010000" cont="0"/>
+        <request index="1" response="1010000" foes="1010000" cont="0"/>
+        <request index="2" response="0000000" foes="0000000" cont="0"/>
+        <request index="3" response="0000000" foes="0100000" cont="0"/>
+        <request index="4" response="0000000" foes="0100011" cont="0"/>
+        <request index="5" response="0011000" foes="0011000" cont="1"/>
+        <request index="6" response="0000000" foes="0000010" cont="0"/>
+    </junction>
+    <junction id="R2" type="priority" x="-18.24" y="23.12" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_1_0 :R2_5_0 :R2_3_0 :R2_4_0" shape="-12.98,29.69 -9.56,24.63 -12.28,23.71 -14.26,22.86 -15.79,21.91 -17.13,20.70 -18.56,19.04 -20.34,16.77 -24.48,21.22 -23.18,23.71 -22.89,25.11 -22.84,26.63 -23.03,28.25 -23.45,29.99 -17.70,31.72 -16.67,29.82 -15.95,29.33 -15.10,29.14 -14.10,29.26">
+        <request index="0" response="00000" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="10100" cont="0"/>
+        <request index="2" response="00011" foes="00011" cont="1"/>
+        <request index="3" response="00000" foes="00000" cont="0"/>
+        <request index="4" response="00010" foes="00010" cont="0"/>
+    </junction>
+    <junction id="R3" type="priority" x="-27.41" y="-10.76" incLanes="A3_in_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_5_0 :R3_4_0" shape="-21.87,-14.72 -27.34,-17.35 -29.26,-15.45 -30.47,-14.81 -31.85,-14.37 -33.39,-14.15 -35.11,-14.13 -35.39,-8.14 -33.33,-7.60 -32.66,-7.02 -32.23,-6.23 -32.04,-5.23 -32.10,-4.02 -26.28,-2.27 -25.91,-5.08 -25.57,-7.19 -25.14,-8.90 -24.47,-10.52 -23.43,-12.36">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
+    </junction>
+    <junction id="R4" type="priority" x="-12.82" y="-26.51" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_3_0 :R4_6_0 :R4_5_0" shape="-1.53,-26.31 -3.74,-32.22 -6.06,-32.50 -6.93,-32.93 -7.62,-33.55 -8.12,-34.37 -8.42,-35.37 -17.26,-33.66 -17.06,-30.48 -17.32,-29.10 -17.81,-27.87 -18.54,-26.78 -19.50,-25.85 -16.46,-20.60 -13.74,-22.73 -11.59,-24.22 -9.65,-25.20 -7.57,-25.80 -4.98,-26.12">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
         <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-18.24" y="23.12" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_1_0 :R2_1_1 :R2_3_0" shape="-12.98,29.69 -9.56,24.63 -12.28,23.71 -14.26,22.86 -15.79,21.91 -17.13,20.70 -18.56,19.04 -20.34,16.77 -24.48,21.22 -23.18,23.71 -22.89,25.11 -22.84,26.63 -23.03,28.25 -23.45,29.99 -17.70,31.72 -16.67,29.82 -15.95,29.33 -15.10,29.14 -14.10,29.26">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="0000" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="R5" type="priority" x="25.27" y="-15.11" incLanes="A5_in_0 ring4_0 ring4_1" intLanes=":R5_0_0 :R5_1_0 :R5_2_0 :R5_5_0 :R5_4_0" shape="25.10,-8.04 30.54,-10.74 30.23,-13.28 30.46,-14.49 30.96,-15.64 31.72,-16.75 32.74,-17.82 28.72,-22.27 26.88,-21.20 25.95,-21.11 25.02,-21.31 24.08,-21.81 23.14,-22.60 18.20,-19.06 20.17,-17.07 21.60,-15.53 22.64,-14.15 23.46,-12.63 24.23,-10.69">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="R3" type="priority" x="-27.41" y="-10.76" incLanes="A3_in_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_2_1" shape="-21.87,-14.72 -27.34,-17.35 -29.26,-15.45 -30.47,-14.81 -31.85,-14.37 -33.39,-14.15 -35.11,-14.13 -35.39,-8.14 -33.33,-7.60 -32.66,-7.02 -32.23,-6.23 -32.04,-5.23 -32.10,-4.02 -26.28,-2.27 -25.91,-5.08 -25.57,-7.19 -25.14,-8.90 -24.47,-10.52 -23.43,-12.36">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
-    </junction>
-    <junction id="R4" type="priority" x="-12.82" y="-26.51" incLanes="A4_in_0 A4_in_1 ring3_0 ring3_1" intLanes=":R4_0_0 :R4_0_1 :R4_2_0 :R4_3_0 :R4_3_1" shape="-1.53,-26.31 -3.74,-32.22 -6.06,-32.50 -6.93,-32.93 -7.62,-33.55 -8.12,-34.37 -8.42,-35.37 -17.26,-33.66 -17.06,-30.48 -17.32,-29.10 -17.81,-27.87 -18.54,-26.78 -19.50,-25.85 -16.46,-20.60 -13.74,-22.73 -11.59,-24.22 -9.65,-25.20 -7.57,-25.80 -4.98,-26.12">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="R5" type="priority" x="25.27" y="-15.11" incLanes="A5_in_0 ring4_0 ring4_1" intLanes=":R5_0_0 :R5_1_0 :R5_2_0 :R5_2_1" shape="25.10,-8.04 30.54,-10.74 30.23,-13.28 30.46,-14.49 30.96,-15.64 31.72,-16.75 32.74,-17.82 28.72,-22.27 26.88,-21.20 25.95,-21.11 25.02,-21.31 24.08,-21.81 23.14,-22.60 18.20,-19.06 20.17,-17.07 21.60,-15.53 22.64,-14.15 23.46,-12.63 24.23,-10.69">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
-    </junction>
+
+    <junction id=":R0_5_0" type="internal" x="24.25" y="15.00" incLanes=":R0_3_0 ring5_0" intLanes=":R0_1_0 :R0_2_0"/>
+    <junction id=":R1_7_0" type="internal" x="7.25" y="28.08" incLanes=":R1_5_0 ring0_0" intLanes=":R1_2_1 :R1_4_0"/>
+    <junction id=":R2_5_0" type="internal" x="-12.67" y="25.52" incLanes=":R2_2_0 ring1_0" intLanes=":R2_0_0 :R2_1_0"/>
+    <junction id=":R3_5_0" type="internal" x="-27.93" y="-5.61" incLanes=":R3_3_0 ring2_0" intLanes=":R3_1_0 :R3_2_0"/>
+    <junction id=":R4_6_0" type="internal" x="-15.92" y="-23.68" incLanes=":R4_4_0 ring3_0" intLanes=":R4_2_0 :R4_3_0"/>
+    <junction id=":R5_5_0" type="internal" x="21.74" y="-18.44" incLanes=":R5_3_0 ring4_0" intLanes=":R5_1_0 :R5_2_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in" to="ring1" fromLane="1" toLane="1" via=":R1_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_3_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A3_in" to="ring3" fromLane="0" toLane="0" via=":R3_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A4_in" to="ring4" fromLane="0" toLane="0" via=":R4_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A4_in" to="ring4" fromLane="1" toLane="1" via=":R4_0_1" dir="r" state="m" visibility="9.00"/>
@@ -236,50 +298,68 @@
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_2_0" dir="r" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="1" via=":R1_2_1" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_4_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_4_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="1" via=":R1_5_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_6_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_1_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_1_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out" fromLane="1" toLane="0" via=":R2_2_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_3_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_2_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_2_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_3_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_4_0" dir="s" state="M"/>
     <connection from="ring3" to="A4_out" fromLane="0" toLane="0" via=":R4_2_0" dir="r" state="M"/>
     <connection from="ring3" to="ring4" fromLane="0" toLane="0" via=":R4_3_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_3_1" dir="s" state="M"/>
+    <connection from="ring3" to="A4_out" fromLane="1" toLane="0" via=":R4_4_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring4" fromLane="1" toLane="1" via=":R4_5_0" dir="s" state="M"/>
     <connection from="ring4" to="A5_out" fromLane="0" toLane="0" via=":R5_1_0" dir="r" state="M"/>
     <connection from="ring4" to="ring5" fromLane="0" toLane="0" via=":R5_2_0" dir="s" state="M"/>
-    <connection from="ring4" to="ring5" fromLane="1" toLane="1" via=":R5_2_1" dir="s" state="M"/>
+    <connection from="ring4" to="A5_out" fromLane="1" toLane="0" via=":R5_3_0" dir="r" state="m"/>
+    <connection from="ring4" to="ring5" fromLane="1" toLane="1" via=":R5_4_0" dir="s" state="M"/>
     <connection from="ring5" to="A0_out" fromLane="0" toLane="0" via=":R0_1_0" dir="r" state="M"/>
     <connection from="ring5" to="ring0" fromLane="0" toLane="0" via=":R0_2_0" dir="s" state="M"/>
-    <connection from="ring5" to="ring0" fromLane="1" toLane="1" via=":R0_2_1" dir="s" state="M"/>
+    <connection from="ring5" to="A0_out" fromLane="1" toLane="0" via=":R0_3_0" dir="r" state="m"/>
+    <connection from="ring5" to="ring0" fromLane="1" toLane="1" via=":R0_4_0" dir="s" state="M"/>
 
     <connection from=":R0_0" to="ring0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_1" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_2" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_2" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_3" to="A0_out" fromLane="0" toLane="0" via=":R0_5_0" dir="r" state="m"/>
+    <connection from=":R0_5" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_4" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_4" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_4" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_5" to="A1_out" fromLane="0" toLane="1" via=":R1_7_0" dir="r" state="m"/>
+    <connection from=":R1_7" to="A1_out" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":R1_6" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_1" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R2_3" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_2" to="A2_out" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m"/>
+    <connection from=":R2_5" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_3" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_2" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_2" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_3" to="A3_out" fromLane="0" toLane="0" via=":R3_5_0" dir="r" state="m"/>
+    <connection from=":R3_5" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_4" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_0" to="ring4" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R4_2" to="A4_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R4_3" to="ring4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R4_3" to="ring4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R4_4" to="A4_out" fromLane="0" toLane="0" via=":R4_6_0" dir="r" state="m"/>
+    <connection from=":R4_6" to="A4_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R4_5" to="ring4" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R5_0" to="ring5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R5_1" to="A5_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R5_2" to="ring5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R5_2" to="ring5" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R5_3" to="A5_out" fromLane="0" toLane="0" via=":R5_5_0" dir="r" state="m"/>
+    <connection from=":R5_5" to="A5_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R5_4" to="ring5" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3 R4 R5" edges="ring0 ring1 ring2 ring3 ring4 ring5"/>
 

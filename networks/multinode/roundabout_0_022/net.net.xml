@@ -6,6 +6,7 @@
     <input>
         <node-files value="net.nod.xml"/>
         <edge-files value="net.edg.xml"/>
+        <connection-files value="net.con.xml"/>
     </input>
 
     <output>
@@ -84,8 +85,16 @@
         <lane id=":R0_2_0" index="0" speed="8.91" length="10.77" width="3.55" shape="16.66,0.88 16.71,2.53 16.94,4.10 17.33,5.57 17.89,6.95 18.62,8.24 19.52,9.44 20.58,10.55"/>
     </edge>
     <edge id=":R0_3" function="internal">
-        <lane id=":R0_3_0" index="0" speed="6.00" length="16.11" width="3.55" shape="16.66,0.88 16.45,3.69 15.92,6.22 15.08,8.46 13.91,10.41 12.42,12.07 10.62,13.45 8.49,14.53"/>
-        <lane id=":R0_3_1" index="1" speed="6.00" length="16.11" width="3.55" shape="13.13,-0.39 12.95,2.53 12.51,5.06 11.80,7.21 10.84,8.98 9.62,10.37 8.13,11.37 6.39,11.99"/>
+        <lane id=":R0_3_0" index="0" speed="6.00" length="16.96" width="3.55" shape="16.66,0.88 16.45,3.69 15.92,6.22 15.08,8.46 13.91,10.41 12.42,12.07 10.62,13.45 8.49,14.53"/>
+    </edge>
+    <edge id=":R0_4" function="internal">
+        <lane id=":R0_4_0" index="0" speed="8.91" length="2.85" width="3.55" shape="13.13,-0.39 13.26,0.81 13.71,2.13 13.83,2.35"/>
+    </edge>
+    <edge id=":R0_5" function="internal">
+        <lane id=":R0_5_0" index="0" speed="6.00" length="15.26" width="3.55" shape="13.13,-0.39 12.95,2.53 12.51,5.06 11.80,7.21 10.84,8.98 9.62,10.37 8.13,11.37 6.39,11.99"/>
+    </edge>
+    <edge id=":R0_6" function="internal">
+        <lane id=":R0_6_0" index="0" speed="8.91" length="10.69" width="3.55" shape="13.83,2.35 14.46,3.57 15.53,5.13 16.90,6.82 18.59,8.62 20.58,10.55"/>
     </edge>
     <edge id=":R1_0" function="internal">
         <lane id=":R1_0_0" index="0" speed="8.91" length="13.36" width="3.55" shape="0.59,24.33 -0.40,22.09 -1.23,20.33 -2.04,18.94 -2.96,17.79 -4.16,16.78 -5.76,15.78 -7.93,14.68"/>
@@ -95,18 +104,34 @@
         <lane id=":R1_2_0" index="0" speed="6.10" length="7.89" width="3.55" shape="8.31,14.61 7.39,15.11 6.73,15.77 6.31,16.59 6.13,17.56 6.20,18.69 6.51,19.98 7.07,21.42"/>
     </edge>
     <edge id=":R1_3" function="internal">
-        <lane id=":R1_3_0" index="0" speed="6.00" length="15.65" width="3.55" shape="8.31,14.61 5.82,15.50 3.40,16.09 1.02,16.39 -1.30,16.40 -3.56,16.12 -5.77,15.55 -7.93,14.68"/>
-        <lane id=":R1_3_1" index="1" speed="6.00" length="15.65" width="3.55" shape="6.19,12.04 3.71,12.51 1.39,12.75 -0.77,12.76 -2.78,12.54 -4.63,12.09 -6.33,11.41 -7.87,10.50"/>
+        <lane id=":R1_3_0" index="0" speed="6.00" length="16.74" width="3.55" shape="8.31,14.61 5.82,15.50 3.40,16.09 1.02,16.39 -1.30,16.40 -3.56,16.12 -5.77,15.55 -7.93,14.68"/>
+    </edge>
+    <edge id=":R1_4" function="internal">
+        <lane id=":R1_4_0" index="0" speed="6.53" length="1.12" width="3.55" shape="6.19,12.04 5.47,12.40 5.30,12.67"/>
+    </edge>
+    <edge id=":R1_5" function="internal">
+        <lane id=":R1_5_0" index="0" speed="6.00" length="14.57" width="3.55" shape="6.19,12.04 3.71,12.51 1.39,12.75 -0.77,12.76 -2.78,12.54 -4.63,12.09 -6.33,11.41 -7.87,10.50"/>
+    </edge>
+    <edge id=":R1_6" function="internal">
+        <lane id=":R1_6_0" index="0" speed="6.53" length="9.21" width="3.55" shape="5.30,12.67 5.03,13.09 4.87,14.10 5.00,15.44 5.41,17.11 6.10,19.10 7.07,21.42"/>
     </edge>
     <edge id=":R2_0" function="internal">
         <lane id=":R2_0_0" index="0" speed="7.80" length="8.95" width="3.55" shape="-11.70,11.87 -12.84,10.85 -13.99,10.06 -15.14,9.50 -16.29,9.16 -17.45,9.04 -18.61,9.14 -19.78,9.47"/>
     </edge>
     <edge id=":R2_1" function="internal">
-        <lane id=":R2_1_0" index="0" speed="6.00" length="14.03" width="3.55" shape="-11.70,11.87 -13.07,10.35 -14.22,8.73 -15.15,7.00 -15.86,5.16 -16.34,3.21 -16.61,1.16 -16.65,-1.00"/>
-        <lane id=":R2_1_1" index="1" speed="6.00" length="14.03" width="3.55" shape="-8.35,10.16 -9.94,8.86 -11.22,7.41 -12.20,5.82 -12.86,4.08 -13.21,2.19 -13.25,0.16 -12.98,-2.01"/>
+        <lane id=":R2_1_0" index="0" speed="6.00" length="14.21" width="3.55" shape="-11.70,11.87 -13.07,10.35 -14.22,8.73 -15.15,7.00 -15.86,5.16 -16.34,3.21 -16.61,1.16 -16.65,-1.00"/>
+    </edge>
+    <edge id=":R2_2" function="internal">
+        <lane id=":R2_2_0" index="0" speed="8.91" length="2.76" width="3.55" shape="-8.35,10.16 -9.71,9.35 -10.80,8.92"/>
     </edge>
     <edge id=":R2_3" function="internal">
-        <lane id=":R2_3_0" index="0" speed="7.65" length="8.96" width="3.55" shape="-21.03,6.15 -19.91,5.62 -18.96,4.92 -18.16,4.06 -17.54,3.04 -17.08,1.85 -16.78,0.51 -16.65,-1.00"/>
+        <lane id=":R2_3_0" index="0" speed="6.00" length="13.86" width="3.55" shape="-8.35,10.16 -9.94,8.86 -11.22,7.41 -12.20,5.82 -12.86,4.08 -13.21,2.19 -13.25,0.16 -12.98,-2.01"/>
+    </edge>
+    <edge id=":R2_5" function="internal">
+        <lane id=":R2_5_0" index="0" speed="8.91" length="9.19" width="3.55" shape="-10.80,8.92 -11.17,8.77 -12.71,8.44 -14.35,8.34 -16.07,8.48 -17.88,8.86 -19.78,9.47"/>
+    </edge>
+    <edge id=":R2_4" function="internal">
+        <lane id=":R2_4_0" index="0" speed="7.65" length="8.96" width="3.55" shape="-21.03,6.15 -19.91,5.62 -18.96,4.92 -18.16,4.06 -17.54,3.04 -17.08,1.85 -16.78,0.51 -16.65,-1.00"/>
     </edge>
     <edge id=":R3_0" function="internal">
         <lane id=":R3_0_0" index="0" speed="8.91" length="11.77" width="3.55" shape="-6.42,-22.76 -5.28,-21.19 -4.26,-19.95 -3.24,-18.96 -2.12,-18.17 -0.78,-17.53 0.89,-16.96 3.00,-16.41"/>
@@ -115,8 +140,16 @@
         <lane id=":R3_1_0" index="0" speed="7.02" length="9.46" width="3.55" shape="-11.18,-12.38 -9.99,-13.62 -9.12,-14.84 -8.55,-16.05 -8.28,-17.24 -8.32,-18.41 -8.67,-19.57 -9.32,-20.71"/>
     </edge>
     <edge id=":R3_2" function="internal">
-        <lane id=":R3_2_0" index="0" speed="6.00" length="15.08" width="3.55" shape="-11.18,-12.38 -9.34,-13.90 -7.45,-15.11 -5.49,-16.01 -3.47,-16.58 -1.38,-16.84 0.78,-16.79 3.00,-16.41"/>
-        <lane id=":R3_2_1" index="1" speed="6.00" length="15.08" width="3.55" shape="-9.93,-8.60 -8.49,-10.17 -6.89,-11.42 -5.15,-12.33 -3.25,-12.91 -1.20,-13.17 1.00,-13.09 3.35,-12.68"/>
+        <lane id=":R3_2_0" index="0" speed="6.00" length="15.40" width="3.55" shape="-11.18,-12.38 -9.34,-13.90 -7.45,-15.11 -5.49,-16.01 -3.47,-16.58 -1.38,-16.84 0.78,-16.79 3.00,-16.41"/>
+    </edge>
+    <edge id=":R3_3" function="internal">
+        <lane id=":R3_3_0" index="0" speed="8.70" length="3.23" width="3.55" shape="-9.93,-8.60 -8.73,-10.35 -8.26,-11.36"/>
+    </edge>
+    <edge id=":R3_4" function="internal">
+        <lane id=":R3_4_0" index="0" speed="6.00" length="14.77" width="3.55" shape="-9.93,-8.60 -8.49,-10.17 -6.89,-11.42 -5.15,-12.33 -3.25,-12.91 -1.20,-13.17 1.00,-13.09 3.35,-12.68"/>
+    </edge>
+    <edge id=":R3_5" function="internal">
+        <lane id=":R3_5_0" index="0" speed="8.70" length="9.91" width="3.55" shape="-8.26,-11.36 -7.91,-12.10 -7.45,-13.84 -7.36,-15.57 -7.65,-17.29 -8.30,-19.00 -9.32,-20.71"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="R0" priority="1">
@@ -202,32 +235,41 @@
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="R0" type="priority" x="13.50" y="6.41" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_3_0 :R0_3_1" shape="14.55,17.06 21.79,9.25 19.89,6.97 19.23,5.72 18.76,4.40 18.49,2.99 18.42,1.51 11.31,-1.04 1.15,11.38 8.28,16.54 10.73,15.87 11.82,15.86 12.82,16.05 13.73,16.45">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
+    <junction id="R0" type="priority" x="13.50" y="6.41" incLanes="A0_in_0 A0_in_1 ring3_0 ring3_1" intLanes=":R0_0_0 :R0_0_1 :R0_2_0 :R0_3_0 :R0_6_0 :R0_5_0" shape="14.55,17.06 21.79,9.25 19.89,6.97 19.23,5.72 18.76,4.40 18.49,2.99 18.42,1.51 11.31,-1.04 1.15,11.38 8.28,16.54 10.73,15.87 11.82,15.86 12.82,16.05 13.73,16.45">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
-    <junction id="R1" type="priority" x="2.15" y="14.79" incLanes="A1_in2_0 A1_in2_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_3_0 :R1_3_1" shape="-1.03,25.05 8.69,20.69 8.21,18.56 8.39,17.60 8.84,16.71 9.56,15.89 10.56,15.15 8.51,7.51 5.93,10.11 3.29,11.71 0.59,12.32 -2.16,11.94 -4.97,10.57 -7.84,8.20 -7.95,16.63 -5.89,17.73 -4.47,18.75 -3.48,19.86 -2.72,21.18 -1.97,22.87">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
+    <junction id="R1" type="priority" x="2.15" y="14.79" incLanes="A1_in2_0 A1_in2_1 ring0_0 ring0_1" intLanes=":R1_0_0 :R1_0_1 :R1_2_0 :R1_3_0 :R1_6_0 :R1_5_0" shape="-1.03,25.05 8.69,20.69 8.21,18.56 8.39,17.60 8.84,16.71 9.56,15.89 10.56,15.15 8.51,7.51 5.93,10.11 3.29,11.71 0.59,12.32 -2.16,11.94 -4.97,10.57 -7.84,8.20 -7.95,16.63 -5.89,17.73 -4.47,18.75 -3.48,19.86 -2.72,21.18 -1.97,22.87">
+        <request index="0" response="001000" foes="001000" cont="0"/>
+        <request index="1" response="101000" foes="101000" cont="0"/>
+        <request index="2" response="000000" foes="010000" cont="0"/>
+        <request index="3" response="000000" foes="010011" cont="0"/>
+        <request index="4" response="001100" foes="001100" cont="1"/>
+        <request index="5" response="000000" foes="000010" cont="0"/>
     </junction>
-    <junction id="R2" type="priority" x="-13.95" y="5.37" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_1_0 :R2_1_1 :R2_3_0" shape="-13.37,12.72 -6.56,9.25 -8.34,7.76 -9.71,6.08 -10.66,4.21 -11.21,2.15 -11.35,-0.10 -11.07,-2.53 -18.44,-0.51 -18.85,1.75 -19.31,2.65 -19.92,3.41 -20.71,4.03 -21.66,4.49 -19.15,11.13 -17.16,10.80 -16.19,10.96 -15.24,11.33 -14.29,11.92">
-        <request index="0" response="0000" foes="0000" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="0000" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="R2" type="priority" x="-13.95" y="5.37" incLanes="ring1_0 ring1_1 A2_in_0" intLanes=":R2_0_0 :R2_1_0 :R2_5_0 :R2_3_0 :R2_4_0" shape="-13.37,12.72 -6.56,9.25 -8.34,7.76 -9.71,6.08 -10.66,4.21 -11.21,2.15 -11.35,-0.10 -11.07,-2.53 -18.44,-0.51 -18.85,1.75 -19.31,2.65 -19.92,3.41 -20.71,4.03 -21.66,4.49 -19.15,11.13 -17.16,10.80 -16.19,10.96 -15.24,11.33 -14.29,11.92">
+        <request index="0" response="00000" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="10100" cont="0"/>
+        <request index="2" response="00011" foes="00011" cont="1"/>
+        <request index="3" response="00000" foes="00000" cont="0"/>
+        <request index="4" response="00010" foes="00010" cont="0"/>
     </junction>
-    <junction id="R3" type="priority" x="-2.86" y="-14.67" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_2_1" shape="3.53,-10.82 2.82,-18.28 0.82,-18.80 -0.65,-19.33 -1.78,-19.98 -2.76,-20.87 -3.76,-22.10 -4.97,-23.79 -10.77,-19.68 -10.03,-17.88 -10.07,-16.97 -10.37,-16.06 -10.94,-15.15 -11.79,-14.24 -9.26,-6.58 -7.33,-8.71 -5.31,-10.27 -3.22,-11.26 -1.04,-11.68 1.21,-11.53">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="0000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0000" cont="0"/>
+    <junction id="R3" type="priority" x="-2.86" y="-14.67" incLanes="A3_in2_0 ring2_0 ring2_1" intLanes=":R3_0_0 :R3_1_0 :R3_2_0 :R3_5_0 :R3_4_0" shape="3.53,-10.82 2.82,-18.28 0.82,-18.80 -0.65,-19.33 -1.78,-19.98 -2.76,-20.87 -3.76,-22.10 -4.97,-23.79 -10.77,-19.68 -10.03,-17.88 -10.07,-16.97 -10.37,-16.06 -10.94,-15.15 -11.79,-14.24 -9.26,-6.58 -7.33,-8.71 -5.31,-10.27 -3.22,-11.26 -1.04,-11.68 1.21,-11.53">
+        <request index="0" response="00100" foes="00100" cont="0"/>
+        <request index="1" response="00000" foes="01000" cont="0"/>
+        <request index="2" response="00000" foes="01001" cont="0"/>
+        <request index="3" response="00110" foes="00110" cont="1"/>
+        <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
+
+    <junction id=":R0_6_0" type="internal" x="13.83" y="2.35" incLanes=":R0_4_0 ring3_0" intLanes=":R0_2_0 :R0_3_0"/>
+    <junction id=":R1_6_0" type="internal" x="5.30" y="12.67" incLanes=":R1_4_0 ring0_0" intLanes=":R1_2_0 :R1_3_0"/>
+    <junction id=":R2_5_0" type="internal" x="-10.80" y="8.92" incLanes=":R2_2_0 ring1_0" intLanes=":R2_0_0 :R2_1_0"/>
+    <junction id=":R3_5_0" type="internal" x="-8.26" y="-11.36" incLanes=":R3_3_0 ring2_0" intLanes=":R3_1_0 :R3_2_0"/>
 
     <connection from="A0_in" to="ring0" fromLane="0" toLane="0" via=":R0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A0_in" to="ring0" fromLane="1" toLane="1" via=":R0_0_1" dir="r" state="m" visibility="9.00"/>
@@ -237,7 +279,7 @@
     <connection from="A1_in" to="A1_in2" fromLane="1" toLane="1" via=":B1d_1_1" dir="s" state="M"/>
     <connection from="A1_in2" to="ring1" fromLane="0" toLane="0" via=":R1_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A1_in2" to="ring1" fromLane="1" toLane="1" via=":R1_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_3_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="A2_in" to="ring2" fromLane="0" toLane="0" via=":R2_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="A2_out0" to="A2_out" fromLane="0" toLane="0" via=":B1m_1_0" dir="s" state="m"/>
     <connection from="A3_in" to="bypass3" fromLane="0" toLane="0" via=":B3d_0_0" dir="R" state="M"/>
     <connection from="A3_in" to="A3_in2" fromLane="0" toLane="0" via=":B3d_1_0" dir="s" state="M"/>
@@ -246,16 +288,20 @@
     <connection from="bypass3" to="A0_out" fromLane="0" toLane="0" via=":B3m_0_0" dir="s" state="M"/>
     <connection from="ring0" to="A1_out" fromLane="0" toLane="0" via=":R1_2_0" dir="r" state="M"/>
     <connection from="ring0" to="ring1" fromLane="0" toLane="0" via=":R1_3_0" dir="s" state="M"/>
-    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_3_1" dir="s" state="M"/>
+    <connection from="ring0" to="A1_out" fromLane="1" toLane="0" via=":R1_4_0" dir="r" state="m"/>
+    <connection from="ring0" to="ring1" fromLane="1" toLane="1" via=":R1_5_0" dir="s" state="M"/>
     <connection from="ring1" to="A2_out0" fromLane="0" toLane="0" via=":R2_0_0" dir="r" state="M"/>
     <connection from="ring1" to="ring2" fromLane="0" toLane="0" via=":R2_1_0" dir="s" state="M"/>
-    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_1_1" dir="s" state="M"/>
+    <connection from="ring1" to="A2_out0" fromLane="1" toLane="0" via=":R2_2_0" dir="r" state="m"/>
+    <connection from="ring1" to="ring2" fromLane="1" toLane="1" via=":R2_3_0" dir="s" state="M"/>
     <connection from="ring2" to="A3_out" fromLane="0" toLane="0" via=":R3_1_0" dir="r" state="M"/>
     <connection from="ring2" to="ring3" fromLane="0" toLane="0" via=":R3_2_0" dir="s" state="M"/>
-    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_2_1" dir="s" state="M"/>
+    <connection from="ring2" to="A3_out" fromLane="1" toLane="0" via=":R3_3_0" dir="r" state="m"/>
+    <connection from="ring2" to="ring3" fromLane="1" toLane="1" via=":R3_4_0" dir="s" state="M"/>
     <connection from="ring3" to="A0_out0" fromLane="0" toLane="0" via=":R0_2_0" dir="r" state="M"/>
     <connection from="ring3" to="ring0" fromLane="0" toLane="0" via=":R0_3_0" dir="s" state="M"/>
-    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_3_1" dir="s" state="M"/>
+    <connection from="ring3" to="A0_out0" fromLane="1" toLane="0" via=":R0_4_0" dir="r" state="m"/>
+    <connection from="ring3" to="ring0" fromLane="1" toLane="1" via=":R0_5_0" dir="s" state="M"/>
 
     <connection from=":B1d_0" to="bypass1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":B1d_1" to="A1_in2" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -270,20 +316,28 @@
     <connection from=":R0_0" to="ring0" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R0_2" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R0_3" to="ring0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R0_3" to="ring0" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R0_4" to="A0_out0" fromLane="0" toLane="0" via=":R0_6_0" dir="r" state="m"/>
+    <connection from=":R0_6" to="A0_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R0_5" to="ring0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_0" to="ring1" fromLane="1" toLane="1" dir="r" state="M"/>
     <connection from=":R1_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R1_3" to="ring1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R1_3" to="ring1" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R1_4" to="A1_out" fromLane="0" toLane="0" via=":R1_6_0" dir="r" state="m"/>
+    <connection from=":R1_6" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R1_5" to="ring1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":R2_0" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R2_1" to="ring2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R2_1" to="ring2" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":R2_3" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_2" to="A2_out0" fromLane="0" toLane="0" via=":R2_5_0" dir="r" state="m"/>
+    <connection from=":R2_5" to="A2_out0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R2_3" to="ring2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":R2_4" to="ring2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_0" to="ring3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_1" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":R3_2" to="ring3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":R3_2" to="ring3" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":R3_3" to="A3_out" fromLane="0" toLane="0" via=":R3_5_0" dir="r" state="m"/>
+    <connection from=":R3_5" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":R3_4" to="ring3" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <roundabout nodes="R0 R1 R2 R3" edges="ring0 ring1 ring2 ring3"/>
 

@@ -49,143 +49,143 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-163.32,-246.60,157.57,257.12" origBoundary="-163.32,-246.60,157.57,257.12" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-182.97,-254.22,178.40,245.29" origBoundary="-182.97,-254.22,178.40,245.29" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="5.83" length="9.19" width="3.19" shape="-8.69,-19.47 -7.33,-18.53 -6.10,-18.01 -5.00,-17.90 -4.04,-18.21 -3.21,-18.93 -2.51,-20.07 -1.95,-21.63"/>
+        <lane id=":Xmm_0_0" index="0" speed="5.83" length="9.19" width="3.19" shape="-8.29,-16.57 -6.93,-15.63 -5.70,-15.11 -4.60,-15.00 -3.64,-15.31 -2.81,-16.03 -2.11,-17.17 -1.55,-18.73"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="13.95" length="12.82" width="3.19" shape="-8.69,-19.47 1.31,-11.45"/>
+        <lane id=":Xmm_1_0" index="0" speed="13.76" length="12.81" width="3.19" shape="-8.29,-16.57 1.71,-8.56"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="15.76" length="12.82" width="3.19" shape="-5.43,-9.29 -1.95,-21.63"/>
+        <lane id=":Xmm_2_0" index="0" speed="15.78" length="12.81" width="3.19" shape="-5.03,-6.39 -1.55,-18.73"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="5.83" length="9.19" width="3.19" shape="-5.43,-9.29 -4.87,-10.85 -4.17,-11.99 -3.34,-12.71 -2.38,-13.02 -1.28,-12.91 -0.05,-12.39 1.31,-11.45"/>
+        <lane id=":Xmm_3_0" index="0" speed="5.83" length="9.19" width="3.19" shape="-5.03,-6.39 -4.47,-7.95 -3.77,-9.09 -2.94,-9.81 -1.98,-10.12 -0.88,-10.01 0.35,-9.49 1.71,-8.56"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="13.95" length="10.12" width="3.19" shape="-5.49,8.10 -13.39,1.78"/>
+        <lane id=":Xmp_0_0" index="0" speed="13.76" length="10.11" width="3.19" shape="-3.91,6.79 -11.81,0.47"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="7.68" length="9.00" width="3.19" shape="-5.49,8.10 -6.51,7.16 -7.31,6.16 -7.90,5.08 -8.27,3.93 -8.42,2.71 -8.35,1.43 -8.07,0.07"/>
+        <lane id=":Xmp_1_0" index="0" speed="7.67" length="9.00" width="3.19" shape="-3.91,6.79 -4.93,5.85 -5.73,4.85 -6.32,3.77 -6.69,2.62 -6.84,1.41 -6.77,0.12 -6.49,-1.24"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="7.67" length="9.00" width="3.19" shape="-10.81,9.81 -10.53,8.45 -10.46,7.17 -10.61,5.95 -10.98,4.80 -11.57,3.72 -12.37,2.72 -13.39,1.78"/>
+        <lane id=":Xmp_2_0" index="0" speed="7.67" length="9.00" width="3.19" shape="-9.23,8.50 -8.95,7.14 -8.88,5.86 -9.03,4.64 -9.40,3.49 -9.99,2.41 -10.79,1.41 -11.81,0.47"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="15.76" length="10.12" width="3.19" shape="-10.81,9.81 -8.07,0.07"/>
+        <lane id=":Xmp_3_0" index="0" speed="15.78" length="10.11" width="3.19" shape="-9.23,8.50 -6.49,-1.24"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="7.67" length="9.00" width="3.19" shape="10.81,-9.81 10.53,-8.45 10.46,-7.17 10.61,-5.95 10.98,-4.80 11.57,-3.72 12.37,-2.72 13.39,-1.78"/>
+        <lane id=":Xpm_0_0" index="0" speed="7.67" length="9.00" width="3.19" shape="9.23,-8.50 8.95,-7.14 8.88,-5.86 9.03,-4.64 9.40,-3.49 9.99,-2.41 10.79,-1.41 11.81,-0.47"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="15.76" length="10.12" width="3.19" shape="10.81,-9.81 8.07,-0.07"/>
+        <lane id=":Xpm_1_0" index="0" speed="15.78" length="10.11" width="3.19" shape="9.23,-8.50 6.49,1.24"/>
     </edge>
     <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="13.95" length="10.12" width="3.19" shape="5.49,-8.10 13.39,-1.78"/>
+        <lane id=":Xpm_2_0" index="0" speed="13.76" length="10.11" width="3.19" shape="3.91,-6.79 11.81,-0.47"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="7.68" length="9.00" width="3.19" shape="5.49,-8.10 6.51,-7.16 7.31,-6.16 7.90,-5.08 8.27,-3.93 8.42,-2.71 8.35,-1.43 8.07,-0.07"/>
+        <lane id=":Xpm_3_0" index="0" speed="7.67" length="9.00" width="3.19" shape="3.91,-6.79 4.93,-5.85 5.73,-4.85 6.32,-3.77 6.69,-2.62 6.84,-1.41 6.77,-0.12 6.49,1.24"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="5.83" length="9.19" width="3.19" shape="8.69,19.47 7.33,18.53 6.10,18.01 5.00,17.90 4.04,18.21 3.21,18.93 2.51,20.07 1.95,21.63"/>
+        <lane id=":Xpp_0_0" index="0" speed="5.83" length="9.19" width="3.19" shape="8.29,16.57 6.93,15.63 5.70,15.11 4.60,15.00 3.64,15.31 2.81,16.03 2.11,17.17 1.55,18.73"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="13.95" length="12.82" width="3.19" shape="8.69,19.47 -1.31,11.45"/>
+        <lane id=":Xpp_1_0" index="0" speed="13.76" length="12.81" width="3.19" shape="8.29,16.57 -1.71,8.56"/>
     </edge>
     <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="15.76" length="12.82" width="3.19" shape="5.43,9.29 1.95,21.63"/>
+        <lane id=":Xpp_2_0" index="0" speed="15.78" length="12.81" width="3.19" shape="5.03,6.39 1.55,18.73"/>
     </edge>
     <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="5.83" length="9.19" width="3.19" shape="5.43,9.29 4.87,10.85 4.17,11.99 3.34,12.71 2.38,13.02 1.28,12.91 0.05,12.39 -1.31,11.45"/>
+        <lane id=":Xpp_3_0" index="0" speed="5.83" length="9.19" width="3.19" shape="5.03,6.39 4.47,7.95 3.77,9.09 2.94,9.81 1.98,10.12 0.88,10.01 -0.35,9.49 -1.71,8.56"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="15.76" length="219.30" width="3.19" shape="-70.32,220.88 -10.81,9.81"/>
+        <lane id="Am_in_0" index="0" speed="15.78" length="246.02" width="3.19" shape="-75.99,245.29 -9.23,8.50"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="15.76" length="9.73" width="3.19" shape="-8.07,0.07 -5.43,-9.29"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="15.78" length="5.36" width="3.19" shape="-6.49,-1.24 -5.03,-6.39"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="15.76" length="217.94" width="3.19" shape="-1.95,-21.63 57.19,-231.39"/>
+        <lane id="Am_out_0" index="0" speed="15.78" length="244.68" width="3.19" shape="-1.55,-18.73 64.85,-254.22"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="15.76" length="246.02" width="3.19" shape="77.58,-246.60 10.81,-9.81"/>
+        <lane id="Ap_in_0" index="0" speed="15.78" length="231.43" width="3.19" shape="72.03,-231.24 9.23,-8.50"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="15.76" length="9.73" width="3.19" shape="8.07,-0.07 5.43,9.29"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="15.78" length="5.36" width="3.19" shape="6.49,1.24 5.03,6.39"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="15.76" length="244.68" width="3.19" shape="1.95,21.63 -64.45,257.12"/>
+        <lane id="Ap_out_0" index="0" speed="15.78" length="230.08" width="3.19" shape="1.55,18.73 -60.88,240.17"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="13.95" length="182.40" width="3.19" shape="-151.06,-133.48 -8.69,-19.47"/>
+        <lane id="Bm_in_0" index="0" speed="13.76" length="190.74" width="3.19" shape="-157.17,-135.80 -8.29,-16.57"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="13.95" length="5.36" width="3.19" shape="1.31,-11.45 5.49,-8.10"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="13.76" length="2.82" width="3.19" shape="1.71,-8.56 3.91,-6.79"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="13.95" length="183.75" width="3.19" shape="13.39,-1.78 156.81,113.09"/>
+        <lane id="Bm_out_0" index="0" speed="13.76" length="192.08" width="3.19" shape="11.81,-0.47 161.73,119.61"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="13.95" length="190.74" width="3.19" shape="157.57,138.70 8.69,19.47"/>
+        <lane id="Bp_in_0" index="0" speed="13.76" length="217.94" width="3.19" shape="178.40,152.81 8.29,16.57"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="13.95" length="5.36" width="3.19" shape="-1.31,11.45 -5.49,8.10"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="13.76" length="2.82" width="3.19" shape="-1.71,8.56 -3.91,6.79"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="13.95" length="192.09" width="3.19" shape="-13.39,1.78 -163.32,-118.30"/>
+        <lane id="Bp_out_0" index="0" speed="13.76" length="219.29" width="3.19" shape="-11.81,0.47 -182.97,-136.62"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-70.32" y="220.88" incLanes="" intLanes="" shape="-68.78,221.31 -71.86,220.45"/>
-    <junction id="Am1" type="dead_end" x="57.19" y="-231.39" incLanes="Am_out_0" intLanes="" shape="55.65,-231.82 58.73,-230.96"/>
-    <junction id="Ap0" type="dead_end" x="77.58" y="-246.60" incLanes="" intLanes="" shape="76.04,-247.03 79.12,-246.17"/>
-    <junction id="Ap1" type="dead_end" x="-64.45" y="257.12" incLanes="Ap_out_0" intLanes="" shape="-62.91,257.55 -65.99,256.69"/>
-    <junction id="Bm0" type="dead_end" x="-151.06" y="-133.48" incLanes="" intLanes="" shape="-152.06,-132.24 -150.06,-134.72"/>
-    <junction id="Bm1" type="dead_end" x="156.81" y="113.09" incLanes="Bm_out_0" intLanes="" shape="157.81,111.85 155.81,114.33"/>
-    <junction id="Bp0" type="dead_end" x="157.57" y="138.70" incLanes="" intLanes="" shape="158.57,137.46 156.57,139.94"/>
-    <junction id="Bp1" type="dead_end" x="-163.32" y="-118.30" incLanes="Bp_out_0" intLanes="" shape="-164.32,-117.06 -162.32,-119.54"/>
-    <junction id="Xmm" type="priority" x="-3.69" y="-15.46" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="0.31,-10.21 2.31,-12.70 0.15,-15.13 -0.46,-16.50 -0.76,-17.96 -0.74,-19.53 -0.42,-21.19 -3.49,-22.06 -4.44,-20.20 -5.08,-19.80 -5.84,-19.75 -6.71,-20.05 -7.69,-20.71 -9.69,-18.22 -7.53,-15.79 -6.92,-14.42 -6.62,-12.96 -6.64,-11.39 -6.96,-9.73 -3.89,-8.86 -2.94,-10.72 -2.30,-11.12 -1.54,-11.17 -0.67,-10.87">
+    <junction id="Am0" type="dead_end" x="-75.99" y="245.29" incLanes="" intLanes="" shape="-74.45,245.72 -77.53,244.86"/>
+    <junction id="Am1" type="dead_end" x="64.85" y="-254.22" incLanes="Am_out_0" intLanes="" shape="63.31,-254.65 66.39,-253.79"/>
+    <junction id="Ap0" type="dead_end" x="72.03" y="-231.24" incLanes="" intLanes="" shape="70.49,-231.67 73.57,-230.81"/>
+    <junction id="Ap1" type="dead_end" x="-60.88" y="240.17" incLanes="Ap_out_0" intLanes="" shape="-59.34,240.60 -62.42,239.74"/>
+    <junction id="Bm0" type="dead_end" x="-157.17" y="-135.80" incLanes="" intLanes="" shape="-158.17,-134.56 -156.17,-137.04"/>
+    <junction id="Bm1" type="dead_end" x="161.73" y="119.61" incLanes="Bm_out_0" intLanes="" shape="162.73,118.37 160.73,120.85"/>
+    <junction id="Bp0" type="dead_end" x="178.40" y="152.81" incLanes="" intLanes="" shape="179.40,151.57 177.40,154.05"/>
+    <junction id="Bp1" type="dead_end" x="-182.97" y="-136.62" incLanes="Bp_out_0" intLanes="" shape="-183.97,-135.38 -181.97,-137.86"/>
+    <junction id="Xmm" type="priority" x="-3.29" y="-12.56" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="0.71,-7.31 2.71,-9.80 0.55,-12.23 -0.06,-13.60 -0.36,-15.06 -0.34,-16.63 -0.02,-18.29 -3.09,-19.16 -4.04,-17.30 -4.68,-16.90 -5.44,-16.85 -6.31,-17.15 -7.29,-17.81 -9.29,-15.32 -7.13,-12.89 -6.52,-11.52 -6.22,-10.06 -6.24,-8.49 -6.57,-6.83 -3.50,-5.96 -2.54,-7.82 -1.90,-8.22 -1.14,-8.27 -0.27,-7.97">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="0"/>
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-9.44" y="4.94" incLanes="Bp_mid_0 Am_in_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-6.49,9.35 -4.50,6.86 -6.11,5.04 -6.57,4.02 -6.79,2.92 -6.78,1.75 -6.53,0.50 -9.60,-0.36 -10.23,0.87 -10.66,1.14 -11.16,1.17 -11.74,0.97 -12.39,0.53 -14.38,3.02 -12.77,4.84 -12.31,5.86 -12.09,6.96 -12.10,8.13 -12.35,9.38 -9.28,10.24 -8.65,9.01 -8.22,8.74 -7.72,8.71 -7.14,8.91">
-        <request index="0" response="1100" foes="1100" cont="0"/>
-        <request index="1" response="1000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0011" cont="0"/>
+    <junction id="Xmp" type="priority" x="-7.86" y="3.63" incLanes="Bp_mid_0 Am_in_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-4.91,8.04 -2.92,5.55 -4.53,3.73 -4.99,2.71 -5.21,1.61 -5.20,0.44 -4.95,-0.80 -8.02,-1.67 -8.65,-0.44 -9.08,-0.17 -9.58,-0.14 -10.16,-0.34 -10.81,-0.78 -12.80,1.71 -11.19,3.53 -10.73,4.55 -10.51,5.65 -10.52,6.82 -10.77,8.06 -7.70,8.93 -7.07,7.70 -6.64,7.43 -6.14,7.40 -5.56,7.60">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0001" foes="0001" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="9.44" y="-4.94" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="12.39,-0.53 14.38,-3.02 12.77,-4.84 12.31,-5.86 12.09,-6.96 12.10,-8.13 12.35,-9.38 9.28,-10.24 8.65,-9.01 8.22,-8.74 7.72,-8.71 7.14,-8.91 6.49,-9.35 4.50,-6.86 6.11,-5.04 6.57,-4.02 6.79,-2.92 6.78,-1.75 6.53,-0.50 9.60,0.36 10.23,-0.87 10.66,-1.14 11.16,-1.17 11.74,-0.97">
-        <request index="0" response="0000" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpm" type="priority" x="7.86" y="-3.63" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="10.81,0.78 12.80,-1.71 11.19,-3.53 10.73,-4.55 10.51,-5.65 10.52,-6.82 10.77,-8.06 7.70,-8.93 7.07,-7.70 6.64,-7.43 6.14,-7.40 5.56,-7.60 4.91,-8.04 2.92,-5.55 4.53,-3.73 4.99,-2.71 5.21,-1.61 5.20,-0.44 4.95,0.80 8.02,1.67 8.65,0.44 9.08,0.17 9.58,0.14 10.16,0.34">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="3.69" y="15.46" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="7.69,20.71 9.69,18.22 7.53,15.79 6.92,14.42 6.62,12.96 6.64,11.39 6.96,9.73 3.89,8.86 2.94,10.72 2.30,11.12 1.54,11.17 0.67,10.87 -0.31,10.21 -2.31,12.70 -0.15,15.13 0.46,16.50 0.76,17.96 0.74,19.53 0.42,21.19 3.49,22.06 4.44,20.20 5.08,19.80 5.84,19.75 6.71,20.05">
+    <junction id="Xpp" type="priority" x="3.29" y="12.56" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="7.29,17.81 9.29,15.32 7.13,12.89 6.52,11.53 6.22,10.06 6.24,8.49 6.57,6.83 3.50,5.96 2.54,7.82 1.90,8.22 1.14,8.27 0.27,7.97 -0.71,7.31 -2.71,9.80 -0.55,12.23 0.06,13.60 0.36,15.06 0.34,16.63 0.02,18.29 3.09,19.16 4.04,17.30 4.68,16.90 5.44,16.85 6.31,17.15">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="0"/>
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="m"/>
     <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
     <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
     <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
     <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
     <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="l" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -49,143 +49,143 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-231.01,-208.45,227.01,203.35" origBoundary="-231.01,-208.45,227.01,203.35" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-227.60,-219.58,231.21,225.14" origBoundary="-227.60,-219.58,231.21,225.14" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="5.86" length="9.41" width="3.37" shape="15.25,-21.36 15.02,-19.67 15.11,-18.30 15.52,-17.26 16.24,-16.54 17.29,-16.15 18.66,-16.08 20.35,-16.33"/>
+        <lane id=":Xmm_0_0" index="0" speed="5.86" length="9.41" width="3.37" shape="15.46,-17.82 15.23,-16.13 15.32,-14.76 15.73,-13.72 16.45,-13.00 17.50,-12.61 18.87,-12.54 20.56,-12.79"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="11.19" length="13.26" width="3.37" shape="15.25,-21.36 12.51,-8.38"/>
+        <lane id=":Xmm_1_0" index="0" speed="11.89" length="13.26" width="3.37" shape="15.46,-17.82 12.72,-4.84"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="13.89" length="13.26" width="3.37" shape="7.41,-13.40 20.35,-16.33"/>
+        <lane id=":Xmm_2_0" index="0" speed="16.21" length="13.26" width="3.37" shape="7.62,-9.87 20.56,-12.79"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="5.86" length="9.41" width="3.37" shape="7.41,-13.40 9.10,-13.66 10.47,-13.59 11.52,-13.20 12.24,-12.48 12.65,-11.44 12.74,-10.07 12.51,-8.38"/>
+        <lane id=":Xmm_3_0" index="0" speed="5.86" length="9.41" width="3.37" shape="7.62,-9.87 9.31,-10.12 10.68,-10.05 11.73,-9.66 12.45,-8.94 12.86,-7.90 12.95,-6.53 12.72,-4.84"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="7.93" length="9.30" width="3.37" shape="-13.73,-8.61 -12.37,-9.02 -11.17,-9.59 -10.13,-10.32 -9.25,-11.21 -8.54,-12.26 -7.98,-13.47 -7.60,-14.84"/>
+        <lane id=":Xmp_0_0" index="0" speed="7.93" length="9.30" width="3.37" shape="-15.53,-4.62 -14.17,-5.03 -12.97,-5.60 -11.93,-6.33 -11.05,-7.22 -10.34,-8.27 -9.78,-9.48 -9.40,-10.85"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="13.89" length="10.39" width="3.37" shape="-13.73,-8.61 -3.61,-10.91"/>
+        <lane id=":Xmp_1_0" index="0" speed="16.21" length="10.39" width="3.37" shape="-15.53,-4.62 -5.41,-6.92"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="11.19" length="10.39" width="3.37" shape="-9.74,-4.68 -7.60,-14.84"/>
+        <lane id=":Xmp_2_0" index="0" speed="11.89" length="10.39" width="3.37" shape="-11.55,-0.69 -9.40,-10.85"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="7.93" length="9.30" width="3.37" shape="-9.74,-4.68 -9.36,-6.05 -8.80,-7.26 -8.09,-8.31 -7.21,-9.20 -6.17,-9.93 -4.97,-10.50 -3.61,-10.91"/>
+        <lane id=":Xmp_3_0" index="0" speed="7.93" length="9.30" width="3.37" shape="-11.55,-0.69 -11.16,-2.06 -10.61,-3.27 -9.89,-4.32 -9.01,-5.21 -7.97,-5.94 -6.77,-6.51 -5.41,-6.92"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="7.93" length="9.30" width="3.37" shape="13.73,8.61 12.37,9.02 11.17,9.59 10.13,10.32 9.25,11.21 8.54,12.26 7.98,13.47 7.60,14.84"/>
+        <lane id=":Xpm_0_0" index="0" speed="7.93" length="9.30" width="3.37" shape="15.53,4.62 14.17,5.03 12.97,5.60 11.93,6.33 11.05,7.22 10.34,8.27 9.78,9.48 9.40,10.85"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="13.89" length="10.39" width="3.37" shape="13.73,8.61 3.61,10.91"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.21" length="10.39" width="3.37" shape="15.53,4.62 5.41,6.92"/>
     </edge>
     <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="11.19" length="10.39" width="3.37" shape="9.74,4.68 7.60,14.84"/>
+        <lane id=":Xpm_2_0" index="0" speed="11.89" length="10.39" width="3.37" shape="11.55,0.69 9.40,10.85"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="7.93" length="9.30" width="3.37" shape="9.74,4.68 9.36,6.05 8.80,7.26 8.09,8.31 7.21,9.20 6.17,9.93 4.97,10.50 3.61,10.91"/>
+        <lane id=":Xpm_3_0" index="0" speed="7.93" length="9.30" width="3.37" shape="11.55,0.69 11.16,2.06 10.61,3.27 9.89,4.32 9.01,5.21 7.97,5.94 6.77,6.51 5.41,6.92"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="13.89" length="13.26" width="3.37" shape="-7.41,13.40 -20.35,16.33"/>
+        <lane id=":Xpp_0_0" index="0" speed="16.21" length="13.26" width="3.37" shape="-7.62,9.87 -20.56,12.79"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="5.86" length="9.41" width="3.37" shape="-7.41,13.40 -9.10,13.66 -10.47,13.59 -11.52,13.20 -12.24,12.48 -12.65,11.44 -12.74,10.07 -12.51,8.38"/>
+        <lane id=":Xpp_1_0" index="0" speed="5.86" length="9.41" width="3.37" shape="-7.62,9.87 -9.31,10.12 -10.68,10.05 -11.73,9.66 -12.45,8.94 -12.86,7.90 -12.95,6.53 -12.72,4.84"/>
     </edge>
     <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="5.86" length="9.41" width="3.37" shape="-15.25,21.36 -15.02,19.67 -15.11,18.30 -15.52,17.26 -16.24,16.54 -17.29,16.15 -18.66,16.08 -20.35,16.33"/>
+        <lane id=":Xpp_2_0" index="0" speed="5.86" length="9.41" width="3.37" shape="-15.46,17.82 -15.23,16.13 -15.32,14.76 -15.73,13.72 -16.45,13.00 -17.50,12.61 -18.87,12.54 -20.56,12.79"/>
     </edge>
     <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="11.19" length="13.26" width="3.37" shape="-15.25,21.36 -12.51,8.38"/>
+        <lane id=":Xpp_3_0" index="0" speed="11.89" length="13.26" width="3.37" shape="-15.46,17.82 -12.72,4.84"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="13.89" length="213.34" width="3.37" shape="-221.80,38.51 -13.73,-8.61"/>
+        <lane id="Am_in_0" index="0" speed="16.21" length="217.43" width="3.37" shape="-227.60,43.40 -15.53,-4.62"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="13.89" length="11.30" width="3.37" shape="-3.61,-10.91 7.41,-13.40"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.21" length="13.36" width="3.37" shape="-5.41,-6.92 7.62,-9.87"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="13.89" length="211.90" width="3.37" shape="20.35,-16.33 227.01,-63.13"/>
+        <lane id="Am_out_0" index="0" speed="16.21" length="215.99" width="3.37" shape="20.56,-12.79 231.21,-60.51"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="13.89" length="217.44" width="3.37" shape="225.80,-39.41 13.73,8.61"/>
+        <lane id="Ap_in_0" index="0" speed="16.21" length="169.14" width="3.37" shape="180.50,-32.73 15.53,4.62"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="13.89" length="11.30" width="3.37" shape="3.61,10.91 -7.41,13.40"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.21" length="13.36" width="3.37" shape="5.41,6.92 -7.62,9.87"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="13.89" length="216.00" width="3.37" shape="-20.35,16.33 -231.01,64.04"/>
+        <lane id="Ap_out_0" index="0" speed="16.21" length="167.70" width="3.37" shape="-20.56,12.79 -184.11,49.84"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="11.19" length="191.23" width="3.37" shape="54.83,-208.45 15.25,-21.36"/>
+        <lane id="Bm_in_0" index="0" speed="11.89" length="180.06" width="3.37" shape="52.72,-193.98 15.46,-17.82"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="11.19" length="13.35" width="3.37" shape="12.51,-8.38 9.74,4.68"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="11.89" length="5.66" width="3.37" shape="12.72,-4.84 11.55,0.69"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="11.19" length="192.68" width="3.37" shape="7.60,14.84 -32.28,203.35"/>
+        <lane id="Bm_out_0" index="0" speed="11.89" length="181.50" width="3.37" shape="9.40,10.85 -28.17,188.42"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="11.19" length="180.05" width="3.37" shape="-52.51,197.51 -15.25,21.36"/>
+        <lane id="Bp_in_0" index="0" speed="11.89" length="211.91" width="3.37" shape="-59.31,225.14 -15.46,17.82"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="11.19" length="13.35" width="3.37" shape="-12.51,8.38 -9.74,-4.68"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="11.89" length="5.66" width="3.37" shape="-12.72,4.84 -11.55,-0.69"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="11.19" length="181.50" width="3.37" shape="-7.60,-14.84 29.97,-192.41"/>
+        <lane id="Bp_out_0" index="0" speed="11.89" length="213.35" width="3.37" shape="-9.40,-10.85 34.76,-219.58"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-221.80" y="38.51" incLanes="" intLanes="" shape="-221.43,40.15 -222.17,36.87"/>
-    <junction id="Am1" type="dead_end" x="227.01" y="-63.13" incLanes="Am_out_0" intLanes="" shape="226.64,-64.77 227.38,-61.49"/>
-    <junction id="Ap0" type="dead_end" x="225.80" y="-39.41" incLanes="" intLanes="" shape="225.43,-41.05 226.17,-37.77"/>
-    <junction id="Ap1" type="dead_end" x="-231.01" y="64.04" incLanes="Ap_out_0" intLanes="" shape="-230.64,65.68 -231.38,62.40"/>
-    <junction id="Bm0" type="dead_end" x="54.83" y="-208.45" incLanes="" intLanes="" shape="53.18,-208.80 56.48,-208.10"/>
-    <junction id="Bm1" type="dead_end" x="-32.28" y="203.35" incLanes="Bm_out_0" intLanes="" shape="-30.63,203.70 -33.93,203.00"/>
-    <junction id="Bp0" type="dead_end" x="-52.51" y="197.51" incLanes="" intLanes="" shape="-50.86,197.86 -54.16,197.16"/>
-    <junction id="Bp1" type="dead_end" x="29.97" y="-192.41" incLanes="Bp_out_0" intLanes="" shape="28.32,-192.76 31.62,-192.06"/>
-    <junction id="Xmm" type="priority" x="13.88" y="-14.87" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="20.72,-14.69 19.97,-17.98 17.90,-17.92 17.26,-18.29 16.87,-18.93 16.76,-19.84 16.90,-21.01 13.60,-21.71 12.36,-18.55 11.39,-17.33 10.18,-16.33 8.73,-15.57 7.04,-15.05 7.79,-11.76 9.86,-11.82 10.50,-11.45 10.89,-10.81 11.00,-9.90 10.86,-8.73 14.16,-8.03 15.40,-11.19 16.37,-12.41 17.58,-13.41 19.03,-14.17">
+    <junction id="Am0" type="dead_end" x="-227.60" y="43.40" incLanes="" intLanes="" shape="-227.23,45.04 -227.97,41.76"/>
+    <junction id="Am1" type="dead_end" x="231.21" y="-60.51" incLanes="Am_out_0" intLanes="" shape="230.84,-62.15 231.58,-58.87"/>
+    <junction id="Ap0" type="dead_end" x="180.50" y="-32.73" incLanes="" intLanes="" shape="180.13,-34.37 180.87,-31.09"/>
+    <junction id="Ap1" type="dead_end" x="-184.11" y="49.84" incLanes="Ap_out_0" intLanes="" shape="-183.74,51.48 -184.48,48.20"/>
+    <junction id="Bm0" type="dead_end" x="52.72" y="-193.98" incLanes="" intLanes="" shape="51.07,-194.33 54.37,-193.63"/>
+    <junction id="Bm1" type="dead_end" x="-28.17" y="188.42" incLanes="Bm_out_0" intLanes="" shape="-26.52,188.77 -29.82,188.07"/>
+    <junction id="Bp0" type="dead_end" x="-59.31" y="225.14" incLanes="" intLanes="" shape="-57.66,225.49 -60.96,224.79"/>
+    <junction id="Bp1" type="dead_end" x="34.76" y="-219.58" incLanes="Bp_out_0" intLanes="" shape="33.11,-219.93 36.41,-219.23"/>
+    <junction id="Xmm" type="priority" x="14.09" y="-11.33" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="20.93,-11.15 20.18,-14.44 18.11,-14.38 17.46,-14.75 17.08,-15.39 16.97,-16.30 17.11,-17.47 13.81,-18.17 12.57,-15.01 11.60,-13.79 10.39,-12.79 8.94,-12.03 7.25,-11.51 8.00,-8.22 10.07,-8.28 10.71,-7.91 11.10,-7.27 11.21,-6.36 11.07,-5.19 14.37,-4.49 15.61,-7.65 16.58,-8.87 17.79,-9.87 19.24,-10.63">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="0"/>
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-8.67" y="-9.76" incLanes="Am_in_0 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-3.23,-9.26 -3.98,-12.55 -5.31,-12.51 -5.72,-12.75 -5.96,-13.16 -6.04,-13.74 -5.95,-14.49 -9.24,-15.19 -10.16,-12.85 -10.89,-11.94 -11.78,-11.21 -12.86,-10.65 -14.11,-10.26 -13.36,-6.97 -12.03,-7.01 -11.62,-6.77 -11.38,-6.36 -11.30,-5.78 -11.39,-5.03 -8.10,-4.33 -7.18,-6.67 -6.45,-7.58 -5.56,-8.31 -4.48,-8.87">
-        <request index="0" response="0000" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xmp" type="priority" x="-10.47" y="-5.77" incLanes="Am_in_0 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-5.03,-5.27 -5.78,-8.56 -7.11,-8.52 -7.52,-8.76 -7.76,-9.17 -7.84,-9.75 -7.75,-10.50 -11.04,-11.20 -11.96,-8.86 -12.69,-7.95 -13.58,-7.22 -14.66,-6.66 -15.91,-6.27 -15.16,-2.98 -13.83,-3.02 -13.42,-2.78 -13.18,-2.37 -13.10,-1.79 -13.19,-1.04 -9.90,-0.34 -8.98,-2.68 -8.26,-3.59 -7.36,-4.32 -6.28,-4.88">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="8.67" y="9.76" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="14.11,10.26 13.36,6.97 12.03,7.01 11.62,6.77 11.38,6.36 11.30,5.78 11.39,5.03 8.10,4.33 7.18,6.67 6.45,7.58 5.56,8.31 4.48,8.87 3.23,9.26 3.98,12.55 5.31,12.51 5.72,12.75 5.96,13.16 6.04,13.74 5.95,14.49 9.24,15.19 10.16,12.85 10.89,11.94 11.78,11.21 12.86,10.65">
-        <request index="0" response="0000" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpm" type="priority" x="10.47" y="5.77" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="15.91,6.27 15.16,2.98 13.83,3.02 13.42,2.78 13.18,2.37 13.10,1.79 13.19,1.04 9.90,0.34 8.98,2.68 8.26,3.59 7.36,4.32 6.28,4.88 5.03,5.27 5.78,8.56 7.11,8.52 7.52,8.76 7.76,9.17 7.84,9.75 7.75,10.50 11.04,11.20 11.96,8.86 12.69,7.95 13.58,7.22 14.66,6.66">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="-13.88" y="14.87" incLanes="Ap_mid_0 Bp_in_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="-7.04,15.05 -7.79,11.76 -9.86,11.82 -10.50,11.45 -10.89,10.81 -11.00,9.90 -10.86,8.73 -14.16,8.03 -15.40,11.19 -16.37,12.41 -17.58,13.41 -19.03,14.17 -20.72,14.69 -19.97,17.98 -17.90,17.92 -17.25,18.29 -16.87,18.93 -16.76,19.84 -16.90,21.01 -13.60,21.70 -12.36,18.55 -11.39,17.33 -10.18,16.33 -8.73,15.57">
+    <junction id="Xpp" type="priority" x="-14.09" y="11.33" incLanes="Ap_mid_0 Bp_in_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="-7.25,11.51 -8.00,8.22 -10.07,8.28 -10.71,7.91 -11.10,7.27 -11.21,6.36 -11.07,5.19 -14.37,4.49 -15.61,7.65 -16.58,8.87 -17.79,9.87 -19.24,10.63 -20.93,11.15 -20.18,14.44 -18.11,14.38 -17.46,14.75 -17.08,15.39 -16.97,16.30 -17.11,17.47 -13.81,18.17 -12.57,15.01 -11.60,13.79 -10.39,12.79 -8.94,12.03">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
         <request index="2" response="0001" foes="0001" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="m"/>
     <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
     <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
     <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="s" state="M"/>
     <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
     <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="l" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>

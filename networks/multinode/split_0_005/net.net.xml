@@ -49,181 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-183.40,-209.42,174.62,198.41" origBoundary="-183.40,-209.42,174.62,198.41" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-157.57,-196.66,151.10,205.68" origBoundary="-157.57,-196.66,151.10,205.68" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="13.05" length="11.32" width="3.23" shape="-9.99,0.89 -14.37,-9.55"/>
-        <lane id=":Xmm_0_1" index="1" speed="13.05" length="11.32" width="3.23" shape="-7.01,-0.36 -11.39,-10.80"/>
+        <lane id=":Xmm_0_0" index="0" speed="16.43" length="13.65" width="3.23" shape="-5.76,3.10 -11.04,-9.49"/>
+    </edge>
+    <edge id=":Xmm_1" function="internal">
+        <lane id=":Xmm_1_0" index="0" speed="7.73" length="9.92" width="3.23" shape="-5.76,3.10 -6.19,1.76 -6.35,0.45 -6.24,-0.84 -5.85,-2.09 -5.20,-3.33 -4.27,-4.53 -3.07,-5.71"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="7.73" length="9.92" width="3.23" shape="-7.01,-0.36 -7.57,-1.95 -7.87,-3.44 -7.92,-4.83 -7.71,-6.13 -7.24,-7.33 -6.53,-8.44 -5.55,-9.45"/>
+        <lane id=":Xmm_2_0" index="0" speed="7.73" length="9.92" width="3.23" shape="-13.73,-0.69 -12.53,-1.87 -11.60,-3.07 -10.95,-4.30 -10.56,-5.56 -10.45,-6.85 -10.61,-8.16 -11.04,-9.49"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="7.73" length="9.92" width="3.23" shape="-15.83,-0.47 -14.85,-1.48 -14.14,-2.59 -13.67,-3.79 -13.46,-5.09 -13.51,-6.48 -13.81,-7.97 -14.37,-9.55"/>
-    </edge>
-    <edge id=":Xmm_4" function="internal">
-        <lane id=":Xmm_4_0" index="0" speed="11.05" length="13.65" width="3.23" shape="-15.83,-0.47 -5.55,-9.45"/>
+        <lane id=":Xmm_3_0" index="0" speed="11.05" length="11.32" width="3.23" shape="-13.73,-0.69 -5.20,-8.14"/>
+        <lane id=":Xmm_3_1" index="1" speed="11.05" length="11.32" width="3.23" shape="-11.60,1.74 -3.07,-5.71"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="5.95" length="9.19" width="3.23" shape="-0.78,22.84 -1.51,21.40 -2.34,20.36 -3.27,19.72 -4.28,19.49 -5.39,19.66 -6.59,20.22 -7.89,21.20"/>
+        <lane id=":Xmp_0_0" index="0" speed="5.95" length="9.19" width="3.23" shape="1.14,19.55 0.41,18.11 -0.42,17.07 -1.35,16.43 -2.36,16.20 -3.47,16.36 -4.67,16.93 -5.97,17.91"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="13.05" length="13.55" width="3.23" shape="-0.78,22.84 -6.02,10.35"/>
-        <lane id=":Xmp_1_1" index="1" speed="13.05" length="13.55" width="3.23" shape="2.20,21.59 -3.04,9.10"/>
+        <lane id=":Xmp_1_0" index="0" speed="16.43" length="15.88" width="3.23" shape="1.14,19.55 -5.00,4.91"/>
     </edge>
-    <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="11.05" length="15.88" width="3.23" shape="4.07,10.75 -7.89,21.20"/>
+    <edge id=":Xmp_2" function="internal">
+        <lane id=":Xmp_2_0" index="0" speed="11.05" length="13.55" width="3.23" shape="4.24,8.99 -5.97,17.91"/>
+        <lane id=":Xmp_2_1" index="1" speed="11.05" length="13.55" width="3.23" shape="2.11,6.55 -8.09,15.47"/>
     </edge>
     <edge id=":Xmp_4" function="internal">
-        <lane id=":Xmp_4_0" index="0" speed="5.95" length="9.19" width="3.23" shape="4.07,10.75 2.77,11.72 1.57,12.29 0.46,12.45 -0.55,12.22 -1.48,11.58 -2.31,10.54 -3.04,9.10"/>
+        <lane id=":Xmp_4_0" index="0" speed="5.95" length="9.19" width="3.23" shape="2.11,6.55 0.81,7.53 -0.39,8.10 -1.50,8.26 -2.51,8.03 -3.44,7.39 -4.27,6.35 -5.00,4.91"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="5.95" length="9.19" width="3.23" shape="0.78,-22.84 1.51,-21.40 2.34,-20.36 3.27,-19.72 4.28,-19.49 5.39,-19.66 6.59,-20.22 7.89,-21.20"/>
+        <lane id=":Xpm_0_0" index="0" speed="5.95" length="9.19" width="3.23" shape="-1.14,-19.55 -0.41,-18.11 0.42,-17.07 1.35,-16.43 2.36,-16.20 3.47,-16.36 4.67,-16.93 5.97,-17.91"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="13.05" length="13.55" width="3.23" shape="0.78,-22.84 6.02,-10.35"/>
-        <lane id=":Xpm_1_1" index="1" speed="13.05" length="13.55" width="3.23" shape="-2.20,-21.59 3.04,-9.10"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.43" length="15.88" width="3.23" shape="-1.14,-19.55 5.00,-4.91"/>
     </edge>
-    <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="11.05" length="15.88" width="3.23" shape="-4.07,-10.75 7.89,-21.20"/>
+    <edge id=":Xpm_2" function="internal">
+        <lane id=":Xpm_2_0" index="0" speed="11.05" length="13.55" width="3.23" shape="-4.24,-8.99 5.97,-17.91"/>
+        <lane id=":Xpm_2_1" index="1" speed="11.05" length="13.55" width="3.23" shape="-2.11,-6.55 8.09,-15.47"/>
     </edge>
     <edge id=":Xpm_4" function="internal">
-        <lane id=":Xpm_4_0" index="0" speed="5.95" length="9.19" width="3.23" shape="-4.07,-10.75 -2.77,-11.72 -1.57,-12.29 -0.46,-12.45 0.55,-12.22 1.48,-11.58 2.31,-10.54 3.04,-9.10"/>
+        <lane id=":Xpm_4_0" index="0" speed="5.95" length="9.19" width="3.23" shape="-2.11,-6.55 -0.81,-7.53 0.39,-8.10 1.50,-8.26 2.51,-8.03 3.44,-7.39 4.27,-6.35 5.00,-4.91"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="7.73" length="9.92" width="3.23" shape="15.83,0.47 14.85,1.48 14.14,2.59 13.67,3.79 13.46,5.09 13.51,6.48 13.81,7.97 14.37,9.55"/>
+        <lane id=":Xpp_0_0" index="0" speed="7.73" length="9.92" width="3.23" shape="13.73,0.69 12.53,1.87 11.60,3.07 10.95,4.30 10.56,5.56 10.45,6.85 10.61,8.16 11.04,9.49"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="11.05" length="13.65" width="3.23" shape="15.83,0.47 5.55,9.45"/>
+        <lane id=":Xpp_1_0" index="0" speed="11.05" length="11.32" width="3.23" shape="13.73,0.69 5.20,8.14"/>
+        <lane id=":Xpp_1_1" index="1" speed="11.05" length="11.32" width="3.23" shape="11.60,-1.74 3.07,5.71"/>
     </edge>
-    <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="13.05" length="11.32" width="3.23" shape="9.99,-0.89 14.37,9.55"/>
-        <lane id=":Xpp_2_1" index="1" speed="13.05" length="11.32" width="3.23" shape="7.01,0.36 11.39,10.80"/>
+    <edge id=":Xpp_3" function="internal">
+        <lane id=":Xpp_3_0" index="0" speed="16.43" length="13.65" width="3.23" shape="5.76,-3.10 11.04,9.49"/>
     </edge>
     <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="7.73" length="9.92" width="3.23" shape="7.01,0.36 7.57,1.95 7.87,3.44 7.92,4.83 7.71,6.13 7.24,7.33 6.53,8.44 5.55,9.45"/>
+        <lane id=":Xpp_4_0" index="0" speed="7.73" length="9.92" width="3.23" shape="5.76,-3.10 6.19,-1.76 6.35,-0.45 6.24,0.84 5.85,2.09 5.20,3.33 4.27,4.53 3.07,5.71"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="13.05" length="182.49" width="3.23" shape="69.82,191.12 -0.78,22.84"/>
-        <lane id="Am_in_1" index="1" speed="13.05" length="182.49" width="3.23" shape="72.80,189.88 2.20,21.59"/>
+        <lane id="Am_in_0" index="0" speed="16.43" length="201.84" width="3.23" shape="79.23,205.68 1.14,19.55"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="13.05" length="10.26" width="3.23" shape="-6.02,10.35 -9.99,0.89"/>
-        <lane id="Am_mid_1" index="1" speed="13.05" length="10.26" width="3.23" shape="-3.04,9.10 -7.01,-0.36"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.43" length="1.96" width="3.23" shape="-5.00,4.91 -5.76,3.10"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="13.05" length="183.60" width="3.23" shape="-14.37,-9.55 -85.40,-178.86"/>
-        <lane id="Am_out_1" index="1" speed="13.05" length="183.60" width="3.23" shape="-11.39,-10.80 -82.42,-180.10"/>
+        <lane id="Am_out_0" index="0" speed="16.43" length="202.97" width="3.23" shape="-11.04,-9.49 -89.56,-196.66"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="13.05" length="203.01" width="3.23" shape="-77.76,-210.04 0.78,-22.84"/>
-        <lane id="Ap_in_1" index="1" speed="13.05" length="203.01" width="3.23" shape="-80.74,-208.80 -2.20,-21.59"/>
+        <lane id="Ap_in_0" index="0" speed="16.43" length="163.09" width="3.23" shape="-64.24,-169.94 -1.14,-19.55"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="13.05" length="10.26" width="3.23" shape="6.02,-10.35 9.99,-0.89"/>
-        <lane id="Ap_mid_1" index="1" speed="13.05" length="10.26" width="3.23" shape="3.04,-9.10 7.01,0.36"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.43" length="1.96" width="3.23" shape="5.00,-4.91 5.76,-3.10"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="13.05" length="204.13" width="3.23" shape="14.37,9.55 93.34,197.79"/>
-        <lane id="Ap_out_1" index="1" speed="13.05" length="204.13" width="3.23" shape="11.39,10.80 90.36,199.03"/>
+        <lane id="Ap_out_0" index="0" speed="16.43" length="164.21" width="3.23" shape="11.04,9.49 74.56,160.92"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="11.05" length="222.59" width="3.23" shape="-183.40,146.05 -15.83,-0.47"/>
+        <lane id="Bm_in_0" index="0" speed="11.05" length="192.49" width="3.23" shape="-158.63,126.01 -13.73,-0.69"/>
+        <lane id="Bm_in_1" index="1" speed="11.05" length="192.49" width="3.23" shape="-156.51,128.45 -11.60,1.74"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="11.05" length="1.97" width="3.23" shape="-5.55,-9.45 -4.07,-10.75"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="11.05" length="1.28" width="3.23" shape="-5.20,-8.14 -4.24,-8.99"/>
+        <lane id="Bm_mid_1" index="1" speed="11.05" length="1.28" width="3.23" shape="-3.07,-5.71 -2.11,-6.55"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="11.05" length="221.47" width="3.23" shape="7.89,-21.20 174.62,-166.97"/>
+        <lane id="Bm_out_0" index="0" speed="11.05" length="191.37" width="3.23" shape="5.97,-17.91 150.04,-143.87"/>
+        <lane id="Bm_out_1" index="1" speed="11.05" length="191.37" width="3.23" shape="8.09,-15.47 152.16,-141.43"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="11.05" length="191.32" width="3.23" shape="159.86,-125.47 15.83,0.47"/>
+        <lane id="Bp_in_0" index="0" speed="11.05" length="183.60" width="3.23" shape="151.94,-120.16 13.73,0.69"/>
+        <lane id="Bp_in_1" index="1" speed="11.05" length="183.60" width="3.23" shape="149.82,-122.60 11.60,-1.74"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="11.05" length="1.97" width="3.23" shape="5.55,9.45 4.07,10.75"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="11.05" length="1.28" width="3.23" shape="5.20,8.14 4.24,8.99"/>
+        <lane id="Bp_mid_1" index="1" speed="11.05" length="1.28" width="3.23" shape="3.07,5.71 2.11,6.55"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="11.05" length="190.20" width="3.23" shape="-7.89,21.20 -151.08,146.39"/>
+        <lane id="Bp_out_0" index="0" speed="11.05" length="182.48" width="3.23" shape="-5.97,17.91 -143.35,138.02"/>
+        <lane id="Bp_out_1" index="1" speed="11.05" length="182.48" width="3.23" shape="-8.09,15.47 -145.47,135.58"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="71.31" y="190.50" incLanes="" intLanes="" shape="74.29,189.25 68.33,191.75"/>
-    <junction id="Am1" type="dead_end" x="-83.91" y="-179.48" incLanes="Am_out_0 Am_out_1" intLanes="" shape="-86.89,-178.23 -80.93,-180.73"/>
-    <junction id="Ap0" type="dead_end" x="-79.25" y="-209.42" incLanes="" intLanes="" shape="-82.23,-208.17 -76.27,-210.67"/>
-    <junction id="Ap1" type="dead_end" x="91.85" y="198.41" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="94.83,197.16 88.87,199.66"/>
-    <junction id="Bm0" type="dead_end" x="-183.40" y="146.05" incLanes="" intLanes="" shape="-182.34,147.27 -184.46,144.83"/>
-    <junction id="Bm1" type="dead_end" x="174.62" y="-166.97" incLanes="Bm_out_0" intLanes="" shape="173.56,-168.19 175.68,-165.75"/>
-    <junction id="Bp0" type="dead_end" x="159.86" y="-125.47" incLanes="" intLanes="" shape="158.80,-126.69 160.92,-124.25"/>
-    <junction id="Bp1" type="dead_end" x="-151.08" y="146.39" incLanes="Bp_out_0" intLanes="" shape="-150.02,147.61 -152.14,145.17"/>
-    <junction id="Xmm" type="priority" x="-10.69" y="-4.96" incLanes="Am_mid_0 Am_mid_1 Bm_in_0" intLanes=":Xmm_0_0 :Xmm_0_1 :Xmm_2_0 :Xmm_3_0 :Xmm_4_0" shape="-11.48,1.51 -5.52,-0.99 -6.27,-3.86 -6.24,-5.12 -5.93,-6.27 -5.34,-7.31 -4.49,-8.23 -6.61,-10.67 -7.94,-9.91 -8.52,-9.91 -9.04,-10.16 -9.50,-10.67 -9.90,-11.43 -15.86,-8.93 -15.11,-6.06 -15.14,-4.80 -15.45,-3.65 -16.04,-2.61 -16.89,-1.68 -14.77,0.75 -13.44,-0.01 -12.86,-0.01 -12.34,0.24 -11.88,0.75">
-        <request index="0" response="00000" foes="11000" cont="0"/>
+    <junction id="Am0" type="dead_end" x="79.23" y="205.68" incLanes="" intLanes="" shape="80.72,205.06 77.74,206.30"/>
+    <junction id="Am1" type="dead_end" x="-89.56" y="-196.66" incLanes="Am_out_0" intLanes="" shape="-91.05,-196.04 -88.07,-197.28"/>
+    <junction id="Ap0" type="dead_end" x="-64.24" y="-169.94" incLanes="" intLanes="" shape="-65.73,-169.32 -62.75,-170.56"/>
+    <junction id="Ap1" type="dead_end" x="74.56" y="160.92" incLanes="Ap_out_0" intLanes="" shape="76.05,160.30 73.07,161.54"/>
+    <junction id="Bm0" type="dead_end" x="-157.57" y="127.23" incLanes="" intLanes="" shape="-155.44,129.66 -159.70,124.80"/>
+    <junction id="Bm1" type="dead_end" x="151.10" y="-142.65" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="148.97,-145.08 153.23,-140.22"/>
+    <junction id="Bp0" type="dead_end" x="150.88" y="-121.38" incLanes="" intLanes="" shape="148.75,-123.81 153.01,-118.95"/>
+    <junction id="Bp1" type="dead_end" x="-144.41" y="136.80" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-142.28,139.23 -146.54,134.37"/>
+    <junction id="Xmm" type="priority" x="-8.40" y="-3.20" incLanes="Am_mid_0 Bm_in_0 Bm_in_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0 :Xmm_3_1" shape="-7.25,3.72 -4.27,2.47 -4.70,0.07 -4.47,-1.10 -3.95,-2.25 -3.13,-3.38 -2.01,-4.49 -6.26,-9.36 -7.59,-8.60 -8.17,-8.60 -8.69,-8.85 -9.15,-9.36 -9.55,-10.12 -12.53,-8.87 -12.10,-6.47 -12.33,-5.30 -12.85,-4.15 -13.67,-3.02 -14.79,-1.90 -10.54,2.96 -9.21,2.20 -8.63,2.20 -8.11,2.45 -7.65,2.96">
+        <request index="0" response="00000" foes="11100" cont="0"/>
         <request index="1" response="00000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="2" response="00001" foes="00001" cont="0"/>
         <request index="3" response="00011" foes="00011" cont="0"/>
-        <request index="4" response="00111" foes="00111" cont="0"/>
+        <request index="4" response="00011" foes="00011" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-1.91" y="15.97" incLanes="Am_in_0 Am_in_1 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_1_1 :Xmp_3_0 :Xmp_4_0" shape="-2.27,23.47 3.69,20.97 2.79,17.45 2.86,15.88 3.27,14.45 4.03,13.14 5.13,11.96 3.01,9.53 1.16,10.58 0.36,10.58 -0.36,10.23 -1.00,9.53 -1.55,8.47 -7.51,10.97 -6.61,14.49 -6.68,16.06 -7.09,17.50 -7.85,18.80 -8.95,19.98 -6.83,22.41 -4.98,21.36 -4.18,21.36 -3.46,21.71 -2.82,22.41">
-        <request index="0" response="00000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="11000" cont="0"/>
-        <request index="3" response="00111" foes="00111" cont="0"/>
-        <request index="4" response="00110" foes="00110" cont="0"/>
-    </junction>
-    <junction id="Xpm" type="priority" x="1.91" y="-15.97" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_4_0" shape="1.55,-8.47 7.51,-10.97 6.61,-14.49 6.68,-16.06 7.09,-17.50 7.85,-18.80 8.95,-19.98 6.83,-22.41 4.98,-21.36 4.18,-21.36 3.46,-21.71 2.82,-22.41 2.27,-23.47 -3.69,-20.97 -2.79,-17.45 -2.86,-15.88 -3.27,-14.45 -4.03,-13.14 -5.13,-11.96 -3.01,-9.53 -1.16,-10.58 -0.36,-10.58 0.36,-10.23 1.00,-9.53">
-        <request index="0" response="00000" foes="01000" cont="0"/>
-        <request index="1" response="00000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="11000" cont="0"/>
-        <request index="3" response="00111" foes="00111" cont="0"/>
-        <request index="4" response="00110" foes="00110" cont="0"/>
-    </junction>
-    <junction id="Xpp" type="priority" x="10.69" y="4.96" incLanes="Bp_in_0 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0" shape="9.90,11.43 15.86,8.93 15.11,6.06 15.14,4.80 15.45,3.65 16.04,2.61 16.89,1.68 14.77,-0.75 13.44,0.01 12.86,0.01 12.34,-0.24 11.88,-0.75 11.48,-1.51 5.52,0.99 6.27,3.86 6.24,5.12 5.93,6.27 5.34,7.31 4.49,8.23 6.61,10.67 7.94,9.91 8.52,9.91 9.04,10.16 9.50,10.67">
+    <junction id="Xmp" type="priority" x="-1.93" y="12.23" incLanes="Am_in_0 Bp_mid_0 Bp_mid_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_2_1 :Xmp_4_0" shape="-0.35,20.18 2.63,18.93 2.06,15.88 2.32,14.41 2.94,12.97 3.94,11.57 5.30,10.20 1.05,5.34 -0.80,6.39 -1.60,6.39 -2.32,6.04 -2.96,5.34 -3.51,4.28 -6.49,5.53 -5.91,8.58 -6.18,10.05 -6.80,11.49 -7.80,12.89 -9.16,14.26 -4.91,19.12 -3.06,18.07 -2.26,18.07 -1.54,18.42 -0.90,19.12">
         <request index="0" response="01100" foes="01100" cont="0"/>
         <request index="1" response="11100" foes="11100" cont="0"/>
         <request index="2" response="00000" foes="00011" cont="0"/>
         <request index="3" response="00000" foes="00011" cont="0"/>
         <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
+    <junction id="Xpm" type="priority" x="1.93" y="-12.23" incLanes="Ap_in_0 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_2_1 :Xpm_4_0" shape="3.51,-4.28 6.49,-5.53 5.91,-8.58 6.18,-10.05 6.80,-11.49 7.80,-12.89 9.16,-14.26 4.91,-19.12 3.06,-18.07 2.26,-18.07 1.54,-18.42 0.90,-19.12 0.35,-20.18 -2.63,-18.93 -2.06,-15.88 -2.32,-14.41 -2.94,-12.97 -3.94,-11.57 -5.30,-10.20 -1.05,-5.34 0.80,-6.39 1.60,-6.39 2.32,-6.04 2.96,-5.34">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
+    </junction>
+    <junction id="Xpp" type="priority" x="8.40" y="3.20" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_4_0" shape="9.55,10.12 12.53,8.87 12.10,6.47 12.33,5.30 12.85,4.15 13.67,3.02 14.79,1.90 10.54,-2.96 9.21,-2.20 8.63,-2.20 8.11,-2.45 7.65,-2.96 7.25,-3.72 4.27,-2.47 4.70,-0.07 4.47,1.10 3.95,2.25 3.13,3.38 2.01,4.49 6.26,9.36 7.59,8.60 8.17,8.60 8.69,8.85 9.15,9.36">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
+    </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_1_1" dir="s" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="m"/>
     <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_0_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_2_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_4_0" dir="l" state="M"/>
-    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="r" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_4_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="1" via=":Xpm_4_0" dir="l" state="m"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="1" via=":Xmm_1_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="1" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="r" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_3_1" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_2_1" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="0" via=":Xpm_4_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="1" via=":Xmp_4_0" dir="l" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_2_1" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="0" via=":Xmp_4_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_0" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xmm_3" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_1" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmp_2" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>

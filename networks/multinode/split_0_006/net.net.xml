@@ -49,143 +49,143 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-246.86,-182.78,244.85,180.57" origBoundary="-246.86,-182.78,244.85,180.57" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-200.98,-245.38,204.69,246.81" origBoundary="-200.98,-245.38,204.69,246.81" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="6.58" length="8.96" width="3.14" shape="7.48,-12.53 7.82,-11.11 8.36,-9.94 9.07,-9.02 9.98,-8.34 11.06,-7.91 12.34,-7.72 13.79,-7.78"/>
+        <lane id=":Xmm_0_0" index="0" speed="6.58" length="8.96" width="3.14" shape="3.33,-17.29 3.67,-15.87 4.21,-14.70 4.92,-13.78 5.83,-13.10 6.91,-12.67 8.19,-12.48 9.64,-12.54"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="12.25" length="10.92" width="3.14" shape="7.48,-12.53 9.26,-1.75"/>
+        <lane id=":Xmm_1_0" index="0" speed="14.63" length="10.92" width="3.14" shape="3.33,-17.29 5.11,-6.51"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="16.63" length="10.92" width="3.14" shape="2.95,-6.50 13.79,-7.78"/>
+        <lane id=":Xmm_2_0" index="0" speed="15.57" length="10.92" width="3.14" shape="-1.20,-11.26 9.64,-12.54"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="6.58" length="8.96" width="3.14" shape="2.95,-6.50 4.40,-6.56 5.68,-6.37 6.76,-5.94 7.67,-5.26 8.38,-4.34 8.92,-3.17 9.26,-1.75"/>
+        <lane id=":Xmm_3_0" index="0" speed="6.58" length="8.96" width="3.14" shape="-1.20,-11.26 0.25,-11.32 1.53,-11.13 2.61,-10.70 3.52,-10.02 4.23,-9.10 4.77,-7.93 5.11,-6.51"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="12.25" length="11.29" width="3.14" shape="-9.45,0.64 -11.29,-10.50"/>
+        <lane id=":Xmp_0_0" index="0" speed="14.63" length="11.29" width="3.14" shape="-7.01,-4.89 -8.85,-16.03"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="6.40" length="9.03" width="3.14" shape="-9.45,0.64 -9.58,-0.85 -9.44,-2.14 -9.04,-3.23 -8.37,-4.12 -7.43,-4.81 -6.23,-5.30 -4.76,-5.59"/>
+        <lane id=":Xmp_1_0" index="0" speed="6.40" length="9.03" width="3.14" shape="-7.01,-4.89 -7.14,-6.38 -7.00,-7.67 -6.60,-8.76 -5.93,-9.65 -4.99,-10.34 -3.79,-10.83 -2.32,-11.12"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="6.40" length="9.03" width="3.14" shape="-15.98,-4.27 -14.51,-4.56 -13.31,-5.05 -12.37,-5.74 -11.70,-6.63 -11.30,-7.72 -11.16,-9.01 -11.29,-10.50"/>
+        <lane id=":Xmp_2_0" index="0" speed="6.40" length="9.03" width="3.14" shape="-13.54,-9.80 -12.07,-10.09 -10.87,-10.58 -9.93,-11.27 -9.26,-12.16 -8.86,-13.25 -8.72,-14.54 -8.85,-16.03"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="16.63" length="11.29" width="3.14" shape="-15.98,-4.27 -4.76,-5.59"/>
+        <lane id=":Xmp_3_0" index="0" speed="15.57" length="11.29" width="3.14" shape="-13.54,-9.80 -2.32,-11.12"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="6.40" length="9.03" width="3.14" shape="15.98,4.27 14.51,4.56 13.31,5.05 12.37,5.74 11.70,6.63 11.30,7.72 11.16,9.01 11.29,10.50"/>
+        <lane id=":Xpm_0_0" index="0" speed="6.40" length="9.03" width="3.14" shape="13.54,9.80 12.07,10.09 10.87,10.58 9.93,11.27 9.26,12.16 8.86,13.25 8.72,14.54 8.85,16.03"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="16.63" length="11.29" width="3.14" shape="15.98,4.27 4.76,5.59"/>
+        <lane id=":Xpm_1_0" index="0" speed="15.57" length="11.29" width="3.14" shape="13.54,9.80 2.32,11.12"/>
     </edge>
     <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="12.25" length="11.29" width="3.14" shape="9.45,-0.64 11.29,10.50"/>
+        <lane id=":Xpm_2_0" index="0" speed="14.63" length="11.29" width="3.14" shape="7.01,4.89 8.85,16.03"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="6.40" length="9.03" width="3.14" shape="9.45,-0.64 9.58,0.85 9.44,2.14 9.04,3.23 8.37,4.12 7.43,4.81 6.23,5.30 4.76,5.59"/>
+        <lane id=":Xpm_3_0" index="0" speed="6.40" length="9.03" width="3.14" shape="7.01,4.89 7.14,6.38 7.00,7.67 6.60,8.76 5.93,9.65 4.99,10.34 3.79,10.83 2.32,11.12"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="6.58" length="8.96" width="3.14" shape="-7.48,12.53 -7.82,11.11 -8.36,9.94 -9.07,9.02 -9.98,8.34 -11.06,7.91 -12.34,7.72 -13.79,7.78"/>
+        <lane id=":Xpp_0_0" index="0" speed="6.58" length="8.96" width="3.14" shape="-3.33,17.29 -3.67,15.87 -4.21,14.70 -4.92,13.78 -5.83,13.10 -6.91,12.67 -8.19,12.48 -9.64,12.54"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="12.25" length="10.92" width="3.14" shape="-7.48,12.53 -9.26,1.75"/>
+        <lane id=":Xpp_1_0" index="0" speed="14.63" length="10.92" width="3.14" shape="-3.33,17.29 -5.11,6.51"/>
     </edge>
     <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="16.63" length="10.92" width="3.14" shape="-2.95,6.50 -13.79,7.78"/>
+        <lane id=":Xpp_2_0" index="0" speed="15.57" length="10.92" width="3.14" shape="1.20,11.26 -9.64,12.54"/>
     </edge>
     <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="6.58" length="8.96" width="3.14" shape="-2.95,6.50 -4.40,6.56 -5.68,6.37 -6.76,5.94 -7.67,5.26 -8.38,4.34 -8.92,3.17 -9.26,1.75"/>
+        <lane id=":Xpp_3_0" index="0" speed="6.58" length="8.96" width="3.14" shape="1.20,11.26 -0.25,11.32 -1.53,11.13 -2.61,10.70 -3.52,10.02 -4.23,9.10 -4.77,7.93 -5.11,6.51"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="16.63" length="232.48" width="3.14" shape="-246.86,22.95 -15.98,-4.27"/>
+        <lane id="Am_in_0" index="0" speed="15.57" length="168.16" width="3.14" shape="-180.54,9.89 -13.54,-9.80"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="16.63" length="7.76" width="3.14" shape="-4.76,-5.59 2.95,-6.50"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="15.57" length="1.13" width="3.14" shape="-2.32,-11.12 -1.20,-11.26"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="16.63" length="232.66" width="3.14" shape="13.79,-7.78 244.85,-35.03"/>
+        <lane id="Am_out_0" index="0" speed="15.57" length="168.34" width="3.14" shape="9.64,-12.54 176.83,-32.25"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="16.63" length="168.16" width="3.14" shape="182.98,-15.42 15.98,4.27"/>
+        <lane id="Ap_in_0" index="0" speed="15.57" length="192.48" width="3.14" shape="204.69,-12.74 13.54,9.80"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="16.63" length="7.76" width="3.14" shape="4.76,5.59 -2.95,6.50"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="15.57" length="1.13" width="3.14" shape="2.32,11.12 1.20,11.26"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="16.63" length="168.33" width="3.14" shape="-13.79,7.78 -180.97,27.49"/>
+        <lane id="Ap_out_0" index="0" speed="15.57" length="192.66" width="3.14" shape="-9.64,12.54 -200.98,35.09"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="12.25" length="172.58" width="3.14" shape="-20.76,-182.78 7.48,-12.53"/>
+        <lane id="Bm_in_0" index="0" speed="14.63" length="166.74" width="3.14" shape="-23.95,-181.78 3.33,-17.29"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="12.25" length="1.13" width="3.14" shape="9.26,-1.75 9.45,-0.64"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="14.63" length="11.56" width="3.14" shape="5.11,-6.51 7.01,4.89"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="12.25" length="172.39" width="3.14" shape="11.29,10.50 39.50,180.57"/>
+        <lane id="Bm_out_0" index="0" speed="14.63" length="166.55" width="3.14" shape="8.85,16.03 36.10,180.34"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="12.25" length="166.74" width="3.14" shape="19.80,177.02 -7.48,12.53"/>
+        <lane id="Bp_in_0" index="0" speed="14.63" length="232.66" width="3.14" shape="34.73,246.81 -3.33,17.29"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="12.25" length="1.13" width="3.14" shape="-9.26,1.75 -9.45,0.64"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="14.63" length="11.56" width="3.14" shape="-5.11,6.51 -7.01,-4.89"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="12.25" length="166.55" width="3.14" shape="-11.29,-10.50 -38.54,-174.81"/>
+        <lane id="Bp_out_0" index="0" speed="14.63" length="232.48" width="3.14" shape="-8.85,-16.03 -46.89,-245.38"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-246.86" y="22.95" incLanes="" intLanes="" shape="-246.68,24.51 -247.04,21.39"/>
-    <junction id="Am1" type="dead_end" x="244.85" y="-35.03" incLanes="Am_out_0" intLanes="" shape="244.67,-36.59 245.03,-33.47"/>
-    <junction id="Ap0" type="dead_end" x="182.98" y="-15.42" incLanes="" intLanes="" shape="182.80,-16.98 183.16,-13.86"/>
-    <junction id="Ap1" type="dead_end" x="-180.97" y="27.49" incLanes="Ap_out_0" intLanes="" shape="-180.79,29.05 -181.15,25.93"/>
-    <junction id="Bm0" type="dead_end" x="-20.76" y="-182.78" incLanes="" intLanes="" shape="-22.31,-182.52 -19.21,-183.04"/>
-    <junction id="Bm1" type="dead_end" x="39.50" y="180.57" incLanes="Bm_out_0" intLanes="" shape="41.05,180.31 37.95,180.83"/>
-    <junction id="Bp0" type="dead_end" x="19.80" y="177.02" incLanes="" intLanes="" shape="21.35,176.76 18.25,177.28"/>
-    <junction id="Bp1" type="dead_end" x="-38.54" y="-174.81" incLanes="Bp_out_0" intLanes="" shape="-40.09,-174.55 -36.99,-175.07"/>
-    <junction id="Xmm" type="priority" x="8.37" y="-7.14" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="7.71,-1.50 10.81,-2.01 10.89,-4.15 11.29,-4.94 11.94,-5.55 12.84,-5.98 13.98,-6.22 13.61,-9.34 11.35,-9.52 10.50,-9.97 9.82,-10.66 9.33,-11.60 9.03,-12.79 5.93,-12.27 5.85,-10.13 5.45,-9.34 4.80,-8.73 3.90,-8.30 2.76,-8.06 3.13,-4.94 5.39,-4.76 6.24,-4.31 6.92,-3.62 7.41,-2.68">
+    <junction id="Am0" type="dead_end" x="-180.54" y="9.89" incLanes="" intLanes="" shape="-180.36,11.45 -180.72,8.33"/>
+    <junction id="Am1" type="dead_end" x="176.83" y="-32.25" incLanes="Am_out_0" intLanes="" shape="176.65,-33.81 177.01,-30.69"/>
+    <junction id="Ap0" type="dead_end" x="204.69" y="-12.74" incLanes="" intLanes="" shape="204.51,-14.30 204.87,-11.18"/>
+    <junction id="Ap1" type="dead_end" x="-200.98" y="35.09" incLanes="Ap_out_0" intLanes="" shape="-200.80,36.65 -201.16,33.53"/>
+    <junction id="Bm0" type="dead_end" x="-23.95" y="-181.78" incLanes="" intLanes="" shape="-25.50,-181.52 -22.40,-182.04"/>
+    <junction id="Bm1" type="dead_end" x="36.10" y="180.34" incLanes="Bm_out_0" intLanes="" shape="37.65,180.08 34.55,180.60"/>
+    <junction id="Bp0" type="dead_end" x="34.73" y="246.81" incLanes="" intLanes="" shape="36.28,246.55 33.18,247.07"/>
+    <junction id="Bp1" type="dead_end" x="-46.89" y="-245.38" incLanes="Bp_out_0" intLanes="" shape="-48.44,-245.12 -45.34,-245.64"/>
+    <junction id="Xmm" type="priority" x="4.22" y="-11.90" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="3.57,-6.25 6.66,-6.77 6.74,-8.91 7.14,-9.70 7.79,-10.31 8.69,-10.74 9.83,-10.98 9.46,-14.10 7.20,-14.28 6.35,-14.73 5.67,-15.42 5.18,-16.36 4.88,-17.54 1.78,-17.03 1.70,-14.89 1.30,-14.09 0.65,-13.48 -0.25,-13.06 -1.39,-12.82 -1.02,-9.70 1.24,-9.52 2.10,-9.07 2.77,-8.37 3.26,-7.44">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="0"/>
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-10.37" y="-4.93" incLanes="Bp_mid_0 Am_in_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-11.00,0.90 -7.90,0.38 -7.82,-1.86 -7.40,-2.69 -6.71,-3.33 -5.78,-3.78 -4.58,-4.03 -4.95,-7.15 -7.31,-7.34 -8.21,-7.81 -8.91,-8.54 -9.42,-9.52 -9.74,-10.76 -12.84,-10.24 -12.92,-8.00 -13.34,-7.17 -14.03,-6.53 -14.96,-6.08 -16.16,-5.83 -15.79,-2.71 -13.43,-2.52 -12.53,-2.05 -11.83,-1.32 -11.32,-0.34">
-        <request index="0" response="1100" foes="1100" cont="0"/>
-        <request index="1" response="1000" foes="1000" cont="0"/>
-        <request index="2" response="0000" foes="0001" cont="0"/>
-        <request index="3" response="0000" foes="0011" cont="0"/>
+    <junction id="Xmp" type="priority" x="-7.93" y="-10.46" incLanes="Bp_mid_0 Am_in_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-8.55,-4.63 -5.46,-5.15 -5.38,-7.39 -4.96,-8.23 -4.27,-8.87 -3.34,-9.31 -2.14,-9.57 -2.51,-12.68 -4.87,-12.87 -5.77,-13.34 -6.47,-14.07 -6.98,-15.05 -7.30,-16.29 -10.40,-15.77 -10.48,-13.53 -10.90,-12.70 -11.59,-12.06 -12.52,-11.61 -13.72,-11.36 -13.35,-8.24 -10.99,-8.06 -10.09,-7.58 -9.39,-6.85 -8.88,-5.87">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0001" foes="0001" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="10.37" y="4.93" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="9.74,10.76 12.84,10.24 12.92,8.00 13.34,7.17 14.03,6.53 14.96,6.08 16.16,5.83 15.79,2.71 13.43,2.52 12.53,2.05 11.83,1.32 11.32,0.34 11.00,-0.90 7.90,-0.38 7.82,1.86 7.40,2.69 6.71,3.33 5.78,3.78 4.58,4.03 4.95,7.15 7.31,7.34 8.21,7.81 8.91,8.54 9.42,9.52">
-        <request index="0" response="0000" foes="0100" cont="0"/>
-        <request index="1" response="0000" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpm" type="priority" x="7.93" y="10.46" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="7.30,16.29 10.40,15.77 10.48,13.53 10.90,12.70 11.59,12.06 12.52,11.61 13.72,11.36 13.35,8.24 10.99,8.05 10.09,7.58 9.39,6.85 8.88,5.87 8.55,4.63 5.46,5.15 5.38,7.39 4.96,8.23 4.27,8.87 3.34,9.31 2.14,9.57 2.51,12.68 4.87,12.87 5.77,13.34 6.47,14.07 6.98,15.05">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="-8.37" y="7.14" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="-9.03,12.79 -5.93,12.27 -5.85,10.13 -5.45,9.34 -4.80,8.73 -3.90,8.30 -2.76,8.06 -3.13,4.94 -5.39,4.76 -6.24,4.31 -6.92,3.62 -7.41,2.68 -7.71,1.50 -10.81,2.01 -10.89,4.15 -11.29,4.94 -11.94,5.55 -12.84,5.98 -13.98,6.22 -13.61,9.34 -11.35,9.52 -10.50,9.97 -9.82,10.66 -9.33,11.60">
+    <junction id="Xpp" type="priority" x="-4.22" y="11.90" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="-4.88,17.54 -1.78,17.03 -1.70,14.89 -1.30,14.09 -0.65,13.48 0.25,13.06 1.39,12.82 1.02,9.70 -1.24,9.52 -2.10,9.07 -2.77,8.37 -3.26,7.44 -3.57,6.25 -6.66,6.77 -6.74,8.91 -7.14,9.70 -7.79,10.31 -8.69,10.74 -9.83,10.98 -9.46,14.10 -7.20,14.28 -6.35,14.73 -5.67,15.42 -5.18,16.36">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="0"/>
         <request index="2" response="0000" foes="0011" cont="0"/>
         <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="m"/>
     <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
     <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
     <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
     <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
     <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="l" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>

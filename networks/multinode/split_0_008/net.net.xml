@@ -49,159 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-189.99,-219.83,181.99,213.67" origBoundary="-189.99,-219.83,181.99,213.67" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-180.46,-243.04,179.35,233.25" origBoundary="-180.46,-243.04,179.35,233.25" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="15.87" length="11.06" width="3.27" shape="-8.99,-2.14 -12.97,-12.46"/>
-    </edge>
-    <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="6.64" length="9.07" width="3.27" shape="-8.99,-2.14 -9.42,-3.55 -9.55,-4.85 -9.40,-6.02 -8.96,-7.08 -8.24,-8.02 -7.22,-8.83 -5.92,-9.53"/>
+        <lane id=":Xmm_0_0" index="0" speed="16.65" length="11.21" width="3.27" shape="-13.35,3.59 -17.38,-6.87"/>
+        <lane id=":Xmm_0_1" index="1" speed="16.65" length="11.21" width="3.27" shape="-10.30,2.41 -14.33,-8.05"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="6.64" length="9.07" width="3.27" shape="-16.04,-5.07 -14.74,-5.77 -13.72,-6.58 -13.00,-7.52 -12.56,-8.58 -12.41,-9.75 -12.55,-11.05 -12.97,-12.46"/>
+        <lane id=":Xmm_2_0" index="0" speed="6.68" length="9.20" width="3.27" shape="-10.30,2.41 -10.74,0.96 -10.89,-0.37 -10.74,-1.57 -10.31,-2.64 -9.59,-3.60 -8.58,-4.42 -7.28,-5.12"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="14.45" length="11.06" width="3.27" shape="-16.04,-5.07 -5.92,-9.53"/>
+        <lane id=":Xmm_3_0" index="0" speed="6.68" length="9.20" width="3.27" shape="-20.40,0.66 -19.10,-0.04 -18.09,-0.86 -17.37,-1.82 -16.94,-2.89 -16.79,-4.09 -16.94,-5.42 -17.38,-6.87"/>
+    </edge>
+    <edge id=":Xmm_4" function="internal">
+        <lane id=":Xmm_4_0" index="0" speed="13.87" length="14.33" width="3.27" shape="-20.40,0.66 -7.28,-5.12"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="6.45" length="9.14" width="3.27" shape="-0.92,18.78 -1.58,17.41 -2.36,16.36 -3.27,15.61 -4.31,15.18 -5.48,15.06 -6.78,15.25 -8.21,15.75"/>
+        <lane id=":Xmp_0_0" index="0" speed="6.45" length="9.14" width="3.27" shape="-7.79,18.00 -8.44,16.63 -9.23,15.58 -10.14,14.83 -11.18,14.40 -12.35,14.28 -13.65,14.47 -15.08,14.97"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="15.87" length="11.43" width="3.27" shape="-0.92,18.78 -5.04,8.12"/>
-    </edge>
-    <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="14.45" length="11.43" width="3.27" shape="2.25,11.15 -8.21,15.75"/>
+        <lane id=":Xmp_1_0" index="0" speed="16.65" length="11.58" width="3.27" shape="-7.79,18.00 -11.96,7.19"/>
+        <lane id=":Xmp_1_1" index="1" speed="16.65" length="11.58" width="3.27" shape="-4.74,16.82 -8.91,6.02"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="6.45" length="9.14" width="3.27" shape="2.25,11.15 0.82,11.65 -0.48,11.84 -1.65,11.72 -2.69,11.29 -3.60,10.54 -4.38,9.49 -5.04,8.12"/>
+        <lane id=":Xmp_3_0" index="0" speed="13.87" length="14.70" width="3.27" shape="-1.62,9.05 -15.08,14.97"/>
+    </edge>
+    <edge id=":Xmp_4" function="internal">
+        <lane id=":Xmp_4_0" index="0" speed="6.45" length="9.14" width="3.27" shape="-1.62,9.05 -3.05,9.55 -4.35,9.74 -5.52,9.62 -6.56,9.19 -7.47,8.44 -8.26,7.39 -8.91,6.02"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="6.45" length="9.14" width="3.27" shape="0.92,-18.78 1.58,-17.41 2.36,-16.36 3.27,-15.61 4.31,-15.18 5.48,-15.06 6.78,-15.25 8.21,-15.75"/>
+        <lane id=":Xpm_0_0" index="0" speed="6.45" length="9.14" width="3.27" shape="7.79,-18.00 8.44,-16.63 9.23,-15.58 10.14,-14.83 11.18,-14.40 12.35,-14.28 13.65,-14.47 15.08,-14.97"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="15.87" length="11.43" width="3.27" shape="0.92,-18.78 5.04,-8.12"/>
-    </edge>
-    <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="14.45" length="11.43" width="3.27" shape="-2.25,-11.15 8.21,-15.75"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.65" length="11.58" width="3.27" shape="7.79,-18.00 11.96,-7.19"/>
+        <lane id=":Xpm_1_1" index="1" speed="16.65" length="11.58" width="3.27" shape="4.74,-16.82 8.91,-6.02"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="6.45" length="9.14" width="3.27" shape="-2.25,-11.15 -0.82,-11.65 0.48,-11.84 1.65,-11.72 2.69,-11.29 3.60,-10.54 4.38,-9.49 5.04,-8.12"/>
+        <lane id=":Xpm_3_0" index="0" speed="13.87" length="14.70" width="3.27" shape="1.62,-9.05 15.08,-14.97"/>
+    </edge>
+    <edge id=":Xpm_4" function="internal">
+        <lane id=":Xpm_4_0" index="0" speed="6.45" length="9.14" width="3.27" shape="1.62,-9.05 3.05,-9.55 4.35,-9.74 5.52,-9.62 6.56,-9.19 7.47,-8.44 8.26,-7.39 8.91,-6.02"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="6.64" length="9.07" width="3.27" shape="16.04,5.07 14.74,5.77 13.72,6.58 13.00,7.52 12.56,8.58 12.41,9.75 12.55,11.05 12.97,12.46"/>
+        <lane id=":Xpp_0_0" index="0" speed="6.68" length="9.20" width="3.27" shape="20.40,-0.66 19.10,0.04 18.09,0.86 17.37,1.82 16.94,2.89 16.79,4.09 16.94,5.42 17.38,6.87"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="14.45" length="11.06" width="3.27" shape="16.04,5.07 5.92,9.53"/>
+        <lane id=":Xpp_1_0" index="0" speed="13.87" length="14.33" width="3.27" shape="20.40,-0.66 7.28,5.12"/>
     </edge>
     <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="15.87" length="11.06" width="3.27" shape="8.99,2.14 12.97,12.46"/>
+        <lane id=":Xpp_2_0" index="0" speed="16.65" length="11.21" width="3.27" shape="13.35,-3.59 17.38,6.87"/>
+        <lane id=":Xpp_2_1" index="1" speed="16.65" length="11.21" width="3.27" shape="10.30,-2.41 14.33,8.05"/>
     </edge>
-    <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="6.64" length="9.07" width="3.27" shape="8.99,2.14 9.42,3.55 9.55,4.85 9.40,6.02 8.96,7.08 8.24,8.02 7.22,8.83 5.92,9.53"/>
+    <edge id=":Xpp_4" function="internal">
+        <lane id=":Xpp_4_0" index="0" speed="6.68" length="9.20" width="3.27" shape="10.30,-2.41 10.74,-0.96 10.89,0.37 10.74,1.57 10.31,2.64 9.59,3.60 8.58,4.42 7.28,5.12"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="15.87" length="175.15" width="3.27" shape="62.11,182.20 -0.92,18.78"/>
+        <lane id="Am_in_0" index="0" speed="16.65" length="215.41" width="3.27" shape="69.72,218.98 -7.79,18.00"/>
+        <lane id="Am_in_1" index="1" speed="16.65" length="215.41" width="3.27" shape="72.78,217.80 -4.74,16.82"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="15.87" length="10.99" width="3.27" shape="-5.04,8.12 -8.99,-2.14"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.65" length="3.86" width="3.27" shape="-11.96,7.19 -13.35,3.59"/>
+        <lane id="Am_mid_1" index="1" speed="16.65" length="3.86" width="3.27" shape="-8.91,6.02 -10.30,2.41"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="15.87" length="175.33" width="3.27" shape="-12.97,-12.46 -76.07,-176.04"/>
+        <lane id="Am_out_0" index="0" speed="16.65" length="215.60" width="3.27" shape="-17.38,-6.87 -94.98,-208.02"/>
+        <lane id="Am_out_1" index="1" speed="16.65" length="215.60" width="3.27" shape="-14.33,-8.05 -91.92,-209.20"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="15.87" length="215.49" width="3.27" shape="-76.63,-219.83 0.92,-18.78"/>
+        <lane id="Ap_in_0" index="0" speed="16.65" length="241.83" width="3.27" shape="-79.23,-243.63 7.79,-18.00"/>
+        <lane id="Ap_in_1" index="1" speed="16.65" length="241.83" width="3.27" shape="-82.29,-242.45 4.74,-16.82"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="15.87" length="10.99" width="3.27" shape="5.04,-8.12 8.99,2.14"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.65" length="3.86" width="3.27" shape="11.96,-7.19 13.35,-3.59"/>
+        <lane id="Ap_mid_1" index="1" speed="16.65" length="3.86" width="3.27" shape="8.91,-6.02 10.30,-2.41"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="15.87" length="215.66" width="3.27" shape="12.97,12.46 90.59,213.67"/>
+        <lane id="Ap_out_0" index="0" speed="16.65" length="242.01" width="3.27" shape="17.38,6.87 104.49,232.66"/>
+        <lane id="Ap_out_1" index="1" speed="16.65" length="242.01" width="3.27" shape="14.33,8.05 101.43,233.84"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="14.45" length="190.09" width="3.27" shape="-189.99,71.59 -16.04,-5.07"/>
+        <lane id="Bm_in_0" index="0" speed="13.87" length="174.92" width="3.27" shape="-180.46,71.20 -20.40,0.66"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="14.45" length="4.01" width="3.27" shape="-5.92,-9.53 -2.25,-11.15"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="13.87" length="9.73" width="3.27" shape="-7.28,-5.12 1.62,-9.05"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="14.45" length="189.91" width="3.27" shape="8.21,-15.75 181.99,-92.34"/>
+        <lane id="Bm_out_0" index="0" speed="13.87" length="174.73" width="3.27" shape="15.08,-14.97 174.97,-85.44"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="14.45" length="176.55" width="3.27" shape="177.60,-66.13 16.04,5.07"/>
+        <lane id="Bp_in_0" index="0" speed="13.87" length="173.70" width="3.27" shape="179.35,-70.71 20.40,-0.66"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="14.45" length="4.01" width="3.27" shape="5.92,9.53 2.25,11.15"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="13.87" length="9.73" width="3.27" shape="7.28,5.12 -1.62,9.05"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="14.45" length="176.36" width="3.27" shape="-8.21,15.75 -169.59,86.88"/>
+        <lane id="Bp_out_0" index="0" speed="13.87" length="173.52" width="3.27" shape="-15.08,14.97 -173.86,84.95"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="62.11" y="182.20" incLanes="" intLanes="" shape="63.64,181.61 60.58,182.79"/>
-    <junction id="Am1" type="dead_end" x="-76.07" y="-176.04" incLanes="Am_out_0" intLanes="" shape="-77.60,-175.45 -74.54,-176.63"/>
-    <junction id="Ap0" type="dead_end" x="-76.63" y="-219.83" incLanes="" intLanes="" shape="-78.16,-219.24 -75.10,-220.42"/>
-    <junction id="Ap1" type="dead_end" x="90.59" y="213.67" incLanes="Ap_out_0" intLanes="" shape="92.12,213.08 89.06,214.26"/>
-    <junction id="Bm0" type="dead_end" x="-189.99" y="71.59" incLanes="" intLanes="" shape="-189.33,73.09 -190.65,70.09"/>
-    <junction id="Bm1" type="dead_end" x="181.99" y="-92.34" incLanes="Bm_out_0" intLanes="" shape="181.33,-93.84 182.65,-90.84"/>
-    <junction id="Bp0" type="dead_end" x="177.60" y="-66.13" incLanes="" intLanes="" shape="176.94,-67.63 178.26,-64.63"/>
-    <junction id="Bp1" type="dead_end" x="-169.59" y="86.88" incLanes="Bp_out_0" intLanes="" shape="-168.93,88.38 -170.25,85.38"/>
-    <junction id="Xmm" type="allway_stop" x="-10.98" y="-7.30" incLanes="Am_mid_0 Bm_in_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="-10.52,-1.55 -7.46,-2.73 -7.85,-4.96 -7.63,-5.91 -7.12,-6.73 -6.33,-7.44 -5.26,-8.03 -6.58,-11.03 -8.67,-10.57 -9.54,-10.76 -10.29,-11.24 -10.93,-12.00 -11.44,-13.05 -14.50,-11.87 -14.11,-9.64 -14.33,-8.69 -14.84,-7.87 -15.63,-7.16 -16.70,-6.57 -15.38,-3.57 -13.29,-4.03 -12.42,-3.84 -11.67,-3.36 -11.03,-2.60">
-        <request index="0" response="1100" foes="1100" cont="0"/>
-        <request index="1" response="1000" foes="1000" cont="0"/>
-        <request index="2" response="0001" foes="0001" cont="0"/>
-        <request index="3" response="0011" foes="0011" cont="0"/>
+    <junction id="Am0" type="dead_end" x="71.25" y="218.39" incLanes="" intLanes="" shape="74.30,217.21 68.20,219.57"/>
+    <junction id="Am1" type="dead_end" x="-93.45" y="-208.61" incLanes="Am_out_0 Am_out_1" intLanes="" shape="-96.50,-207.43 -90.40,-209.79"/>
+    <junction id="Ap0" type="dead_end" x="-80.76" y="-243.04" incLanes="" intLanes="" shape="-83.81,-241.86 -77.71,-244.22"/>
+    <junction id="Ap1" type="dead_end" x="102.96" y="233.25" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="106.01,232.07 99.91,234.43"/>
+    <junction id="Bm0" type="dead_end" x="-180.46" y="71.20" incLanes="" intLanes="" shape="-179.80,72.70 -181.12,69.70"/>
+    <junction id="Bm1" type="dead_end" x="174.97" y="-85.44" incLanes="Bm_out_0" intLanes="" shape="174.31,-86.94 175.63,-83.94"/>
+    <junction id="Bp0" type="dead_end" x="179.35" y="-70.71" incLanes="" intLanes="" shape="178.69,-72.21 180.01,-69.21"/>
+    <junction id="Bp1" type="dead_end" x="-173.86" y="84.95" incLanes="Bp_out_0" intLanes="" shape="-173.20,86.45 -174.52,83.45"/>
+    <junction id="Xmm" type="priority" x="-13.84" y="-2.23" incLanes="Am_mid_0 Am_mid_1 Bm_in_0" intLanes=":Xmm_0_0 :Xmm_0_1 :Xmm_2_0 :Xmm_3_0 :Xmm_4_0" shape="-14.87,4.18 -8.77,1.83 -9.19,-0.49 -8.98,-1.46 -8.48,-2.31 -7.69,-3.03 -6.62,-3.62 -7.94,-6.62 -10.03,-6.16 -10.90,-6.35 -11.66,-6.83 -12.29,-7.59 -12.81,-8.64 -18.91,-6.28 -18.49,-3.97 -18.70,-3.00 -19.20,-2.15 -19.99,-1.43 -21.06,-0.84 -19.74,2.16 -17.65,1.70 -16.78,1.89 -16.02,2.37 -15.39,3.13">
+        <request index="0" response="00000" foes="11000" cont="0"/>
+        <request index="1" response="00000" foes="11000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00011" foes="00011" cont="0"/>
+        <request index="4" response="00111" foes="00111" cont="0"/>
     </junction>
-    <junction id="Xmp" type="allway_stop" x="-2.98" y="13.45" incLanes="Am_in_0 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-2.45,19.37 0.60,18.19 0.19,15.85 0.43,14.87 0.96,14.00 1.79,13.26 2.91,12.64 1.59,9.65 -0.60,10.13 -1.52,9.93 -2.30,9.42 -2.97,8.63 -3.51,7.53 -6.56,8.71 -6.15,11.05 -6.39,12.03 -6.92,12.90 -7.75,13.64 -8.87,14.26 -7.55,17.25 -5.36,16.77 -4.44,16.97 -3.66,17.48 -2.99,18.27">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xmp" type="priority" x="-8.35" y="12.01" incLanes="Am_in_0 Am_in_1 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_1_1 :Xmp_3_0 :Xmp_4_0" shape="-9.32,18.59 -3.22,16.24 -3.65,13.82 -3.43,12.80 -2.90,11.92 -2.08,11.17 -0.96,10.54 -2.28,7.55 -4.48,8.03 -5.39,7.83 -6.18,7.32 -6.84,6.53 -7.38,5.43 -13.48,7.78 -13.05,10.20 -13.27,11.22 -13.80,12.10 -14.62,12.85 -15.74,13.48 -14.42,16.47 -12.22,15.99 -11.31,16.19 -10.52,16.70 -9.86,17.49">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
-    <junction id="Xpm" type="allway_stop" x="2.98" y="-13.45" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="3.51,-7.53 6.56,-8.71 6.15,-11.05 6.39,-12.03 6.92,-12.90 7.75,-13.64 8.87,-14.26 7.55,-17.25 5.36,-16.77 4.44,-16.97 3.66,-17.48 2.99,-18.27 2.45,-19.37 -0.60,-18.19 -0.19,-15.85 -0.43,-14.87 -0.96,-14.00 -1.79,-13.26 -2.91,-12.64 -1.59,-9.65 0.60,-10.13 1.52,-9.93 2.30,-9.42 2.97,-8.63">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpm" type="priority" x="8.35" y="-12.01" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_4_0" shape="7.38,-5.43 13.48,-7.78 13.05,-10.20 13.27,-11.22 13.80,-12.10 14.62,-12.85 15.74,-13.48 14.42,-16.47 12.22,-15.99 11.31,-16.19 10.52,-16.70 9.86,-17.49 9.32,-18.59 3.22,-16.24 3.65,-13.82 3.43,-12.80 2.90,-11.92 2.08,-11.17 0.96,-10.54 2.28,-7.55 4.48,-8.03 5.39,-7.83 6.18,-7.32 6.84,-6.53">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
-    <junction id="Xpp" type="allway_stop" x="10.98" y="7.30" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="11.44,13.05 14.50,11.87 14.11,9.64 14.33,8.69 14.84,7.87 15.63,7.16 16.70,6.57 15.38,3.57 13.29,4.03 12.42,3.84 11.67,3.36 11.03,2.60 10.52,1.55 7.46,2.73 7.85,4.96 7.63,5.91 7.12,6.73 6.33,7.44 5.26,8.03 6.58,11.03 8.67,10.57 9.54,10.76 10.29,11.24 10.93,12.00">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpp" type="priority" x="13.84" y="2.23" incLanes="Bp_in_0 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0" shape="12.81,8.64 18.91,6.28 18.49,3.97 18.70,3.00 19.20,2.15 19.99,1.43 21.06,0.84 19.74,-2.16 17.65,-1.70 16.78,-1.89 16.02,-2.37 15.39,-3.13 14.87,-4.18 8.77,-1.83 9.19,0.49 8.98,1.46 8.48,2.31 7.69,3.03 6.62,3.62 7.94,6.62 10.03,6.16 10.90,6.35 11.66,6.83 12.29,7.59">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="w"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="w"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="s" state="w"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="l" state="w"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="w"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="l" state="w"/>
-    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="r" state="w"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="w"/>
-    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="w"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="l" state="w"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_1_1" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_0_1" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_2_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="r" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_4_0" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="1" via=":Xpm_4_0" dir="l" state="M"/>
+    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="1" via=":Xmp_4_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmm_3" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_0" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_2" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmp_1" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_3" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpp_2" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
 
 </net>

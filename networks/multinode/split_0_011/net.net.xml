@@ -49,211 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-258.19,-238.17,254.19,231.22" origBoundary="-258.19,-238.17,254.19,231.22" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-253.17,-231.16,257.06,237.53" origBoundary="-253.17,-231.16,257.06,237.53" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="8.94" length="12.30" width="3.59" shape="-19.29,-9.85 -17.50,-10.46 -15.94,-11.28 -14.61,-12.30 -13.51,-13.53 -12.65,-14.97 -12.02,-16.61 -11.62,-18.46"/>
-        <lane id=":Xmm_0_1" index="1" speed="10.27" length="16.52" width="3.59" shape="-18.36,-6.38 -15.96,-7.20 -13.86,-8.30 -12.08,-9.67 -10.61,-11.33 -9.45,-13.25 -8.60,-15.46 -8.06,-17.94"/>
+        <lane id=":Xmm_0_0" index="0" speed="8.46" length="10.95" width="3.59" shape="-16.37,-10.29 -14.58,-10.87 -13.04,-11.60 -11.73,-12.47 -10.67,-13.48 -9.85,-14.63 -9.26,-15.93 -8.92,-17.38"/>
     </edge>
-    <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="11.68" length="16.44" width="3.59" shape="-18.36,-6.38 -15.44,-7.36 -13.35,-8.46 -11.73,-9.61 -10.29,-10.79 -8.67,-11.95 -6.57,-13.04 -3.66,-14.02"/>
-        <lane id=":Xmm_2_1" index="1" speed="11.68" length="16.44" width="3.59" shape="-18.36,-6.38 -2.73,-10.55"/>
+    <edge id=":Xmm_1" function="internal">
+        <lane id=":Xmm_1_0" index="0" speed="14.62" length="12.26" width="3.59" shape="-16.37,-10.29 -4.52,-13.46"/>
+        <lane id=":Xmm_1_1" index="1" speed="14.62" length="12.26" width="3.59" shape="-15.44,-6.82 -3.59,-9.99"/>
+    </edge>
+    <edge id=":Xmm_3" function="internal">
+        <lane id=":Xmm_3_0" index="0" speed="16.40" length="14.63" width="3.59" shape="-11.04,-2.90 -8.92,-17.38"/>
     </edge>
     <edge id=":Xmm_4" function="internal">
-        <lane id=":Xmm_4_0" index="0" speed="16.62" length="16.17" width="3.59" shape="-13.96,-2.46 -11.62,-18.46"/>
-        <lane id=":Xmm_4_1" index="1" speed="16.62" length="16.17" width="3.59" shape="-10.40,-1.94 -8.06,-17.94"/>
-    </edge>
-    <edge id=":Xmm_6" function="internal">
-        <lane id=":Xmm_6_0" index="0" speed="8.94" length="12.30" width="3.59" shape="-10.40,-1.94 -10.00,-3.79 -9.37,-5.43 -8.51,-6.87 -7.41,-8.10 -6.08,-9.12 -4.52,-9.94 -2.73,-10.55"/>
+        <lane id=":Xmm_4_0" index="0" speed="8.46" length="10.95" width="3.59" shape="-11.04,-2.90 -10.70,-4.35 -10.11,-5.65 -9.29,-6.80 -8.23,-7.81 -6.92,-8.68 -5.38,-9.41 -3.59,-9.99"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="11.68" length="18.90" width="3.59" shape="-5.41,16.44 -23.68,21.32"/>
-        <lane id=":Xmp_0_1" index="1" speed="11.68" length="18.90" width="3.59" shape="-6.34,12.98 -24.61,17.85"/>
+        <lane id=":Xmp_0_0" index="0" speed="14.62" length="15.00" width="3.59" shape="-6.17,16.31 -20.66,20.18"/>
+        <lane id=":Xmp_0_1" index="1" speed="14.62" length="15.00" width="3.59" shape="-7.10,12.84 -21.59,16.71"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="5.98" length="9.63" width="3.59" shape="-6.34,12.98 -8.05,13.30 -9.44,13.28 -10.54,12.92 -11.33,12.22 -11.81,11.18 -11.99,9.79 -11.87,8.06"/>
+        <lane id=":Xmp_2_0" index="0" speed="5.98" length="9.63" width="3.59" shape="-7.10,12.84 -8.80,13.17 -10.20,13.15 -11.30,12.79 -12.09,12.08 -12.57,11.04 -12.75,9.65 -12.62,7.92"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="5.98" length="9.63" width="3.59" shape="-18.15,26.24 -18.03,24.51 -18.21,23.12 -18.69,22.08 -19.48,21.38 -20.58,21.02 -21.97,21.00 -23.68,21.32"/>
+        <lane id=":Xmp_3_0" index="0" speed="5.98" length="9.63" width="3.59" shape="-15.14,25.10 -15.01,23.37 -15.19,21.98 -15.67,20.94 -16.46,20.23 -17.56,19.87 -18.96,19.85 -20.66,20.18"/>
     </edge>
     <edge id=":Xmp_4" function="internal">
-        <lane id=":Xmp_4_0" index="0" speed="16.62" length="18.90" width="3.59" shape="-18.15,26.24 -15.42,7.54"/>
-        <lane id=":Xmp_4_1" index="1" speed="16.62" length="18.90" width="3.59" shape="-14.60,26.76 -11.87,8.06"/>
+        <lane id=":Xmp_4_0" index="0" speed="16.40" length="17.36" width="3.59" shape="-15.14,25.10 -12.62,7.92"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="5.98" length="9.63" width="3.59" shape="18.15,-26.24 18.03,-24.51 18.21,-23.12 18.69,-22.08 19.48,-21.38 20.58,-21.02 21.98,-21.00 23.68,-21.32"/>
+        <lane id=":Xpm_0_0" index="0" speed="5.98" length="9.63" width="3.59" shape="15.14,-25.10 15.01,-23.37 15.19,-21.98 15.67,-20.94 16.46,-20.23 17.56,-19.87 18.96,-19.85 20.66,-20.18"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="16.62" length="18.90" width="3.59" shape="18.15,-26.24 15.42,-7.54"/>
-        <lane id=":Xpm_1_1" index="1" speed="16.62" length="18.90" width="3.59" shape="14.60,-26.76 11.87,-8.06"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.40" length="17.36" width="3.59" shape="15.14,-25.10 12.62,-7.92"/>
     </edge>
-    <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="11.68" length="18.90" width="3.59" shape="5.41,-16.44 23.68,-21.32"/>
-        <lane id=":Xpm_3_1" index="1" speed="11.68" length="18.90" width="3.59" shape="6.34,-12.98 24.61,-17.85"/>
+    <edge id=":Xpm_2" function="internal">
+        <lane id=":Xpm_2_0" index="0" speed="14.62" length="15.00" width="3.59" shape="6.17,-16.31 20.66,-20.18"/>
+        <lane id=":Xpm_2_1" index="1" speed="14.62" length="15.00" width="3.59" shape="7.10,-12.84 21.59,-16.71"/>
     </edge>
-    <edge id=":Xpm_5" function="internal">
-        <lane id=":Xpm_5_0" index="0" speed="5.98" length="9.63" width="3.59" shape="6.34,-12.98 8.05,-13.30 9.44,-13.28 10.54,-12.92 11.33,-12.22 11.81,-11.18 11.99,-9.79 11.87,-8.06"/>
+    <edge id=":Xpm_4" function="internal">
+        <lane id=":Xpm_4_0" index="0" speed="5.98" length="9.63" width="3.59" shape="7.10,-12.84 8.80,-13.17 10.20,-13.15 11.30,-12.79 12.09,-12.08 12.57,-11.04 12.75,-9.65 12.62,-7.92"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="8.94" length="12.30" width="3.59" shape="19.29,9.85 17.50,10.46 15.94,11.28 14.61,12.30 13.51,13.53 12.65,14.97 12.02,16.61 11.62,18.46"/>
-        <lane id=":Xpp_0_1" index="1" speed="10.27" length="16.52" width="3.59" shape="18.36,6.38 15.96,7.20 13.86,8.30 12.08,9.67 10.61,11.33 9.45,13.25 8.60,15.46 8.06,17.94"/>
+        <lane id=":Xpp_0_0" index="0" speed="8.46" length="10.95" width="3.59" shape="16.37,10.29 14.58,10.87 13.04,11.60 11.73,12.47 10.67,13.48 9.85,14.63 9.26,15.93 8.92,17.38"/>
     </edge>
-    <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="11.68" length="16.44" width="3.59" shape="18.36,6.38 15.44,7.36 13.35,8.46 11.73,9.61 10.29,10.79 8.67,11.95 6.57,13.04 3.66,14.02"/>
-        <lane id=":Xpp_2_1" index="1" speed="11.68" length="16.44" width="3.59" shape="18.36,6.38 2.73,10.55"/>
+    <edge id=":Xpp_1" function="internal">
+        <lane id=":Xpp_1_0" index="0" speed="14.62" length="12.26" width="3.59" shape="16.37,10.29 4.52,13.46"/>
+        <lane id=":Xpp_1_1" index="1" speed="14.62" length="12.26" width="3.59" shape="15.44,6.82 3.59,9.99"/>
+    </edge>
+    <edge id=":Xpp_3" function="internal">
+        <lane id=":Xpp_3_0" index="0" speed="16.40" length="14.63" width="3.59" shape="11.04,2.90 8.92,17.38"/>
     </edge>
     <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="16.62" length="16.17" width="3.59" shape="13.96,2.46 11.62,18.46"/>
-        <lane id=":Xpp_4_1" index="1" speed="16.62" length="16.17" width="3.59" shape="10.40,1.94 8.06,17.94"/>
-    </edge>
-    <edge id=":Xpp_6" function="internal">
-        <lane id=":Xpp_6_0" index="0" speed="8.94" length="12.30" width="3.59" shape="10.40,1.94 10.00,3.79 9.37,5.43 8.51,6.87 7.41,8.10 6.08,9.12 4.52,9.94 2.73,10.55"/>
+        <lane id=":Xpp_4_0" index="0" speed="8.46" length="10.95" width="3.59" shape="11.04,2.90 10.70,4.35 10.11,5.65 9.29,6.80 8.23,7.81 6.92,8.68 5.38,9.41 3.59,9.99"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="16.62" length="193.36" width="3.59" shape="-46.15,217.57 -18.15,26.24"/>
-        <lane id="Am_in_1" index="1" speed="16.62" length="193.36" width="3.59" shape="-42.59,218.09 -14.60,26.76"/>
+        <lane id="Am_in_0" index="0" speed="16.40" length="214.69" width="3.59" shape="-46.22,237.53 -15.14,25.10"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="16.62" length="10.10" width="3.59" shape="-15.42,7.54 -13.96,-2.46"/>
-        <lane id="Am_mid_1" index="1" speed="16.62" length="10.10" width="3.59" shape="-11.87,8.06 -10.40,-1.94"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.40" length="10.94" width="3.59" shape="-12.62,7.92 -11.04,-2.90"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="16.62" length="194.73" width="3.59" shape="-11.62,-18.46 16.57,-211.14"/>
-        <lane id="Am_out_1" index="1" speed="16.62" length="194.73" width="3.59" shape="-8.06,-17.94 20.13,-210.62"/>
+        <lane id="Am_out_0" index="0" speed="16.40" length="216.06" width="3.59" shape="-8.92,-17.38 22.35,-231.16"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="16.62" length="213.92" width="3.59" shape="49.13,-237.91 18.15,-26.24"/>
-        <lane id="Ap_in_1" index="1" speed="16.62" length="213.92" width="3.59" shape="45.57,-238.43 14.60,-26.76"/>
+        <lane id="Ap_in_0" index="0" speed="16.40" length="176.64" width="3.59" shape="40.71,-199.88 15.14,-25.10"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="16.62" length="10.10" width="3.59" shape="15.42,-7.54 13.96,2.46"/>
-        <lane id="Ap_mid_1" index="1" speed="16.62" length="10.10" width="3.59" shape="11.87,-8.06 10.40,1.94"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.40" length="10.94" width="3.59" shape="12.62,-7.92 11.04,2.90"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="16.62" length="215.29" width="3.59" shape="11.62,18.46 -19.54,231.48"/>
-        <lane id="Ap_out_1" index="1" speed="16.62" length="215.29" width="3.59" shape="8.06,17.94 -23.10,230.96"/>
+        <lane id="Ap_out_0" index="0" speed="16.40" length="178.00" width="3.59" shape="8.92,17.38 -16.84,193.50"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="11.68" length="194.42" width="3.59" shape="-207.12,40.31 -19.29,-9.85"/>
-        <lane id="Bm_in_1" index="1" speed="11.68" length="194.42" width="3.59" shape="-206.20,43.77 -18.36,-6.38"/>
+        <lane id="Bm_in_0" index="0" speed="14.62" length="245.58" width="3.59" shape="-253.63,53.06 -16.37,-10.29"/>
+        <lane id="Bm_in_1" index="1" speed="14.62" length="245.58" width="3.59" shape="-252.71,56.52 -15.44,-6.82"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="11.68" length="9.39" width="3.59" shape="-3.66,-14.02 5.41,-16.44"/>
-        <lane id="Bm_mid_1" index="1" speed="11.68" length="9.39" width="3.59" shape="-2.73,-10.55 6.34,-12.98"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="14.62" length="11.07" width="3.59" shape="-4.52,-13.46 6.17,-16.31"/>
+        <lane id="Bm_mid_1" index="1" speed="14.62" length="11.07" width="3.59" shape="-3.59,-9.99 7.10,-12.84"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="11.68" length="193.05" width="3.59" shape="23.68,-21.32 210.20,-71.12"/>
-        <lane id="Bm_out_1" index="1" speed="11.68" length="193.05" width="3.59" shape="24.61,-17.85 211.12,-67.66"/>
+        <lane id="Bm_out_0" index="0" speed="14.62" length="244.20" width="3.59" shape="20.66,-20.18 256.60,-83.17"/>
+        <lane id="Bm_out_1" index="1" speed="14.62" length="244.20" width="3.59" shape="21.59,-16.71 257.52,-79.71"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="11.68" length="243.61" width="3.59" shape="254.65,-53.00 19.29,9.85"/>
-        <lane id="Bp_in_1" index="1" speed="11.68" length="243.61" width="3.59" shape="253.73,-56.46 18.36,6.38"/>
+        <lane id="Bp_in_0" index="0" speed="14.62" length="196.69" width="3.59" shape="206.40,-40.45 16.37,10.29"/>
+        <lane id="Bp_in_1" index="1" speed="14.62" length="196.69" width="3.59" shape="205.48,-43.91 15.44,6.82"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="11.68" length="9.39" width="3.59" shape="3.66,14.02 -5.41,16.44"/>
-        <lane id="Bp_mid_1" index="1" speed="11.68" length="9.39" width="3.59" shape="2.73,10.55 -6.34,12.98"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="14.62" length="11.07" width="3.59" shape="4.52,13.46 -6.17,16.31"/>
+        <lane id="Bp_mid_1" index="1" speed="14.62" length="11.07" width="3.59" shape="3.59,9.99 -7.10,12.84"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="11.68" length="242.25" width="3.59" shape="-23.68,21.32 -257.73,83.81"/>
-        <lane id="Bp_out_1" index="1" speed="11.68" length="242.25" width="3.59" shape="-24.61,17.85 -258.65,80.35"/>
+        <lane id="Bp_out_0" index="0" speed="14.62" length="195.33" width="3.59" shape="-20.66,20.18 -209.38,70.56"/>
+        <lane id="Bp_out_1" index="1" speed="14.62" length="195.33" width="3.59" shape="-21.59,16.71 -210.30,67.10"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-44.37" y="217.83" incLanes="" intLanes="" shape="-40.82,218.35 -47.92,217.31"/>
-    <junction id="Am1" type="dead_end" x="18.35" y="-210.88" incLanes="Am_out_0 Am_out_1" intLanes="" shape="14.80,-211.40 21.90,-210.36"/>
-    <junction id="Ap0" type="dead_end" x="47.35" y="-238.17" incLanes="" intLanes="" shape="43.80,-238.69 50.90,-237.65"/>
-    <junction id="Ap1" type="dead_end" x="-21.32" y="231.22" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="-17.77,231.74 -24.87,230.70"/>
-    <junction id="Bm0" type="dead_end" x="-206.66" y="42.04" incLanes="" intLanes="" shape="-205.73,45.51 -207.59,38.57"/>
-    <junction id="Bm1" type="dead_end" x="210.66" y="-69.39" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="209.73,-72.86 211.59,-65.92"/>
-    <junction id="Bp0" type="dead_end" x="254.19" y="-54.73" incLanes="" intLanes="" shape="253.26,-58.20 255.12,-51.26"/>
-    <junction id="Bp1" type="dead_end" x="-258.19" y="82.08" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-257.26,85.55 -259.12,78.61"/>
-    <junction id="Xmm" type="priority" x="-11.01" y="-10.20" incLanes="Bm_in_0 Bm_in_1 Am_mid_0 Am_mid_1" intLanes=":Xmm_0_0 :Xmm_0_1 :Xmm_2_0 :Xmm_2_1 :Xmm_4_0 :Xmm_4_1 :Xmm_6_0" shape="-2.27,-8.82 -4.12,-15.76 -5.50,-15.67 -5.94,-15.90 -6.22,-16.31 -6.33,-16.90 -6.29,-17.68 -13.39,-18.72 -14.47,-15.41 -15.39,-14.11 -16.58,-13.03 -18.04,-12.19 -19.75,-11.58 -17.90,-4.65 -16.52,-4.73 -16.08,-4.50 -15.80,-4.09 -15.69,-3.50 -15.73,-2.72 -8.63,-1.68 -7.55,-4.99 -6.62,-6.30 -5.43,-7.37 -3.98,-8.21">
-        <request index="0" response="0110000" foes="0110000" cont="0"/>
-        <request index="1" response="0110000" foes="0110000" cont="0"/>
-        <request index="2" response="1110000" foes="1110000" cont="0"/>
-        <request index="3" response="1110000" foes="1110000" cont="0"/>
-        <request index="4" response="0000000" foes="0001111" cont="0"/>
-        <request index="5" response="0000000" foes="0001111" cont="0"/>
-        <request index="6" response="0000000" foes="0001100" cont="0"/>
+    <junction id="Am0" type="dead_end" x="-46.22" y="237.53" incLanes="" intLanes="" shape="-44.44,237.79 -48.00,237.27"/>
+    <junction id="Am1" type="dead_end" x="22.35" y="-231.16" incLanes="Am_out_0" intLanes="" shape="20.57,-231.42 24.13,-230.90"/>
+    <junction id="Ap0" type="dead_end" x="40.71" y="-199.88" incLanes="" intLanes="" shape="38.93,-200.14 42.49,-199.62"/>
+    <junction id="Ap1" type="dead_end" x="-16.84" y="193.50" incLanes="Ap_out_0" intLanes="" shape="-15.06,193.76 -18.62,193.24"/>
+    <junction id="Bm0" type="dead_end" x="-253.17" y="54.79" incLanes="" intLanes="" shape="-252.24,58.26 -254.10,51.32"/>
+    <junction id="Bm1" type="dead_end" x="257.06" y="-81.44" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="256.13,-84.91 257.99,-77.97"/>
+    <junction id="Bp0" type="dead_end" x="205.94" y="-42.18" incLanes="" intLanes="" shape="205.01,-45.65 206.87,-38.71"/>
+    <junction id="Bp1" type="dead_end" x="-209.84" y="68.83" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-208.91,72.30 -210.77,65.36"/>
+    <junction id="Xmm" type="priority" x="-9.98" y="-10.14" incLanes="Bm_in_0 Bm_in_1 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_1_1 :Xmm_3_0 :Xmm_4_0" shape="-3.13,-8.25 -4.98,-15.19 -6.35,-15.10 -6.80,-15.33 -7.07,-15.74 -7.19,-16.34 -7.15,-17.12 -10.70,-17.64 -11.65,-15.18 -12.53,-14.17 -13.69,-13.31 -15.12,-12.59 -16.83,-12.03 -14.98,-5.09 -13.61,-5.18 -13.17,-4.95 -12.89,-4.54 -12.77,-3.94 -12.82,-3.16 -9.26,-2.64 -8.31,-5.10 -7.43,-6.11 -6.27,-6.97 -4.84,-7.69">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-15.01" y="17.15" incLanes="Bp_mid_0 Bp_mid_1 Am_in_0 Am_in_1" intLanes=":Xmp_0_0 :Xmp_0_1 :Xmp_2_0 :Xmp_3_0 :Xmp_4_0 :Xmp_4_1" shape="-4.95,18.18 -6.80,11.24 -8.89,11.38 -9.56,11.03 -9.98,10.40 -10.16,9.50 -10.09,8.32 -17.19,7.28 -17.70,9.47 -18.53,11.38 -19.68,13.00 -21.15,14.32 -22.95,15.37 -25.07,16.12 -23.22,23.06 -21.13,22.92 -20.46,23.27 -20.04,23.90 -19.86,24.80 -19.93,25.98 -12.83,27.02 -12.32,24.83 -11.50,22.92 -10.34,21.30 -8.87,19.97 -7.07,18.93">
-        <request index="0" response="111000" foes="111000" cont="0"/>
-        <request index="1" response="111000" foes="111000" cont="0"/>
-        <request index="2" response="110000" foes="110000" cont="0"/>
-        <request index="3" response="000000" foes="000011" cont="0"/>
-        <request index="4" response="000000" foes="000111" cont="0"/>
-        <request index="5" response="000000" foes="000111" cont="0"/>
+    <junction id="Xmp" type="priority" x="-13.88" y="16.51" incLanes="Bp_mid_0 Bp_mid_1 Am_in_0" intLanes=":Xmp_0_0 :Xmp_0_1 :Xmp_2_0 :Xmp_3_0 :Xmp_4_0" shape="-5.71,18.04 -7.56,11.11 -9.64,11.24 -10.32,10.89 -10.74,10.27 -10.92,9.36 -10.85,8.18 -14.40,7.66 -15.61,10.91 -16.71,12.23 -18.16,13.35 -19.94,14.26 -22.05,14.98 -20.20,21.91 -18.12,21.78 -17.44,22.13 -17.02,22.75 -16.84,23.66 -16.91,24.84 -13.36,25.36 -12.15,22.11 -11.05,20.79 -9.60,19.67 -7.82,18.76">
+        <request index="0" response="00000" foes="11000" cont="0"/>
+        <request index="1" response="00000" foes="11000" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00011" foes="00011" cont="0"/>
+        <request index="4" response="00111" foes="00111" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="15.01" y="-17.15" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_3_1 :Xpm_5_0" shape="25.07,-16.12 23.22,-23.06 21.13,-22.92 20.46,-23.27 20.04,-23.90 19.86,-24.80 19.93,-25.98 12.83,-27.02 12.32,-24.83 11.50,-22.92 10.34,-21.30 8.87,-19.97 7.07,-18.93 4.95,-18.18 6.80,-11.24 8.89,-11.38 9.56,-11.03 9.98,-10.40 10.16,-9.50 10.09,-8.32 17.19,-7.28 17.70,-9.47 18.53,-11.38 19.68,-13.00 21.15,-14.32 22.95,-15.37">
-        <request index="0" response="000000" foes="011000" cont="0"/>
-        <request index="1" response="000000" foes="111000" cont="0"/>
-        <request index="2" response="000000" foes="111000" cont="0"/>
-        <request index="3" response="000111" foes="000111" cont="0"/>
-        <request index="4" response="000111" foes="000111" cont="0"/>
-        <request index="5" response="000110" foes="000110" cont="0"/>
+    <junction id="Xpm" type="priority" x="13.88" y="-16.51" incLanes="Ap_in_0 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_2_1 :Xpm_4_0" shape="22.05,-14.98 20.20,-21.91 18.12,-21.78 17.44,-22.13 17.02,-22.75 16.84,-23.66 16.91,-24.84 13.36,-25.36 12.15,-22.11 11.05,-20.79 9.60,-19.67 7.82,-18.76 5.71,-18.04 7.56,-11.11 9.64,-11.24 10.32,-10.89 10.74,-10.27 10.92,-9.36 10.85,-8.18 14.40,-7.66 15.61,-10.91 16.71,-12.23 18.16,-13.35 19.94,-14.26">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="11.01" y="10.20" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_0_1 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0 :Xpp_4_1 :Xpp_6_0" shape="19.75,11.58 17.90,4.65 16.52,4.73 16.08,4.50 15.80,4.09 15.69,3.50 15.73,2.72 8.63,1.68 7.55,4.99 6.62,6.30 5.43,7.37 3.98,8.21 2.27,8.82 4.12,15.76 5.50,15.67 5.94,15.90 6.22,16.31 6.33,16.90 6.29,17.68 13.39,18.72 14.47,15.41 15.40,14.11 16.58,13.03 18.04,12.19">
-        <request index="0" response="0110000" foes="0110000" cont="0"/>
-        <request index="1" response="0110000" foes="0110000" cont="0"/>
-        <request index="2" response="1110000" foes="1110000" cont="0"/>
-        <request index="3" response="1110000" foes="1110000" cont="0"/>
-        <request index="4" response="0000000" foes="0001111" cont="0"/>
-        <request index="5" response="0000000" foes="0001111" cont="0"/>
-        <request index="6" response="0000000" foes="0001100" cont="0"/>
+    <junction id="Xpp" type="priority" x="9.98" y="10.14" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_4_0" shape="16.83,12.03 14.98,5.09 13.61,5.18 13.17,4.95 12.89,4.54 12.77,3.94 12.82,3.16 9.26,2.64 8.31,5.10 7.43,6.11 6.27,6.97 4.84,7.69 3.13,8.25 4.98,15.19 6.35,15.10 6.80,15.33 7.07,15.74 7.19,16.34 7.15,17.12 10.70,17.64 11.65,15.18 12.53,14.17 13.69,13.31 15.12,12.59">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_4_0" dir="s" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_4_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_4_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_4_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_6_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_4_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_4_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_6_0" dir="l" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_4_0" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="1" via=":Xmm_4_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="1" via=":Xpp_4_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
-    <connection from="Bm_in" to="Am_out" fromLane="1" toLane="1" via=":Xmm_0_1" dir="r" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_2_0" dir="s" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_2_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_3_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_5_0" dir="l" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_1_1" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_2_1" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="0" via=":Xpm_4_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
-    <connection from="Bp_in" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_0_1" dir="r" state="m"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_2_0" dir="s" state="m"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_0_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_2_0" dir="l" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_0_1" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="0" via=":Xmp_2_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmm_0" to="Am_out" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":Xmm_2" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_4" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_4" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_6" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmp_2" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmp_2" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_4" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_5" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xpp_0" to="Ap_out" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":Xpp_2" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_6" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>

@@ -49,181 +49,159 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-236.17,-215.58,239.41,216.73" origBoundary="-236.17,-215.58,239.41,216.73" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-237.79,-232.02,231.93,232.78" origBoundary="-237.79,-232.02,231.93,232.78" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="7.74" length="10.03" width="3.32" shape="-8.22,11.60 -8.75,9.99 -9.42,8.61 -10.24,7.46 -11.20,6.55 -12.32,5.88 -13.58,5.44 -14.99,5.23"/>
+        <lane id=":Xmm_0_0" index="0" speed="7.40" length="9.07" width="3.32" shape="-2.17,15.91 -2.62,14.57 -3.24,13.43 -4.00,12.47 -4.93,11.71 -6.02,11.14 -7.26,10.77 -8.66,10.58"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="13.62" length="11.46" width="3.32" shape="-8.22,11.60 -11.11,0.51"/>
-        <lane id=":Xmm_1_1" index="1" speed="13.62" length="11.46" width="3.32" shape="-5.01,10.77 -7.90,-0.33"/>
+        <lane id=":Xmm_1_0" index="0" speed="12.39" length="10.38" width="3.32" shape="-2.17,15.91 -4.79,5.87"/>
+    </edge>
+    <edge id=":Xmm_2" function="internal">
+        <lane id=":Xmm_2_0" index="0" speed="14.27" length="10.38" width="3.32" shape="1.70,11.19 -8.66,10.58"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="14.39" length="13.87" width="3.32" shape="-1.14,6.05 -14.99,5.23"/>
-    </edge>
-    <edge id=":Xmm_4" function="internal">
-        <lane id=":Xmm_4_0" index="0" speed="7.75" length="10.03" width="3.32" shape="-1.14,6.05 -2.54,5.84 -3.80,5.40 -4.92,4.73 -5.88,3.82 -6.70,2.67 -7.37,1.29 -7.90,-0.33"/>
+        <lane id=":Xmm_3_0" index="0" speed="7.39" length="9.07" width="3.32" shape="1.70,11.19 0.30,11.01 -0.94,10.63 -2.03,10.07 -2.95,9.31 -3.72,8.35 -4.33,7.21 -4.79,5.87"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="6.00" length="9.27" width="3.32" shape="19.31,7.25 17.68,7.28 16.37,7.57 15.38,8.12 14.71,8.94 14.36,10.02 14.33,11.36 14.62,12.96"/>
+        <lane id=":Xmp_0_0" index="0" speed="6.00" length="9.27" width="3.32" shape="15.61,12.01 13.98,12.04 12.67,12.33 11.68,12.88 11.01,13.69 10.66,14.77 10.63,16.12 10.92,17.72"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="14.39" length="16.06" width="3.32" shape="19.31,7.25 3.28,6.31"/>
+        <lane id=":Xmp_1_0" index="0" speed="14.27" length="12.57" width="3.32" shape="15.61,12.01 3.07,11.27"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="13.62" length="13.65" width="3.32" shape="11.18,-0.24 14.62,12.96"/>
-        <lane id=":Xmp_2_1" index="1" speed="13.62" length="13.65" width="3.32" shape="7.97,0.60 11.41,13.80"/>
+        <lane id=":Xmp_2_0" index="0" speed="12.39" length="12.57" width="3.32" shape="7.76,5.56 10.92,17.72"/>
     </edge>
-    <edge id=":Xmp_4" function="internal">
-        <lane id=":Xmp_4_0" index="0" speed="6.00" length="9.27" width="3.32" shape="7.97,0.60 8.26,2.20 8.24,3.54 7.89,4.62 7.22,5.44 6.23,5.99 4.92,6.28 3.28,6.31"/>
+    <edge id=":Xmp_3" function="internal">
+        <lane id=":Xmp_3_0" index="0" speed="6.00" length="9.27" width="3.32" shape="7.76,5.56 8.05,7.17 8.02,8.51 7.67,9.59 7.00,10.40 6.01,10.96 4.70,11.25 3.07,11.27"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="13.62" length="13.65" width="3.32" shape="-11.18,0.24 -14.63,-12.96"/>
-        <lane id=":Xpm_0_1" index="1" speed="13.62" length="13.65" width="3.32" shape="-7.97,-0.60 -11.41,-13.80"/>
+        <lane id=":Xpm_0_0" index="0" speed="12.39" length="12.57" width="3.32" shape="-7.76,-5.56 -10.92,-17.72"/>
+    </edge>
+    <edge id=":Xpm_1" function="internal">
+        <lane id=":Xpm_1_0" index="0" speed="6.00" length="9.27" width="3.32" shape="-7.76,-5.56 -8.05,-7.17 -8.02,-8.51 -7.67,-9.59 -7.00,-10.40 -6.01,-10.96 -4.70,-11.25 -3.07,-11.27"/>
     </edge>
     <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="6.00" length="9.27" width="3.32" shape="-7.97,-0.60 -8.26,-2.20 -8.24,-3.54 -7.89,-4.62 -7.22,-5.44 -6.23,-5.99 -4.92,-6.28 -3.28,-6.31"/>
+        <lane id=":Xpm_2_0" index="0" speed="6.00" length="9.27" width="3.32" shape="-15.61,-12.01 -13.98,-12.04 -12.67,-12.33 -11.68,-12.88 -11.01,-13.69 -10.66,-14.77 -10.63,-16.12 -10.92,-17.72"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="6.00" length="9.27" width="3.32" shape="-19.31,-7.25 -17.68,-7.28 -16.37,-7.57 -15.38,-8.12 -14.71,-8.94 -14.36,-10.02 -14.33,-11.36 -14.63,-12.96"/>
-    </edge>
-    <edge id=":Xpm_4" function="internal">
-        <lane id=":Xpm_4_0" index="0" speed="14.39" length="16.06" width="3.32" shape="-19.31,-7.25 -3.28,-6.31"/>
+        <lane id=":Xpm_3_0" index="0" speed="14.27" length="12.57" width="3.32" shape="-15.61,-12.01 -3.07,-11.27"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="7.74" length="10.03" width="3.32" shape="8.22,-11.60 8.75,-9.99 9.42,-8.61 10.24,-7.46 11.20,-6.55 12.32,-5.88 13.58,-5.44 14.99,-5.23"/>
+        <lane id=":Xpp_0_0" index="0" speed="7.40" length="9.07" width="3.32" shape="2.17,-15.91 2.62,-14.57 3.24,-13.43 4.00,-12.47 4.93,-11.71 6.02,-11.14 7.26,-10.77 8.66,-10.58"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="13.62" length="11.46" width="3.32" shape="8.22,-11.60 11.11,-0.51"/>
-        <lane id=":Xpp_1_1" index="1" speed="13.62" length="11.46" width="3.32" shape="5.01,-10.77 7.90,0.33"/>
+        <lane id=":Xpp_1_0" index="0" speed="12.39" length="10.38" width="3.32" shape="2.17,-15.91 4.79,-5.87"/>
+    </edge>
+    <edge id=":Xpp_2" function="internal">
+        <lane id=":Xpp_2_0" index="0" speed="14.27" length="10.38" width="3.32" shape="-1.70,-11.19 8.66,-10.58"/>
     </edge>
     <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="14.39" length="13.87" width="3.32" shape="1.14,-6.05 14.99,-5.23"/>
-    </edge>
-    <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="7.75" length="10.03" width="3.32" shape="1.14,-6.05 2.54,-5.84 3.80,-5.40 4.92,-4.73 5.88,-3.82 6.70,-2.67 7.37,-1.29 7.90,0.33"/>
+        <lane id=":Xpp_3_0" index="0" speed="7.39" length="9.07" width="3.32" shape="-1.70,-11.19 -0.30,-11.01 0.94,-10.63 2.03,-10.07 2.95,-9.31 3.72,-8.35 4.33,-7.21 4.79,-5.87"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="14.39" length="220.48" width="3.32" shape="239.41,20.24 19.31,7.25"/>
+        <lane id="Am_in_0" index="0" speed="14.27" length="175.70" width="3.32" shape="191.01,22.36 15.61,12.01"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="14.39" length="4.43" width="3.32" shape="3.28,6.31 -1.14,6.05"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="14.27" length="1.37" width="3.32" shape="3.07,11.27 1.70,11.19"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="14.39" length="221.57" width="3.32" shape="-14.99,5.23 -236.17,-7.81"/>
+        <lane id="Am_out_0" index="0" speed="14.27" length="176.79" width="3.32" shape="-8.66,10.58 -185.14,0.17"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="14.39" length="173.96" width="3.32" shape="-192.97,-17.50 -19.31,-7.25"/>
+        <lane id="Ap_in_0" index="0" speed="14.27" length="222.56" width="3.32" shape="-237.79,-25.12 -15.61,-12.01"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="14.39" length="4.43" width="3.32" shape="-3.28,-6.31 1.14,-6.05"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="14.27" length="1.37" width="3.32" shape="-3.07,-11.27 -1.70,-11.19"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="14.39" length="175.05" width="3.32" shape="14.99,-5.23 189.73,5.07"/>
+        <lane id="Ap_out_0" index="0" speed="14.27" length="223.66" width="3.32" shape="8.66,-10.58 231.93,2.59"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="13.62" length="177.45" width="3.32" shape="36.48,183.33 -8.22,11.60"/>
-        <lane id="Bm_in_1" index="1" speed="13.62" length="177.45" width="3.32" shape="39.70,182.49 -5.01,10.77"/>
+        <lane id="Bm_in_0" index="0" speed="12.39" length="211.75" width="3.32" shape="51.18,220.83 -2.17,15.91"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="13.62" length="0.28" width="3.32" shape="-11.11,0.51 -11.18,0.24"/>
-        <lane id="Bm_mid_1" index="1" speed="13.62" length="0.28" width="3.32" shape="-7.90,-0.33 -7.97,-0.60"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="12.39" length="11.81" width="3.32" shape="-4.79,5.87 -7.76,-5.56"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="13.62" length="176.37" width="3.32" shape="-14.63,-12.96 -59.06,-183.64"/>
-        <lane id="Bm_out_1" index="1" speed="13.62" length="176.37" width="3.32" shape="-11.41,-13.80 -55.84,-184.48"/>
+        <lane id="Bm_out_0" index="0" speed="12.39" length="210.67" width="3.32" shape="-10.92,-17.72 -64.00,-221.59"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="13.62" length="211.21" width="3.32" shape="-44.99,-216.00 8.22,-11.60"/>
-        <lane id="Bp_in_1" index="1" speed="13.62" length="211.21" width="3.32" shape="-48.21,-215.16 5.01,-10.77"/>
+        <lane id="Bp_in_0" index="0" speed="12.39" length="223.31" width="3.32" shape="-54.10,-232.02 2.17,-15.91"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="13.62" length="0.28" width="3.32" shape="11.11,-0.51 11.18,-0.24"/>
-        <lane id="Bp_mid_1" index="1" speed="13.62" length="0.28" width="3.32" shape="7.90,0.33 7.97,0.60"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="12.39" length="11.81" width="3.32" shape="4.79,-5.87 7.76,5.56"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="13.62" length="210.12" width="3.32" shape="14.62,12.96 67.56,216.31"/>
-        <lane id="Bp_out_1" index="1" speed="13.62" length="210.12" width="3.32" shape="11.41,13.80 64.34,217.15"/>
+        <lane id="Bp_out_0" index="0" speed="12.39" length="222.23" width="3.32" shape="10.92,17.72 66.91,232.78"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="239.41" y="20.24" incLanes="" intLanes="" shape="239.51,18.58 239.31,21.90"/>
-    <junction id="Am1" type="dead_end" x="-236.17" y="-7.81" incLanes="Am_out_0" intLanes="" shape="-236.27,-6.15 -236.07,-9.47"/>
-    <junction id="Ap0" type="dead_end" x="-192.97" y="-17.50" incLanes="" intLanes="" shape="-193.07,-15.84 -192.87,-19.16"/>
-    <junction id="Ap1" type="dead_end" x="189.73" y="5.07" incLanes="Ap_out_0" intLanes="" shape="189.83,3.41 189.63,6.73"/>
-    <junction id="Bm0" type="dead_end" x="38.09" y="182.91" incLanes="" intLanes="" shape="41.30,182.07 34.88,183.75"/>
-    <junction id="Bm1" type="dead_end" x="-57.45" y="-184.06" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="-60.66,-183.22 -54.24,-184.90"/>
-    <junction id="Bp0" type="dead_end" x="-46.60" y="-215.58" incLanes="" intLanes="" shape="-49.81,-214.74 -43.39,-216.42"/>
-    <junction id="Bp1" type="dead_end" x="65.95" y="216.73" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="69.16,215.89 62.74,217.57"/>
-    <junction id="Xmm" type="priority" x="-8.06" y="5.64" incLanes="Bm_in_0 Bm_in_1 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_1_1 :Xmm_3_0 :Xmm_4_0" shape="-9.83,12.02 -3.40,10.35 -3.49,8.80 -3.23,8.28 -2.76,7.92 -2.10,7.73 -1.23,7.70 -1.04,4.39 -3.39,3.72 -4.34,2.99 -5.14,2.00 -5.79,0.76 -6.29,-0.74 -12.72,0.93 -12.63,2.48 -12.89,3.00 -13.36,3.36 -14.02,3.55 -14.89,3.57 -15.08,6.89 -12.73,7.56 -11.78,8.29 -10.98,9.27 -10.33,10.52">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="11000" foes="11000" cont="0"/>
-        <request index="3" response="00000" foes="00111" cont="0"/>
-        <request index="4" response="00000" foes="00110" cont="0"/>
+    <junction id="Am0" type="dead_end" x="191.01" y="22.36" incLanes="" intLanes="" shape="191.11,20.70 190.91,24.02"/>
+    <junction id="Am1" type="dead_end" x="-185.14" y="0.17" incLanes="Am_out_0" intLanes="" shape="-185.24,1.83 -185.04,-1.49"/>
+    <junction id="Ap0" type="dead_end" x="-237.79" y="-25.12" incLanes="" intLanes="" shape="-237.89,-23.46 -237.69,-26.78"/>
+    <junction id="Ap1" type="dead_end" x="231.93" y="2.59" incLanes="Ap_out_0" intLanes="" shape="232.03,0.93 231.83,4.25"/>
+    <junction id="Bm0" type="dead_end" x="51.18" y="220.83" incLanes="" intLanes="" shape="52.79,220.41 49.57,221.25"/>
+    <junction id="Bm1" type="dead_end" x="-64.00" y="-221.59" incLanes="Bm_out_0" intLanes="" shape="-65.61,-221.17 -62.39,-222.01"/>
+    <junction id="Bp0" type="dead_end" x="-54.10" y="-232.02" incLanes="" intLanes="" shape="-55.71,-231.60 -52.49,-232.44"/>
+    <junction id="Bp1" type="dead_end" x="66.91" y="232.78" incLanes="Bp_out_0" intLanes="" shape="68.52,232.36 65.30,233.20"/>
+    <junction id="Xmm" type="priority" x="-3.48" y="10.89" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="-3.78,16.33 -0.57,15.49 -0.65,13.95 -0.39,13.43 0.07,13.07 0.74,12.88 1.60,12.85 1.80,9.54 -0.52,8.98 -1.43,8.40 -2.18,7.62 -2.76,6.63 -3.18,5.45 -6.39,6.28 -6.31,7.83 -6.57,8.35 -7.03,8.71 -7.70,8.90 -8.56,8.93 -8.76,12.24 -6.44,12.80 -5.53,13.38 -4.78,14.16 -4.20,15.15">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="11.30" y="6.78" incLanes="Am_in_0 Bp_mid_0 Bp_mid_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_2_1 :Xmp_4_0" shape="9.81,14.22 16.23,12.55 16.12,10.42 16.47,9.70 17.11,9.21 18.02,8.95 19.22,8.91 19.41,5.60 16.42,4.77 15.22,3.88 14.22,2.68 13.41,1.17 12.79,-0.66 6.37,1.02 6.48,3.14 6.12,3.86 5.49,4.35 4.57,4.62 3.38,4.65 3.19,7.97 6.17,8.79 7.38,9.68 8.38,10.88 9.19,12.39">
-        <request index="0" response="00000" foes="01100" cont="0"/>
-        <request index="1" response="00000" foes="11100" cont="0"/>
-        <request index="2" response="00011" foes="00011" cont="0"/>
-        <request index="3" response="00011" foes="00011" cont="0"/>
-        <request index="4" response="00010" foes="00010" cont="0"/>
+    <junction id="Xmp" type="priority" x="9.34" y="11.64" incLanes="Am_in_0 Bp_mid_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="9.32,18.14 12.53,17.30 12.41,15.18 12.77,14.46 13.41,13.97 14.32,13.70 15.51,13.67 15.71,10.35 12.75,9.64 11.59,8.90 10.64,7.90 9.90,6.65 9.37,5.14 6.15,5.98 6.27,8.10 5.91,8.82 5.27,9.32 4.36,9.58 3.17,9.62 2.97,12.93 5.93,13.64 7.09,14.38 8.04,15.38 8.79,16.63">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="-11.30" y="-6.78" incLanes="Bm_mid_0 Bm_mid_1 Ap_in_0" intLanes=":Xpm_0_0 :Xpm_0_1 :Xpm_2_0 :Xpm_3_0 :Xpm_4_0" shape="-12.79,0.66 -6.37,-1.02 -6.48,-3.14 -6.12,-3.86 -5.49,-4.35 -4.57,-4.62 -3.38,-4.65 -3.19,-7.97 -6.17,-8.79 -7.38,-9.68 -8.38,-10.88 -9.19,-12.39 -9.81,-14.22 -16.23,-12.55 -16.12,-10.42 -16.47,-9.70 -17.11,-9.21 -18.02,-8.95 -19.22,-8.91 -19.41,-5.60 -16.42,-4.77 -15.22,-3.88 -14.22,-2.68 -13.41,-1.17">
-        <request index="0" response="11000" foes="11000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="10000" foes="10000" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00111" cont="0"/>
+    <junction id="Xpm" type="priority" x="-9.34" y="-11.64" incLanes="Bm_mid_0 Ap_in_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="-9.37,-5.14 -6.15,-5.98 -6.27,-8.10 -5.91,-8.82 -5.27,-9.32 -4.36,-9.58 -3.17,-9.62 -2.97,-12.93 -5.93,-13.64 -7.09,-14.38 -8.04,-15.38 -8.79,-16.63 -9.32,-18.14 -12.53,-17.30 -12.41,-15.18 -12.77,-14.46 -13.41,-13.97 -14.32,-13.70 -15.51,-13.67 -15.71,-10.35 -12.75,-9.64 -11.59,-8.90 -10.64,-7.90 -9.90,-6.65">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0001" foes="0001" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="8.06" y="-5.64" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_4_0" shape="6.29,0.74 12.72,-0.93 12.63,-2.48 12.89,-3.00 13.36,-3.36 14.02,-3.55 14.89,-3.57 15.08,-6.89 12.73,-7.56 11.78,-8.29 10.98,-9.27 10.33,-10.52 9.83,-12.02 3.40,-10.35 3.49,-8.80 3.23,-8.28 2.76,-7.92 2.10,-7.73 1.23,-7.70 1.04,-4.39 3.39,-3.72 4.34,-2.99 5.14,-2.00 5.79,-0.76">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="11000" foes="11000" cont="0"/>
-        <request index="3" response="00000" foes="00111" cont="0"/>
-        <request index="4" response="00000" foes="00110" cont="0"/>
+    <junction id="Xpp" type="priority" x="3.48" y="-10.89" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="3.18,-5.45 6.39,-6.28 6.31,-7.83 6.57,-8.35 7.03,-8.71 7.70,-8.90 8.56,-8.93 8.76,-12.24 6.44,-12.80 5.53,-13.38 4.78,-14.16 4.20,-15.15 3.78,-16.33 0.57,-15.49 0.65,-13.95 0.39,-13.43 -0.07,-13.07 -0.74,-12.88 -1.60,-12.85 -1.80,-9.54 0.52,-8.98 1.43,-8.40 2.18,-7.62 2.76,-6.63">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="1" via=":Xmm_4_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_4_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="1" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
     <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_1_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_0_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="0" via=":Xpm_2_0" dir="l" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_2_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="0" via=":Xmp_4_0" dir="l" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_1" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_2" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmp_3" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_0" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_2" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xpm_3" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
 
 </net>

@@ -49,211 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-236.07,-215.04,237.46,222.19" origBoundary="-236.07,-215.04,237.46,222.19" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-234.03,-194.77,233.07,199.32" origBoundary="-234.03,-194.77,233.07,199.32" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="14.76" length="14.52" width="3.14" shape="-10.75,-2.93 -11.48,-17.43"/>
-        <lane id=":Xmm_0_1" index="1" speed="14.76" length="14.52" width="3.14" shape="-7.62,-3.09 -8.35,-17.59"/>
+        <lane id=":Xmm_0_0" index="0" speed="16.97" length="13.43" width="3.14" shape="-5.77,-0.55 -6.45,-13.97"/>
+    </edge>
+    <edge id=":Xmm_1" function="internal">
+        <lane id=":Xmm_1_0" index="0" speed="7.67" length="9.66" width="3.14" shape="-5.77,-0.55 -5.73,-1.94 -5.45,-3.21 -4.93,-4.36 -4.18,-5.40 -3.20,-6.32 -1.98,-7.13 -0.52,-7.83"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="8.07" length="10.78" width="3.14" shape="-7.62,-3.09 -7.58,-4.77 -7.30,-6.28 -6.78,-7.64 -6.01,-8.85 -5.00,-9.90 -3.74,-10.79 -2.23,-11.52"/>
+        <lane id=":Xmm_2_0" index="0" speed="7.73" length="9.84" width="3.14" shape="-11.89,-6.62 -10.38,-7.33 -9.12,-8.16 -8.10,-9.10 -7.32,-10.15 -6.79,-11.31 -6.50,-12.58 -6.45,-13.97"/>
     </edge>
     <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="8.07" length="10.78" width="3.14" shape="-16.87,-9.00 -15.36,-9.73 -14.10,-10.62 -13.09,-11.67 -12.32,-12.88 -11.80,-14.24 -11.52,-15.76 -11.48,-17.43"/>
-        <lane id=":Xmm_3_1" index="1" speed="9.34" length="14.71" width="3.14" shape="-15.69,-6.09 -13.64,-7.09 -11.92,-8.31 -10.54,-9.74 -9.49,-11.38 -8.77,-13.24 -8.39,-15.31 -8.35,-17.59"/>
-    </edge>
-    <edge id=":Xmm_5" function="internal">
-        <lane id=":Xmm_5_0" index="0" speed="11.40" length="14.75" width="3.14" shape="-15.69,-6.09 -13.20,-7.28 -11.45,-8.47 -10.13,-9.66 -8.96,-10.86 -7.65,-12.05 -5.89,-13.24 -3.41,-14.43"/>
-        <lane id=":Xmm_5_1" index="1" speed="11.40" length="14.75" width="3.14" shape="-15.69,-6.09 -2.23,-11.52"/>
+        <lane id=":Xmm_3_0" index="0" speed="12.76" length="10.99" width="3.14" shape="-11.89,-6.62 -1.70,-10.74"/>
+        <lane id=":Xmm_3_1" index="1" speed="12.76" length="10.99" width="3.14" shape="-10.71,-3.71 -0.52,-7.83"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="5.90" length="9.10" width="3.14" shape="-9.30,25.89 -9.50,24.29 -9.92,23.04 -10.56,22.14 -11.43,21.59 -12.52,21.38 -13.83,21.53 -15.36,22.02"/>
+        <lane id=":Xmp_0_0" index="0" speed="5.90" length="9.10" width="3.14" shape="-4.75,19.67 -4.95,18.07 -5.38,16.82 -6.02,15.92 -6.89,15.37 -7.98,15.16 -9.29,15.30 -10.82,15.79"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="14.76" length="16.82" width="3.14" shape="-9.30,25.89 -10.14,9.09"/>
-        <lane id=":Xmp_1_1" index="1" speed="14.76" length="16.82" width="3.14" shape="-6.16,25.73 -7.01,8.93"/>
+        <lane id=":Xmp_1_0" index="0" speed="16.97" length="15.73" width="3.14" shape="-4.75,19.67 -5.55,3.95"/>
     </edge>
-    <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="11.40" length="16.82" width="3.14" shape="0.24,15.72 -15.36,22.02"/>
-        <lane id=":Xmp_3_1" index="1" speed="11.40" length="16.82" width="3.14" shape="-0.94,12.80 -16.54,19.10"/>
+    <edge id=":Xmp_2" function="internal">
+        <lane id=":Xmp_2_0" index="0" speed="12.76" length="13.30" width="3.14" shape="1.51,10.81 -10.82,15.79"/>
+        <lane id=":Xmp_2_1" index="1" speed="12.76" length="13.30" width="3.14" shape="0.33,7.90 -12.00,12.88"/>
     </edge>
-    <edge id=":Xmp_5" function="internal">
-        <lane id=":Xmp_5_0" index="0" speed="5.90" length="9.10" width="3.14" shape="-0.94,12.80 -2.47,13.29 -3.78,13.44 -4.87,13.23 -5.74,12.68 -6.38,11.78 -6.81,10.53 -7.01,8.93"/>
+    <edge id=":Xmp_4" function="internal">
+        <lane id=":Xmp_4_0" index="0" speed="5.86" length="8.95" width="3.14" shape="0.33,7.90 -1.15,8.37 -2.42,8.50 -3.47,8.28 -4.31,7.71 -4.94,6.80 -5.35,5.55 -5.55,3.95"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="5.90" length="9.10" width="3.14" shape="9.30,-25.89 9.50,-24.29 9.92,-23.04 10.56,-22.14 11.43,-21.59 12.52,-21.38 13.83,-21.53 15.36,-22.02"/>
+        <lane id=":Xpm_0_0" index="0" speed="5.90" length="9.10" width="3.14" shape="4.75,-19.67 4.95,-18.07 5.38,-16.82 6.02,-15.92 6.89,-15.37 7.98,-15.16 9.29,-15.30 10.82,-15.79"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="14.76" length="16.82" width="3.14" shape="9.30,-25.89 10.14,-9.09"/>
-        <lane id=":Xpm_1_1" index="1" speed="14.76" length="16.82" width="3.14" shape="6.16,-25.73 7.01,-8.93"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.97" length="15.73" width="3.14" shape="4.75,-19.67 5.55,-3.95"/>
     </edge>
-    <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="11.40" length="16.82" width="3.14" shape="-0.24,-15.72 15.36,-22.02"/>
-        <lane id=":Xpm_3_1" index="1" speed="11.40" length="16.82" width="3.14" shape="0.94,-12.80 16.54,-19.10"/>
+    <edge id=":Xpm_2" function="internal">
+        <lane id=":Xpm_2_0" index="0" speed="12.76" length="13.30" width="3.14" shape="-1.51,-10.81 10.82,-15.79"/>
+        <lane id=":Xpm_2_1" index="1" speed="12.76" length="13.30" width="3.14" shape="-0.33,-7.90 12.00,-12.88"/>
     </edge>
-    <edge id=":Xpm_5" function="internal">
-        <lane id=":Xpm_5_0" index="0" speed="5.90" length="9.10" width="3.14" shape="0.94,-12.80 2.47,-13.29 3.78,-13.44 4.87,-13.23 5.74,-12.68 6.38,-11.78 6.81,-10.53 7.01,-8.93"/>
+    <edge id=":Xpm_4" function="internal">
+        <lane id=":Xpm_4_0" index="0" speed="5.86" length="8.95" width="3.14" shape="-0.33,-7.90 1.15,-8.37 2.42,-8.50 3.47,-8.28 4.31,-7.71 4.94,-6.80 5.35,-5.55 5.55,-3.95"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="8.07" length="10.78" width="3.14" shape="16.87,9.00 15.36,9.73 14.10,10.63 13.09,11.67 12.32,12.88 11.80,14.24 11.52,15.76 11.48,17.43"/>
-        <lane id=":Xpp_0_1" index="1" speed="9.34" length="14.71" width="3.14" shape="15.69,6.09 13.64,7.09 11.92,8.31 10.54,9.74 9.49,11.38 8.77,13.24 8.39,15.31 8.35,17.59"/>
+        <lane id=":Xpp_0_0" index="0" speed="7.73" length="9.84" width="3.14" shape="11.89,6.62 10.38,7.33 9.12,8.16 8.10,9.10 7.32,10.15 6.79,11.31 6.50,12.58 6.45,13.97"/>
     </edge>
-    <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="11.40" length="14.75" width="3.14" shape="15.69,6.09 13.20,7.28 11.45,8.47 10.13,9.66 8.96,10.86 7.65,12.05 5.89,13.24 3.41,14.43"/>
-        <lane id=":Xpp_2_1" index="1" speed="11.40" length="14.75" width="3.14" shape="15.69,6.09 2.23,11.52"/>
+    <edge id=":Xpp_1" function="internal">
+        <lane id=":Xpp_1_0" index="0" speed="12.76" length="10.99" width="3.14" shape="11.89,6.62 1.70,10.74"/>
+        <lane id=":Xpp_1_1" index="1" speed="12.76" length="10.99" width="3.14" shape="10.71,3.71 0.52,7.83"/>
+    </edge>
+    <edge id=":Xpp_3" function="internal">
+        <lane id=":Xpp_3_0" index="0" speed="16.97" length="13.43" width="3.14" shape="5.77,0.55 6.45,13.97"/>
     </edge>
     <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="14.76" length="14.52" width="3.14" shape="10.75,2.93 11.48,17.43"/>
-        <lane id=":Xpp_4_1" index="1" speed="14.76" length="14.52" width="3.14" shape="7.62,3.09 8.35,17.59"/>
-    </edge>
-    <edge id=":Xpp_6" function="internal">
-        <lane id=":Xpp_6_0" index="0" speed="8.07" length="10.78" width="3.14" shape="7.62,3.09 7.58,4.77 7.30,6.28 6.78,7.64 6.01,8.85 5.00,9.90 3.74,10.79 2.23,11.52"/>
+        <lane id=":Xpp_4_0" index="0" speed="7.67" length="9.66" width="3.14" shape="5.77,0.55 5.73,1.94 5.45,3.21 4.93,4.36 4.18,5.40 3.20,6.32 1.98,7.13 0.52,7.83"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="14.76" length="196.63" width="3.14" shape="0.58,222.27 -9.30,25.89"/>
-        <lane id="Am_in_1" index="1" speed="14.76" length="196.63" width="3.14" shape="3.72,222.11 -6.16,25.73"/>
+        <lane id="Am_in_0" index="0" speed="16.97" length="179.88" width="3.14" shape="4.28,199.32 -4.75,19.67"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="14.76" length="12.04" width="3.14" shape="-10.14,9.09 -10.75,-2.93"/>
-        <lane id="Am_mid_1" index="1" speed="14.76" length="12.04" width="3.14" shape="-7.01,8.93 -7.62,-3.09"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.97" length="4.51" width="3.14" shape="-5.55,3.95 -5.77,-0.55"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="14.76" length="197.78" width="3.14" shape="-11.48,-17.43 -21.42,-214.96"/>
-        <lane id="Am_out_1" index="1" speed="14.76" length="197.78" width="3.14" shape="-8.35,-17.59 -18.28,-215.12"/>
+        <lane id="Am_out_0" index="0" speed="16.97" length="181.03" width="3.14" shape="-6.45,-13.97 -15.54,-194.77"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="14.76" length="179.34" width="3.14" shape="0.29,-205.00 9.30,-25.89"/>
-        <lane id="Ap_in_1" index="1" speed="14.76" length="179.34" width="3.14" shape="-2.85,-204.84 6.16,-25.73"/>
+        <lane id="Ap_in_0" index="0" speed="16.97" length="171.09" width="3.14" shape="-3.84,-190.54 4.75,-19.67"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="14.76" length="12.04" width="3.14" shape="10.14,-9.09 10.75,2.93"/>
-        <lane id="Ap_mid_1" index="1" speed="14.76" length="12.04" width="3.14" shape="7.01,-8.93 7.62,3.09"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.97" length="4.51" width="3.14" shape="5.55,-3.95 5.77,0.55"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="14.76" length="180.50" width="3.14" shape="11.48,17.43 20.55,197.70"/>
-        <lane id="Ap_out_1" index="1" speed="14.76" length="180.50" width="3.14" shape="8.35,17.59 17.41,197.86"/>
+        <lane id="Ap_out_0" index="0" speed="16.97" length="172.24" width="3.14" shape="6.45,13.97 15.10,185.99"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="11.40" length="232.28" width="3.14" shape="-232.25,77.98 -16.87,-9.00"/>
-        <lane id="Bm_in_1" index="1" speed="11.40" length="232.28" width="3.14" shape="-231.07,80.90 -15.69,-6.09"/>
+        <lane id="Bm_in_0" index="0" speed="12.76" length="240.21" width="3.14" shape="-234.62,83.33 -11.89,-6.62"/>
+        <lane id="Bm_in_1" index="1" speed="12.76" length="240.21" width="3.14" shape="-233.44,86.25 -10.71,-3.71"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="11.40" length="3.42" width="3.14" shape="-3.41,-14.43 -0.24,-15.72"/>
-        <lane id="Bm_mid_1" index="1" speed="11.40" length="3.42" width="3.14" shape="-2.23,-11.52 0.94,-12.80"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="12.76" length="0.20" width="3.14" shape="-1.70,-10.74 -1.51,-10.81"/>
+        <lane id="Bm_mid_1" index="1" speed="12.76" length="0.20" width="3.14" shape="-0.52,-7.83 -0.33,-7.90"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="11.40" length="231.14" width="3.14" shape="15.36,-22.02 229.68,-108.58"/>
-        <lane id="Bm_out_1" index="1" speed="11.40" length="231.14" width="3.14" shape="16.54,-19.10 230.86,-105.66"/>
+        <lane id="Bm_out_0" index="0" speed="12.76" length="239.05" width="3.14" shape="10.82,-15.79 232.48,-105.31"/>
+        <lane id="Bm_out_1" index="1" speed="12.76" length="239.05" width="3.14" shape="12.00,-12.88 233.66,-102.39"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="11.40" length="238.54" width="3.14" shape="238.05,-80.32 16.87,9.00"/>
-        <lane id="Bp_in_1" index="1" speed="11.40" length="238.54" width="3.14" shape="236.87,-83.24 15.69,6.09"/>
+        <lane id="Bp_in_0" index="0" speed="12.76" length="199.44" width="3.14" shape="196.82,-68.06 11.89,6.62"/>
+        <lane id="Bp_in_1" index="1" speed="12.76" length="199.44" width="3.14" shape="195.64,-70.98 10.71,3.71"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="11.40" length="3.42" width="3.14" shape="3.41,14.43 0.24,15.72"/>
-        <lane id="Bp_mid_1" index="1" speed="11.40" length="3.42" width="3.14" shape="2.23,11.52 -0.94,12.80"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="12.76" length="0.20" width="3.14" shape="1.70,10.74 1.51,10.81"/>
+        <lane id="Bp_mid_1" index="1" speed="12.76" length="0.20" width="3.14" shape="0.52,7.83 0.33,7.90"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="11.40" length="237.39" width="3.14" shape="-15.36,22.02 -235.48,110.92"/>
-        <lane id="Bp_out_1" index="1" speed="11.40" length="237.39" width="3.14" shape="-16.54,19.10 -236.66,108.00"/>
+        <lane id="Bp_out_0" index="0" speed="12.76" length="198.29" width="3.14" shape="-10.82,15.79 -194.68,90.05"/>
+        <lane id="Bp_out_1" index="1" speed="12.76" length="198.29" width="3.14" shape="-12.00,12.88 -195.86,87.13"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="2.15" y="222.19" incLanes="" intLanes="" shape="5.29,222.03 -0.99,222.35"/>
-    <junction id="Am1" type="dead_end" x="-19.85" y="-215.04" incLanes="Am_out_0 Am_out_1" intLanes="" shape="-22.99,-214.88 -16.71,-215.20"/>
-    <junction id="Ap0" type="dead_end" x="-1.28" y="-204.92" incLanes="" intLanes="" shape="-4.42,-204.76 1.86,-205.08"/>
-    <junction id="Ap1" type="dead_end" x="18.98" y="197.78" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="22.12,197.62 15.84,197.94"/>
-    <junction id="Bm0" type="dead_end" x="-231.66" y="79.44" incLanes="" intLanes="" shape="-230.48,82.35 -232.84,76.53"/>
-    <junction id="Bm1" type="dead_end" x="230.27" y="-107.12" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="229.09,-110.03 231.45,-104.21"/>
-    <junction id="Bp0" type="dead_end" x="237.46" y="-81.78" incLanes="" intLanes="" shape="236.28,-84.69 238.64,-78.87"/>
-    <junction id="Bp1" type="dead_end" x="-236.07" y="109.46" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-234.89,112.37 -237.25,106.55"/>
-    <junction id="Xmm" type="priority" x="-9.55" y="-10.26" incLanes="Am_mid_0 Am_mid_1 Bm_in_0 Bm_in_1" intLanes=":Xmm_0_0 :Xmm_0_1 :Xmm_2_0 :Xmm_3_0 :Xmm_3_1 :Xmm_5_0 :Xmm_5_1" shape="-12.32,-2.85 -6.05,-3.17 -5.67,-6.17 -5.07,-7.40 -4.20,-8.46 -3.06,-9.35 -1.64,-10.07 -4.00,-15.89 -5.48,-15.61 -6.01,-15.80 -6.41,-16.21 -6.66,-16.83 -6.78,-17.67 -13.05,-17.35 -13.43,-14.36 -14.03,-13.12 -14.90,-12.06 -16.04,-11.17 -17.45,-10.45 -15.10,-4.63 -13.62,-4.91 -13.09,-4.72 -12.69,-4.31 -12.44,-3.69">
-        <request index="0" response="0000000" foes="1111000" cont="0"/>
-        <request index="1" response="0000000" foes="1111000" cont="0"/>
-        <request index="2" response="0000000" foes="1100000" cont="0"/>
-        <request index="3" response="0000011" foes="0000011" cont="0"/>
-        <request index="4" response="0000011" foes="0000011" cont="0"/>
-        <request index="5" response="0000111" foes="0000111" cont="0"/>
-        <request index="6" response="0000111" foes="0000111" cont="0"/>
+    <junction id="Am0" type="dead_end" x="4.28" y="199.32" incLanes="" intLanes="" shape="5.85,199.24 2.71,199.40"/>
+    <junction id="Am1" type="dead_end" x="-15.54" y="-194.77" incLanes="Am_out_0" intLanes="" shape="-17.11,-194.69 -13.97,-194.85"/>
+    <junction id="Ap0" type="dead_end" x="-3.84" y="-190.54" incLanes="" intLanes="" shape="-5.41,-190.46 -2.27,-190.62"/>
+    <junction id="Ap1" type="dead_end" x="15.10" y="185.99" incLanes="Ap_out_0" intLanes="" shape="16.67,185.91 13.53,186.07"/>
+    <junction id="Bm0" type="dead_end" x="-234.03" y="84.79" incLanes="" intLanes="" shape="-232.85,87.70 -235.21,81.88"/>
+    <junction id="Bm1" type="dead_end" x="233.07" y="-103.85" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="231.89,-106.76 234.25,-100.94"/>
+    <junction id="Bp0" type="dead_end" x="196.23" y="-69.52" incLanes="" intLanes="" shape="195.05,-72.43 197.41,-66.61"/>
+    <junction id="Bp1" type="dead_end" x="-195.27" y="88.59" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-194.09,91.50 -196.45,85.68"/>
+    <junction id="Xmm" type="priority" x="-6.11" y="-7.26" incLanes="Am_mid_0 Bm_in_0 Bm_in_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0 :Xmm_3_1" shape="-7.34,-0.48 -4.20,-0.63 -3.80,-3.03 -3.19,-4.05 -2.31,-4.96 -1.16,-5.76 0.26,-6.45 -2.10,-12.27 -3.58,-11.99 -4.11,-12.18 -4.51,-12.58 -4.76,-13.21 -4.88,-14.05 -8.02,-13.89 -8.42,-11.49 -9.03,-10.47 -9.91,-9.56 -11.06,-8.76 -12.48,-8.08 -10.12,-2.25 -8.64,-2.53 -8.11,-2.34 -7.71,-1.94 -7.46,-1.31">
+        <request index="0" response="00000" foes="11100" cont="0"/>
+        <request index="1" response="00000" foes="11000" cont="0"/>
+        <request index="2" response="00001" foes="00001" cont="0"/>
+        <request index="3" response="00011" foes="00011" cont="0"/>
+        <request index="4" response="00011" foes="00011" cont="0"/>
     </junction>
-    <junction id="Xmp" type="priority" x="-8.15" y="17.41" incLanes="Am_in_0 Am_in_1 Bp_mid_0 Bp_mid_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_1_1 :Xmp_3_0 :Xmp_3_1 :Xmp_5_0" shape="-10.86,25.97 -4.59,25.65 -4.13,21.97 -3.39,20.45 -2.32,19.14 -0.92,18.05 0.82,17.17 -1.53,11.35 -3.61,11.74 -4.36,11.47 -4.91,10.90 -5.27,10.03 -5.44,8.85 -11.71,9.17 -12.17,12.85 -12.91,14.37 -13.98,15.68 -15.38,16.77 -17.13,17.65 -14.77,23.47 -12.69,23.08 -11.94,23.35 -11.39,23.92 -11.03,24.79">
-        <request index="0" response="000000" foes="011000" cont="0"/>
-        <request index="1" response="000000" foes="111000" cont="0"/>
-        <request index="2" response="000000" foes="111000" cont="0"/>
-        <request index="3" response="000111" foes="000111" cont="0"/>
-        <request index="4" response="000111" foes="000111" cont="0"/>
-        <request index="5" response="000110" foes="000110" cont="0"/>
+    <junction id="Xmp" type="priority" x="-5.15" y="11.81" incLanes="Am_in_0 Bp_mid_0 Bp_mid_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_2_1 :Xmp_4_0" shape="-6.32,19.75 -3.19,19.59 -2.69,16.51 -1.95,15.20 -0.87,14.04 0.54,13.04 2.29,12.19 -0.07,6.37 -2.15,6.76 -2.90,6.49 -3.45,5.93 -3.81,5.05 -3.98,3.87 -7.11,4.03 -7.61,7.11 -8.35,8.42 -9.43,9.58 -10.84,10.58 -12.58,11.43 -10.23,17.25 -8.15,16.86 -7.40,17.12 -6.85,17.69 -6.49,18.57">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="8.15" y="-17.41" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_3_1 :Xpm_5_0" shape="5.44,-8.85 11.71,-9.17 12.17,-12.85 12.91,-14.37 13.98,-15.68 15.38,-16.77 17.13,-17.65 14.77,-23.47 12.69,-23.08 11.94,-23.35 11.39,-23.92 11.03,-24.79 10.86,-25.97 4.59,-25.65 4.13,-21.97 3.39,-20.45 2.32,-19.14 0.92,-18.05 -0.82,-17.17 1.53,-11.35 3.61,-11.74 4.36,-11.47 4.91,-10.90 5.27,-10.03">
-        <request index="0" response="000000" foes="011000" cont="0"/>
-        <request index="1" response="000000" foes="111000" cont="0"/>
-        <request index="2" response="000000" foes="111000" cont="0"/>
-        <request index="3" response="000111" foes="000111" cont="0"/>
-        <request index="4" response="000111" foes="000111" cont="0"/>
-        <request index="5" response="000110" foes="000110" cont="0"/>
+    <junction id="Xpm" type="priority" x="5.15" y="-11.81" incLanes="Ap_in_0 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_2_1 :Xpm_4_0" shape="3.98,-3.87 7.11,-4.03 7.61,-7.11 8.35,-8.42 9.43,-9.58 10.84,-10.58 12.58,-11.43 10.23,-17.25 8.15,-16.86 7.40,-17.12 6.85,-17.69 6.49,-18.57 6.32,-19.75 3.19,-19.59 2.69,-16.51 1.95,-15.20 0.87,-14.04 -0.54,-13.04 -2.29,-12.19 0.07,-6.37 2.15,-6.76 2.90,-6.49 3.45,-5.93 3.81,-5.05">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="9.55" y="10.26" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_0_1 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0 :Xpp_4_1 :Xpp_6_0" shape="6.78,17.67 13.05,17.35 13.43,14.36 14.03,13.12 14.90,12.06 16.04,11.17 17.45,10.45 15.10,4.63 13.62,4.91 13.09,4.72 12.69,4.31 12.44,3.69 12.32,2.85 6.05,3.17 5.67,6.17 5.07,7.40 4.20,8.46 3.06,9.35 1.64,10.07 4.00,15.89 5.48,15.61 6.01,15.80 6.41,16.21 6.66,16.83">
-        <request index="0" response="0110000" foes="0110000" cont="0"/>
-        <request index="1" response="0110000" foes="0110000" cont="0"/>
-        <request index="2" response="1110000" foes="1110000" cont="0"/>
-        <request index="3" response="1110000" foes="1110000" cont="0"/>
-        <request index="4" response="0000000" foes="0001111" cont="0"/>
-        <request index="5" response="0000000" foes="0001111" cont="0"/>
-        <request index="6" response="0000000" foes="0001100" cont="0"/>
+    <junction id="Xpp" type="priority" x="6.11" y="7.26" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_4_0" shape="4.88,14.05 8.02,13.89 8.42,11.49 9.03,10.47 9.91,9.56 11.06,8.76 12.48,8.08 10.12,2.25 8.64,2.53 8.11,2.34 7.71,1.94 7.46,1.31 7.34,0.48 4.20,0.63 3.80,3.03 3.19,4.05 2.31,4.96 1.16,5.76 -0.26,6.45 2.10,12.27 3.58,11.99 4.11,12.18 4.51,12.58 4.76,13.21">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_1_1" dir="s" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="s" state="m"/>
     <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_0_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_2_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_4_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_4_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_6_0" dir="l" state="M"/>
-    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="r" state="m"/>
-    <connection from="Bm_in" to="Am_out" fromLane="1" toLane="1" via=":Xmm_3_1" dir="r" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_5_0" dir="s" state="m"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_5_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_3_1" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_5_0" dir="l" state="m"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="1" via=":Xmm_1_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="1" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="r" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_3_1" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_2_1" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="0" via=":Xpm_4_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
-    <connection from="Bp_in" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_0_1" dir="r" state="m"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_2_0" dir="s" state="m"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_3_1" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_5_0" dir="l" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_2_1" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="0" via=":Xmp_4_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_0" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmm_3" to="Am_out" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":Xmm_5" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_5" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xmm_3" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_1" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmp_5" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmp_2" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_5" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xpp_0" to="Ap_out" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":Xpp_2" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_6" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>

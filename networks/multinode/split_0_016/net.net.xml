@@ -49,159 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-241.24,-215.71,249.61,218.56" origBoundary="-241.24,-215.71,249.61,218.56" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-248.82,-219.81,245.42,217.36" origBoundary="-248.82,-219.81,245.42,217.36" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="7.55" length="9.30" width="3.49" shape="4.30,-14.61 5.04,-13.36 5.89,-12.34 6.86,-11.54 7.94,-10.96 9.15,-10.60 10.47,-10.46 11.92,-10.55"/>
+        <lane id=":Xmm_0_0" index="0" speed="7.94" length="10.36" width="3.49" shape="1.25,-17.52 2.01,-16.28 2.93,-15.26 4.02,-14.48 5.28,-13.92 6.70,-13.59 8.29,-13.49 10.05,-13.62"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="13.81" length="10.60" width="3.49" shape="4.30,-14.61 9.02,-5.11"/>
+        <lane id=":Xmm_1_0" index="0" speed="12.65" length="14.29" width="3.49" shape="1.25,-17.52 7.60,-4.72"/>
     </edge>
     <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="14.65" length="10.60" width="3.49" shape="1.41,-9.17 11.92,-10.55"/>
+        <lane id=":Xmm_2_0" index="0" speed="16.07" length="11.79" width="3.49" shape="-1.65,-12.08 10.05,-13.62"/>
+        <lane id=":Xmm_2_1" index="1" speed="16.07" length="11.79" width="3.49" shape="-1.19,-8.62 10.50,-10.16"/>
     </edge>
-    <edge id=":Xmm_3" function="internal">
-        <lane id=":Xmm_3_0" index="0" speed="7.55" length="9.30" width="3.49" shape="1.41,-9.17 2.85,-9.26 4.17,-9.12 5.38,-8.76 6.46,-8.18 7.43,-7.38 8.28,-6.36 9.02,-5.11"/>
+    <edge id=":Xmm_4" function="internal">
+        <lane id=":Xmm_4_0" index="0" speed="7.94" length="10.36" width="3.49" shape="-1.19,-8.62 0.57,-8.75 2.16,-8.65 3.58,-8.32 4.83,-7.76 5.92,-6.98 6.85,-5.96 7.60,-4.72"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="13.81" length="12.88" width="3.49" shape="-12.17,-1.24 -17.89,-12.78"/>
+        <lane id=":Xmp_0_0" index="0" speed="12.65" length="16.57" width="3.49" shape="-10.56,-1.25 -17.92,-16.09"/>
     </edge>
     <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="6.04" length="9.46" width="3.49" shape="-12.17,-1.24 -12.80,-2.79 -13.05,-4.13 -12.92,-5.28 -12.42,-6.22 -11.54,-6.97 -10.28,-7.51 -8.64,-7.85"/>
+        <lane id=":Xmp_1_0" index="0" speed="6.04" length="9.46" width="3.49" shape="-10.56,-1.25 -11.19,-2.79 -11.44,-4.14 -11.31,-5.29 -10.81,-6.23 -9.93,-6.97 -8.67,-7.52 -7.03,-7.86"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="6.04" length="9.46" width="3.49" shape="-21.42,-6.17 -19.78,-6.51 -18.52,-7.05 -17.64,-7.80 -17.14,-8.74 -17.01,-9.89 -17.26,-11.23 -17.89,-12.78"/>
+        <lane id=":Xmp_2_0" index="0" speed="6.04" length="9.46" width="3.49" shape="-21.45,-9.48 -19.81,-9.82 -18.55,-10.37 -17.67,-11.11 -17.17,-12.05 -17.04,-13.20 -17.29,-14.55 -17.92,-16.09"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="14.65" length="12.88" width="3.49" shape="-21.42,-6.17 -8.64,-7.85"/>
+        <lane id=":Xmp_3_0" index="0" speed="16.07" length="14.08" width="3.49" shape="-21.45,-9.48 -7.49,-11.32"/>
+        <lane id=":Xmp_3_1" index="1" speed="16.07" length="14.08" width="3.49" shape="-20.99,-6.02 -7.03,-7.86"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="6.04" length="9.46" width="3.49" shape="21.42,6.17 19.78,6.51 18.52,7.05 17.64,7.80 17.14,8.74 17.01,9.89 17.26,11.23 17.89,12.78"/>
+        <lane id=":Xpm_0_0" index="0" speed="6.04" length="9.46" width="3.49" shape="21.45,9.48 19.81,9.82 18.55,10.37 17.67,11.11 17.17,12.05 17.04,13.20 17.29,14.55 17.92,16.09"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="14.65" length="12.88" width="3.49" shape="21.42,6.17 8.64,7.85"/>
-    </edge>
-    <edge id=":Xpm_2" function="internal">
-        <lane id=":Xpm_2_0" index="0" speed="13.81" length="12.88" width="3.49" shape="12.17,1.24 17.89,12.78"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.07" length="14.08" width="3.49" shape="21.45,9.48 7.49,11.32"/>
+        <lane id=":Xpm_1_1" index="1" speed="16.07" length="14.08" width="3.49" shape="20.99,6.02 7.03,7.86"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="6.04" length="9.46" width="3.49" shape="12.17,1.24 12.80,2.79 13.05,4.13 12.92,5.28 12.42,6.22 11.54,6.97 10.28,7.51 8.64,7.85"/>
+        <lane id=":Xpm_3_0" index="0" speed="12.65" length="16.57" width="3.49" shape="10.56,1.25 17.92,16.09"/>
+    </edge>
+    <edge id=":Xpm_4" function="internal">
+        <lane id=":Xpm_4_0" index="0" speed="6.04" length="9.46" width="3.49" shape="10.56,1.25 11.19,2.79 11.44,4.14 11.31,5.29 10.81,6.23 9.93,6.97 8.67,7.52 7.03,7.86"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="7.55" length="9.30" width="3.49" shape="-4.30,14.61 -5.04,13.36 -5.89,12.34 -6.86,11.54 -7.94,10.96 -9.15,10.60 -10.47,10.46 -11.92,10.55"/>
+        <lane id=":Xpp_0_0" index="0" speed="7.94" length="10.36" width="3.49" shape="-1.25,17.52 -2.01,16.28 -2.93,15.26 -4.02,14.48 -5.28,13.92 -6.70,13.59 -8.29,13.49 -10.05,13.62"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="13.81" length="10.60" width="3.49" shape="-4.30,14.61 -9.02,5.11"/>
+        <lane id=":Xpp_1_0" index="0" speed="12.65" length="14.29" width="3.49" shape="-1.25,17.52 -7.60,4.72"/>
     </edge>
     <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="14.65" length="10.60" width="3.49" shape="-1.41,9.17 -11.92,10.55"/>
+        <lane id=":Xpp_2_0" index="0" speed="16.07" length="11.79" width="3.49" shape="1.65,12.08 -10.05,13.62"/>
+        <lane id=":Xpp_2_1" index="1" speed="16.07" length="11.79" width="3.49" shape="1.19,8.62 -10.50,10.16"/>
     </edge>
-    <edge id=":Xpp_3" function="internal">
-        <lane id=":Xpp_3_0" index="0" speed="7.55" length="9.30" width="3.49" shape="-1.41,9.17 -2.85,9.26 -4.17,9.12 -5.38,8.76 -6.46,8.18 -7.43,7.38 -8.28,6.36 -9.02,5.11"/>
+    <edge id=":Xpp_4" function="internal">
+        <lane id=":Xpp_4_0" index="0" speed="7.94" length="10.36" width="3.49" shape="1.19,8.62 -0.57,8.75 -2.16,8.65 -3.58,8.32 -4.83,7.76 -5.92,6.98 -6.85,5.96 -7.60,4.72"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="14.65" length="185.02" width="3.49" shape="-204.86,17.91 -21.42,-6.17"/>
+        <lane id="Am_in_0" index="0" speed="16.07" length="229.55" width="3.49" shape="-249.05,20.40 -21.45,-9.48"/>
+        <lane id="Am_in_1" index="1" speed="16.07" length="229.55" width="3.49" shape="-248.59,23.86 -20.99,-6.02"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="14.65" length="10.13" width="3.49" shape="-8.64,-7.85 1.41,-9.17"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.07" length="5.89" width="3.49" shape="-7.49,-11.32 -1.65,-12.08"/>
+        <lane id="Am_mid_1" index="1" speed="16.07" length="5.89" width="3.49" shape="-7.03,-7.86 -1.19,-8.62"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="14.65" length="186.16" width="3.49" shape="11.92,-10.55 196.49,-34.78"/>
+        <lane id="Am_out_0" index="0" speed="16.07" length="230.70" width="3.49" shape="10.05,-13.62 238.78,-43.64"/>
+        <lane id="Am_out_1" index="1" speed="16.07" length="230.70" width="3.49" shape="10.50,-10.16 239.24,-40.18"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="14.65" length="230.15" width="3.49" shape="249.61,-23.78 21.42,6.17"/>
+        <lane id="Ap_in_0" index="0" speed="16.07" length="226.12" width="3.49" shape="245.65,-19.95 21.45,9.48"/>
+        <lane id="Ap_in_1" index="1" speed="16.07" length="226.12" width="3.49" shape="245.19,-23.41 20.99,6.02"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="14.65" length="10.13" width="3.49" shape="8.64,7.85 -1.41,9.17"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.07" length="5.89" width="3.49" shape="7.49,11.32 1.65,12.08"/>
+        <lane id="Ap_mid_1" index="1" speed="16.07" length="5.89" width="3.49" shape="7.03,7.86 1.19,8.62"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="14.65" length="231.29" width="3.49" shape="-11.92,10.55 -241.24,40.65"/>
+        <lane id="Ap_out_0" index="0" speed="16.07" length="227.27" width="3.49" shape="-10.05,13.62 -235.38,43.19"/>
+        <lane id="Ap_out_1" index="1" speed="16.07" length="227.27" width="3.49" shape="-10.50,10.16 -235.84,39.73"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="13.81" length="181.89" width="3.49" shape="-76.53,-177.55 4.30,-14.61"/>
+        <lane id="Bm_in_0" index="0" speed="12.65" length="225.82" width="3.49" shape="-99.11,-219.81 1.25,-17.52"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="13.81" length="7.09" width="3.49" shape="9.02,-5.11 12.17,1.24"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="12.65" length="6.66" width="3.49" shape="7.60,-4.72 10.56,1.25"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="13.81" length="180.75" width="3.49" shape="17.89,12.78 98.22,174.70"/>
+        <lane id="Bm_out_0" index="0" speed="12.65" length="224.68" width="3.49" shape="17.92,16.09 117.78,217.36"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="13.81" length="227.67" width="3.49" shape="96.88,218.56 -4.30,14.61"/>
+        <lane id="Bp_in_0" index="0" speed="12.65" length="184.31" width="3.49" shape="80.66,182.63 -1.25,17.52"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="13.81" length="7.09" width="3.49" shape="-9.02,5.11 -12.17,-1.24"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="12.65" length="6.66" width="3.49" shape="-7.60,4.72 -10.56,-1.25"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="13.81" length="226.53" width="3.49" shape="-17.89,-12.78 -118.57,-215.71"/>
+        <lane id="Bp_out_0" index="0" speed="12.65" length="183.17" width="3.49" shape="-17.92,-16.09 -99.33,-180.18"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-204.86" y="17.91" incLanes="" intLanes="" shape="-204.63,19.64 -205.09,16.18"/>
-    <junction id="Am1" type="dead_end" x="196.49" y="-34.78" incLanes="Am_out_0" intLanes="" shape="196.26,-36.51 196.72,-33.05"/>
-    <junction id="Ap0" type="dead_end" x="249.61" y="-23.78" incLanes="" intLanes="" shape="249.38,-25.51 249.84,-22.05"/>
-    <junction id="Ap1" type="dead_end" x="-241.24" y="40.65" incLanes="Ap_out_0" intLanes="" shape="-241.01,42.38 -241.47,38.92"/>
-    <junction id="Bm0" type="dead_end" x="-76.53" y="-177.55" incLanes="" intLanes="" shape="-78.09,-176.77 -74.97,-178.33"/>
-    <junction id="Bm1" type="dead_end" x="98.22" y="174.70" incLanes="Bm_out_0" intLanes="" shape="99.78,173.92 96.66,175.48"/>
-    <junction id="Bp0" type="dead_end" x="96.88" y="218.56" incLanes="" intLanes="" shape="98.44,217.78 95.32,219.34"/>
-    <junction id="Bp1" type="dead_end" x="-118.57" y="-215.71" incLanes="Bp_out_0" intLanes="" shape="-120.13,-214.93 -117.01,-216.49"/>
-    <junction id="Xmm" type="allway_stop" x="6.66" y="-9.86" incLanes="Bm_in_0 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_3_0" shape="7.45,-4.34 10.58,-5.89 10.19,-7.35 10.33,-7.90 10.71,-8.33 11.31,-8.63 12.14,-8.82 11.69,-12.28 9.26,-12.39 8.22,-12.79 7.32,-13.42 6.53,-14.29 5.87,-15.38 2.74,-13.83 3.13,-12.37 2.99,-11.82 2.61,-11.39 2.01,-11.08 1.18,-10.90 1.63,-7.44 4.07,-7.33 5.10,-6.93 6.01,-6.29 6.79,-5.43">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Am0" type="dead_end" x="-248.82" y="22.13" incLanes="" intLanes="" shape="-248.37,25.59 -249.27,18.67"/>
+    <junction id="Am1" type="dead_end" x="239.01" y="-41.91" incLanes="Am_out_0 Am_out_1" intLanes="" shape="238.56,-45.37 239.46,-38.45"/>
+    <junction id="Ap0" type="dead_end" x="245.42" y="-21.68" incLanes="" intLanes="" shape="244.97,-25.14 245.87,-18.22"/>
+    <junction id="Ap1" type="dead_end" x="-235.61" y="41.46" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="-235.16,44.92 -236.06,38.00"/>
+    <junction id="Bm0" type="dead_end" x="-99.11" y="-219.81" incLanes="" intLanes="" shape="-100.67,-219.03 -97.55,-220.59"/>
+    <junction id="Bm1" type="dead_end" x="117.78" y="217.36" incLanes="Bm_out_0" intLanes="" shape="119.34,216.58 116.22,218.14"/>
+    <junction id="Bp0" type="dead_end" x="80.66" y="182.63" incLanes="" intLanes="" shape="82.22,181.85 79.10,183.41"/>
+    <junction id="Bp1" type="dead_end" x="-99.33" y="-180.18" incLanes="Bp_out_0" intLanes="" shape="-100.89,-179.40 -97.77,-180.96"/>
+    <junction id="Xmm" type="priority" x="4.43" y="-11.12" incLanes="Bm_in_0 Am_mid_0 Am_mid_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_2_1 :Xmm_4_0" shape="6.04,-3.94 9.17,-5.49 8.78,-6.96 8.92,-7.51 9.30,-7.94 9.90,-8.24 10.73,-8.43 9.82,-15.35 6.73,-15.37 5.47,-15.74 4.40,-16.35 3.51,-17.21 2.82,-18.30 -0.31,-16.74 0.08,-15.28 -0.06,-14.73 -0.44,-14.30 -1.04,-14.00 -1.87,-13.81 -0.96,-6.89 2.13,-6.87 3.39,-6.50 4.46,-5.89 5.34,-5.03">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
-    <junction id="Xmp" type="allway_stop" x="-15.03" y="-7.01" incLanes="Bp_mid_0 Am_in_0" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0" shape="-13.73,-0.46 -10.60,-2.01 -11.15,-4.06 -10.95,-4.83 -10.42,-5.43 -9.58,-5.86 -8.42,-6.12 -8.87,-9.58 -11.99,-9.72 -13.31,-10.24 -14.47,-11.05 -15.48,-12.15 -16.33,-13.56 -19.46,-12.01 -18.91,-9.96 -19.11,-9.19 -19.64,-8.59 -20.48,-8.16 -21.64,-7.90 -21.19,-4.44 -18.07,-4.30 -16.75,-3.79 -15.59,-2.97 -14.58,-1.87">
-        <request index="0" response="1100" foes="1100" cont="0"/>
-        <request index="1" response="1000" foes="1000" cont="0"/>
-        <request index="2" response="0001" foes="0001" cont="0"/>
-        <request index="3" response="0011" foes="0011" cont="0"/>
+    <junction id="Xmp" type="priority" x="-14.24" y="-8.67" incLanes="Bp_mid_0 Am_in_0 Am_in_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0 :Xmp_3_1" shape="-12.12,-0.47 -9.00,-2.02 -9.54,-4.07 -9.34,-4.84 -8.81,-5.44 -7.97,-5.87 -6.81,-6.13 -7.72,-13.05 -9.72,-12.92 -11.49,-13.10 -13.04,-13.59 -14.37,-14.38 -15.48,-15.47 -16.36,-16.87 -19.49,-15.32 -18.94,-13.27 -19.14,-12.50 -19.67,-11.90 -20.51,-11.47 -21.67,-11.21 -20.77,-4.29 -18.77,-4.42 -16.99,-4.24 -15.44,-3.75 -14.11,-2.96 -13.00,-1.87">
+        <request index="0" response="00000" foes="11100" cont="0"/>
+        <request index="1" response="00000" foes="11000" cont="0"/>
+        <request index="2" response="00001" foes="00001" cont="0"/>
+        <request index="3" response="00011" foes="00011" cont="0"/>
+        <request index="4" response="00011" foes="00011" cont="0"/>
     </junction>
-    <junction id="Xpm" type="allway_stop" x="15.03" y="7.01" incLanes="Ap_in_0 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_3_0" shape="16.33,13.56 19.46,12.01 18.91,9.96 19.11,9.19 19.64,8.59 20.48,8.16 21.64,7.90 21.19,4.44 18.07,4.30 16.75,3.79 15.59,2.97 14.58,1.87 13.73,0.46 10.60,2.01 11.15,4.06 10.95,4.83 10.42,5.43 9.58,5.86 8.42,6.12 8.87,9.58 11.99,9.72 13.31,10.24 14.47,11.05 15.48,12.15">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpm" type="priority" x="14.24" y="8.67" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_4_0" shape="16.36,16.87 19.49,15.32 18.94,13.27 19.14,12.50 19.67,11.90 20.51,11.47 21.67,11.21 20.77,4.29 18.77,4.42 16.99,4.24 15.44,3.75 14.11,2.96 13.00,1.87 12.12,0.47 9.00,2.02 9.54,4.07 9.34,4.84 8.81,5.44 7.97,5.87 6.81,6.13 7.72,13.05 9.72,12.92 11.49,13.10 13.04,13.59 14.37,14.38 15.48,15.47">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
-    <junction id="Xpp" type="allway_stop" x="-6.66" y="9.86" incLanes="Bp_in_0 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_3_0" shape="-5.87,15.38 -2.74,13.83 -3.13,12.37 -2.99,11.82 -2.61,11.39 -2.01,11.08 -1.18,10.90 -1.63,7.44 -4.07,7.33 -5.10,6.93 -6.01,6.29 -6.79,5.43 -7.45,4.34 -10.58,5.89 -10.19,7.35 -10.33,7.90 -10.71,8.33 -11.31,8.63 -12.14,8.82 -11.69,12.28 -9.26,12.39 -8.22,12.79 -7.32,13.42 -6.53,14.29">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0011" foes="0011" cont="0"/>
-        <request index="3" response="0010" foes="0010" cont="0"/>
+    <junction id="Xpp" type="priority" x="-4.43" y="11.12" incLanes="Bp_in_0 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0" shape="-2.82,18.30 0.31,16.74 -0.08,15.28 0.06,14.73 0.44,14.30 1.04,14.00 1.87,13.81 0.96,6.89 -2.13,6.87 -3.39,6.50 -4.46,5.89 -5.34,5.03 -6.04,3.94 -9.17,5.49 -8.78,6.96 -8.92,7.51 -9.30,7.94 -9.90,8.24 -10.73,8.43 -9.82,15.35 -6.73,15.37 -5.47,15.74 -4.40,16.35 -3.51,17.21">
+        <request index="0" response="01100" foes="01100" cont="0"/>
+        <request index="1" response="11100" foes="11100" cont="0"/>
+        <request index="2" response="00000" foes="00011" cont="0"/>
+        <request index="3" response="00000" foes="00011" cont="0"/>
+        <request index="4" response="00000" foes="00010" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="w"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="w"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="w"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_3_0" dir="l" state="w"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="w"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_3_0" dir="l" state="w"/>
-    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="w"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_3_0" dir="l" state="w"/>
-    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="w"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_1_0" dir="l" state="w"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_3_1" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_2_1" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_4_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="1" via=":Xpm_4_0" dir="l" state="M"/>
+    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="1" via=":Xmp_1_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_3" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmm_2" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmp_3" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmp_3" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_3" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpp_2" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
 
 </net>

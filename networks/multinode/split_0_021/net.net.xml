@@ -49,181 +49,181 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-219.33,-250.19,224.35,265.99" origBoundary="-219.33,-250.19,224.35,265.99" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-207.09,-266.06,213.38,255.54" origBoundary="-207.09,-266.06,213.38,255.54" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="5.88" length="9.24" width="3.25" shape="-15.45,-23.27 -14.03,-22.43 -12.76,-21.98 -11.65,-21.94 -10.69,-22.31 -9.89,-23.08 -9.24,-24.25 -8.74,-25.83"/>
+        <lane id=":Xmm_0_0" index="0" speed="5.88" length="9.24" width="3.25" shape="-9.21,-24.04 -7.79,-23.20 -6.53,-22.75 -5.41,-22.72 -4.46,-23.08 -3.65,-23.85 -3.00,-25.02 -2.51,-26.60"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="12.71" length="16.30" width="3.25" shape="-15.45,-23.27 -2.09,-13.93"/>
+        <lane id=":Xmm_1_0" index="0" speed="13.32" length="14.10" width="3.25" shape="-9.21,-24.04 2.34,-15.96"/>
+        <lane id=":Xmm_1_1" index="1" speed="13.32" length="14.10" width="3.25" shape="-11.08,-21.38 0.47,-13.30"/>
     </edge>
-    <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="15.32" length="14.09" width="3.25" shape="-11.96,-12.11 -8.74,-25.83"/>
-        <lane id=":Xmm_2_1" index="1" speed="15.32" length="14.09" width="3.25" shape="-8.80,-11.37 -5.58,-25.09"/>
+    <edge id=":Xmm_3" function="internal">
+        <lane id=":Xmm_3_0" index="0" speed="16.06" length="16.30" width="3.25" shape="-6.23,-10.74 -2.51,-26.60"/>
     </edge>
     <edge id=":Xmm_4" function="internal">
-        <lane id=":Xmm_4_0" index="0" speed="5.88" length="9.24" width="3.25" shape="-8.80,-11.37 -8.31,-12.95 -7.66,-14.12 -6.85,-14.89 -5.89,-15.25 -4.78,-15.22 -3.52,-14.77 -2.09,-13.93"/>
+        <lane id=":Xmm_4_0" index="0" speed="5.88" length="9.24" width="3.25" shape="-6.23,-10.74 -5.74,-12.31 -5.09,-13.49 -4.28,-14.26 -3.33,-14.62 -2.21,-14.59 -0.95,-14.14 0.47,-13.30"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="12.71" length="13.72" width="3.25" shape="-8.18,6.73 -19.42,-1.13"/>
-    </edge>
-    <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="8.06" length="10.22" width="3.25" shape="-8.18,6.73 -9.26,5.83 -10.11,4.79 -10.73,3.61 -11.12,2.31 -11.28,0.86 -11.20,-0.72 -10.90,-2.43"/>
+        <lane id=":Xmp_0_0" index="0" speed="13.32" length="11.52" width="3.25" shape="-6.87,12.78 -16.31,6.18"/>
+        <lane id=":Xmp_0_1" index="1" speed="13.32" length="11.52" width="3.25" shape="-5.01,10.12 -14.45,3.52"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="8.06" length="10.22" width="3.25" shape="-16.70,8.03 -16.40,6.32 -16.32,4.74 -16.48,3.30 -16.87,1.99 -17.49,0.81 -18.34,-0.23 -19.42,-1.13"/>
+        <lane id=":Xmp_2_0" index="0" speed="8.06" length="10.22" width="3.25" shape="-5.01,10.12 -6.38,9.04 -7.49,7.91 -8.33,6.73 -8.92,5.50 -9.24,4.21 -9.30,2.87 -9.09,1.47"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="15.32" length="11.51" width="3.25" shape="-16.70,8.03 -14.06,-3.18"/>
-        <lane id=":Xmp_3_1" index="1" speed="15.32" length="11.51" width="3.25" shape="-13.53,8.78 -10.90,-2.43"/>
+        <lane id=":Xmp_3_0" index="0" speed="8.06" length="10.22" width="3.25" shape="-12.23,14.83 -12.03,13.43 -12.08,12.09 -12.41,10.80 -12.99,9.57 -13.83,8.39 -14.94,7.26 -16.31,6.18"/>
+    </edge>
+    <edge id=":Xmp_4" function="internal">
+        <lane id=":Xmp_4_0" index="0" speed="16.06" length="13.72" width="3.25" shape="-12.23,14.83 -9.09,1.47"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="8.06" length="10.22" width="3.25" shape="16.70,-8.03 16.40,-6.32 16.32,-4.74 16.48,-3.30 16.87,-1.99 17.49,-0.81 18.34,0.23 19.42,1.13"/>
+        <lane id=":Xpm_0_0" index="0" speed="8.06" length="10.22" width="3.25" shape="12.23,-14.83 12.03,-13.43 12.08,-12.09 12.41,-10.80 12.99,-9.57 13.83,-8.39 14.94,-7.26 16.31,-6.18"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="15.32" length="11.51" width="3.25" shape="16.70,-8.03 14.06,3.18"/>
-        <lane id=":Xpm_1_1" index="1" speed="15.32" length="11.51" width="3.25" shape="13.53,-8.78 10.90,2.43"/>
+        <lane id=":Xpm_1_0" index="0" speed="16.06" length="13.72" width="3.25" shape="12.23,-14.83 9.09,-1.47"/>
     </edge>
-    <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="12.71" length="13.72" width="3.25" shape="8.18,-6.73 19.42,1.13"/>
+    <edge id=":Xpm_2" function="internal">
+        <lane id=":Xpm_2_0" index="0" speed="13.32" length="11.52" width="3.25" shape="6.87,-12.78 16.31,-6.18"/>
+        <lane id=":Xpm_2_1" index="1" speed="13.32" length="11.52" width="3.25" shape="5.01,-10.12 14.45,-3.52"/>
     </edge>
     <edge id=":Xpm_4" function="internal">
-        <lane id=":Xpm_4_0" index="0" speed="8.06" length="10.22" width="3.25" shape="8.18,-6.73 9.26,-5.83 10.11,-4.79 10.73,-3.61 11.12,-2.31 11.28,-0.86 11.20,0.72 10.90,2.43"/>
+        <lane id=":Xpm_4_0" index="0" speed="8.06" length="10.22" width="3.25" shape="5.01,-10.12 6.38,-9.04 7.49,-7.91 8.33,-6.73 8.92,-5.50 9.24,-4.21 9.30,-2.87 9.09,-1.47"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="5.88" length="9.24" width="3.25" shape="15.45,23.27 14.03,22.43 12.76,21.98 11.65,21.95 10.69,22.31 9.89,23.08 9.24,24.25 8.74,25.83"/>
+        <lane id=":Xpp_0_0" index="0" speed="5.88" length="9.24" width="3.25" shape="9.21,24.04 7.79,23.20 6.53,22.75 5.41,22.72 4.46,23.08 3.65,23.85 3.00,25.02 2.51,26.60"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="12.71" length="16.30" width="3.25" shape="15.45,23.27 2.09,13.93"/>
+        <lane id=":Xpp_1_0" index="0" speed="13.32" length="14.10" width="3.25" shape="9.21,24.04 -2.34,15.96"/>
+        <lane id=":Xpp_1_1" index="1" speed="13.32" length="14.10" width="3.25" shape="11.08,21.38 -0.47,13.30"/>
     </edge>
-    <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="15.32" length="14.09" width="3.25" shape="11.96,12.11 8.74,25.83"/>
-        <lane id=":Xpp_2_1" index="1" speed="15.32" length="14.09" width="3.25" shape="8.80,11.37 5.58,25.09"/>
+    <edge id=":Xpp_3" function="internal">
+        <lane id=":Xpp_3_0" index="0" speed="16.06" length="16.30" width="3.25" shape="6.23,10.74 2.51,26.60"/>
     </edge>
     <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="5.88" length="9.24" width="3.25" shape="8.80,11.37 8.31,12.95 7.66,14.12 6.85,14.89 5.89,15.25 4.78,15.22 3.52,14.77 2.09,13.93"/>
+        <lane id=":Xpp_4_0" index="0" speed="5.88" length="9.24" width="3.25" shape="6.23,10.74 5.74,12.31 5.09,13.49 4.28,14.26 3.33,14.62 2.21,14.59 0.95,14.14 -0.47,13.30"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="15.32" length="224.08" width="3.25" shape="-67.92,226.18 -16.70,8.03"/>
-        <lane id="Am_in_1" index="1" speed="15.32" length="224.08" width="3.25" shape="-64.76,226.92 -13.53,8.78"/>
+        <lane id="Am_in_0" index="0" speed="16.06" length="247.26" width="3.25" shape="-68.76,255.54 -12.23,14.83"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="15.32" length="9.18" width="3.25" shape="-14.06,-3.18 -11.96,-12.11"/>
-        <lane id="Am_mid_1" index="1" speed="15.32" length="9.18" width="3.25" shape="-10.90,-2.43 -8.80,-11.37"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="16.06" length="12.54" width="3.25" shape="-9.09,1.47 -6.23,-10.74"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="15.32" length="222.78" width="3.25" shape="-8.74,-25.83 42.18,-242.71"/>
-        <lane id="Am_out_1" index="1" speed="15.32" length="222.78" width="3.25" shape="-5.58,-25.09 45.34,-241.97"/>
+        <lane id="Am_out_0" index="0" speed="16.06" length="245.97" width="3.25" shape="-2.51,-26.60 53.72,-266.06"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="15.32" length="248.36" width="3.25" shape="73.47,-249.82 16.70,-8.03"/>
-        <lane id="Ap_in_1" index="1" speed="15.32" length="248.36" width="3.25" shape="70.31,-250.56 13.53,-8.78"/>
+        <lane id="Ap_in_0" index="0" speed="16.06" length="201.51" width="3.25" shape="58.30,-211.00 12.23,-14.83"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="15.32" length="9.18" width="3.25" shape="14.06,3.18 11.96,12.11"/>
-        <lane id="Ap_mid_1" index="1" speed="15.32" length="9.18" width="3.25" shape="10.90,2.43 8.80,11.37"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="16.06" length="12.54" width="3.25" shape="9.09,-1.47 6.23,10.74"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="15.32" length="247.07" width="3.25" shape="8.74,25.83 -47.74,266.36"/>
-        <lane id="Ap_out_1" index="1" speed="15.32" length="247.07" width="3.25" shape="5.58,25.09 -50.90,265.62"/>
+        <lane id="Ap_out_0" index="0" speed="16.06" length="200.22" width="3.25" shape="2.51,26.60 -43.27,221.52"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="12.71" length="248.83" width="3.25" shape="-219.33,-165.92 -15.45,-23.27"/>
+        <lane id="Bm_in_0" index="0" speed="13.32" length="240.37" width="3.25" shape="-206.16,-161.84 -9.21,-24.04"/>
+        <lane id="Bm_in_1" index="1" speed="13.32" length="240.37" width="3.25" shape="-208.02,-159.18 -11.08,-21.38"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="12.71" length="12.54" width="3.25" shape="-2.09,-13.93 8.18,-6.73"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="13.32" length="5.54" width="3.25" shape="2.34,-15.96 6.87,-12.78"/>
+        <lane id="Bm_mid_1" index="1" speed="13.32" length="5.54" width="3.25" shape="0.47,-13.30 5.01,-10.12"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="12.71" length="250.11" width="3.25" shape="19.42,1.13 224.35,144.52"/>
+        <lane id="Bm_out_0" index="0" speed="13.32" length="241.66" width="3.25" shape="16.31,-6.18 214.31,132.36"/>
+        <lane id="Bm_out_1" index="1" speed="13.32" length="241.66" width="3.25" shape="14.45,-3.52 212.45,135.02"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="12.71" length="239.27" width="3.25" shape="211.49,160.44 15.45,23.27"/>
+        <lane id="Bp_in_0" index="0" speed="13.32" length="222.78" width="3.25" shape="191.75,151.76 9.21,24.04"/>
+        <lane id="Bp_in_1" index="1" speed="13.32" length="222.78" width="3.25" shape="193.61,149.10 11.08,21.38"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="12.71" length="12.54" width="3.25" shape="2.09,13.93 -8.18,6.73"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="13.32" length="5.54" width="3.25" shape="-2.34,15.96 -6.87,12.78"/>
+        <lane id="Bp_mid_1" index="1" speed="13.32" length="5.54" width="3.25" shape="-0.47,13.30 -5.01,10.12"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="12.71" length="240.56" width="3.25" shape="-19.42,-1.13 -216.52,-139.04"/>
+        <lane id="Bp_out_0" index="0" speed="13.32" length="224.07" width="3.25" shape="-16.31,6.18 -199.90,-122.28"/>
+        <lane id="Bp_out_1" index="1" speed="13.32" length="224.07" width="3.25" shape="-14.45,3.52 -198.04,-124.94"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-66.34" y="226.55" incLanes="" intLanes="" shape="-63.18,227.29 -69.50,225.81"/>
-    <junction id="Am1" type="dead_end" x="43.76" y="-242.34" incLanes="Am_out_0 Am_out_1" intLanes="" shape="40.60,-243.08 46.92,-241.60"/>
-    <junction id="Ap0" type="dead_end" x="71.89" y="-250.19" incLanes="" intLanes="" shape="68.73,-250.93 75.05,-249.45"/>
-    <junction id="Ap1" type="dead_end" x="-49.32" y="265.99" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="-46.16,266.73 -52.48,265.25"/>
-    <junction id="Bm0" type="dead_end" x="-219.33" y="-165.92" incLanes="" intLanes="" shape="-220.26,-164.59 -218.40,-167.25"/>
-    <junction id="Bm1" type="dead_end" x="224.35" y="144.52" incLanes="Bm_out_0" intLanes="" shape="225.28,143.19 223.42,145.85"/>
-    <junction id="Bp0" type="dead_end" x="211.49" y="160.44" incLanes="" intLanes="" shape="212.42,159.11 210.56,161.77"/>
-    <junction id="Bp1" type="dead_end" x="-216.52" y="-139.04" incLanes="Bp_out_0" intLanes="" shape="-217.45,-137.71 -215.59,-140.37"/>
-    <junction id="Xmm" type="priority" x="-8.77" y="-18.60" incLanes="Bm_in_0 Am_mid_0 Am_mid_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_2_1 :Xmm_4_0" shape="-3.03,-12.60 -1.16,-15.26 -3.41,-17.66 -4.04,-19.14 -4.35,-20.81 -4.34,-22.67 -4.00,-24.72 -10.32,-26.20 -11.20,-24.30 -11.83,-23.86 -12.59,-23.76 -13.49,-24.01 -14.51,-24.60 -16.38,-21.94 -14.13,-19.54 -13.50,-18.06 -13.19,-16.39 -13.21,-14.53 -13.55,-12.48 -7.22,-11.00 -6.35,-12.90 -5.71,-13.34 -4.95,-13.44 -4.05,-13.19">
-        <request index="0" response="01100" foes="01100" cont="0"/>
-        <request index="1" response="11100" foes="11100" cont="0"/>
-        <request index="2" response="00000" foes="00011" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00010" cont="0"/>
-    </junction>
-    <junction id="Xmp" type="priority" x="-13.80" y="2.80" incLanes="Bp_mid_0 Am_in_0 Am_in_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0 :Xmp_3_1" shape="-9.11,8.06 -7.25,5.40 -8.94,3.55 -9.41,2.39 -9.63,1.06 -9.60,-0.42 -9.32,-2.06 -15.65,-3.55 -16.24,-2.25 -16.67,-1.96 -17.18,-1.89 -17.79,-2.06 -18.49,-2.46 -20.35,0.20 -18.66,2.05 -18.19,3.21 -17.97,4.54 -18.00,6.02 -18.28,7.66 -11.95,9.15 -11.36,7.86 -10.93,7.56 -10.42,7.49 -9.81,7.66">
-        <request index="0" response="11100" foes="11100" cont="0"/>
+    <junction id="Am0" type="dead_end" x="-68.76" y="255.54" incLanes="" intLanes="" shape="-67.18,255.91 -70.34,255.17"/>
+    <junction id="Am1" type="dead_end" x="53.72" y="-266.06" incLanes="Am_out_0" intLanes="" shape="52.14,-266.43 55.30,-265.69"/>
+    <junction id="Ap0" type="dead_end" x="58.30" y="-211.00" incLanes="" intLanes="" shape="56.72,-211.37 59.88,-210.63"/>
+    <junction id="Ap1" type="dead_end" x="-43.27" y="221.52" incLanes="Ap_out_0" intLanes="" shape="-41.69,221.89 -44.85,221.15"/>
+    <junction id="Bm0" type="dead_end" x="-207.09" y="-160.51" incLanes="" intLanes="" shape="-208.95,-157.85 -205.23,-163.17"/>
+    <junction id="Bm1" type="dead_end" x="213.38" y="133.69" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="215.24,131.03 211.52,136.35"/>
+    <junction id="Bp0" type="dead_end" x="192.68" y="150.43" incLanes="" intLanes="" shape="194.54,147.77 190.82,153.09"/>
+    <junction id="Bp1" type="dead_end" x="-198.97" y="-123.61" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-200.83,-120.95 -197.11,-126.27"/>
+    <junction id="Xmm" type="priority" x="-4.37" y="-18.67" incLanes="Bm_in_0 Bm_in_1 Am_mid_0" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_1_1 :Xmm_3_0 :Xmm_4_0" shape="-0.46,-11.97 3.27,-17.29 1.65,-18.59 0.40,-19.97 -0.48,-21.42 -1.00,-22.95 -1.15,-24.55 -0.93,-26.23 -4.09,-26.97 -4.96,-25.07 -5.59,-24.63 -6.36,-24.53 -7.25,-24.78 -8.28,-25.37 -12.01,-20.05 -10.39,-18.75 -9.14,-17.37 -8.26,-15.92 -7.74,-14.39 -7.59,-12.79 -7.81,-11.11 -4.65,-10.36 -3.78,-12.27 -3.14,-12.71 -2.38,-12.81 -1.49,-12.56">
+        <request index="0" response="01000" foes="01000" cont="0"/>
         <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="00001" cont="0"/>
-        <request index="3" response="00000" foes="00011" cont="0"/>
-        <request index="4" response="00000" foes="00011" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
-    <junction id="Xpm" type="priority" x="13.80" y="-2.80" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_4_0" shape="18.49,2.46 20.35,-0.20 18.66,-2.05 18.19,-3.21 17.97,-4.54 18.00,-6.02 18.28,-7.66 11.95,-9.15 11.36,-7.86 10.93,-7.56 10.42,-7.49 9.81,-7.66 9.11,-8.06 7.25,-5.40 8.94,-3.55 9.41,-2.39 9.63,-1.06 9.60,0.42 9.32,2.06 15.65,3.55 16.24,2.25 16.67,1.96 17.18,1.89 17.79,2.06">
-        <request index="0" response="00000" foes="01000" cont="0"/>
+    <junction id="Xmp" type="priority" x="-10.66" y="8.15" incLanes="Bp_mid_0 Bp_mid_1 Am_in_0" intLanes=":Xmp_0_0 :Xmp_0_1 :Xmp_2_0 :Xmp_3_0 :Xmp_4_0" shape="-7.81,14.11 -4.08,8.79 -6.39,6.66 -7.11,5.53 -7.54,4.35 -7.67,3.12 -7.51,1.84 -10.68,1.10 -11.27,2.39 -11.70,2.69 -12.21,2.76 -12.82,2.59 -13.52,2.19 -17.24,7.51 -14.93,9.64 -14.21,10.77 -13.78,11.95 -13.65,13.18 -13.81,14.46 -10.65,15.20 -10.06,13.91 -9.63,13.61 -9.11,13.54 -8.50,13.71">
+        <request index="0" response="00000" foes="11000" cont="0"/>
         <request index="1" response="00000" foes="11000" cont="0"/>
-        <request index="2" response="00000" foes="11000" cont="0"/>
-        <request index="3" response="00111" foes="00111" cont="0"/>
-        <request index="4" response="00110" foes="00110" cont="0"/>
+        <request index="2" response="00000" foes="10000" cont="0"/>
+        <request index="3" response="00011" foes="00011" cont="0"/>
+        <request index="4" response="00111" foes="00111" cont="0"/>
     </junction>
-    <junction id="Xpp" type="priority" x="8.77" y="18.60" incLanes="Bp_in_0 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0" shape="14.51,24.60 16.38,21.94 14.13,19.54 13.50,18.06 13.19,16.39 13.21,14.53 13.55,12.48 7.22,11.00 6.35,12.90 5.71,13.34 4.95,13.44 4.05,13.19 3.03,12.60 1.16,15.26 3.41,17.66 4.04,19.14 4.35,20.81 4.34,22.67 4.00,24.72 10.32,26.20 11.20,24.30 11.83,23.86 12.59,23.76 13.49,24.01">
+    <junction id="Xpm" type="priority" x="10.66" y="-8.15" incLanes="Ap_in_0 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_2_0 :Xpm_2_1 :Xpm_4_0" shape="13.52,-2.19 17.24,-7.51 14.93,-9.64 14.21,-10.77 13.78,-11.95 13.65,-13.18 13.81,-14.46 10.65,-15.20 10.06,-13.91 9.63,-13.61 9.11,-13.54 8.50,-13.71 7.81,-14.11 4.08,-8.79 6.39,-6.66 7.11,-5.53 7.54,-4.35 7.67,-3.12 7.51,-1.84 10.68,-1.10 11.27,-2.39 11.70,-2.69 12.21,-2.76 12.82,-2.59">
         <request index="0" response="01100" foes="01100" cont="0"/>
         <request index="1" response="11100" foes="11100" cont="0"/>
         <request index="2" response="00000" foes="00011" cont="0"/>
         <request index="3" response="00000" foes="00011" cont="0"/>
         <request index="4" response="00000" foes="00010" cont="0"/>
+    </junction>
+    <junction id="Xpp" type="priority" x="4.37" y="18.67" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_4_0" shape="8.28,25.37 12.01,20.05 10.39,18.75 9.14,17.37 8.26,15.92 7.74,14.39 7.59,12.79 7.81,11.11 4.65,10.36 3.78,12.27 3.14,12.71 2.38,12.81 1.49,12.56 0.46,11.97 -3.27,17.29 -1.65,18.59 -0.40,19.97 0.48,21.42 1.00,22.95 1.15,24.55 0.93,26.23 4.09,26.97 4.96,25.07 5.59,24.63 6.36,24.53 7.25,24.78">
+        <request index="0" response="01000" foes="01000" cont="0"/>
+        <request index="1" response="11000" foes="11000" cont="0"/>
+        <request index="2" response="11000" foes="11000" cont="0"/>
+        <request index="3" response="00000" foes="00111" cont="0"/>
+        <request index="4" response="00000" foes="00110" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="M"/>
-    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_3_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="M"/>
-    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_2_1" dir="s" state="M"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_4_0" dir="l" state="M"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="M"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="M"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_4_0" dir="l" state="M"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_4_0" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="0" toLane="1" via=":Xmm_4_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="0" toLane="1" via=":Xpp_4_0" dir="l" state="M"/>
     <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
     <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="m"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="1" via=":Xpm_4_0" dir="l" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_1_1" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_2_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_2_1" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="0" via=":Xpm_4_0" dir="l" state="M"/>
     <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
     <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="m"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="1" via=":Xmp_1_0" dir="l" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_0_1" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="0" via=":Xmp_2_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmp_3" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_0" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_2" to="Am_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpm_2" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>

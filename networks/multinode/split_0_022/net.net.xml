@@ -49,181 +49,203 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="8" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-210.33,-237.73,204.47,234.23" origBoundary="-210.33,-237.73,204.47,234.23" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-250.71,-232.04,256.26,226.59" origBoundary="-250.71,-232.04,256.26,226.59" projParameter="!"/>
 
     <edge id=":Xmm_0" function="internal">
-        <lane id=":Xmm_0_0" index="0" speed="6.54" length="9.01" width="3.10" shape="0.91,-17.70 1.46,-16.34 2.16,-15.26 3.01,-14.46 4.01,-13.93 5.16,-13.69 6.46,-13.72 7.91,-14.03"/>
+        <lane id=":Xmm_0_0" index="0" speed="6.56" length="9.07" width="3.10" shape="5.84,-18.69 6.40,-17.31 7.10,-16.22 7.96,-15.40 8.96,-14.87 10.12,-14.62 11.42,-14.64 12.87,-14.95"/>
     </edge>
     <edge id=":Xmm_1" function="internal">
-        <lane id=":Xmm_1_0" index="0" speed="14.76" length="14.10" width="3.10" shape="0.91,-17.70 5.18,-4.26"/>
+        <lane id=":Xmm_1_0" index="0" speed="14.06" length="14.16" width="3.10" shape="5.84,-18.69 10.13,-5.19"/>
+        <lane id=":Xmm_1_1" index="1" speed="14.06" length="14.16" width="3.10" shape="2.89,-17.75 7.18,-4.25"/>
     </edge>
-    <edge id=":Xmm_2" function="internal">
-        <lane id=":Xmm_2_0" index="0" speed="16.06" length="11.06" width="3.10" shape="-2.70,-10.91 7.91,-14.03"/>
-        <lane id=":Xmm_2_1" index="1" speed="16.06" length="11.06" width="3.10" shape="-1.83,-7.93 8.79,-11.05"/>
+    <edge id=":Xmm_3" function="internal">
+        <lane id=":Xmm_3_0" index="0" speed="13.45" length="14.16" width="3.10" shape="-0.72,-10.96 12.87,-14.95"/>
+        <lane id=":Xmm_3_1" index="1" speed="13.45" length="14.16" width="3.10" shape="0.15,-7.99 13.74,-11.98"/>
     </edge>
-    <edge id=":Xmm_4" function="internal">
-        <lane id=":Xmm_4_0" index="0" speed="6.54" length="9.02" width="3.10" shape="-1.83,-7.93 -0.38,-8.24 0.92,-8.27 2.07,-8.03 3.07,-7.50 3.92,-6.70 4.63,-5.62 5.18,-4.26"/>
+    <edge id=":Xmm_5" function="internal">
+        <lane id=":Xmm_5_0" index="0" speed="6.56" length="9.07" width="3.10" shape="0.15,-7.99 1.60,-8.29 2.91,-8.32 4.06,-8.07 5.06,-7.53 5.92,-6.72 6.62,-5.63 7.18,-4.25"/>
     </edge>
     <edge id=":Xmp_0" function="internal">
-        <lane id=":Xmp_0_0" index="0" speed="14.76" length="14.27" width="3.10" shape="-6.75,-0.67 -11.07,-14.27"/>
-    </edge>
-    <edge id=":Xmp_1" function="internal">
-        <lane id=":Xmp_1_0" index="0" speed="6.44" length="8.99" width="3.10" shape="-6.75,-0.67 -7.09,-2.11 -7.14,-3.41 -6.90,-4.54 -6.38,-5.53 -5.57,-6.36 -4.47,-7.04 -3.08,-7.57"/>
+        <lane id=":Xmp_0_0" index="0" speed="14.06" length="14.34" width="3.10" shape="-11.37,1.29 -15.72,-12.37"/>
+        <lane id=":Xmp_0_1" index="1" speed="14.06" length="14.34" width="3.10" shape="-8.42,0.35 -12.76,-13.31"/>
     </edge>
     <edge id=":Xmp_2" function="internal">
-        <lane id=":Xmp_2_0" index="0" speed="6.44" length="8.99" width="3.10" shape="-14.74,-7.37 -13.35,-7.90 -12.25,-8.58 -11.44,-9.41 -10.92,-10.40 -10.68,-11.53 -10.73,-12.83 -11.07,-14.27"/>
+        <lane id=":Xmp_2_0" index="0" speed="6.44" length="8.99" width="3.10" shape="-8.42,0.35 -8.76,-1.09 -8.81,-2.38 -8.58,-3.52 -8.05,-4.51 -7.24,-5.34 -6.14,-6.02 -4.75,-6.54"/>
     </edge>
     <edge id=":Xmp_3" function="internal">
-        <lane id=":Xmp_3_0" index="0" speed="16.06" length="11.24" width="3.10" shape="-14.74,-7.37 -3.95,-10.54"/>
-        <lane id=":Xmp_3_1" index="1" speed="16.06" length="11.24" width="3.10" shape="-13.86,-4.40 -3.08,-7.57"/>
+        <lane id=":Xmp_3_0" index="0" speed="6.44" length="8.99" width="3.10" shape="-19.39,-5.48 -18.00,-6.00 -16.90,-6.68 -16.09,-7.51 -15.56,-8.50 -15.33,-9.64 -15.38,-10.93 -15.72,-12.37"/>
+    </edge>
+    <edge id=":Xmp_4" function="internal">
+        <lane id=":Xmp_4_0" index="0" speed="13.45" length="14.34" width="3.10" shape="-19.39,-5.48 -5.63,-9.52"/>
+        <lane id=":Xmp_4_1" index="1" speed="13.45" length="14.34" width="3.10" shape="-18.51,-2.50 -4.75,-6.54"/>
     </edge>
     <edge id=":Xpm_0" function="internal">
-        <lane id=":Xpm_0_0" index="0" speed="6.44" length="8.99" width="3.10" shape="14.74,7.37 13.35,7.90 12.25,8.58 11.44,9.41 10.92,10.40 10.68,11.53 10.73,12.83 11.07,14.27"/>
+        <lane id=":Xpm_0_0" index="0" speed="6.44" length="8.99" width="3.10" shape="19.38,5.48 18.00,6.00 16.90,6.68 16.09,7.51 15.56,8.50 15.33,9.64 15.38,10.93 15.72,12.37"/>
     </edge>
     <edge id=":Xpm_1" function="internal">
-        <lane id=":Xpm_1_0" index="0" speed="16.06" length="11.24" width="3.10" shape="14.74,7.37 3.95,10.54"/>
-        <lane id=":Xpm_1_1" index="1" speed="16.06" length="11.24" width="3.10" shape="13.86,4.40 3.08,7.57"/>
+        <lane id=":Xpm_1_0" index="0" speed="13.45" length="14.34" width="3.10" shape="19.38,5.48 5.63,9.52"/>
+        <lane id=":Xpm_1_1" index="1" speed="13.45" length="14.34" width="3.10" shape="18.51,2.50 4.75,6.54"/>
     </edge>
     <edge id=":Xpm_3" function="internal">
-        <lane id=":Xpm_3_0" index="0" speed="14.76" length="14.27" width="3.10" shape="6.75,0.67 11.07,14.27"/>
+        <lane id=":Xpm_3_0" index="0" speed="14.06" length="14.34" width="3.10" shape="11.37,-1.29 15.72,12.37"/>
+        <lane id=":Xpm_3_1" index="1" speed="14.06" length="14.34" width="3.10" shape="8.42,-0.35 12.76,13.31"/>
     </edge>
-    <edge id=":Xpm_4" function="internal">
-        <lane id=":Xpm_4_0" index="0" speed="6.44" length="8.99" width="3.10" shape="6.75,0.67 7.09,2.11 7.14,3.41 6.90,4.54 6.38,5.53 5.57,6.36 4.47,7.04 3.08,7.57"/>
+    <edge id=":Xpm_5" function="internal">
+        <lane id=":Xpm_5_0" index="0" speed="6.44" length="8.99" width="3.10" shape="8.42,-0.35 8.76,1.09 8.81,2.38 8.58,3.52 8.05,4.51 7.24,5.34 6.14,6.02 4.75,6.54"/>
     </edge>
     <edge id=":Xpp_0" function="internal">
-        <lane id=":Xpp_0_0" index="0" speed="6.54" length="9.01" width="3.10" shape="-0.91,17.70 -1.46,16.34 -2.16,15.26 -3.01,14.46 -4.01,13.93 -5.16,13.69 -6.46,13.72 -7.91,14.03"/>
+        <lane id=":Xpp_0_0" index="0" speed="6.56" length="9.07" width="3.10" shape="-5.84,18.69 -6.40,17.31 -7.10,16.22 -7.96,15.40 -8.96,14.87 -10.12,14.62 -11.42,14.64 -12.87,14.95"/>
     </edge>
     <edge id=":Xpp_1" function="internal">
-        <lane id=":Xpp_1_0" index="0" speed="14.76" length="14.10" width="3.10" shape="-0.91,17.70 -5.18,4.26"/>
+        <lane id=":Xpp_1_0" index="0" speed="14.06" length="14.16" width="3.10" shape="-5.84,18.69 -10.13,5.19"/>
+        <lane id=":Xpp_1_1" index="1" speed="14.06" length="14.16" width="3.10" shape="-2.89,17.75 -7.18,4.25"/>
     </edge>
-    <edge id=":Xpp_2" function="internal">
-        <lane id=":Xpp_2_0" index="0" speed="16.06" length="11.06" width="3.10" shape="2.70,10.91 -7.91,14.03"/>
-        <lane id=":Xpp_2_1" index="1" speed="16.06" length="11.06" width="3.10" shape="1.83,7.93 -8.79,11.05"/>
+    <edge id=":Xpp_3" function="internal">
+        <lane id=":Xpp_3_0" index="0" speed="13.45" length="14.16" width="3.10" shape="0.72,10.96 -12.87,14.95"/>
+        <lane id=":Xpp_3_1" index="1" speed="13.45" length="14.16" width="3.10" shape="-0.15,7.99 -13.74,11.98"/>
     </edge>
-    <edge id=":Xpp_4" function="internal">
-        <lane id=":Xpp_4_0" index="0" speed="6.54" length="9.02" width="3.10" shape="1.83,7.93 0.38,8.24 -0.92,8.27 -2.07,8.03 -3.07,7.50 -3.92,6.70 -4.63,5.62 -5.18,4.26"/>
+    <edge id=":Xpp_5" function="internal">
+        <lane id=":Xpp_5_0" index="0" speed="6.56" length="9.07" width="3.10" shape="-0.15,7.99 -1.60,8.29 -2.91,8.32 -4.06,8.07 -5.06,7.53 -5.92,6.72 -6.62,5.63 -7.18,4.25"/>
     </edge>
 
     <edge id="Am_in" from="Am0" to="Xmp" priority="3" spreadType="center">
-        <lane id="Am_in_0" index="0" speed="16.06" length="204.31" width="3.10" shape="-210.77,50.19 -14.74,-7.37"/>
-        <lane id="Am_in_1" index="1" speed="16.06" length="204.31" width="3.10" shape="-209.89,53.17 -13.86,-4.40"/>
+        <lane id="Am_in_0" index="0" speed="13.45" length="170.72" width="3.10" shape="-183.19,42.62 -19.39,-5.48"/>
+        <lane id="Am_in_1" index="1" speed="13.45" length="170.72" width="3.10" shape="-182.31,45.60 -18.51,-2.50"/>
     </edge>
-    <edge id="Am_mid" from="Xmp" to="Xmm" priority="3" spreadType="center">
-        <lane id="Am_mid_0" index="0" speed="16.06" length="1.30" width="3.10" shape="-3.95,-10.54 -2.70,-10.91"/>
-        <lane id="Am_mid_1" index="1" speed="16.06" length="1.30" width="3.10" shape="-3.08,-7.57 -1.83,-7.93"/>
+    <edge id="Am_mid" from="Xmp" to="Xmm" priority="4" spreadType="center">
+        <lane id="Am_mid_0" index="0" speed="13.45" length="5.11" width="3.10" shape="-5.63,-9.52 -0.72,-10.96"/>
+        <lane id="Am_mid_1" index="1" speed="13.45" length="5.11" width="3.10" shape="-4.75,-6.54 0.15,-7.99"/>
     </edge>
     <edge id="Am_out" from="Xmm" to="Am1" priority="3" spreadType="center">
-        <lane id="Am_out_0" index="0" speed="16.06" length="204.40" width="3.10" shape="7.91,-14.03 204.03,-71.62"/>
-        <lane id="Am_out_1" index="1" speed="16.06" length="204.40" width="3.10" shape="8.79,-11.05 204.91,-68.64"/>
+        <lane id="Am_out_0" index="0" speed="13.45" length="170.81" width="3.10" shape="12.87,-14.95 176.76,-63.08"/>
+        <lane id="Am_out_1" index="1" speed="13.45" length="170.81" width="3.10" shape="13.74,-11.98 177.64,-60.10"/>
     </edge>
     <edge id="Ap_in" from="Ap0" to="Xpm" priority="3" spreadType="center">
-        <lane id="Ap_in_0" index="0" speed="16.06" length="172.27" width="3.10" shape="180.03,-41.16 14.74,7.37"/>
-        <lane id="Ap_in_1" index="1" speed="16.06" length="172.27" width="3.10" shape="179.15,-44.14 13.86,4.40"/>
+        <lane id="Ap_in_0" index="0" speed="13.45" length="247.33" width="3.10" shape="256.70,-64.21 19.38,5.48"/>
+        <lane id="Ap_in_1" index="1" speed="13.45" length="247.33" width="3.10" shape="255.82,-67.19 18.51,2.50"/>
     </edge>
-    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="3" spreadType="center">
-        <lane id="Ap_mid_0" index="0" speed="16.06" length="1.30" width="3.10" shape="3.95,10.54 2.70,10.91"/>
-        <lane id="Ap_mid_1" index="1" speed="16.06" length="1.30" width="3.10" shape="3.08,7.57 1.83,7.93"/>
+    <edge id="Ap_mid" from="Xpm" to="Xpp" priority="4" spreadType="center">
+        <lane id="Ap_mid_0" index="0" speed="13.45" length="5.12" width="3.10" shape="5.63,9.52 0.72,10.96"/>
+        <lane id="Ap_mid_1" index="1" speed="13.45" length="5.12" width="3.10" shape="4.75,6.54 -0.15,7.99"/>
     </edge>
     <edge id="Ap_out" from="Xpp" to="Ap1" priority="3" spreadType="center">
-        <lane id="Ap_out_0" index="0" speed="16.06" length="172.36" width="3.10" shape="-7.91,14.03 -173.29,62.59"/>
-        <lane id="Ap_out_1" index="1" speed="16.06" length="172.36" width="3.10" shape="-8.79,11.05 -174.17,59.61"/>
+        <lane id="Ap_out_0" index="0" speed="13.45" length="247.43" width="3.10" shape="-12.87,14.95 -250.27,84.66"/>
+        <lane id="Ap_out_1" index="1" speed="13.45" length="247.43" width="3.10" shape="-13.74,11.98 -251.15,81.68"/>
     </edge>
     <edge id="Bm_in" from="Bm0" to="Xmm" priority="2" spreadType="center">
-        <lane id="Bm_in_0" index="0" speed="14.76" length="230.86" width="3.10" shape="-68.98,-237.73 0.91,-17.70"/>
+        <lane id="Bm_in_0" index="0" speed="14.06" length="224.35" width="3.10" shape="-62.07,-232.51 5.84,-18.69"/>
+        <lane id="Bm_in_1" index="1" speed="14.06" length="224.35" width="3.10" shape="-65.03,-231.57 2.89,-17.75"/>
     </edge>
-    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="2" spreadType="center">
-        <lane id="Bm_mid_0" index="0" speed="14.76" length="5.18" width="3.10" shape="5.18,-4.26 6.75,0.67"/>
+    <edge id="Bm_mid" from="Xmm" to="Xpm" priority="4" spreadType="center">
+        <lane id="Bm_mid_0" index="0" speed="14.06" length="4.09" width="3.10" shape="10.13,-5.19 11.37,-1.29"/>
+        <lane id="Bm_mid_1" index="1" speed="14.06" length="4.09" width="3.10" shape="7.18,-4.25 8.42,-0.35"/>
     </edge>
     <edge id="Bm_out" from="Xpm" to="Bm1" priority="2" spreadType="center">
-        <lane id="Bm_out_0" index="0" speed="14.76" length="230.79" width="3.10" shape="11.07,14.27 80.93,234.23"/>
+        <lane id="Bm_out_0" index="0" speed="14.06" length="224.27" width="3.10" shape="15.72,12.37 83.61,226.12"/>
+        <lane id="Bm_out_1" index="1" speed="14.06" length="224.27" width="3.10" shape="12.76,13.31 80.65,227.06"/>
     </edge>
     <edge id="Bp_in" from="Bp0" to="Xpp" priority="2" spreadType="center">
-        <lane id="Bp_in_0" index="0" speed="14.76" length="224.39" width="3.10" shape="67.02,231.56 -0.91,17.70"/>
+        <lane id="Bp_in_0" index="0" speed="14.06" length="202.85" width="3.10" shape="55.56,212.02 -5.84,18.69"/>
+        <lane id="Bp_in_1" index="1" speed="14.06" length="202.85" width="3.10" shape="58.52,211.08 -2.89,17.75"/>
     </edge>
-    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="2" spreadType="center">
-        <lane id="Bp_mid_0" index="0" speed="14.76" length="5.18" width="3.10" shape="-5.18,4.26 -6.75,-0.67"/>
+    <edge id="Bp_mid" from="Xpp" to="Xmp" priority="4" spreadType="center">
+        <lane id="Bp_mid_0" index="0" speed="14.06" length="4.09" width="3.10" shape="-10.13,5.19 -11.37,1.29"/>
+        <lane id="Bp_mid_1" index="1" speed="14.06" length="4.09" width="3.10" shape="-7.18,4.25 -8.42,0.35"/>
     </edge>
     <edge id="Bp_out" from="Xmp" to="Bp1" priority="2" spreadType="center">
-        <lane id="Bp_out_0" index="0" speed="14.76" length="224.30" width="3.10" shape="-11.07,-14.27 -78.97,-228.05"/>
+        <lane id="Bp_out_0" index="0" speed="14.06" length="202.76" width="3.10" shape="-15.72,-12.37 -77.10,-205.62"/>
+        <lane id="Bp_out_1" index="1" speed="14.06" length="202.76" width="3.10" shape="-12.76,-13.31 -74.14,-206.56"/>
     </edge>
 
-    <junction id="Am0" type="dead_end" x="-210.33" y="51.68" incLanes="" intLanes="" shape="-209.46,54.65 -211.20,48.71"/>
-    <junction id="Am1" type="dead_end" x="204.47" y="-70.13" incLanes="Am_out_0 Am_out_1" intLanes="" shape="203.60,-73.10 205.34,-67.16"/>
-    <junction id="Ap0" type="dead_end" x="179.59" y="-42.65" incLanes="" intLanes="" shape="178.72,-45.62 180.46,-39.68"/>
-    <junction id="Ap1" type="dead_end" x="-173.73" y="61.10" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="-172.86,64.07 -174.60,58.13"/>
-    <junction id="Bm0" type="dead_end" x="-68.98" y="-237.73" incLanes="" intLanes="" shape="-70.46,-237.26 -67.50,-238.20"/>
-    <junction id="Bm1" type="dead_end" x="80.93" y="234.23" incLanes="Bm_out_0" intLanes="" shape="82.41,233.76 79.45,234.70"/>
-    <junction id="Bp0" type="dead_end" x="67.02" y="231.56" incLanes="" intLanes="" shape="68.50,231.09 65.54,232.03"/>
-    <junction id="Bp1" type="dead_end" x="-78.97" y="-228.05" incLanes="Bp_out_0" intLanes="" shape="-80.45,-227.58 -77.49,-228.52"/>
-    <junction id="Xmm" type="allway_stop" x="3.04" y="-10.98" incLanes="Bm_in_0 Am_mid_0 Am_mid_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_2_0 :Xmm_2_1 :Xmm_4_0" shape="3.70,-3.79 6.65,-4.73 6.41,-6.93 6.70,-7.81 7.27,-8.54 8.11,-9.12 9.22,-9.56 7.48,-15.51 5.18,-15.30 4.26,-15.61 3.49,-16.19 2.86,-17.04 2.38,-18.17 -0.57,-17.23 -0.33,-15.03 -0.62,-14.16 -1.19,-13.42 -2.03,-12.84 -3.14,-12.40 -1.39,-6.45 0.90,-6.66 1.82,-6.35 2.60,-5.77 3.22,-4.92">
-        <request index="0" response="01100" foes="01100" cont="0"/>
-        <request index="1" response="11100" foes="11100" cont="0"/>
-        <request index="2" response="00011" foes="00011" cont="0"/>
-        <request index="3" response="00011" foes="00011" cont="0"/>
-        <request index="4" response="00010" foes="00010" cont="0"/>
+    <junction id="Am0" type="dead_end" x="-182.75" y="44.11" incLanes="" intLanes="" shape="-181.88,47.08 -183.62,41.14"/>
+    <junction id="Am1" type="dead_end" x="177.20" y="-61.59" incLanes="Am_out_0 Am_out_1" intLanes="" shape="176.33,-64.56 178.07,-58.62"/>
+    <junction id="Ap0" type="dead_end" x="256.26" y="-65.70" incLanes="" intLanes="" shape="255.39,-68.67 257.13,-62.73"/>
+    <junction id="Ap1" type="dead_end" x="-250.71" y="83.17" incLanes="Ap_out_0 Ap_out_1" intLanes="" shape="-249.84,86.14 -251.58,80.20"/>
+    <junction id="Bm0" type="dead_end" x="-63.55" y="-232.04" incLanes="" intLanes="" shape="-66.50,-231.10 -60.60,-232.98"/>
+    <junction id="Bm1" type="dead_end" x="82.13" y="226.59" incLanes="Bm_out_0 Bm_out_1" intLanes="" shape="85.08,225.65 79.18,227.53"/>
+    <junction id="Bp0" type="dead_end" x="57.04" y="211.55" incLanes="" intLanes="" shape="59.99,210.61 54.09,212.49"/>
+    <junction id="Bp1" type="dead_end" x="-75.62" y="-206.09" incLanes="Bp_out_0 Bp_out_1" intLanes="" shape="-78.57,-205.15 -72.67,-207.03"/>
+    <junction id="Xmm" type="priority" x="6.51" y="-11.47" incLanes="Bm_in_0 Bm_in_1 Am_mid_0 Am_mid_1" intLanes=":Xmm_0_0 :Xmm_1_0 :Xmm_1_1 :Xmm_3_0 :Xmm_3_1 :Xmm_5_0" shape="5.70,-3.78 11.61,-5.66 11.37,-7.85 11.66,-8.73 12.23,-9.46 13.07,-10.05 14.18,-10.49 12.43,-16.44 10.14,-16.23 9.21,-16.55 8.43,-17.14 7.80,-18.01 7.32,-19.16 1.41,-17.28 1.65,-15.09 1.36,-14.21 0.80,-13.48 -0.04,-12.89 -1.16,-12.45 0.59,-6.50 2.88,-6.70 3.81,-6.39 4.59,-5.80 5.22,-4.93">
+        <request index="0" response="011000" foes="011000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
+        <request index="2" response="111000" foes="111000" cont="0"/>
+        <request index="3" response="000000" foes="000111" cont="0"/>
+        <request index="4" response="000000" foes="000111" cont="0"/>
+        <request index="5" response="000000" foes="000110" cont="0"/>
     </junction>
-    <junction id="Xmp" type="allway_stop" x="-8.91" y="-7.47" incLanes="Bp_mid_0 Am_in_0 Am_in_1" intLanes=":Xmp_0_0 :Xmp_1_0 :Xmp_2_0 :Xmp_3_0 :Xmp_3_1" shape="-8.22,-0.20 -5.27,-1.14 -5.52,-3.38 -5.22,-4.28 -4.64,-5.03 -3.78,-5.63 -2.64,-6.08 -4.39,-12.03 -6.73,-11.81 -7.68,-12.12 -8.47,-12.71 -9.11,-13.59 -9.59,-14.74 -12.55,-13.80 -12.30,-11.56 -12.60,-10.66 -13.18,-9.91 -14.04,-9.31 -15.17,-8.86 -13.43,-2.91 -11.08,-3.13 -10.14,-2.82 -9.35,-2.23 -8.71,-1.35">
-        <request index="0" response="11100" foes="11100" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="00001" foes="00001" cont="0"/>
-        <request index="3" response="00011" foes="00011" cont="0"/>
-        <request index="4" response="00011" foes="00011" cont="0"/>
+    <junction id="Xmp" type="priority" x="-12.07" y="-6.01" incLanes="Bp_mid_0 Bp_mid_1 Am_in_0 Am_in_1" intLanes=":Xmp_0_0 :Xmp_0_1 :Xmp_2_0 :Xmp_3_0 :Xmp_4_0 :Xmp_4_1" shape="-12.85,1.76 -6.94,-0.12 -7.19,-2.36 -6.89,-3.26 -6.31,-4.01 -5.46,-4.61 -4.32,-5.06 -6.07,-11.01 -8.41,-10.80 -9.35,-11.12 -10.15,-11.72 -10.79,-12.61 -11.29,-13.78 -17.19,-11.90 -16.95,-9.66 -17.25,-8.76 -17.82,-8.01 -18.68,-7.41 -19.82,-6.96 -18.07,-1.02 -15.73,-1.23 -14.78,-0.90 -13.99,-0.30 -13.34,0.59">
+        <request index="0" response="000000" foes="111000" cont="0"/>
+        <request index="1" response="000000" foes="111000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000011" foes="000011" cont="0"/>
+        <request index="4" response="000111" foes="000111" cont="0"/>
+        <request index="5" response="000111" foes="000111" cont="0"/>
     </junction>
-    <junction id="Xpm" type="allway_stop" x="8.91" y="7.47" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_4_0" shape="9.59,14.74 12.55,13.80 12.30,11.56 12.60,10.66 13.18,9.91 14.04,9.31 15.17,8.86 13.43,2.91 11.08,3.13 10.14,2.82 9.35,2.23 8.71,1.35 8.22,0.20 5.27,1.14 5.52,3.38 5.22,4.28 4.64,5.03 3.78,5.63 2.64,6.08 4.39,12.03 6.73,11.81 7.68,12.12 8.47,12.71 9.11,13.59">
-        <request index="0" response="01000" foes="01000" cont="0"/>
-        <request index="1" response="11000" foes="11000" cont="0"/>
-        <request index="2" response="11000" foes="11000" cont="0"/>
-        <request index="3" response="00111" foes="00111" cont="0"/>
-        <request index="4" response="00110" foes="00110" cont="0"/>
+    <junction id="Xpm" type="priority" x="12.07" y="6.01" incLanes="Ap_in_0 Ap_in_1 Bm_mid_0 Bm_mid_1" intLanes=":Xpm_0_0 :Xpm_1_0 :Xpm_1_1 :Xpm_3_0 :Xpm_3_1 :Xpm_5_0" shape="11.29,13.78 17.19,11.90 16.95,9.66 17.25,8.76 17.82,8.01 18.68,7.41 19.82,6.96 18.07,1.02 15.73,1.23 14.78,0.90 13.99,0.30 13.34,-0.59 12.85,-1.76 6.94,0.12 7.19,2.36 6.89,3.26 6.31,4.01 5.46,4.61 4.32,5.06 6.07,11.01 8.41,10.80 9.35,11.12 10.15,11.72 10.79,12.61">
+        <request index="0" response="011000" foes="011000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
+        <request index="2" response="111000" foes="111000" cont="0"/>
+        <request index="3" response="000000" foes="000111" cont="0"/>
+        <request index="4" response="000000" foes="000111" cont="0"/>
+        <request index="5" response="000000" foes="000110" cont="0"/>
     </junction>
-    <junction id="Xpp" type="allway_stop" x="-3.04" y="10.98" incLanes="Bp_in_0 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_2_0 :Xpp_2_1 :Xpp_4_0" shape="-2.38,18.17 0.57,17.23 0.33,15.03 0.62,14.16 1.19,13.42 2.03,12.84 3.14,12.40 1.39,6.45 -0.90,6.66 -1.82,6.35 -2.60,5.77 -3.22,4.92 -3.70,3.79 -6.65,4.73 -6.41,6.93 -6.70,7.81 -7.27,8.54 -8.11,9.12 -9.22,9.56 -7.48,15.51 -5.18,15.30 -4.26,15.61 -3.49,16.19 -2.86,17.04">
-        <request index="0" response="01100" foes="01100" cont="0"/>
-        <request index="1" response="11100" foes="11100" cont="0"/>
-        <request index="2" response="00011" foes="00011" cont="0"/>
-        <request index="3" response="00011" foes="00011" cont="0"/>
-        <request index="4" response="00010" foes="00010" cont="0"/>
+    <junction id="Xpp" type="priority" x="-6.51" y="11.47" incLanes="Bp_in_0 Bp_in_1 Ap_mid_0 Ap_mid_1" intLanes=":Xpp_0_0 :Xpp_1_0 :Xpp_1_1 :Xpp_3_0 :Xpp_3_1 :Xpp_5_0" shape="-7.32,19.16 -1.41,17.28 -1.65,15.09 -1.36,14.21 -0.80,13.48 0.04,12.89 1.16,12.45 -0.59,6.50 -2.88,6.70 -3.81,6.39 -4.59,5.80 -5.22,4.93 -5.70,3.78 -11.61,5.66 -11.37,7.85 -11.66,8.73 -12.23,9.46 -13.07,10.05 -14.18,10.49 -12.43,16.44 -10.14,16.23 -9.21,16.55 -8.43,17.14 -7.80,18.01">
+        <request index="0" response="011000" foes="011000" cont="0"/>
+        <request index="1" response="111000" foes="111000" cont="0"/>
+        <request index="2" response="111000" foes="111000" cont="0"/>
+        <request index="3" response="000000" foes="000111" cont="0"/>
+        <request index="4" response="000000" foes="000111" cont="0"/>
+        <request index="5" response="000000" foes="000110" cont="0"/>
     </junction>
 
-    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_2_0" dir="r" state="w"/>
-    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_3_0" dir="s" state="w"/>
-    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_3_1" dir="s" state="w"/>
-    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_2_0" dir="s" state="w"/>
-    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_2_1" dir="s" state="w"/>
-    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="0" via=":Xmm_4_0" dir="l" state="w"/>
-    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="w"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="w"/>
-    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_2_0" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_2_1" dir="s" state="w"/>
-    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="0" via=":Xpp_4_0" dir="l" state="w"/>
-    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="w"/>
-    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="w"/>
-    <connection from="Bm_mid" to="Ap_mid" fromLane="0" toLane="1" via=":Xpm_4_0" dir="l" state="w"/>
-    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="w"/>
-    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="w"/>
-    <connection from="Bp_mid" to="Am_mid" fromLane="0" toLane="1" via=":Xmp_1_0" dir="l" state="w"/>
+    <connection from="Am_in" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_3_0" dir="r" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="0" toLane="0" via=":Xmp_4_0" dir="s" state="m"/>
+    <connection from="Am_in" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_4_1" dir="s" state="m"/>
+    <connection from="Am_mid" to="Am_out" fromLane="0" toLane="0" via=":Xmm_3_0" dir="s" state="M"/>
+    <connection from="Am_mid" to="Am_out" fromLane="1" toLane="1" via=":Xmm_3_1" dir="s" state="M"/>
+    <connection from="Am_mid" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_5_0" dir="l" state="M"/>
+    <connection from="Ap_in" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_0_0" dir="r" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="0" toLane="0" via=":Xpm_1_0" dir="s" state="m"/>
+    <connection from="Ap_in" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_1_1" dir="s" state="m"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_3_0" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Ap_out" fromLane="1" toLane="1" via=":Xpp_3_1" dir="s" state="M"/>
+    <connection from="Ap_mid" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_5_0" dir="l" state="M"/>
+    <connection from="Bm_in" to="Am_out" fromLane="0" toLane="0" via=":Xmm_0_0" dir="r" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="0" toLane="0" via=":Xmm_1_0" dir="s" state="m"/>
+    <connection from="Bm_in" to="Bm_mid" fromLane="1" toLane="1" via=":Xmm_1_1" dir="s" state="m"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="0" toLane="0" via=":Xpm_3_0" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Bm_out" fromLane="1" toLane="1" via=":Xpm_3_1" dir="s" state="M"/>
+    <connection from="Bm_mid" to="Ap_mid" fromLane="1" toLane="1" via=":Xpm_5_0" dir="l" state="M"/>
+    <connection from="Bp_in" to="Ap_out" fromLane="0" toLane="0" via=":Xpp_0_0" dir="r" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="0" toLane="0" via=":Xpp_1_0" dir="s" state="m"/>
+    <connection from="Bp_in" to="Bp_mid" fromLane="1" toLane="1" via=":Xpp_1_1" dir="s" state="m"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="0" toLane="0" via=":Xmp_0_0" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Bp_out" fromLane="1" toLane="1" via=":Xmp_0_1" dir="s" state="M"/>
+    <connection from="Bp_mid" to="Am_mid" fromLane="1" toLane="1" via=":Xmp_2_0" dir="l" state="M"/>
 
     <connection from=":Xmm_0" to="Am_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xmm_1" to="Bm_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmm_2" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xmm_4" to="Bm_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xmm_1" to="Bm_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Am_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmm_3" to="Am_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmm_5" to="Bm_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xmp_0" to="Bp_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_1" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":Xmp_2" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":Xmp_3" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xmp_3" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_0" to="Bp_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xmp_2" to="Am_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xmp_3" to="Bp_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xmp_4" to="Am_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xpm_0" to="Bm_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":Xpm_1" to="Ap_mid" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":Xpm_3" to="Bm_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpm_4" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":Xpm_3" to="Bm_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpm_5" to="Ap_mid" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":Xpp_0" to="Ap_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":Xpp_1" to="Bp_mid" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Xpp_2" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":Xpp_4" to="Bp_mid" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":Xpp_1" to="Bp_mid" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":Xpp_3" to="Ap_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":Xpp_5" to="Bp_mid" fromLane="0" toLane="1" dir="l" state="M"/>
 
 </net>
