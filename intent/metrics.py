@@ -51,8 +51,8 @@ def _mean(values: np.ndarray) -> float | None:
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
-                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_ok_lane_exits", "goal_conf",
-                                              "goal_p_true", "lane_conf", "lane_p_true")}
+                                              "junction", "traj", "open_exits", "goal_off_lane", "goal_ok_lane_exits",
+                                              "goal_conf", "goal_p_true", "lane_conf", "lane_p_true")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)

@@ -271,11 +271,12 @@ def draw_dual_crossing(rng: np.random.Generator, name: str) -> ClusterSpec:
             start, end = on[0][1] - length * d, on[1][1] + length * d
             tag = f"{road}{'p' if s > 0 else 'm'}"
             nodes += [PlainNode(f"{tag}0", _pt(start), "dead_end"), PlainNode(f"{tag}1", _pt(end), "dead_end")]
-            n, v = lanes[road], speed[road]
-            edges += [PlainEdge(f"{tag}_in", f"{tag}0", on[0][0], n, _line(start, on[0][1]), v, prio[road], width, "center"),
-                      PlainEdge(f"{tag}_mid", on[0][0], on[1][0], n, _line(on[0][1], on[1][1]), v, median_prio, width,
-                                "center"),
-                      PlainEdge(f"{tag}_out", on[1][0], f"{tag}1", n, _line(on[1][1], end), v, prio[road], width, "center")]
+            for eid, from_id, to_id, p0, p1, priority in (
+                    (f"{tag}_in", f"{tag}0", on[0][0], start, on[0][1], prio[road]),
+                    (f"{tag}_mid", on[0][0], on[1][0], on[0][1], on[1][1], median_prio),
+                    (f"{tag}_out", on[1][0], f"{tag}1", on[1][1], end, prio[road])):
+                edges.append(PlainEdge(eid, from_id, to_id, lanes[road], _line(p0, p1), speed[road], priority, width,
+                                       "center"))
     params = {"crossing_deg": round(math.degrees(b - a), 1), "lanes": lanes,
               "medians_m": {k: round(v, 2) for k, v in medians.items()}, "control": control}
     return ClusterSpec(name, "dual_crossing", tuple(nodes), tuple(edges), tuple(sorted(cluster)), None, params)
