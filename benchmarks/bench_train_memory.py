@@ -34,6 +34,7 @@ def child(mode: str, data: list[Path], out: Path, epochs: int, threads: int) -> 
     from intent.config import RunConfig, resolve
     from intent.data import load_split
     from intent.train import dataset_folders, train
+    from simgen.dataset import read_manifest
 
     config = resolve("maam", None)
     config = RunConfig.from_saved({**config.to_dict(), "train": {**config.to_dict()["train"], "epochs": epochs,
@@ -41,7 +42,8 @@ def child(mode: str, data: list[Path], out: Path, epochs: int, threads: int) -> 
     if mode == "cache":
         for d in dataset_folders(data):
             for split in ("train", "val"):
-                load_split(d, split, config.features, progress=False, mapped=True)
+                if read_manifest(d).ids_in(split):  # a library of train junctions only has no val split
+                    load_split(d, split, config.features, progress=False, mapped=True)
         return
     train(data, out, config, progress=False, mapped=mode == "mapped")
 

@@ -139,15 +139,34 @@ def _cmd_report(args: argparse.Namespace) -> int:
     if unknown:
         raise InputError(f"--models: unknown model {unknown[0]!r}; choose from {', '.join(VARIANTS)}")
     configs = {m: resolve(m, args.config, args) for m in models}
-    try:
-        seeds = tuple(int(s) for s in args.seeds.split(",") if s.strip()) if args.seeds else ()
-    except ValueError:
-        raise InputError(f"--seeds: expected comma-separated integers, got {args.seeds!r}") from None
-    for seed in seeds:
-        check_range("--seeds", seed, SEED)
+    seeds = _seeds(args.seeds)
     results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),
                          seeds=seeds, progress=args.progress)
     print(format_report(results))
+    return 0
+
+
+def _seeds(text: str | None) -> tuple[int, ...]:
+    """--seeds S,S,.. as integers, each checked; () where not given."""
+    try:
+        seeds = tuple(int(s) for s in text.split(",") if s.strip()) if text else ()
+    except ValueError:
+        raise InputError(f"--seeds: expected comma-separated integers, got {text!r}") from None
+    for seed in seeds:
+        check_range("--seeds", seed, SEED)
+    return seeds
+
+
+def _cmd_scale(args: argparse.Namespace) -> int:
+    from intent.studies.scale import format_scale, run_scale
+
+    check_range("--draw-seed", args.draw_seed, SEED)
+    config = resolve(args.model, args.config, args)
+    results = run_scale(args.base, args.extra, args.out, config, sizes=[s.strip() for s in args.sizes.split(",")],
+                        seeds=_seeds(args.seeds) or (config.train.seed,), draw_seed=args.draw_seed,
+                        split=args.split, real_dirs=tuple(args.real), progress=args.progress)
+    print(format_scale(results))
+    print(f"wrote {args.out / 'scale.md'} and {args.out / 'scale.png'}")
     return 0
 
 
@@ -286,6 +305,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--progress", **progress)
     add_config_flags(p)
     p.set_defaults(func=_cmd_report)
+
+    p = sub.add_parser(
+        "scale", help="does scale pay? one recipe on more and more training junctions, scored on one fixed split",
+        description="Train the recipe on the train split of --base plus more and more junctions drawn from the train "
+        "split of --extra (nested: each size holds the smaller ones' junctions; an --extra junction with an id --base "
+        "holds is left out), validating on the pooled val splits, and score every size and seed on --base's --split "
+        "and on each --real dataset. Runs and evaluations already in --out are reused, so processes given different "
+        "--seeds can share the work; the last one to finish writes OUT/scale.json, scale.md and scale.png.")
+    p.add_argument("--base", type=Path, required=True, help="dataset whose train split every size holds and whose "
+                   "--split scores them (e.g. the paper preset)")
+    p.add_argument("--extra", type=Path, required=True, help="dataset the added training junctions are drawn from")
+    p.add_argument("--out", type=Path, required=True, help="study folder: views/, n<N>/seed<S>/, scale.json/.md/.png")
+    p.add_argument("--sizes", default="300,all", metavar="N,N,..",
+                   help="training junction counts, 'all' = base plus every drawable extra junction "
+                   "(default: %(default)s; the base's own count is always one of them)")
+    p.add_argument("--seeds", metavar="S,S,..", help="train and evaluate every size once per seed (default: --seed)")
+    p.add_argument("--draw-seed", type=int, default=0, help="seed of the order the extra junctions are drawn in")
+    p.add_argument("--split", default="unseen", choices=["unseen", "val", "seen", "all"])
+    p.add_argument("--real", type=Path, action="append", default=[],
+                   help="an imported real dataset scored zero-shot (split 'all'); repeatable")
+    p.add_argument("--model", default="maam", choices=sorted(VARIANTS), help="model variant (default: maam)")
+    p.add_argument("--config", type=Path, help="TOML overrides of the recipe")
+    p.add_argument("--progress", **progress)
+    add_config_flags(p)
+    p.set_defaults(func=_cmd_scale)
 
     p = sub.add_parser("robust", help="recall of one checkpoint on clean, 10 Hz, noisy and missing-lane variants")
     p.add_argument("--data", type=Path, required=True)

@@ -32,6 +32,7 @@ from intent.evaluate import predict, subset
 from intent.features import lane_feature_names
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
+from simgen.dataset import read_manifest
 
 
 def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Tensor, dict]:
@@ -156,6 +157,14 @@ def _pooled(per_dir: list[tuple[Path, list[IntersectionFeatures]]]) -> list[Inte
     return [f for _, feats in per_dir for f in feats]
 
 
+def _split_per_dir(data_dirs: list[Path], split: str, config: RunConfig, progress: bool, mapped: bool
+                   ) -> list[tuple[Path, list[IntersectionFeatures]]]:
+    """One split of each dataset; one without that split adds nothing (a library of train junctions
+    only, say), but some must hold it (else load_split's InputError)."""
+    holding = [d for d in data_dirs if read_manifest(d).ids_in(split)] or data_dirs[:1]
+    return [(d, load_split(d, split, config.features, progress=progress, mapped=mapped)) for d in holding]
+
+
 def dataset_folders(paths: Path | Sequence[Path]) -> list[Path]:
     """The dataset folders `paths` name: each a dataset folder, or a text file that lists them."""
     paths = [paths] if isinstance(paths, (str, Path)) else paths
@@ -217,10 +226,10 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
     tc = config.train
     torch.set_num_threads(tc.threads)
     torch.manual_seed(tc.seed)
-    per_dir = [(d, load_split(d, "train", config.features, progress=progress, mapped=mapped)) for d in data_dirs]
+    per_dir = _split_per_dir(data_dirs, "train", config, progress, mapped)
     train_feats = _pooled(per_dir)
-    val_feats = subset(_pooled([(d, load_split(d, "val", config.features, progress=progress, mapped=mapped))
-                                for d in data_dirs]), tc.val_max_trajectories, tc.seed)
+    val_feats = subset(_pooled(_split_per_dir(data_dirs, "val", config, progress, mapped)), tc.val_max_trajectories,
+                       tc.seed)
     out_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(out_dir / "config.json", json.dumps(config.to_dict(), indent=1))
     atomic_write_text(out_dir / DATA_RECORD, json.dumps({"data": [str(d.resolve()) for d in data_dirs]}, indent=1))

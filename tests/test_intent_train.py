@@ -427,3 +427,15 @@ def test_report_tables_give_roundabouts_their_own_rows():
     # single-node data only: no layout rows
     plain = format_report({"data": "d", "split": "unseen", "real": {}, "models": {"maam": {"frame_window": "w"}}})
     assert "roundabout" not in plain and "single node" not in plain
+
+
+def test_a_dataset_without_a_val_split_trains_only_beside_one_that_has_it(data, tmp_path, capsys):
+    from simgen.dataset import read_manifest
+
+    only_train = write_fixture_dataset(tmp_path / "only_train", n_per_lane=1, id_prefix="t_")
+    manifest = read_manifest(only_train)
+    manifest.intersections = {i: v for i, v in manifest.intersections.items() if v["split"] == "train"}
+    (only_train / "manifest.json").write_text(manifest.to_json())
+    assert main(["train", "--data", str(only_train), "--out", str(tmp_path / "alone"), *FAST]) == 2
+    assert "split 'val' has no intersections" in capsys.readouterr().err
+    assert main(["train", "--data", str(data), "--data", str(only_train), "--out", str(tmp_path / "both"), *FAST]) == 0
