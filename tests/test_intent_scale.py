@@ -71,6 +71,8 @@ def test_a_view_reads_the_same_features_through_the_extras_cache(extra, tmp_path
     assert sorted(p.name for p in (cache_root(extra)).rglob("*")) == cached  # read, nothing recomputed
     assert sorted(read_manifest(view).intersections) == ["b_t3a", "c_x4a"]
     assert linked_view(extra, ["b_t3a", "c_x4a"], tmp_path / "view") == tmp_path / "view"  # reused
+    with pytest.raises(InputError, match="not a view of the junctions drawn now"):
+        linked_view(extra, ["b_t3a"], tmp_path / "view")
 
 
 def test_scale_trains_nested_sizes_reuses_them_and_writes_table_and_figure(base, extra, tmp_path, capsys):
@@ -81,9 +83,9 @@ def test_scale_trains_nested_sizes_reuses_them_and_writes_table_and_figure(base,
     assert [a["train_junctions"] for a in results["arms"]] == [2, 3, 6]
     assert results["extra_left_out_same_id"] == 2
     pool = drawn_extra(base, extra, seed=0)[0]
-    assert sorted(read_manifest(out / "views" / "extra_1").intersections) == pool[:1]  # nested: the first of the draw
+    assert sorted(read_manifest(out / "views" / "draw0_extra_1").intersections) == pool[:1]  # nested: the first of the draw
     trained = json.loads((out / "n3" / "seed0" / "data.json").read_text())["data"]
-    assert trained == [str(base.resolve()), str((out / "views" / "extra_1").resolve())]
+    assert trained == [str(base.resolve()), str((out / "views" / "draw0_extra_1").resolve())]
     for arm in results["arms"]:
         assert 0.0 <= arm["goal_recall"] <= 1.0 and arm["split"] == "unseen"
         assert arm["goal_recall_synthetic"] is None and arm["junctions_city"] == 1  # the fixture's one test junction

@@ -6,10 +6,12 @@ so with an EXTRA of train junctions only every arm selects its epoch on BASE's v
 junction whose id BASE also holds (a city junction both libraries cut) is left out of the draw.
 Every arm is scored on BASE's unseen split and zero-shot on each real dataset.
 
-OUT/views/extra_<K>/   the K drawn junctions of EXTRA as a dataset of links (maps, shards, feature cache)
-OUT/n<N>/seed<S>/      one `intent train` run per arm and seed (reused when its best.pt exists), with
-                       eval_<name>.json beside it (reused too), so several processes can share the work
-OUT/scale.json, scale.md, scale.png   every arm over its seeds, the table and the figure
+OUT/views/draw<D>_extra_<K>/  the first K junctions of draw D of EXTRA, as a dataset of links to its
+                              maps, shards and feature cache
+OUT/n<N>/seed<S>/             one `intent train` run per size and seed (reused when its best.pt is
+                              there), with eval_<name>.json beside it (reused too), so several
+                              processes can share the work
+OUT/scale.json, .md, .png     every size over its seeds, the table and the figure
 """
 
 from __future__ import annotations
@@ -62,8 +64,8 @@ def arm_sizes(sizes: list[str], n_base: int, n_pool: int) -> list[int]:
 def linked_view(extra: Path, ids: list[str], out: Path) -> Path:
     """A dataset at `out` of EXTRA's junctions `ids`: links to their maps, shards and feature cache,
     and a manifest of just them (reused where one of the same ids is there; written whole or not at all)."""
-    if (out / "manifest.json").is_file() and sorted(read_manifest(out).intersections) == sorted(ids):
-        return out
+    if out.exists():
+        return _checked_view(out, ids)
     manifest = read_manifest(extra)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
@@ -83,12 +85,16 @@ def linked_view(extra: Path, ids: list[str], out: Path) -> Path:
         for reason, count in info.get("dropped", {}).items():
             dropped[reason] = dropped.get(reason, 0) + count
     write_manifest(tmp, replace(manifest, intersections=entries, dropped=dropped))
-    if out.exists():
-        shutil.rmtree(out)
     try:
         os.rename(tmp, out)
     except OSError:  # another process of the study made it first
         shutil.rmtree(tmp)
+    return _checked_view(out, ids)
+
+
+def _checked_view(out: Path, ids: list[str]) -> Path:
+    if not (out / "manifest.json").is_file() or sorted(read_manifest(out).intersections) != sorted(ids):
+        raise InputError(f"{out}: not a view of the junctions drawn now (other data or draw?); remove it")
     return out
 
 
@@ -157,7 +163,8 @@ def run_scale(base: Path, extra: Path, out: Path, config: RunConfig, *, sizes: l
                      "extra_left_out_same_id": clashes, "real": [str(r) for r in real_dirs], "arms": []}
     for n in arm_sizes(sizes, n_base, len(pool)):
         k = n - n_base
-        data = [base] + ([linked_view(extra, pool[:k], out / "views" / f"extra_{k}")] if k else [])
+        view = out / "views" / f"draw{draw_seed}_extra_{k}"
+        data = [base] + ([linked_view(extra, pool[:k], view)] if k else [])
         runs, per_junction = [], []
         for seed in seeds:
             run_config = replace(config, train=replace(config.train, seed=seed))
