@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -70,6 +71,10 @@ def test_a_view_reads_the_same_features_through_the_extras_cache(extra, tmp_path
         np.testing.assert_array_equal(np.asarray(f.goal_x), np.asarray(full[f.intersection_id].goal_x))
     assert sorted(p.name for p in (cache_root(extra)).rglob("*")) == cached  # read, nothing recomputed
     assert sorted(read_manifest(view).intersections) == ["b_t3a", "c_x4a"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert view.stat().st_mode & 0o777 == 0o777 & ~umask  # not mkdtemp's private folder
+    assert [p.name for p in view.parent.iterdir()] == ["view"]  # no staging folder left beside it
     assert linked_view(extra, ["b_t3a", "c_x4a"], tmp_path / "view") == tmp_path / "view"  # reused
     with pytest.raises(InputError, match="not a view of the junctions drawn now"):
         linked_view(extra, ["b_t3a"], tmp_path / "view")

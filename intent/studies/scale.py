@@ -33,7 +33,7 @@ from intent.data import cache_root
 from intent.evaluate import evaluate_checkpoint
 from intent.studies.report import over_seeds
 from intent.train import DATA_RECORD, train
-from simgen.dataset import map_path, read_manifest, shard_path, write_manifest
+from simgen.dataset import Manifest, map_path, read_manifest, shard_path, write_manifest
 
 SYNTHETIC_PREFIX = "synth_"  # netgen synth names its junctions synth_<seed>_<index>; the rest are cut from cities
 HEADLINE = ("goal_recall", "goal_recall_in_junction", "lane_recall")
@@ -69,27 +69,39 @@ def linked_view(extra: Path, ids: list[str], out: Path) -> Path:
     manifest = read_manifest(extra)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    try:
+        _fill_view(tmp, extra, manifest, ids)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp folders are private; the view is not
+        os.rename(tmp, out)
+    except OSError:
+        if not out.exists():
+            raise
+        # another process of the study made it first
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return _checked_view(out, ids)
+
+
+def _fill_view(folder: Path, extra: Path, manifest: Manifest, ids: list[str]) -> None:
+    """Links to EXTRA's maps, shards and cache for `ids`, and their manifest, in an empty folder."""
     for sub in ("maps", "frames"):
-        (tmp / sub).mkdir()
+        (folder / sub).mkdir()
     for iid in ids:
         for path in (map_path(extra, iid), shard_path(extra, iid)):
             # a link keeps the shard's size and mtime, the feature cache's stamp, so the cache stays valid
-            (tmp / path.parent.name / path.name).symlink_to(path.resolve())
+            (folder / path.parent.name / path.name).symlink_to(path.resolve())
     if not os.environ.get("INTENT_CACHE_DIR"):  # else the view gets a cache of its own there
         cache = cache_root(extra).resolve()
         cache.mkdir(parents=True, exist_ok=True)
-        cache_root(tmp).symlink_to(cache)
+        cache_root(folder).symlink_to(cache)
     entries = {iid: manifest.intersections[iid] for iid in ids}
     dropped: dict[str, int] = {}
     for info in entries.values():
         for reason, count in info.get("dropped", {}).items():
             dropped[reason] = dropped.get(reason, 0) + count
-    write_manifest(tmp, replace(manifest, intersections=entries, dropped=dropped))
-    try:
-        os.rename(tmp, out)
-    except OSError:  # another process of the study made it first
-        shutil.rmtree(tmp)
-    return _checked_view(out, ids)
+    write_manifest(folder, replace(manifest, intersections=entries, dropped=dropped))
 
 
 def _checked_view(out: Path, ids: list[str]) -> Path:
