@@ -243,7 +243,7 @@ def plot_scale(results: dict, path: Path) -> None:
               ("unseen city junctions, approach", "goal_recall_city"),
               ("unseen synthetic junctions, approach", "goal_recall_synthetic"),
               *((f"{Path(r).name} zero-shot, approach", f"real_{Path(r).name}_goal_recall") for r in results["real"])]
-    fig, ax = plt.subplots(figsize=(7.0, 4.4))
+    fig, ax = plt.subplots(figsize=(7.0, 5.2))
     for (label, key), colour in zip(series, plt.rcParams["axes.prop_cycle"].by_key()["color"]):
         per_seed = [[r[key] for r in a.get("runs", [a])] for a in arms]
         if any(y is None for ys in per_seed for y in ys):  # e.g. a split without synthetic junctions
@@ -258,7 +258,7 @@ def plot_scale(results: dict, path: Path) -> None:
     ax.set_ylabel("goal recall (top-1, per frame)")
     ax.set_title("Does scale pay? Each dot one seed, the line their mean")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     fig.tight_layout()
     tmp = path.with_name(f".{path.name}.tmp.png")
     fig.savefig(tmp, dpi=120)
