@@ -161,6 +161,8 @@ def _cmd_scale(args: argparse.Namespace) -> int:
     from intent.studies.scale import format_scale, run_scale
 
     check_range("--draw-seed", args.draw_seed, SEED)
+    if args.out.exists() and not args.out.is_dir():
+        raise InputError(f"--out {args.out}: is a file, not a study folder")
     config = resolve(args.model, args.config, args)
     results = run_scale(args.base, args.extra, args.out, config, sizes=[s.strip() for s in args.sizes.split(",")],
                         seeds=_seeds(args.seeds) or (config.train.seed,), draw_seed=args.draw_seed,

@@ -101,6 +101,11 @@ def test_scale_trains_nested_sizes_reuses_them_and_writes_table_and_figure(base,
     assert main(args) == 0  # everything reused
     assert (out / "n6" / "seed0" / "best.pt").stat().st_mtime_ns == stamp
     assert "scale: training" not in capsys.readouterr().err
+    # an evaluation is read back only for the checkpoint it was made from
+    best, scored = out / "n6" / "seed0" / "best.pt", out / "n6" / "seed0" / "eval_unseen.json"
+    before = scored.stat().st_mtime_ns
+    os.utime(best, ns=(stamp + 10**9, stamp + 10**9))
+    assert main(args) == 0 and scored.stat().st_mtime_ns != before
     # a run of another recipe where one is expected: refused, not read back as this one
     assert main([a if a != "64" else "32" for a in args]) == 2
     assert "a run of another recipe is there" in capsys.readouterr().err

@@ -137,11 +137,17 @@ def trained_run(data: list[Path], run_dir: Path, config: RunConfig, progress: bo
 
 
 def evaluated(best: Path, name: str, data: Path, split: str, threads: int, progress: bool) -> dict:
-    """The evaluation of best.pt on data's split, read from eval_<name>.json beside it when there."""
+    """The evaluation of best.pt on data's split, read from eval_<name>.json beside it when that was
+    made from this best.pt (its size and mtime)."""
     path = best.parent / f"eval_{name}.json"
+    st = best.stat()
+    stamp = [st.st_size, st.st_mtime_ns]
     if path.is_file():
-        return json.loads(path.read_text())
+        result = json.loads(path.read_text())
+        if result.get("checkpoint_stamp") == stamp:
+            return result
     result, _ = evaluate_checkpoint(data, split, best, progress=progress, threads=threads)
+    result["checkpoint_stamp"] = stamp
     atomic_write_text(path, json.dumps(result))
     return result
 
