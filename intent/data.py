@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from netgen.errors import InputError
+from netgen.io import plain_permissions
 from simgen.dataset import map_path, read_frames, read_manifest, read_map, shard_path, sorted_columns
 from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_features, lane_features, model_lag
 
@@ -227,9 +228,7 @@ def _write_cache(path: Path, meta: dict, arrays: dict[str, np.ndarray]) -> None:
         for k in _ARRAYS:
             np.save(tmp / f"{k}.npy", arrays[k], allow_pickle=False)
         (tmp / STAMP).write_text(json.dumps(meta))
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp folders are private; the cache is not
+        plain_permissions(tmp, 0o777)  # mkdtemp folders are private; the cache is not
         if path.exists():  # a folder is not renamed over a non-empty one: the stale one goes aside first
             os.replace(path, tmp.with_suffix(".old"))
         os.replace(tmp, path)

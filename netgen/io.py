@@ -12,6 +12,14 @@ from pathlib import Path
 from netgen.errors import InputError
 
 
+def plain_permissions(path: Path, mode: int) -> None:
+    """Give a mkstemp file (mode 0o666) or mkdtemp folder (0o777) the permissions a plain open() or
+    mkdir() would: `mode` less the umask."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, mode & ~umask)
+
+
 @contextmanager
 def atomic_path(path: Path):
     """Yield a temporary path beside `path`; it replaces `path` only if the block succeeds."""
@@ -21,10 +29,7 @@ def atomic_path(path: Path):
     os.close(fd)
     try:
         yield Path(tmp)
-        # mkstemp makes 0600 files; give the result the permissions a plain open() would.
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
+        plain_permissions(Path(tmp), 0o666)  # mkstemp makes 0600 files
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
@@ -90,9 +95,7 @@ def replaced_folder(target: Path, owned: Collection[str]) -> Iterator[Path]:
 
 
 def _swap(stage: Path, target: Path, owned: Collection[str]) -> None:
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(stage, 0o777 & ~umask)  # mkdtemp folders are private; the output is not
+    plain_permissions(stage, 0o777)  # mkdtemp folders are private; the output is not
     if not target.exists():
         os.replace(stage, target)
         return

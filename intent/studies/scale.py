@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections import Counter
 import shutil
 import sys
 import tempfile
@@ -27,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from netgen.errors import InputError
-from netgen.io import atomic_write_text
+from netgen.io import atomic_write_text, plain_permissions
 from intent.config import RunConfig
 from intent.data import cache_root
 from intent.evaluate import evaluate_checkpoint
@@ -37,6 +38,10 @@ from simgen.dataset import Manifest, map_path, read_manifest, shard_path, write_
 
 SYNTHETIC_PREFIX = "synth_"  # netgen synth names its junctions synth_<seed>_<index>; the rest are cut from cities
 HEADLINE = ("goal_recall", "goal_recall_in_junction", "lane_recall")
+
+
+def is_city(intersection_id: str) -> bool:
+    return not intersection_id.startswith(SYNTHETIC_PREFIX)
 
 
 def drawn_extra(base: Path, extra: Path, seed: int) -> tuple[list[str], int]:
@@ -71,9 +76,7 @@ def linked_view(extra: Path, ids: list[str], out: Path) -> Path:
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
         _fill_view(tmp, extra, manifest, ids)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp folders are private; the view is not
+        plain_permissions(tmp, 0o777)  # mkdtemp folders are private; the view is not
         os.rename(tmp, out)
     except OSError:
         if not out.exists():
@@ -97,11 +100,8 @@ def _fill_view(folder: Path, extra: Path, manifest: Manifest, ids: list[str]) ->
         cache.mkdir(parents=True, exist_ok=True)
         cache_root(folder).symlink_to(cache)
     entries = {iid: manifest.intersections[iid] for iid in ids}
-    dropped: dict[str, int] = {}
-    for info in entries.values():
-        for reason, count in info.get("dropped", {}).items():
-            dropped[reason] = dropped.get(reason, 0) + count
-    write_manifest(folder, replace(manifest, intersections=entries, dropped=dropped))
+    dropped = sum((Counter(info.get("dropped", {})) for info in entries.values()), Counter())
+    write_manifest(folder, replace(manifest, intersections=entries, dropped=dict(dropped)))
 
 
 def _checked_view(out: Path, ids: list[str]) -> Path:
@@ -155,9 +155,8 @@ def evaluated(best: Path, name: str, data: Path, split: str, threads: int, progr
 def by_source(per_intersection: dict) -> dict:
     """Frame-weighted goal recall over the synthetic and the city junctions of a per-intersection result."""
     out = {}
-    for source, test in (("synthetic", lambda i: i.startswith(SYNTHETIC_PREFIX)),
-                         ("city", lambda i: not i.startswith(SYNTHETIC_PREFIX))):
-        rows = [r for i, r in per_intersection.items() if test(i)]
+    for source, city in (("synthetic", False), ("city", True)):
+        rows = [r for i, r in per_intersection.items() if is_city(i) == city]
         frames = sum(r["frames"] for r in rows)
         out[f"goal_recall_{source}"] = sum(r["goal_recall"] * r["frames"] for r in rows) / frames if frames else None
         out[f"junctions_{source}"] = len(rows)
@@ -167,7 +166,7 @@ def by_source(per_intersection: dict) -> dict:
 def composition(data: list[Path]) -> dict:
     """What an arm trains on: junctions, of them cut from cities, and trajectories."""
     ids = {i: info for d in data for i, info in read_manifest(d).intersections.items() if info["split"] == "train"}
-    return {"train_junctions": len(ids), "train_city_junctions": sum(not i.startswith(SYNTHETIC_PREFIX) for i in ids),
+    return {"train_junctions": len(ids), "train_city_junctions": sum(map(is_city, ids)),
             "train_trajectories": sum(info["trajectories"] for info in ids.values())}
 
 
