@@ -170,6 +170,10 @@ class _Path:
 
 
 MAX_INNER_EDGES = 16  # a path through more inner roads than this is a tour of the cluster, not a way through
+# A lane change on an inner road needs this much of it. At lateral speeds of 0.5 to 1.5 m/s a vehicle
+# takes 1 to 3 s to cross half a lane; a ring segment between two close arms (0.2 m) or the median
+# of a narrow divided road (1.3 m) gives no room, and the paths that changed lanes there were never driven.
+LANE_CHANGE_MIN_M = 10.0
 
 
 def _vehicle_lanes(edge) -> list:
@@ -192,7 +196,8 @@ def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _cluster_paths(net, node_ids, include_uturns: bool) -> list[_Path]:
     """Every way through the cluster, one per (entrance lane, exit lane, inner roads driven): the one
-    with the fewest lane changes, then the shortest. A single node gives its connections."""
+    with the fewest lane changes (each on an inner road of `LANE_CHANGE_MIN_M` or more), then the
+    shortest. A single node gives its connections."""
     inside = set(node_ids)
 
     def side(edge) -> str:
@@ -203,8 +208,9 @@ def _cluster_paths(net, node_ids, include_uturns: bool) -> list[_Path]:
 
     def walk(start, cur, via, shapes, edges, changes) -> None:
         on_inner = side(cur.getEdge()) == "inner"
-        # On an inner road a vehicle may change lanes before its next connection.
-        for lane in [cur] + ([l for l in _vehicle_lanes(cur.getEdge()) if l is not cur] if on_inner else []):
+        # On an inner road long enough a vehicle may change lanes before its next connection.
+        can_change = on_inner and cur.getLength() >= LANE_CHANGE_MIN_M
+        for lane in [cur] + ([l for l in _vehicle_lanes(cur.getEdge()) if l is not cur] if can_change else []):
             if not on_inner:
                 lane_via, lane_shapes, extra = via, shapes, 0
             elif lane is cur:

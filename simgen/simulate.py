@@ -282,7 +282,8 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     none of them is on the way and at most `RESERVE_ROUNDS` times; they are `Recording.added`
     (routes adjusted where SUMO would choose the lane: `_Coverage._pinned`).
     Where SUMO drives every planned lane before three of its vehicles have missed it, none of this
-    happens and the run is the same as without it.
+    happens and the run is the same as without it. Through a cluster, the vehicles routed along a
+    path that changes lanes on an inner road are asked to make that change (`_InnerLaneChanges`).
 
     One context subscription on the junction (for a cluster, one of its nodes) reports every vehicle
     within `radius_m` of it per step.
@@ -301,6 +302,7 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     planned_lane = dict(planned_lane)
     cover = _Coverage(sumo, matcher or PathMatcher(()), keepers or {}, set(uncovered) if matcher else set(),
                       step_length_s, exit_margin_m)
+    changes = _InnerLaneChanges(sumo, matcher.lanes) if matcher is not None and matcher.is_cluster else None
     stall_steps = int(round(stall_s / step_length_s))
     spare = target + target // 20 + 1
     n_clean = 0  # arrived without a collision or teleport (an arrived vehicle cannot have one later)
@@ -313,6 +315,8 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
             step()
             sim = fetch_sim()
             keep(fetch(junction_id))
+            if changes is not None and changes.targets:
+                changes.step(per_step[-1], planned_lane)
             if sim[VAR_COLLIDING_VEHICLES_IDS]:
                 collided.update(sim[VAR_COLLIDING_VEHICLES_IDS])
             if sim[VAR_TELEPORT_STARTING_VEHICLES_IDS]:
@@ -335,6 +339,77 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
         finished = tuple(v for v in arrived if v not in bad)
         rec = _flatten(per_step, step_length_s, finished, frozenset(collided), frozenset(teleported), k)
     return replace(rec, added=tuple(cover.added))
+
+
+def inner_lane_targets(lane: VirtualLane, links) -> dict[str, int]:
+    """Per inner road of a path through a cluster that changes lanes on one: the lane index to be on
+    (empty for a path that keeps its lane, and for every path through a single node).
+
+    The index is the lane the path leaves that road by, or, where that lane runs on into the lane
+    the path leaves a later inner road by, that later one: the change is made as early as the roads
+    allow (a driver takes the ring lane for a late exit on entering the ring, not on the few metres
+    before the exit). `links(lane_id)` are the lanes a lane's connections lead to, beyond the
+    internal ones.
+    """
+    pieces = [v for v in lane.via_ids if not v.startswith(":")]
+    if not any(edge_of(a) == edge_of(b) for a, b in zip(pieces, pieces[1:])):
+        return {}
+    leave: dict[str, str] = {}  # inner road -> the lane of it the path leaves by
+    for piece in pieces:
+        leave[edge_of(piece)] = piece
+    roads = list(leave)
+    targets = {roads[-1]: index_of(leave[roads[-1]])}
+    for road, after in zip(roads[-2::-1], roads[:0:-1]):
+        early = f"{road}_{targets[after]}"
+        runs_on = f"{after}_{targets[after]}" in links(early)
+        targets[road] = targets[after] if runs_on else index_of(leave[road])
+    return {road: targets[road] for road in roads}
+
+
+class _InnerLaneChanges:
+    """Tells the vehicles routed along a path that changes lanes on an inner road of a cluster to
+    make the change (SUMO's drivers change lanes before a junction, and on the short inner roads of
+    a ring or a median they rarely did: most such paths went undriven). On each inner road of its
+    path a vehicle is asked for the road's target lane (`inner_lane_targets`), respecting the
+    others' gaps; the request ends where the vehicle leaves the cluster."""
+
+    REQUEST_S = 60.0  # longer than any drive through a cluster; ended on leaving it
+
+    def __init__(self, sumo, lanes: tuple[VirtualLane, ...]) -> None:
+        self.sumo = sumo
+
+        def links(lane_id: str) -> set[str]:
+            try:
+                return {link[0] for link in sumo.lane.getLinks(lane_id)}
+            except sumo.TraCIException:
+                return set()
+
+        self.targets = {vl.lane_id: t for vl in lanes if (t := inner_lane_targets(vl, links))}
+        self.asked: dict[str, str] = {}  # vehicle -> the inner road it was last asked on
+        self.done: set[str] = set()
+
+    def step(self, rows: dict, planned_lane: dict[str, str]) -> None:
+        for vid, row in rows.items():
+            targets = self.targets.get(planned_lane.get(vid))
+            if targets is None or vid in self.done:
+                continue
+            lane = row[VAR_LANE_ID]
+            if lane.startswith(":"):
+                continue
+            road = edge_of(lane)
+            if road in targets:
+                if self.asked.get(vid) != road:
+                    self.asked[vid] = road
+                    self._ask(vid, targets[road], self.REQUEST_S)
+            elif vid in self.asked:  # out of the cluster: its own lane choices again
+                self.done.add(vid)
+                self._ask(vid, index_of(lane), 0.0)
+
+    def _ask(self, vid: str, lane_index: int, duration_s: float) -> None:
+        try:
+            self.sumo.vehicle.changeLane(vid, lane_index, duration_s)
+        except self.sumo.TraCIException:
+            pass
 
 
 # Lane-change mode of a vehicle told to keep its lane: no strategic, cooperative, speed-gain or

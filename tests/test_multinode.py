@@ -290,3 +290,38 @@ def test_on_a_drawn_divided_road_crossing_the_median_has_the_right_of_way(tmp_pa
     medians = [p for e, p in prio.items() if e.endswith("_mid")]
     assert len(medians) == 4 and min(medians) > max(p for e, p in prio.items() if not e.endswith("_mid"))
     assert {n["type"] for n in meta["nodes"] if n["node_id"] in meta["cluster_nodes"]} == {"priority"}
+
+
+# --- driving the paths that change lanes on an inner road ----------------------------------------
+
+
+def _path(*pieces: str) -> "VirtualLane":
+    from netgen.intersection import VirtualLane
+
+    return VirtualLane("p", "X_out", "A_in", "A_in_1", "X_out_0", tuple(pieces), np.zeros((2, 2)), 0.0, 1.0)
+
+
+def test_a_path_that_changes_lanes_late_on_a_ring_is_asked_for_its_lane_from_the_first_ring_road():
+    from simgen.simulate import inner_lane_targets
+
+    # Ring roads r1 -> r2 -> r3, two lanes each, lane k running on into lane k.
+    def ring(lane_id):
+        road, k = lane_id.rsplit("_", 1)
+        nxt = {"r1": "r2", "r2": "r3"}.get(road)
+        return {f"{nxt}_{k}"} if nxt else set()
+
+    late = _path(":n1_0_0", "r1_1", ":n2_0_0", "r2_1", ":n3_0_0", "r3_1", "r3_0", ":n4_0_0")
+    assert inner_lane_targets(late, ring) == {"r1": 0, "r2": 0, "r3": 0}
+
+    # Where r1's outer lane does not run on into r2's, the change cannot come before r2.
+    def broken(lane_id):
+        return set() if lane_id == "r1_0" else ring(lane_id)
+
+    assert inner_lane_targets(late, broken) == {"r1": 1, "r2": 0, "r3": 0}
+
+
+def test_a_path_that_keeps_its_lane_or_crosses_one_node_is_left_to_the_drivers():
+    from simgen.simulate import inner_lane_targets
+
+    assert inner_lane_targets(_path(":n1_0_0", "r1_1", ":n2_0_0", "r2_1", ":n3_0_0"), lambda lane: set()) == {}
+    assert inner_lane_targets(_path(":c_3_0", ":c_3_1"), lambda lane: set()) == {}
