@@ -325,3 +325,25 @@ def test_a_path_that_keeps_its_lane_or_crosses_one_node_is_left_to_the_drivers()
 
     assert inner_lane_targets(_path(":n1_0_0", "r1_1", ":n2_0_0", "r2_1", ":n3_0_0"), lambda lane: set()) == {}
     assert inner_lane_targets(_path(":c_3_0", ":c_3_1"), lambda lane: set()) == {}
+
+
+@pytest.mark.slow
+def test_every_path_that_changes_lanes_between_two_staggered_nodes_is_driven(tmp_path):
+    # split_0_001 of the library (seed 0): two nodes 12 to 22 m apart along a two-lane through road.
+    folder = build_cluster_junction("split", 1, tmp_path / "net", SynthConfig(seed=0))
+    meta = json.loads((folder / "junction.json").read_text())
+    assert meta["layout"] == "staggered"
+    lib = tmp_path / "lib"
+    lib.mkdir()
+    (lib / "catalogue.json").write_text(json.dumps([
+        {"id": "st", "net": str(folder / "net.net.xml"), "junction": meta["junction"], "split": "train"}]))
+    out = tmp_path / "data"
+    assert simgen_main(["run", "--networks", str(lib), "--out", str(out), "--preset", "small",
+                        "--trajectories-train", "24", "--sim-time-cap-s", "600"]) == 0
+    it = read_map(out, "st")
+    pieces = {vl.lane_id: [p for p in vl.via_ids if not p.startswith(":")] for vl in it.lanes}
+    changing = {lane for lane, p in pieces.items() if any(a.rsplit("_", 1)[0] == b.rsplit("_", 1)[0]
+                                                          for a, b in zip(p, p[1:]))}
+    assert len(changing) >= 8
+    driven = set(pq.read_table(out / "frames" / "st.parquet", columns=["lane_label_id"]).column(0).to_pylist())
+    assert changing <= driven

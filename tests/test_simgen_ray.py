@@ -9,6 +9,7 @@ file through Ray's object store and sends its shard back the same way (see simge
 from __future__ import annotations
 
 import os
+import secrets
 import signal
 import socket
 import subprocess
@@ -72,9 +73,16 @@ class Cluster:
 
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory) -> Iterator[Cluster]:
-    """A Ray head of 2 CPUs, as the README starts one; stopped (its process group only) at the end."""
+    """A Ray head of 2 CPUs, as the README starts one; stopped (its process group only) at the end.
+
+    Ray 2.61 and later refuse to start a cluster without an authentication token: the head and this
+    process (the client) get one through the environment, not the user's ~/.ray."""
     log = tmp_path_factory.mktemp("ray") / "head.log"
     port = _free_port()
+    auth = {"RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN": secrets.token_hex(32)}
+    env = pytest.MonkeyPatch()
+    for name, value in auth.items():
+        env.setenv(name, value)
     with log.open("w") as sink:
         proc = subprocess.Popen([str(Path(sys.executable).with_name("ray")), "start", "--head", f"--port={port}",
                                  "--num-cpus=2", "--include-dashboard=false", "--disable-usage-stats", "--block"],
@@ -95,6 +103,7 @@ def cluster(tmp_path_factory) -> Iterator[Cluster]:
             os.killpg(proc.pid, signal.SIGKILL)  # whatever of its own group is left
         except ProcessLookupError:
             pass
+        env.undo()
 
 
 @contextmanager
