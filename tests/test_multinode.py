@@ -14,7 +14,7 @@ import pytest
 from conftest import build_net
 from netgen.cli import main as netgen_main
 from netgen.errors import InputError
-from netgen.intersection import CLUSTER_JOIN_M, intersections_equal
+from netgen.intersection import CLUSTER_JOIN_M, VirtualLane, intersections_equal
 from netgen.lanegraph import LaneGraph, MapLane, build_intersections, cluster_kind
 from netgen.sumo_net import discover_intersections, read_intersection
 from netgen.synth import SynthConfig
@@ -295,9 +295,7 @@ def test_on_a_drawn_divided_road_crossing_the_median_has_the_right_of_way(tmp_pa
 # --- driving the paths that change lanes on an inner road ----------------------------------------
 
 
-def _path(*pieces: str) -> "VirtualLane":
-    from netgen.intersection import VirtualLane
-
+def _path(*pieces: str) -> VirtualLane:
     return VirtualLane("p", "X_out", "A_in", "A_in_1", "X_out_0", tuple(pieces), np.zeros((2, 2)), 0.0, 1.0)
 
 
