@@ -327,7 +327,7 @@ def test_a_path_that_keeps_its_lane_or_crosses_one_node_is_left_to_the_drivers()
 
 @pytest.mark.slow
 def test_every_path_that_changes_lanes_between_two_staggered_nodes_is_driven(tmp_path):
-    # split_0_001 of the library (seed 0): two nodes 12 to 22 m apart along a two-lane through road.
+    # split_0_001 of the library (seed 0): two nodes joined by a two-lane road 13 m long.
     folder = build_cluster_junction("split", 1, tmp_path / "net", SynthConfig(seed=0))
     meta = json.loads((folder / "junction.json").read_text())
     assert meta["layout"] == "staggered"
