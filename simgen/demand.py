@@ -91,6 +91,11 @@ def inner_roads(lane_ids) -> tuple[str, ...]:
     return tuple(roads)
 
 
+def changes_lanes_inside(lane_ids) -> bool:
+    """Whether a path's connector pieces change lanes on an inner road (two lanes of one road in a row)."""
+    return sum(not piece.startswith(":") for piece in lane_ids) > len(inner_roads(lane_ids))
+
+
 def index_of(lane_id: str) -> int:
     return int(lane_id.rsplit("_", 1)[1])
 

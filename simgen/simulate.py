@@ -19,7 +19,7 @@ import numpy as np
 
 from netgen.intersection import Intersection, VirtualLane
 from simgen.config import RunConfig
-from simgen.demand import Approach, LaneInfo, VehiclePlan, edge_of, index_of
+from simgen.demand import Approach, LaneInfo, VehiclePlan, changes_lanes_inside, edge_of, index_of
 from simgen.label import PathMatcher
 from simgen.recording import Recording
 
@@ -303,6 +303,8 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
     cover = _Coverage(sumo, matcher or PathMatcher(()), keepers or {}, set(uncovered) if matcher else set(),
                       step_length_s, exit_margin_m)
     changes = _InnerLaneChanges(sumo, matcher.lanes) if matcher is not None and matcher.is_cluster else None
+    if changes is not None and not changes.targets:  # every path keeps its lane
+        changes = None
     stall_steps = int(round(stall_s / step_length_s))
     spare = target + target // 20 + 1
     n_clean = 0  # arrived without a collision or teleport (an arrived vehicle cannot have one later)
@@ -315,7 +317,7 @@ def record(sumo, junction_id: str, radius_m: float, step_length_s: float, target
             step()
             sim = fetch_sim()
             keep(fetch(junction_id))
-            if changes is not None and changes.targets:
+            if changes is not None:
                 changes.step(per_step[-1], planned_lane)
             if sim[VAR_COLLIDING_VEHICLES_IDS]:
                 collided.update(sim[VAR_COLLIDING_VEHICLES_IDS])
@@ -351,12 +353,12 @@ def inner_lane_targets(lane: VirtualLane, links) -> dict[str, int]:
     before the exit). `links(lane_id)` are the lanes a lane's connections lead to, beyond the
     internal ones.
     """
-    pieces = [v for v in lane.via_ids if not v.startswith(":")]
-    if not any(edge_of(a) == edge_of(b) for a, b in zip(pieces, pieces[1:])):
+    if not changes_lanes_inside(lane.via_ids):
         return {}
     leave: dict[str, str] = {}  # inner road -> the lane of it the path leaves by
-    for piece in pieces:
-        leave[edge_of(piece)] = piece
+    for piece in lane.via_ids:
+        if not piece.startswith(":"):
+            leave[edge_of(piece)] = piece
     roads = list(leave)
     targets = {roads[-1]: index_of(leave[roads[-1]])}
     for road, after in zip(roads[-2::-1], roads[:0:-1]):
@@ -385,24 +387,28 @@ class _InnerLaneChanges:
                 return set()
 
         self.targets = {vl.lane_id: t for vl in lanes if (t := inner_lane_targets(vl, links))}
+        self.watched: dict[str, dict[str, int]] = {}  # vehicle -> its path's targets, until it leaves the cluster
+        self.planned_seen = 0  # entries of `planned_lane` looked at (reserve copies are appended to it)
         self.asked: dict[str, str] = {}  # vehicle -> the inner road it was last asked on
-        self.done: set[str] = set()
 
     def step(self, rows: dict, planned_lane: dict[str, str]) -> None:
-        for vid, row in rows.items():
-            targets = self.targets.get(planned_lane.get(vid))
-            if targets is None or vid in self.done:
-                continue
-            lane = row[VAR_LANE_ID]
+        if len(planned_lane) > self.planned_seen:
+            for vid in islice(planned_lane, self.planned_seen, None):
+                if planned_lane[vid] in self.targets:
+                    self.watched[vid] = self.targets[planned_lane[vid]]
+            self.planned_seen = len(planned_lane)
+        # only the few watched vehicles in view, not every vehicle of the step, reach Python
+        for vid in sorted(rows.keys() & self.watched.keys()):
+            lane = rows[vid][VAR_LANE_ID]
             if lane.startswith(":"):
                 continue
             road = edge_of(lane)
-            if road in targets:
+            if road in self.watched[vid]:
                 if self.asked.get(vid) != road:
                     self.asked[vid] = road
-                    self._ask(vid, targets[road], self.REQUEST_S)
+                    self._ask(vid, self.watched[vid][road], self.REQUEST_S)
             elif vid in self.asked:  # out of the cluster: its own lane choices again
-                self.done.add(vid)
+                del self.watched[vid]
                 self._ask(vid, index_of(lane), 0.0)
 
     def _ask(self, vid: str, lane_index: int, duration_s: float) -> None:

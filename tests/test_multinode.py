@@ -21,6 +21,7 @@ from netgen.synth import SynthConfig
 from netgen.synth_cluster import build_cluster_junction
 from simgen.cli import main as simgen_main
 from simgen.dataset import read_map, trajectories
+from simgen.demand import changes_lanes_inside
 from simgen.label import PathMatcher
 
 RING_R_M = 20.0
@@ -339,9 +340,7 @@ def test_every_path_that_changes_lanes_between_two_staggered_nodes_is_driven(tmp
     assert simgen_main(["run", "--networks", str(lib), "--out", str(out), "--preset", "small",
                         "--trajectories-train", "24", "--sim-time-cap-s", "600"]) == 0
     it = read_map(out, "st")
-    pieces = {vl.lane_id: [p for p in vl.via_ids if not p.startswith(":")] for vl in it.lanes}
-    changing = {lane for lane, p in pieces.items() if any(a.rsplit("_", 1)[0] == b.rsplit("_", 1)[0]
-                                                          for a, b in zip(p, p[1:]))}
+    changing = {vl.lane_id for vl in it.lanes if changes_lanes_inside(vl.via_ids)}
     assert len(changing) >= 8
     driven = set(pq.read_table(out / "frames" / "st.parquet", columns=["lane_label_id"]).column(0).to_pylist())
     assert changing <= driven
