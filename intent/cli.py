@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
-from netgen.io import atomic_write_text
+from netgen.io import FIGURE, OutputKind, atomic_write_text, check_output_file, has_keys, is_within, json_result, same_path
 from netgen.config import AT_LEAST_ONE, SEED, Range, check_range
 from intent.studies.ceiling import CEILING_RANGES, DEFAULT_INPUTS, INPUT_GROUPS, MODEL_INPUTS
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
@@ -26,27 +25,28 @@ from intent.studies.robustness import NOISE_RANGES
 OPTION_RANGES: dict[str, Range] = {**NOISE_RANGES, **CEILING_RANGES, "threads": TRAIN_RANGES["threads"]}
 
 
-def check_options(args: argparse.Namespace, outputs: Sequence[str] = ()) -> None:
-    """Every numeric option given in range and every output file writable, before any work starts."""
+ANY_FILE = OutputKind("file", lambda path: True)  # a bare output dest: only where it can be written
+EVAL_JSON = json_result("intent eval", has_keys("model", "split", "frame_window", "goal_recall"))
+ROBUST_JSON = json_result("intent robust", lambda d: bool(d) and all(
+    isinstance(v, dict) and v.get("variant") == k for k, v in d.items()))  # {variant: its summary}
+REPORT_JSON = json_result("intent report", has_keys("data", "split", "models", "real"))
+REPORT_MD = OutputKind("table of intent report (report.json beside it)", lambda p: REPORT_JSON.is_ours(p.with_suffix(".json")))
+CEILING_JSON = json_result("intent ceiling", has_keys("shared_lane_frames", "window_recall_if_every_other_frame_right"))
+
+
+def check_options(args: argparse.Namespace, outputs: Sequence[str] | Mapping[str, OutputKind] = (),
+                  inputs: Sequence[str] = ()) -> None:
+    """Every numeric option given in range and every output file one that may be written (a dest with its
+    kind; a bare dest: writable), none of the `inputs` dests, before any work starts."""
     for dest, allowed in OPTION_RANGES.items():
         value = getattr(args, dest, None)
         if value is not None:
             check_range("--" + dest.replace("_", "-"), value, allowed)
-    for dest in outputs:
+    kinds = outputs if isinstance(outputs, Mapping) else dict.fromkeys(outputs, ANY_FILE)
+    sources = [getattr(args, dest) for dest in inputs]
+    for dest, kind in kinds.items():
         if getattr(args, dest) is not None:
-            check_output_file(getattr(args, dest), "--" + dest.replace("_", "-"))
-
-
-def check_output_file(path: Path, option: str) -> None:
-    """InputError unless `path` can be written: not a folder, below a folder that exists or can be made."""
-    path = Path(path)
-    if path.is_dir():
-        raise InputError(f"{option} {path}: is a folder, not a file")
-    existing = next(p for p in (path.absolute().parent, *path.absolute().parents) if p.exists())
-    if not existing.is_dir():
-        raise InputError(f"{option} {path}: {existing} is a file, not a folder")
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise InputError(f"{option} {path}: cannot write in {existing}")
+            check_output_file(getattr(args, dest), kind, sources, "--" + dest.replace("_", "-"))
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
@@ -62,11 +62,11 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from intent.evaluate import evaluate_checkpoint, plot_calibration, plot_recall_vs_entry
     from intent.metrics import format_summary
 
-    check_options(args, ("json", "predictions", "plot", "calibration_plot"))
-    if args.predictions is not None:
-        from intent.export import check_predictions_path
+    from intent.export import PREDICTIONS
 
-        check_predictions_path(args.predictions)  # before the evaluation, not after it
+    check_options(args, {"json": EVAL_JSON, "predictions": PREDICTIONS, "plot": FIGURE, "calibration_plot": FIGURE},
+                  inputs=("checkpoint", "data"))  # before the evaluation, not after it
+    _distinct_outputs(args, ("json", "predictions", "plot", "calibration_plot"))
     window = None if args.every_frame else args.max_time_to_entry_s
     result, preds = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
                                         max_time_to_entry_s=window, threads=args.threads,
@@ -79,7 +79,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
                       "split": args.split, "goal_readout": result["goal_readout"]}
         write_predictions(args.predictions, args.data, preds, provenance)
     if args.json is not None:
-        atomic_write_text(args.json, json.dumps(result, indent=1))
+        atomic_write_text(args.json, json.dumps({"generator": "intent eval", **result}, indent=1))
     if args.plot is not None:
         plot_recall_vs_entry(result, args.plot)
     if args.calibration_plot is not None:
@@ -87,10 +87,19 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _distinct_outputs(args: argparse.Namespace, dests: Sequence[str]) -> None:
+    """InputError where two output options name the same file: the later write would replace the earlier."""
+    given = [(d, getattr(args, d)) for d in dests if getattr(args, d) is not None]
+    for i, (a, path_a) in enumerate(given):
+        for b, path_b in given[i + 1:]:
+            if same_path(path_a, path_b):
+                raise InputError(f"--{a.replace('_', '-')} and --{b.replace('_', '-')} both name {path_a}")
+
+
 def _cmd_show(args: argparse.Namespace) -> int:
     from intent.show import show_trajectory
 
-    check_output_file(args.output, "--output")
+    check_options(args, {"output": FIGURE}, inputs=("checkpoint", "data"))
     print(json.dumps(show_trajectory(args.data, args.trajectory, args.checkpoint, args.output)))
     return 0
 
@@ -125,7 +134,6 @@ def _cmd_predict(args: argparse.Namespace) -> int:
 def _cmd_export(args: argparse.Namespace) -> int:
     from intent.onnx_export import export_onnx
 
-    check_output_file(args.out, "--out")
     meta = export_onnx(args.checkpoint, args.out, goal_readout=args.goal_readout)
     print(json.dumps({"out": str(args.out), **meta}))
     return 0
@@ -140,6 +148,11 @@ def _cmd_report(args: argparse.Namespace) -> int:
         raise InputError(f"--models: unknown model {unknown[0]!r}; choose from {', '.join(VARIANTS)}")
     configs = {m: resolve(m, args.config, args) for m in models}
     seeds = _seeds(args.seeds)
+    for data in (args.data, *args.real):
+        if is_within(args.out, data):
+            raise InputError(f"--out {args.out}: lies inside the input dataset {data}; nothing written")
+    check_output_file(args.out / "report.json", REPORT_JSON, option="--out")
+    check_output_file(args.out / "report.md", REPORT_MD, option="--out")
     results = run_report(args.data, args.out, configs, split=args.split, real_dirs=tuple(args.real),
                          seeds=seeds, progress=args.progress)
     print(format_report(results))
@@ -175,7 +188,7 @@ def _cmd_scale(args: argparse.Namespace) -> int:
 def _cmd_robust(args: argparse.Namespace) -> int:
     from intent.studies.robustness import NoiseSpec, format_robustness, run_robustness
 
-    check_options(args, ("json",))
+    check_options(args, {"json": ROBUST_JSON}, inputs=("checkpoint", "data"))
     variants = tuple(v for v in args.variants.split(",") if v)
     noise = NoiseSpec(position_sigma_m=args.position_sigma_m, heading_sigma_deg=args.heading_sigma_deg,
                       drop_prob=args.drop_prob)
@@ -192,7 +205,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
 def _cmd_ceiling(args: argparse.Namespace) -> int:
     from intent.studies.ceiling import format_ceiling, run_ceiling
 
-    check_options(args, ("json",))
+    check_options(args, {"json": CEILING_JSON}, inputs=("data", "fit_data"))
     result = run_ceiling(args.data, args.split, history_s=args.history_s, max_time_to_entry_s=args.max_time_to_entry_s,
                          seed=args.seed, max_train_frames=args.max_train_frames, fit_data_dir=args.fit_data,
                          inputs=tuple(g for g in args.inputs.split(",") if g), progress=args.progress)

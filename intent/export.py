@@ -16,7 +16,7 @@ import pyarrow.parquet as pq
 
 from netgen.errors import InputError
 from netgen.intersection import Intersection
-from netgen.io import atomic_path
+from netgen.io import OutputKind, atomic_path, check_output_file
 from simgen.dataset import read_map
 from intent.data import frame_columns
 from intent.evaluate import FramePredictions
@@ -89,20 +89,21 @@ def predictions_table(pred: FramePredictions, intersection: Intersection, frame:
                            goal_label=np.repeat(f.goal_label, per_traj), lane_label=f.lane_label, reach=pred.lane_exits)
 
 
-def check_predictions_path(path: Path) -> None:
-    """InputError if path exists and is not a predictions file of ours: only such a file is replaced."""
-    path = Path(path)
-    if not path.exists() and not path.is_symlink():
-        return
-    if path.is_dir():
-        raise InputError(f"{path}: is a folder; --predictions names the Parquet file to write")
+def is_predictions(path: Path) -> bool:
+    """Whether a file is a predictions Parquet of ours: the schema, with our provenance metadata."""
     try:
         schema = pq.read_schema(path)
     except Exception:  # pyarrow raises several types for what is not Parquet
-        schema = None
-    if schema is None or b"intent" not in (schema.metadata or {}) or schema.names != PREDICTIONS_SCHEMA.names:
-        raise InputError(f"{path}: exists and is not a predictions file of intent eval; nothing written "
-                         "(choose another --predictions)")
+        return False
+    return b"intent" in (schema.metadata or {}) and schema.names == PREDICTIONS_SCHEMA.names
+
+
+PREDICTIONS = OutputKind("predictions file of intent eval or intent predict", is_predictions)
+
+
+def check_predictions_path(path: Path, inputs=(), option: str = "--predictions") -> None:
+    """InputError if path exists and is not a predictions file of ours: only such a file is replaced."""
+    check_output_file(path, PREDICTIONS, inputs, option)
 
 
 def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions], provenance: dict) -> int:

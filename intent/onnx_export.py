@@ -30,11 +30,25 @@ from pathlib import Path
 import torch
 
 from netgen.errors import InputError
-from netgen.io import atomic_path
+from netgen.io import OutputKind, atomic_path, check_output_file
 from intent.features import GOAL_FEATURES, lane_feature_names
 from intent.model import IntentModel, StepNetwork
 
 OPSET = 17
+
+
+def is_exported(path: Path) -> bool:
+    """Whether a file is an ONNX model this export wrote: its metadata names the intent model."""
+    try:
+        import onnx
+
+        proto = onnx.load_model(str(path), load_external_data=False)
+    except Exception:  # onnx raises protobuf's DecodeError, ValueError, ... for what is no ONNX model
+        return False
+    return any(p.key == "intent_model" for p in proto.metadata_props)
+
+
+ONNX_MODEL = OutputKind("ONNX model of intent export", is_exported, lambda: {".onnx"})
 
 
 def export_to(f, model: IntentModel, goal_readout: str) -> list[str]:
@@ -68,6 +82,7 @@ def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = 
         import onnx
     except ImportError:
         raise InputError("intent export needs the onnx package: pip install 'openset-intersection-intent[deploy]'") from None
+    check_output_file(out_path, ONNX_MODEL, inputs=(checkpoint,))
     model, config, _ = load_model(Path(checkpoint))
     if not isinstance(model, IntentModel):
         raise InputError(f"{checkpoint}: model {config.model.name!r} is not a neural network; nothing to export")

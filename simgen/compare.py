@@ -36,10 +36,12 @@ import numpy as np
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, point_at_s, project_to_polyline, wrap_angle
 from netgen.intersection import Intersection, VirtualLane
-from netgen.io import atomic_path, atomic_write_text, output_dir
+from netgen.io import FIGURE, atomic_path, atomic_write_text, check_output_file, has_keys, is_within, json_result, output_dir
 from simgen.dataset import (CURVED_THRESHOLD_DEG, SPLIT_ALIASES, read_frames, read_manifest, read_map,
                             sorted_columns)
 
+GENERATOR = "simgen compare"
+COMPARE_JSON = json_result(GENERATOR, has_keys("window_s", "datasets", "distances"))
 WINDOW_S = 5.0
 BIN_S = 0.5  # the figure's and the JSON's profiles: one median per half second of time to entry
 RATE_SPAN_S = 0.5  # deceleration: speed change over this span, centred on the frame
@@ -464,13 +466,20 @@ def _cmd(args: argparse.Namespace) -> int:
         read_manifest(data)
     if args.out.exists() and not args.out.is_dir():
         raise InputError(f"{args.out}: exists and is not a folder")
+    inputs = [args.sim, *args.real]
+    for data in inputs:
+        if is_within(args.out, data):
+            raise InputError(f"--out {args.out}: lies inside the input dataset {data}; nothing written")
+    check_output_file(args.out / "compare.json", COMPARE_JSON, inputs)
+    check_output_file(args.out / "compare.png", FIGURE, inputs)
     sim = dataset_samples(args.sim, args.split, progress=args.progress)
     reals = [dataset_samples(r, "all", progress=args.progress) for r in args.real]
     result = compare(sim, reals)
     result["datasets"] = {k: {**v, "data": str(p)} for (k, v), p in zip(result["datasets"].items(),
                                                                          [args.sim, *args.real])}
     with output_dir(args.out) as out:
-        atomic_write_text(out / "compare.json", json.dumps(result, indent=1, allow_nan=False))
+        atomic_write_text(out / "compare.json", json.dumps({"generator": GENERATOR, **result}, indent=1,
+                                                           allow_nan=False))
         plot_comparison(sim, reals, out / "compare.png")
     print(format_table(result))
     print(f"simgen compare: wrote {args.out / 'compare.json'} and {args.out / 'compare.png'}")

@@ -21,7 +21,7 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 
 from netgen.errors import InputError
-from netgen.io import atomic_path, atomic_write_text
+from netgen.io import OutputKind, atomic_path, atomic_write_text, check_output_file, check_output_folder
 from simgen.dataset import Manifest, Trajectory, read_frames, read_manifest, trajectories
 
 TRACK_IDS_NAME = "track_ids.json"
@@ -52,6 +52,32 @@ def track_format(map_path: Path) -> str:
     if fmt == "osm" and is_lanelet2(map_path):
         return "interaction"
     raise InputError(f"{map_path}: tracks go beside a Lanelet2 (.osm) or CommonRoad (.xml, .xml.xz) map only")
+
+
+def is_export(folder: Path) -> bool:
+    """Whether a folder holds an export of ours: the track_ids.json beside its tracks."""
+    folder = Path(folder)
+    return (folder / TRACK_IDS_NAME).is_file() or any(folder.glob(f"recorded_trackfiles/*/{TRACK_IDS_NAME}"))
+
+
+def _written_here(path: Path) -> bool:
+    """Whether a track or map file is one an export wrote: its folder's track_ids.json (INTERACTION: the
+    scenario's tracks folder, whose maps/ file sits two levels up) says so."""
+    path = Path(path)
+    if path.parent.name == "maps":
+        return (path.parent.parent / "recorded_trackfiles" / path.stem / TRACK_IDS_NAME).is_file()
+    return (path.parent / TRACK_IDS_NAME).is_file()
+
+
+EXPORTED_FILE = OutputKind("file of simgen export (track_ids.json beside it)", _written_here)
+
+
+def check_export_out(data_dir: Path, map_path: Path, out_dir: Path, outputs: list[Path]) -> None:
+    """InputError unless out_dir is absent, empty or an export of ours, overlaps neither input, and each
+    of `outputs` may be written there: none the map itself, none a file the export did not write."""
+    check_output_folder(out_dir, is_export, f"export ({TRACK_IDS_NAME} of simgen export)", [data_dir, map_path])
+    for path in outputs:
+        check_output_file(path, EXPORTED_FILE, [map_path, data_dir])
 
 
 def dataset_trajectories(data_dir: Path, split: str = "all", manifest: Manifest | None = None) -> list[Trajectory]:
@@ -94,11 +120,13 @@ def write_interaction(data_dir: Path, map_path: Path, out_dir: Path, split: str 
     if not map_path.is_file():
         raise InputError(f"{map_path}: no such map file")
     scenario = map_path.name.split(".")[0]
+    tracks = out_dir / "recorded_trackfiles" / scenario
+    check_export_out(data_dir, map_path, out_dir, [out_dir / "maps" / f"{scenario}.osm", tracks / "vehicle_tracks_000.csv",
+                                                   tracks / TRACK_IDS_NAME])
     manifest = read_manifest(data_dir)
     table, names = interaction_table(dataset_trajectories(data_dir, split, manifest), manifest.step_length_s)
     with atomic_path(out_dir / "maps" / f"{scenario}.osm") as tmp:
         shutil.copyfile(map_path, tmp)
-    tracks = out_dir / "recorded_trackfiles" / scenario
     with atomic_path(tracks / "vehicle_tracks_000.csv") as tmp:
         pacsv.write_csv(table, tmp)
     atomic_write_text(tracks / TRACK_IDS_NAME, json.dumps(names, indent=1) + "\n")
@@ -110,6 +138,8 @@ def write_commonroad(data_dir: Path, scenario_path: Path, out_dir: Path, split: 
     from netgen.commonroad_map import parse_scenario
 
     scenario_path, out_dir = Path(scenario_path), Path(out_dir)
+    name = scenario_path.name.split(".")[0]
+    check_export_out(data_dir, scenario_path, out_dir, [out_dir / f"{name}.xml", out_dir / TRACK_IDS_NAME])
     root = parse_scenario(scenario_path)
     manifest = read_manifest(data_dir)
     step_s = manifest.step_length_s
@@ -124,7 +154,6 @@ def write_commonroad(data_dir: Path, scenario_path: Path, out_dir: Path, split: 
         names[oid] = t.trajectory_id
         root.append(_obstacle(oid, t, step_s))
     ET.indent(root)
-    name = scenario_path.name.split(".")[0]
     with atomic_path(out_dir / f"{name}.xml") as tmp:
         ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)
     atomic_write_text(out_dir / TRACK_IDS_NAME, json.dumps(names, indent=1) + "\n")

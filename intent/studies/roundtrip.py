@@ -29,13 +29,19 @@ from intent.model_config import PRETRAINED
 from intent.studies.robustness import select_trajectories, write_variant
 from netgen.errors import InputError
 from netgen.importer import import_network
-from netgen.io import atomic_write_text
+from netgen.io import atomic_write_text, check_output_file, check_output_folder, has_keys, json_result, json_written_by
 from netgen.lanegraph_net import read_lane_ids
 from simgen.config import preset
 from simgen.dataset import read_frames, read_manifest, read_map, trajectories
 from simgen.export import Exported, track_format, write_commonroad, write_interaction
 
 AGREE, GOAL_DIFFERS, LANE_DIFFERS = "agree", "goal_differs", "lane_differs"
+GENERATOR = "intent roundtrip"
+# A map's work folder is ours once it holds this marker; only then are its sub-folders removed and remade.
+WORK_MARKER = "roundtrip_map.json"
+WORK_SUBS = ("net", "sim", "export", "imported", "sim_kept")
+RESULT_JSON = "roundtrip.json"
+ROUNDTRIP_JSON = json_result(GENERATOR, has_keys("config", "maps"))
 ONLY_ELSEWHERE = "kept_only_at_a_neighbour"
 
 
@@ -227,6 +233,31 @@ def _kept_only(kept: set[str]):
     return transform
 
 
+def is_work_folder(folder: Path) -> bool:
+    """Whether a folder is a map's round-trip work folder (its WORK_MARKER of intent roundtrip)."""
+    return json_written_by(Path(folder) / WORK_MARKER, GENERATOR)
+
+
+def is_study(folder: Path) -> bool:
+    """Whether a folder holds a round-trip study: its roundtrip.json, or a map's work folder."""
+    folder = Path(folder)
+    return ROUNDTRIP_JSON.is_ours(folder / RESULT_JSON) or any(is_work_folder(c) for c in folder.iterdir() if c.is_dir())
+
+
+def check_work_folder(work_dir: Path, inputs: list[Path | None]) -> None:
+    """InputError unless work_dir is absent, empty or a work folder of ours, and holds none of `inputs`."""
+    check_output_folder(work_dir, is_work_folder, f"round-trip work folder ({WORK_MARKER} of {GENERATOR})", inputs)
+
+
+def claim_work_folder(map_path: Path, work_dir: Path, inputs: list[Path | None]) -> None:
+    """check_work_folder, then the marker that makes it ours, then its sub-folders of an earlier trip removed."""
+    check_work_folder(work_dir, inputs)
+    work_dir.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(work_dir / WORK_MARKER, json.dumps({"generator": GENERATOR, "map": str(map_path)}) + "\n")
+    for sub in WORK_SUBS:
+        shutil.rmtree(work_dir / sub, ignore_errors=True)
+
+
 def drive_map(map_path: Path, work_dir: Path, cfg: RoundTripConfig = RoundTripConfig()) -> tuple[str, list[str], Exported]:
     """Steps 1 to 3 in work_dir (net/, sim/, export/): the map's kind, the simulated intersections, the export."""
     from simgen.run import run as simgen_run
@@ -234,8 +265,7 @@ def drive_map(map_path: Path, work_dir: Path, cfg: RoundTripConfig = RoundTripCo
     map_path, work_dir = Path(map_path), Path(work_dir)
     kind = track_format(map_path)
     name = "".join(c if c.isalnum() or c in "_.-" else "_" for c in map_path.name.split(".")[0])
-    for sub in ("net", "sim", "export", "imported", "sim_kept"):
-        shutil.rmtree(work_dir / sub, ignore_errors=True)
+    claim_work_folder(map_path, work_dir, [map_path, Path(cfg.checkpoint) if cfg.checkpoint else None])
     import_network(map_path, work_dir / "net")
     sim_ids = write_catalogue(work_dir / "net", name)
     run_cfg = replace(preset("small"), seed=cfg.seed, step_length_s=cfg.step_length_s, max_intersections=0,
@@ -296,13 +326,23 @@ def run_round_trips(maps: list[Path], out_dir: Path, cfg: RoundTripConfig = Roun
     """Every map's round trip under out_dir/<map>/; out_dir/roundtrip.json holds the reports and the config."""
     from tqdm import tqdm
 
-    out_dir = Path(out_dir)
+    out_dir, maps = Path(out_dir), [Path(m) for m in maps]
+    inputs = [*maps, Path(cfg.checkpoint) if cfg.checkpoint else None]
+    # every refusal before the first map is driven
+    check_output_folder(out_dir, is_study, f"round-trip study ({RESULT_JSON} of {GENERATOR})", inputs)
+    check_output_file(out_dir / RESULT_JSON, ROUNDTRIP_JSON, inputs)
+    work_dirs = [out_dir / m.name.split(".")[0] for m in maps]
+    for m, work_dir in zip(maps, work_dirs):
+        track_format(m)
+        if work_dirs.count(work_dir) > 1:
+            raise InputError(f"{m}: another map has the same name, and so the same work folder {work_dir}")
+        check_work_folder(work_dir, inputs)
     reports = []
-    for path in tqdm(maps, desc="round trips", unit="map", file=sys.stderr, disable=None if progress else True):
-        stem = Path(path).name.split(".")[0]
-        reports.append(round_trip(Path(path), out_dir / stem, cfg))
-    result = {"config": asdict(cfg), "maps": reports}
-    atomic_write_text(out_dir / "roundtrip.json", json.dumps(result, indent=1) + "\n")
+    for path, work_dir in tqdm(list(zip(maps, work_dirs)), desc="round trips", unit="map", file=sys.stderr,
+                               disable=None if progress else True):
+        reports.append(round_trip(path, work_dir, cfg))
+    result = {"generator": GENERATOR, "config": asdict(cfg), "maps": reports}
+    atomic_write_text(out_dir / RESULT_JSON, json.dumps(result, indent=1) + "\n")
     return result
 
 

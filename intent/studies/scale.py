@@ -12,6 +12,9 @@ OUT/n<N>/seed<S>/             one `intent train` run per size and seed (reused w
                               there), with eval_<name>.json beside it (reused too), so several
                               processes can share the work
 OUT/scale.json, .md, .png     every size over its seeds, the table and the figure
+OUT/study.json                what makes OUT a study of intent scale, written before the first run: a
+                              folder that is neither empty nor one is refused, and so is one that
+                              overlaps an input dataset
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from netgen.errors import InputError
-from netgen.io import atomic_write_text, plain_permissions
+from netgen.io import atomic_write_text, check_output_folder, has_keys, json_written_by, plain_permissions
 from intent.config import RunConfig
 from intent.data import cache_root
 from intent.evaluate import evaluate_checkpoint
@@ -38,6 +41,20 @@ from simgen.dataset import Manifest, map_path, read_manifest, shard_path, write_
 
 SYNTHETIC_PREFIX = "synth_"  # netgen synth names its junctions synth_<seed>_<index>; the rest are cut from cities
 HEADLINE = ("goal_recall", "goal_recall_in_junction", "lane_recall")
+GENERATOR = "intent scale"
+STUDY_JSON = "study.json"
+
+
+def is_study(folder: Path) -> bool:
+    """Whether a folder is a study of intent scale: its study.json, or (from before that marker) its scale.json."""
+    folder = Path(folder)
+    return (json_written_by(folder / STUDY_JSON, GENERATOR)
+            or json_written_by(folder / "scale.json", GENERATOR, has_keys("base", "extra", "arms")))
+
+
+def check_study(out: Path, inputs: list[Path]) -> bool:
+    """InputError unless out is absent, empty or a study of ours, and overlaps none of the input datasets."""
+    return check_output_folder(out, is_study, f"scale study ({STUDY_JSON} of {GENERATOR})", inputs)
 
 
 def is_city(intersection_id: str) -> bool:
@@ -174,11 +191,19 @@ def run_scale(base: Path, extra: Path, out: Path, config: RunConfig, *, sizes: l
               draw_seed: int = 0, split: str = "unseen", real_dirs: tuple[Path, ...] = (),
               progress: bool = True) -> dict:
     """Train what is missing, evaluate every arm and seed, write scale.json/.md/.png; returns the results."""
+    out = Path(out)
+    check_study(out, [base, extra, *real_dirs])
     pool, clashes = drawn_extra(base, extra, draw_seed)
     n_base = len(read_manifest(base).ids_in("train"))
-    results: dict = {"base": str(base), "extra": str(extra), "split": split, "draw_seed": draw_seed,
-                     "extra_left_out_same_id": clashes, "real": [str(r) for r in real_dirs], "arms": []}
-    for n in arm_sizes(sizes, n_base, len(pool)):
+    results: dict = {"generator": GENERATOR, "base": str(base), "extra": str(extra), "split": split,
+                     "draw_seed": draw_seed, "extra_left_out_same_id": clashes, "real": [str(r) for r in real_dirs],
+                     "arms": []}
+    arms = arm_sizes(sizes, n_base, len(pool))
+    out.mkdir(parents=True, exist_ok=True)
+    if not (out / STUDY_JSON).is_file():
+        atomic_write_text(out / STUDY_JSON, json.dumps({"generator": GENERATOR, "base": str(base),
+                                                        "extra": str(extra)}) + "\n")
+    for n in arms:
         k = n - n_base
         view = out / "views" / f"draw{draw_seed}_extra_{k}"
         data = [base] + ([linked_view(extra, pool[:k], view)] if k else [])
