@@ -17,13 +17,24 @@ vehicle's chunks share, the embeddings and GRU input projections of its frame, i
 the attentions only for the chunk that counts). Where the input rate does not
 divide the model step (12 Hz, jittery clocks), the chain steps at the nearest frame and the change
 features divide by the true elapsed time.
+
+A vehicle's life cycle (Prediction.state): "approaching" in the scope before the junction's outline,
+"inside" from the outline on, and "exited" on the frame its motion crosses a goal line outward: that
+frame's prediction is its last (with `exit_goal_id`); later frames of that id get none (counted as
+"after_exit") until it leaves the scope, is not seen for `max_gap_s` or jumps, and it then comes back
+as a new vehicle. A jump no vehicle can make (faster than MAX_SPEED_MPS) resets its history.
+Torch's thread count is process-wide: every update runs on the predictor's `threads` and gives the
+caller's setting back.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+import numbers
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
+from enum import Enum
 from pathlib import Path
 
 import numpy as np
@@ -36,20 +47,26 @@ from intent.batch import Batch
 from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
                              lane_state, lane_vectors, project_to_lanes, state_change_per_s)
 from intent.model import State, StepNetwork, goal_log_probs
-from intent.model_config import PRETRAINED  # re-exported: intent.predictor.PRETRAINED is public
+from intent.model_config import PRETRAINED, READOUTS  # PRETRAINED re-exported: intent.predictor.PRETRAINED is public
 
 STEP_TOLERANCE = 0.3  # of a model step: how far from one step back a frame may lie to continue its chain
 SCOPE_M = 5.0  # a vehicle farther than this from every virtual lane (or beyond its ends) is outside the scope
 MAX_GAP_S = 1.0  # a vehicle not seen for longer is forgotten
 MIN_MOTION_M = 0.3  # without a given heading, it follows the motion once the vehicle moved this far
+# Faster than any road vehicle drives (324 km/h): a position farther from the vehicle's last one than this
+# speed allows (plus JUMP_SLACK_M of tracker noise, for a jittery clock's tiny steps) is no motion but a
+# tracker's id swap or reuse, and starts the vehicle afresh.
+MAX_SPEED_MPS = 90.0
+JUMP_SLACK_M = 1.0
+GOAL_LINE_MARGIN_M = 1.0  # a tracked point this far beyond either end of a goal line still crosses it
 BACKENDS = ("torch", "onnxruntime")
 # Vehicles projected onto the lanes at a time: the [chunk, segments] temporaries of a few thousand
 # densely sampled segments then stay in a core's cache (2.5x faster at 100 vehicles than all at once).
 PROJECT_CHUNK = 16
 
 
-def _onnx_session(model: torch.nn.Module, readout: str):
-    """An onnxruntime session of the model's step network, exported in memory, on one thread."""
+def _onnx_session(model: torch.nn.Module, readout: str, threads: int):
+    """An onnxruntime session of the model's step network, exported in memory, on `threads` threads."""
     import io
     import warnings
 
@@ -64,12 +81,20 @@ def _onnx_session(model: torch.nn.Module, readout: str):
         warnings.simplefilter("ignore")
         export_to(buf, model, readout)
     options = onnxruntime.SessionOptions()
-    options.intra_op_num_threads = options.inter_op_num_threads = 1
+    options.intra_op_num_threads, options.inter_op_num_threads = threads, 1
     return onnxruntime.InferenceSession(buf.getvalue(), options, providers=["CPUExecutionProvider"])
 
 
 class PredictionError(InputError):
     """A problem with the input of a prediction (a track, a map, a checkpoint): the message says which."""
+
+
+class VehicleState(str, Enum):
+    """Where a vehicle is in its passage through the junction (the module docstring)."""
+
+    APPROACHING = "approaching"  # in the scope, not yet inside the junction's outline
+    INSIDE = "inside"  # inside the outline since it entered, no goal line crossed yet
+    EXITED = "exited"  # crossed a goal line at this frame: the vehicle's last prediction
 
 
 @dataclass(frozen=True)
@@ -80,6 +105,22 @@ class Prediction:
     goals: dict[str, float]  # goal id -> probability, sums to 1
     lanes: dict[str, float]  # virtual lane id -> probability; empty for a model without a lane branch
     unmapped: float | None = None  # mass of "the driven connector is not in the map", for a model with that slot
+    state: VehicleState = VehicleState.APPROACHING
+    exit_goal_id: str | None = None  # the goal line it crossed, on its "exited" prediction
+
+
+@contextmanager
+def torch_threads(n: int | None) -> Iterator[None]:
+    """Torch's process-wide thread count set to `n` for the block, the caller's given back after (None: as it is)."""
+    before = torch.get_num_threads()
+    if n is None or n == before:
+        yield
+        return
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 @dataclass
@@ -110,21 +151,69 @@ class _Plan:
 @dataclass
 class _Vehicle:
     frames: list[_Frame] = field(default_factory=list)  # the last model step or so, oldest first
+    entered: bool = False  # has been inside the junction's outline
+
+
+def points_in_polygon(xy_m: np.ndarray, polygon_xy_m: np.ndarray) -> np.ndarray:
+    """[V] whether each of the [V, 2] points lies inside the [P, 2] polygon (even-odd rule; False for
+    fewer than 3 corners)."""
+    poly = np.asarray(polygon_xy_m, dtype=float).reshape(-1, 2)
+    if len(poly) < 3:
+        return np.zeros(len(xy_m), dtype=bool)
+    a, b = poly, np.roll(poly, -1, axis=0)  # [P, 2] each edge a -> b
+    x, y = xy_m[:, 0:1], xy_m[:, 1:2]  # [V, 1]
+    straddles = (a[:, 1] > y) != (b[:, 1] > y)  # [V, P]; where True, the edge is not horizontal
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x_at_y = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return (straddles & (x < x_at_y)).sum(axis=1) % 2 == 1
+
+
+def goal_line_crossed(prev_xy_m: np.ndarray, xy_m: np.ndarray, lines_xy_m: np.ndarray, heading_rad: np.ndarray,
+                      margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
+    """[V] index of the goal line each step prev -> now ([V, 2] each) crosses outward (along the exit's
+    heading), the first along the step if several; -1 for none. `lines_xy_m` [G, 2, 2], `heading_rad` [G];
+    a line counts `margin_m` beyond either end."""
+    a, along = lines_xy_m[:, 0], lines_xy_m[:, 1] - lines_xy_m[:, 0]  # [G, 2]
+    length = np.linalg.norm(along, axis=1)  # [G]
+    out_dir = np.stack([np.cos(heading_rad), np.sin(heading_rad)], axis=1)  # [G, 2]
+    normal = np.where(length[:, None] > 1e-6, np.stack([-along[:, 1], along[:, 0]], axis=1)
+                      / np.maximum(length, 1e-6)[:, None], out_dir)
+    normal *= np.where(np.sum(normal * out_dir, axis=1) < 0, -1.0, 1.0)[:, None]  # pointing out of the junction
+    unit = np.where(length[:, None] > 1e-6, along / np.maximum(length, 1e-6)[:, None], 0.0)
+    side_before = np.einsum("vgk,gk->vg", prev_xy_m[:, None] - a[None], normal)  # [V, G] > 0: beyond the line
+    side_now = np.einsum("vgk,gk->vg", xy_m[:, None] - a[None], normal)
+    crosses = (side_before <= 0) & (side_now > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(crosses, -side_before / (side_now - side_before), np.inf)  # [V, G] fraction of the step
+    at = prev_xy_m[:, None] + np.where(crosses, f, 0.0)[..., None] * (xy_m - prev_xy_m)[:, None]  # [V, G, 2]
+    u = np.einsum("vgk,gk->vg", at - a[None], unit)  # along the line from its row 0
+    crosses &= (u >= -margin_m) & (u <= length + margin_m)
+    f = np.where(crosses, f, np.inf)
+    return np.where(crosses.any(axis=1), f.argmin(axis=1), -1)
 
 
 class Predictor:
     """A trained model and the feature and history settings it was trained with."""
 
-    def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch"):
+    def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch",
+                 threads: int | None = 1):
         """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
         [deploy] extra), the faster: 2 to 4 times on one vehicle (less overhead a call), 1.2 to 1.5 times
-        on a hundred (benchmarks/bench_predict.py)."""
+        on a hundred (benchmarks/bench_predict.py). `threads`: torch's threads during each update (the
+        caller's are given back after; one step is a few small matrices, and more threads only spin on a
+        busy machine); None leaves torch's setting as it is."""
         from intent.baselines import KNNBaseline
 
         if isinstance(model, KNNBaseline):
             raise PredictionError("the kNN baseline has no streaming predictor; use a neural model")
         if backend not in BACKENDS:
             raise PredictionError(f"backend {backend!r}: choose from {', '.join(BACKENDS)}")
+        if goal_readout is not None and goal_readout not in READOUTS:
+            raise PredictionError(f"goal_readout {goal_readout!r}: choose from {', '.join(READOUTS)}")
+        if threads is not None and (isinstance(threads, bool) or not isinstance(threads, numbers.Integral)
+                                    or threads < 1):
+            raise PredictionError(f"threads {threads!r}: a whole number of at least 1, or None")
+        self.threads = None if threads is None else int(threads)
         self.model = model.eval()
         self.config = config
         self.readout = goal_readout or config.model.goal_readout
@@ -134,7 +223,8 @@ class Predictor:
         if backend == "onnxruntime" and self.step_network is None:
             raise PredictionError(f"model {config.model.name!r}: backend 'onnxruntime' needs a GRU, a lane branch "
                                   "and a goal encoder; use backend 'torch'")
-        self.session = _onnx_session(model, self.readout) if backend == "onnxruntime" else None
+        self.session = (_onnx_session(model, self.readout, self.threads or torch.get_num_threads())
+                        if backend == "onnxruntime" else None)
         self.step_s = 1.0 / config.features.model_rate_hz
         self.span_steps = config.features.rate_span_steps
         self.entry_s = config.features.lane_entry_s
@@ -143,29 +233,36 @@ class Predictor:
         self.temporal = bool(config.model.temporal)
 
     @classmethod
-    def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch"
-                        ) -> "Predictor":
+    def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch",
+                        threads: int | None = 1) -> "Predictor":
         from intent.checkpoint import load_model
 
         model, config, _ = load_model(Path(path))
-        return cls(model, config, goal_readout=goal_readout, backend=backend)
+        return cls(model, config, goal_readout=goal_readout, backend=backend, threads=threads)
 
     @classmethod
-    def pretrained(cls, *, backend: str = "torch") -> "Predictor":
+    def pretrained(cls, *, backend: str = "torch", threads: int | None = 1) -> "Predictor":
         """The model shipped with the package (intent/models/, see its model card)."""
         if not PRETRAINED.is_file():
             raise PredictionError(f"{PRETRAINED}: the pretrained model is not installed with this package")
-        return cls.from_checkpoint(PRETRAINED, backend=backend)
+        return cls.from_checkpoint(PRETRAINED, backend=backend, threads=threads)
 
     def stream(self, junction: Intersection, *, scope_m: float = SCOPE_M, max_gap_s: float = MAX_GAP_S) -> "Stream":
         return Stream(self, junction, scope_m=scope_m, max_gap_s=max_gap_s)
 
     def predict_track(self, junction: Intersection, timestamps_s, xy_m, heading_rad=None
                       ) -> tuple[np.ndarray, np.ndarray]:
-        """One vehicle's whole track: [N, G] goal and [N, L] lane probabilities (NaN rows outside the scope)."""
-        t = np.asarray(timestamps_s, dtype=float)
-        xy = np.asarray(xy_m, dtype=float).reshape(-1, 2)
-        h = None if heading_rad is None else np.asarray(heading_rad, dtype=float)
+        """One vehicle's whole track, `xy_m` [N, 2]: [N, G] goal and [N, L] lane probabilities (NaN rows
+        outside the scope and after the frame that crosses a goal line)."""
+        t = _numeric("timestamps_s", timestamps_s)
+        xy = _numeric("xy_m", xy_m)
+        h = None if heading_rad is None else _numeric("heading_rad", heading_rad)
+        if t.ndim != 1 or (h is not None and h.ndim != 1):
+            raise PredictionError(f"track: timestamps_s {t.shape} and heading_rad {None if h is None else h.shape} "
+                                  "must be one-dimensional, one value a frame")
+        if xy.ndim != 2 or xy.shape[1] != 2:
+            hint = " (transposed? give one (x_m, y_m) row per frame)" if xy.ndim == 2 and xy.shape[0] == 2 else ""
+            raise PredictionError(f"track: xy_m has shape {xy.shape}, expected (N, 2){hint}")
         if len(t) != len(xy) or (h is not None and len(h) != len(t)):
             raise PredictionError(f"track: {len(t)} timestamps, {len(xy)} positions"
                                   + ("" if h is None else f", {len(h)} headings") + ": they must be as many")
@@ -183,6 +280,14 @@ class Predictor:
         return goals, lanes
 
 
+def _numeric(name: str, values) -> np.ndarray:
+    """`values` as a float array; PredictionError for strings, objects or what is not numbers."""
+    arr = np.asarray(values)
+    if arr.dtype.kind not in "iuf":
+        raise PredictionError(f"track: {name} must be numbers (seconds, metres, radians), got {arr.dtype} values")
+    return arr.astype(float)
+
+
 class Stream:
     """Frame-by-frame predictions for the vehicles at one junction (see the module docstring)."""
 
@@ -198,35 +303,52 @@ class Stream:
         self.lane_goal = np.eye(len(junction.goals), dtype=np.float32)[junction.lane_goal_index]  # [L, G] one-hot
         self.lane_goal_t = torch.from_numpy(self.lane_goal)
         self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
+        self.goal_line_xy_m = np.stack([g.line_xy_m for g in junction.goals])  # [G, 2, 2]
+        self.goal_heading_rad = np.array([g.heading_rad for g in junction.goals])  # [G]
         self.scope_m = scope_m
         self.max_gap_s = max_gap_s
         self.vehicles: dict[str, _Vehicle] = {}
+        self.exited: dict[str, tuple[float, np.ndarray]] = {}  # vehicle -> time and position last seen after its exit
         self.skipped: dict[str, int] = {}  # reason -> updates of a vehicle that gave no prediction
+        self.resets: dict[str, int] = {}  # reason -> vehicles whose history was dropped, their frame predicted afresh
         self.t_s: float | None = None
 
     def update(self, t_s: float, states: Mapping[str, tuple]) -> dict[str, Prediction]:
         """Predict every vehicle of this frame in the junction's scope: {vehicle_id: (x_m, y_m[, heading_rad])}.
 
         A vehicle with a bad state (not finite, time not after its last frame) is skipped and counted
-        in `skipped`; vehicles outside the scope get no prediction and are forgotten, as are vehicles
-        not seen for `max_gap_s`.
+        in `skipped`, as are frames after its exit; vehicles outside the scope get no prediction and are
+        forgotten, as are vehicles not seen for `max_gap_s`; a jump faster than MAX_SPEED_MPS starts the
+        vehicle afresh, counted in `resets`. PredictionError for a time or `states` of the wrong type.
         """
+        if isinstance(t_s, bool) or not isinstance(t_s, numbers.Real):
+            raise PredictionError(f"update: timestamp {t_s!r} is not a number of seconds")
         t_s = float(t_s)
         if not math.isfinite(t_s):
             raise PredictionError(f"update: timestamp {t_s} is not finite")
+        if not isinstance(states, Mapping):
+            raise PredictionError(f"update: states must be a mapping {{vehicle_id: (x_m, y_m[, heading_rad])}}, "
+                                  f"got {type(states).__name__}")
         self.t_s = t_s
-        ids, xy, heading = self._accept(t_s, states)
         for vid in [v for v, veh in self.vehicles.items() if t_s - veh.frames[-1].t_s > self.max_gap_s]:
             del self.vehicles[vid]
+        for vid in [v for v, (seen_s, _) in self.exited.items() if t_s - seen_s > self.max_gap_s]:
+            del self.exited[vid]
+        ids, xy, heading, gone = self._accept(t_s, states)
+        if gone:
+            self._after_exit(t_s, gone)
         if not ids:
             return {}
+        with torch_threads(self.p.threads):
+            return self._predict(t_s, ids, xy, heading)
+
+    def _predict(self, t_s: float, ids: list[str], xy: np.ndarray, heading: np.ndarray) -> dict[str, Prediction]:
+        """The predictions of the accepted vehicles of an update in the scope; the others are forgotten."""
         s_m, d_m, tangent = projected = project_to_lanes(self.arrays, xy, PROJECT_CHUNK)  # [V, L] each
         unknown = np.isnan(heading)
         if unknown.any():  # a first frame without a heading: the nearest virtual lane's direction
             heading[unknown] = tangent[unknown, np.abs(d_m[unknown]).argmin(axis=1)]
-        # In scope: within scope_m of some virtual lane, between its ends.
-        inside = ((np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m)
-                  & (s_m <= self.lane_length_m[None] + self.scope_m)).any(axis=1)
+        inside = self._in_scope(s_m, d_m)
         for vid in np.array(ids, dtype=object)[~inside]:
             self.vehicles.pop(vid, None)
             self._skip("outside_scope")
@@ -236,48 +358,106 @@ class Stream:
         xy, heading = xy[inside], heading[inside]
         lane = lane_state(self.arrays, xy, heading, tuple(a[inside] for a in projected))  # [V, L, 3]
         goal = goal_state(self.arrays, xy, heading)  # [V, G, 4]
+        states, exit_goal = self._life_cycle(ids, xy)
         frames = [self._frame(vid, t_s, xy[i], heading[i], lane[i], goal[i]) for i, vid in enumerate(ids)]
         probs = self._forward(ids, frames)
         out = {}
-        for vid, frame, (g, l, u) in zip(ids, frames, probs):
+        for i, (vid, frame, (g, l, u)) in enumerate(zip(ids, frames, probs)):
+            out[vid] = Prediction(t_s, dict(zip(self.goal_ids, g.tolist())),
+                                  dict(zip(self.lane_ids, l.tolist())) if l is not None else {},
+                                  None if u is None else float(u), states[i],
+                                  None if exit_goal[i] < 0 else self.goal_ids[exit_goal[i]])
+            if states[i] is VehicleState.EXITED:  # its last prediction: later frames of this id get none
+                self.vehicles.pop(vid, None)
+                self.exited[vid] = (t_s, xy[i])
+                continue
             veh = self.vehicles.setdefault(vid, _Vehicle())
+            veh.entered = states[i] is VehicleState.INSIDE
             veh.frames.append(frame)
             keep = t_s - (self.p.span_steps + STEP_TOLERANCE) * self.p.step_s
             veh.frames = [f for f in veh.frames if f.t_s >= keep]
-            out[vid] = Prediction(t_s, dict(zip(self.goal_ids, g.tolist())),
-                                  dict(zip(self.lane_ids, l.tolist())) if l is not None else {},
-                                  None if u is None else float(u))
         return out
+
+    def _in_scope(self, s_m: np.ndarray, d_m: np.ndarray) -> np.ndarray:
+        """[V] within scope_m of some virtual lane, between its ends (which reach up- and downstream of the
+        connector: the map's extension, netgen.sumo_net.UPSTREAM_M and DOWNSTREAM_M for SUMO), from [V, L] s and d."""
+        return ((np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m)
+                & (s_m <= self.lane_length_m[None] + self.scope_m)).any(axis=1)
+
+    def _life_cycle(self, ids: list[str], xy: np.ndarray) -> tuple[list[VehicleState], np.ndarray]:
+        """Each vehicle's state at this frame and the index of the goal line it crossed since its last frame
+        (-1: none), from its [V, 2] positions."""
+        known = [self.vehicles.get(vid) for vid in ids]
+        prev = np.array([xy[i] if veh is None else veh.frames[-1].xy_m for i, veh in enumerate(known)])
+        crossed = goal_line_crossed(prev, xy, self.goal_line_xy_m, self.goal_heading_rad)  # [V]
+        in_outline = points_in_polygon(xy, self.junction.outline_xy_m)
+        states = [VehicleState.EXITED if c >= 0 else VehicleState.INSIDE if o or (veh is not None and veh.entered)
+                  else VehicleState.APPROACHING for c, o, veh in zip(crossed, in_outline, known)]
+        return states, crossed
+
+    def _after_exit(self, t_s: float, gone: list[tuple[str, np.ndarray]]) -> None:
+        """Frames of vehicles that crossed a goal line: no prediction; one that left the scope is forgotten."""
+        xy = np.array([p for _, p in gone])
+        s_m, d_m, _ = project_to_lanes(self.arrays, xy, PROJECT_CHUNK)
+        for (vid, p), in_scope in zip(gone, self._in_scope(s_m, d_m)):
+            if in_scope:
+                self.exited[vid] = (t_s, p)
+                self._skip("after_exit")
+            else:
+                del self.exited[vid]
+                self._skip("outside_scope")
 
     def _skip(self, reason: str) -> None:
         self.skipped[reason] = self.skipped.get(reason, 0) + 1
 
-    def _accept(self, t_s: float, states: Mapping[str, tuple]) -> tuple[list[str], np.ndarray, np.ndarray]:
-        """The vehicles of an update that get a prediction, their positions [V, 2] and headings [V]."""
-        ids, xy, heading = [], [], []
+    def _jumped(self, t_s: float, last_s: float, last_xy: np.ndarray, xy: np.ndarray) -> bool:
+        """Whether the vehicle moved farther since its last frame than MAX_SPEED_MPS allows; counted in `resets`."""
+        if np.hypot(*(xy - last_xy)) <= MAX_SPEED_MPS * (t_s - last_s) + JUMP_SLACK_M:
+            return False
+        self.resets["jump"] = self.resets.get("jump", 0) + 1
+        return True
+
+    def _accept(self, t_s: float, states: Mapping[str, tuple]
+                ) -> tuple[list[str], np.ndarray, np.ndarray, list[tuple[str, np.ndarray]]]:
+        """The vehicles of an update that get a prediction, their positions [V, 2] and headings [V]
+        (NaN: unknown); and the (vehicle, position) of those past their exit."""
+        ids, xy, heading, gone = [], [], [], []
         for vid, state in states.items():
             vid = str(vid)
+            if isinstance(state, (Mapping, str, bytes)):
+                raise PredictionError(f"update: vehicle {vid!r}: state {state!r} is a {type(state).__name__}; "
+                                      "give a sequence (x_m, y_m[, heading_rad])")
             try:
                 x, y = float(state[0]), float(state[1])
                 h = float(state[2]) if len(state) > 2 and state[2] is not None else None
-            except (TypeError, ValueError, IndexError):
+            except (TypeError, ValueError, IndexError, KeyError):
                 self._skip("malformed_state")
                 continue
-            veh = self.vehicles.get(vid)
             if not (math.isfinite(x) and math.isfinite(y)) or (h is not None and not math.isfinite(h)):
                 self._skip("non_finite_state")
                 continue
-            if veh is not None and t_s <= veh.frames[-1].t_s:
+            here = np.array([x, y])
+            veh, after = self.vehicles.get(vid), self.exited.get(vid)
+            last_s = veh.frames[-1].t_s if veh is not None else after[0] if after is not None else None
+            if last_s is not None and t_s <= last_s:
                 self._skip("time_not_increasing")
                 continue
+            if veh is not None and self._jumped(t_s, last_s, veh.frames[-1].xy_m, here):
+                del self.vehicles[vid]  # its chain and GRU states belong to another vehicle
+                veh = None
+            if after is not None:
+                if not self._jumped(t_s, last_s, after[1], here):
+                    gone.append((vid, here))
+                    continue
+                del self.exited[vid]  # not the vehicle that left: a new one under its id
             if h is None:
-                h = self._heading_from_motion(veh, np.array([x, y]))
+                h = self._heading_from_motion(veh, here)
             ids.append(vid)
             xy.append((x, y))
             heading.append(np.nan if h is None else h)
         if not ids:
-            return [], np.zeros((0, 2)), np.zeros(0)
-        return ids, np.array(xy, dtype=float), np.array(heading, dtype=float)
+            return [], np.zeros((0, 2)), np.zeros(0), gone
+        return ids, np.array(xy, dtype=float), np.array(heading, dtype=float), gone
 
     def _heading_from_motion(self, veh: _Vehicle | None, xy: np.ndarray) -> float | None:
         """The direction of the motion since the last frame; the last heading while standing; None for a new vehicle."""
