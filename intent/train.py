@@ -11,7 +11,9 @@ of the weights; last.pt also keeps the raw weights that training resumes from (`
 from __future__ import annotations
 
 import copy
+import errno
 import json
+import os
 import sys
 import time
 from collections.abc import Iterator, Sequence
@@ -21,7 +23,7 @@ import numpy as np
 import torch
 
 from netgen.errors import InputError
-from netgen.io import atomic_write_text, holds_output
+from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
 from intent.augment import add_perception_noise, load_tracks
 from intent.baselines import KNNBaseline
 from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
@@ -201,6 +203,19 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
     `mapped`: read the features through memory maps of the cache (False: all in memory; the same model)."""
     data_dirs = dataset_folders(data_dir)
     out_dir = Path(out_dir)
+    if not (resume or (out_dir / "last.pt").exists() or (out_dir / "best.pt").exists()):
+        # a folder that is not a run is never written into, not even the lock file
+        holds_output(out_dir, _holds_run_config_or_lock, "training run (config.json + last.pt)")
+    # Held to the end: two runs into one folder would overwrite each other's checkpoints and log.
+    with output_dir(out_dir), writer_lock(out_dir / LOCK_NAME, "intent train"):
+        return _train(data_dirs, out_dir, config, resume=resume, progress=progress, mapped=mapped)
+
+
+LOCK_NAME = ".intent-train.lock"
+
+
+def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: bool, progress: bool,
+           mapped: bool) -> dict:
     last_path, best_path = out_dir / "last.pt", out_dir / "best.pt"
     start_epoch, best_score, payload = 1, -1.0, None
     if resume:
@@ -220,8 +235,6 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
                              f"({', '.join(recorded)})")
     elif last_path.exists() or best_path.exists():
         raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
-    else:  # a folder that is not a run is never written into
-        holds_output(out_dir, _holds_run_config, "training run (config.json + last.pt)")
 
     tc = config.train
     torch.set_num_threads(tc.threads)
@@ -242,7 +255,7 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
         row = {"epoch": 1, "val_goal_recall": result["goal_recall"], "val_lane_recall": result["lane_recall"],
                "seconds": round(time.time() - t0, 2)}
         for path in (last_path, best_path):
-            save_checkpoint(path, model, config, epoch=1, best_score=validation_score(result), val=row)
+            _save_checkpoint(path, model, config, epoch=1, best_score=validation_score(result), val=row)
         atomic_write_text(log_path, json.dumps(row) + "\n")
         return row
 
@@ -257,9 +270,11 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
         average.steps = int(payload.get("ema_steps", 0))
         optimizer.load_state_dict(payload["optimizer"])
         scheduler.load_state_dict(payload["scheduler"])
-        kept = [l for l in log_path.read_text().splitlines() if l and json.loads(l)["epoch"] < start_epoch] \
-            if log_path.is_file() else []
-        atomic_write_text(log_path, "".join(l + "\n" for l in kept))
+        kept = [r for r in _read_log(log_path) if r["epoch"] < start_epoch]
+        saved_row = payload.get("val")  # the row of the checkpoint's epoch: a kill may have cut it off the log
+        if isinstance(saved_row, dict) and (not kept or kept[-1]["epoch"] != start_epoch - 1):
+            kept.append(saved_row)
+        atomic_write_text(log_path, "".join(json.dumps(r) + "\n" for r in kept))
     elif log_path.exists():
         log_path.unlink()
 
@@ -317,15 +332,52 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
         # resuming needs the raw weights too, where validation saw their average
         raw = {} if average.model is model else {"train_state_dict": model.state_dict(), "ema_steps": average.steps}
         if score > best_score:
-            save_checkpoint(best_path, average.model, config, **extra)
+            _save_checkpoint(best_path, average.model, config, **extra)
         best_score = best_score_now
-        save_checkpoint(last_path, average.model, config, **extra, **raw)
-        with log_path.open("a") as fh:
-            fh.write(json.dumps(row) + "\n")
+        _save_checkpoint(last_path, average.model, config, **extra, **raw)
+        _append_row(log_path, row)
         # one line per epoch even without bars: it is the run's log on a terminal or in a job's stderr
         print(f"epoch {epoch}: loss {row['loss']:.4f}  val goal {_f(row['val_goal_recall'])} "
               f"lane {_f(row['val_lane_recall'])}  {row['seconds']:.1f}s", file=sys.stderr)
     return row
+
+
+def _save_checkpoint(path: Path, model, config: RunConfig, **extra) -> None:
+    """save_checkpoint, where a failing disk is an OSError (one line, exit 1) as everywhere else: torch.save
+    reports a failed write (ENOSPC, EFBIG) as a RuntimeError of its zip writer, without the errno."""
+    try:
+        save_checkpoint(path, model, config, **extra)
+    except RuntimeError as exc:
+        if "PytorchStreamWriter failed" not in str(exc):
+            raise
+        raise OSError(errno.EIO, "could not write the checkpoint (is the disk full?)", str(path)) from exc
+
+
+def _append_row(log_path: Path, row: dict) -> None:
+    """One whole line in one write, flushed to the disk: a kill cuts off at most this line."""
+    with log_path.open("a") as fh:
+        fh.write(json.dumps(row) + "\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+
+
+def _read_log(log_path: Path) -> list[dict]:
+    """The epoch rows of a metrics.jsonl (none without one); a last line cut off by a kill is dropped,
+    any other line that is not a row is InputError."""
+    if not log_path.is_file():
+        return []
+    lines = log_path.read_text(errors="replace").splitlines()
+    rows = []
+    for n, line in enumerate(lines, 1):
+        try:
+            row = json.loads(line)
+        except ValueError:
+            row = None
+        if isinstance(row, dict) and isinstance(row.get("epoch"), int):
+            rows.append(row)
+        elif n < len(lines) and line.strip():
+            raise InputError(f"{log_path}: line {n} is not an epoch's row; move the file away to resume without it")
+    return rows
 
 
 def _recorded_data(out_dir: Path) -> list[str] | None:
@@ -334,6 +386,11 @@ def _recorded_data(out_dir: Path) -> list[str] | None:
         return list(json.loads((out_dir / DATA_RECORD).read_text())["data"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
+
+
+def _holds_run_config_or_lock(out_dir: Path) -> bool:
+    """A run's config.json, or what a run killed before writing it leaves: the lock file alone."""
+    return _holds_run_config(out_dir) or [p.name for p in out_dir.iterdir()] == [LOCK_NAME]
 
 
 def _holds_run_config(out_dir: Path) -> bool:

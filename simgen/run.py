@@ -37,12 +37,12 @@ from typing import TYPE_CHECKING
 from tqdm import tqdm
 
 from netgen.errors import InputError
-from netgen.io import atomic_path, holds_output
+from netgen.io import atomic_path, holds_output, output_dir, writer_lock
 from simgen.config import VEHICLE_CLASSES, RunConfig
 from simgen.dataset import Manifest, holds_dataset, map_path, read_manifest, shard_path, write_manifest
 from simgen.generate import IntersectionResult, generate_intersection
 from simgen.library import CATALOGUE_NAME, IntersectionJob, read_library, select
-from simgen.workers import ShippedFiles, first_interrupt_deferred, generator_version, stop_at_second_interrupt
+from simgen.workers import ShippedFiles, first_interrupt_deferred, generator_version, init_worker
 
 if TYPE_CHECKING:
     from simgen.ray_backend import RayOptions
@@ -151,41 +151,57 @@ def run(networks_dir: Path, out_dir: Path, cfg: RunConfig, workers: int | None =
     networks_dir, out_dir = Path(networks_dir), Path(out_dir)
     jobs = select(read_library(networks_dir), cfg.max_intersections)
     wanted = targets(jobs, cfg)
-    holds_output(out_dir, holds_dataset, "dataset (manifest.json)")  # refuses a folder of anything else
+    holds_output(out_dir, _holds_dataset_or_lock, "dataset (manifest.json)")  # refuses a folder of anything else
     config = manifest_config(cfg, networks_dir, jobs)
-    manifest = _open_manifest(out_dir, cfg, config, networks_dir)
-    finished = {i for i in manifest.intersections if shard_path(out_dir, i).is_file()}
-    todo = [j for j in jobs if j.intersection_id not in finished]
-    with _backend(ray, workers, bool(todo)) as execute:  # a cluster that does not answer: nothing written
-        out_dir.mkdir(parents=True, exist_ok=True)
-        _remove_stale_temporaries(out_dir)  # only in a dataset of ours, or in a folder that was empty
-        write_manifest(out_dir, manifest)
+    # Held to the end, so that a second run into the folder cannot mix its shards and manifest into ours;
+    # what was created for it goes again if nothing gets written (a cluster that does not answer).
+    with output_dir(out_dir), writer_lock(out_dir / LOCK_NAME, "simgen run"):
+        manifest = _open_manifest(out_dir, cfg, config, networks_dir)
+        finished = {i for i in manifest.intersections if shard_path(out_dir, i).is_file()}
+        todo = [j for j in jobs if j.intersection_id not in finished]
         failed: dict[str, str] = {}
-        bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="intersection", desc="simgen run",
-                   disable=None, file=sys.stderr)
-
-        def finish(result: IntersectionResult, shipped: ShippedFiles | None = None) -> None:
-            """One intersection done, whichever backend ran it: its files (if sent back), its manifest entry."""
-            bar.update(1)
-            if result.error is not None:
-                failed[result.intersection_id] = result.error
-                bar.write(f"simgen run: {result.intersection_id}: FAILED: {result.error}", file=sys.stderr)
-                return
-            if shipped is not None:
-                _write_shipped(out_dir, result.intersection_id, shipped)
-            manifest.intersections[result.intersection_id] = result.info
-            manifest.dropped = _total_dropped(manifest)
-            write_manifest(out_dir, manifest)
-            bar.set_postfix(trajectories=sum(i["trajectories"] for i in manifest.intersections.values()))
-
-        try:
-            execute(todo, cfg, wanted, out_dir, finish)
-        finally:
-            bar.close()
+        with _backend(ray, workers, bool(todo)) as execute:
+            _write_all(out_dir, jobs, todo, cfg, wanted, manifest, execute, failed)
     infos = [manifest.intersections[j.intersection_id] for j in jobs if j.intersection_id in manifest.intersections]
     return RunSummary(done=len(infos), resumed=len(jobs) - len(todo), failed=failed,
                       trajectories=sum(i["trajectories"] for i in infos), frames=sum(i["frames"] for i in infos),
                       wall_s=time.perf_counter() - t0)
+
+
+LOCK_NAME = ".simgen.lock"  # a hidden file at the top of the dataset, which `simgen validate` does not list
+
+
+def _holds_dataset_or_lock(folder: Path) -> bool:
+    """A dataset, or what a run killed before its first manifest leaves: the lock file alone."""
+    return holds_dataset(folder) or [p.name for p in folder.iterdir()] == [LOCK_NAME]
+
+
+def _write_all(out_dir: Path, jobs: list[IntersectionJob], todo: list[IntersectionJob], cfg: RunConfig,
+               wanted: dict[str, int], manifest: Manifest, execute: "Execute", failed: dict[str, str]) -> None:
+    """Run `todo` through `execute`, recording each finished intersection in the manifest (and in `failed`)."""
+    _remove_stale_temporaries(out_dir)  # only in a dataset of ours, or in a folder that was empty
+    write_manifest(out_dir, manifest)
+    bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="intersection", desc="simgen run",
+               disable=None, file=sys.stderr)
+
+    def finish(result: IntersectionResult, shipped: ShippedFiles | None = None) -> None:
+        """One intersection done, whichever backend ran it: its files (if sent back), its manifest entry."""
+        bar.update(1)
+        if result.error is not None:
+            failed[result.intersection_id] = result.error
+            bar.write(f"simgen run: {result.intersection_id}: FAILED: {result.error}", file=sys.stderr)
+            return
+        if shipped is not None:
+            _write_shipped(out_dir, result.intersection_id, shipped)
+        manifest.intersections[result.intersection_id] = result.info
+        manifest.dropped = _total_dropped(manifest)
+        write_manifest(out_dir, manifest)
+        bar.set_postfix(trajectories=sum(i["trajectories"] for i in manifest.intersections.values()))
+
+    try:
+        execute(todo, cfg, wanted, out_dir, finish)
+    finally:
+        bar.close()
 
 
 Finish = Callable[..., None]  # finish(result, shipped=None): one intersection done
@@ -234,12 +250,21 @@ def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int]
              finish: Finish) -> None:
     """Run every job and `finish` each result as it completes: in this process, or in a spawn pool.
 
-    With a pool, the first Ctrl-C starts nothing new: the intersections in progress finish and are
-    finished, then KeyboardInterrupt goes on. A second Ctrl-C stops them (and the workers) at once.
+    The first Ctrl-C starts nothing new: the intersections in progress finish and are finished, then
+    KeyboardInterrupt goes on. A second Ctrl-C stops them (and the workers) at once.
     """
     if workers <= 1 or len(todo) <= 1:
-        for job in todo:
-            finish(generate_intersection(job, cfg, wanted[job.intersection_id], out_dir))
+        def tell() -> None:  # from the signal handler: this thread is inside the simulation
+            print("simgen run: interrupted; finishing the intersection in progress (Ctrl-C again to stop it)",
+                  file=sys.stderr)
+
+        with first_interrupt_deferred(on_first=tell) as interrupted:
+            for job in todo:
+                if interrupted():
+                    break
+                finish(generate_intersection(job, cfg, wanted[job.intersection_id], out_dir))
+        if interrupted():
+            raise KeyboardInterrupt
         return
     ctx = multiprocessing.get_context("spawn")  # libsumo: one simulation per (fresh) process
     waiting = list(reversed(todo))
@@ -248,7 +273,8 @@ def _execute(todo: list[IntersectionJob], cfg: RunConfig, wanted: dict[str, int]
     told = False
     with first_interrupt_deferred() as interrupted:
         # No more jobs in the pool than workers: one queued behind them would still run after Ctrl-C.
-        pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=stop_at_second_interrupt)
+        pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=init_worker,
+                                   initargs=(os.getpid(),))
         ended = False
         try:
             while pending or (waiting and not interrupted()):
