@@ -105,29 +105,30 @@ def _cmd_show(args: argparse.Namespace) -> int:
 
 
 def _cmd_predict(args: argparse.Namespace) -> int:
-    import pyarrow.compute as pc
-    import torch
-
-    from intent.export import check_predictions_path, write_tables
+    from intent.export import PREDICTIONS, TRACK_PREDICTIONS_SCHEMA, write_tables
     from intent.predictor import Predictor
-    from intent.track_files import predict_file, read_tracks
+    from intent.track_files import WIDE, predict_file, read_tracks, wide_path, write_wide
     from netgen.load import load_intersection
 
-    check_options(args, ("out",))
-    check_predictions_path(args.out)
+    wide = wide_path(args.out)
+    check_options(args, {"out": PREDICTIONS}, inputs=("map", "tracks", "checkpoint"))
+    check_output_file(wide, WIDE, [args.map, args.tracks, args.checkpoint], option="--out (its wide table)")
     junction = load_intersection(args.map, args.junction)
     tracks = read_tracks(args.tracks)
-    predictor = Predictor.pretrained() if args.checkpoint is None else Predictor.from_checkpoint(args.checkpoint)
-    torch.set_num_threads(args.threads)
-    table, skipped = predict_file(predictor, junction, tracks, progress=args.progress)
-    write_tables(args.out, [table], {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
-                                     "junction": junction.intersection_id, "tracks": str(args.tracks),
-                                     "goal_readout": predictor.readout, "skipped": skipped})
-    frames = table.num_rows and pc.sum(pc.equal(table.column("kind"), "goal")).as_py() // len(junction.goals)
-    vehicles = len(pc.unique(table.column("trajectory_id")))
-    dropped = ", ".join(f"{k} {v}" for k, v in skipped.items()) or "none"
-    print(f"intent predict: {frames} frames of {vehicles} vehicles at {junction.intersection_id} "
-          f"({len(junction.goals)} exits, {len(junction.lanes)} virtual lanes); no prediction: {dropped} -> {args.out}")
+    predictor = (Predictor.pretrained(threads=args.threads) if args.checkpoint is None
+                 else Predictor.from_checkpoint(args.checkpoint, threads=args.threads))
+    result = predict_file(predictor, junction, tracks, progress=args.progress)
+    provenance = {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
+                  "junction": junction.intersection_id, "tracks": str(args.tracks), "goal_readout": predictor.readout,
+                  "skipped": result.skipped, "resets": result.resets}
+    write_tables(args.out, [result.long], provenance, TRACK_PREDICTIONS_SCHEMA)
+    write_wide(wide, result.wide, provenance)
+    vehicles = len(set(result.wide.column("vehicle_id").to_pylist()))
+    dropped = ", ".join(f"{k} {v}" for k, v in result.skipped.items()) or "none"
+    restarted = "".join(f"; restarted: {k} {v}" for k, v in result.resets.items())
+    print(f"intent predict: {result.wide.num_rows} frames of {vehicles} vehicles at {junction.intersection_id} "
+          f"({len(junction.goals)} exits, {len(junction.lanes)} virtual lanes); no prediction: {dropped}{restarted} "
+          f"-> {args.out}, {wide}")
     return 0
 
 
@@ -285,13 +286,15 @@ def build_parser() -> argparse.ArgumentParser:
         "predict", help="predict exits and virtual lanes for your own tracks at your own junction",
         description="Stream a track file (CSV or Parquet: vehicle_id, timestamp_s, x_m, y_m and optionally "
         "heading_rad, any rate) frame by frame through the predictor and write every frame's probability of every "
-        "exit and virtual lane (the predictions schema of docs/dataset.md). Vehicles outside the junction's scope get "
-        "no prediction.")
+        "exit and virtual lane (the predictions schema of docs/dataset.md) and, beside it, a table of a row a frame: "
+        "the vehicle's state (approaching, inside, exited) and its top exit and lane. Vehicles outside the junction's "
+        "scope, and after the frame that crosses a goal line, get no prediction.")
     p.add_argument("--map", type=Path, required=True,
                    help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
     p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
     p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file")
-    p.add_argument("--out", type=Path, required=True, help="predictions Parquet file to write")
+    p.add_argument("--out", type=Path, required=True, help="predictions Parquet file to write (a row per frame and "
+                   "candidate); the wide table (a row per frame) goes beside it, OUT less .parquet plus .wide.parquet")
     p.add_argument("--checkpoint", type=Path, help="best.pt of a run (default: the shipped pretrained model)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (one model step is a few small matrices)")
     p.add_argument("--progress", **progress)

@@ -35,6 +35,9 @@ PREDICTIONS_SCHEMA = pa.schema([
     ("is_label", pa.bool_()),  # the frame's true goal / lane; null where the frame has no such label
     ("on_lane", pa.bool_()),  # the frame's lane leads to the candidate's exit; null off every connector's lane
 ])
+# What `intent predict` writes for unlabelled tracks: the columns only a labelled dataset fills are left out.
+LABEL_COLUMNS = ("time_to_entry_s", "dist_to_entry_m", "is_label", "on_lane")
+TRACK_PREDICTIONS_SCHEMA = pa.schema([f for f in PREDICTIONS_SCHEMA if f.name not in LABEL_COLUMNS])
 
 
 def candidate_table(intersection: Intersection, frames: dict[str, np.ndarray], goal_prob: np.ndarray,
@@ -95,7 +98,8 @@ def is_predictions(path: Path) -> bool:
         schema = pq.read_schema(path)
     except Exception:  # pyarrow raises several types for what is not Parquet
         return False
-    return b"intent" in (schema.metadata or {}) and schema.names == PREDICTIONS_SCHEMA.names
+    return b"intent" in (schema.metadata or {}) and schema.names in (PREDICTIONS_SCHEMA.names,
+                                                                     TRACK_PREDICTIONS_SCHEMA.names)
 
 
 PREDICTIONS = OutputKind("predictions file of intent eval or intent predict", is_predictions)
@@ -119,11 +123,11 @@ def write_predictions(path: Path, data_dir: Path, preds: list[FramePredictions],
     return write_tables(path, tables(), provenance)
 
 
-def write_tables(path: Path, tables, provenance: dict) -> int:
-    """PREDICTIONS_SCHEMA tables (a row group each) under a temporary name, then renamed, `provenance` in the
+def write_tables(path: Path, tables, provenance: dict, schema: pa.Schema = PREDICTIONS_SCHEMA) -> int:
+    """`schema` tables (a row group each) under a temporary name, then renamed, `provenance` in the
     schema metadata (`intent`); only a predictions file of ours is replaced. Returns the rows written."""
     check_predictions_path(path)
-    schema = PREDICTIONS_SCHEMA.with_metadata({"intent": json.dumps(provenance)})
+    schema = schema.with_metadata({"intent": json.dumps(provenance)})
     rows = 0
     with atomic_path(Path(path)) as tmp, pq.ParquetWriter(tmp, schema) as writer:
         for table in tables:

@@ -3,13 +3,16 @@
 Tracks: one row per vehicle and timestamp, columns `vehicle_id, timestamp_s, x_m, y_m` and optionally
 `heading_rad` (where absent, the stream takes it from the motion). Any rate works (10 Hz, 25 Hz):
 the frames are fed in time order, every vehicle of one timestamp in one update, exactly as a vehicle
-would see them. The output has the predictions schema of `intent eval --predictions`
-(docs/dataset.md); columns only a labelled dataset has (time to the entry, labels) are null.
+would see them. Two tables come out: the long one, the predictions schema of `intent eval
+--predictions` (docs/dataset.md) less the columns only a labelled dataset fills (a row per frame and
+candidate), and beside it (wide_path) the wide one, a row per frame (WIDE_SCHEMA).
 """
 
 from __future__ import annotations
 
+import json
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,10 +23,23 @@ import pyarrow.parquet as pq
 
 from netgen.errors import InputError
 from netgen.intersection import Intersection
+from netgen.io import OutputKind, atomic_path
 from intent.predictor import Predictor
 
 TRACK_COLUMNS = ("vehicle_id", "timestamp_s", "x_m", "y_m")
 OPTIONAL_COLUMNS = ("heading_rad",)
+# A row per frame with a prediction, for a person to read: the vehicle's state and the top exit and lane.
+WIDE_SCHEMA = pa.schema([
+    ("vehicle_id", pa.string()),
+    ("frame", pa.int32()),  # counts the vehicle's rows in the track file from 0
+    ("timestamp_s", pa.float64()),
+    ("state", pa.string()),  # approaching | inside | exited (intent.predictor.VehicleState)
+    ("exit_goal_id", pa.string()),  # the goal line crossed, on the vehicle's "exited" row; null before
+    ("top_goal_id", pa.string()),  # the exit of highest probability
+    ("top_goal_prob", pa.float32()),
+    ("top_lane_id", pa.string()),  # the virtual lane of highest probability; null for a model without lanes
+    ("top_lane_prob", pa.float32()),
+])
 
 
 def read_tracks(path: Path) -> dict[str, np.ndarray]:
@@ -44,6 +60,8 @@ def read_tracks(path: Path) -> dict[str, np.ndarray]:
     if missing:
         raise InputError(f"{path}: missing column(s) {', '.join(missing)} (needs {', '.join(TRACK_COLUMNS)}"
                          f", optional {', '.join(OPTIONAL_COLUMNS)})")
+    if table.num_rows == 0:
+        raise InputError(f"{path}: no track rows (only a header); nothing to predict")
     try:
         cols = {"vehicle_id": table.column("vehicle_id").cast(pa.string()).to_numpy(zero_copy_only=False)}
         for name in ("timestamp_s", "x_m", "y_m", *OPTIONAL_COLUMNS):
@@ -68,11 +86,23 @@ def read_tracks(path: Path) -> dict[str, np.ndarray]:
     return cols
 
 
-def predict_file(predictor: Predictor, junction: Intersection, tracks: dict[str, np.ndarray], *,
-                 progress: bool = True) -> tuple[pa.Table, dict[str, int]]:
-    """Stream the tracks frame by frame; (predictions table, skipped frames by reason).
+@dataclass(frozen=True)
+class TrackPredictions:
+    """What `intent predict` writes and reports: the long and the wide table, the frames without a prediction
+    by reason and the vehicles restarted by reason (Stream.skipped, Stream.resets)."""
 
-    A vehicle's bad rows (NaN positions, far outside the junction) are skipped and counted, never fatal.
+    long: pa.Table  # TRACK_PREDICTIONS_SCHEMA: a row per frame and candidate
+    wide: pa.Table  # WIDE_SCHEMA: a row per frame
+    skipped: dict[str, int]
+    resets: dict[str, int]
+
+
+def predict_file(predictor: Predictor, junction: Intersection, tracks: dict[str, np.ndarray], *,
+                 progress: bool = True) -> TrackPredictions:
+    """Stream the tracks frame by frame into the long and the wide predictions table.
+
+    A vehicle's bad rows (NaN positions, far outside the junction, after its exit) are skipped and
+    counted, never fatal.
     """
     from tqdm import tqdm
 
@@ -93,12 +123,13 @@ def predict_file(predictor: Predictor, junction: Intersection, tracks: dict[str,
             frame_no[vid] = n + 1
             if vid in out:
                 rows.append((vid, n, float(t[a]), out[vid]))
-    return _table(junction, rows), dict(sorted(stream.skipped.items()))
+    return TrackPredictions(_long_table(junction, rows), _wide_table(rows), dict(sorted(stream.skipped.items())),
+                            dict(sorted(stream.resets.items())))
 
 
-def _table(junction: Intersection, rows: list) -> pa.Table:
-    """The predictions schema from (vehicle, frame, time, Prediction) rows."""
-    from intent.export import candidate_table
+def _long_table(junction: Intersection, rows: list) -> pa.Table:
+    """TRACK_PREDICTIONS_SCHEMA from (vehicle, frame, time, Prediction) rows."""
+    from intent.export import TRACK_PREDICTIONS_SCHEMA, candidate_table
 
     n = len(rows)
     first = rows[0][3] if rows else None
@@ -107,4 +138,48 @@ def _table(junction: Intersection, rows: list) -> pa.Table:
     goal = np.array([list(r[3].goals.values()) for r in rows]).reshape(n, len(junction.goals))
     lane = np.array([list(r[3].lanes.values()) for r in rows]) if first is not None and first.lanes else None
     slot = np.array([r[3].unmapped for r in rows]) if first is not None and first.unmapped is not None else None
-    return candidate_table(junction, frames, goal, lane, slot)
+    return candidate_table(junction, frames, goal, lane, slot).select(TRACK_PREDICTIONS_SCHEMA.names)
+
+
+def _top(probs: dict[str, float]) -> tuple[str | None, float | None]:
+    """The candidate of highest probability and that probability; (None, None) where there are none."""
+    if not probs:
+        return None, None
+    best = max(probs, key=probs.get)
+    return best, probs[best]
+
+
+def _wide_table(rows: list) -> pa.Table:
+    """WIDE_SCHEMA from (vehicle, frame, time, Prediction) rows."""
+    tops = [(_top(r[3].goals), _top(r[3].lanes)) for r in rows]
+    return pa.table({"vehicle_id": [r[0] for r in rows], "frame": [r[1] for r in rows],
+                     "timestamp_s": [r[2] for r in rows], "state": [r[3].state.value for r in rows],
+                     "exit_goal_id": [r[3].exit_goal_id for r in rows],
+                     "top_goal_id": [g[0] for g, _ in tops], "top_goal_prob": [g[1] for g, _ in tops],
+                     "top_lane_id": [v[0] for _, v in tops], "top_lane_prob": [v[1] for _, v in tops]},
+                    schema=WIDE_SCHEMA)
+
+
+def wide_path(out: Path) -> Path:
+    """Where the wide table goes beside the long one: OUT's name less a .parquet suffix, plus .wide.parquet."""
+    out = Path(out)
+    stem = out.name[:-len(".parquet")] if out.name.lower().endswith(".parquet") else out.name
+    return out.with_name(stem + ".wide.parquet")
+
+
+def is_wide(path: Path) -> bool:
+    """Whether a file is a wide predictions table of ours: the schema, with our provenance metadata."""
+    try:
+        schema = pq.read_schema(path)
+    except Exception:  # pyarrow raises several types for what is not Parquet
+        return False
+    return b"intent" in (schema.metadata or {}) and schema.names == WIDE_SCHEMA.names
+
+
+WIDE = OutputKind("wide predictions file of intent predict", is_wide)
+
+
+def write_wide(path: Path, table: pa.Table, provenance: dict) -> None:
+    """The wide table under a temporary name, then renamed, `provenance` in the schema metadata (`intent`)."""
+    with atomic_path(Path(path)) as tmp:
+        pq.write_table(table.replace_schema_metadata({"intent": json.dumps(provenance)}), tmp)

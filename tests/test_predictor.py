@@ -15,6 +15,7 @@ from intent.evaluate import predict, select_trajectories
 from intent.features import FeatureConfig, lane_feature_names
 from intent.model import build_model
 from intent.predictor import Predictor, PredictionError
+from netgen.geometry import segments_cross
 from simgen.dataset import read_frames, read_map, sorted_columns
 from tests.intent_fixtures import write_fixture_dataset
 
@@ -49,6 +50,14 @@ def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, na
     junction = read_map(data, f.intersection_id)
     col, offsets = sorted_columns(read_frames(data, f.intersection_id))
     col = {k: v[:offsets[3]] for k, v in col.items()}  # the same three trajectories, in feature order
+    # The frames up to the one whose step crosses the trajectory's own goal line get a prediction, that
+    # one the last (the fixture's tracks run on 5 m past the line)
+    last = np.zeros(len(col["x_m"]), dtype=bool)
+    for a, b in zip(offsets[:3], offsets[1:4]):
+        goal = junction.goals[junction.goal_index(col["goal_id"][a])]
+        xy = np.stack([col["x_m"][a:b], col["y_m"][a:b]], axis=1)
+        last[a + 1 + np.flatnonzero(segments_cross(xy, goal.line_xy_m))[0]] = True
+    predicted = np.concatenate([np.cumsum(last[a:b]) - last[a:b] == 0 for a, b in zip(offsets[:3], offsets[1:4])])
     stream = p.stream(junction)
     got_goal = np.full_like(expected.goal_prob, np.nan)
     got_lane = np.full_like(expected.lane_prob, np.nan) if expected.lane_prob is not None else None
@@ -60,14 +69,18 @@ def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, na
         out = stream.update(t, {str(col["trajectory_id"][r]): (col["x_m"][r], col["y_m"][r], col["heading_rad"][r])
                                 for r in at})
         for r in at:
-            pred = out[str(col["trajectory_id"][r])]
-            got_goal[r] = list(pred.goals.values())
-            if got_lane is not None:
-                got_lane[r] = list(pred.lanes.values())
-    np.testing.assert_allclose(got_goal, expected.goal_prob, atol=1e-5, rtol=0)
+            vid = str(col["trajectory_id"][r])
+            assert (vid in out) == predicted[r]
+            if vid in out:
+                assert (out[vid].state == "exited") == last[r]
+                assert out[vid].exit_goal_id == (col["goal_id"][r] if last[r] else None)
+                got_goal[r] = list(out[vid].goals.values())
+                if got_lane is not None:
+                    got_lane[r] = list(out[vid].lanes.values())
+    np.testing.assert_allclose(got_goal[predicted], expected.goal_prob[predicted], atol=1e-5, rtol=0)
     if got_lane is not None:
-        np.testing.assert_allclose(got_lane, expected.lane_prob, atol=1e-5, rtol=0)
-    assert stream.skipped == {}
+        np.testing.assert_allclose(got_lane[predicted], expected.lane_prob[predicted], atol=1e-5, rtol=0)
+    assert stream.skipped == {"after_exit": int((~predicted).sum())} and stream.resets == {}
 
 
 def test_a_whole_track_in_memory_gives_arrays_and_derives_a_missing_heading(tmp_path):
@@ -80,10 +93,12 @@ def test_a_whole_track_in_memory_gives_arrays_and_derives_a_missing_heading(tmp_
     p = _predictor()
     goals, lanes = p.predict_track(junction, col["timestamp_s"][a:b], xy, col["heading_rad"][a:b])
     assert goals.shape == (b - a, len(junction.goals)) and lanes.shape == (b - a, len(junction.lanes))
-    np.testing.assert_allclose(goals.sum(axis=1), 1.0, atol=1e-5)
+    exited = 1 + np.flatnonzero(segments_cross(xy, junction.goals[junction.goal_index(col["goal_id"][a])].line_xy_m))[0]
+    np.testing.assert_allclose(goals[:exited + 1].sum(axis=1), 1.0, atol=1e-5)
+    assert np.isnan(goals[exited + 1:]).all() and np.isnan(lanes[exited + 1:]).all()  # after the goal line: none
     no_heading, _ = p.predict_track(junction, col["timestamp_s"][a:b], xy)
     # the heading from the motion is close to the recorded one after the first frames
-    assert np.abs(no_heading[5:] - goals[5:]).max() < 0.2
+    assert np.abs(no_heading[5:exited + 1] - goals[5:exited + 1]).max() < 0.2
 
 
 @pytest.mark.parametrize("backend", ["torch", pytest.param("onnxruntime", marks=pytest.mark.skipif(
@@ -134,7 +149,8 @@ def test_vehicles_outside_the_scope_or_with_bad_states_get_no_prediction(tmp_pat
 
 
 def _track_file(tmp_path, data, step: int = 1, heading: bool = False, suffix: str = ".csv"):
-    """One fixture trajectory as a user's track file (every `step`-th frame), and its junction's map."""
+    """One fixture trajectory as a user's track file (every `step`-th frame), its junction's map, its row
+    count and {vehicle_id: (goal_id, rows up to the one whose step crosses that goal line)}."""
     import pyarrow as pa
     import pyarrow.csv as pacsv
     import pyarrow.parquet as pq
@@ -143,39 +159,63 @@ def _track_file(tmp_path, data, step: int = 1, heading: bool = False, suffix: st
 
     feats = load_split(data, "test", FeatureConfig(), progress=False)
     iid = feats[0].intersection_id
+    junction = read_map(data, iid)
     col, offsets = sorted_columns(read_frames(data, iid))
     rows = np.arange(offsets[0], offsets[2], step)  # two vehicles
-    table = pa.table({"vehicle_id": [f"car {v[-1]}" for v in col["trajectory_id"][rows]],
+    vehicles = np.array([f"car {v[-1]}" for v in col["trajectory_id"][rows]])
+    table = pa.table({"vehicle_id": vehicles,
                       "timestamp_s": col["timestamp_s"][rows], "x_m": col["x_m"][rows], "y_m": col["y_m"][rows],
                       **({"heading_rad": col["heading_rad"][rows]} if heading else {})})
     path = tmp_path / f"tracks{suffix}"
     (pq.write_table if suffix == ".parquet" else pacsv.write_csv)(table, path)
-    return path, map_path(data, iid), len(rows)
+    passage = {}
+    for vid in np.unique(vehicles):
+        mine = rows[vehicles == vid]
+        goal_id = col["goal_id"][mine[0]]
+        xy = np.stack([col["x_m"][mine], col["y_m"][mine]], axis=1)
+        passage[vid] = (goal_id, 2 + int(np.flatnonzero(segments_cross(
+            xy, junction.goals[junction.goal_index(goal_id)].line_xy_m))[0]))
+    return path, map_path(data, iid), len(rows), passage
 
 
-def test_intent_predict_writes_every_frame_of_a_track_file(tmp_path, capsys):
+def test_intent_predict_writes_a_long_and_a_wide_table_up_to_each_vehicle_s_exit(tmp_path, capsys):
     import pyarrow.compute as pc
     import pyarrow.parquet as pq
 
     from intent.checkpoint import save_checkpoint
     from intent.cli import main
-    from intent.export import PREDICTIONS_SCHEMA
+    from intent.export import LABEL_COLUMNS, PREDICTIONS_SCHEMA
 
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1, step_s=0.04)
     p = _predictor()
     save_checkpoint(tmp_path / "best.pt", p.model, p.config)
-    for step, heading, suffix in ((1, True, ".parquet"), (5, False, ".csv")):  # 25 Hz, and 5 Hz without headings
-        tracks, map_json, n = _track_file(tmp_path, data, step, heading, suffix)
+    for step, heading, suffix in ((1, True, ".parquet"), (5, False, ".csv"), (5, False, ".csv")):
+        # 25 Hz, and 5 Hz without headings, twice: a rerun replaces both of its files
+        tracks, map_json, n, passage = _track_file(tmp_path, data, step, heading, suffix)
         out = tmp_path / f"pred{step}.parquet"
         assert main(["predict", "--map", str(map_json), "--tracks", str(tracks), "--out", str(out),
                      "--checkpoint", str(tmp_path / "best.pt"), "--no-progress"]) == 0
         assert "intent predict:" in capsys.readouterr().out
         table = pq.read_table(out)
-        assert table.schema.names == PREDICTIONS_SCHEMA.names
+        assert table.schema.names == [c for c in PREDICTIONS_SCHEMA.names if c not in LABEL_COLUMNS]
+        assert all(table.column(c).null_count < table.num_rows for c in table.schema.names)  # none always null
         goals = table.filter(pc.equal(table.column("kind"), "goal"))
-        per_frame = goals.group_by(["trajectory_id", "frame"]).aggregate([("prob", "sum")])
-        assert per_frame.num_rows == n  # every frame in the junction's scope
+        per_frame = goals.group_by(["trajectory_id", "frame"]).aggregate([("prob", "sum"), ("prob", "max")])
+        # every frame up to the one crossing the goal line, none after it
+        assert per_frame.num_rows == sum(k for _, k in passage.values()) < n
         np.testing.assert_allclose(per_frame.column("prob_sum").to_numpy(), 1.0, atol=1e-5)
+        wide = pq.read_table(tmp_path / f"pred{step}.wide.parquet").to_pylist()
+        assert len(wide) == per_frame.num_rows
+        top = {(r["trajectory_id"], r["frame"]): r["prob_max"] for r in per_frame.to_pylist()}
+        for vid, (goal_id, k) in passage.items():
+            mine = [r for r in wide if r["vehicle_id"] == vid]
+            assert [r["frame"] for r in mine] == list(range(k))
+            states = [r["state"] for r in mine]
+            order = [["approaching", "inside", "exited"].index(v) for v in states]
+            assert order == sorted(order) and states[0] == "approaching" and "inside" in states  # in this order
+            assert states[-1] == "exited" and [r["exit_goal_id"] for r in mine] == [None] * (k - 1) + [goal_id]
+            assert all(r["top_goal_prob"] == pytest.approx(top[(vid, r["frame"])]) for r in mine)
+            assert all(r["top_lane_id"] in {v.lane_id for v in read_map(data, "y3t").lanes} for r in mine)
 
 
 def test_intent_predict_bad_input_is_one_line(tmp_path, capsys):
@@ -185,9 +225,12 @@ def test_intent_predict_bad_input_is_one_line(tmp_path, capsys):
     from intent.cli import main
 
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1)
-    tracks, map_json, _ = _track_file(tmp_path, data)
+    tracks, map_json, _, _ = _track_file(tmp_path, data)
     no_y = tmp_path / "no_y.csv"
     pacsv.write_csv(pa.table({"vehicle_id": ["a"], "timestamp_s": [0.0], "x_m": [1.0]}), no_y)
+    header_only = tmp_path / "header_only.csv"
+    header_only.write_text("vehicle_id,timestamp_s,x_m,y_m\n")
+    (tmp_path / "taken.wide.parquet").write_text("someone else's file")
     twice = tmp_path / "twice.csv"
     pacsv.write_csv(pa.table({"vehicle_id": ["a", "a"], "timestamp_s": [0.0, 0.0], "x_m": [1.0, 1.0],
                               "y_m": [1.0, 1.0]}), twice)
@@ -195,7 +238,11 @@ def test_intent_predict_bad_input_is_one_line(tmp_path, capsys):
              (["--map", str(map_json), "--tracks", str(twice)], "two rows at timestamp_s 0"),
              (["--map", str(map_json), "--tracks", str(tracks), "--junction", "elsewhere"], "not 'elsewhere'"),
              (["--map", str(tmp_path / "none.osm"), "--tracks", str(tracks)], "no such map file"),
-             (["--map", str(map_json), "--tracks", str(tracks), "--out", str(tracks)], "not a predictions file")]
+             (["--map", str(map_json), "--tracks", str(tracks), "--out", str(no_y)], "not a predictions file"),
+             (["--map", str(map_json), "--tracks", str(tracks), "--out", str(tracks)], "one of the command's inputs"),
+             (["--map", str(map_json), "--tracks", str(tracks), "--out", str(tmp_path / "taken.parquet")],
+              "taken.wide.parquet: exists and is not a wide predictions file"),
+             (["--map", str(map_json), "--tracks", str(header_only)], "no track rows (only a header)")]
     for args, message in cases:
         argv = ["predict", *args] + ([] if "--out" in args else ["--out", str(tmp_path / "p.parquet")])
         assert main([*argv, "--checkpoint", str(tmp_path / "none.pt"), "--no-progress"]) == 2
