@@ -9,7 +9,8 @@ scenario's dynamic obstacles are read by `intent.importers.commonroad` from the 
 
 from __future__ import annotations
 
-import lzma
+import hashlib
+import unicodedata
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -18,6 +19,7 @@ import numpy as np
 import shapely
 
 from netgen.errors import InputError
+from netgen.safe_read import open_xml
 from netgen.intersection import ControlType, Intersection
 from netgen.lanegraph import (BuildConfig, LaneGraph, MapLane, build_cluster, centerline_from_bounds, cluster_connectors,
                               derive_connectors,
@@ -43,12 +45,10 @@ def parse_scenario(path: Path) -> ET.Element:
     """The `<commonRoad>` root of a scenario file; `.xz` files are decompressed on the fly."""
     path = Path(path)
     try:
-        opener = lzma.open if path.suffix == ".xz" else open
-        with opener(path, "rb") as f:
+        # Bounded: an .xz that expands to GiBs is refused, not parsed.
+        with open_xml(path, what="a CommonRoad XML file") as f:
             root = ET.parse(f).getroot()
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except (ET.ParseError, lzma.LZMAError, EOFError) as exc:
+    except ET.ParseError as exc:
         raise InputError(f"{path}: not a readable CommonRoad XML file ({exc})") from None
     if root.tag != "commonRoad":
         raise InputError(f"{path}: root element <{root.tag}>, a CommonRoad scenario has <commonRoad>")
@@ -138,11 +138,19 @@ def _junction_lanelets(lanes: dict[str, MapLane], named: set[str], inside: set[s
     return frozenset(out)
 
 
+def file_safe_id(text: str) -> str:
+    """`text` as an id that can name a dataset file: accents dropped, any other character outside
+    A-Z a-z 0-9 _ . - as '_', and where a non-ASCII character was changed, 8 hex digits of its sha256
+    appended, so that ids differing only there stay apart (the same text always gives the same id)."""
+    folded = "".join(c for c in unicodedata.normalize("NFKD", text) if not unicodedata.combining(c))
+    safe = "".join(c if c.isascii() and (c.isalnum() or c in "_.-") else "_" for c in folded)
+    return safe if text.isascii() else f"{safe}_{hashlib.sha256(text.encode()).hexdigest()[:8]}"
+
+
 def commonroad_intersections(m: CommonRoadMap, cfg: BuildConfig = BuildConfig()) -> list[Intersection]:
     """One map-model intersection per `<intersection>` element (id `cr_<benchmark>_<element id>`) that
     reaches >= 2 exits from an entrance; elements joined by lanelets shorter than `cfg.fill_gaps_m`
     (the rule of every map source, netgen.intersection.CLUSTER_JOIN_M) are one (`<id>-<id>`)."""
-    prefix = "cr_" + "".join(c if c.isalnum() or c in "_.-" else "_" for c in m.benchmark_id)
     owner = {lanelet: e for e, lanelets in m.intersections.items() for lanelet in lanelets}
     groups = cluster_connectors(m.graph, set(owner), cfg.fill_gaps_m)
     # Elements that share a group are one intersection: its lanelets, theirs and the gap lanelets between.
@@ -157,7 +165,8 @@ def commonroad_intersections(m: CommonRoadMap, cfg: BuildConfig = BuildConfig())
         lanelets = named | {c for g in groups if named.intersection(g) for c in g if c not in owner}
         name = "-".join(members)
         inter = build_cluster(m.graph, lanelets, source=f"commonroad:{m.path.name}#{name}",
-                              intersection_id=f"{prefix}_{name}", cfg=cfg, parts=len(members))
+                              intersection_id=file_safe_id(f"cr_{m.benchmark_id}_{name}"), cfg=cfg,
+                              parts=len(members))
         if inter is not None:
             out.append(inter)
     return sorted(out, key=lambda i: (len(i.intersection_id), i.intersection_id))

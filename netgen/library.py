@@ -30,6 +30,7 @@ from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
 from netgen.intersection import Intersection
 from netgen.io import holds_output, replaced_folder
+from netgen.safe_read import load_json
 from netgen.sumo_xml import iter_net_elements
 
 CATALOGUE_SCHEMA_VERSION = 1
@@ -314,8 +315,8 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
 def is_library(folder: Path, generator: str = GENERATOR) -> bool:
     """Whether folder holds a catalogue written by `generator` (a hand-made catalogue is not replaced)."""
     try:
-        data = json.loads((Path(folder) / CATALOGUE_JSON).read_text())
-    except (OSError, ValueError):
+        data = load_json(Path(folder) / CATALOGUE_JSON, what="a catalogue")
+    except (OSError, InputError):
         return False
     return isinstance(data, dict) and data.get("generator") == generator
 
@@ -330,10 +331,7 @@ def read_catalogue(path: Path) -> list[CatalogueEntry]:
         path = path / CATALOGUE_JSON
     if not path.is_file():
         raise InputError(f"{path}: no such file")
-    try:
-        data = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: not valid JSON ({exc})") from None
+    data = load_json(path, what="a catalogue")  # bounded, UTF-8, nesting checked
     items = data.get("intersections") if isinstance(data, dict) else data
     if not isinstance(items, list):
         raise InputError(f"{path}: expected a list of intersections (or {{\"intersections\": [...]}})")

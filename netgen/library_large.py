@@ -31,6 +31,7 @@ from netgen.io import atomic_write_text, holds_output, output_dir
 from netgen.library import (CATALOGUE_CSV, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, CITIES, GENERATOR as SHIPPED,
                             SPLITS, CatalogueEntry, assign_splits, catalogue_csv, sumo_home)
 from netgen.options import long_flag
+from netgen.safe_read import load_json
 
 GENERATOR = "netgen library --preset large"
 BUILD_JSON = "build.json"
@@ -116,8 +117,8 @@ def _check_synthetic_range(config: LargeLibraryConfig) -> None:
     """Refuse synthetic draws that repeat those of an excluded library built by `netgen library`."""
     for folder in map(Path, config.exclude_library):
         try:
-            doc = json.loads((folder / CATALOGUE_JSON).read_text())
-        except (OSError, ValueError):
+            doc = load_json(folder / CATALOGUE_JSON, what="a catalogue")
+        except (OSError, InputError):
             continue  # excluded_junctions says what is wrong with it
         shipped = doc.get("config") if isinstance(doc, dict) and doc.get("generator") == SHIPPED else None
         if isinstance(shipped, dict) and shipped.get("seed") == config.seed \

@@ -25,6 +25,7 @@ from netgen.geometry import (
 )
 from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
 from netgen.sumo_cluster import inner_edges, near_clusters, resolve_cluster, roundabout_specs
+from netgen.safe_read import refuse_entities
 from netgen.sumo_xml import check_sumo_net
 
 VEHICLE_CLASS = "passenger"
@@ -58,6 +59,7 @@ def _load_cached(path: Path, mtime_ns: int) -> _Net:
     import sumolib  # the only sumolib import in the project
 
     attrs = check_sumo_net(path)
+    refuse_entities(path)  # sumolib reads the whole file: bound its size (and entities) first
     try:
         net = sumolib.net.readNet(str(path), withInternal=True)
     except Exception as exc:  # sumolib raises SAX, KeyError, ValueError ... on broken nets

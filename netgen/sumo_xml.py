@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
-import gzip
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
-from typing import BinaryIO
 
+from netgen import safe_read
 from netgen.errors import InputError
 
 
-def open_xml(path: Path) -> BinaryIO:
-    return gzip.open(path, "rb") if Path(path).name.endswith(".gz") else open(path, "rb")
+def open_xml(path: Path):
+    """A SUMO file for xml.etree, `.gz` decompressed: bounded in size, DOCTYPE and ENTITY refused (netgen.safe_read)."""
+    return safe_read.open_xml(path)
 
 
 def root_element(path: Path) -> tuple[str, dict[str, str]]:

@@ -24,6 +24,7 @@ from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
 from netgen.io import atomic_path, atomic_write_text
+from netgen.safe_read import load_json
 
 DATASET_SCHEMA_VERSION = 1
 SPLITS = ("train", "val", "test")
@@ -143,10 +144,7 @@ def read_manifest(data_dir: Path) -> Manifest:
     path = Path(data_dir) / "manifest.json"
     if not path.is_file():
         raise InputError(f"{path}: no manifest.json: not a dataset folder")
-    try:
-        data = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+    data = load_json(path, what="a dataset manifest")  # bounded, UTF-8, nesting checked
     if not isinstance(data, dict):
         raise InputError(f"{path}: malformed manifest: a JSON {_json_type(data)}, expected an object")
     version = data.get("schema_version")
@@ -231,11 +229,12 @@ def read_frames(data_dir: Path, intersection_id: str, columns: list[str] | None 
 
 def read_map(data_dir: Path, intersection_id: str) -> Intersection:
     path = map_path(data_dir, intersection_id)
+    if not path.is_file():
+        raise InputError(f"{path}: map missing")
+    data = load_json(path, what="a map file")
     try:
-        return Intersection.load(path)
-    except FileNotFoundError:
-        raise InputError(f"{path}: map missing") from None
-    except (ValueError, KeyError, TypeError) as exc:
+        return Intersection.from_dict(data)
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:  # AttributeError: not a JSON object
         raise InputError(f"{path}: malformed map ({exc})") from None
 
 
@@ -283,7 +282,7 @@ def trajectories(table: pa.Table) -> list[Trajectory]:
 def holds_dataset(data_dir: Path) -> bool:
     """Whether data_dir holds a manifest.json of this layout (a dataset of ours, finished or not)."""
     try:
-        data = json.loads((Path(data_dir) / "manifest.json").read_text())
-    except (OSError, ValueError):  # missing, unreadable, not JSON, not UTF-8
+        data = load_json(Path(data_dir) / "manifest.json", what="a dataset manifest")
+    except (OSError, InputError):  # missing, unreadable, too large, not UTF-8, not JSON
         return False
     return isinstance(data, dict) and {"schema_version", "generator", "intersections"} <= set(data)

@@ -11,12 +11,12 @@ junction.json names, all in split "train". "junction" may be a cluster spec (`ne
 from __future__ import annotations
 
 import hashlib
-import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 from netgen.errors import InputError
+from netgen.safe_read import load_json
 from simgen.dataset import SPLITS
 
 CATALOGUE_NAME = "catalogue.json"
@@ -61,10 +61,7 @@ def read_library(networks_dir: Path) -> list[IntersectionJob]:
 
 
 def _from_catalogue(path: Path) -> list[IntersectionJob]:
-    try:
-        data = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+    data = load_json(path, what="a catalogue")  # bounded, UTF-8, nesting checked
     entries = data.get("intersections") if isinstance(data, dict) else data
     if not isinstance(entries, list):
         raise InputError(f"{path}: expected a list of intersections (or {{\"intersections\": [...]}})")

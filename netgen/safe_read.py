@@ -1,0 +1,191 @@
+"""Readers for files a user hands us: bounded in size (after decompression), in XML entity use and in nesting.
+
+Every map, dataset manifest, catalogue and config file is read through here, so that a hostile or broken
+file is one InputError naming the file and the bound, never a MemoryError, a RecursionError or a
+netconvert run that expands entities for minutes. Each bound sits far above the largest real input we
+hold: the 1,911-junction Berlin-Adlershof network in the eclipse-sumo wheel is 5.4 MB, the largest
+CommonRoad NGSIM scenario 3.4 MB decompressed, the largest Argoverse 2 map 0.26 MB, the shipped
+catalogue 0.06 MB; no real map, JSON or TOML file nests deeper than 6 levels.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import lzma
+import zlib
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, BinaryIO
+
+from netgen.errors import InputError
+
+MiB = 2**20
+MAP_LIMIT_BYTES = 256 * MiB    # ~50 times the 1,911-junction city network
+JSON_LIMIT_BYTES = 64 * MiB    # ~250 times the largest Argoverse 2 map, ~1,000 times the shipped catalogue
+TOML_LIMIT_BYTES = 1 * MiB     # a config file is a few hundred bytes
+MAX_NESTING = 64               # JSON / TOML levels; real files use at most 6, Python's parsers fail near 1,000
+_CHUNK = 1 * MiB
+# Entities are declared only inside a DOCTYPE (internal subset or external DTD); none of our formats uses one.
+# Matched after dropping NUL bytes and lower-casing, which also catches UTF-16 and UTF-32 files.
+_REFUSED_MARKUP = (b"<!doctype", b"<!entity")
+_EBCDIC_XML_DECL = b"\x4c\x6f\xa7\x94"  # "<?xm" in EBCDIC, which the byte scan above cannot read
+_DECOMPRESS_ERRORS = (lzma.LZMAError, zlib.error, gzip.BadGzipFile, EOFError)
+
+
+def _size_text(n_bytes: int) -> str:
+    return f"{n_bytes / MiB:g} MiB" if n_bytes >= MiB else f"{n_bytes} bytes"
+
+
+class _BoundedReader(io.RawIOBase):
+    """A binary stream over a (decompressed) file that raises InputError once it passes `limit_bytes`,
+    and, for XML, before it hands out a DOCTYPE or ENTITY declaration."""
+
+    def __init__(self, raw: BinaryIO, path: Path, limit_bytes: int, what: str, xml: bool):
+        self._raw, self._path, self._limit, self._what, self._xml = raw, path, limit_bytes, what, xml
+        self._compressed = path.name.lower().endswith((".gz", ".xz"))
+        self._seen = 0
+        self._tail = b""
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        data = self.read(len(buffer))
+        buffer[:len(data)] = data
+        return len(data)
+
+    def read(self, size: int = -1) -> bytes:
+        # One byte more than the limit may be read: that is how the excess is noticed without reading it all.
+        want = self._limit + 1 - self._seen if size is None or size < 0 else min(size, self._limit + 1 - self._seen)
+        try:
+            data = self._raw.read(max(want, 1))
+        except _DECOMPRESS_ERRORS as exc:
+            kind = "xz" if self._path.name.lower().endswith(".xz") else "gzip"
+            noun = self._what.split(" ", 1)[1] if self._what.startswith(("a ", "an ")) else self._what
+            raise InputError(f"{self._path}: not a readable {noun} ({kind}: {exc})") from None
+        if self._xml:
+            self._scan(data)
+        self._seen += len(data)
+        if self._seen > self._limit:
+            verb = "expands past" if self._compressed else "is larger than"
+            raise InputError(f"{self._path}: {verb} {_size_text(self._limit)}, the limit for {self._what}")
+        return data
+
+    def _scan(self, data: bytes) -> None:
+        if self._seen == 0 and data.startswith(_EBCDIC_XML_DECL):
+            raise InputError(f"{self._path}: an EBCDIC-encoded XML file; {self._what} must be UTF-8 or UTF-16")
+        window = (self._tail + data).replace(b"\x00", b"").lower()
+        for marker in _REFUSED_MARKUP:
+            if marker in window:
+                tag = marker.decode().upper()
+                raise InputError(f"{self._path}: holds a {tag} declaration (XML entities); {self._what} "
+                                 "with one is refused")
+        self._tail = data[-64:]
+
+    def close(self) -> None:
+        self._raw.close()
+        super().close()
+
+
+@contextmanager
+def open_bounded(path: Path, limit_bytes: int, what: str, xml: bool = False) -> Iterator[BinaryIO]:
+    """`path` opened for binary reading, `.gz` and `.xz` decompressed on the fly; reads raise InputError past
+    `limit_bytes` (decompressed) and, with `xml`, at a DOCTYPE or ENTITY declaration. `what` names the
+    kind of file in messages ("a map file")."""
+    path = Path(path)
+    name = path.name.lower()
+    opener = gzip.open if name.endswith(".gz") else lzma.open if name.endswith(".xz") else open
+    try:
+        raw = opener(path, "rb")
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise InputError(f"{path}: is a folder, not a file") from None
+    reader = _BoundedReader(raw, path, limit_bytes, what, xml)
+    try:
+        yield io.BufferedReader(reader, buffer_size=_CHUNK) if not xml else reader
+    finally:
+        reader.close()
+
+
+def read_bytes_bounded(path: Path, limit_bytes: int, what: str = "this file", xml: bool = False) -> bytes:
+    """The whole (decompressed) content of `path`; InputError past `limit_bytes` (see open_bounded)."""
+    with open_bounded(path, limit_bytes, what, xml) as fh:
+        parts = []
+        while chunk := fh.read(_CHUNK):
+            parts.append(chunk)
+    return b"".join(parts)
+
+
+def refuse_entities(path: Path, limit_bytes: int | None = None, what: str = "a map file") -> None:
+    """Read `path` through once (decompressed) and raise InputError at a DOCTYPE or ENTITY declaration or past
+    `limit_bytes` (MAP_LIMIT_BYTES by default): the check before a tool that expands entities (netconvert)."""
+    with open_bounded(path, MAP_LIMIT_BYTES if limit_bytes is None else limit_bytes, what, xml=True) as fh:
+        while fh.read(_CHUNK):
+            pass
+
+
+def open_xml(path: Path, limit_bytes: int | None = None, what: str = "a map file"):
+    """An XML file for xml.etree (parse, iterparse): decompressed, bounded, DOCTYPE and ENTITY refused."""
+    return open_bounded(path, MAP_LIMIT_BYTES if limit_bytes is None else limit_bytes, what, xml=True)
+
+
+def nesting_depth(value: Any) -> int:
+    """How many levels of lists and dicts `value` holds (a scalar: 0), without recursion."""
+    depth, todo = 0, [(value, 1)]
+    while todo:
+        item, level = todo.pop()
+        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
+        if children is None:
+            continue
+        depth = max(depth, level)
+        todo.extend((c, level + 1) for c in children if isinstance(c, (dict, list)))
+    return depth
+
+
+def _text(path: Path, limit_bytes: int, what: str) -> str:
+    try:
+        return read_bytes_bounded(path, limit_bytes, what).decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
+
+
+def _check_nesting(path: Path, value: Any, max_depth: int) -> Any:
+    if nesting_depth(value) > max_depth:
+        raise InputError(f"{path}: nested deeper than {max_depth} levels, the limit for a data file")
+    return value
+
+
+def load_json(path: Path, limit_bytes: int | None = None, what: str = "a JSON file",
+              max_depth: int | None = None) -> Any:
+    """A UTF-8 JSON file parsed; InputError if it is missing, too large, not UTF-8, not JSON or nested too deep."""
+    path = Path(path)
+    max_depth = MAX_NESTING if max_depth is None else max_depth
+    text = _text(path, JSON_LIMIT_BYTES if limit_bytes is None else limit_bytes, what)
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+    except RecursionError:
+        raise InputError(f"{path}: nested deeper than {max_depth} levels, the limit for a data file") from None
+    return _check_nesting(path, value, max_depth)
+
+
+def load_toml(path: Path, limit_bytes: int | None = None, what: str = "a config file",
+              max_depth: int | None = None) -> dict:
+    """A UTF-8 TOML file parsed; InputError if it is missing, too large, not UTF-8, not TOML or nested too deep."""
+    import tomllib  # Python 3.11+; only the config readers need it
+
+    path = Path(path)
+    max_depth = MAX_NESTING if max_depth is None else max_depth
+    text = _text(path, TOML_LIMIT_BYTES if limit_bytes is None else limit_bytes, what)
+    try:
+        value = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: not valid TOML ({exc})") from None
+    except RecursionError:
+        raise InputError(f"{path}: nested deeper than {max_depth} levels, the limit for a data file") from None
+    return _check_nesting(path, value, max_depth)
