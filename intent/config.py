@@ -9,7 +9,6 @@ flag (`--lr`), every ModelConfig field `--arch-<field>` and every FeatureConfig 
 from __future__ import annotations
 
 import argparse
-import tomllib
 import typing
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
@@ -17,6 +16,7 @@ from pathlib import Path
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.options import Leaf, add_options, given_options, type_metavar
+from netgen.safe_read import load_toml
 from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields
 from intent.features import FeatureConfig
 from intent.model_config import VARIANTS, ModelConfig
@@ -197,12 +197,9 @@ def resolve(model_name: str, config_file: Path | None, args: argparse.Namespace 
         raise InputError(f"unknown model {model_name!r}; choose from {', '.join(VARIANTS)}")
     values: dict[str, dict] = {"model": asdict(VARIANTS[model_name]), "train": {}, "features": {}}
     if config_file is not None:
-        try:
-            data = tomllib.loads(Path(config_file).read_text())
-        except FileNotFoundError:
-            raise InputError(f"{config_file}: config file missing") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise InputError(f"{config_file}: not valid TOML ({exc})") from None
+        if not Path(config_file).is_file():
+            raise InputError(f"{config_file}: config file missing")
+        data = load_toml(config_file)  # bounded, UTF-8, nesting checked
         for section in ("model", "features"):
             sub = data.pop(section, {})
             if not isinstance(sub, dict):

@@ -21,6 +21,7 @@ import numpy as np
 
 from netgen.cli_util import DefaultsHelpFormatter
 from netgen.options import add_options, read_options
+from netgen.safe_read import refuse_entities
 from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.io import output_dir
@@ -65,6 +66,8 @@ def circle_polygon(center_xy_m: np.ndarray, radius_m: float, vertices: int = BOU
 def _netconvert_to(out_path: Path, args: list[str], subject: Path,
                    check: Callable[[Path], None] | None = None, header: dict[str, str] | None = None) -> Path:
     """netconvert into a private temporary folder beside out_path; `check(tmp)` may reject it before the rename."""
+    # netconvert expands XML entities (a 1.7 KB "billion laughs" OSM runs for minutes) and reads .gz unbounded.
+    refuse_entities(subject)
     # netconvert echoes its options into the header: running in the temporary folder with a relative
     # output name keeps the temporary name out of it (and keeps the real suffix, which picks gzip).
     work = Path(tempfile.mkdtemp(prefix=".netgen-", dir=out_path.parent))

@@ -16,6 +16,7 @@ import numpy as np
 from netgen.lanegraph import BuildConfig, LaneGraph, MapLane, build_intersections, centerline_from_bounds
 from netgen.projection import TransverseMercator
 from netgen.errors import InputError
+from netgen.safe_read import open_xml
 from netgen.intersection import ControlType, Intersection
 
 # Lanelet subtypes cars do not drive on.
@@ -57,7 +58,8 @@ def read_lanelet2(path: Path, projection: str = "auto") -> Lanelet2Map:
     """Parse a Lanelet2 .osm file into a directed lane graph in metres."""
     path = Path(path)
     try:
-        root = ET.parse(path).getroot()
+        with open_xml(path) as fh:  # bounded, entities refused
+            root = ET.parse(fh).getroot()
     except (ET.ParseError, OSError) as exc:
         raise InputError(f"{path}: not a readable OSM XML file ({exc})") from None
     node_ids, lat, lon = [], [], []

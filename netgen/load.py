@@ -12,6 +12,7 @@ from pathlib import Path
 
 from netgen.errors import InputError
 from netgen.intersection import Intersection
+from netgen.safe_read import load_json
 
 
 def load_intersection(path: str | Path, junction_id: str | None = None) -> Intersection:
@@ -29,9 +30,12 @@ def load_intersection(path: str | Path, junction_id: str | None = None) -> Inter
         listed = str(item["id"]) if "id" in item and str(item.get("junction")) == junction else None
         return read_intersection(path, junction, intersection_id=listed)
     if name.endswith(".json"):
+        data = load_json(path, what="a map file")  # bounded, UTF-8, nesting checked
+        if not isinstance(data, dict):
+            raise InputError(f"{path}: not a map-model JSON (a JSON {type(data).__name__}, expected an object)")
         try:
-            inter = Intersection.load(path)
-        except (ValueError, KeyError, TypeError) as exc:
+            inter = Intersection.from_dict(data)
+        except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise InputError(f"{path}: not a map-model JSON ({exc})") from None
         if junction_id is not None and junction_id != inter.intersection_id:
             raise InputError(f"{path}: holds intersection {inter.intersection_id!r}, not {junction_id!r}")

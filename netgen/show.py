@@ -8,7 +8,6 @@ changes no global state.
 from __future__ import annotations
 
 import argparse
-import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +21,7 @@ from netgen.errors import InputError
 from netgen.geometry import arc_length_m, offset_polyline, point_at_s
 from netgen.intersection import Intersection
 from netgen.io import atomic_path
+from netgen.safe_read import load_json
 
 ROAD_FACE = "#dcdcdc"
 JUNCTION_FACE = "#c9c9c9"
@@ -157,8 +157,8 @@ def catalogue_item(net_path: Path) -> dict | None:
         if not catalogue.is_file():
             continue
         try:
-            data = json.loads(catalogue.read_text())
-        except (OSError, ValueError):
+            data = load_json(catalogue, what="a catalogue")
+        except (OSError, InputError):  # unreadable, too large, not UTF-8 or JSON: no catalogue to go by
             return None
         items = data.get("intersections", []) if isinstance(data, dict) else data
         for item in items if isinstance(items, list) else []:
