@@ -32,6 +32,7 @@ from netgen.lanegraph import LaneGraph, MapLane, cluster_connectors, derive_conn
 from netgen.lanelet2_map import read_lanelet2
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m
+from netgen.safe_read import load_json
 from netgen.sumo_tools import NET_NAME, run_netconvert, stable_header
 from netgen.intersection import CLUSTER_JOIN_M, ControlType
 
@@ -334,9 +335,9 @@ def convert_lane_graph(graph: LaneGraph, subject: Path, out_dir: Path, prefix: s
 def read_lane_ids(net_dir: Path) -> dict[str, str]:
     """The SUMO lane -> map lane names a conversion wrote beside its network; {} where there are none."""
     path = Path(net_dir) / LANE_IDS_NAME
-    try:
-        return json.loads(path.read_text())
-    except FileNotFoundError:
+    if not path.is_file():
         return {}
-    except (OSError, ValueError) as exc:
-        raise InputError(f"{path}: unreadable lane names ({exc})") from None
+    names = load_json(path, what="a lane_ids.json")  # bounded, UTF-8, nesting checked
+    if not isinstance(names, dict):
+        raise InputError(f"{path}: unreadable lane names (a JSON {type(names).__name__}, expected an object)")
+    return names

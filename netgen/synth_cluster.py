@@ -23,7 +23,6 @@ junction spec (`netgen.sumo_cluster`) that `read_intersection` takes.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import shutil
@@ -35,6 +34,7 @@ import numpy as np
 
 from netgen.errors import InputError
 from netgen.io import output_dir
+from netgen.safe_read import load_json
 from netgen.synth import SynthConfig, build_net, junction_rng
 
 CLUSTER_KINDS = ("roundabout", "split")
@@ -380,8 +380,8 @@ def synth_cluster_junction(net_path: Path) -> str | None:
     """The cluster spec a multi-node `netgen synth` junction records beside its net, if any."""
     meta = Path(net_path).parent / "junction.json"
     try:
-        spec = json.loads(meta.read_text()).get("junction") if meta.is_file() else None
-    except (OSError, ValueError, AttributeError):
+        spec = load_json(meta, what="a junction.json").get("junction") if meta.is_file() else None
+    except (OSError, InputError, AttributeError):  # unreadable, too large or deep, not JSON, not an object
         return None
     return str(spec) if spec else None
 

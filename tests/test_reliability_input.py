@@ -305,3 +305,16 @@ def test_a_scenario_whose_benchmark_id_holds_a_non_ascii_letter_imports_beside_t
     assert iid.startswith("cr_TEST_Nandu-1_1_T-1_100_")
     assert sorted(manifest.intersections) == sorted(["cr_TEST_Cross-1_1_T-1_100", iid])
     assert manifest.intersections[iid]["trajectories"] == 1
+
+
+def test_a_broken_junction_json_beside_a_net_is_ignored_and_lane_ids_json_is_one_error(tmp_path):
+    from netgen.lanegraph_net import read_lane_ids
+    from netgen.synth_cluster import synth_cluster_junction
+
+    (tmp_path / "net.net.xml").write_text(SYNTH_NET.read_text())
+    (tmp_path / "junction.json").write_text('{"junction": ' + "[" * 100_000 + "]" * 100_000 + "}")
+    assert synth_cluster_junction(tmp_path / "net.net.xml") is None
+    assert load_intersection(tmp_path / "net.net.xml").junction_ids == ("C",)
+    (tmp_path / "lane_ids.json").write_text('{"a": ' + "[" * 100_000 + "]" * 100_000 + "}")
+    with pytest.raises(InputError, match="lane_ids.json: nested deeper than 64 levels"):
+        read_lane_ids(tmp_path)
