@@ -1,18 +1,23 @@
 """One call from a map file to the map model: `load_intersection(path, junction_id=None)`.
 
 The format comes from the file: a SUMO network (`.net.xml`, `.net.xml.gz`), a Lanelet2 map (`.osm`),
-a CommonRoad scenario (`.xml`, `.xml.xz`) or a map-model JSON (`Intersection.to_json`, as datasets
-keep them in `maps/`). A map holding several intersections needs `junction_id`: the SUMO node, or the
-id the importer gives (listed in the error).
+a CommonRoad scenario (`.xml`, `.xml.xz`), an Argoverse 2 map archive (`log_map_archive_*.json`) or a
+map-model JSON (`Intersection.to_json`, as datasets keep them in `maps/`). A map holding several
+intersections needs `junction_id`: the SUMO node, or the id the importer gives (listed in the error).
+`load_intersections` gives every intersection of a file, `lane_polygons` its lane surfaces (for pictures).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from netgen.errors import InputError
 from netgen.intersection import Intersection
 from netgen.safe_read import load_json
+
+AV2_ARCHIVE_PREFIX = "log_map_archive_"
 
 
 def load_intersection(path: str | Path, junction_id: str | None = None) -> Intersection:
@@ -29,6 +34,8 @@ def load_intersection(path: str | Path, junction_id: str | None = None) -> Inter
         item = catalogue_item(path) or {}
         listed = str(item["id"]) if "id" in item and str(item.get("junction")) == junction else None
         return read_intersection(path, junction, intersection_id=listed)
+    if name.endswith(".json") and _is_av2_archive(path):
+        return _pick(path, _av2_intersections(path), junction_id)
     if name.endswith(".json"):
         data = load_json(path, what="a map file")  # bounded, UTF-8, nesting checked
         if not isinstance(data, dict):
@@ -48,7 +55,8 @@ def load_intersection(path: str | Path, junction_id: str | None = None) -> Inter
         from netgen.commonroad_map import commonroad_intersections, read_commonroad_map
 
         return _pick(path, commonroad_intersections(read_commonroad_map(path)), junction_id)
-    raise InputError(f"{path}: unknown map format (.net.xml[.gz], .osm, .xml[.xz] or a map-model .json)")
+    raise InputError(f"{path}: unknown map format (.net.xml[.gz], .osm, .xml[.xz], an Argoverse 2 "
+                     "log_map_archive_*.json or a map-model .json)")
 
 
 def _pick(path: Path, found: list[Intersection], junction_id: str | None) -> Intersection:
@@ -62,3 +70,93 @@ def _pick(path: Path, found: list[Intersection], junction_id: str | None) -> Int
     if junction_id not in ids:
         raise InputError(f"{path}: no intersection {junction_id!r} (it has {', '.join(ids[:6])})")
     return found[ids.index(junction_id)]
+
+
+def _is_av2_archive(path: Path) -> bool:
+    """An Argoverse 2 map archive by its name (log_map_archive_*.json), or by its lane segments."""
+    if path.name.startswith(AV2_ARCHIVE_PREFIX):
+        return True
+    try:
+        head = path.open("rb").read(4096)
+    except OSError:
+        return False
+    return b'"lane_segments"' in head and b'"schema_version"' not in head
+
+
+def av2_log_id(path: Path) -> str:
+    """The log (or scenario) id an archive's name carries, as `intent import av2` names its intersections."""
+    return Path(path).stem.removeprefix(AV2_ARCHIVE_PREFIX).split("____")[0]
+
+
+def _av2_graph(path: Path):
+    from intent.importers.av2 import read_av2_map  # the one Argoverse 2 map reader (the importer's)
+
+    return read_av2_map(path)
+
+
+def _av2_intersections(path: Path) -> list[Intersection]:
+    from intent.importers.av2 import Av2Source, av2_intersections
+    from intent.importers.config import Av2ImportConfig
+
+    source = Av2Source(av2_log_id(path), "map", tracks_path=path, map_path=path)
+    return av2_intersections(source, Av2ImportConfig())
+
+
+def load_intersections(path: str | Path, junction_id: str | None = None) -> list[Intersection]:
+    """Every intersection of a map file, or only `junction_id`; for a SUMO network the one its library
+    catalogue or `netgen synth` names, else every junction where a vehicle has a choice."""
+    path = Path(path)
+    name = path.name.lower()
+    if junction_id is not None or not name.endswith((".net.xml", ".net.xml.gz", ".osm", ".xml", ".xml.xz", ".json")):
+        return [load_intersection(path, junction_id)]
+    if not path.is_file():
+        raise InputError(f"{path}: no such map file")
+    if name.endswith((".net.xml", ".net.xml.gz")):
+        from netgen.show import catalogue_junction
+        from netgen.sumo_net import discover_intersections
+        from netgen.synth_cluster import synth_cluster_junction
+
+        if catalogue_junction(path) is not None or synth_cluster_junction(path) is not None:
+            return [load_intersection(path)]
+        return [load_intersection(path, j) for j in discover_intersections(path, clusters=True)]
+    if name.endswith(".json") and _is_av2_archive(path):
+        return _av2_intersections(path)
+    if name.endswith(".osm"):
+        from netgen.lanelet2_map import lanelet2_intersections
+
+        return lanelet2_intersections(path)
+    if name.endswith((".xml", ".xml.xz")):
+        from netgen.commonroad_map import commonroad_intersections, read_commonroad_map
+
+        return commonroad_intersections(read_commonroad_map(path))
+    return [load_intersection(path)]
+
+
+def lane_polygons(path: str | Path, center_xy_m: np.ndarray, radius_m: float) -> list[np.ndarray]:
+    """(P, 2) outlines of the map's vehicle lanes within radius_m of a point, for pictures (none for a
+    map-model JSON, which keeps no lane surfaces)."""
+    path = Path(path)
+    name = path.name.lower()
+    if name.endswith((".net.xml", ".net.xml.gz")):
+        from netgen.show import road_polygons
+        from netgen.sumo_net import lane_shapes
+
+        return road_polygons(lane_shapes(path, center_xy_m, radius_m))
+    if name.endswith(".json") and _is_av2_archive(path):
+        graph = _av2_graph(path)
+    elif name.endswith(".osm"):
+        from netgen.lanelet2_map import read_lanelet2
+
+        graph = read_lanelet2(path).graph
+    elif name.endswith((".xml", ".xml.xz")):
+        from netgen.commonroad_map import read_commonroad_map
+
+        graph = read_commonroad_map(path).graph
+    else:
+        return []
+    out = []
+    for lane in graph.lanes.values():
+        ring = np.concatenate([lane.left_xy_m, lane.right_xy_m[::-1]])
+        if np.min(np.linalg.norm(ring - np.asarray(center_xy_m, dtype=float), axis=1)) <= radius_m:
+            out.append(ring)
+    return out

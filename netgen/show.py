@@ -20,7 +20,7 @@ from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, offset_polyline, point_at_s
 from netgen.intersection import Intersection
-from netgen.io import atomic_path
+from netgen.io import FIGURE, atomic_path, check_output_file
 from netgen.safe_read import load_json
 
 ROAD_FACE = "#dcdcdc"
@@ -109,7 +109,7 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
         ax.plot(*line[1], marker="o", markersize=3, color=SEPARATOR_COLOR, zorder=5)
         direction = np.array([np.cos(g.heading_rad), np.sin(g.heading_rad)])
         p = g.origin_xy_m + 7.0 * direction
-        ax.text(p[0], p[1], f"g{j}", fontsize=9, fontweight="bold", color="white", ha="center", va="center",
+        ax.text(p[0], p[1], g.goal_id, fontsize=9 if len(g.goal_id) <= 8 else 6, fontweight="bold", color="white", ha="center", va="center",
                 zorder=7, bbox=dict(boxstyle="round,pad=0.25", facecolor=c, edgecolor="none"))
 
     for e in intersection.entrances:
@@ -193,11 +193,11 @@ def pick_junction(net_path: Path, junction_id: str | None) -> str:
 
 
 def render(net_path: Path, out_path: Path, junction_id: str | None = None, config: ShowConfig = ShowConfig()) -> Path:
-    """Draw one junction of a SUMO network into an image file (format from its suffix)."""
+    """Draw one junction of any map `load_intersection` reads into an image file (format from its suffix)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from netgen.sumo_net import lane_shapes, read_intersection
+    from netgen.load import lane_polygons, load_intersection
 
     out_path = Path(out_path)
     fmt = out_path.suffix.lstrip(".").lower() or "png"
@@ -205,11 +205,9 @@ def render(net_path: Path, out_path: Path, junction_id: str | None = None, confi
         raise InputError(f"{out_path}: unsupported image format {fmt!r} (png, pdf or svg)")
     if out_path.is_dir():
         raise InputError(f"{out_path}: is a folder; give the image file, e.g. {out_path / 'junction.png'}")
-    junction = pick_junction(Path(net_path), junction_id)
-    item = catalogue_item(Path(net_path)) or {}
-    name = str(item["id"]) if "id" in item and str(item.get("junction")) == junction else None
-    intersection = read_intersection(Path(net_path), junction, intersection_id=name)
-    polys = road_polygons(lane_shapes(Path(net_path), intersection.center_xy_m, config.context_radius_m))
+    check_output_file(out_path, FIGURE, [net_path])  # never over the map, nor a file that is no image
+    intersection = load_intersection(Path(net_path), junction_id)
+    polys = lane_polygons(Path(net_path), intersection.center_xy_m, config.context_radius_m)
 
     fig = Figure(figsize=(config.width_in, config.width_in * 0.85))
     FigureCanvasAgg(fig)
@@ -228,14 +226,17 @@ def register(subparsers) -> None:
     """Add `show` to the netgen command line."""
     p = subparsers.add_parser(
         "show", help="draw a junction: exit goals per colour, goal lines, virtual lanes (paper Fig. 1)",
-        description="Draw one junction of a SUMO network: goal lines in one colour per exit (black dot: road "
+        description="Draw one junction of a map (SUMO, Lanelet2, CommonRoad, Argoverse 2 or map-model JSON): "
+        "goal lines in one colour per exit, labelled with the exit id the predictions use (black dot: road "
         "boundary, blue dot: direction separator), virtual lanes dotted in their goal's colour and labelled "
         "with their index, entrance arrows. Example: netgen show networks/synth/synth_0_000/net.net.xml -o j.png",
         formatter_class=DefaultsHelpFormatter)
-    p.add_argument("net", type=Path, metavar="NET", help="a SUMO network (.net.xml or .net.xml.gz)")
+    p.add_argument("net", type=Path, metavar="MAP", help="a map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad "
+                   ".xml[.xz], Argoverse 2 log_map_archive_*.json or map-model .json")
     p.add_argument("--junction", metavar="ID", default=None,
-                   help="SUMO junction id, or a cluster of nodes (A,B,C; roundabout:A; around:A:R:D) "
-                   "(default: the library catalogue's, else C, else the only intersection)")
+                   help="SUMO junction id, or a cluster of nodes (A,B,C; roundabout:A; around:A:R:D), or the "
+                   "intersection id the importer gives (default: the library catalogue's, else C, else the only "
+                   "intersection)")
     p.add_argument("-o", "--out", type=Path, required=True, metavar="FIG", help="image file (.png, .pdf, .svg)")
     add_options(p, ShowConfig())
     p.set_defaults(func=_cmd_show)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -43,7 +44,7 @@ def test_draw_intersection_elements(four_arm_net):
     colors = draw_intersection(ax, it, polys)
     assert len(colors) == len(it.goals) == 4
     texts = {t.get_text() for t in ax.texts}
-    assert {f"g{j}" for j in range(4)} <= texts
+    assert {g.goal_id for g in it.goals} <= texts  # exits named as the predictions name them
     assert {str(i) for i in range(len(it.lanes))} <= texts
     dotted = [ln for ln in ax.lines if ln.get_linestyle() not in ("-", "solid")]
     assert len(dotted) == len(it.lanes)
@@ -90,7 +91,9 @@ def test_show_bad_junction(four_arm_net, tmp_path, capsys, argv, needle):
 
 def test_show_bad_files(four_arm_net, tmp_path, capsys):
     (tmp_path / "routes.xml").write_text("<routes/>")
-    cases = [(tmp_path / "nope.net.xml", "no such file"), (tmp_path / "routes.xml", "not a SUMO network")]
+    (tmp_path / "routes.net.xml").write_text("<routes/>")
+    cases = [(tmp_path / "nope.net.xml", "no such map file"), (tmp_path / "routes.net.xml", "not a SUMO network"),
+             (tmp_path / "routes.xml", "a CommonRoad scenario has <commonRoad>")]  # .xml: read as CommonRoad
     for net, needle in cases:
         assert main(["show", str(net), "-o", str(tmp_path / "fig.png")]) == 2
         err = capsys.readouterr().err.strip().splitlines()
@@ -100,4 +103,32 @@ def test_show_bad_files(four_arm_net, tmp_path, capsys):
     assert main(["show", str(four_arm_net), "-o", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "is a folder" in err[0]
-    assert [p.name for p in tmp_path.iterdir()] == ["routes.xml"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.net.xml", "routes.xml"]
+
+
+REALDATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "realdata"
+
+
+@pytest.mark.skipif(not REALDATA.is_dir(), reason=f"real data not present: {REALDATA} (the repo's sibling "
+                    "../shared/realdata)")
+@pytest.mark.parametrize("relpath,junction", [
+    ("lanelet2/sind_Xian__Xian_Shanglin.osm", None),
+    ("commonroad-ngsim/USA_Peach-4_1_T-1.xml.xz", None),
+    ("av2/forecasting/0a1e6f0a-1817-4a98-b02e-db8c9327d151/log_map_archive_0a1e6f0a-1817-4a98-b02e-db8c9327d151.json",
+     "av2_0a1e6f0a-1817-4a98-b02e-db8c9327d151_j0"),
+])
+def test_show_draws_every_map_format_with_its_exit_ids_and_lanes(relpath, junction, tmp_path):
+    from matplotlib.figure import Figure
+
+    from netgen.load import lane_polygons, load_intersection
+    from netgen.show import render
+
+    path = REALDATA / relpath
+    out = render(path, tmp_path / "fig.png", junction)
+    assert out.read_bytes()[:8] == PNG_MAGIC
+    it = load_intersection(path, junction)
+    polys = lane_polygons(path, it.center_xy_m, 150.0)
+    assert len(polys) >= 8  # the lane surfaces around it, from the source's own lane bounds
+    ax = Figure().add_subplot(1, 1, 1)
+    draw_intersection(ax, it, polys)
+    assert {g.goal_id for g in it.goals} <= {t.get_text() for t in ax.texts}

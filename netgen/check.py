@@ -1,0 +1,287 @@
+"""`netgen check`: the invariants of the map model, computed from an intersection's geometry alone.
+
+Whatever built an `Intersection` (SUMO, Lanelet2, CommonRoad, Argoverse 2, a synthetic junction), its
+outline, goal lines, entrances and virtual lanes must describe one junction the same way:
+
+- `inside`: no goal line and no entrance line runs through the outline's interior;
+- `leaves` / `enters`: every exit is a road that leaves the junction (its goal line touches the outline
+  and the lanes ending there move away from the interior), every entrance one that enters it;
+- `nodes`: the outline and the exits describe the same set of nodes: every virtual lane's part
+  between its entrance and its goal line lies inside the outline, and no exit leads, within
+  `CLUSTER_JOIN_M`, into another intersection of the same map (one junction read as two).
+
+The checks use only the geometry (shapely), never the reader's own bookkeeping, so a reader cannot
+pass them by construction. A violation is a fault to fix in the reader; telling a fault of the source
+map itself apart (a lanelet missing or drawn wrong) needs the source's lanes, which the map model does
+not keep: that is left to whoever reads the picture.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Point, Polygon
+
+from netgen.cli_util import DefaultsHelpFormatter
+from netgen.errors import InputError
+from netgen.geometry import arc_length_m, point_at_s
+from netgen.intersection import CLUSTER_JOIN_M, Intersection
+from netgen.io import atomic_path, output_dir
+
+TOL_M = 1.0         # how far off the outline an element may lie: bound rounding, hull corners, goal cut offsets
+PROBE_M = 3.0       # how far along a lane to look on either side of a goal or entrance line
+MIN_OUTSIDE_M = 2.0  # a virtual lane may leave the outline by at most this length (corner cutting)
+INVARIANTS = ("inside", "leaves", "enters", "nodes")
+
+
+@dataclass(frozen=True, eq=False)
+class Violation:
+    """One broken invariant: which intersection, which element, what is wrong, and where (for the picture)."""
+
+    intersection_id: str
+    invariant: str          # one of INVARIANTS
+    element: str            # the goal, entrance or virtual lane id
+    detail: str
+    xy_m: np.ndarray        # (P, 2) the offending geometry, drawn highlighted
+
+    def line(self, map_name: str = "") -> str:
+        where = f"{map_name}: " if map_name else ""
+        return f"{where}{self.intersection_id}: {self.invariant}: {self.element}: {self.detail}"
+
+
+def _outline_polygon(inter: Intersection) -> Polygon | None:
+    xy = np.asarray(inter.outline_xy_m, dtype=float).reshape(-1, 2)
+    if len(xy) < 3:
+        return None
+    poly = shapely.make_valid(Polygon(xy))
+    if poly.is_empty or poly.area <= 0:
+        return None
+    if poly.geom_type != "Polygon":  # a self-touching outline: its biggest piece is the junction
+        poly = max(getattr(poly, "geoms", [poly]), key=lambda g: g.area)
+        if poly.geom_type != "Polygon":
+            return None
+    return poly
+
+
+def _signed_distance_m(poly: Polygon, xy_m: np.ndarray) -> float:
+    """Distance to the outline's boundary, negative inside."""
+    p = Point(xy_m)
+    d = poly.exterior.distance(p)
+    return -d if poly.contains(p) else d
+
+
+def _junction_part(lane) -> np.ndarray:
+    """(P, 2) the virtual lane between its entry and its goal line."""
+    s = arc_length_m(lane.centerline_xy_m)
+    lo, hi = lane.entry_s_m, lane.exit_s_m
+    if hi <= lo:
+        return point_at_s(lane.centerline_xy_m, [0.5 * (lane.entry_s_m + lane.exit_s_m)] * 2)
+    inner = lane.centerline_xy_m[(s > lo) & (s < hi)]
+    return np.concatenate([point_at_s(lane.centerline_xy_m, lo), inner, point_at_s(lane.centerline_xy_m, hi)])
+
+
+def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violation]:
+    """Every violation of the map model's invariants in one intersection (empty when it is sound)."""
+    iid = inter.intersection_id
+    poly = _outline_polygon(inter)
+    if poly is None:
+        return [Violation(iid, "nodes", "outline", "the outline is not an area (fewer than 3 distinct corners)",
+                          np.asarray(inter.outline_xy_m, dtype=float).reshape(-1, 2))]
+    core = poly.buffer(-tol_m)
+    reach = poly.buffer(tol_m)
+    out: list[Violation] = []
+
+    def inside(kind: str, element: str, line_xy: np.ndarray) -> None:
+        piece = LineString(line_xy).intersection(core)
+        if piece.length > 0:
+            out.append(Violation(iid, "inside", element, f"{kind} line runs {piece.length:.1f} m through the "
+                                 f"intersection's outline", np.asarray(line_xy)))
+
+    for g in inter.goals:
+        inside("goal", g.goal_id, g.line_xy_m)
+    for e in inter.entrances:
+        inside("entrance", e.entrance_id, e.line_xy_m)
+
+    lanes_of_entrance: dict[str, list] = {}
+    for v in inter.lanes:
+        lanes_of_entrance.setdefault(v.entrance_id, []).append(v)
+    for g in inter.goals:
+        off = LineString(g.line_xy_m).distance(poly.exterior)
+        if off > tol_m:
+            out.append(Violation(iid, "leaves", g.goal_id, f"goal line lies {off:.1f} m from the outline",
+                                 g.line_xy_m))
+            continue
+        for v in inter.lanes_of(g.goal_id):
+            before = _signed_distance_m(poly, point_at_s(v.centerline_xy_m, v.exit_s_m - PROBE_M)[0])
+            after = _signed_distance_m(poly, point_at_s(v.centerline_xy_m, v.exit_s_m + PROBE_M)[0])
+            if after < -tol_m or after <= before:
+                out.append(Violation(iid, "leaves", g.goal_id, f"virtual lane {v.lane_id} does not move out of "
+                                     f"the outline across the goal line ({before:+.1f} m -> {after:+.1f} m from "
+                                     "its edge, negative inside)",
+                                     _slice(v, v.exit_s_m - PROBE_M, v.exit_s_m + PROBE_M)))
+                break
+    for e in inter.entrances:
+        off = LineString(e.line_xy_m).distance(poly.exterior)
+        if off > tol_m:
+            out.append(Violation(iid, "enters", e.entrance_id, f"entrance line lies {off:.1f} m from the outline",
+                                 e.line_xy_m))
+            continue
+        for v in lanes_of_entrance.get(e.entrance_id, ()):
+            before = _signed_distance_m(poly, point_at_s(v.centerline_xy_m, v.entry_s_m - PROBE_M)[0])
+            after = _signed_distance_m(poly, point_at_s(v.centerline_xy_m, v.entry_s_m + PROBE_M)[0])
+            if before < -tol_m or after >= before:
+                out.append(Violation(iid, "enters", e.entrance_id, f"virtual lane {v.lane_id} does not move "
+                                     f"into the outline across the entrance line ({before:+.1f} m -> {after:+.1f} "
+                                     "m from its edge, negative inside)",
+                                     _slice(v, v.entry_s_m - PROBE_M, v.entry_s_m + PROBE_M)))
+                break
+
+    for v in inter.lanes:
+        part = _junction_part(v)
+        if len(part) < 2:
+            continue
+        outside = LineString(part).difference(reach)
+        if outside.length > MIN_OUTSIDE_M:
+            out.append(Violation(iid, "nodes", v.lane_id, f"virtual lane runs {outside.length:.1f} m of its "
+                                 f"junction part outside the outline", part))
+    return out
+
+
+def _slice(lane, s_from_m: float, s_to_m: float) -> np.ndarray:
+    return point_at_s(lane.centerline_xy_m, np.linspace(s_from_m, s_to_m, 7))
+
+
+def check_map(intersections: Sequence[Intersection], tol_m: float = TOL_M) -> list[Violation]:
+    """The violations of every intersection of one map, and of the map as a whole: an exit that leads,
+    within CLUSTER_JOIN_M, into another intersection's outline means one junction was read as two."""
+    out = [v for inter in intersections for v in check_intersection(inter, tol_m)]
+    polys = [_outline_polygon(i) for i in intersections]
+    cores = [p.buffer(-tol_m) if p is not None else None for p in polys]
+    for a, inter in enumerate(intersections):
+        for g in inter.goals:
+            for v in inter.lanes_of(g.goal_id):
+                ahead = LineString(_slice(v, v.exit_s_m, v.exit_s_m + CLUSTER_JOIN_M))
+                hit = next((b for b, core in enumerate(cores) if b != a and core is not None and not core.is_empty
+                            and ahead.intersects(core)), None)
+                if hit is not None:
+                    out.append(Violation(inter.intersection_id, "nodes", g.goal_id, "exit leads into intersection "
+                                         f"{intersections[hit].intersection_id} within {CLUSTER_JOIN_M:.0f} m: one "
+                                         "junction read as two", np.asarray(ahead.coords)))
+                    break
+    return out
+
+
+HIGHLIGHT_COLOR = "#e8000b"
+PLOT_RADIUS_M = 120.0
+
+
+def draw_violations(ax, inter: Intersection, violations: Sequence[Violation],
+                    road_polygons: Sequence[np.ndarray] | None = None) -> None:
+    """The junction as `netgen show` draws it, each offending element over it in thick red, named."""
+    from netgen.show import draw_intersection
+
+    draw_intersection(ax, inter, road_polygons, label_lanes=False)
+    for k, v in enumerate(violations):
+        xy = np.asarray(v.xy_m, dtype=float).reshape(-1, 2)
+        ax.plot(xy[:, 0], xy[:, 1], color=HIGHLIGHT_COLOR, linewidth=4.5, alpha=0.75, solid_capstyle="round", zorder=8)
+        ax.text(*xy[len(xy) // 2], f"{k + 1}", fontsize=8, fontweight="bold", color="white", ha="center",
+                va="center", zorder=9, bbox=dict(boxstyle="circle,pad=0.2", facecolor=HIGHLIGHT_COLOR, edgecolor="none"))
+    # Frame the highlights too: an exit that leads into a neighbour reaches beyond the junction's own view.
+    pts = np.concatenate([np.asarray(v.xy_m, dtype=float).reshape(-1, 2) for v in violations]) if violations else None
+    if pts is not None:
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+        ax.set_xlim(min(x0, pts[:, 0].min() - 10), max(x1, pts[:, 0].max() + 10))
+        ax.set_ylim(min(y0, pts[:, 1].min() - 10), max(y1, pts[:, 1].max() + 10))
+    lines = [f"{k + 1}: {v.invariant} {v.element}" for k, v in enumerate(violations[:8])]
+    if len(violations) > 8:
+        lines.append(f"... {len(violations) - 8} more")
+    ax.text(0.01, 0.01, "\n".join(lines), transform=ax.transAxes, fontsize=6, va="bottom", ha="left", zorder=10,
+            bbox=dict(boxstyle="round,pad=0.3", facecolor="white", edgecolor=HIGHLIGHT_COLOR, alpha=0.9))
+
+
+def write_violation_figure(out_path: Path, inter: Intersection, violations: Sequence[Violation],
+                           road_polygons: Sequence[np.ndarray] | None = None, dpi: int = 130) -> Path:
+    """One PNG of an intersection with its violations highlighted."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(7.0, 6.0))
+    FigureCanvasAgg(fig)
+    draw_violations(fig.add_subplot(1, 1, 1), inter, violations, road_polygons)
+    fig.tight_layout()
+    with atomic_path(Path(out_path)) as tmp:
+        fig.savefig(tmp, format="png", dpi=dpi)
+    return Path(out_path)
+
+
+def figure_name(intersection_id: str) -> str:
+    return "".join(c if c.isalnum() or c in "_.-" else "_" for c in intersection_id) + ".png"
+
+
+def catalogue_nets(path: Path) -> list[tuple[Path, str]] | None:
+    """(net, junction) of every entry of a library catalogue.json; None when the file is not one."""
+    import json
+
+    try:
+        data = json.loads(Path(path).read_text())
+    except (OSError, ValueError):
+        return None
+    items = data.get("intersections") if isinstance(data, dict) else None
+    if not isinstance(items, list) or not all(isinstance(i, dict) and "net" in i and "junction" in i for i in items):
+        return None
+    return [(Path(path).parent / str(i["net"]), str(i["junction"])) for i in items]
+
+
+def register(subparsers) -> None:
+    """Add `check` to the netgen command line."""
+    p = subparsers.add_parser(
+        "check", help="check a map's intersections against the map model's invariants",
+        description="Read every intersection of a map (SUMO, Lanelet2, CommonRoad, Argoverse 2, map-model JSON, or "
+        "a library catalogue.json: each junction it lists) and check the invariants of the map model: no goal "
+        "line or entrance inside the outline (inside), every exit leaves and every entrance enters the "
+        "junction (leaves, enters), the outline and the exits describe the same nodes (nodes). Prints one line "
+        "per violation; exit code 1 when there is any. Example: netgen check map.osm --plot-dir check_figs",
+        formatter_class=DefaultsHelpFormatter)
+    p.add_argument("map", type=Path, metavar="MAP", help="a map file, or a library catalogue.json")
+    p.add_argument("--junction", metavar="ID", default=None, help="check only this intersection (as `netgen show` "
+                   "names it)")
+    p.add_argument("--plot-dir", type=Path, metavar="DIR", default=None,
+                   help="write one PNG per violating intersection into DIR, the offending elements in red")
+    p.set_defaults(func=_cmd_check)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from netgen.load import lane_polygons, load_intersections
+
+    listed = catalogue_nets(args.map) if args.map.name == "catalogue.json" else None
+    if listed is not None and args.junction is not None:
+        raise InputError(f"{args.map}: --junction names one junction of one map, not of a catalogue")
+    if args.plot_dir is not None and args.plot_dir.exists() and not args.plot_dir.is_dir():
+        raise InputError(f"--plot-dir {args.plot_dir}: exists and is not a folder")
+    maps = [(net, [junction]) for net, junction in listed] if listed is not None else [(args.map, [args.junction])]
+    checked = bad = 0
+    for path, junctions in maps:
+        inters = [i for j in junctions for i in load_intersections(path, j)]
+        violations = check_map(inters)
+        checked += len(inters)
+        for v in violations:
+            print(v.line(str(path)))
+        by_id: dict[str, list[Violation]] = {}
+        for v in violations:
+            by_id.setdefault(v.intersection_id, []).append(v)
+        bad += len(by_id)
+        if args.plot_dir is not None and by_id:
+            with output_dir(args.plot_dir) as folder:
+                for inter in inters:
+                    if inter.intersection_id in by_id:
+                        polys = lane_polygons(path, inter.center_xy_m, PLOT_RADIUS_M)
+                        out = write_violation_figure(folder / figure_name(inter.intersection_id), inter,
+                                                     by_id[inter.intersection_id], polys)
+                        print(f"wrote {out}")
+    print(f"netgen check: {checked} intersection(s), {bad} with violations")
+    return 1 if bad else 0

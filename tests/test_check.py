@@ -1,0 +1,188 @@
+"""netgen.check: the map model's invariants, each broken once by a hand-built junction, on every real map
+and on every library junction."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from netgen.check import check_intersection, check_map
+from netgen.cli import main
+from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.load import load_intersections
+
+ROOT = Path(__file__).resolve().parents[1]
+REALDATA = ROOT / ".." / "shared" / "realdata"
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def _lane(lane_id: str, goal_id: str, entrance_id: str, xy, entry_s_m: float, exit_s_m: float) -> VirtualLane:
+    return VirtualLane(lane_id, goal_id, entrance_id, f"{lane_id}:in", f"{lane_id}:out", (),
+                       np.asarray(xy, dtype=float), entry_s_m, exit_s_m)
+
+
+def junction(dx_m: float = 0.0, iid: str = "J") -> Intersection:
+    """A sound T: the box [-10, 10]^2, entering from the west (lanes y in [-3.5, 0], right-hand traffic),
+    leaving east (straight on) or north (a left turn). The west lane's centreline starts 50 m before the box."""
+    d = np.array([dx_m, 0.0])
+    straight = _lane("W>E", "xE", "eW", [(-60, -1.75), (60, -1.75)], 50.0, 70.0)
+    left = _lane("W>N", "xN", "eW", [(-60, -1.75), (1.75, -1.75), (1.75, 60)], 50.0, 73.5)
+    return Intersection(
+        iid, "test", (iid,), ControlType.PRIORITY, DrivingSide.RIGHT, d.copy(),
+        np.array([(-10, -10), (10, -10), (10, 10), (-10, 10)], dtype=float) + d,
+        (Entrance("eW", "W", np.array([(-10, -3.5), (-10, 0.0)]) + d, 0.0, ("W_0",)),),
+        (ExitGoal("xE", "E", np.array([(10, -3.5), (10, 0.0)]) + d, 0.0, 1),
+         ExitGoal("xN", "N", np.array([(3.5, 10), (0.0, 10)]) + d, np.pi / 2, 1)),
+        tuple(replace(v, centerline_xy_m=v.centerline_xy_m + d) for v in (straight, left)))
+
+
+def found(violations) -> set[tuple[str, str]]:
+    return {(v.invariant, v.element) for v in violations}
+
+
+def test_a_sound_junction_breaks_no_invariant():
+    assert check_intersection(junction()) == []
+    assert check_map([junction(), junction(100.0, "K")]) == []
+
+
+def test_a_goal_line_in_the_middle_of_the_box_is_inside_the_outline():
+    j = junction()
+    bad = replace(j, goals=(replace(j.goals[0], line_xy_m=np.array([(0.0, -3.5), (0.0, 0.0)])), j.goals[1]))
+    assert ("inside", "xE") in found(check_intersection(bad))
+
+
+def test_an_entrance_inside_the_box_is_inside_the_outline():
+    j = junction()
+    bad = replace(j, entrances=(replace(j.entrances[0], line_xy_m=np.array([(-2.0, -3.5), (-2.0, 0.0)])),))
+    assert ("inside", "eW") in found(check_intersection(bad))
+
+
+def test_an_entering_road_read_as_an_exit_does_not_leave():
+    # From the south, driving north: its "goal line" is where it enters the box.
+    j = junction()
+    north = _lane("S>S", "xS", "eS", [(1.75, -60), (1.75, 60)], 49.5, 50.0)
+    bad = replace(j, goals=(*j.goals, ExitGoal("xS", "S", np.array([(0.0, -10), (3.5, -10)]), np.pi / 2, 1)),
+                  entrances=(*j.entrances, Entrance("eS", "S", np.array([(0.0, -10), (3.5, -10)]), np.pi / 2, ())),
+                  lanes=(*j.lanes, north))
+    assert found(check_intersection(bad)) == {("leaves", "xS")}
+
+
+def test_a_leaving_road_read_as_an_entrance_does_not_enter():
+    j = junction()
+    out = _lane("E>E", "xE", "eE", [(-60, -1.75), (60, -1.75)], 70.0, 70.5)
+    bad = replace(j, entrances=(*j.entrances, Entrance("eE", "E", np.array([(10, -3.5), (10, 0.0)]), 0.0, ())),
+                  lanes=(*j.lanes, out))
+    assert found(check_intersection(bad)) == {("enters", "eE")}
+
+
+def test_a_goal_line_away_from_the_outline_does_not_leave():
+    j = junction()
+    far = replace(j.goals[0], line_xy_m=np.array([(25.0, -3.5), (25.0, 0.0)]))
+    bad = replace(j, goals=(far, j.goals[1]), lanes=(replace(j.lanes[0], exit_s_m=85.0), j.lanes[1]))
+    assert {("leaves", "xE"), ("nodes", "W>E")} <= found(check_intersection(bad))
+
+
+def test_a_virtual_lane_through_another_node_is_outside_the_outline():
+    # The left turn detours 10 m south of the box: it crosses a node the outline does not hold.
+    j = junction()
+    detour = _lane("W>N", "xN", "eW", [(-60, -1.75), (-10, -1.75), (-10, -20), (1.75, -20), (1.75, 60)],
+                   50.0, 50.0 + 18.25 + 11.75 + 30.0)
+    assert found(check_intersection(replace(j, lanes=(j.lanes[0], detour)))) == {("nodes", "W>N")}
+
+
+def test_one_junction_read_as_two_intersections_is_caught_on_the_map():
+    # B's box starts 10 m after A's east goal line: one junction, by the 20 m rule, read as two.
+    a, b = junction(), junction(30.0, "B")
+    assert found(check_map([a, b])) == {("nodes", "xE")}
+    assert [v.intersection_id for v in check_map([a, b])] == ["J"]
+
+
+def test_an_outline_that_is_no_area_is_a_violation():
+    bad = replace(junction(), outline_xy_m=np.array([(0.0, 0.0), (1.0, 0.0)]))
+    assert found(check_intersection(bad)) == {("nodes", "outline")}
+
+
+def test_cli_prints_one_line_per_violation_and_draws_the_intersection(tmp_path, capsys):
+    j = junction()
+    bad = replace(j, goals=(replace(j.goals[0], line_xy_m=np.array([(0.0, -3.5), (0.0, 0.0)])), j.goals[1]))
+    bad.save(tmp_path / "bad.json")
+    junction().save(tmp_path / "good.json")
+    assert main(["check", str(tmp_path / "good.json")]) == 0
+    assert "1 intersection(s), 0 with violations" in capsys.readouterr().out
+    assert main(["check", str(tmp_path / "bad.json"), "--plot-dir", str(tmp_path / "figs")]) == 1
+    out = capsys.readouterr().out.splitlines()
+    assert any(line.startswith(f"{tmp_path / 'bad.json'}: J: inside: xE: goal line runs") for line in out)
+    assert (tmp_path / "figs" / "J.png").read_bytes()[:8] == PNG_MAGIC
+    assert [p.name for p in (tmp_path / "figs").iterdir()] == ["J.png"]
+    (tmp_path / "afile").write_text("")
+    assert main(["check", str(tmp_path / "bad.json"), "--plot-dir", str(tmp_path / "afile")]) == 2
+    assert "--plot-dir" in capsys.readouterr().err
+
+
+# --- every real map -------------------------------------------------------------------------------
+
+# What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
+REAL_VIOLATIONS = {
+    "karlsruhe_mapping_example.osm": "j1 and j4: an entrance line runs 2.9 m and 1.9 m into the outline (long "
+                                     "connector lanelets beside the entering lanes)",
+    "log_map_archive_3bffdcff-c3a7-38b6-a0f2-64196d130958____PIT_city_71109.json":
+        "j2, two crossings ~40 m apart joined: goal x56225782 sits inside the joined outline, its lanes do not leave",
+    **{f"USA_Peach-4_{k}_T-1.xml.xz": "43922: entrance e43494's line (lanes ending staggered) runs 0.8 m into the "
+                                      "outline" for k in (1, 2, 3, 4)},
+}
+
+
+def _real_maps() -> list:
+    maps = [*sorted((REALDATA / "lanelet2").glob("*.osm")), *sorted((REALDATA / "taf-bw" / "maps").glob("*.osm")),
+            *sorted((REALDATA / "commonroad-ngsim").glob("*.xml.xz")),
+            *sorted((REALDATA / "av2").rglob("log_map_archive_*.json"))]
+    return [pytest.param(m, id=m.name, marks=[pytest.mark.xfail(strict=True, reason=REAL_VIOLATIONS[m.name])]
+                         if m.name in REAL_VIOLATIONS else []) for m in maps]
+
+
+@pytest.mark.skipif(not REALDATA.is_dir(), reason=f"real data not present: {REALDATA} (the repo's sibling "
+                    "../shared/realdata)")
+@pytest.mark.parametrize("path", _real_maps())
+def test_every_real_map_keeps_the_invariants(path):
+    inters = load_intersections(path)
+    assert inters, path
+    assert [v.line(path.name) for v in check_map(inters)] == []
+
+
+# --- every library junction -----------------------------------------------------------------------
+
+# The SUMO reader's outlines today: a single node's netconvert shape, a cluster's convex hull (sumo_net._footprint).
+LIBRARY_VIOLATIONS = {
+    "catalogue.json": {"synth_0_004", "synth_0_039", "synth_0_088"},  # a connector outside its node's shape
+    "multinode/catalogue.json": {  # the convex hull cuts across the ring's and the inner road's goal lines
+        "roundabout_0_002", "roundabout_0_003", "roundabout_0_004", "roundabout_0_006", "roundabout_0_012",
+        "roundabout_0_016", "roundabout_0_018", "roundabout_0_022", "split_0_000", "split_0_003", "split_0_004",
+        "split_0_005", "split_0_007", "split_0_011", "split_0_013", "split_0_014", "split_0_015", "split_0_016",
+        "split_0_020", "split_0_021", "split_0_023"},
+}
+
+
+LIBRARY_CHUNK = 25  # junctions a test reads (each SUMO net is read with sumolib: about 0.05 s)
+
+
+def _library_chunks() -> list:
+    from netgen.check import catalogue_nets
+
+    out = []
+    for catalogue, counted in (("catalogue.json", 145), ("multinode/catalogue.json", 48)):
+        listed = catalogue_nets(ROOT / "networks" / catalogue)
+        assert len(listed) == counted, catalogue
+        out += [pytest.param(catalogue, listed[k:k + LIBRARY_CHUNK], id=f"{catalogue}[{k}:{k + LIBRARY_CHUNK}]")
+                for k in range(0, len(listed), LIBRARY_CHUNK)]
+    return out
+
+
+@pytest.mark.parametrize("catalogue,listed", _library_chunks())
+def test_every_library_junction_is_checked_and_only_the_known_ones_violate(catalogue, listed):
+    inters = [i for net, junction_id in listed for i in load_intersections(net, junction_id)]
+    assert len(inters) == len(listed)
+    bad = {v.intersection_id for i in inters for v in check_intersection(i)}
+    assert bad == LIBRARY_VIOLATIONS[catalogue] & {i.intersection_id for i in inters}
