@@ -1,7 +1,17 @@
-"""Checkpoints that carry what rebuilds them: run config, feature-set version and model name."""
+"""Checkpoints that carry what rebuilds them: run config, feature-set version and model name, and a
+content hash of their own bytes.
+
+The hash is the sha256 of the file as torch.save wrote it, kept as the zip comment at its very end
+(`intent-sha256:<hex>`): any zip reader, torch.load included, reads the file as before, and a file
+whose bytes changed after it was saved is refused. A file without the comment (saved before the
+hash) loads as it always did.
+"""
 
 from __future__ import annotations
 
+import hashlib
+import io
+import struct
 from pathlib import Path
 
 import torch
@@ -12,10 +22,14 @@ from intent.config import RunConfig
 from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, FeatureConfig, lane_feature_names
 
 FORMAT = "intent-checkpoint-v1"
+HASH_MARK = b"intent-sha256:"
+_COMMENT_SIZE = len(HASH_MARK) + 64
+_EOCD = b"PK\x05\x06"  # a zip's end-of-central-directory record: its last 22 bytes, then the comment
+_EOCD_SIZE = 22
 
 
 def save_checkpoint(path: Path, model: torch.nn.Module, config: RunConfig, **extra) -> None:
-    payload = {
+    write_payload(path, {
         "format": FORMAT,
         "model_name": config.model.name,
         "feature_set_version": FEATURE_SET_VERSION,
@@ -23,18 +37,50 @@ def save_checkpoint(path: Path, model: torch.nn.Module, config: RunConfig, **ext
         "config": config.to_dict(),
         "state_dict": model.state_dict(),
         **extra,
-    }
+    })
+
+
+def write_payload(path: Path, payload: dict) -> None:
+    """torch.save `payload` to `path` (atomically), with the sha256 of the saved bytes as its zip comment."""
+    buf = io.BytesIO()
+    torch.save(payload, buf)
+    data = buf.getvalue()
+    if not _ends_without_comment(data):
+        raise RuntimeError("torch.save wrote a zip that does not end in a comment-less directory record")
+    comment = HASH_MARK + hashlib.sha256(data).hexdigest().encode()
     with atomic_path(Path(path)) as tmp:
-        torch.save(payload, tmp)
+        tmp.write_bytes(data[:-2] + struct.pack("<H", len(comment)) + comment)
+
+
+def _ends_without_comment(data: bytes) -> bool:
+    return data[-_EOCD_SIZE:-_EOCD_SIZE + 4] == _EOCD and data[-2:] == b"\0\0"
+
+
+def saved_hash_matches(data: bytes) -> bool | None:
+    """Whether a checkpoint file's bytes are those it was saved with, by the content hash at its end;
+    None for a file without one (saved before the hash, or not ours: torch.load decides)."""
+    record = data[-(_EOCD_SIZE + _COMMENT_SIZE):]
+    marked = record[_EOCD_SIZE:_EOCD_SIZE + len(HASH_MARK)] == HASH_MARK
+    framed = record[:4] == _EOCD and record[20:22] == struct.pack("<H", _COMMENT_SIZE)
+    if not (marked or framed):
+        return None
+    if not (marked and framed):  # one of the two damaged: still a file that was saved with a hash
+        return False
+    saved = data[:-(_COMMENT_SIZE + 2)] + b"\0\0"  # the bytes torch.save wrote: comment length 0, no comment
+    return hashlib.sha256(saved).hexdigest().encode() == record[_EOCD_SIZE + len(HASH_MARK):]
 
 
 def read_checkpoint(path: Path) -> dict:
-    """The raw checkpoint dict, refused unless it is ours and of this feature set."""
+    """The raw checkpoint dict, refused unless it is ours, of this feature set and (where it carries a
+    content hash) unchanged since it was saved."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: checkpoint missing")
+    data = path.read_bytes()
+    if saved_hash_matches(data) is False:
+        raise InputError(f"{path}: checkpoint damaged: its bytes do not match the content hash it was saved with")
     try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
+        payload = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many types for foreign or damaged files
         raise InputError(f"{path}: not a readable checkpoint ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:

@@ -2,18 +2,24 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 from pathlib import Path
 
 import pytest
+import torch
 
+from intent.checkpoint import saved_hash_matches
 from intent.evaluate import evaluate_checkpoint
 from intent.predictor import PRETRAINED, Predictor
 from simgen.cli import main as simgen_main
 
 NETWORKS = Path(__file__).resolve().parents[1] / "networks"
 UNSEEN = ("synth_0_074", "synth_0_079")  # two junctions of the library's test split: never trained on
+# sha256 over the state dict (names, dtypes, shapes, bytes) of the model as trained (the file shipped
+# before checkpoints carried a content hash, sha256 41482bc4...): saving it again with the hash kept it.
+TRAINED_WEIGHTS_SHA256 = "7c9715498a665291fe3b02c2d4d0320ac147474260bde918194febf630b96600"
 
 
 @pytest.mark.slow
@@ -37,3 +43,18 @@ def test_the_pretrained_model_is_small_and_loads_from_the_package():
     assert PRETRAINED.is_file() and PRETRAINED.stat().st_size < 5e6
     predictor = Predictor.pretrained()
     assert predictor.config.model.name == "maam" and predictor.window_steps == 8
+
+
+def _weights_sha256(state_dict: dict) -> str:
+    h = hashlib.sha256()
+    for name, t in state_dict.items():
+        h.update(name.encode() + str(t.dtype).encode() + str(tuple(t.shape)).encode())
+        h.update(t.contiguous().numpy().tobytes())
+    return h.hexdigest()
+
+
+def test_the_pretrained_model_carries_its_content_hash_and_the_weights_it_was_trained_with():
+    assert saved_hash_matches(PRETRAINED.read_bytes()) is True
+    payload = torch.load(PRETRAINED, map_location="cpu", weights_only=True)
+    assert _weights_sha256(payload["state_dict"]) == TRAINED_WEIGHTS_SHA256
+    assert payload["epoch"] == 23
