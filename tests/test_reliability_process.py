@@ -160,9 +160,9 @@ def test_ctrl_c_with_one_worker_finishes_the_intersection_in_progress(library, t
     finally:
         _kill(run)
     assert run.returncode == 130, err
-    assert "finishing the intersection in progress" in err
-    assert list(read_manifest(out).intersections) == ["a_tee"]  # finished and recorded, and nothing after it
+    assert list(read_manifest(out).intersections) == ["a_tee"], err  # finished and recorded, and nothing after it
     assert [p.name for p in (out / "frames").iterdir()] == ["a_tee.parquet"]
+    assert "finishing the intersection in progress" in err
 
 
 def test_the_workers_of_a_killed_run_die_with_it_and_write_nothing(library, tmp_path):
@@ -177,7 +177,7 @@ def test_the_workers_of_a_killed_run_die_with_it_and_write_nothing(library, tmp_
         _wait_for(two_workers, 60, "two workers")
         time.sleep(1.5)  # both inside their first simulation
         run.kill()
-        run.communicate(timeout=30)
+        run.wait(timeout=30)  # not communicate(): a surviving worker would hold its pipes open
         _wait_for(lambda: not any(map(_alive, workers)), 5, "end of the workers")
         assert not list((out / "frames").glob("*.parquet"))
     finally:
