@@ -511,6 +511,22 @@ def cluster_kind(graph: LaneGraph, cluster: set[str], parts: int) -> str | None:
     return "nodes" if parts > 1 else None
 
 
+OUTLINE_CLOSE_M = 1.5  # slivers between neighbouring connectors narrower than twice this are junction area
+
+
+def junction_outline(connector_polygons: list) -> Polygon:
+    """The area the connectors cover, slivers between them filled: the outline follows the junction's
+    mouths, so each goal line and entrance lies on its edge (a convex hull would cut across skewed
+    arms and swallow them). Connectors that stay apart even so (islands between slip lanes) get the hull."""
+    area = shapely.union_all(connector_polygons)
+    closed = area.buffer(OUTLINE_CLOSE_M, join_style="mitre").buffer(-OUTLINE_CLOSE_M, join_style="mitre")
+    if closed.geom_type != "Polygon" or closed.is_empty:
+        closed = area.convex_hull
+    if closed.geom_type != "Polygon":  # connectors of no width (degenerate bounds)
+        closed = closed.buffer(0.5)
+    return Polygon(closed.exterior.coords)  # holes (an island in the middle) are junction area too
+
+
 def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection_id: str, cfg: BuildConfig,
                parts: int = 1) -> Intersection | None:
     lanes = graph.lanes
@@ -558,8 +574,8 @@ def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection
                                   entry_s_m=float(entry_s), exit_s_m=float(exit_s),
                                   is_uturn=bool(abs(turn) > np.radians(cfg.uturn_heading_deg))))
     used = {v.goal_id for v in vlanes}
-    area = shapely.union_all([lanes[c].polygon for c in sorted(cluster)])
-    hull = area.convex_hull
+    outline = junction_outline([lanes[c].polygon for c in sorted(cluster)])
+    hull = outline.convex_hull  # the centre stays the hull's, as before the outline followed the connectors
     controls = {lanes[c].control for c in cluster} | {lanes[e].control for e in entry_lanes}
     controls.discard(None)
     control = ControlType.TRAFFIC_LIGHT if ControlType.TRAFFIC_LIGHT in controls else (
@@ -567,6 +583,6 @@ def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection
     return Intersection(
         intersection_id=intersection_id, source=source, junction_ids=tuple(sorted(cluster)), control=control,
         driving_side=graph.driving_side, center_xy_m=np.array([hull.centroid.x, hull.centroid.y]),
-        outline_xy_m=np.asarray(hull.exterior.coords)[:-1] if hull.geom_type == "Polygon" else np.asarray(hull.coords),
+        outline_xy_m=np.asarray(outline.exterior.coords)[:-1],
         entrances=tuple(entrances), goals=tuple(g for g in goals if g.goal_id in used), lanes=tuple(vlanes),
         meta={"connector_count": len(cluster), **({"cluster": kind} if (kind := cluster_kind(graph, cluster, parts)) else {})})

@@ -91,3 +91,36 @@ def test_a_link_listed_on_one_end_only_counts_on_both():
     assert out["b"].predecessors == ("c",)     # no link counted twice
     assert out["a"].successors == ("c",) and out["a"].predecessors == ()
     assert out["c"].is_connector and out["c"] is not lanes["c"] and lanes["c"].predecessors == ()
+
+
+def _along(lane_id: str, center_xy, succ=(), pred=(), connector=False) -> MapLane:
+    """A lane along a (P, 2) centreline, its bounds W_M / 2 to either side."""
+    from netgen.geometry import offset_polyline
+
+    c = np.asarray(center_xy, dtype=float)
+    return MapLane(lane_id, c, offset_polyline(c, W_M / 2), offset_polyline(c, -W_M / 2), tuple(succ), tuple(pred),
+                   connector)
+
+
+def test_the_outline_follows_the_connectors_so_a_long_one_swallows_no_entrance():
+    # From the west, "in" (ending at x=0) goes straight on (c1) or left (c2). From the east, "inE" turns into a
+    # connector drawn 60 m long (c3, x 20 -> -40) beside "in": the convex hull of the connectors would hold the
+    # end of "in", its entrance line and the 3 m before it.
+    from netgen.check import check_intersection
+    from netgen.lanegraph import build_intersections
+    from shapely.geometry import LineString, Polygon
+
+    lanes = [_along("in", [(-60, -1.75), (0, -1.75)], succ=("c1", "c2")),
+             _along("c1", [(0, -1.75), (20, -1.75)], succ=("outE",), pred=("in",), connector=True),
+             _along("c2", [(0, -1.75), (6, -1.75), (8.25, 2), (8.25, 10)], succ=("outN",), pred=("in",), connector=True),
+             _along("outE", [(20, -1.75), (60, -1.75)], pred=("c1",)),
+             _along("outN", [(8.25, 10), (8.25, 50)], pred=("c2",)),
+             _along("inE", [(60, 1.75), (20, 1.75)], succ=("c3",)),
+             _along("c3", [(20, 1.75), (-40, 1.75)], succ=("outW",), pred=("inE",), connector=True),
+             _along("outW", [(-40, 1.75), (-80, 1.75)], pred=("c3",))]
+    (inter,) = build_intersections(LaneGraph(lanes={v.lane_id: v for v in lanes}), source="test", id_prefix="t")
+    entrance = next(e for e in inter.entrances if e.entrance_id == "ein")
+    outline = Polygon(inter.outline_xy_m)
+    assert LineString(entrance.line_xy_m).intersection(outline.buffer(-0.1)).length == 0
+    assert outline.exterior.distance(LineString(entrance.line_xy_m)) < 0.1
+    assert check_intersection(inter) == []
