@@ -39,13 +39,21 @@ def _size_text(n_bytes: int) -> str:
     return f"{n_bytes / MiB:g} MiB" if n_bytes >= MiB else f"{n_bytes} bytes"
 
 
+def _is_compressed(path: Path) -> bool:
+    return path.name.lower().endswith((".gz", ".xz"))
+
+
+def _too_large(path: Path, limit_bytes: int, what: str) -> InputError:
+    verb = "expands past" if _is_compressed(path) else "is larger than"
+    return InputError(f"{path}: {verb} {_size_text(limit_bytes)}, the limit for {what}")
+
+
 class _BoundedReader(io.RawIOBase):
     """A binary stream over a (decompressed) file that raises InputError once it passes `limit_bytes`,
     and, for XML, before it hands out a DOCTYPE or ENTITY declaration."""
 
     def __init__(self, raw: BinaryIO, path: Path, limit_bytes: int, what: str, xml: bool):
         self._raw, self._path, self._limit, self._what, self._xml = raw, path, limit_bytes, what, xml
-        self._compressed = path.name.lower().endswith((".gz", ".xz"))
         self._seen = 0
         self._tail = b""
 
@@ -70,8 +78,7 @@ class _BoundedReader(io.RawIOBase):
             self._scan(data)
         self._seen += len(data)
         if self._seen > self._limit:
-            verb = "expands past" if self._compressed else "is larger than"
-            raise InputError(f"{self._path}: {verb} {_size_text(self._limit)}, the limit for {self._what}")
+            raise _too_large(self._path, self._limit, self._what)
         return data
 
     def _scan(self, data: bytes) -> None:
@@ -97,6 +104,8 @@ def open_bounded(path: Path, limit_bytes: int, what: str, xml: bool = False) -> 
     kind of file in messages ("a map file")."""
     path = Path(path)
     name = path.name.lower()
+    if not _is_compressed(path) and path.is_file() and path.stat().st_size > limit_bytes:
+        raise _too_large(path, limit_bytes, what)
     opener = gzip.open if name.endswith(".gz") else lzma.open if name.endswith(".xz") else open
     try:
         raw = opener(path, "rb")
@@ -128,9 +137,17 @@ def refuse_entities(path: Path, limit_bytes: int | None = None, what: str = "a m
             pass
 
 
-def open_xml(path: Path, limit_bytes: int | None = None, what: str = "a map file"):
+@contextmanager
+def open_xml(path: Path, limit_bytes: int | None = None, what: str = "a map file") -> Iterator[BinaryIO]:
     """An XML file for xml.etree (parse, iterparse): decompressed, bounded, DOCTYPE and ENTITY refused."""
-    return open_bounded(path, MAP_LIMIT_BYTES if limit_bytes is None else limit_bytes, what, xml=True)
+    path = Path(path)
+    limit_bytes = MAP_LIMIT_BYTES if limit_bytes is None else limit_bytes
+    if _is_compressed(path):
+        # Decompressed once without parsing: a bomb is refused in a second or two, before a parser builds
+        # a tree of the limit's size (a 170 KB .xz of 1 GiB: 3 GB and a minute in xml.etree).
+        refuse_entities(path, limit_bytes, what)
+    with open_bounded(path, limit_bytes, what, xml=True) as fh:
+        yield fh
 
 
 def nesting_depth(value: Any) -> int:

@@ -145,6 +145,19 @@ def test_an_xz_map_that_expands_past_the_bound_is_one_line_in_every_command(tmp_
     assert load_intersection(bomb).intersection_id == "cr_TEST_Cross-1_1_T-1_100"
 
 
+def test_a_compressed_map_is_measured_before_any_parser_sees_it(tmp_path, monkeypatch):
+    monkeypatch.setattr(safe_read, "MAP_LIMIT_BYTES", 2**20)
+    # Broken XML at byte 13, then 2 MiB: the size is the error, so no parse was started.
+    bomb = tmp_path / "broken.xml.xz"
+    bomb.write_bytes(lzma.compress(b"<commonRoad><<" + b" " * 2**21 + b"</commonRoad>"))
+    with pytest.raises(InputError, match="broken.xml.xz: expands past 1 MiB"):
+        load_intersection(bomb)
+    plain = tmp_path / "broken.xml"
+    plain.write_bytes(lzma.decompress(bomb.read_bytes()))
+    with pytest.raises(InputError, match="broken.xml: is larger than 1 MiB, the limit for a CommonRoad XML file"):
+        load_intersection(plain)
+
+
 def test_a_gzipped_osm_that_expands_past_the_real_bound_never_reaches_netconvert(tmp_path, capsys, netconvert_calls):
     member = gzip.compress(b" " * 2**24, compresslevel=1)  # 16 MiB of blanks in ~16 KB; members concatenate
     big = tmp_path / "big.osm.gz"
