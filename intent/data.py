@@ -2,8 +2,9 @@
 
 Reads only through simgen.dataset. The cache lives in DATA/.intent_cache/<feature key>/<id>/, or
 under $INTENT_CACHE_DIR/<dataset folder name>-<path hash>/ when that is set (for datasets that must
-not be written to): one .npy file per array and stamp.json, keyed by the shard's and map's size and
-modification time, so a regenerated shard is recomputed. The large per-frame arrays (lane_x, goal_x)
+not be written to): one .npy file per array and stamp.json, keyed by the sha256 of the shard and of
+the map, so a rewritten shard is recomputed whatever its size and modification time (hashing reads
+each file once per load, a small part of reading the cache). The large per-frame arrays (lane_x, goal_x)
 are read through read-only memory maps, so a split need not fit in memory (release_pages hands
 touched pages back); where the cache cannot be written, features stay in memory.
 """
@@ -18,7 +19,6 @@ import os
 import shutil
 import sys
 import tempfile
-import zipfile
 from collections.abc import Iterable
 from contextlib import suppress
 from dataclasses import asdict, dataclass
@@ -152,13 +152,21 @@ def cache_root(data_dir: Path) -> Path:
 
 
 def _stamp(data_dir: Path, iid: str) -> dict:
+    """What one intersection's features are computed from: the sha256 of its shard and of its map."""
     stamps = {}
     for name, path in (("shard", shard_path(data_dir, iid)), ("map", map_path(data_dir, iid))):
         if not path.is_file():
             raise InputError(f"{path}: {name} missing")
-        st = path.stat()
-        stamps[name] = [st.st_size, st.st_mtime_ns]
+        stamps[f"{name}_sha256"] = _sha256(path)
     return stamps
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 20):
+            digest.update(chunk)
+    return digest.hexdigest()
 
 
 def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: bool) -> IntersectionFeatures:
@@ -166,11 +174,10 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
     meta = {"stamp": _stamp(data_dir, iid), "lag": lag}
     arrays = _read_cache(folder / iid, meta, mapped)
     if arrays is None:
-        # a cache of the earlier one-.npz format is converted, not recomputed
-        arrays = _read_npz(folder / f"{iid}.npz", meta)
-        if arrays is None:
-            feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s)
-            arrays = {k: getattr(feats, k) for k in _ARRAYS}
+        # caches of earlier formats (one .npz, or stamped by size and mtime) are recomputed: their stamp
+        # cannot tell a rewritten file from the one they were computed from
+        feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s)
+        arrays = {k: getattr(feats, k) for k in _ARRAYS}
         try:
             _write_cache(folder / iid, meta, arrays)
         except OSError:
@@ -206,17 +213,6 @@ def _consistent(a: dict[str, np.ndarray]) -> bool:
     return (all(len(a[k]) == start[-1] for k in _PER_FRAME)
             and all(len(a[k]) == len(start) - 1 for k in _PER_TRAJECTORY)
             and a["lane_x"].shape[1] == len(a["lane_goal_index"]))
-
-
-def _read_npz(path: Path, meta: dict) -> dict[str, np.ndarray] | None:
-    """The arrays of a cache file of the earlier format (all arrays in one .npz), if still valid."""
-    try:
-        with np.load(path, allow_pickle=False) as z:
-            if json.loads(str(z["stamp"])) == meta["stamp"] and int(z["lag"]) == meta["lag"]:
-                return {k: z[k] for k in _ARRAYS}
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
-        pass  # missing or damaged: recomputed
-    return None
 
 
 def _write_cache(path: Path, meta: dict, arrays: dict[str, np.ndarray]) -> None:

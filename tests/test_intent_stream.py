@@ -88,19 +88,16 @@ def test_features_are_cached_as_one_npy_file_per_array_and_read_back_as_read_onl
     assert_same_features(again, f)
 
 
-def test_a_cache_of_the_earlier_npz_format_is_converted_not_recomputed(tmp_path, monkeypatch):
+def test_a_cache_of_an_earlier_format_is_recomputed_not_trusted(tmp_path):
+    # one .npz stamped by size and mtime: the stamp cannot tell a rewritten shard from its own
     data = fresh(tmp_path)
     feats = computed(data, "y3t")
     st = shard_path(data, "y3t").stat(), (data / "maps" / "y3t.json").stat()
     stamp = {"shard": [st[0].st_size, st[0].st_mtime_ns], "map": [st[1].st_size, st[1].st_mtime_ns]}
     old = cache_root(data) / KEY / "y3t.npz"
     old.parent.mkdir(parents=True)
-    np.savez(old, stamp=json.dumps(stamp), lag=feats.lag, **{k: getattr(feats, k) for k in _ARRAYS})
-
-    def no_recompute(*args, **kwargs):
-        raise AssertionError("recomputed")
-
-    monkeypatch.setattr("intent.data.compute_intersection", no_recompute)
+    stale = {k: getattr(feats, k) for k in _ARRAYS} | {"lane_x": np.zeros_like(feats.lane_x)}
+    np.savez(old, stamp=json.dumps(stamp), lag=feats.lag, **stale)
     (f,) = load_split(data, "test", FeatureConfig(), progress=False)
     assert_same_features(f, feats)
     assert _mapping(f.lane_x) is not None and (old.parent / "y3t" / STAMP).is_file()

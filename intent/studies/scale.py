@@ -110,7 +110,7 @@ def _fill_view(folder: Path, extra: Path, manifest: Manifest, ids: list[str]) ->
         (folder / sub).mkdir()
     for iid in ids:
         for path in (map_path(extra, iid), shard_path(extra, iid)):
-            # a link keeps the shard's size and mtime, the feature cache's stamp, so the cache stays valid
+            # a link reads the shard's own bytes, what the feature cache's stamp hashes: the cache stays valid
             (folder / path.parent.name / path.name).symlink_to(path.resolve())
     if not os.environ.get("INTENT_CACHE_DIR"):  # else the view gets a cache of its own there
         cache = cache_root(extra).resolve()
