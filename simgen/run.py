@@ -72,12 +72,14 @@ def manifest_config(cfg: RunConfig, networks_dir: Path, jobs: list[IntersectionJ
 
 
 def library_digest(networks_dir: Path, jobs: list[IntersectionJob]) -> dict:
-    """sha256 of the catalogue (None without one) and of each network file the jobs read, by path in the library."""
+    """sha256 of the catalogue (None without one) and of each network file the jobs read, by path in the library,
+    and the ids of the intersections the run is to make (`simgen validate` fails a dataset that lacks some)."""
     root = Path(networks_dir)
     catalogue = root / CATALOGUE_NAME
     nets = {Path(os.path.relpath(j.net_path, root)).as_posix(): j.net_path for j in jobs}
     return {"catalogue_sha256": _sha256(catalogue) if catalogue.is_file() else None,
-            "nets_sha256": {name: _sha256(path) for name, path in sorted(nets.items())}}
+            "nets_sha256": {name: _sha256(path) for name, path in sorted(nets.items())},
+            "intersections": sorted(j.intersection_id for j in jobs)}
 
 
 def _sha256(path: Path) -> str | None:
