@@ -5,7 +5,7 @@ file is one InputError naming the file and the bound, never a MemoryError, a Rec
 netconvert run that expands entities for minutes. Each bound sits far above the largest real input we
 hold: the 1,911-junction Berlin-Adlershof network in the eclipse-sumo wheel is 5.4 MB, the largest
 CommonRoad NGSIM scenario 3.4 MB decompressed, the largest Argoverse 2 map 0.26 MB, the shipped
-catalogue 0.06 MB; no real map, JSON or TOML file nests deeper than 6 levels.
+catalogue 0.06 MB; no map-model, manifest, catalogue or Argoverse 2 JSON we hold nests deeper than 5 levels.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ MiB = 2**20
 MAP_LIMIT_BYTES = 256 * MiB    # ~50 times the 1,911-junction city network
 JSON_LIMIT_BYTES = 64 * MiB    # ~250 times the largest Argoverse 2 map, ~1,000 times the shipped catalogue
 TOML_LIMIT_BYTES = 1 * MiB     # a config file is a few hundred bytes
-MAX_NESTING = 64               # JSON / TOML levels; real files use at most 6, Python's parsers fail near 1,000
+MAX_NESTING = 64               # JSON / TOML levels; real files use at most 5, Python's parsers fail near 1,000
 _CHUNK = 1 * MiB
 # Entities are declared only inside a DOCTYPE (internal subset or external DTD); none of our formats uses one.
 # Matched after dropping NUL bytes and lower-casing, which also catches UTF-16 and UTF-32 files.
@@ -90,7 +90,7 @@ class _BoundedReader(io.RawIOBase):
                 tag = marker.decode().upper()
                 raise InputError(f"{self._path}: holds a {tag} declaration (XML entities); {self._what} "
                                  "with one is refused")
-        self._tail = data[-64:]
+        self._tail = (self._tail + data)[-64:]  # a marker split between two reads is found in the next window
 
     def close(self) -> None:
         self._raw.close()

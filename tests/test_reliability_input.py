@@ -113,6 +113,14 @@ def test_every_map_reader_refuses_a_doctype(tmp_path, name):
         load_intersection(tmp_path / name)
 
 
+def test_a_doctype_split_between_small_reads_is_still_found(tmp_path):
+    path = tmp_path / "split.osm"
+    path.write_bytes(b"<?xml version='1.0'?>\n<!DOCTYPE osm []><osm/>")
+    with safe_read.open_xml(path) as fh, pytest.raises(InputError, match="split.osm: holds a <!DOCTYPE"):
+        while fh.read(3):
+            pass
+
+
 # --- decompressed size -----------------------------------------------------------------------------
 
 
@@ -183,7 +191,7 @@ def test_the_bounds_sit_far_above_the_largest_real_inputs():
     assert safe_read.MAP_LIMIT_BYTES >= 20 * largest
     maps = sorted((REALDATA / "av2").rglob("log_map_archive_*.json"))
     assert max(p.stat().st_size for p in maps) * 20 <= safe_read.JSON_LIMIT_BYTES
-    assert all(safe_read.nesting_depth(safe_read.load_json(p)) <= 6 for p in maps)
+    assert all(safe_read.nesting_depth(safe_read.load_json(p)) <= 5 for p in maps)
 
 
 # --- JSON and TOML --------------------------------------------------------------------------------
