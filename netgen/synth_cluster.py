@@ -23,6 +23,7 @@ junction spec (`netgen.sumo_cluster`) that `read_intersection` takes.
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import shutil
