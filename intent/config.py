@@ -89,7 +89,7 @@ class TrainConfig:
 TRAIN_RANGES: dict[str, Range] = {
     "epochs": AT_LEAST_ONE,
     "batch_size": AT_LEAST_ONE,
-    "lr": POSITIVE,
+    "lr": Range(0.0, 1.0, lo_open=True),  # Adam steps of more than 1 send the weights to inf
     "lr_decay": Range(0.0, 1.0, lo_open=True),
     "lr_decay_every": AT_LEAST_ONE,
     "lane_loss_weight": NON_NEGATIVE,

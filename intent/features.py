@@ -51,7 +51,7 @@ class FeatureConfig:
                                       experimental=True)
 
     def __post_init__(self) -> None:
-        check_fields(self, {"model_rate_hz": Range(0.0, 100.0, lo_open=True),
+        check_fields(self, {"model_rate_hz": Range(0.5, 100.0),  # below, a step spans 2 s and more: few in a track
                             "rate_span_steps": Range(1, 100, integer=True)})
 
 

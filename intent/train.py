@@ -11,7 +11,6 @@ of the weights; last.pt also keeps the raw weights that training resumes from (`
 from __future__ import annotations
 
 import copy
-import errno
 import json
 import os
 import sys
@@ -343,14 +342,14 @@ def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: b
 
 
 def _save_checkpoint(path: Path, model, config: RunConfig, **extra) -> None:
-    """save_checkpoint, where a failing disk is an OSError (one line, exit 1) as everywhere else: torch.save
-    reports a failed write (ENOSPC, EFBIG) as a RuntimeError of its zip writer, without the errno."""
+    """save_checkpoint, where a failing disk names the checkpoint: its bytes are written at once, and a
+    bare write's OSError (ENOSPC, EFBIG) has no file name."""
     try:
         save_checkpoint(path, model, config, **extra)
-    except RuntimeError as exc:
-        if "PytorchStreamWriter failed" not in str(exc):
+    except OSError as exc:
+        if exc.filename is not None:
             raise
-        raise OSError(errno.EIO, "could not write the checkpoint (is the disk full?)", str(path)) from exc
+        raise OSError(exc.errno, f"{exc.strerror or exc} (writing the checkpoint)", str(path)) from exc
 
 
 def _append_row(log_path: Path, row: dict) -> None:

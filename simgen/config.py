@@ -11,7 +11,8 @@ import argparse
 import dataclasses
 from dataclasses import dataclass, field
 
-from netgen.config import AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, check_fields, check_order
+from netgen.config import (AT_LEAST_ONE, COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, RangeError, check_fields,
+                            check_order)
 from netgen.errors import InputError
 from netgen.options import add_options, long_flag, read_options, type_metavar
 
@@ -180,24 +181,28 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
 
 
 # Every numeric field of RunConfig (dotted: its nested configs), checked before a run starts.
+# Upper bounds keep a run finite: the demand is drawn for the whole `sim_time_cap_s` up front (1e12 s
+# asked for 497 GiB); a day at 3600 vehicles an hour per movement is some 10^5 arrivals a movement.
+MAX_SIM_TIME_S = 86400.0
+MAX_FLOW_VPH = 3600.0  # one vehicle a second per movement, about twice a lane's saturation flow
 RUN_RANGES: dict[str, Range] = {
     "seed": SEED,
-    "step_length_s": Range(0.0, 1.0, lo_open=True),
+    "step_length_s": Range(0.001, 1.0),  # SUMO counts time in whole milliseconds
     "trajectories_train": COUNT,
     "trajectories_val": COUNT,
     "trajectories_test": COUNT,
     "min_per_intersection": AT_LEAST_ONE,
     "max_intersections": COUNT,
-    "sim_time_cap_s": POSITIVE,
+    "sim_time_cap_s": Range(0.0, MAX_SIM_TIME_S, lo_open=True),
     "stall_s": POSITIVE,
     "pre_entry_s": NON_NEGATIVE,
     "pre_entry_m": NON_NEGATIVE,
     "max_pre_entry_s": NON_NEGATIVE,
     "max_junction_standing_s": POSITIVE,
     "approach_m": NON_NEGATIVE,
-    "traffic.flow_per_movement_vph_min": POSITIVE,
-    "traffic.flow_per_movement_vph_max": POSITIVE,
-    "traffic.demand_window_s": POSITIVE,
+    "traffic.flow_per_movement_vph_min": Range(0.0, MAX_FLOW_VPH, lo_open=True),
+    "traffic.flow_per_movement_vph_max": Range(0.0, MAX_FLOW_VPH, lo_open=True),
+    "traffic.demand_window_s": Range(1.0, MAX_SIM_TIME_S),  # a rate drawn per window: sim time / window of them
     "traffic.depart_speed_frac_min": SHARE,
     "traffic.depart_speed_frac_max": SHARE,
     "traffic.speed_factor_mean": POSITIVE,
@@ -229,6 +234,8 @@ def check_config(cfg: RunConfig) -> None:
     """Every numeric field in its range (RUN_RANGES) and every min <= its max; the message names the flag."""
     check_fields(cfg, RUN_RANGES, long_flag)
     check_order(cfg, RUN_ORDERED, long_flag)
+    if abs(cfg.step_length_s * 1000.0 - round(cfg.step_length_s * 1000.0)) > 1e-6:  # SUMO would round it
+        raise RangeError(long_flag("step_length_s"), "a whole number of milliseconds (SUMO's clock)", cfg.step_length_s)
 
 
 def config_from_dict(data: dict) -> RunConfig:

@@ -90,8 +90,9 @@ def connected(options: RayOptions, workers: int | None) -> Iterator[int]:
         probe(address, options.timeout_s, shown)
     kwargs = {"num_cpus": workers} if address == "local" and workers else {}
     try:
-        ray.init(address=address, include_dashboard=False, logging_level=logging.ERROR, log_to_driver=False,
-                 **kwargs)
+        with _telling_if_created(token_file() if address == "local" else None):
+            ray.init(address=address, include_dashboard=False, logging_level=logging.ERROR, log_to_driver=False,
+                     **kwargs)
     except (ConnectionError, RuntimeError, ValueError) as exc:  # AuthenticationError is a ConnectionError
         where = "a local Ray cluster could not start" if address == "local" else f"--ray-address {shown}"
         raise InputError(f"{where}: {_first_line(exc)}") from None
@@ -99,6 +100,24 @@ def connected(options: RayOptions, workers: int | None) -> Iterator[int]:
         yield workers or _cluster_cpus(ray)
     finally:
         ray.shutdown()
+
+
+def token_file() -> Path:
+    """Where Ray keeps the authentication token it makes for a local cluster (Ray 2.61 and later)."""
+    return Path(os.environ.get("RAY_AUTH_TOKEN_PATH") or Path.home() / ".ray" / "auth_token")
+
+
+@contextmanager
+def _telling_if_created(path: Path | None) -> Iterator[None]:
+    """One line on stderr if the block created `path`: starting a local cluster, Ray writes a token into
+    the user's home that outlives the run (and that later local clusters use)."""
+    existed = path is None or path.exists()
+    try:
+        yield
+    finally:
+        if not existed and path.exists():
+            print(f"simgen run: Ray created an authentication token for its local cluster in {path}; it stays "
+                  "there for later Ray clusters", file=sys.stderr)
 
 
 def probe(address: str, timeout_s: float, shown: str | None = None) -> None:

@@ -5,10 +5,15 @@ Bad input is one stderr line naming the flag, exit code 2, and nothing written.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import dataclasses
+import json
 import math
 import re
+import resource
+import shutil
+import signal
 import typing
 from pathlib import Path
 
@@ -33,6 +38,7 @@ from intent_fixtures import write_fixture_dataset
 from lanelet2_fixtures import write_scenario
 from netgen.errors import InputError
 from netgen.lanegraph import BuildConfig
+from netgen import cli as netgen_cli
 from simgen import cli as simgen_cli
 from netgen.config import RangeError
 from netgen.options import leaves
@@ -69,6 +75,9 @@ def checkpoint(data, tmp_path_factory) -> Path:
     ("--trajectories-train", "-5"), ("--min-per-intersection", "-5"), ("--max-intersections", "-1"),
     ("--stall-s", "inf"), ("--seed", "-1"), ("--traffic.sigma-max", "1.5"), ("--noise.drop-prob", "1"),
     ("--traffic.demand-window-s", "nan"),
+    # in range once, but they blew up: 497 GiB of demand, a step SUMO refuses or rounds, 10^12 vehicles an hour
+    ("--sim-time-cap-s", "1e12"), ("--step-length-s", "1e-9"), ("--step-length-s", "0.0015"),
+    ("--traffic.flow-per-movement-vph-max", "1e12"), ("--traffic.demand-window-s", "1e-300"),
 ])
 def test_simgen_run_refuses_a_number_out_of_range_before_writing(tmp_path, capsys, flag, value):
     out = tmp_path / "out"
@@ -110,7 +119,7 @@ def test_every_numeric_simgen_field_has_a_range_that_refuses_nan():
     ("--batch-size", "0"), ("--lr", "nan"), ("--lr", "inf"), ("--window-steps", "0"), ("--threads", "0"),
     ("--epochs", "0"), ("--epochs", "-1"), ("--focus-time-to-entry-s", "-1"), ("--seed", "-3"),
     ("--arch-hidden", "0"), ("--arch-embed-units", "64,0"), ("--arch-knn-k", "0"), ("--feat-model-rate-hz", "nan"),
-    ("--feat-rate-span-steps", "0"),
+    ("--feat-rate-span-steps", "0"), ("--lr", "1e300"), ("--feat-model-rate-hz", "1e-300"),
 ])
 def test_intent_train_refuses_a_number_out_of_range_before_writing(data, tmp_path, capsys, flag, value):
     out = tmp_path / "run"
@@ -119,9 +128,36 @@ def test_intent_train_refuses_a_number_out_of_range_before_writing(data, tmp_pat
     assert not out.exists()
 
 
+@pytest.mark.parametrize("argv, message", [
+    (["--sim-time-cap-s", "1e12"], "--sim-time-cap-s must be in (0, 86400], got 1000000000000.0"),
+    (["--step-length-s", "1e-9"], "--step-length-s must be in [0.001, 1], got 1e-09"),
+    (["--traffic.flow-per-movement-vph-max", "1e12"],
+     "--traffic.flow-per-movement-vph-max must be in (0, 3600], got 1000000000000.0"),
+])
+def test_simgen_run_names_the_bound_a_number_broke(tmp_path, capsys, argv, message):
+    assert simgen_cli.main(["run", "--networks", str(tmp_path), "--out", str(tmp_path / "out"), *argv]) == 2
+    assert capsys.readouterr().err.strip() == f"simgen: error: {message}"
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--roundabouts", "1000000000"], "--roundabouts must be an integer in [0, 10000], got 1000000000"),
+    (["--roundabouts", "0", "--splits", "0", "--train", "0", "--val", "0", "--test", "0"],
+     "--roundabouts and --splits are both 0: no junction to build"),
+    (["--roundabouts", "2", "--splits", "0"],
+     "--train + --val + --test must be the 2 junctions built (--roundabouts 2 + --splits 0), got 24+12+12"),
+])
+def test_netgen_multinode_counts_are_one_clear_line(tmp_path, capsys, argv, message):
+    out = tmp_path / "lib"
+    assert netgen_cli.main(["multinode", "--out", str(out), "--no-progress", *argv]) == 2
+    assert capsys.readouterr().err.strip() == f"netgen: error: {message}"
+    assert not out.exists()
+
+
 def test_intent_train_names_the_flag_and_its_range(data, tmp_path, capsys):
     assert intent_cli.main(["train", "--data", str(data), "--out", str(tmp_path / "r"), "--batch-size", "0"]) == 2
     assert capsys.readouterr().err.strip() == "intent: error: --batch-size must be an integer >= 1, got 0"
+    assert intent_cli.main(["train", "--data", str(data), "--out", str(tmp_path / "r"), "--lr", "1e300"]) == 2
+    assert capsys.readouterr().err.strip() == "intent: error: --lr must be in (0, 1], got 1e+300"
 
 
 def test_a_bad_value_from_the_config_file_names_the_file_and_key(data, tmp_path, capsys):
@@ -234,6 +270,55 @@ def test_an_output_below_folders_yet_to_be_made_is_fine(checkpoint, data, tmp_pa
     assert intent_cli.main(["eval", "--data", str(data), "--checkpoint", str(checkpoint), "--json", str(js),
                             "--no-progress"]) == 0
     assert js.is_file()
+
+
+# --- intent train: a torn log, a full disk ---------------------------------------------------------
+
+
+def test_resume_after_a_log_line_cut_off_by_a_kill_rewrites_it_whole(checkpoint, data, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(checkpoint.parent, run)
+    log = run / "metrics.jsonl"
+    whole = log.read_text()
+    log.write_text(whole[: len(whole) // 2])  # killed while appending epoch 1's row
+    assert intent_cli.main(["train", "--data", str(data), "--out", str(run), "--resume", *FAST[:1], "2",
+                            *FAST[2:]]) == 0
+    rows = [json.loads(line) for line in log.read_text().splitlines()]
+    assert [r["epoch"] for r in rows] == [1, 2]
+    assert rows[0] == json.loads(whole)  # the cut-off row, from the checkpoint of its epoch
+    assert log.read_text().endswith("\n")
+
+
+def test_a_log_line_broken_before_the_last_is_one_line(checkpoint, data, tmp_path, capsys):
+    run = tmp_path / "run"
+    shutil.copytree(checkpoint.parent, run)
+    (run / "metrics.jsonl").write_text("{not json\n" + (run / "metrics.jsonl").read_text())
+    assert intent_cli.main(["train", "--data", str(data), "--out", str(run), "--resume", *FAST[:1], "2",
+                            *FAST[2:]]) == 2
+    assert "metrics.jsonl: line 1 is not an epoch's row" in _one_line_naming(capsys, "metrics.jsonl")
+
+
+@contextlib.contextmanager
+def files_of_at_most_1_mb_now():
+    """Writes past 1 MB fail in this process as on a full disk (EFBIG, SIGXFSZ ignored), reads do not."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    previous = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (2**20, hard))
+    try:
+        yield
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (soft, hard))
+        signal.signal(signal.SIGXFSZ, previous)
+
+
+def test_a_checkpoint_the_disk_cannot_hold_is_one_line_and_exit_1(checkpoint, data, tmp_path, capsys):
+    run = tmp_path / "run"
+    with files_of_at_most_1_mb_now():
+        code = intent_cli.main(["train", "--data", str(data), "--out", str(run), *FAST])  # a checkpoint is 2 MB
+    assert code == 1
+    err = _one_line_naming(capsys, str(run / "best.pt"))
+    assert err == f"intent: error: {run / 'best.pt'}: File too large (writing the checkpoint); finished files are kept"
+    assert not list(run.glob("*.pt")) and not list(run.glob(".*.tmp"))  # nothing half-written
 
 
 # --- checkpoints ---------------------------------------------------------------------------------

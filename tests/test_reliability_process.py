@@ -185,3 +185,30 @@ def test_the_workers_of_a_killed_run_die_with_it_and_write_nothing(library, tmp_
             if _alive(pid):
                 os.kill(pid, signal.SIGKILL)
         _kill(run)
+
+
+# --- Ray's token ---------------------------------------------------------------------------------------------
+
+
+def test_the_token_ray_creates_for_a_local_cluster_is_told_in_one_line(tmp_path, capsys):
+    """What `ray.init` of a local cluster does first (Ray 2.61: create ~/.ray/auth_token where none is), run
+    inside the wrapper `connected` puts around it; in a fresh process, since Ray caches the token it loads."""
+    pytest.importorskip("ray")
+    from simgen.ray_backend import _telling_if_created
+
+    env = {k: v for k, v in os.environ.items() if not k.startswith("RAY_AUTH_TOKEN")}
+    env.update(HOME=str(tmp_path), RAY_AUTH_MODE="token")
+    code = ("from ray._private.authentication.authentication_token_setup import ensure_token_if_auth_enabled\n"
+            "from simgen.ray_backend import _telling_if_created, token_file\n"
+            "with _telling_if_created(token_file()):\n"
+            "    ensure_token_if_auth_enabled(None, create_token_if_missing=True)\n")
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    token = tmp_path / ".ray" / "auth_token"
+    assert token.is_file()
+    assert [line for line in proc.stderr.splitlines() if line.startswith("simgen run:")] == [
+        f"simgen run: Ray created an authentication token for its local cluster in {token}; it stays there for "
+        "later Ray clusters"]
+    with _telling_if_created(token):  # there already: nothing to tell
+        pass
+    assert capsys.readouterr().err == ""
