@@ -154,42 +154,73 @@ class _Vehicle:
     entered: bool = False  # has been inside the junction's outline
 
 
-def points_in_polygon(xy_m: np.ndarray, polygon_xy_m: np.ndarray) -> np.ndarray:
-    """[V] whether each of the [V, 2] points lies inside the [P, 2] polygon (even-odd rule; False for
-    fewer than 3 corners)."""
-    poly = np.asarray(polygon_xy_m, dtype=float).reshape(-1, 2)
-    if len(poly) < 3:
-        return np.zeros(len(xy_m), dtype=bool)
-    a, b = poly, np.roll(poly, -1, axis=0)  # [P, 2] each edge a -> b
-    x, y = xy_m[:, 0:1], xy_m[:, 1:2]  # [V, 1]
-    straddles = (a[:, 1] > y) != (b[:, 1] > y)  # [V, P]; where True, the edge is not horizontal
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x_at_y = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
-    return (straddles & (x < x_at_y)).sum(axis=1) % 2 == 1
+@dataclass(frozen=True, eq=False)
+class Outline:
+    """A polygon's P edges as the even-odd point test reads them, computed once (no edges: nothing is inside)."""
+
+    start_m: np.ndarray  # [P, 2] each edge's first corner
+    end_y_m: np.ndarray  # [P] its second corner's y
+    dx_per_dy: np.ndarray  # [P] inf or NaN on horizontal edges, which the test never reads
+
+    @classmethod
+    def of(cls, polygon_xy_m: np.ndarray) -> "Outline":
+        """From [P, 2] corners (Intersection.outline_xy_m); fewer than 3 are no area."""
+        a = np.asarray(polygon_xy_m, dtype=float).reshape(-1, 2)
+        if len(a) < 3:
+            a = np.zeros((0, 2))
+        b = np.roll(a, -1, axis=0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return cls(a, b[:, 1], (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1]))
+
+    def contains(self, xy_m: np.ndarray) -> np.ndarray:
+        """[V] whether each of the [V, 2] points lies inside (even-odd rule)."""
+        if not len(self.start_m) or not len(xy_m):
+            return np.zeros(len(xy_m), dtype=bool)
+        x, y = xy_m[:, 0:1], xy_m[:, 1:2]  # [V, 1]
+        a_x, a_y = self.start_m[:, 0], self.start_m[:, 1]
+        straddles = (a_y > y) != (self.end_y_m > y)  # [V, P]; where True, the edge is not horizontal
+        return np.count_nonzero(straddles & (x < a_x + (y - a_y) * self.dx_per_dy), axis=1) % 2 == 1
 
 
-def goal_line_crossed(prev_xy_m: np.ndarray, xy_m: np.ndarray, lines_xy_m: np.ndarray, heading_rad: np.ndarray,
-                      margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
-    """[V] index of the goal line each step prev -> now ([V, 2] each) crosses outward (along the exit's
-    heading), the first along the step if several; -1 for none. `lines_xy_m` [G, 2, 2], `heading_rad` [G];
-    a line counts `margin_m` beyond either end."""
-    a, along = lines_xy_m[:, 0], lines_xy_m[:, 1] - lines_xy_m[:, 0]  # [G, 2]
-    length = np.linalg.norm(along, axis=1)  # [G]
-    out_dir = np.stack([np.cos(heading_rad), np.sin(heading_rad)], axis=1)  # [G, 2]
-    normal = np.where(length[:, None] > 1e-6, np.stack([-along[:, 1], along[:, 0]], axis=1)
-                      / np.maximum(length, 1e-6)[:, None], out_dir)
-    normal *= np.where(np.sum(normal * out_dir, axis=1) < 0, -1.0, 1.0)[:, None]  # pointing out of the junction
-    unit = np.where(length[:, None] > 1e-6, along / np.maximum(length, 1e-6)[:, None], 0.0)
-    side_before = np.einsum("vgk,gk->vg", prev_xy_m[:, None] - a[None], normal)  # [V, G] > 0: beyond the line
-    side_now = np.einsum("vgk,gk->vg", xy_m[:, None] - a[None], normal)
-    crosses = (side_before <= 0) & (side_now > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        f = np.where(crosses, -side_before / (side_now - side_before), np.inf)  # [V, G] fraction of the step
-    at = prev_xy_m[:, None] + np.where(crosses, f, 0.0)[..., None] * (xy_m - prev_xy_m)[:, None]  # [V, G, 2]
-    u = np.einsum("vgk,gk->vg", at - a[None], unit)  # along the line from its row 0
-    crosses &= (u >= -margin_m) & (u <= length + margin_m)
-    f = np.where(crosses, f, np.inf)
-    return np.where(crosses.any(axis=1), f.argmin(axis=1), -1)
+@dataclass(frozen=True, eq=False)
+class GoalLines:
+    """A junction's G goal lines as the life cycle tests them, computed once: each line's start, its unit
+    vector and length, and its unit normal pointing out of the junction (along the exit's heading)."""
+
+    start_m: np.ndarray  # [G, 2]
+    unit: np.ndarray  # [G, 2] along the line from row 0 (zero for a line of no length)
+    length_m: np.ndarray  # [G]
+    normal: np.ndarray  # [G, 2]
+    margin_m: float = GOAL_LINE_MARGIN_M  # a line counts this far beyond either end
+
+    @classmethod
+    def of(cls, lines_xy_m: np.ndarray, heading_rad: np.ndarray, margin_m: float = GOAL_LINE_MARGIN_M
+           ) -> "GoalLines":
+        """From [G, 2, 2] lines (ExitGoal.line_xy_m) and the exits' [G] headings."""
+        start, along = lines_xy_m[:, 0], lines_xy_m[:, 1] - lines_xy_m[:, 0]
+        length = np.linalg.norm(along, axis=1)
+        real = length > 1e-6
+        unit = np.where(real[:, None], along / np.where(real, length, 1.0)[:, None], 0.0)
+        out_dir = np.stack([np.cos(heading_rad), np.sin(heading_rad)], axis=1)
+        normal = np.where(real[:, None], np.stack([-unit[:, 1], unit[:, 0]], axis=1), out_dir)
+        normal *= np.where(np.sum(normal * out_dir, axis=1) < 0, -1.0, 1.0)[:, None]
+        return cls(start, unit, length, normal, margin_m)
+
+    def crossed(self, prev_xy_m: np.ndarray, xy_m: np.ndarray) -> np.ndarray:
+        """[V] index of the line each step prev -> now ([V, 2] each) crosses outward, the first along the step
+        if several; -1 for none."""
+        offset = np.sum(self.start_m * self.normal, axis=1)  # [G]
+        side_before = prev_xy_m @ self.normal.T - offset  # [V, G] > 0: beyond the line
+        side_now = xy_m @ self.normal.T - offset
+        crosses = (side_before <= 0) & (side_now > 0)
+        if not crosses.any():  # nearly every step: none near a goal line
+            return np.full(len(xy_m), -1)
+        f = np.where(crosses, -side_before / np.where(crosses, side_now - side_before, 1.0), np.inf)  # of the step
+        at = prev_xy_m[:, None] + np.where(crosses, f, 0.0)[..., None] * (xy_m - prev_xy_m)[:, None]  # [V, G, 2]
+        u = np.sum((at - self.start_m) * self.unit, axis=2)  # [V, G] along the line from its row 0
+        crosses &= (u >= -self.margin_m) & (u <= self.length_m + self.margin_m)
+        f = np.where(crosses, f, np.inf)
+        return np.where(crosses.any(axis=1), f.argmin(axis=1), -1)
 
 
 class Predictor:
@@ -303,8 +334,9 @@ class Stream:
         self.lane_goal = np.eye(len(junction.goals), dtype=np.float32)[junction.lane_goal_index]  # [L, G] one-hot
         self.lane_goal_t = torch.from_numpy(self.lane_goal)
         self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
-        self.goal_line_xy_m = np.stack([g.line_xy_m for g in junction.goals])  # [G, 2, 2]
-        self.goal_heading_rad = np.array([g.heading_rad for g in junction.goals])  # [G]
+        self.outline = Outline.of(junction.outline_xy_m)
+        self.goal_lines = GoalLines.of(np.stack([g.line_xy_m for g in junction.goals]),
+                                       np.array([g.heading_rad for g in junction.goals]))
         self.scope_m = scope_m
         self.max_gap_s = max_gap_s
         self.vehicles: dict[str, _Vehicle] = {}
@@ -329,6 +361,10 @@ class Stream:
         if not isinstance(states, Mapping):
             raise PredictionError(f"update: states must be a mapping {{vehicle_id: (x_m, y_m[, heading_rad])}}, "
                                   f"got {type(states).__name__}")
+        for vid, state in states.items():  # before any vehicle's history changes
+            if isinstance(state, (Mapping, str, bytes)):
+                raise PredictionError(f"update: vehicle {str(vid)!r}: state {state!r} is a {type(state).__name__}; "
+                                      "give a sequence (x_m, y_m[, heading_rad])")
         self.t_s = t_s
         for vid in [v for v, veh in self.vehicles.items() if t_s - veh.frames[-1].t_s > self.max_gap_s]:
             del self.vehicles[vid]
@@ -389,10 +425,11 @@ class Stream:
         (-1: none), from its [V, 2] positions."""
         known = [self.vehicles.get(vid) for vid in ids]
         prev = np.array([xy[i] if veh is None else veh.frames[-1].xy_m for i, veh in enumerate(known)])
-        crossed = goal_line_crossed(prev, xy, self.goal_line_xy_m, self.goal_heading_rad)  # [V]
-        in_outline = points_in_polygon(xy, self.junction.outline_xy_m)
-        states = [VehicleState.EXITED if c >= 0 else VehicleState.INSIDE if o or (veh is not None and veh.entered)
-                  else VehicleState.APPROACHING for c, o, veh in zip(crossed, in_outline, known)]
+        crossed = self.goal_lines.crossed(prev, xy)  # [V]
+        entered = np.array([veh is not None and veh.entered for veh in known])
+        entered[~entered] = self.outline.contains(xy[~entered])
+        states = [VehicleState.EXITED if c >= 0 else VehicleState.INSIDE if e else VehicleState.APPROACHING
+                  for c, e in zip(crossed, entered)]
         return states, crossed
 
     def _after_exit(self, t_s: float, gone: list[tuple[str, np.ndarray]]) -> None:
@@ -424,9 +461,6 @@ class Stream:
         ids, xy, heading, gone = [], [], [], []
         for vid, state in states.items():
             vid = str(vid)
-            if isinstance(state, (Mapping, str, bytes)):
-                raise PredictionError(f"update: vehicle {vid!r}: state {state!r} is a {type(state).__name__}; "
-                                      "give a sequence (x_m, y_m[, heading_rad])")
             try:
                 x, y = float(state[0]), float(state[1])
                 h = float(state[2]) if len(state) > 2 and state[2] is not None else None

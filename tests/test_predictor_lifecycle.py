@@ -10,7 +10,7 @@ import torch
 from intent.config import resolve, with_train
 from intent.features import lane_feature_names
 from intent.model import build_model
-from intent.predictor import MAX_SPEED_MPS, PredictionError, Predictor, goal_line_crossed, points_in_polygon
+from intent.predictor import MAX_SPEED_MPS, GoalLines, Outline, PredictionError, Predictor
 from netgen.geometry import point_at_s
 from tests.intent_fixtures import JUNCTION_RADIUS_M, UPSTREAM_M, make_junction
 
@@ -100,10 +100,10 @@ def test_goal_line_crossing_counts_outward_steps_only():
     now = np.array([[r + 1.0, -1.75], [r - 1.0, 1.75], [r + 1.0, -6.0], [-r - 1.0, 1.75], [1.0, 0.0]])
     # out of the east exit; into the junction on the east entrance; 2.5 m beyond the east line's end; out
     # of the west exit; not near a line
-    assert goal_line_crossed(prev, now, lines, heading).tolist() == [0, -1, -1, 2, -1]
+    assert GoalLines.of(lines, heading).crossed(prev, now).tolist() == [0, -1, -1, 2, -1]
     square = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])
-    assert points_in_polygon(np.array([[1.0, 1.0], [3.0, 1.0], [1.0, -0.5]]), square).tolist() == [True, False, False]
-    assert not points_in_polygon(np.array([[1.0, 1.0]]), square[:2]).any()  # not an area: nothing inside
+    assert Outline.of(square).contains(np.array([[1.0, 1.0], [3.0, 1.0], [1.0, -0.5]])).tolist() == [True, False, False]
+    assert not Outline.of(square[:2]).contains(np.array([[1.0, 1.0]])).any()  # not an area: nothing inside
 
 
 @pytest.mark.parametrize("threads,inside", [(1, 1), (None, 2)])
