@@ -45,7 +45,7 @@ from netgen.config import COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, Ran
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network, import_network
 from netgen.intersection import Intersection
-from netgen.io import atomic_write_text, holds_output, output_dir
+from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
 from netgen.library import (ARM_GAP_DEG, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, SPLITS, CatalogueEntry,
                             assign_splits, describe, read_catalogue, real_entry_id, stats_table, sumo_home)
 from netgen.options import add_options, long_flag, read_options
@@ -447,8 +447,15 @@ def harvest(source: Path, out_dir: Path, config: HarvestConfig = HarvestConfig()
             progress: bool = False) -> HarvestReport:
     """Cut every kept intersection of `source` into out_dir/<id>/net.net.xml and write the catalogue (see module doc).
 
-    InputError, with nothing written, where no intersection is left after the filters.
+    InputError, with nothing written, where no intersection is left after the filters, or while another
+    harvest writes into out_dir (a lock file beside it).
     """
+    beside = Path(out_dir).resolve().parent
+    with output_dir(beside), writer_lock(beside / f".{Path(out_dir).resolve().name}.lock", GENERATOR, Path(out_dir)):
+        return _harvest(source, out_dir, config, progress)
+
+
+def _harvest(source: Path, out_dir: Path, config: HarvestConfig, progress: bool) -> HarvestReport:
     source, out = Path(source), Path(out_dir)
     if not source.is_file():
         raise InputError(f"{source}: no such file")

@@ -29,7 +29,7 @@ from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network
 from netgen.intersection import Intersection
-from netgen.io import holds_output, replaced_folder
+from netgen.io import holds_output, output_dir, replaced_folder, writer_lock
 from netgen.safe_read import load_json
 from netgen.sumo_xml import iter_net_elements
 
@@ -298,7 +298,10 @@ def build_library(config: LibraryConfig, progress: bool = True) -> list[Catalogu
     holds_output(out, is_library, f"network library ({CATALOGUE_JSON} of {GENERATOR})")
     # Staged beside (not inside) the library, so a reader scanning it never sees a half-built one;
     # what else the folder holds (its README) is carried over.
-    with replaced_folder(out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV)) as stage:
+    # The lock beside it too: two builds at once would swap in each other's junctions.
+    beside = out.resolve().parent
+    with output_dir(beside), writer_lock(beside / f".{out.resolve().name}.lock", GENERATOR, out), \
+            replaced_folder(out, ("synth", "real", CATALOGUE_JSON, CATALOGUE_CSV)) as stage:
         raw = _entries_synth(stage, config, progress) + _entries_real(stage, config, progress)
         labels = assign_splits(raw, counts, config.seed)
         entries = sorted((CatalogueEntry(split=s, **r) for r, s in zip(raw, labels)), key=lambda e: e.id)

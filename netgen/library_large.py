@@ -27,7 +27,7 @@ from netgen.config import AT_LEAST_ONE, COUNT, POSITIVE, SEED, SHARE, Range, che
 from netgen.errors import InputError
 from netgen.harvest import HarvestConfig, catalogue_row, check_split_options, excluded_junctions, harvest, layout_of, \
     layout_signature, resume_refusal, split_counts, written_by
-from netgen.io import atomic_write_text, holds_output, output_dir
+from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
 from netgen.library import (CATALOGUE_CSV, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, CITIES, GENERATOR as SHIPPED,
                             SPLITS, CatalogueEntry, assign_splits, catalogue_csv, sumo_home)
 from netgen.options import long_flag
@@ -230,7 +230,16 @@ def _record_drop(out: Path, state: dict, name: str, reason: str) -> None:
 
 
 def build_large_library(config: LargeLibraryConfig, progress: bool = True) -> LargeReport:
-    """Build (or resume) the large library under config.out and write its catalogue last (see module doc)."""
+    """Build (or resume) the large library under config.out and write its catalogue last (see module doc);
+    InputError while another build writes there (a lock file beside it)."""
+    _check_out(config)  # before the lock file: --out inside the shipped library is refused with nothing written
+    beside = Path(config.out).resolve().parent
+    with output_dir(beside), writer_lock(beside / f".{Path(config.out).resolve().name}.lock", GENERATOR,
+                                         Path(config.out)):
+        return _build_large_library(config, progress)
+
+
+def _build_large_library(config: LargeLibraryConfig, progress: bool) -> LargeReport:
     out = _check_out(config)
     _check_synthetic_range(config)
     resumed = holds_output(out, is_large_library, f"large library ({BUILD_JSON} of {GENERATOR})")

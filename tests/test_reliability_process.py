@@ -212,3 +212,21 @@ def test_the_token_ray_creates_for_a_local_cluster_is_told_in_one_line(tmp_path,
     with _telling_if_created(token):  # there already: nothing to tell
         pass
     assert capsys.readouterr().err == ""
+
+
+def test_netgen_library_harvest_and_large_refuse_while_another_writes_the_same_output(tmp_path):
+    from netgen.harvest import harvest
+    from netgen.library import LibraryConfig, build_library
+    from netgen.library_large import LargeLibraryConfig, build_large_library
+
+    for name, what, build in (
+            ("lib", "netgen library", lambda out: build_library(
+                LibraryConfig(out=out, synthetic_count=1, real_count=0, train=1, val=0, test=0), progress=False)),
+            ("large", "netgen library --preset large", lambda out: build_large_library(
+                LargeLibraryConfig(out=out, total=1, val_share=0, test_share=0, exclude_library=()), progress=False)),
+            ("city", "netgen harvest", lambda out: harvest(tmp_path / "city.net.xml", out))):
+        out = tmp_path / name
+        with writer_lock(tmp_path / f".{name}.lock", what, out):
+            with pytest.raises(InputError, match=f"^{out}: another {what} is writing there now"):
+                build(out)
+        assert not out.exists()
