@@ -114,18 +114,21 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     check_options(args, {"out": PREDICTIONS}, inputs=("map", "tracks", "checkpoint"))
     check_output_file(wide, WIDE, [args.map, args.tracks, args.checkpoint], option="--out (its wide table)")
     junction = load_intersection(args.map, args.junction)
-    tracks = read_tracks(args.tracks)
+    not_read: dict[str, int] = {}  # a CommonRoad scenario's obstacles that are no vehicle tracks
+    tracks = read_tracks(args.tracks, not_read)
     predictor = (Predictor.pretrained(threads=args.threads) if args.checkpoint is None
                  else Predictor.from_checkpoint(args.checkpoint, threads=args.threads))
     result = predict_file(predictor, junction, tracks, progress=args.progress)
     provenance = {"checkpoint": str(args.checkpoint or "pretrained"), "map": str(args.map),
                   "junction": junction.intersection_id, "tracks": str(args.tracks), "goal_readout": predictor.readout,
-                  "skipped": result.skipped, "resets": result.resets}
+                  "skipped": result.skipped, "resets": result.resets, "not_read": not_read}
     write_tables(args.out, [result.long], provenance, TRACK_PREDICTIONS_SCHEMA)
     write_wide(wide, result.wide, provenance)
     vehicles = len(set(result.wide.column("vehicle_id").to_pylist()))
     dropped = ", ".join(f"{k} {v}" for k, v in result.skipped.items()) or "none"
     restarted = "".join(f"; restarted: {k} {v}" for k, v in result.resets.items())
+    if not_read:
+        restarted += "; obstacles not read: " + ", ".join(f"{k} {v}" for k, v in sorted(not_read.items()))
     print(f"intent predict: {result.wide.num_rows} frames of {vehicles} vehicles at {junction.intersection_id} "
           f"({len(junction.goals)} exits, {len(junction.lanes)} virtual lanes); no prediction: {dropped}{restarted} "
           f"-> {args.out}, {wide}")
@@ -292,7 +295,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--map", type=Path, required=True,
                    help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
     p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
-    p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file")
+    p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file, or a CommonRoad scenario "
+                   "(.xml, .xml.xz; its vehicles, e.g. the --map file itself)")
     p.add_argument("--out", type=Path, required=True, help="predictions Parquet file to write (a row per frame and "
                    "candidate); the wide table (a row per frame) goes beside it, OUT less .parquet plus .wide.parquet")
     p.add_argument("--checkpoint", type=Path, help="best.pt of a run (default: the shipped pretrained model)")

@@ -1,7 +1,8 @@
 """`intent predict`: a file of tracks (CSV or Parquet) through the streaming predictor into predictions Parquet.
 
 Tracks: one row per vehicle and timestamp, columns `vehicle_id, timestamp_s, x_m, y_m` and optionally
-`heading_rad` (where absent, the stream takes it from the motion). Any rate works (10 Hz, 25 Hz):
+`heading_rad` (where absent, the stream takes it from the motion); or a CommonRoad scenario, whose
+vehicles are read as `intent import commonroad` reads them. Any rate works (10 Hz, 25 Hz):
 the frames are fed in time order, every vehicle of one timestamp in one update, exactly as a vehicle
 would see them. Two tables come out: the long one, the predictions schema of `intent eval
 --predictions` (docs/dataset.md) less the columns only a labelled dataset fills (a row per frame and
@@ -28,6 +29,7 @@ from intent.predictor import Predictor
 
 TRACK_COLUMNS = ("vehicle_id", "timestamp_s", "x_m", "y_m")
 OPTIONAL_COLUMNS = ("heading_rad",)
+COMMONROAD_SUFFIXES = (".xml", ".xml.xz")  # a CommonRoad scenario: its dynamic obstacles that are vehicles
 # A row per frame with a prediction, for a person to read: the vehicle's state and the top exit and lane.
 WIDE_SCHEMA = pa.schema([
     ("vehicle_id", pa.string()),
@@ -42,11 +44,31 @@ WIDE_SCHEMA = pa.schema([
 ])
 
 
-def read_tracks(path: Path) -> dict[str, np.ndarray]:
-    """The track columns of a CSV or Parquet file as arrays sorted by time, then vehicle; heading NaN where absent."""
+def read_tracks(path: Path, dropped: dict[str, int] | None = None) -> dict[str, np.ndarray]:
+    """The track columns of a CSV or Parquet file, or the vehicles of a CommonRoad scenario, as arrays sorted by
+    time, then vehicle; heading NaN where absent. `dropped` counts a scenario's obstacles not read, by reason."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: no such track file")
+    if path.name.lower().endswith(COMMONROAD_SUFFIXES):
+        cols = _commonroad_columns(path, {} if dropped is None else dropped)
+    else:
+        cols = _table_columns(path)
+    if not np.all(np.isfinite(cols["timestamp_s"])):
+        raise InputError(f"{path}: timestamp_s has empty, NaN or infinite values")
+    order = np.lexsort((cols["vehicle_id"], cols["timestamp_s"]))
+    cols = {k: v[order] for k, v in cols.items()}
+    by_vehicle = np.lexsort((cols["timestamp_s"], cols["vehicle_id"]))
+    vid, ts = cols["vehicle_id"][by_vehicle], cols["timestamp_s"][by_vehicle]
+    repeated = (vid[1:] == vid[:-1]) & (ts[1:] == ts[:-1])
+    if repeated.any():
+        k = int(np.flatnonzero(repeated)[0])
+        raise InputError(f"{path}: vehicle {vid[k]!r} has two rows at timestamp_s {ts[k]:g}")
+    return cols
+
+
+def _table_columns(path: Path) -> dict[str, np.ndarray]:
+    """The track columns of a CSV or Parquet file, unsorted."""
     try:
         if path.suffix.lower() == ".parquet":
             table = pq.read_table(path)
@@ -73,17 +95,26 @@ def read_tracks(path: Path) -> dict[str, np.ndarray]:
         cols["heading_rad"] = np.full(len(cols["x_m"]), np.nan)
     if pc.any(pc.is_null(table.column("vehicle_id"))).as_py():
         raise InputError(f"{path}: vehicle_id has empty values")
-    if not np.all(np.isfinite(cols["timestamp_s"])):
-        raise InputError(f"{path}: timestamp_s has empty, NaN or infinite values")
-    order = np.lexsort((cols["vehicle_id"], cols["timestamp_s"]))
-    cols = {k: v[order] for k, v in cols.items()}
-    by_vehicle = np.lexsort((cols["timestamp_s"], cols["vehicle_id"]))
-    vid, ts = cols["vehicle_id"][by_vehicle], cols["timestamp_s"][by_vehicle]
-    repeated = (vid[1:] == vid[:-1]) & (ts[1:] == ts[:-1])
-    if repeated.any():
-        k = int(np.flatnonzero(repeated)[0])
-        raise InputError(f"{path}: vehicle {vid[k]!r} has two rows at timestamp_s {ts[k]:g}")
     return cols
+
+
+def _commonroad_columns(path: Path, dropped: dict[str, int]) -> dict[str, np.ndarray]:
+    """The track columns of a CommonRoad scenario's vehicles, as `intent import commonroad` reads them: a
+    vehicle a piece of an obstacle's track between missing states, `<benchmark>:<obstacle id>[#piece]`."""
+    from intent.importers.commonroad import read_obstacle_tracks
+    from netgen.commonroad_map import parse_scenario, read_commonroad_map
+
+    root = parse_scenario(path)
+    scenario = read_commonroad_map(path, root)
+    tracks = read_obstacle_tracks(root, scenario.benchmark_id, scenario.step_s, dropped)
+    if not tracks:
+        reasons = ", ".join(f"{k} {v}" for k, v in sorted(dropped.items())) or "none in the file"
+        raise InputError(f"{path}: no vehicle tracks among the dynamic obstacles (not read: {reasons})")
+    return {"vehicle_id": np.concatenate([np.full(len(tr.timestamp_s), tr.track_id, dtype=object) for tr in tracks]),
+            "timestamp_s": np.concatenate([tr.timestamp_s for tr in tracks]),
+            "x_m": np.concatenate([tr.xy_m[:, 0] for tr in tracks]),
+            "y_m": np.concatenate([tr.xy_m[:, 1] for tr in tracks]),
+            "heading_rad": np.concatenate([tr.heading_rad for tr in tracks])}
 
 
 @dataclass(frozen=True)

@@ -248,3 +248,26 @@ def test_intent_predict_bad_input_is_one_line(tmp_path, capsys):
         assert main([*argv, "--checkpoint", str(tmp_path / "none.pt"), "--no-progress"]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_intent_predict_reads_the_vehicles_of_a_commonroad_scenario_on_its_own_map(tmp_path, capsys):
+    import pyarrow.parquet as pq
+
+    from intent.checkpoint import save_checkpoint
+    from intent.cli import main
+    from tests.test_import_commonroad import _obstacle, _route, write_cross_scenario
+
+    scenario = write_cross_scenario(tmp_path / "cross.xml.xz", [
+        _obstacle(1, "car", _route("inS", "cSE", "outE")),  # right turn
+        _obstacle(2, "truck", _route("inW", "cWE", "cWE2", "outE")),  # straight on
+        _obstacle(3, "pedestrian", _route("inN", "cNS", "cNS2", "outS"), speed_mps=1.5)], compress=True)
+    p = _predictor()
+    save_checkpoint(tmp_path / "best.pt", p.model, p.config)
+    out = tmp_path / "pred.parquet"
+    assert main(["predict", "--map", str(scenario), "--tracks", str(scenario), "--out", str(out),
+                 "--checkpoint", str(tmp_path / "best.pt"), "--no-progress"]) == 0
+    assert "obstacles not read: not_a_vehicle 1" in capsys.readouterr().out
+    wide = pq.read_table(tmp_path / "pred.wide.parquet").to_pylist()
+    last = {r["vehicle_id"]: r for r in wide}  # rows come in time order: each vehicle's final one
+    assert sorted(last) == ["TEST_Cross-1_1_T-1:1", "TEST_Cross-1_1_T-1:2"]
+    assert all(r["state"] == "exited" and r["exit_goal_id"] == "xoutE" for r in last.values())
