@@ -305,8 +305,8 @@ def writer_lock(lock_path: Path, what: str, output: Path | None = None) -> Itera
             holder = os.pread(fd, 32, 0).decode(errors="replace").strip()
             os.close(fd)
             by = f" (process {holder})" if holder.isdigit() else ""
-            raise InputError(f"{output or lock_path.parent}: another {what} is writing there now{by}; wait for it to end "
-                             "or choose another --out") from None
+            raise InputError(f"{output or lock_path.parent}: another {what} is writing there now{by}; wait for it "
+                             "to end or choose another --out") from None
         try:  # the holder before us may have removed the file after we opened it: lock the file that is there
             same = os.stat(lock_path).st_ino == os.fstat(fd).st_ino
         except FileNotFoundError:
