@@ -3,7 +3,8 @@
 Each intersection is one task with its own seed (from the run seed and its id), so the files do
 not depend on the number of workers, the backend or the order tasks finish in. Shards appear
 atomically; the manifest is rewritten after each one, so a killed run resumes where it stopped. On
-Ctrl-C the intersections in progress are finished and listed before the run stops.
+Ctrl-C the intersections in progress are finished and listed before the run stops. A run holds a lock
+on its dataset (`LOCK_NAME`, a file at its top) from start to end: a second run into it is refused.
 
 Two backends run the tasks: local worker processes (`_execute`), which write their shard into the
 dataset themselves, or Ray tasks on a cluster (`simgen.ray_backend`), which send the shard's bytes
