@@ -10,9 +10,11 @@ import json
 import shutil
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
@@ -20,13 +22,15 @@ from conftest import junction
 from intent_fixtures import fixture_junctions, trajectory_columns, write_fixture_dataset
 from netgen.errors import InputError
 from simgen.cli import main
-from simgen.config import RunConfig
+from simgen.config import NoiseConfig, RunConfig
 from simgen.dataset import frames_table, read_frames, shard_path, write_shard
 from simgen.library import stable_seed
-from simgen.validate import target_possible
+from simgen.validate import check_map, target_possible
 
 # Fixture sizes, one trajectory per virtual lane: t3a 6 and x4a 12 (train), x4v 12 (val), y3t 6 (test).
-RUN = RunConfig(preset="small", trajectories_train=12, trajectories_val=12, trajectories_test=6, min_per_intersection=4)
+# The fixture's recorded states carry 0.1 m and 0.02 rad of noise: the run says so.
+RUN = RunConfig(preset="small", trajectories_train=12, trajectories_val=12, trajectories_test=6, min_per_intersection=4,
+                noise=NoiseConfig(enabled=True, position_std_m=0.1, heading_std_rad=0.02))
 TARGETS = {"train": 6, "val": 12, "test": 6}  # RUN.target_for(split, intersections in the split)
 
 
@@ -55,6 +59,19 @@ def _claims(data: Path, iid: str) -> dict:
             "virtual_lanes_driven": len(set(first.column("lane_label_id_min").to_pylist()))}
 
 
+def _column(data: Path, iid: str, name: str) -> np.ndarray:
+    return pq.read_table(shard_path(data, iid)).column(name).to_numpy().copy()
+
+
+def _set_columns(data: Path, iid: str, **columns: np.ndarray) -> None:
+    """Rewrite one shard with some columns replaced (their types kept)."""
+    table = pq.read_table(shard_path(data, iid))
+    for name, values in columns.items():
+        k = table.schema.get_field_index(name)
+        table = table.set_column(k, table.schema.field(k), pa.array(values, table.schema.field(k).type))
+    pq.write_table(table, shard_path(data, iid))
+
+
 @pytest.fixture(scope="module")
 def simgen_data(tmp_path_factory) -> Path:
     """The fixture dataset as `simgen run` would have written it with RUN."""
@@ -73,6 +90,9 @@ def simgen_data(tmp_path_factory) -> Path:
 def imported_data(tmp_path_factory) -> Path:
     """The fixture dataset as `intent import` would have written it (split "all", no run target)."""
     data = write_fixture_dataset(tmp_path_factory.mktemp("imported") / "data", n_per_lane=1)
+    for iid in fixture_junctions():  # an importer records the track as it is: the truth
+        _set_columns(data, iid, x_m=_column(data, iid, "x_true_m"), y_m=_column(data, iid, "y_true_m"),
+                     heading_rad=_column(data, iid, "heading_true_rad"))
     manifest = _manifest(data)
     manifest.update(generator="intent import interaction", generator_version="0.3.0", seed=None,
                     config={"intersections_without_tracks": []}, dropped={"no_exit_crossed": 2})
@@ -247,6 +267,172 @@ def test_target_possible_is_target_for_over_the_split_sizes():
                     for target in range(0, 45):
                         assert target_possible(target, total, minimum, lo, hi) == (target in given), \
                             (target, total, minimum, lo, hi)
+
+
+# --- a run that did not finish ----------------------------------------------------------------------
+
+FIXTURE_NETS = {f"{iid}/net.net.xml": "0" * 64 for iid in ("t3a", "x4a", "x4v", "y3t")}
+
+
+def test_a_run_that_did_not_make_every_intersection_of_its_library_fails(sim, capsys):
+    library = {"catalogue_sha256": "0" * 64, "nets_sha256": FIXTURE_NETS, "intersections": ["t3a", "x4a", "x4v", "y3t"]}
+    assert main(["validate", str(_edit(sim, lambda m: m["config"].update(library=library)))]) == 0, \
+        capsys.readouterr().err
+    _fails(_edit(sim, lambda m: m["config"]["library"]["intersections"].append("z5t")), capsys,
+           "manifest.json: unfinished: 1 of the 5 intersections its run was to make are missing (z5t)")
+
+
+def test_a_manifest_from_before_the_ids_lists_one_intersection_a_network_at_least(sim, capsys):
+    # the killed run of the review: two networks hashed, one intersection written
+    library = {"catalogue_sha256": "0" * 64, "nets_sha256": FIXTURE_NETS}
+    assert main(["validate", str(_edit(sim, lambda m: m["config"].update(library=library)))]) == 0, \
+        capsys.readouterr().err
+    _fails(_edit(sim, lambda m: m["config"]["library"]["nets_sha256"].update({"z5t/net.net.xml": "1" * 64})),
+           capsys, "manifest.json: unfinished: lists 4 intersections, its run read 5 network files")
+
+
+@pytest.mark.slow
+def test_a_run_with_a_failed_intersection_does_not_validate_until_it_is_complete(tmp_path, capsys):
+    # two intersections of one network file: only the ids the run recorded tell that one is missing
+    lib = tmp_path / "lib"
+    junction(lib / "tee", "tee", [("E", 80, 0, 1, 1), ("W", -80, 0, 1, 1), ("S", 0, -80, 1, 1)])
+    catalogue = [{"id": "a_tee", "net": "tee/tee.net.xml", "junction": "C", "split": "train"},
+                 {"id": "b_tee", "net": "tee/tee.net.xml", "junction": "NOPE", "split": "train"}]
+    (lib / "catalogue.json").write_text(json.dumps(catalogue))
+    out = tmp_path / "data"
+    run = ["run", "--networks", str(lib), "--out", str(out), "--preset", "small", "--trajectories-train", "4",
+           "--min-per-intersection", "2", "--sim-time-cap-s", "120"]
+    assert main(run) == 1  # b_tee failed: no junction NOPE
+    capsys.readouterr()
+    _fails(out, capsys, "unfinished: 1 of the 2 intersections its run was to make are missing (b_tee)")
+
+
+# --- the recorded columns the model reads -----------------------------------------------------------
+
+def _rows_of_second_trajectory(ids: np.ndarray) -> slice:
+    starts = np.flatnonzero(np.r_[True, ids[1:] != ids[:-1]])
+    return slice(int(starts[1]), int(starts[2]))
+
+
+def _changed(col: dict, name: str, rows, change) -> dict:
+    values = col[name].copy()
+    values[rows] = change(values[rows])
+    return {name: values}
+
+
+def _bit_flip(values: np.ndarray, bit: int) -> np.ndarray:
+    return (values.view(np.uint64) ^ np.uint64(1 << bit)).view(np.float64)
+
+
+CORRUPTIONS = {  # name: (change(columns) -> the columns replaced, what validate says)
+    "500 m on y_m, 100 rows": (lambda c: _changed(c, "y_m", slice(300, 400), lambda v: v + 500.0),
+                               "x_m, y_m: the recorded position jumps 500 m"),
+    "an exponent bit of y_m, 351 rows": (lambda c: _changed(c, "y_m", slice(300, 651), lambda v: _bit_flip(v, 60)),
+                                         "rows outside the map's extent by up to"),
+    "3 m on one x_m": (lambda c: _changed(c, "x_m", 500, lambda v: v + 3.0), "x_m, y_m: 1 rows up to 3"),
+    "heading_rad of 40 rad": (lambda c: _changed(c, "heading_rad", slice(500, 520), lambda v: v * 0 + 40.0),
+                              "heading_rad: 20 rows beyond +-2 pi"),
+    "heading_rad turned round": (lambda c: _changed(c, "heading_rad", slice(500, 520), lambda v: v + np.pi),
+                                 "heading_rad: 20 rows up to 3.14 rad from the true heading"),
+    "a late last frame": (lambda c: _changed(c, "timestamp_s", _rows_of_second_trajectory(c["trajectory_id"]).stop - 1,
+                                             lambda v: v + 1.0),
+                          "timestamp_s: 1 steps not their frames' 0.04 s each (first: 1.04 s"),
+    "dist_to_entry_m off by 40 m": (lambda c: _changed(c, "dist_to_entry_m", 500, lambda v: v + 40.0),
+                                    "dist_to_entry_m: jumps 39.7 m after"),
+    "time_to_entry_s of another entry": (
+        lambda c: _changed(c, "time_to_entry_s", _rows_of_second_trajectory(c["trajectory_id"]), lambda v: v + 2.0 *
+                           (np.arange(len(v)) > len(v) // 2)), "its entry instant (timestamp_s + time_to_entry_s) moves by 2"),
+    "a NaN dist_to_entry_m": (lambda c: _changed(c, "dist_to_entry_m", 500, lambda v: v * np.nan),
+                              "column dist_to_entry_m has non-finite values"),
+}
+
+
+@pytest.mark.parametrize("corruption", list(CORRUPTIONS))
+def test_a_corrupted_recorded_column_fails(data, capsys, corruption):
+    change, expect = CORRUPTIONS[corruption]
+    col = {n: _column(data, "x4a", n) for n in ("trajectory_id", "x_m", "y_m", "heading_rad", "timestamp_s",
+                                                 "speed_mps", "dist_to_entry_m", "time_to_entry_s")}
+    _set_columns(data, "x4a", **change(col))
+    _fails(data, capsys, f"x4a.parquet: {expect}" if expect.startswith("column") else expect)
+
+
+def test_a_speed_spike_fails_a_simgen_dataset_not_an_imported_one(simgen_data, imported_data, tmp_path, capsys):
+    # SUMO's speeds change smoothly; a tracker's (or differenced positions') need not
+    for source in (simgen_data, imported_data):
+        data = Path(shutil.copytree(source, tmp_path / source.parent.name))
+        _set_columns(data, "x4a", **_changed({"speed_mps": _column(data, "x4a", "speed_mps")}, "speed_mps", 500,
+                                             lambda v: v + 8.0))
+        if source is simgen_data:
+            _fails(data, capsys, "x4a.parquet: speed_mps: changes by 8 m/s in 0.04 s")
+        else:
+            assert main(["validate", str(data)]) == 0, capsys.readouterr().err
+
+
+# --- the map's geometry ------------------------------------------------------------------------------
+
+def _edit_map(data: Path, iid: str, change: Callable[[dict], None]) -> Path:
+    path = data / "maps" / f"{iid}.json"
+    m = json.loads(path.read_text())
+    change(m)
+    path.write_text(json.dumps(m))
+    return data
+
+
+def _moved(m: dict, dx_m: float, parts: tuple[str, ...] = ("goals", "entrances", "lanes")) -> None:
+    """Every point of the map's `parts` (and, for the whole map, its centre and outline) dx_m east."""
+    def shift(points):
+        return [[x + dx_m, y] for x, y in points] if points and isinstance(points[0], list) else \
+            [points[0] + dx_m, points[1]]
+    for key in ("center_xy_m", "outline_xy_m"):
+        if key in parts:
+            m[key] = shift(m[key])
+    for key, field in (("goals", "line_xy_m"), ("entrances", "line_xy_m"), ("lanes", "centerline_xy_m")):
+        if key in parts:
+            for item in m[key]:
+                item[field] = shift(item[field])
+
+
+def test_a_lane_cut_to_one_point_fails(data, capsys):
+    def cut(m):
+        m["lanes"][2]["centerline_xy_m"] = m["lanes"][2]["centerline_xy_m"][:1] * 2
+    lane = json.loads((data / "maps" / "x4v.json").read_text())["lanes"][2]["lane_id"]
+    _fails(_edit_map(data, "x4v", cut), capsys,
+           f"x4v.json: virtual lane {lane}: centerline_xy_m has 1 distinct point(s), at least 2 needed")
+
+
+def test_the_whole_map_moved_1000_km_fails(data, capsys):
+    parts = ("center_xy_m", "outline_xy_m", "goals", "entrances", "lanes")
+    _fails(_edit_map(data, "y3t", lambda m: _moved(m, 1e6, parts)), capsys,
+           "y3t.parquet: x_m, y_m: 795 rows outside the map's extent by up to 1e+06 m")
+
+
+def test_the_lanes_and_goals_moved_away_from_their_junction_fail(data, capsys):
+    _fails(_edit_map(data, "t3a", lambda m: _moved(m, 500.0)), capsys,
+           "t3a.json: goal out0 is 500 m from the junction's outline")
+
+
+def test_a_lane_that_crosses_its_goal_line_far_from_it_fails(data, capsys):
+    def swap(m):  # lane 0 now leads to the goal of the lane of another exit
+        other = next(v for v in m["lanes"] if v["goal_id"] != m["lanes"][0]["goal_id"])
+        m["lanes"][0]["goal_id"] = other["goal_id"]
+    _fails(_edit_map(data, "x4a", swap), capsys, "crosses its goal line")
+
+
+@pytest.mark.parametrize(("change", "expect"), [
+    (lambda j: replace(j, outline_xy_m=j.outline_xy_m * np.nan), "outline_xy_m has non-finite coordinates"),
+    (lambda j: replace(j, center_xy_m=np.array([np.inf, 0.0])), "center_xy_m [inf, 0.0] is not a finite x, y point"),
+    (lambda j: replace(j, goals=(replace(j.goals[0], line_xy_m=j.goals[0].line_xy_m[[0, 0]]), *j.goals[1:])),
+     "goal out0: line_xy_m has 1 distinct point(s)"),
+    (lambda j: replace(j, lanes=(replace(j.lanes[0], entry_s_m=j.lanes[0].exit_s_m + 1), *j.lanes[1:])),
+     "do not fit 0 <= entry <= exit <= its length"),
+    (lambda j: replace(j, lanes=(replace(j.lanes[0], centerline_xy_m=np.zeros(0)), *j.lanes[1:])),
+     "centerline_xy_m is not a list of x, y points (shape (0,))"),
+])
+def test_check_map_names_what_is_wrong_with_the_geometry(change, expect):
+    j, _ = fixture_junctions()["t3a"]
+    assert check_map("m.json", j) == []
+    problems = check_map("m.json", change(j))
+    assert len(problems) == 1 and problems[0].startswith("m.json: ") and expect in problems[0], problems
 
 
 # --- tracebacks that are one line and exit code 2 ---------------------------------------------------
