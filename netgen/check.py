@@ -125,6 +125,12 @@ def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violat
                                      "its edge, negative inside)",
                                      _slice(v, v.exit_s_m - PROBE_M, v.exit_s_m + PROBE_M)))
                 break
+            back = _part(v, v.exit_s_m + PROBE_M, v.exit_s_m + CLUSTER_JOIN_M).intersection(core)
+            if back.length > 0:
+                out.append(Violation(iid, "leaves", g.goal_id, f"virtual lane {v.lane_id} comes back into the "
+                                     f"outline within {CLUSTER_JOIN_M:.0f} m of the goal line: the road leads "
+                                     "into this junction again", _part_xy(v, v.exit_s_m, v.exit_s_m + CLUSTER_JOIN_M)))
+                break
     for e in inter.entrances:
         off = LineString(e.line_xy_m).distance(poly.exterior)
         if off > tol_m:
@@ -140,6 +146,12 @@ def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violat
                                      "m from its edge, negative inside)",
                                      _slice(v, v.entry_s_m - PROBE_M, v.entry_s_m + PROBE_M)))
                 break
+            back = _part(v, v.entry_s_m - CLUSTER_JOIN_M, v.entry_s_m - PROBE_M).intersection(core)
+            if back.length > 0:
+                out.append(Violation(iid, "enters", e.entrance_id, f"virtual lane {v.lane_id} comes from inside "
+                                     f"the outline within {CLUSTER_JOIN_M:.0f} m of the entrance: the road comes "
+                                     "from this junction already", _part_xy(v, v.entry_s_m - CLUSTER_JOIN_M, v.entry_s_m)))
+                break
 
     for v in inter.lanes:
         part = _junction_part(v)
@@ -154,6 +166,18 @@ def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violat
 
 def _slice(lane, s_from_m: float, s_to_m: float) -> np.ndarray:
     return point_at_s(lane.centerline_xy_m, np.linspace(s_from_m, s_to_m, 7))
+
+
+def _part_xy(lane, s_from_m: float, s_to_m: float) -> np.ndarray:
+    """(P, 2) the centreline between two arc lengths (clamped to its ends), every vertex kept."""
+    s = arc_length_m(lane.centerline_xy_m)
+    lo, hi = max(s_from_m, 0.0), min(s_to_m, s[-1])
+    inner = lane.centerline_xy_m[(s > lo) & (s < hi)]
+    return np.concatenate([point_at_s(lane.centerline_xy_m, lo), inner, point_at_s(lane.centerline_xy_m, hi)])
+
+
+def _part(lane, s_from_m: float, s_to_m: float) -> LineString:
+    return LineString(_part_xy(lane, s_from_m, s_to_m))
 
 
 def check_map(intersections: Sequence[Intersection], tol_m: float = TOL_M) -> list[Violation]:

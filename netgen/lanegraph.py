@@ -249,7 +249,36 @@ def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: floa
     for a, b in zip(a_idx, b_idx):
         if a < b and polys[a].intersection(polys[b]).area > 0.5:
             uf.union(ids[a], ids[b])
-    return uf.groups()
+    groups = uf.groups()
+    return [sorted(set(g) | inner_roads(graph, set(g))) for g in groups] if fill_gaps_m > 0 else groups
+
+
+INNER_ROAD_MAX_M = 100.0  # a longer road that comes back to the same junction is a road of its own (a loop)
+
+
+def inner_roads(graph: LaneGraph, group: set[str], max_m: float = INNER_ROAD_MAX_M) -> set[str]:
+    """The lanes of roads that run from the junction `group` back into it and lead nowhere else: the roads
+    between crossings that are joined into one intersection (by a short road beside them) are inner roads
+    whatever their length, so no exit or entrance sits between the crossings."""
+    lanes = graph.lanes
+    out: set[str] = set()
+    starts = sorted({s for c in group for s in lanes[c].successors if s in lanes and s not in group})
+    for start in starts:
+        chain, prev, length = [start], None, 0.0
+        while True:
+            lane = lanes[chain[-1]]
+            length += lane.length_m
+            if length > max_m or any(p not in group and p != prev for p in lane.predecessors):
+                break
+            if lane.successors and all(s in group for s in lane.successors):
+                out.update(chain)
+                break
+            nxt = lane.successors[0] if len(lane.successors) == 1 else None
+            if nxt is None or nxt not in lanes or nxt in chain or nxt in group:
+                break
+            prev = chain[-1]
+            chain.append(nxt)
+    return out
 
 
 @dataclass(frozen=True)

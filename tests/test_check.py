@@ -78,6 +78,14 @@ def test_a_leaving_road_read_as_an_entrance_does_not_enter():
     assert found(check_intersection(bad)) == {("enters", "eE")}
 
 
+def test_an_exit_road_that_turns_back_into_the_box_within_20_m_does_not_leave():
+    # After the east goal line the road bends north and west into the box again, 12 m on: an inner road.
+    j = junction()
+    loop = _lane("W>E", "xE", "eW", [(-60, -1.75), (12, -1.75), (12, 5), (-30, 5)], 50.0, 70.0)
+    (v,) = [v for v in check_intersection(replace(j, lanes=(loop, j.lanes[1])))]
+    assert (v.invariant, v.element) == ("leaves", "xE") and "comes back into the outline" in v.detail
+
+
 def test_a_goal_line_away_from_the_outline_does_not_leave():
     j = junction()
     far = replace(j.goals[0], line_xy_m=np.array([(25.0, -3.5), (25.0, 0.0)]))
@@ -126,12 +134,10 @@ def test_cli_prints_one_line_per_violation_and_draws_the_intersection(tmp_path, 
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
 REAL_VIOLATIONS = {
-    "karlsruhe_mapping_example.osm": "j1 and j4: an entrance line runs 2.9 m and 1.9 m into the outline (long "
-                                     "connector lanelets beside the entering lanes)",
-    "log_map_archive_3bffdcff-c3a7-38b6-a0f2-64196d130958____PIT_city_71109.json":
-        "j2, two crossings ~40 m apart joined: goal x56225782 sits inside the joined outline, its lanes do not leave",
-    **{f"USA_Peach-4_{k}_T-1.xml.xz": "43922: entrance e43494's line (lanes ending staggered) runs 0.8 m into the "
-                                      "outline" for k in (1, 2, 3, 4)},
+    "karlsruhe_mapping_example.osm": "j4: entrance e45024's line runs 1.9 m into the outline (connector lanelets "
+                                     "drawn long, beside the entering lanes)",
+    **{f"USA_Peach-4_{k}_T-1.xml.xz": "43922: entrance e43494's line (its lanelets end staggered) runs 0.8 m into "
+                                      "the outline" for k in (1, 2, 3, 4)},
 }
 
 

@@ -124,3 +124,40 @@ def test_the_outline_follows_the_connectors_so_a_long_one_swallows_no_entrance()
     assert LineString(entrance.line_xy_m).intersection(outline.buffer(-0.1)).length == 0
     assert outline.exterior.distance(LineString(entrance.line_xy_m)) < 0.1
     assert check_intersection(inter) == []
+
+
+def _two_crossings_joined() -> LaneGraph:
+    """Crossings A (x 0..10) and B (x 20..30) on an east-west road; A has an arm north, B one south. Eastbound
+    between them one 10 m lane r1 (so the two are one intersection), westbound the same 10 m drawn as three
+    pieces w1, w2, w3: a road between the crossings that leads nowhere else."""
+    c = True
+    lanes = [_along("aW", [(-50, -1.75), (0, -1.75)], succ=("a1", "a2")),
+             _along("a1", [(0, -1.75), (10, -1.75)], succ=("r1",), pred=("aW",), connector=c),
+             _along("a2", [(0, -1.75), (5, -1.75), (6.75, 3), (6.75, 10)], succ=("aN",), pred=("aW",), connector=c),
+             _along("a3", [(10, 1.75), (0, 1.75)], succ=("outW",), pred=("w3",), connector=c),
+             _along("a4", [(10, 1.75), (8, 2.5), (6.75, 5), (6.75, 10)], succ=("aN",), pred=("w3",), connector=c),
+             _along("outW", [(0, 1.75), (-50, 1.75)], pred=("a3",)),
+             _along("aN", [(6.75, 10), (6.75, 50)], pred=("a2", "a4")),
+             _along("r1", [(10, -1.75), (20, -1.75)], succ=("b1", "b2"), pred=("a1",)),
+             _along("w1", [(20, 1.75), (17, 1.75)], succ=("w2",), pred=("b3",)),
+             _along("w2", [(17, 1.75), (13, 1.75)], succ=("w3",), pred=("w1",)),
+             _along("w3", [(13, 1.75), (10, 1.75)], succ=("a3", "a4"), pred=("w2",)),
+             _along("b1", [(20, -1.75), (30, -1.75)], succ=("outE",), pred=("r1",), connector=c),
+             _along("b2", [(20, -1.75), (22, -2.5), (23.25, -5), (23.25, -10)], succ=("bS",), pred=("r1",), connector=c),
+             _along("b3", [(30, 1.75), (20, 1.75)], succ=("w1",), pred=("bE",), connector=c),
+             _along("b4", [(30, 1.75), (25, 1.75), (23.25, -3), (23.25, -10)], succ=("bS",), pred=("bE",), connector=c),
+             _along("outE", [(30, -1.75), (70, -1.75)], pred=("b1",)),
+             _along("bE", [(70, 1.75), (30, 1.75)], succ=("b3", "b4")),
+             _along("bS", [(23.25, -10), (23.25, -50)], pred=("b2", "b4"))]
+    return LaneGraph(lanes={v.lane_id: replace(v, is_connector=bool(v.is_connector)) for v in lanes})
+
+
+def test_a_road_between_two_joined_crossings_is_inner_however_it_is_cut():
+    from netgen.check import check_intersection
+    from netgen.lanegraph import build_intersections
+
+    (inter,) = build_intersections(_two_crossings_joined(), source="test", id_prefix="t")
+    assert {"w1", "w2", "w3", "r1"} <= set(inter.junction_ids)
+    assert sorted(g.goal_id for g in inter.goals) == ["xaN", "xbS", "xoutE", "xoutW"]
+    assert sorted(e.entrance_id for e in inter.entrances) == ["eaW", "ebE"]
+    assert check_intersection(inter) == []
