@@ -159,7 +159,11 @@ def derive_connectors(graph: LaneGraph, min_overlap_m2: float = 0.5) -> set[str]
         siblings |= {p for s in lane.successors if s in lanes for p in lanes[s].predecessors} - {lane.lane_id}
         if siblings:
             out.add(lane.lane_id)
-    ids = list(lanes)
+    # A lane linked to no other (a slip lane drawn without shared end nodes, a stray piece) cannot be
+    # driven through the graph: its overlap with a road is no sign of a junction there.
+    ids = [i for i, v in lanes.items() if v.predecessors or v.successors]
+    if not ids:
+        return out
     polys = [lanes[i].polygon for i in ids]
     tree = shapely.STRtree(polys)
     a_idx, b_idx = tree.query(polys, predicate="intersects")
@@ -540,7 +544,7 @@ def cluster_kind(graph: LaneGraph, cluster: set[str], parts: int) -> str | None:
     return "nodes" if parts > 1 else None
 
 
-OUTLINE_CLOSE_M = 1.5  # slivers between neighbouring connectors narrower than twice this are junction area
+OUTLINE_CLOSE_M = 0.25  # slivers between neighbouring connectors narrower than twice this are junction area
 
 
 def junction_outline(connector_polygons: list) -> Polygon:

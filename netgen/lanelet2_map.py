@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from netgen.lanegraph import BuildConfig, LaneGraph, MapLane, build_intersections, centerline_from_bounds
-from netgen.projection import TransverseMercator
+from netgen.projection import Projection, TransverseMercator
 from netgen.errors import InputError
 from netgen.safe_read import open_xml
 from netgen.intersection import ControlType, Intersection
@@ -33,7 +33,7 @@ class Lanelet2Map:
 
     path: Path
     graph: LaneGraph
-    projection: TransverseMercator
+    projection: Projection
     lanelet_count: int
     extent_xy_m: np.ndarray  # (2, 2): min and max corner of all nodes
 
@@ -42,8 +42,11 @@ def _tags(elem: ET.Element) -> dict[str, str]:
     return {t.get("k"): t.get("v") for t in elem.findall("tag")}
 
 
-def choose_projection(lat_deg: np.ndarray, lon_deg: np.ndarray, projection: str) -> TransverseMercator:
-    """'utm0': UTM at origin (0, 0); 'local': about the centroid; 'auto': utm0 for maps placed around (0, 0)."""
+def choose_projection(lat_deg: np.ndarray, lon_deg: np.ndarray, projection: str | Projection) -> Projection:
+    """'utm0': UTM at origin (0, 0); 'local': about the centroid; 'auto': utm0 for maps placed around (0, 0);
+    a projection object (the frame a track source names): itself."""
+    if not isinstance(projection, str):
+        return projection
     if projection == "auto":
         near_zero = np.all(np.abs(lat_deg) < LOCAL_ORIGIN_LIMIT_DEG) and np.all(np.abs(lon_deg) < LOCAL_ORIGIN_LIMIT_DEG)
         projection = "utm0" if near_zero else "local"
@@ -54,7 +57,7 @@ def choose_projection(lat_deg: np.ndarray, lon_deg: np.ndarray, projection: str)
     raise InputError(f"unknown projection {projection!r}; choose auto, utm0 or local")
 
 
-def read_lanelet2(path: Path, projection: str = "auto") -> Lanelet2Map:
+def read_lanelet2(path: Path, projection: str | Projection = "auto") -> Lanelet2Map:
     """Parse a Lanelet2 .osm file into a directed lane graph in metres."""
     path = Path(path)
     try:

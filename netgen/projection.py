@@ -75,3 +75,37 @@ class TransverseMercator:
             lon = lon + (r[:, 0] * d_lat[:, 1] - d_lat[:, 0] * r[:, 1]) / det
             lat = lat + (d_lon[:, 0] * r[:, 1] - r[:, 0] * d_lon[:, 1]) / det
         return lat, lon
+
+
+@dataclass(frozen=True)
+class ScaledMercator:
+    """Spherical Mercator scaled by cos(origin_lat), offset so that the origin -> (0, 0): the TAF-BW frame.
+
+    x = R*s*lon, y = R*s*ln(tan(pi/4 + lat/2)) with s = cos(origin_lat): true scale on the sphere along
+    the origin's parallel, north up everywhere (no meridian convergence, unlike UTM)."""
+
+    origin_lat_deg: float
+    origin_lon_deg: float
+    radius_m: float = WGS84_A_M
+
+    def _scale_m(self) -> float:
+        return self.radius_m * float(np.cos(np.radians(self.origin_lat_deg)))
+
+    def _raw(self, lat_deg: np.ndarray, lon_deg: np.ndarray) -> np.ndarray:
+        phi = np.radians(np.asarray(lat_deg, dtype=float))
+        lam = np.radians(np.asarray(lon_deg, dtype=float))
+        return self._scale_m() * np.stack([lam, np.log(np.tan(np.pi / 4 + phi / 2))], axis=-1)
+
+    def forward(self, lat_deg: np.ndarray, lon_deg: np.ndarray) -> np.ndarray:
+        """(N,) lat/lon in degrees -> (N, 2) x east, y north in metres."""
+        return self._raw(lat_deg, lon_deg) - self._raw(np.array(self.origin_lat_deg), np.array(self.origin_lon_deg))
+
+    def inverse(self, xy_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(N, 2) metres -> lat, lon (N,) degrees, in closed form."""
+        xy_m = np.atleast_2d(np.asarray(xy_m, dtype=float))
+        raw = xy_m + self._raw(np.array(self.origin_lat_deg), np.array(self.origin_lon_deg))
+        lam, merc_y = raw[:, 0] / self._scale_m(), raw[:, 1] / self._scale_m()
+        return np.degrees(2.0 * np.arctan(np.exp(merc_y)) - np.pi / 2), np.degrees(lam)
+
+
+Projection = TransverseMercator | ScaledMercator  # anything with forward(lat, lon) -> xy and inverse(xy) -> lat, lon

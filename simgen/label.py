@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
-from netgen.geometry import sumo_angle_to_heading_rad, wrap_angle
+from netgen.geometry import project_to_polyline, sumo_angle_to_heading_rad, wrap_angle
 from netgen.intersection import ExitGoal, Intersection, VirtualLane
 from simgen.dataset import is_curved, run_bounds
 from simgen.demand import VehiclePlan, edge_of, inner_roads
@@ -192,6 +192,18 @@ def line_crossings(xy_m: np.ndarray, line_xy_m: np.ndarray, heading_rad: float,
 def goal_crossings(xy_m: np.ndarray, goal: ExitGoal, margin_m: float = GOAL_LINE_MARGIN_M) -> np.ndarray:
     """(N-1,) bool: the step from frame k to k+1 crosses the goal line in the exit's direction."""
     return line_crossings(xy_m, goal.line_xy_m, goal.heading_rad, margin_m)[0]
+
+
+ENDS_ON_LANE_M = 2.5  # how far off its lane a track cut off inside the junction may end (intent import's max_lateral_m)
+
+
+def ends_on_lane(xy_m: np.ndarray, lane: VirtualLane | None, max_lateral_m: float = ENDS_ON_LANE_M) -> bool:
+    """Whether a track's last point lies inside the junction on `lane`: between its entry and its goal
+    line, within max_lateral_m of it (a real track cut off by the end of the sensor view)."""
+    if lane is None or not len(xy_m):
+        return False
+    s_m, d_m, _ = project_to_polyline(xy_m[-1:], lane.centerline_xy_m)
+    return bool(lane.entry_s_m <= s_m[0] <= lane.exit_s_m and abs(d_m[0]) <= max_lateral_m)
 
 
 def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndarray, speed_mps: np.ndarray

@@ -73,7 +73,7 @@ def test_import_counts_and_labels(imported):
             assert t.goal_id in goals
             lane = inter.lanes[inter.lane_index(t.lane_label_id)]
             assert lane.goal_id == t.goal_id
-            assert t.dist_to_entry_m[0] > 0 > t.dist_to_entry_m[-1]
+            assert t.dist_to_entry_m[-1] < 0  # inside the junction at its end (first seen before it or not)
     assert len(seen) == n
 
 

@@ -48,7 +48,8 @@ def test_every_movement_is_labelled_under_noise(inter, noise_m):
 def test_partial_tracks_get_their_reason(inter):
     path = centerline("S", "N")
     assert match_track(_track(_drive(path, 5.0, 50.0, np.random.default_rng(0), 0.0)), inter, MatchConfig()) == NO_EXIT_CROSSED
-    assert match_track(_track(_drive(path, 66.0, 125.0, np.random.default_rng(0), 0.0)), inter, MatchConfig()) == STARTS_INSIDE_JUNCTION
+    inside = _track(_drive(path, 66.0, 125.0, np.random.default_rng(0), 0.0))
+    assert match_track(inside, inter, MatchConfig(keep_started_inside=False)) == STARTS_INSIDE_JUNCTION
     far = _drive(path, 15.0, 125.0, np.random.default_rng(0), 0.0) + 400.0
     assert match_track(_track(far), inter, MatchConfig()) == NOT_AT_INTERSECTION
 

@@ -57,7 +57,9 @@ class InteractionImportConfig:
 
     build: BuildConfig = field(default_factory=BuildConfig)
     match: MatchConfig = field(default_factory=MatchConfig)
-    projection: str = "auto"  # auto | utm0 (UTM at origin (0, 0), INTERACTION) | local (about the map centroid)
+    # auto | utm0 (UTM at origin (0, 0), INTERACTION) | local (about the map centroid) | mercator, utm, tangent:
+    # about the origin of the tracks' meta_data.csv (auto takes mercator there: TAF-BW's scaled spherical Mercator)
+    projection: str = "auto"
 
     def __post_init__(self) -> None:
         _check(self)

@@ -1,9 +1,12 @@
 """INTERACTION-format data -> dataset: `maps/<scenario>.osm` (Lanelet2) + `recorded_trackfiles/<scenario>/vehicle_tracks_NNN.csv`.
 
-Track x/y are in the map's UTM-at-origin-(0, 0) frame; one scenario per map. Per-track problems (agent
-types, out-of-order timestamps, NaN or empty values, tracks off the map, unmatched tracks) are counted
-in the manifest; file-level ones (missing columns, a map without intersections, maps and tracks that do
-not belong together) stop the import with one line.
+Track x/y are in the map's UTM-at-origin-(0, 0) frame (INTERACTION), or, where the track folder holds a
+`meta_data.csv` naming each file's originLat/originLon (TAF-BW), in metres east/north of that origin by a
+scaled spherical Mercator, and the map is projected the same way. Agent types are read case-insensitively
+(`Car`, `car`). One scenario per map. Per-track problems (agent types, out-of-order timestamps, NaN or
+empty values, tracks off the map, unmatched tracks) are counted in the manifest; file-level ones (missing
+columns, a map without intersections, maps and tracks that do not belong together) stop the import with
+one line.
 """
 
 from __future__ import annotations
@@ -20,14 +23,20 @@ from intent.importers.config import InteractionImportConfig
 from netgen.lanelet2_map import read_lanelet2
 from netgen.lanegraph import build_intersections
 from intent.importers.matching import OUTSIDE_MAP, match_all
-from intent.importers.tracks import TIMESTAMPS_OUT_OF_ORDER, Track, count, split_at_gaps, usable_states, vehicle_class_of
+from intent.importers.tracks import Track, count, orient_by_motion, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import write_import
 from netgen.errors import InputError
+from netgen.projection import Projection, ScaledMercator, TransverseMercator
 from simgen.dataset import run_bounds
 
 TRACK_COLUMNS = ("track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy", "psi_rad", "length", "width")
 AGENT_TYPES: dict[str, str | None] = {"car": "car", "truck": "truck", "bus": "bus", "motorcycle": "motorcycle",
-                                      "pedestrian/bicycle": None, "pedestrian": None, "bicycle": None}
+                                      "pedestrian/bicycle": None, "pedestrian": None, "bicycle": None,
+                                      "bike": None}  # TAF-BW: 1.0 x 0.5 m, at most about 30 km/h: bicycles
+META_FILE = "meta_data.csv"
+# Projections about the origin that meta_data.csv names: the provider's (TAF-BW) and two for comparison.
+ORIGIN_PROJECTIONS = {"mercator": ScaledMercator, "utm": TransverseMercator.utm_at, "tangent": TransverseMercator.local_at}
+PROJECTIONS = ("auto", "utm0", "local", *ORIGIN_PROJECTIONS)
 NOMINAL_STEP_S = 0.1
 MAP_MARGIN_M = 20.0  # a track whose every point lies further than this outside the map's extent is off the map
 
@@ -56,6 +65,56 @@ def scenario_pairs(maps_dir: Path, tracks_dir: Path) -> list[tuple[str, Path, li
     return out
 
 
+def track_origin(folder: Path, files: list[Path]) -> tuple[float, float] | None:
+    """(lat, lon) in degrees that the track files' x/y are measured from, per the folder's meta_data.csv
+    (one row per file, `id` = the NNN of vehicle_tracks_NNN); None without that file."""
+    path = Path(folder) / META_FILE
+    if not path.is_file():
+        return None
+    try:
+        table = pacsv.read_csv(path, convert_options=pacsv.ConvertOptions(column_types={"id": pa.string()}))
+    except (pa.ArrowInvalid, OSError) as exc:
+        raise InputError(f"{path}: unreadable CSV ({str(exc).splitlines()[0]})") from None
+    missing = [c for c in ("id", "originLat", "originLon") if c not in table.column_names]
+    if missing:
+        raise InputError(f"{path}: missing columns {', '.join(missing)} (needs id, originLat, originLon)")
+    rows = table.to_pydict()
+    try:
+        origin_of = {i: (float(la), float(lo)) for i, la, lo in zip(rows["id"], rows["originLat"], rows["originLon"])}
+    except (TypeError, ValueError):
+        raise InputError(f"{path}: originLat/originLon must be numbers") from None
+    origins = set()
+    for f in files:
+        file_id = f.stem.removeprefix("vehicle_tracks_")
+        if file_id not in origin_of:
+            raise InputError(f"{path}: no row with id {file_id} for {f.name}")
+        origins.add(origin_of[file_id])
+    if len(origins) > 1:
+        raise InputError(f"{path}: the track files name {len(origins)} different origins; one map frame needs one")
+    (lat, lon), = origins
+    if not (np.isfinite([lat, lon]).all() and abs(lat) <= 90.0 and abs(lon) <= 180.0):
+        raise InputError(f"{path}: origin {lat}, {lon} is not a latitude/longitude")
+    return lat, lon
+
+
+def check_projection(projection: str) -> None:
+    if projection not in PROJECTIONS:
+        raise InputError(f"--projection: unknown {projection!r}; choose {', '.join(PROJECTIONS)}")
+
+
+def map_projection(projection: str, origin: tuple[float, float] | None, where: Path) -> str | Projection:
+    """What read_lanelet2 projects the map with: the provider's frame about `origin` where one is named
+    ('auto' then means the scaled Mercator), else the map's own rule (utm0 for maps around (0, 0))."""
+    check_projection(projection)
+    if projection == "auto" and origin is not None:
+        projection = "mercator"
+    if projection in ORIGIN_PROJECTIONS:
+        if origin is None:
+            raise InputError(f"--projection {projection}: {where / META_FILE} names no origin (originLat, originLon)")
+        return ORIGIN_PROJECTIONS[projection](*origin)
+    return projection
+
+
 def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[Track]:
     """One vehicle_tracks CSV -> tracks sorted by frame; bad tracks are counted in `dropped`."""
     try:
@@ -77,21 +136,25 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
     except (ValueError, TypeError):
         raise InputError(f"{path}: non-numeric values in frame_id/timestamp_ms/x/y/vx/vy/psi_rad") from None
     ids = c["track_id"].astype(str)
-    order = np.lexsort((frame, ids))
+    # Frame, then time: a provider's frame counter may stall for a few frames while the time runs on (TAF-BW).
+    order = np.lexsort((t_s, frame, ids))
     ids, frame, frame_f, t_s, xy, psi, speed, kinds = (ids[order], frame[order], frame_f[order], t_s[order], xy[order],
                                                        psi[order], speed[order], c["agent_type"][order])
     starts, ends = run_bounds(ids)
+    # A file whose every psi lies in [-pi/2, pi/2] gives box axes, not headings (TAF-BW k733_2018): the
+    # way each vehicle faces is the way it moves.
+    axes_only = bool(np.all(np.abs(psi[np.isfinite(psi)]) <= np.pi / 2 + 1e-6))
     out = []
     for a, b in zip(starts, ends):
         kind = str(kinds[a])
-        if vehicle_class_of(kind, AGENT_TYPES, dropped) is None:
+        vehicle_class = vehicle_class_of(kind.lower(), AGENT_TYPES, dropped)
+        if vehicle_class is None:
             continue
+        # In frame order, time must grow (two rows of one time: two objects under one id, or a duplicate).
         if not usable_states(t_s[a:b], (frame_f[a:b], xy[a:b], psi[a:b], speed[a:b]), dropped):
             continue
-        if np.any(np.diff(frame[a:b]) <= 0):
-            count(dropped, TIMESTAMPS_OUT_OF_ORDER)  # time must grow with frame_id
-            continue
-        track = Track(f"{scenario}/{path.stem}/{ids[a]}", kind, AGENT_TYPES[kind], t_s[a:b], xy[a:b], psi[a:b], speed[a:b])
+        heading = orient_by_motion(xy[a:b], psi[a:b]) if axes_only else psi[a:b]
+        track = Track(f"{scenario}/{path.stem}/{ids[a]}", kind, vehicle_class, t_s[a:b], xy[a:b], heading, speed[a:b])
         out.extend(split_at_gaps(track, NOMINAL_STEP_S))
     return out
 
@@ -101,8 +164,10 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
                        progress: bool = False):
     """Import every scenario (map + track folder) into one dataset; returns the manifest."""
     intersections, matches, dropped, sources = [], [], {}, {}
+    check_projection(cfg.projection)  # before any file is read
     for scenario, map_path, files in scenario_pairs(maps_dir, tracks_dir):
-        m = read_lanelet2(map_path, cfg.projection)
+        folder = files[0].parent
+        m = read_lanelet2(map_path, map_projection(cfg.projection, track_origin(folder, files), folder))
         inters = build_intersections(m.graph, source=f"lanelet2:{map_path.name}", id_prefix=_safe(scenario), cfg=cfg.build)
         if not inters:
             raise InputError(f"{map_path}: no intersection found (no lanelets branch to two or more exit roads)")

@@ -1,9 +1,11 @@
 """Map-matching a recorded track to an intersection: the exit it took, its entrance and its virtual lane.
 
-The goal is the first exit goal line the track crosses in that exit's direction of travel; the lane
-is the goal's virtual lane that the track follows most closely (mean lateral offset and heading error
-over the junction); the kept frames run from at most `max_upstream_m` before the junction entry to the
-first frame past the goal line. A track that cannot be matched gets a drop reason instead. Given the
+The goal is the first exit goal line the track crosses in that exit's direction of travel, or, for a
+track that ends inside the junction (a sensor view smaller than the junction, a recording's end), the
+one goal whose virtual lanes its last frames still fit; the lane is the goal's virtual lane that the
+track follows most closely (mean lateral offset and heading error over the junction); the kept frames
+run from at most `max_upstream_m` before the junction entry to the first frame past the goal line (or
+the track's last). A track that cannot be matched gets a drop reason instead. Given the
 source's lane graph, each kept frame also gets the lane it lies on (`frame_lanes`): an entrance lane of
 the junction (also on the unbranched segments just before it), a connector of the matched virtual
 lane, or its exit lane; None elsewhere (further upstream, off the mapped lanes). The fast paths (pruned
@@ -38,6 +40,7 @@ _DEPTH = {NOT_AT_INTERSECTION: 0, NO_EXIT_CROSSED: 1, STARTS_INSIDE_JUNCTION: 2,
 # magnitude), far above float64 rounding and far below any map's scale.
 _BLOCK = 8
 _TOL_M = 1e-9
+DECIDED_FRAMES = 5  # a track ending inside the junction is labelled by the goal these last frames fit
 
 
 @dataclass(frozen=True)
@@ -55,7 +58,11 @@ class MatchConfig:
     # inside the junction is kept where its label is still known: it crosses an exit's goal line, so
     # the goal is what it did, and its virtual lane is the one it follows (the same fit as above).
     # Its entry time is taken back along the lane at its first speed (at least 1 m/s).
-    keep_started_inside: bool = False
+    keep_started_inside: bool = True
+    # A track that ends inside the junction, before any goal line, is kept where its goal is already
+    # decided: its last DECIDED_FRAMES frames, inside the junction, fit (max_lateral_m, max_heading_err_deg)
+    # virtual lanes of one goal only. It is labelled by that goal, its frames kept to its last.
+    keep_ended_inside: bool = True
 
 
 @dataclass(frozen=True, eq=False)
@@ -366,10 +373,14 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     if not _passes(track.xy_m, inter, cfg.near_m, box):
         return NOT_AT_INTERSECTION
     crossing = _goal_crossing(track.xy_m, inter, cfg.goal_line_margin_m, box)
-    if crossing is None:
-        return NO_EXIT_CROSSED
-    k_exit, goal_id = crossing
-    end = k_exit + 2  # keep the first frame past the goal line
+    if crossing is not None:
+        k_exit, goal_id = crossing
+        end = k_exit + 2  # keep the first frame past the goal line
+    else:
+        goal_id = decided_goal(track, inter, cfg) if cfg.keep_ended_inside else None
+        if goal_id is None:
+            return NO_EXIT_CROSSED
+        end = len(track.timestamp_s)
     fits = [(lateral + 2.0 * heading_err, lateral, heading_err, lane, s)
             for lateral, heading_err, lane, s in _lane_fits(track, end, inter, goal_id)]
     fits.sort(key=lambda f: (f[0], f[3].lane_id))
@@ -402,6 +413,25 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     return Match(track=kept, intersection_id=inter.intersection_id, goal_id=goal_id, lane_id=lane.lane_id,
                  entrance_id=lane.entrance_id, dist_to_entry_m=dist_to_entry[cut], time_to_entry_s=t_entry - t[cut],
                  lateral_error_m=lateral, source_lane_ids=source)
+
+
+def decided_goal(track: Track, inter: Intersection, cfg: MatchConfig) -> str | None:
+    """The goal of a track that crosses no goal line, where its last DECIDED_FRAMES frames lie inside the
+    junction along virtual lanes of exactly one goal (each frame between the lane's entry and exit, mean
+    |d| and heading error within the thresholds); else None."""
+    n = DECIDED_FRAMES
+    if len(track.timestamp_s) < n or not inter.lanes:
+        return None
+    lines, _ = _lane_segments(inter)
+    s, d, tangent = _project(track.xy_m[-n:], lines, np.arange(len(inter.lanes)))  # [n, L] each
+    entry = np.array([v.entry_s_m for v in inter.lanes])
+    exit_ = np.array([v.exit_s_m for v in inter.lanes])
+    inside = np.all((s >= entry) & (s <= exit_), axis=0)
+    lateral = np.mean(np.abs(d), axis=0)
+    heading_err = np.mean(np.abs(wrap_angle(track.heading_rad[-n:, None] - tangent)), axis=0)
+    fits = inside & (lateral <= cfg.max_lateral_m) & (heading_err <= np.radians(cfg.max_heading_err_deg))
+    goals = {inter.lanes[i].goal_id for i in np.flatnonzero(fits)}
+    return goals.pop() if len(goals) == 1 else None
 
 
 def match_all(tracks: list[Track], intersections: list[Intersection], cfg: MatchConfig,

@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from netgen.geometry import wrap_angle
+
 # The vehicle classes of the dataset layout (docs/dataset.md), as `simgen run` writes them.
 VEHICLE_CLASSES = ("car", "van", "truck", "bus", "motorcycle")
 MAX_GAP_FACTOR = 1.5  # a step longer than this many nominal steps splits a track
@@ -78,3 +80,24 @@ def usable_states(timestamp_s: np.ndarray, arrays: tuple[np.ndarray, ...], dropp
         count(dropped, TIMESTAMPS_OUT_OF_ORDER)
         return False
     return True
+
+
+def orient_by_motion(xy_m: np.ndarray, axis_rad: np.ndarray, window: int = 5, min_move_m: float = 1.0) -> np.ndarray:
+    """Headings (T,) from an orientation known only modulo pi (a box axis): turned by pi where it points
+    against the motion, the motion being the displacement over +-`window` frames where that is at least
+    `min_move_m`; a frame standing still takes the choice of the nearest moving one (none: as given)."""
+    n = len(axis_rad)
+    if n < 2:
+        return np.asarray(axis_rad, dtype=float)
+    i = np.arange(n)
+    step = xy_m[np.minimum(i + window, n - 1)] - xy_m[np.maximum(i - window, 0)]  # [T, 2]
+    moving = np.flatnonzero(np.hypot(step[:, 0], step[:, 1]) >= min_move_m)
+    if not len(moving):
+        return np.asarray(axis_rad, dtype=float)
+    against = np.cos(axis_rad - np.arctan2(step[:, 1], step[:, 0])) < 0
+    # The nearest moving frame of each frame (the earlier one on a tie).
+    k = np.clip(np.searchsorted(moving, i), 1, len(moving) - 1) if len(moving) > 1 else np.zeros(n, dtype=int)
+    if len(moving) > 1:
+        k = np.where(np.abs(moving[k - 1] - i) <= np.abs(moving[k] - i), k - 1, k)
+    flip = against[moving[k]]
+    return wrap_angle(axis_rad + np.where(flip, np.pi, 0.0))
