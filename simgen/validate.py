@@ -1,8 +1,10 @@
-"""`simgen validate`: is a dataset what it claims to be? Layout, manifest, schema, labels against
-the map, physics.
+"""`simgen validate`: is a dataset what it claims to be? Layout, manifest, completeness, map geometry,
+schema, labels against the map, physics of the true and of the recorded columns.
 
-Every check names what failed (file, trajectory, frame). Checks on positions use the clean ground
-truth (`x_true_m`, `y_true_m`), so a dataset with perception noise validates as well.
+Every check names what failed (file, trajectory, frame). Labels and motion are checked on the clean
+ground truth (`x_true_m`, `y_true_m`); the recorded columns the model reads (`x_m`, `y_m`,
+`heading_rad`, times, distances to the entry) are held to it within the run's perception noise, to
+the map's extent and to the same motion rules, so that corrupted bytes fail here and not in training.
 """
 
 from __future__ import annotations
@@ -10,17 +12,19 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pyarrow as pa
 
 from netgen.errors import InputError
-from netgen.geometry import wrap_angle
+from netgen.geometry import point_at_s, wrap_angle
 from netgen.intersection import Intersection
 from simgen.config import RunConfig, config_from_dict
 from simgen.dataset import (FRAME_SCHEMA, SPLITS, Manifest, is_curved, map_path, read_frames, read_manifest, read_map,
                             shard_path, sorted_columns)
-from simgen.label import close_pairs, ends_on_lane, goal_crossings, implausible_steps, standing_runs
+from simgen.label import (JUMP_SLACK_M, JUMP_SLACK_MPS, MAX_HEADING_STEP_RAD, close_pairs, ends_on_lane,
+                          goal_crossings, implausible_steps, standing_runs)
 from simgen.library import stable_seed
 from simgen.run import GENERATOR
 
@@ -31,6 +35,58 @@ IMPORTED = "intent import "  # the generator of `intent import <source>` dataset
 SIMGEN_KEYS = ("trajectories", "frames", "curved", "straight", "virtual_lanes", "virtual_lanes_driven", "target",
                "seed", "dropped", "surplus", "sim_time_s")
 IMPORTED_KEYS = ("trajectories", "frames", "curved", "straight", "goals", "virtual_lanes", "virtual_lanes_driven")
+
+# Bounds on the recorded columns and the map, each some 2 to 40 times what real data reach: a
+# `paper`-sized simgen run (with and without noise), the multi-node library, Argoverse 2 and NGSIM
+# imports all pass (docs/dataset.md#checks-simgen-validate has the figures).
+MAP_MARGIN_M = 300.0  # every position within this of the map's bounding box (lanes reach 250 m upstream)
+NOISE_SIGMAS = 8.0  # recorded minus true within this many standard deviations of the run's noise
+UNKNOWN_NOISE_M = 5.0  # noise bound for the recorded-motion rule where the generator does not say
+EXACT_M = 1e-6  # recorded equals true (no noise): within float rounding
+MAX_ABS_HEADING_RAD = 2 * np.pi  # either convention, (-pi, pi] or [0, 2 pi)
+STEP_TOLERANCE = 0.5  # each time step within (1 +- this) x frames x step_length_s (imports split at 1.5 steps)
+TIME_TO_ENTRY_TOL_S = 0.01  # time_to_entry_s + timestamp_s is one instant, the entry, per trajectory
+DIST_SLACK_M = 10.0  # dist_to_entry_m moves like the vehicle, plus this (a real track's projection: up to 4.6 m)
+# simgen's speeds (SUMO's) change at most this fast, plus SPEED_SLACK_MPS. Imported speeds come from
+# the tracker or from differenced positions and are not held to it (TAF-BW: 20 m/s in 0.1 s).
+MAX_ACCEL_MPS2 = 10.0
+SPEED_SLACK_MPS = 2.0
+MAP_NEAR_M = 50.0  # goal lines, entrance lines, lane connectors and centre within this of the outline's box
+LANE_GOAL_NEAR_M = 10.0  # a lane crosses its goal line (the point at exit_s_m) within this of it
+LANE_S_TOL_M = 0.5  # 0 <= entry_s_m <= exit_s_m <= length_m, up to the rounding of the saved points
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What the manifest says a shard's recorded columns may hold."""
+
+    step_length_s: float | None = None
+    position_tol_m: float | None = None  # recorded minus true position; None: not known for this generator
+    heading_tol_rad: float | None = None
+    max_junction_standing_s: float | None = None
+    speed_steps: bool = False  # whether speed_mps is held to MAX_ACCEL_MPS2
+
+
+def shard_limits(manifest: Manifest) -> Limits:
+    """The limits a dataset's generator and run configuration set: simgen's noise, or none at all for
+    `intent import` (it writes the recorded state as the truth); None where the generator is unknown."""
+    step = float(manifest.step_length_s)
+    if str(manifest.generator).startswith(IMPORTED):
+        return Limits(step, EXACT_M, EXACT_M)
+    if manifest.generator != GENERATOR:
+        return Limits(step)
+    # simgen drops vehicles that stood too long inside the junction; imported real tracks are what
+    # they are. Data from before the rule are held to its default (the field's default when read).
+    cfg = run_config(manifest)
+    if not isinstance(cfg, RunConfig):
+        return Limits(step)
+    noise = cfg.noise
+    sigmas = (noise.position_std_m, noise.heading_std_rad)
+    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v < float("inf") for v in sigmas):
+        return Limits(step, max_junction_standing_s=cfg.max_junction_standing_s, speed_steps=True)
+    on = noise.enabled is True
+    return Limits(step, NOISE_SIGMAS * sigmas[0] + EXACT_M if on else EXACT_M,
+                  NOISE_SIGMAS * sigmas[1] + EXACT_M if on else EXACT_M, cfg.max_junction_standing_s, speed_steps=True)
 
 
 @dataclass
@@ -48,10 +104,7 @@ def validate(data_dir) -> Report:
     a folder that holds no readable manifest is bad input (raises)."""
     data_dir = Path(data_dir)
     manifest = read_manifest(data_dir)
-    # simgen drops vehicles that stood too long inside the junction; imported real tracks are what
-    # they are. Data from before the rule are held to its default (the field's default when read).
-    cfg = run_config(manifest) if manifest.generator == GENERATOR else None
-    max_standing_s = cfg.max_junction_standing_s if isinstance(cfg, RunConfig) else None
+    limits = shard_limits(manifest)
     report = Report(problems=check_layout(data_dir, manifest) + check_manifest(data_dir / "manifest.json", manifest))
     owner: dict[str, str] = {}  # trajectory id -> the intersection it was first seen in
     for iid in sorted(manifest.intersections):
@@ -65,8 +118,9 @@ def validate(data_dir) -> Report:
         except InputError as exc:
             report.problems.append(str(exc))
             continue
+        report.problems.extend(check_map(str(map_path(data_dir, iid)), intersection))
         name = str(shard_path(data_dir, iid))
-        report.problems.extend(check_shard(name, iid, intersection, table, info, max_standing_s))
+        report.problems.extend(check_shard(name, iid, intersection, table, info, limits))
         tids = np.unique(table.column("trajectory_id").to_numpy(zero_copy_only=False))
         again = [t for t in tids if owner.setdefault(t, iid) != iid]
         if again:
@@ -118,6 +172,7 @@ def check_manifest(name: Path, manifest: Manifest) -> list[str]:
         out += _check_dropped(name, manifest)
     if simgen:
         out += _check_run(name, manifest)
+        out += _check_complete(name, manifest)
     if imported:
         without = manifest.config.get("intersections_without_tracks", [])
         if not isinstance(without, list):
@@ -125,6 +180,34 @@ def check_manifest(name: Path, manifest: Manifest) -> list[str]:
         elif both := sorted(set(map(str, without)) & set(manifest.intersections)):
             out.append(f"{name}: intersection {both[0]} is listed both with and without tracks")
     return out
+
+
+def _check_complete(name: Path, manifest: Manifest) -> list[str]:
+    """A simgen manifest lists every intersection of the library its run recorded: the ids it was to
+    make (simgen.run.library_digest), or, in a manifest from before they were recorded, at least as
+    many intersections as network files it hashed (each intersection reads one)."""
+    library = manifest.config.get("library")
+    if not isinstance(library, dict):
+        return []  # from before the hashes: nothing recorded to compare with
+    listed = set(manifest.intersections)
+    wanted = library.get("intersections")
+    if isinstance(wanted, list) and all(isinstance(i, str) for i in wanted):
+        missing = sorted(set(wanted) - listed)
+        extra = sorted(listed - set(wanted))
+        out = []
+        if missing:
+            out.append(f"{name}: unfinished: {len(missing)} of the {len(set(wanted))} intersections its run was to "
+                       f"make are missing ({', '.join(missing[:3])}{', ...' if len(missing) > 3 else ''}); "
+                       "a killed or failed run: the same simgen run command continues it")
+        if extra:
+            out.append(f"{name}: intersection {extra[0]} is not in the library its run recorded "
+                       f"({len(extra)} such)")
+        return out
+    nets = library.get("nets_sha256")
+    if isinstance(nets, dict) and len(listed) < len(nets):
+        return [f"{name}: unfinished: lists {len(listed)} intersections, its run read {len(nets)} network files "
+                "(one intersection each at least); a killed or failed run: the same simgen run command continues it"]
+    return []
 
 
 def _is_count(value) -> bool:
@@ -249,7 +332,7 @@ def _check_run_entry(name: Path, iid: str, info: dict, cfg: RunConfig) -> list[s
 
 
 def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table, info: dict,
-                max_junction_standing_s: float | None = None) -> list[str]:
+                limits: Limits = Limits()) -> list[str]:
     """Problems of one shard (at most a few per kind, each naming where)."""
     problems = _check_schema(name, table)
     if problems:
@@ -266,9 +349,10 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     problems += _check_claims(name, intersection, col, starts, info)
     problems += _check_labels(name, intersection, col, starts, ends)
     problems += _check_motion(name, col, starts)
+    problems += _check_recorded(name, intersection, col, starts, limits)
     problems += _check_collisions(name, col)
-    if max_junction_standing_s is not None:
-        problems += _check_stalls(name, col, starts, max_junction_standing_s)
+    if limits.max_junction_standing_s is not None:
+        problems += _check_stalls(name, col, starts, limits.max_junction_standing_s)
     return problems[: 4 * MAX_PROBLEMS_PER_SHARD]
 
 
@@ -292,7 +376,8 @@ def _check_schema(name: str, table: pa.Table) -> list[str]:
             out.append(f"{name}: column {f.name} has type {got}, expected {f.type}")
         elif not f.nullable and table.column(f.name).null_count:
             out.append(f"{name}: column {f.name} has {table.column(f.name).null_count} nulls")
-    for f in ("x_m", "y_m", "heading_rad", "x_true_m", "y_true_m", "heading_true_rad", "speed_mps", "timestamp_s"):
+    for f in ("x_m", "y_m", "heading_rad", "x_true_m", "y_true_m", "heading_true_rad", "speed_mps", "accel_mps2",
+              "timestamp_s", "dist_to_entry_m", "time_to_entry_s"):
         if not out and not np.all(np.isfinite(table.column(f).to_numpy())):
             out.append(f"{name}: column {f} has non-finite values")
     return out
@@ -363,6 +448,190 @@ def _check_motion(name: str, col: dict, starts) -> list[str]:
     if np.any((speed < -0.01) | (speed > MAX_SPEED_MPS)):
         out.append(f"{name}: speeds outside [0, {MAX_SPEED_MPS}] m/s")
     return out
+
+
+def _where(col: dict, row: int) -> str:
+    return f"trajectory {col['trajectory_id'][row]}, frame {col['frame'][row]}"
+
+
+def _check_recorded(name: str, intersection: Intersection, col: dict, starts, limits: Limits) -> list[str]:
+    """The columns the model reads, as recorded: in the map's extent, near the truth, moving the way a
+    vehicle can, time steps of the dataset's step length, one entry instant per trajectory."""
+    out: list[str] = []
+    n = len(col["frame"])
+    if n == 0:
+        return out
+    xy = np.stack([col["x_m"], col["y_m"]], axis=1)
+    true_xy = np.stack([col["x_true_m"], col["y_true_m"]], axis=1)
+    points = _map_points(intersection)
+    if len(points):
+        lo, hi = points.min(axis=0) - MAP_MARGIN_M, points.max(axis=0) + MAP_MARGIN_M
+        for (xs, ys), pos in ((("x_m", "y_m"), xy), (("x_true_m", "y_true_m"), true_xy)):
+            excess = np.max(np.maximum(lo - pos, pos - hi), axis=1)
+            bad = np.flatnonzero(excess > 0)
+            if len(bad):
+                out.append(f"{name}: {xs}, {ys}: {len(bad)} rows outside the map's extent by up to "
+                           f"{excess[bad].max():.3g} m (more than {MAP_MARGIN_M:g} m beyond its lanes, goals and "
+                           f"outline; first: {_where(col, bad[0])})")
+    if limits.position_tol_m is not None:
+        dev = np.linalg.norm(xy - true_xy, axis=1)
+        bad = np.flatnonzero(dev > limits.position_tol_m)
+        if len(bad):
+            out.append(f"{name}: x_m, y_m: {len(bad)} rows up to {dev[bad].max():.3g} m from the true position, "
+                       f"the dataset's perception noise allows {limits.position_tol_m:.3g} m "
+                       f"(first: {_where(col, bad[0])})")
+    if limits.heading_tol_rad is not None:
+        dev = np.abs(wrap_angle(col["heading_rad"] - col["heading_true_rad"]))
+        bad = np.flatnonzero(dev > limits.heading_tol_rad)
+        if len(bad):
+            out.append(f"{name}: heading_rad: {len(bad)} rows up to {dev[bad].max():.3g} rad from the true heading, "
+                       f"the dataset's perception noise allows {limits.heading_tol_rad:.3g} rad "
+                       f"(first: {_where(col, bad[0])})")
+    for f in ("heading_rad", "heading_true_rad"):
+        bad = np.flatnonzero(np.abs(col[f]) > MAX_ABS_HEADING_RAD)
+        if len(bad):
+            out.append(f"{name}: {f}: {len(bad)} rows beyond +-2 pi (up to {np.abs(col[f][bad]).max():.3g} rad; "
+                       f"first: {_where(col, bad[0])})")
+
+    same = np.ones(n - 1, dtype=bool)
+    same[starts[1:] - 1] = False  # steps between two trajectories do not count
+    k = np.flatnonzero(same)  # step k: row k to row k + 1
+    dt = np.diff(col["timestamp_s"])[k]
+    dframe = np.diff(col["frame"]).astype(float)[k]
+    if limits.step_length_s:
+        nominal = dframe * limits.step_length_s
+        # dt <= 0 and dframe <= 0 are _check_motion's
+        bad = np.flatnonzero((dt > 0) & (dframe > 0) & (np.abs(dt - nominal) > STEP_TOLERANCE * nominal))
+        if len(bad):
+            j = bad[0]
+            out.append(f"{name}: timestamp_s: {len(bad)} steps not their frames' {limits.step_length_s:g} s each "
+                       f"(first: {dt[j]:.4g} s for {dframe[j]:g} frame(s) after {_where(col, k[j])})")
+    dt = np.maximum(dt, 0.0)
+    speed = col["speed_mps"].astype(float)
+    vmax = np.maximum(speed[:-1], speed[1:])[k]
+    noise_m = limits.position_tol_m if limits.position_tol_m is not None else UNKNOWN_NOISE_M
+    step = np.linalg.norm(np.diff(xy, axis=0), axis=1)[k]
+    bad = np.flatnonzero(step > (vmax + JUMP_SLACK_MPS) * dt + JUMP_SLACK_M + 2 * noise_m)
+    if len(bad):
+        out.append(f"{name}: x_m, y_m: the recorded position jumps {step[bad[0]]:.3g} m after {_where(col, k[bad[0]])} "
+                   f"({len(bad)} steps longer than the speed and the noise allow)")
+    if limits.heading_tol_rad is not None:
+        turn = np.abs(wrap_angle(np.diff(col["heading_rad"])))[k]
+        bad = np.flatnonzero(turn > MAX_HEADING_STEP_RAD + 2 * limits.heading_tol_rad)
+        if len(bad):
+            out.append(f"{name}: heading_rad: the recorded heading flips by {np.degrees(turn[bad[0]]):.0f} deg after "
+                       f"{_where(col, k[bad[0]])} ({len(bad)} such steps)")
+    dv = np.abs(np.diff(speed))[k]
+    bad = np.flatnonzero(dv > MAX_ACCEL_MPS2 * dt + SPEED_SLACK_MPS) if limits.speed_steps else []
+    if len(bad):
+        out.append(f"{name}: speed_mps: changes by {dv[bad[0]]:.3g} m/s in {dt[bad[0]]:.3g} s after "
+                   f"{_where(col, k[bad[0]])} ({len(bad)} steps beyond {MAX_ACCEL_MPS2:g} m/s^2)")
+    dd = np.abs(np.diff(col["dist_to_entry_m"].astype(float)))[k]
+    bad = np.flatnonzero(dd > (vmax + JUMP_SLACK_MPS) * dt + DIST_SLACK_M)
+    if len(bad):
+        out.append(f"{name}: dist_to_entry_m: jumps {dd[bad[0]]:.3g} m after {_where(col, k[bad[0]])} "
+                   f"({len(bad)} steps longer than the speed allows)")
+    entry_s = col["time_to_entry_s"].astype(float) + col["timestamp_s"]
+    spread = np.maximum.reduceat(entry_s, starts) - np.minimum.reduceat(entry_s, starts)
+    bad = np.flatnonzero(spread > TIME_TO_ENTRY_TOL_S)
+    if len(bad):
+        out.append(f"{name}: time_to_entry_s: trajectory {col['trajectory_id'][starts[bad[0]]]}: its entry instant "
+                   f"(timestamp_s + time_to_entry_s) moves by {spread[bad[0]]:.3g} s along it ({len(bad)} trajectories)")
+    return out
+
+
+def _xy_points(a: Any) -> np.ndarray | None:
+    """An (N, 2) float array, or None where `a` is not one."""
+    a = np.asarray(a, dtype=float)
+    return a if a.ndim == 2 and a.shape[1] == 2 else None
+
+
+def _map_points(intersection: Intersection) -> np.ndarray:
+    """(N, 2) every finite point of the map: centre, outline, goal and entrance lines, lane centerlines."""
+    parts = [np.asarray(intersection.center_xy_m, dtype=float).reshape(1, -1)[:, :2], intersection.outline_xy_m,
+             *(g.line_xy_m for g in intersection.goals), *(e.line_xy_m for e in intersection.entrances),
+             *(v.centerline_xy_m for v in intersection.lanes)]
+    xy = [p for p in map(_xy_points, parts) if p is not None]
+    points = np.concatenate(xy) if xy else np.zeros((0, 2))
+    return points[np.all(np.isfinite(points), axis=1)]
+
+
+def _geometry_problem(a: Any, min_points: int) -> str | None:
+    """What is wrong with a polyline of the map: not (N, 2), not finite, fewer distinct points than needed."""
+    xy = _xy_points(a)
+    if xy is None:
+        return f"is not a list of x, y points (shape {np.shape(a)})"
+    if not np.all(np.isfinite(xy)):
+        return "has non-finite coordinates"
+    distinct = len(np.unique(xy, axis=0))
+    if distinct < min_points:
+        return f"has {distinct} distinct point(s), at least {min_points} needed"
+    return None
+
+
+def _box_distance_m(xy: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    """Distance from the nearest of the (N, 2) points to the box [lo, hi]; 0 inside it."""
+    return float(np.min(np.linalg.norm(np.maximum(np.maximum(lo - xy, xy - hi), 0.0), axis=1)))
+
+
+def _segment_distance_m(p: np.ndarray, line: np.ndarray) -> float:
+    a, b = line
+    t = np.clip(np.dot(p - a, b - a) / max(float(np.dot(b - a, b - a)), 1e-12), 0.0, 1.0)
+    return float(np.linalg.norm(p - (a + t * (b - a))))
+
+
+def check_map(name: str, intersection: Intersection) -> list[str]:
+    """A map's geometry: finite, lanes and lines of distinct points, arc lengths that fit each lane, and
+    goals, entrances, lanes and centre near the outline and each lane's goal line near the lane."""
+    out = []
+    centre = np.asarray(intersection.center_xy_m, dtype=float)
+    if centre.shape != (2,) or not np.all(np.isfinite(centre)):
+        out.append(f"{name}: center_xy_m {centre.tolist()} is not a finite x, y point")
+    problem = _geometry_problem(intersection.outline_xy_m, 3)
+    if problem:
+        out.append(f"{name}: outline_xy_m {problem}")
+    for kind, items in (("goal", intersection.goals), ("entrance", intersection.entrances)):
+        for item in items:
+            problem = _geometry_problem(item.line_xy_m, 2)
+            if problem is None and len(item.line_xy_m) != 2:
+                problem = f"has {len(item.line_xy_m)} points, not 2"
+            if problem is None and not np.isfinite(item.heading_rad):
+                problem = f"heading_rad {item.heading_rad}"
+            if problem:
+                out.append(f"{name}: {kind} {getattr(item, f'{kind}_id')}: line_xy_m {problem}")
+    for lane in intersection.lanes:
+        problem = _geometry_problem(lane.centerline_xy_m, 2)
+        if problem:
+            out.append(f"{name}: virtual lane {lane.lane_id}: centerline_xy_m {problem}")
+        elif not (np.isfinite(lane.entry_s_m) and np.isfinite(lane.exit_s_m)
+                  and -LANE_S_TOL_M <= lane.entry_s_m <= lane.exit_s_m <= lane.length_m + LANE_S_TOL_M):
+            out.append(f"{name}: virtual lane {lane.lane_id}: entry_s_m {lane.entry_s_m} and exit_s_m "
+                       f"{lane.exit_s_m} do not fit 0 <= entry <= exit <= its length {lane.length_m:.2f} m")
+    if out:
+        return out[: 2 * MAX_PROBLEMS_PER_SHARD]
+    lo, hi = intersection.outline_xy_m.min(axis=0), intersection.outline_xy_m.max(axis=0)
+    far = []
+
+    def near(what: str, xy: np.ndarray) -> None:
+        d = _box_distance_m(np.atleast_2d(xy), lo, hi)
+        if d > MAP_NEAR_M:
+            far.append(f"{name}: {what} is {d:.3g} m from the junction's outline (more than {MAP_NEAR_M:g} m: "
+                       "parts of the map moved apart?)")
+
+    near("center_xy_m", centre)
+    for g in intersection.goals:
+        near(f"goal {g.goal_id}", g.line_xy_m)
+    for e in intersection.entrances:
+        near(f"entrance {e.entrance_id}", e.line_xy_m)
+    goals = {g.goal_id: g for g in intersection.goals}
+    for lane in intersection.lanes:
+        ends = point_at_s(lane.centerline_xy_m, np.array([lane.entry_s_m, lane.exit_s_m]))
+        near(f"virtual lane {lane.lane_id}: its connector", ends)
+        d = _segment_distance_m(ends[1], goals[lane.goal_id].line_xy_m)
+        if d > LANE_GOAL_NEAR_M:
+            far.append(f"{name}: virtual lane {lane.lane_id}: crosses its goal line {d:.3g} m from goal "
+                       f"{lane.goal_id}'s line (more than {LANE_GOAL_NEAR_M:g} m)")
+    return far[: 2 * MAX_PROBLEMS_PER_SHARD]
 
 
 def _check_collisions(name: str, col: dict) -> list[str]:
