@@ -102,7 +102,8 @@ def test_the_lock_left_by_a_killed_run_stops_neither_a_rerun_nor_validate(librar
     out = tmp_path / "data"
     out.mkdir()
     (out / LOCK_NAME).write_text("999999\n")  # a run killed before its first manifest leaves only this
-    assert simgen_cli.main(["run", "--networks", str(library), "--out", str(out), "--preset", "small"]) == 0
+    assert simgen_cli.main(["run", "--networks", str(library), "--out", str(out), "--preset", "small",
+                            "--max-intersections", "1"]) == 0
     assert not (out / LOCK_NAME).exists()
     (out / LOCK_NAME).write_text("999999\n")  # ... and one killed later, beside its shards
     assert simgen_cli.main(["validate", str(out)]) == 0
@@ -165,6 +166,7 @@ def test_ctrl_c_with_one_worker_finishes_the_intersection_in_progress(library, t
     assert "finishing the intersection in progress" in err
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG and /proc are Linux's")
 def test_the_workers_of_a_killed_run_die_with_it_and_write_nothing(library, tmp_path):
     out = tmp_path / "data"
     run = _start(library, out, "--workers", "2", "--min-per-intersection", "400")  # some 10 s an intersection
