@@ -32,7 +32,8 @@ def _on(lane, s_m: float, lateral_m: float = 0.0) -> tuple[float, float, float]:
     prolongation), lateral_m to its left."""
     line = lane.centerline_xy_m
     (xa, ya), = point_at_s(line, max(s_m, 0.0) + 0.5)
-    (x, y), = point_at_s(line, s_m) if s_m >= 0 else line[:1] + s_m * (line[1] - line[0]) / np.hypot(*(line[1] - line[0]))
+    first = (line[1] - line[0]) / np.hypot(*(line[1] - line[0]))
+    (x, y), = point_at_s(line, s_m) if s_m >= 0 else line[:1] + s_m * first
     h = float(np.arctan2(ya - y, xa - x))
     return x - lateral_m * np.sin(h), y + lateral_m * np.cos(h), h
 
