@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -11,8 +13,11 @@ import pytest
 from intent.importers.cli import main
 from intent.importers.interaction import import_interaction, read_track_file
 from netgen.lanelet2_map import read_lanelet2
-from lanelet2_fixtures import (ARMS, connector_lanelet_id, in_lanelet_id, out_lanelet_id, write_osm,
-                               write_scenario, write_tracks_csv)
+from lanelet2_fixtures import (ARMS, CENTER_XY_M, STEP_S, _drive, build_tracks, centerline, connector_lanelet_id,
+                               in_lanelet_id, out_lanelet_id, write_osm, write_scenario, write_tracks_csv)
+from netgen.errors import InputError
+from netgen.geometry import wrap_angle
+from netgen.projection import TransverseMercator
 from simgen.dataset import FRAME_SCHEMA, read_frames, read_manifest, read_map, trajectories
 
 REALDATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "realdata"
@@ -153,3 +158,103 @@ def test_interaction_format_sample_lies_on_its_map():
         assert travel @ (track.xy_m[-1] - track.xy_m[0]) > 0  # the lanelet points the way its car drives
     lane20 = m.graph.lanes["20"]
     assert lane20.right_xy_m[:, 1] == pytest.approx(1.0, abs=0.01) and lane20.left_xy_m[:, 1] == pytest.approx(4.0, abs=0.01)
+
+
+# --- The TAF-BW variant of the format: a georeferenced map, tracks in metres from meta_data.csv's origin
+# (scaled spherical Mercator), capitalised agent types, columns in another order, box axes for psi, a
+# frame counter that stalls, tracks cut off inside the junction.
+
+TAF_ORIGIN_DEG = (49.0, 8.4)
+TAF_ORIGIN_XY_M = CENTER_XY_M - np.array([150.0, 100.0])  # the origin lies well off the junction
+TAF_TYPES = {"car": "Car", "truck": "Truck", "pedestrian/bicycle": "Bike", "hovercraft": "Hovercraft"}
+CUT_INSIDE_ID, STALLED_ID = 300, 3  # a S->N car seen until 15 m into the junction; a car whose frame_id stalls
+
+
+def write_taf_variant(root: Path) -> tuple[Path, Path, list]:
+    """maps/<name>.osm at 49 N, recorded_trackfiles/<name>/{vehicle_tracks_000.csv, meta_data.csv}; truth."""
+    from netgen.projection import ScaledMercator
+    utm0, merc = TransverseMercator.utm_at(0.0, 0.0), ScaledMercator(*TAF_ORIGIN_DEG)
+    name = "k000_2020-01-01"
+    write_osm(root / "maps" / f"{name}.osm")
+
+    def georeference(m: re.Match) -> str:
+        xy = utm0.forward(np.array([float(m[1])]), np.array([float(m[2])])) - TAF_ORIGIN_XY_M
+        lat, lon = merc.inverse(xy)
+        return f'lat="{lat[0]:.11f}" lon="{lon[0]:.11f}"'
+
+    osm = root / "maps" / f"{name}.osm"
+    osm.write_text(re.sub(r'lat="([-0-9.e]+)" lon="([-0-9.e]+)"', georeference, osm.read_text()))
+    truth = build_tracks()
+    cut = _drive(centerline("S", "N"), 15.0, 75.0, np.random.default_rng(5), 0.1)  # the entry is at 60 m
+    truth.append(type(truth[0])(CUT_INSIDE_ID, "car", cut, frame0=900, entrance_arm="S", exit_arm="N"))
+    folder = root / "recorded_trackfiles" / name
+    folder.mkdir(parents=True)
+    rows = []
+    for t in truth:
+        d = np.gradient(t.xy_m, axis=0) / STEP_S
+        axis = wrap_angle(np.arctan2(d[:, 1], d[:, 0]))
+        axis = np.where(axis > np.pi / 2, axis - np.pi, np.where(axis < -np.pi / 2, axis + np.pi, axis))
+        frames = t.frame0 + np.arange(len(t.xy_m))
+        if t.track_id == STALLED_ID:
+            frames[10:13] = frames[10]  # the counter stalls for three rows; the time runs on
+        for i, (p, v, h) in enumerate(zip(t.xy_m - TAF_ORIGIN_XY_M, d, axis)):
+            rows.append([t.track_id, frames[i], 100 * (t.frame0 + i), TAF_TYPES[t.agent_type], v[0], v[1], h, 4.5, 1.8,
+                         f"2020-01-01 12:00:{i % 60:02d}.000", p[0], p[1]])
+    with open(folder / "vehicle_tracks_000.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["track_id", "frame_id", "timestamp_ms", "agent_type", "vx", "vy", "psi_rad", "length", "width",
+                    "time", "x", "y"])
+        w.writerows([f"{v:.4f}" if isinstance(v, float) else v for v in r] for r in rows)
+    (folder / "meta_data.csv").write_text("id,frameRate_hz,locationId,originLat,originLon\n"
+                                          f"000,10,K000,{TAF_ORIGIN_DEG[0]},{TAF_ORIGIN_DEG[1]}\n")
+    return root / "maps", root / "recorded_trackfiles", truth
+
+
+def test_taf_variant_is_read_and_labelled(tmp_path):
+    """Every movement labelled as driven, in the tracks' own frame (x = 0 at the origin), and the car cut
+    off 15 m into the junction kept with the exit it was headed for; the rest dropped for their reasons."""
+    maps, tracks, truth = write_taf_variant(tmp_path)
+    out = tmp_path / "data"
+    m = import_interaction(maps, tracks, out)
+    (iid,) = m.ids_in("all")
+    trajs = {int(t.trajectory_id.rsplit("/", 1)[1]): t for t in trajectories(read_frames(out, iid))}
+    assert len(trajs) == 25
+    by_id = {t.track_id: t for t in truth}
+    for tid, t in trajs.items():
+        f = by_id[tid]
+        assert t.goal_id == f"x{out_lanelet_id(f.exit_arm)}", tid
+        assert t.lane_label_id == f"{in_lanelet_id(f.entrance_arm)}>{out_lanelet_id(f.exit_arm)}", tid
+        # in the tracks' frame: each kept point is a recorded one (the CSV rounds to 0.1 mm)
+        gap_m = np.linalg.norm(t.xy_m[:, None] + TAF_ORIGIN_XY_M - f.xy_m[None], axis=2).min(axis=1)
+        assert gap_m.max() < 1e-3, tid
+        step = np.gradient(t.xy_m, axis=0)
+        moving = np.abs(wrap_angle(t.heading_rad - np.arctan2(step[:, 1], step[:, 0])))
+        assert np.median(moving) < 0.1, tid  # psi was a box axis: the heading is the way it moves
+    assert trajs[CUT_INSIDE_ID].dist_to_entry_m[-1] < -10.0 and STALLED_ID in trajs
+    assert m.dropped == {"not_a_vehicle": 1, "unknown_agent_type": 1, "no_exit_crossed": 1, "outside_map": 1}
+    from simgen.validate import validate
+    assert validate(out).problems == []
+
+
+def test_meta_data_names_the_origin_per_file(tmp_path):
+    from intent.importers.interaction import track_origin
+    files = [tmp_path / "vehicle_tracks_000.csv", tmp_path / "vehicle_tracks_001.csv"]
+    assert track_origin(tmp_path, files) is None  # no meta_data.csv: the INTERACTION convention
+    (tmp_path / "meta_data.csv").write_text("id,originLat,originLon\n000,49.0,8.4\n001,49.0,8.4\n")
+    assert track_origin(tmp_path, files) == (49.0, 8.4)
+    (tmp_path / "meta_data.csv").write_text("id,originLat,originLon\n000,49.0,8.4\n001,49.1,8.4\n")
+    with pytest.raises(InputError, match="2 different origins"):
+        track_origin(tmp_path, files)
+    (tmp_path / "meta_data.csv").write_text("id,originLat,originLon\n000,49.0,8.4\n")
+    with pytest.raises(InputError, match="no row with id 001"):
+        track_origin(tmp_path, files)
+
+
+def test_unknown_projection_is_one_line(tmp_path, capsys):
+    maps, tracks, _ = write_scenario(tmp_path)
+    err = _bad(tmp_path, ["import", "interaction", "--maps", str(maps), "--tracks", str(tracks), "--out",
+                          str(tmp_path / "o"), "--projection", "gauss"], capsys)
+    assert "--projection" in err and "mercator" in err
+    err = _bad(tmp_path, ["import", "interaction", "--maps", str(maps), "--tracks", str(tracks), "--out",
+                          str(tmp_path / "o"), "--projection", "mercator"], capsys)
+    assert "names no origin" in err
