@@ -29,13 +29,21 @@ How early the choice is known: `goal_settled` / `lane_settled` take each traject
 order and find the first one from which the top-1 prediction stays right to the goal line; they give
 the share of trajectories settled at least 0, 1, 2 and 3 s before the junction entry, and the median
 of that time (over every stored frame, whatever the window).
+
+`by_turn` splits the window and inside-the-junction figures by the movement each trajectory makes:
+left, straight or right by its heading change from the junction entry to its exit's direction
+(TURN_DEG or more either way is a turn; counterclockwise, left, positive).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from intent.features import GOAL_FEATURES
+
 HEADLINE_MAX_TIME_TO_ENTRY_S = 3.0
+TURN_DEG = 35.0  # a heading change of at least this from entry to exit is a turn
+TURNS = ("left", "straight", "right")
 DIST_EDGES_M = (-np.inf, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, np.inf)
 TIME_EDGES_S = (-np.inf, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, np.inf)
 CONFIDENCE_BINS = 10
@@ -48,11 +56,34 @@ def _mean(values: np.ndarray) -> float | None:
     return float(values.mean()) if len(values) else None
 
 
+def turn_classes(turn_rad: np.ndarray, threshold_deg: float = TURN_DEG) -> np.ndarray:
+    """(n,) "left" / "straight" / "right" of heading changes (n,) in radians, counterclockwise positive."""
+    turn_deg = np.degrees((np.asarray(turn_rad, dtype=float) + np.pi) % (2 * np.pi) - np.pi)
+    return np.where(turn_deg >= threshold_deg, "left", np.where(turn_deg <= -threshold_deg, "right", "straight")
+                    ).astype(object)
+
+
+def trajectory_turns_rad(goal_x: np.ndarray, traj_start: np.ndarray, goal_label: np.ndarray,
+                         dist_to_entry_m: np.ndarray) -> np.ndarray:
+    """(n,) each trajectory's heading change from the junction entry to its goal's direction: minus its
+    heading relative to its goal (a goal feature) at its last frame before the entry (its first frame
+    where it is first seen inside). goal_x: [N, G, F]; traj_start: [n+1]; dist_to_entry_m: [N]."""
+    sin_k, cos_k = GOAL_FEATURES.index("sin_rel_heading"), GOAL_FEATURES.index("cos_rel_heading")
+    before = dist_to_entry_m > 0
+    rows = []
+    for a, b in zip(traj_start[:-1], traj_start[1:]):
+        ahead = np.flatnonzero(before[a:b])
+        rows.append(a + (ahead[-1] if len(ahead) else 0))
+    rows = np.array(rows, dtype=np.int64)
+    rel = goal_x[rows, goal_label]  # [n, F]
+    return -np.arctan2(rel[:, sin_k], rel[:, cos_k])
+
+
 def frame_outcomes(predictions) -> dict[str, np.ndarray]:
     """Stack per-frame outcomes over intersections: correctness, labels' strata and distances."""
     cols: dict[str, list] = {k: [] for k in ("goal_ok", "lane_ok", "lane_labelled", "curved", "dist", "time",
                                               "junction", "traj", "open_exits", "goal_off_lane", "goal_ok_lane_exits",
-                                              "goal_conf", "goal_p_true", "lane_conf", "lane_p_true")}
+                                              "goal_conf", "goal_p_true", "lane_conf", "lane_p_true", "turn")}
     for p in predictions:
         f = p.feats
         per_frame = np.diff(f.traj_start)
@@ -75,6 +106,10 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         cols["lane_ok"].append(lane_ok)
         cols["lane_labelled"].append(labelled)
         cols["curved"].append(np.repeat(f.is_curved, per_frame))
+        known = f.n_trajectories and f.goal_x.shape[-1] == len(GOAL_FEATURES)  # hand-made features may lack it
+        turns = turn_classes(trajectory_turns_rad(f.goal_x, f.traj_start, f.goal_label, f.dist_to_entry_m)) \
+            if known else np.full(f.n_trajectories, "unknown", dtype=object)
+        cols["turn"].append(np.repeat(turns, per_frame))
         cols["dist"].append(f.dist_to_entry_m)
         cols["time"].append(f.time_to_entry_s)
         cols["junction"].append(np.full(len(labelled), f.intersection_id, dtype=object))
@@ -220,6 +255,14 @@ def summarize(predictions, *, split: str, model: str,
                               "inside": _pair(o, sel & in_j, has_lane),
                               "goal_recall_in_junction_ci95": trajectory_bootstrap_ci(o["goal_ok"][sel & in_j],
                                                                                       o["trajectory"][sel & in_j])})
+    by_turn = []
+    for name in TURNS:
+        sel = o["turn"] == name
+        by_turn.append({"turn": name, "trajectories": len(set(o["trajectory"][sel])), **_pair(o, sel, has_lane),
+                        "goal_recall_ci95": trajectory_bootstrap_ci(o["goal_ok"][sel], o["trajectory"][sel]),
+                        "inside": _pair(o, sel & in_j, has_lane),
+                        "goal_recall_in_junction_ci95": trajectory_bootstrap_ci(o["goal_ok"][sel & in_j],
+                                                                                o["trajectory"][sel & in_j])})
     return {
         "split": split, "model": model,
         "goal_recall": head["goal_recall"], "lane_recall": head["lane_recall"],
@@ -242,6 +285,7 @@ def summarize(predictions, *, split: str, model: str,
         if has_lane else None,
         "per_intersection": per_junction,
         "by_layout": by_layout,
+        "by_turn": by_turn,
         "by_dist_to_entry_m": _binned(o, "dist", DIST_EDGES_M, has_lane),
         "by_time_to_entry_s": _binned(o, "time", TIME_EDGES_S, has_lane),
         "by_open_exits": open_exits,
@@ -285,6 +329,15 @@ def format_summary(r: dict) -> str:
         for row in r["by_layout"]:
             inner = row["inside"]
             lines.append(f"  {row['layout'] + ' (' + str(row['intersections']) + ')':22s} {_fmt(row['goal_recall']):>7s} "
+                         f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
+                         f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} "
+                         f"{_interval(row['goal_recall_in_junction_ci95'])}")
+        lines.append("")
+    if r.get("by_turn"):
+        lines.append(f"by turn (trajectories) {'':1s} {'goal':>7s} {'lane':>7s} {'frames':>9s}  goal 95 % | inside: goal, lane, 95 %")
+        for row in r["by_turn"]:
+            inner = row["inside"]
+            lines.append(f"  {row['turn'] + ' (' + str(row['trajectories']) + ')':22s} {_fmt(row['goal_recall']):>7s} "
                          f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
                          f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} "
                          f"{_interval(row['goal_recall_in_junction_ci95'])}")
