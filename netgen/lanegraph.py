@@ -385,6 +385,18 @@ def _road_cross_section(graph: LaneGraph, road: list[str], heading_rad: float, c
     return np.stack([right, left]) if graph.driving_side == DrivingSide.RIGHT else np.stack([left, right])
 
 
+def _entrance_line(graph: LaneGraph, order: list[str], heading_rad: float) -> np.ndarray:
+    """Entrance line (2, 2) across an entering road, right bound of its rightmost lane to left bound of its
+    leftmost, square to the road where its first lane ends: where the lanes end staggered (stop lines
+    set back lane by lane), a line from end to end would cut across the connectors of the earlier lanes."""
+    lanes = graph.lanes
+    along = np.array([np.cos(heading_rad), np.sin(heading_rad)])
+    right, left = lanes[order[0]].right_xy_m[-1], lanes[order[-1]].left_xy_m[-1]
+    ends = np.array([p for i in order for p in (lanes[i].right_xy_m[-1], lanes[i].left_xy_m[-1])])
+    first = float(np.min((ends - right) @ along))  # <= 0: how far before the rightmost end the first lane ends
+    return np.stack([right + first * along, left + (first - float((left - right) @ along)) * along])
+
+
 def _mean_heading(headings: list[float]) -> float:
     return float(np.arctan2(np.mean(np.sin(headings)), np.mean(np.cos(headings))))
 
@@ -544,7 +556,7 @@ def cluster_kind(graph: LaneGraph, cluster: set[str], parts: int) -> str | None:
     return "nodes" if parts > 1 else None
 
 
-OUTLINE_CLOSE_M = 0.25  # slivers between neighbouring connectors narrower than twice this are junction area
+OUTLINE_CLOSE_M = 1.5  # slivers between neighbouring connectors narrower than twice this are junction area
 
 
 def junction_outline(connector_polygons: list) -> Polygon:
@@ -581,8 +593,8 @@ def _build_one(graph: LaneGraph, cluster: set[str], *, source: str, intersection
     entrances: list[Entrance] = []
     for road in _group_side_by_side(graph, entry_lanes, "end", cfg):
         order = _order_right_to_left(graph, road, "end")
-        line = np.stack([lanes[order[0]].right_xy_m[-1], lanes[order[-1]].left_xy_m[-1]])
         heading = _mean_heading([polyline_heading_rad(lanes[i].centerline_xy_m, "end") for i in order])
+        line = _entrance_line(graph, order, heading)
         entrance_id = f"e{order[0]}"
         entrances.append(Entrance(entrance_id=entrance_id, road_id=",".join(order), line_xy_m=line, heading_rad=heading,
                                   lane_ids=tuple(order)))

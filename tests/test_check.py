@@ -133,12 +133,10 @@ def test_cli_prints_one_line_per_violation_and_draws_the_intersection(tmp_path, 
 # --- every real map -------------------------------------------------------------------------------
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
-REAL_VIOLATIONS = {
-    "karlsruhe_mapping_example.osm": "j4: entrance e45024's line runs 1.9 m into the outline (connector lanelets "
-                                     "drawn long, beside the entering lanes)",
-    **{f"USA_Peach-4_{k}_T-1.xml.xz": "43922: entrance e43494's line (its lanelets end staggered) runs 0.8 m into "
-                                      "the outline" for k in (1, 2, 3, 4)},
-}
+REAL_VIOLATIONS = {  # a fault of the source map: lanelet 43620 (eastbound, after 43610) has no successor and
+    # runs 1.5 m past the east mouth onto the westbound entering lanelet 43490
+    f"USA_Peach-4_{k}_T-1.xml.xz": "source fault: 43922's entrance e43494 runs 0.8 m into the outline, over "
+                                   "lanelet 43620 drawn onto the opposite approach" for k in (1, 2, 3, 4)}
 
 
 def _real_maps() -> list:

@@ -161,3 +161,24 @@ def test_a_road_between_two_joined_crossings_is_inner_however_it_is_cut():
     assert sorted(g.goal_id for g in inter.goals) == ["xaN", "xbS", "xoutE", "xoutW"]
     assert sorted(e.entrance_id for e in inter.entrances) == ["eaW", "ebE"]
     assert check_intersection(inter) == []
+
+
+def test_an_entrance_whose_lanes_end_staggered_is_a_line_where_the_first_ends():
+    # Eastbound, in0 (right) ends at x=0, in1 (left) 6 m further in; both go on into out0, in1 also turns left.
+    # A line from end to end would cut across the connector after in0.
+    from netgen.check import check_intersection
+    from netgen.lanegraph import build_intersections
+
+    lanes = [_along("in0", [(-50, -5.25), (0, -5.25)], succ=("c0",)),
+             _along("in1", [(-50, -1.75), (6, -1.75)], succ=("c1", "c2")),
+             _along("c0", [(0, -5.25), (20, -5.25)], succ=("out0",), pred=("in0",), connector=True),
+             _along("c1", [(6, -1.75), (12, -1.75), (20, -5.25)], succ=("out0",), pred=("in1",), connector=True),
+             _along("c2", [(6, -1.75), (12, -1.75), (14.25, 3), (14.25, 10)], succ=("outN",), pred=("in1",),
+                    connector=True),
+             _along("out0", [(20, -5.25), (60, -5.25)], pred=("c0", "c1")),
+             _along("outN", [(14.25, 10), (14.25, 50)], pred=("c2",))]
+    (inter,) = build_intersections(LaneGraph(lanes={v.lane_id: v for v in lanes}), source="test", id_prefix="t")
+    (entrance,) = inter.entrances
+    assert entrance.lane_ids == ("in0", "in1")
+    np.testing.assert_allclose(entrance.line_xy_m, [(0.0, -7.0), (0.0, 0.0)], atol=1e-9)
+    assert check_intersection(inter) == []
