@@ -10,7 +10,8 @@ from pathlib import Path
 
 from netgen.cli_util import run_cli
 from netgen.errors import InputError
-from netgen.io import FIGURE, OutputKind, atomic_write_text, check_output_file, has_keys, is_within, json_result, same_path
+from netgen.io import (FIGURE, OutputKind, atomic_write_text, check_output_file, has_keys, is_within, json_result,
+                       same_path)
 from netgen.config import AT_LEAST_ONE, SEED, Range, check_range
 from intent.studies.ceiling import CEILING_RANGES, DEFAULT_INPUTS, INPUT_GROUPS, MODEL_INPUTS
 from intent.config import TRAIN_RANGES, add_config_flags, resolve
@@ -30,7 +31,8 @@ EVAL_JSON = json_result("intent eval", has_keys("model", "split", "frame_window"
 ROBUST_JSON = json_result("intent robust", lambda d: bool(d) and all(
     isinstance(v, dict) and v.get("variant") == k for k, v in d.items()))  # {variant: its summary}
 REPORT_JSON = json_result("intent report", has_keys("data", "split", "models", "real"))
-REPORT_MD = OutputKind("table of intent report (report.json beside it)", lambda p: REPORT_JSON.is_ours(p.with_suffix(".json")))
+REPORT_MD = OutputKind("table of intent report (report.json beside it)",
+                       lambda p: REPORT_JSON.is_ours(p.with_suffix(".json")))
 CEILING_JSON = json_result("intent ceiling", has_keys("shared_lane_frames", "window_recall_if_every_other_frame_right"))
 
 
@@ -265,7 +267,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--predictions", type=Path, metavar="PARQUET",
                    help="write the probability of every goal and lane at every stored frame here, a row per "
                    "frame and candidate (docs/dataset.md)")
-    p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG)")
+    p.add_argument("--plot", type=Path, help="write recall vs. distance/time to the junction entry (PNG, or any "
+                   "image suffix matplotlib writes: .pdf, .svg, ...)")
     p.add_argument("--calibration-plot", type=Path, metavar="PNG",
                    help="write the reliability diagram of the goal and lane probabilities in the window")
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S", default=HEADLINE_MAX_TIME_TO_ENTRY_S,
@@ -310,7 +313,8 @@ def build_parser() -> argparse.ArgumentParser:
                        "out (intent/onnx_export.py documents the tensors; the file's metadata the streaming rules). "
                        "Needs the [deploy] extra (onnx).")
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
-    p.add_argument("--out", type=Path, required=True, help="ONNX file to write")
+    p.add_argument("--out", type=Path, required=True,
+                   help="ONNX file to write (.onnx; an existing file is replaced only if an earlier export wrote it)")
     p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.set_defaults(func=_cmd_export)
 
@@ -334,7 +338,8 @@ def build_parser() -> argparse.ArgumentParser:
         "split of --extra (nested: each size holds the smaller ones' junctions; an --extra junction with an id --base "
         "holds is left out), validating on the pooled val splits, and score every size and seed on --base's --split "
         "and on each --real dataset. Runs and evaluations already in --out are reused, so processes given different "
-        "--seeds can share the work; the last one to finish writes OUT/scale.json, scale.md and scale.png.")
+        "--seeds can share the work; the last one to finish writes OUT/scale.json, scale.md and scale.png. OUT is "
+        "absent, empty or a study of ours (its study.json), and holds none of the datasets.")
     p.add_argument("--base", type=Path, required=True, help="dataset whose train split every size holds and whose "
                    "--split scores them (e.g. the paper preset)")
     p.add_argument("--extra", type=Path, required=True, help="dataset the added training junctions are drawn from")
@@ -404,7 +409,8 @@ def build_parser() -> argparse.ArgumentParser:
         "drive it with simgen at 10 Hz without noise, write the traffic beside the map in the map's own format "
         "(INTERACTION CSV, CommonRoad XML), import it back (intent import interaction|commonroad), and compare "
         "track for track: kept, same goal, same virtual lane, and the checkpoint's recall on both datasets. "
-        "Writes OUT/<map>/ (net, sim, export, imported) and OUT/roundtrip.json.")
+        "Writes OUT/<map>/ (net, sim, export, imported) and OUT/roundtrip.json; OUT is absent, empty or an earlier "
+        "round trip's, and only its own work folders are remade.")
     p.add_argument("maps", type=Path, nargs="+", metavar="MAP", help="Lanelet2 or CommonRoad map files")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="work and result folder")
     p.add_argument("--trajectories", type=int, default=200, help="simulated trajectories per map (default 200)")

@@ -24,7 +24,7 @@ from netgen.options import add_options, read_options
 from netgen.safe_read import refuse_entities
 from netgen.config import config_field
 from netgen.errors import InputError
-from netgen.io import output_dir
+from netgen.io import check_output_folder, output_dir
 from netgen.lanegraph_net import convert_commonroad, convert_lanelet2, is_lanelet2
 from netgen.sumo_net import VEHICLE_CLASS
 # run_netconvert and stable_header are also imported from here (netgen.lanegraph_net).
@@ -181,6 +181,9 @@ class CutConfig:
     largest_component: bool = config_field(True, "keep only the largest connected piece")
 
 
+CUT_MARKS = ("sumo-net-file", "keep-edges.in-boundary", "offset.disable-normalization")  # options every cut has
+
+
 def cut_args(net_path: Path, center_xy_m: np.ndarray, config: CutConfig) -> list[str]:
     poly = circle_polygon(center_xy_m, config.radius_m)
     args = ["--sumo-net-file", str(Path(net_path).resolve()),
@@ -213,6 +216,16 @@ def _has_choice(net_path: Path, junction_id: str) -> bool:
     return any(len(v) >= 2 for v in reach.values())
 
 
+def is_cut(folder: Path) -> bool:
+    """Whether a folder holds a cut of ours: netconvert's header of its net.net.xml holds the cut's options."""
+    try:
+        with open(Path(folder) / NET_NAME, "rb") as f:
+            head = f.read(16384)
+    except OSError:
+        return False
+    return b"netconvert" in head and all(f"<{o} ".encode() in head for o in CUT_MARKS)
+
+
 def cut_network(net_path: Path, junction_id: str, out_dir: Path, config: CutConfig = CutConfig(),
                 header: dict[str, str] | None = None) -> Path:
     """The part of a SUMO network within radius_m of one junction, as `out_dir/net.net.xml`.
@@ -221,7 +234,9 @@ def cut_network(net_path: Path, junction_id: str, out_dir: Path, config: CutConf
     The result must load in SUMO. Dropping non-vehicle edges can leave a loaded traffic-light program
     with a link index it no longer has (netconvert 1.28, e.g. Ingolstadt's gneJ21); such a cut is
     made again with every edge kept (sidewalks and crossings stay, the signal program is intact).
+    Only an absent or empty folder, or one of an earlier cut, is written to (never the source's own).
     """
+    check_output_folder(out_dir, is_cut, f"cut network ({NET_NAME} of netgen cut)", [net_path])
     try:
         return _cut_once(net_path, junction_id, out_dir, config, header)
     except SumoRejects:

@@ -148,7 +148,7 @@ def has_keys(*keys: str) -> Callable[[dict], bool]:
     return lambda data: all(k in data for k in keys)
 
 
-_FIGURE_MAGIC = {  # first bytes of each format matplotlib writes; raw and rgba have none
+_FIGURE_MAGIC = {  # first bytes of each format matplotlib writes
     "png": (b"\x89PNG\r\n\x1a\n",), "pdf": (b"%PDF-",), "eps": (b"%!PS",), "ps": (b"%!PS",),
     "jpeg": (b"\xff\xd8\xff",), "jpg": (b"\xff\xd8\xff",), "tif": (b"II*\x00", b"MM\x00*"),
     "tiff": (b"II*\x00", b"MM\x00*"), "gif": (b"GIF8",), "svgz": (b"\x1f\x8b",), "pgf": (b"%% Creator: Matplotlib",),
@@ -156,10 +156,11 @@ _FIGURE_MAGIC = {  # first bytes of each format matplotlib writes; raw and rgba 
 
 
 def figure_suffixes() -> set[str]:
-    """The image suffixes matplotlib can write here, and "" (a name without one is written as PNG)."""
+    """The image suffixes matplotlib can write here, and "" (a name without one is written as PNG); not
+    raw and rgba, bare pixels without a header by which a rerun would know its own file."""
     from matplotlib.backend_bases import FigureCanvasBase
 
-    return {"", *(f".{s}" for s in FigureCanvasBase.get_supported_filetypes())}
+    return {"", *(f".{s}" for s in FigureCanvasBase.get_supported_filetypes() if s not in ("raw", "rgba"))}
 
 
 def is_figure(path: Path) -> bool:

@@ -36,7 +36,8 @@ import numpy as np
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, point_at_s, project_to_polyline, wrap_angle
 from netgen.intersection import Intersection, VirtualLane
-from netgen.io import FIGURE, atomic_path, atomic_write_text, check_output_file, has_keys, is_within, json_result, output_dir
+from netgen.io import (FIGURE, atomic_path, atomic_write_text, check_output_file, has_keys, is_within, json_result,
+                       output_dir)
 from simgen.dataset import (CURVED_THRESHOLD_DEG, SPLIT_ALIASES, read_frames, read_manifest, read_map,
                             sorted_columns)
 
@@ -459,27 +460,36 @@ def register(subparsers) -> None:
     p.set_defaults(func=_cmd)
 
 
+def check_compare_out(out: Path, inputs: list[Path]) -> None:
+    """InputError unless compare.json and compare.png may be written in out: where nothing is, or over
+    those of an earlier compare; never inside an input dataset."""
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a folder")
+    for data in inputs:
+        if is_within(out, data):
+            raise InputError(f"--out {out}: lies inside the input dataset {data}; nothing written")
+    check_output_file(out / "compare.json", COMPARE_JSON, inputs)
+    check_output_file(out / "compare.png", FIGURE, inputs)
+
+
+def result_json(result: dict) -> str:
+    """compare.json: the result, marked as ours."""
+    return json.dumps({"generator": GENERATOR, **result}, indent=1, allow_nan=False)
+
+
 def _cmd(args: argparse.Namespace) -> int:
     for data in (args.sim, *args.real):  # every input before the first long read
         if not Path(data).is_dir():
             raise InputError(f"{data}: no such dataset folder")
         read_manifest(data)
-    if args.out.exists() and not args.out.is_dir():
-        raise InputError(f"{args.out}: exists and is not a folder")
-    inputs = [args.sim, *args.real]
-    for data in inputs:
-        if is_within(args.out, data):
-            raise InputError(f"--out {args.out}: lies inside the input dataset {data}; nothing written")
-    check_output_file(args.out / "compare.json", COMPARE_JSON, inputs)
-    check_output_file(args.out / "compare.png", FIGURE, inputs)
+    check_compare_out(args.out, [args.sim, *args.real])
     sim = dataset_samples(args.sim, args.split, progress=args.progress)
     reals = [dataset_samples(r, "all", progress=args.progress) for r in args.real]
     result = compare(sim, reals)
     result["datasets"] = {k: {**v, "data": str(p)} for (k, v), p in zip(result["datasets"].items(),
                                                                          [args.sim, *args.real])}
     with output_dir(args.out) as out:
-        atomic_write_text(out / "compare.json", json.dumps({"generator": GENERATOR, **result}, indent=1,
-                                                           allow_nan=False))
+        atomic_write_text(out / "compare.json", result_json(result))
         plot_comparison(sim, reals, out / "compare.png")
     print(format_table(result))
     print(f"simgen compare: wrote {args.out / 'compare.json'} and {args.out / 'compare.png'}")

@@ -121,8 +121,8 @@ def write_interaction(data_dir: Path, map_path: Path, out_dir: Path, split: str 
         raise InputError(f"{map_path}: no such map file")
     scenario = map_path.name.split(".")[0]
     tracks = out_dir / "recorded_trackfiles" / scenario
-    check_export_out(data_dir, map_path, out_dir, [out_dir / "maps" / f"{scenario}.osm", tracks / "vehicle_tracks_000.csv",
-                                                   tracks / TRACK_IDS_NAME])
+    check_export_out(data_dir, map_path, out_dir,
+                     [out_dir / "maps" / f"{scenario}.osm", tracks / "vehicle_tracks_000.csv", tracks / TRACK_IDS_NAME])
     manifest = read_manifest(data_dir)
     table, names = interaction_table(dataset_trajectories(data_dir, split, manifest), manifest.step_length_s)
     with atomic_path(out_dir / "maps" / f"{scenario}.osm") as tmp:
@@ -205,7 +205,8 @@ def register(subparsers) -> None:
         "the one the dataset was simulated on (netgen import of it): coordinates are written as they are.")
     p.add_argument("--data", type=Path, required=True, help="dataset folder")
     p.add_argument("--map", type=Path, required=True, help="the Lanelet2 (.osm) or CommonRoad map file")
-    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--out", type=Path, required=True,
+                   help="output folder: absent, empty or an earlier export (track_ids.json); never the map's own")
     p.add_argument("--split", default="all", help="train, val, test or all (default)")
     p.set_defaults(func=_cmd_export)
 

@@ -83,6 +83,69 @@ def test_an_interrupted_or_failed_swap_leaves_the_old_output(tmp_path, monkeypat
     assert [p.name for p in tmp_path.iterdir()] == ["out"]
 
 
+# A run of replaced_folder that blocks inside the block, so that it can be killed there (or kept alive).
+_BLOCKED_RUN = """
+import sys
+from netgen.io import replaced_folder
+with replaced_folder(sys.argv[1], ("frames",)) as stage:
+    (stage / "frames").mkdir()
+    (stage / "frames" / "half.parquet").write_bytes(b"half a new shard")
+    print("ready", flush=True)
+    sys.stdin.read()
+"""
+# Leftovers of a run killed within the swap (a staging and a trash folder), or after it (a trash folder).
+_LEFTOVERS = """
+import sys, tempfile
+from pathlib import Path
+from netgen.io import _stage_prefix
+target = Path(sys.argv[1])
+for role in sys.argv[2:]:
+    folder = Path(tempfile.mkdtemp(prefix=_stage_prefix(target, role), dir=target.parent))
+    (folder / "notes.txt").write_text("carried over, or the old output")
+"""
+
+
+def _blocked_run(out: Path) -> subprocess.Popen:
+    proc = subprocess.Popen([sys.executable, "-c", _BLOCKED_RUN, str(out)], cwd=REPO, stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True, env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert proc.stdout.readline().strip() == "ready"
+    return proc
+
+
+def _leftovers(out: Path, *roles: str) -> set[str]:
+    before = {p.name for p in out.parent.iterdir()}
+    subprocess.run([sys.executable, "-c", _LEFTOVERS, str(out), *roles], cwd=REPO, check=True,
+                   env={**os.environ, "PYTHONPATH": str(REPO)})  # the process is gone once it returns
+    return {p.name for p in out.parent.iterdir()} - before
+
+
+def test_the_next_run_removes_what_a_killed_run_left_and_nothing_else(tmp_path):
+    out = _old_output(tmp_path)
+    killed = _blocked_run(out)
+    killed.kill()
+    killed.wait()
+    (killed_stage,) = {p.name for p in tmp_path.iterdir()} - {"out"}
+    assert killed_stage.startswith(".out.new-")
+    after_swap = _leftovers(out, "old")  # killed after the swap, before the old output was deleted
+    mid_swap = _leftovers(out, "new", "old")  # killed within the swap: the staging folder may hold the user's
+    # a name from before the pid was in it, another target's, another host's
+    others = {".out.new-abc123", ".other.new-host-1-abc", ".out.new-elsewhere-1-abc"}
+    for name in others:
+        (tmp_path / name).mkdir()
+    live = _blocked_run(out)  # the next run: it removes the killed runs' leftovers it can tell apart
+    try:
+        (live_stage,) = {p.name for p in tmp_path.iterdir()} - {"out", killed_stage, *after_swap, *mid_swap, *others}
+        assert {p.name for p in tmp_path.iterdir()} == {"out", live_stage, *mid_swap, *others}
+        with replaced_folder(out, ("frames",)) as stage:  # a run beside it keeps the live run's staging folder
+            (stage / "frames").mkdir()
+            (stage / "frames" / "b.parquet").write_bytes(b"new shard")
+        assert _files(out) == {"frames/b.parquet": b"new shard", "notes.txt": b"not part of the output"}
+        assert {p.name for p in tmp_path.iterdir()} == {"out", live_stage, *mid_swap, *others}
+    finally:
+        live.kill()
+        live.wait()
+
+
 # --- intent import --overwrite ---------------------------------------------------------------------------------
 
 
