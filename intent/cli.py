@@ -66,14 +66,21 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
     from intent.export import PREDICTIONS
 
-    check_options(args, {"json": EVAL_JSON, "predictions": PREDICTIONS, "plot": FIGURE, "calibration_plot": FIGURE},
-                  inputs=("checkpoint", "data"))  # before the evaluation, not after it
-    _distinct_outputs(args, ("json", "predictions", "plot", "calibration_plot"))
+    check_options(args, {"json": EVAL_JSON, "predictions": PREDICTIONS, "plot": FIGURE, "calibration_plot": FIGURE,
+                         "roundabout_plot": FIGURE}, inputs=("checkpoint", "data"))  # before the evaluation, not after it
+    _distinct_outputs(args, ("json", "predictions", "plot", "calibration_plot", "roundabout_plot"))
     window = None if args.every_frame else args.max_time_to_entry_s
     result, preds = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
                                         max_time_to_entry_s=window, threads=args.threads,
                                         goal_readout=args.goal_readout)
+    from intent.roundabout import format_roundabout, plot_roundabout, roundabout_result
+
+    roundabouts = roundabout_result(args.data, preds, window)
+    if roundabouts is not None:
+        result["roundabout_exits"] = roundabouts
     print(format_summary(result))
+    if roundabouts is not None:
+        print(format_roundabout(roundabouts))
     if args.predictions is not None:
         from intent.export import write_predictions
 
@@ -86,6 +93,11 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         plot_recall_vs_entry(result, args.plot)
     if args.calibration_plot is not None:
         plot_calibration(result, args.calibration_plot)
+    if args.roundabout_plot is not None:
+        if roundabouts is None:
+            raise InputError(f"--roundabout-plot: {args.data} has no roundabout in split {args.split!r}")
+        plot_roundabout(roundabouts, args.roundabout_plot, f"{result['model']} on {result['split']}: "
+                        f"leave or stay at roundabout exits")
     return 0
 
 
@@ -271,6 +283,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "image suffix matplotlib writes: .pdf, .svg, ...)")
     p.add_argument("--calibration-plot", type=Path, metavar="PNG",
                    help="write the reliability diagram of the goal and lane probabilities in the window")
+    p.add_argument("--roundabout-plot", type=Path, metavar="PNG",
+                   help="write leave-or-stay accuracy at roundabout exits against the distance before each exit's "
+                   "diverge point, leave and stay passes (intent.roundabout)")
     p.add_argument("--max-time-to-entry-s", type=float, metavar="S", default=HEADLINE_MAX_TIME_TO_ENTRY_S,
                    help="headline window: frames at most S seconds before the junction entry, and all after "
                    "it up to the goal line")
