@@ -219,15 +219,45 @@ def summarize_roundabouts(per_junction: list[RoundaboutFrames], window: list[np.
                  "accuracy": float(np.mean(ok[frames & (dist >= lo) & (dist < hi)]))
                  if np.any(frames & (dist >= lo) & (dist < hi)) else None}
                 for lo, hi in zip(DIVERGE_DIST_EDGES_M[:-1], DIVERGE_DIST_EDGES_M[1:])]}
-    window = window or [np.ones(len(rf.p_model), dtype=bool) for rf in per_junction]
-    p_model = np.concatenate([rf.p_model[w] for rf, w in zip(per_junction, window)]) if per_junction else np.zeros(0)
-    p_ref = np.concatenate([rf.p_reference[w] for rf, w in zip(per_junction, window)]) if per_junction else np.zeros(0)
-    out["nll"] = {"frames": int(len(p_model)),
-                  "model": _nll(p_model), "position_reference": _nll(p_ref),
-                  "reference_excludes_truth": float(np.mean(p_ref == 0)) if len(p_ref) else None}
+    out["nll"] = nll_beside_reference(per_junction, window)
     out["intersections"] = len(per_junction)
     out["trajectories"] = len({(k, p.trajectory) for k, rf in enumerate(per_junction) for p in rf.passes})
     return out
+
+
+def nll_beside_reference(per_junction: list[RoundaboutFrames], window: list[np.ndarray] | None = None) -> dict:
+    """Mean NLL of the true exit over the `window` frames (per junction, [N] bool; default every frame), the
+    model's and the position reference's, and the share of those frames where the reference gives the truth 0."""
+    window = window or [np.ones(len(rf.p_model), dtype=bool) for rf in per_junction]
+    p_model = np.concatenate([rf.p_model[w] for rf, w in zip(per_junction, window)]) if per_junction else np.zeros(0)
+    p_ref = np.concatenate([rf.p_reference[w] for rf, w in zip(per_junction, window)]) if per_junction else np.zeros(0)
+    return {"frames": int(len(p_model)), "model": _nll(p_model), "position_reference": _nll(p_ref),
+            "reference_excludes_truth": float(np.mean(p_ref == 0)) if len(p_ref) else None}
+
+
+def roundabout_result(data_dir: Path, preds, max_time_to_entry_s: float | None) -> dict | None:
+    """summarize_roundabouts over the roundabouts among intent eval's predictions (None where there are none):
+    the NLL over the eval's window (`nll`) and from the junction entry to the goal line (`nll_in_junction`)."""
+    from intent.data import frame_columns
+    from intent.metrics import layout_of
+    from simgen.dataset import read_map
+
+    per_junction, window, inside = [], [], []
+    for p in preds:
+        f = p.feats
+        intersection = read_map(data_dir, f.intersection_id)
+        if layout_of(intersection.meta) != "roundabout" or not f.n_trajectories:
+            continue
+        col = frame_columns(data_dir, f, ("x_m", "y_m"))
+        xy = np.stack([col["x_m"], col["y_m"]], axis=1).astype(float)
+        per_junction.append(roundabout_frames(intersection, xy, p.goal_prob, f.traj_start, f.goal_label))
+        window.append(np.ones(len(xy), dtype=bool) if max_time_to_entry_s is None
+                      else f.time_to_entry_s <= max_time_to_entry_s)
+        inside.append(f.dist_to_entry_m <= 0)
+    if not per_junction:
+        return None
+    return {**summarize_roundabouts(per_junction, window), "nll_in_junction": nll_beside_reference(per_junction, inside),
+            "nll_window": "intent eval's window" if max_time_to_entry_s is not None else "every stored frame"}
 
 
 def _nll(p_true: np.ndarray) -> float | None:

@@ -8,16 +8,24 @@ to arm j runs 40 m of approach, the ring arc, and 30 m out; it passes every exit
 
 from __future__ import annotations
 
+import json
 import math
+
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from intent.cli import main
 from intent.features import JunctionArrays, project_to_lanes
 from intent.roundabout import (lane_diverges, position_reference, roundabout_frames, settled_m,
                                summarize_roundabouts)
 from netgen.geometry import arc_length_m, point_at_s
 from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from simgen.dataset import Manifest, frames_table, write_manifest, write_shard
+from tests.intent_fixtures import trajectory_columns
+
+PRETRAINED = Path(__file__).resolve().parents[1] / "intent" / "models" / "maam_paper.pt"
 
 R_M = 20.0
 OFFSET_M = 1.6
@@ -56,7 +64,7 @@ def fork_s_m(k: int, m: int) -> float:
     return APPROACH_M + R_M * _ccw(_phi_in(k), _phi_out(m))
 
 
-def ring() -> Intersection:
+def ring(meta: dict | None = None) -> Intersection:
     step = 0.5
     goals, entrances, lanes = [], [], []
     for k in range(ARMS):
@@ -77,11 +85,12 @@ def ring() -> Intersection:
             t_out = np.arange(T_RING_M + step, 50.0, step)
             out = t_out[:, None] * _u(_theta(j)) - OFFSET_M * _n(_theta(j))
             line = np.concatenate([approach, arc, out])
-            lanes.append(VirtualLane(f"in{k}>out{j}", f"out{j}", f"in{k}", f"in{k}_0", f"out{j}_0", (), line,
+            lanes.append(VirtualLane(f"in{k}>out{j}", f"out{j}", f"in{k}", f"in{k}_0", f"out{j}_0", (f":ring_{k}_{j}",), line,
                                      APPROACH_M, APPROACH_M + R_M * sweep + (R_M + 2.0 - T_RING_M)))
     return Intersection("ring4", "test", ("R0", "R1", "R2", "R3"), ControlType.PRIORITY, DrivingSide.RIGHT,
                         np.zeros(2), (R_M + 2.0) * np.stack([_u(a) for a in np.linspace(0, 2 * np.pi, 33)[:-1]]),
-                        tuple(entrances), tuple(goals), tuple(lanes), {"cluster": "roundabout"})
+                        tuple(entrances), tuple(goals), tuple(lanes),
+                        {"cluster": "roundabout"} if meta is None else meta)
 
 
 def _lane(x: Intersection, k: int, j: int) -> int:
@@ -194,3 +203,37 @@ def test_nll_beside_the_position_reference_over_a_window():
     assert nll["model"] == pytest.approx(-math.log(0.3))
     assert nll["position_reference"] == pytest.approx(math.log(3))
     assert nll["reference_excludes_truth"] == 0.0
+
+
+def _ring_dataset(data_dir: Path, meta: dict | None = None) -> Path:
+    x = ring(meta)
+    cols = trajectory_columns(x, np.random.default_rng(0), 1, 0.2, speed_mps=10.0, start_before_entry_m=30.0)
+    write_shard(data_dir, x, frames_table(cols))
+    manifest = Manifest(generator="intent-fixture", generator_version="1", config={}, seed=0, step_length_s=0.2)
+    manifest.intersections[x.intersection_id] = {"split": "test", "trajectories": len(x.lanes),
+                                                 "frames": len(cols["frame"])}
+    write_manifest(data_dir, manifest)
+    return data_dir
+
+
+def test_intent_eval_reports_roundabout_exits_and_draws_them(tmp_path, capsys):
+    data = _ring_dataset(tmp_path / "ring")
+    js, png = tmp_path / "r.json", tmp_path / "rb.png"
+    assert main(["eval", "--data", str(data), "--checkpoint", str(PRETRAINED), "--json", str(js),
+                 "--roundabout-plot", str(png), "--no-progress"]) == 0
+    r = json.loads(js.read_text())["roundabout_exits"]
+    # 12 paths, one leave each; from arm k the paths to k+2 and k+3 pass one and two exits
+    assert (r["leave"]["passes"], r["stay"]["passes"], r["trajectories"]) == (12, 12, 12)
+    for name in ("leave", "stay"):
+        rows = r[name]["by_dist_to_diverge_m"]
+        assert sum(b["frames"] for b in rows) > 0 and all(b["accuracy"] is None or 0 <= b["accuracy"] <= 1 for b in rows)
+    assert r["nll"]["frames"] > r["nll_in_junction"]["frames"] > 0
+    assert "roundabout exits (1 roundabouts, 12 trajectories)" in capsys.readouterr().out
+    assert png.stat().st_size > 10_000
+
+
+def test_roundabout_plot_without_a_roundabout_is_one_line(tmp_path, capsys):
+    data = _ring_dataset(tmp_path / "plain", meta={})
+    assert main(["eval", "--data", str(data), "--checkpoint", str(PRETRAINED), "--roundabout-plot",
+                 str(tmp_path / "rb.png"), "--no-progress"]) == 2
+    assert "--roundabout-plot" in capsys.readouterr().err and not (tmp_path / "rb.png").exists()
