@@ -29,7 +29,7 @@ from shapely.geometry import LineString, Point, Polygon
 
 from netgen.cli_util import DefaultsHelpFormatter
 from netgen.errors import InputError
-from netgen.geometry import arc_length_m, point_at_s
+from netgen.geometry import arc_length_m, point_at_s, project_to_polyline, wrap_angle
 from netgen.intersection import CLUSTER_JOIN_M, Intersection
 from netgen.io import atomic_path, output_dir
 
@@ -181,23 +181,46 @@ def _part(lane, s_from_m: float, s_to_m: float) -> LineString:
 
 
 def check_map(intersections: Sequence[Intersection], tol_m: float = TOL_M) -> list[Violation]:
-    """The violations of every intersection of one map, and of the map as a whole: an exit that leads,
-    within CLUSTER_JOIN_M, into another intersection's outline means one junction was read as two."""
+    """The violations of every intersection of one map, and of the map as a whole (one junction read as
+    several): an exit that leads into another intersection's outline within CLUSTER_JOIN_M, or one that
+    leads round a ring into another with no road back (a roundabout's nodes are one intersection)."""
     out = [v for inter in intersections for v in check_intersection(inter, tol_m)]
-    polys = [_outline_polygon(i) for i in intersections]
-    cores = [p.buffer(-tol_m) if p is not None else None for p in polys]
+    cores = [p.buffer(-tol_m) if (p := _outline_polygon(i)) is not None else None for i in intersections]
+    hops: dict[tuple[int, int], list[tuple[str, np.ndarray]]] = {}  # (a, b): a's goal and the way into b
     for a, inter in enumerate(intersections):
-        for g in inter.goals:
-            for v in inter.lanes_of(g.goal_id):
-                ahead = LineString(_slice(v, v.exit_s_m, v.exit_s_m + CLUSTER_JOIN_M))
-                hit = next((b for b, core in enumerate(cores) if b != a and core is not None and not core.is_empty
-                            and ahead.intersects(core)), None)
-                if hit is not None:
-                    out.append(Violation(inter.intersection_id, "nodes", g.goal_id, "exit leads into intersection "
-                                         f"{intersections[hit].intersection_id} within {CLUSTER_JOIN_M:.0f} m: one "
-                                         "junction read as two", np.asarray(ahead.coords)))
-                    break
+        for v in inter.lanes:
+            ahead_xy = _part_xy(v, v.exit_s_m, np.inf)
+            ahead = LineString(ahead_xy)
+            for b, core in enumerate(cores):
+                if b != a and core is not None and not core.is_empty and ahead.intersects(core):
+                    s_in = float(np.min(project_to_polyline(shapely.get_coordinates(ahead.intersection(core)),
+                                                            v.centerline_xy_m)[0]))
+                    hops.setdefault((a, b), []).append((v.goal_id, _part_xy(v, v.exit_s_m, s_in)))
+    ring_sign = 1.0 if intersections and intersections[0].driving_side.value == "right" else -1.0
+    for (a, b), ways in sorted(hops.items()):
+        name_a, name_b = intersections[a].intersection_id, intersections[b].intersection_id
+        near = [(g, xy) for g, xy in ways if arc_length_m(xy)[-1] <= CLUSTER_JOIN_M]
+        turns = [(g, xy, _turn_deg(xy)) for g, xy in ways]
+        ring = [(g, xy, t) for g, xy, t in turns if ring_sign * t >= RING_TURN_DEG] if (b, a) not in hops else []
+        if near:
+            g, xy = near[0]
+            out.append(Violation(name_a, "nodes", g, f"exit leads into intersection {name_b} within "
+                                 f"{CLUSTER_JOIN_M:.0f} m: one junction read as two", xy))
+        elif ring:
+            g, xy, t = ring[0]
+            out.append(Violation(name_a, "nodes", g, f"exit leads round a ring ({abs(t):.0f} deg in "
+                                 f"{arc_length_m(xy)[-1]:.0f} m, one way) into intersection {name_b}: one "
+                                 "roundabout read as several", xy))
     return out
+
+
+RING_TURN_DEG = 45.0  # a one-way road bending this much (to the left, right-hand traffic) between two junctions
+
+
+def _turn_deg(xy_m: np.ndarray) -> float:
+    """How far a polyline turns, end to end (positive: counter-clockwise)."""
+    heading = np.arctan2(np.diff(xy_m[:, 1]), np.diff(xy_m[:, 0]))
+    return float(np.degrees(np.sum(wrap_angle(np.diff(heading)))))
 
 
 HIGHLIGHT_COLOR = "#e8000b"

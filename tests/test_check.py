@@ -24,10 +24,10 @@ def _lane(lane_id: str, goal_id: str, entrance_id: str, xy, entry_s_m: float, ex
                        np.asarray(xy, dtype=float), entry_s_m, exit_s_m)
 
 
-def junction(dx_m: float = 0.0, iid: str = "J") -> Intersection:
+def junction(dx_m: float = 0.0, iid: str = "J", dy_m: float = 0.0) -> Intersection:
     """A sound T: the box [-10, 10]^2, entering from the west (lanes y in [-3.5, 0], right-hand traffic),
     leaving east (straight on) or north (a left turn). The west lane's centreline starts 50 m before the box."""
-    d = np.array([dx_m, 0.0])
+    d = np.array([dx_m, dy_m])
     straight = _lane("W>E", "xE", "eW", [(-60, -1.75), (60, -1.75)], 50.0, 70.0)
     left = _lane("W>N", "xN", "eW", [(-60, -1.75), (1.75, -1.75), (1.75, 60)], 50.0, 73.5)
     return Intersection(
@@ -108,6 +108,21 @@ def test_one_junction_read_as_two_intersections_is_caught_on_the_map():
     assert [v.intersection_id for v in check_map([a, b])] == ["J"]
 
 
+def test_a_roundabout_read_as_two_intersections_is_caught_on_the_map():
+    # A's east exit bends left round a ring (radius 15 m, a quarter turn) and runs north into B's box
+    # (x 15..35, y 20..40) 30 m on; nothing leads from B back to A.
+    a, b = junction(), junction(25.0, "B", 30.0)
+    arc = [(10 + 15 * np.sin(t), 13.25 - 15 * np.cos(t)) for t in np.linspace(0, np.pi / 2, 10)]
+    ring = _lane("W>E", "xE", "eW", [(-60, -1.75), *arc, (25, 80)], 50.0, 70.0)
+    a = replace(a, lanes=(ring, a.lanes[1]))
+    assert check_intersection(a) == [] and check_intersection(b) == []
+    (v,) = check_map([a, b])
+    assert (v.intersection_id, v.invariant, v.element) == ("J", "nodes", "xE") and "round a ring" in v.detail
+    # The same bend with a road back from B into A is two junctions on a curved two-way road.
+    back = _lane("B>A", "xN", "eW", [(23.25, 30), (23.25, 13.25), (-5.0, -5.0)], 0.0, 1.0)
+    assert not any("ring" in v.detail for v in check_map([a, replace(b, lanes=(*b.lanes, back))]))
+
+
 def test_an_outline_that_is_no_area_is_a_violation():
     bad = replace(junction(), outline_xy_m=np.array([(0.0, 0.0), (1.0, 0.0)]))
     assert found(check_intersection(bad)) == {("nodes", "outline")}
@@ -133,10 +148,16 @@ def test_cli_prints_one_line_per_violation_and_draws_the_intersection(tmp_path, 
 # --- every real map -------------------------------------------------------------------------------
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
-REAL_VIOLATIONS = {  # a fault of the source map: lanelet 43620 (eastbound, after 43610) has no successor and
-    # runs 1.5 m past the east mouth onto the westbound entering lanelet 43490
-    f"USA_Peach-4_{k}_T-1.xml.xz": "source fault: 43922's entrance e43494 runs 0.8 m into the outline, over "
-                                   "lanelet 43620 drawn onto the opposite approach" for k in (1, 2, 3, 4)}
+REAL_VIOLATIONS = {
+    # The roundabout around (-108, -335) is j0, j1 and j2: its lanelets form no ring of successors (each chain
+    # runs from one arm round to another), so the reader's roundabout rule never sees it.
+    "karlsruhe_mapping_example.osm": "j0's exit x3196075855580673794 leads round the ring into j1: one "
+                                     "roundabout read as several",
+    # A fault of the source map: lanelet 43620 (eastbound, after 43610) has no successor and runs 1.5 m past
+    # the east mouth onto the westbound entering lanelet 43490.
+    **{f"USA_Peach-4_{k}_T-1.xml.xz": "source fault: 43922's entrance e43494 runs 0.8 m into the outline, over "
+                                      "lanelet 43620 drawn onto the opposite approach" for k in (1, 2, 3, 4)},
+}
 
 
 def _real_maps() -> list:
