@@ -149,6 +149,36 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from intent.replay import REPLAY, predictions_from_tables, read_predictions, replay_html, write_replay
+    from intent.track_files import read_tracks
+    from netgen.load import load_intersection
+
+    check_options(args, {"out": REPLAY}, inputs=("map", "tracks", "predictions", "checkpoint"))
+    if args.predictions is not None and args.checkpoint is not None:
+        raise InputError("--predictions reads the predictions from a file, --checkpoint makes them here: give one")
+    junction = load_intersection(args.map, args.junction)
+    tracks = read_tracks(args.tracks)
+    if args.predictions is not None:
+        preds, source = read_predictions(args.predictions, junction), str(args.predictions)
+    else:
+        from intent.predictor import Predictor
+        from intent.track_files import predict_file
+
+        predictor = (Predictor.pretrained(threads=args.threads) if args.checkpoint is None
+                     else Predictor.from_checkpoint(args.checkpoint, threads=args.threads))
+        result = predict_file(predictor, junction, tracks, progress=args.progress)
+        source = f"made by intent replay with {args.checkpoint or 'the pretrained model'}"
+        preds = predictions_from_tables(junction, result.long, result.wide, source)
+    page = replay_html(junction, tracks, preds, f"{junction.intersection_id}: {args.tracks.name}", source)
+    write_replay(args.out, page)
+    vehicles = len(set(tracks["vehicle_id"].tolist()))
+    print(f"intent replay: {vehicles} vehicles over {len(set(tracks['timestamp_s'].tolist()))} frames at "
+          f"{junction.intersection_id}, {len(preds.frame)} of their {len(tracks['timestamp_s'])} rows predicted "
+          f"-> {args.out}")
+    return 0
+
+
 def _cmd_export(args: argparse.Namespace) -> int:
     from intent.onnx_export import export_onnx
 
@@ -321,6 +351,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=1, help="torch threads (one model step is a few small matrices)")
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_predict)
+
+    p = sub.add_parser(
+        "replay", help="a recording and its predictions as one HTML page that plays the scene over the map",
+        description="Write one self-contained HTML page (no network needed) that plays the tracks over the junction: "
+        "its outline, virtual lanes and goal lines, each vehicle at its recorded position, coloured by its top exit "
+        "with that exit's probability; clicking a vehicle plots its exit probabilities over time. The predictions "
+        "are read from a file of intent predict (--predictions) or made here (the pretrained model or --checkpoint).")
+    p.add_argument("--map", type=Path, required=True,
+                   help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
+    p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
+    p.add_argument("--tracks", type=Path, required=True, help="what intent predict reads: a CSV or Parquet track "
+                   "file, or a CommonRoad scenario")
+    p.add_argument("--predictions", type=Path, metavar="PARQUET", help="the predictions of intent predict --out on "
+                   "these tracks (the long table, its .wide.parquet beside it giving the states; or the wide one "
+                   "alone: the top exit only); default: predict here")
+    p.add_argument("--checkpoint", type=Path, help="best.pt of a run to predict with (default: the shipped "
+                   "pretrained model)")
+    p.add_argument("--out", type=Path, required=True, help="the page to write (.html; an existing file is replaced "
+                   "only if an earlier replay wrote it)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (one model step is a few small matrices)")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_replay)
 
     p = sub.add_parser("export", help="the per-step network as ONNX (one model step; GRU states in and out)",
                        description="Write one model step of a checkpoint as ONNX for a C++ or ROS consumer: the new "
