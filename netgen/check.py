@@ -4,16 +4,16 @@ Whatever built an `Intersection` (SUMO, Lanelet2, CommonRoad, Argoverse 2, a syn
 outline, goal lines, entrances and virtual lanes must describe one junction the same way:
 
 - `inside`: no goal line and no entrance line runs through the outline's interior;
-- `leaves` / `enters`: every exit is a road that leaves the junction (its goal line touches the outline
-  and the lanes ending there move away from the interior), every entrance one that enters it;
+- `leaves` / `enters`: every exit is a road that leaves the junction (its goal line touches the outline,
+  the lanes ending there move out of it and do not come back within CLUSTER_JOIN_M), every entrance
+  one that enters it;
 - `nodes`: the outline and the exits describe the same set of nodes: every virtual lane's part
-  between its entrance and its goal line lies inside the outline, and no exit leads, within
-  `CLUSTER_JOIN_M`, into another intersection of the same map (one junction read as two).
+  between its entrance and its goal line lies inside the outline, and on a map no exit leads into
+  another intersection within CLUSTER_JOIN_M, or one way round a ring (a roundabout read as several).
 
 The checks use only the geometry (shapely), never the reader's own bookkeeping, so a reader cannot
-pass them by construction. A violation is a fault to fix in the reader; telling a fault of the source
-map itself apart (a lanelet missing or drawn wrong) needs the source's lanes, which the map model does
-not keep: that is left to whoever reads the picture.
+pass them by construction. Whether the reader or the source map is at fault (a lanelet missing or
+drawn wrong) the map model cannot tell: the picture (`--plot-dir`) shows it.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from shapely.geometry import LineString, Point, Polygon
 from netgen.cli_util import DefaultsHelpFormatter
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, point_at_s, project_to_polyline, wrap_angle
-from netgen.intersection import CLUSTER_JOIN_M, Intersection
+from netgen.intersection import CLUSTER_JOIN_M, DrivingSide, Intersection
 from netgen.io import atomic_path, output_dir
 
 TOL_M = 1.0         # how far off the outline an element may lie: bound rounding, hull corners, goal cut offsets
@@ -73,16 +73,6 @@ def _signed_distance_m(poly: Polygon, xy_m: np.ndarray) -> float:
     p = Point(xy_m)
     d = poly.exterior.distance(p)
     return -d if poly.contains(p) else d
-
-
-def _junction_part(lane) -> np.ndarray:
-    """(P, 2) the virtual lane between its entry and its goal line."""
-    s = arc_length_m(lane.centerline_xy_m)
-    lo, hi = lane.entry_s_m, lane.exit_s_m
-    if hi <= lo:
-        return point_at_s(lane.centerline_xy_m, [0.5 * (lane.entry_s_m + lane.exit_s_m)] * 2)
-    inner = lane.centerline_xy_m[(s > lo) & (s < hi)]
-    return np.concatenate([point_at_s(lane.centerline_xy_m, lo), inner, point_at_s(lane.centerline_xy_m, hi)])
 
 
 def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violation]:
@@ -154,7 +144,7 @@ def check_intersection(inter: Intersection, tol_m: float = TOL_M) -> list[Violat
                 break
 
     for v in inter.lanes:
-        part = _junction_part(v)
+        part = _part_xy(v, v.entry_s_m, v.exit_s_m)
         if len(part) < 2:
             continue
         outside = LineString(part).difference(reach)
@@ -196,7 +186,7 @@ def check_map(intersections: Sequence[Intersection], tol_m: float = TOL_M) -> li
                     s_in = float(np.min(project_to_polyline(shapely.get_coordinates(ahead.intersection(core)),
                                                             v.centerline_xy_m)[0]))
                     hops.setdefault((a, b), []).append((v.goal_id, _part_xy(v, v.exit_s_m, s_in)))
-    ring_sign = 1.0 if intersections and intersections[0].driving_side.value == "right" else -1.0
+    ring_sign = -1.0 if intersections and intersections[0].driving_side == DrivingSide.LEFT else 1.0  # rings turn left
     for (a, b), ways in sorted(hops.items()):
         name_a, name_b = intersections[a].intersection_id, intersections[b].intersection_id
         near = [(g, xy) for g, xy in ways if arc_length_m(xy)[-1] <= CLUSTER_JOIN_M]
