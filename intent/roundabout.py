@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from intent.features import JunctionArrays, project_to_lanes
+from intent.features import LANE_FEATURES, JunctionArrays, project_to_lanes
 from netgen.geometry import arc_length_m, wrap_angle
 from netgen.intersection import Intersection
 
@@ -53,8 +53,11 @@ def lane_diverges(intersection: Intersection, lane_index: int, j: JunctionArrays
     j = JunctionArrays.of(intersection) if j is None else j
     lanes = intersection.lanes
     d_lane = lanes[lane_index]
-    line = d_lane.centerline_xy_m  # (P, 2)
-    s_line = arc_length_m(line)
+    # from just before the entry on: a parting upstream would not count, and the approach is most of the points
+    s_full = arc_length_m(d_lane.centerline_xy_m)
+    first = max(0, int(np.searchsorted(s_full, d_lane.entry_s_m - 2 * MIN_SHARED_M)) - 1)
+    line = d_lane.centerline_xy_m[first:]  # (P, 2)
+    s_line = s_full[first:]
     heading = np.arctan2(*np.diff(line, axis=0).T[::-1])  # (P-1,)
     heading = np.r_[heading, heading[-1]]
     s_m, d_m, tangent = project_to_lanes(j, line)  # [P, L]
@@ -143,13 +146,15 @@ class RoundaboutFrames:
 
 
 def roundabout_frames(intersection: Intersection, xy_m: np.ndarray, goal_prob: np.ndarray,
-                      traj_start: np.ndarray, goal_label: np.ndarray) -> RoundaboutFrames:
+                      traj_start: np.ndarray, goal_label: np.ndarray,
+                      projected: tuple[np.ndarray, np.ndarray] | None = None) -> RoundaboutFrames:
     """Passes and per-frame outcomes of the trajectories of one roundabout.
 
     xy_m: [N, 2] positions; goal_prob: [N, G]; traj_start: [n+1] frame offsets (frames in time order);
-    goal_label: [n] each trajectory's exit."""
+    goal_label: [n] each trajectory's exit; `projected`: (s_m, d_m) [N, L] of xy_m on every lane where
+    the caller has them (the lane features), else computed here."""
     j = JunctionArrays.of(intersection)
-    s_m, d_m, _ = project_to_lanes(j, np.asarray(xy_m, dtype=float))  # [N, L]
+    s_m, d_m = project_to_lanes(j, np.asarray(xy_m, dtype=float))[:2] if projected is None else projected
     reference = position_reference(intersection, d_m, s_m)
     rows = np.arange(len(xy_m))
     truth = np.repeat(goal_label, np.diff(traj_start))
@@ -250,7 +255,12 @@ def roundabout_result(data_dir: Path, preds, max_time_to_entry_s: float | None) 
             continue
         col = frame_columns(data_dir, f, ("x_m", "y_m"))
         xy = np.stack([col["x_m"], col["y_m"]], axis=1).astype(float)
-        per_junction.append(roundabout_frames(intersection, xy, p.goal_prob, f.traj_start, f.goal_label))
+        projected = None
+        if f.lane_x.shape[1] == len(intersection.lanes):  # the features hold every frame's s and d on every lane
+            exit_s_m = np.array([v.exit_s_m for v in intersection.lanes])
+            projected = (f.lane_x[..., LANE_FEATURES.index("s_m")] + exit_s_m[None],
+                         f.lane_x[..., LANE_FEATURES.index("d_m")])
+        per_junction.append(roundabout_frames(intersection, xy, p.goal_prob, f.traj_start, f.goal_label, projected))
         window.append(np.ones(len(xy), dtype=bool) if max_time_to_entry_s is None
                       else f.time_to_entry_s <= max_time_to_entry_s)
         inside.append(f.dist_to_entry_m <= 0)

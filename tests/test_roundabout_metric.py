@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from intent.cli import main
-from intent.features import JunctionArrays, project_to_lanes
+from intent.features import LANE_FEATURES, JunctionArrays, lane_features, project_to_lanes
 from intent.roundabout import (lane_diverges, position_reference, roundabout_frames, settled_m,
                                summarize_roundabouts)
 from netgen.geometry import arc_length_m, point_at_s
@@ -188,6 +188,16 @@ def test_position_reference_is_uniform_over_the_exits_of_the_lanes_the_position_
     third = 1 / 3
     np.testing.assert_allclose(ref, [[0, third, third, third], [0, third, third, third], [0, 0, 1, 0],
                                      [0, third, third, third]])
+
+
+def test_the_lane_features_hold_the_projection_intent_eval_passes_in():
+    x = ring()
+    xy, prob, start, goal = _hand_tracks(x)
+    s_m, d_m, _ = project_to_lanes(JunctionArrays.of(x), xy)
+    lane_x = lane_features(x, xy, np.zeros(len(xy)), np.arange(len(xy)) * 0.1, 1, start)
+    exit_s_m = np.array([v.exit_s_m for v in x.lanes])
+    np.testing.assert_allclose(lane_x[..., LANE_FEATURES.index("s_m")] + exit_s_m, s_m, atol=1e-6)
+    np.testing.assert_allclose(lane_x[..., LANE_FEATURES.index("d_m")], d_m, atol=1e-6)
 
 
 def test_nll_beside_the_position_reference_over_a_window():
