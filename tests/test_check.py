@@ -145,6 +145,21 @@ def test_cli_prints_one_line_per_violation_and_draws_the_intersection(tmp_path, 
     assert "--plot-dir" in capsys.readouterr().err
 
 
+def test_cli_checks_every_junction_a_catalogue_lists(tmp_path, capsys):
+    import json
+
+    j = junction()
+    replace(j, goals=(replace(j.goals[0], line_xy_m=np.array([(0.0, -3.5), (0.0, 0.0)])), j.goals[1])).save(
+        tmp_path / "bad.json")
+    j.save(tmp_path / "good.json")
+    items = [{"id": "J", "net": name, "junction": "J"} for name in ("good.json", "bad.json")]
+    (tmp_path / "catalogue.json").write_text(json.dumps({"intersections": items}))
+    assert main(["check", str(tmp_path / "catalogue.json")]) == 1
+    out = capsys.readouterr().out
+    assert "2 intersection(s), 1 with violations" in out and "bad.json: J: inside: xE" in out
+    assert main(["check", str(tmp_path / "catalogue.json"), "--junction", "J"]) == 2
+
+
 # --- every real map -------------------------------------------------------------------------------
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).

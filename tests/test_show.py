@@ -132,3 +132,9 @@ def test_show_draws_every_map_format_with_its_exit_ids_and_lanes(relpath, juncti
     ax = Figure().add_subplot(1, 1, 1)
     draw_intersection(ax, it, polys)
     assert {g.goal_id for g in it.goals} <= {t.get_text() for t in ax.texts}
+
+
+def test_show_draws_a_map_model_json(four_arm_net, tmp_path):
+    read_intersection(four_arm_net, "C").save(tmp_path / "map.json")
+    assert main(["show", str(tmp_path / "map.json"), "-o", str(tmp_path / "fig.png")]) == 0
+    assert (tmp_path / "fig.png").read_bytes()[:8] == PNG_MAGIC
