@@ -314,7 +314,7 @@ def plot_roundabout(r: dict, path: Path, title: str = "") -> None:
     ax.set_xlabel("distance before the exit's diverge point [m]")
     ax.set_ylabel("leave-or-stay accuracy (p > 0.5 = leave)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="best", fontsize=8)
     ax.set_title(title or "roundabout exits: leave or stay", fontsize=9)
     fig.tight_layout()
     _save_figure(fig, path)

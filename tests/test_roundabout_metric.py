@@ -114,6 +114,24 @@ def test_diverge_points_are_where_each_exit_leaves_the_ring():
     assert sorted(lane_diverges(x, _lane(x, 1, 2))) == [2]
 
 
+def test_a_bypass_that_parts_on_the_approach_is_no_exit_on_the_ring():
+    x = ring()
+    # a right-turn bypass from arm 0's approach (40 m out) straight across to arm 3's exit road
+    start, end = 40.0 * _u(_theta(0)) + OFFSET_M * _n(_theta(0)), 40.0 * _u(_theta(3)) - OFFSET_M * _n(_theta(3))
+    approach = np.arange(60.0, 40.0, -0.5)[:, None] * _u(_theta(0)) + OFFSET_M * _n(_theta(0))
+    across = start + np.linspace(0.0, 1.0, 114)[:, None] * (end - start)
+    out = np.arange(40.5, 50.0, 0.5)[:, None] * _u(_theta(3)) - OFFSET_M * _n(_theta(3))
+    line = np.concatenate([approach, across, out])
+    bypass = VirtualLane("in0>out3 bypass", "out3", "in0", "in0_0", "out3_0", (":bypass",), line, 15.0,
+                         float(arc_length_m(line)[-1]) - 5.0)
+    with_bypass = Intersection(x.intersection_id, x.source, x.junction_ids, x.control, x.driving_side,
+                               x.center_xy_m, x.outline_xy_m, x.entrances, x.goals, (*x.lanes, bypass), x.meta)
+    # from arm 0 to arm 1 the bypass parts 20 m before the ring, where only arm 0's lanes run: exit 1 alone
+    d = lane_diverges(with_bypass, _lane(with_bypass, 0, 1))
+    assert sorted(d) == [1] and d[1] == pytest.approx(fork_s_m(0, 1), abs=1.0)
+    assert lane_diverges(with_bypass, len(x.lanes)) == {}  # a bypass vehicle reaches no exit on the ring
+
+
 def _track(x: Intersection, k: int, j: int, s0_m: float = 10.0) -> tuple[np.ndarray, np.ndarray]:
     line = x.lanes[_lane(x, k, j)].centerline_xy_m
     s = np.arange(s0_m, arc_length_m(line)[-1] - 1.0, 1.0)
