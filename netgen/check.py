@@ -12,8 +12,9 @@ outline, goal lines, entrances and virtual lanes must describe one junction the 
   another intersection within CLUSTER_JOIN_M, or one way round a ring (a roundabout read as several).
 
 The checks use only the geometry (shapely), never the reader's own bookkeeping, so a reader cannot
-pass them by construction. Whether the reader or the source map is at fault (a lanelet missing or
-drawn wrong) the map model cannot tell: the picture (`--plot-dir`) shows it.
+pass them by construction. Whether the source map is at fault the map model cannot tell; for a lane
+graph map `source_faults` looks at the source's lanes under each violation (a lane that ends without
+a successor, or on top of a lane it is not linked to) and names them.
 """
 
 from __future__ import annotations
@@ -48,10 +49,12 @@ class Violation:
     element: str            # the goal, entrance or virtual lane id
     detail: str
     xy_m: np.ndarray        # (P, 2) the offending geometry, drawn highlighted
+    source_fault: str = ""  # what the source map draws wrong there, where its lanes show it (source_faults)
 
     def line(self, map_name: str = "") -> str:
         where = f"{map_name}: " if map_name else ""
-        return f"{where}{self.intersection_id}: {self.invariant}: {self.element}: {self.detail}"
+        fault = f" (source fault: {self.source_fault})" if self.source_fault else ""
+        return f"{where}{self.intersection_id}: {self.invariant}: {self.element}: {self.detail}{fault}"
 
 
 def _outline_polygon(inter: Intersection) -> Polygon | None:
@@ -213,6 +216,39 @@ def _turn_deg(xy_m: np.ndarray) -> float:
     return float(np.degrees(np.sum(wrap_angle(np.diff(heading)))))
 
 
+def source_faults(graph, violations: Sequence[Violation], near_m: float = 3.0) -> list[Violation]:
+    """The violations, each with `source_fault` naming the source lanes drawn wrong within near_m of it: a
+    lane with no successor (no predecessor) whose end (start) lies there, on a lane it is not linked to or
+    on none (the lane after it is missing). `graph` is the map's netgen.lanegraph.LaneGraph."""
+    from dataclasses import replace
+
+    lanes = graph.lanes
+    ids = list(lanes)
+    tree = shapely.STRtree([lanes[i].polygon for i in ids])
+    out = []
+    for v in violations:
+        xy = np.asarray(v.xy_m, dtype=float).reshape(-1, 2)
+        shape = LineString(xy) if len(xy) > 1 else Point(xy[0])
+        where = shape.buffer(near_m)
+        faults = []
+        for k in sorted(tree.query(where, predicate="intersects")):
+            lane = lanes[ids[k]]
+            for missing, at, what in ((not lane.successors, lane.centerline_xy_m[-1], "successor"),
+                                      (not lane.predecessors, lane.centerline_xy_m[0], "predecessor")):
+                if not missing or ids[k].endswith(("^", "$")) or shape.distance(Point(at)) > near_m:
+                    continue
+                under = [ids[j] for j in tree.query(Point(at).buffer(0.2), predicate="within")] + \
+                    [ids[j] for j in tree.query(Point(at), predicate="intersects")
+                     if lanes[ids[j]].polygon.buffer(-0.2).contains(Point(at))]
+                under = sorted({u for u in under if u != ids[k]})
+                side = "ends" if what == "successor" else "starts"
+                faults.append(f"lane {ids[k]} has no {what} and {side} on lane {', '.join(under[:3])}" if under
+                              else f"lane {ids[k]} has no {what} (the lane {'after' if side == 'ends' else 'before'} "
+                              "it is missing or cropped off)")
+        out.append(replace(v, source_fault="; ".join(faults)) if faults else v)
+    return out
+
+
 HIGHLIGHT_COLOR = "#e8000b"
 PLOT_RADIUS_M = 120.0
 
@@ -234,7 +270,8 @@ def draw_violations(ax, inter: Intersection, violations: Sequence[Violation],
         (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
         ax.set_xlim(min(x0, pts[:, 0].min() - 10), max(x1, pts[:, 0].max() + 10))
         ax.set_ylim(min(y0, pts[:, 1].min() - 10), max(y1, pts[:, 1].max() + 10))
-    lines = [f"{k + 1}: {v.invariant} {v.element}" for k, v in enumerate(violations[:8])]
+    lines = [f"{k + 1}: {v.invariant} {v.element}" + (" (source fault)" if v.source_fault else "")
+             for k, v in enumerate(violations[:8])]
     if len(violations) > 8:
         lines.append(f"... {len(violations) - 8} more")
     ax.text(0.01, 0.01, "\n".join(lines), transform=ax.transAxes, fontsize=6, va="bottom", ha="left", zorder=10,
@@ -293,7 +330,7 @@ def register(subparsers) -> None:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    from netgen.load import lane_polygons, load_intersections
+    from netgen.load import lane_graph, lane_polygons, load_intersections
 
     listed = catalogue_nets(args.map) if args.map.name == "catalogue.json" else None
     if listed is not None and args.junction is not None:
@@ -305,6 +342,8 @@ def _cmd_check(args: argparse.Namespace) -> int:
     for path, junctions in maps:
         inters = [i for j in junctions for i in load_intersections(path, j)]
         violations = check_map(inters)
+        graph = lane_graph(path) if violations else None
+        violations = source_faults(graph, violations) if graph is not None else violations
         checked += len(inters)
         for v in violations:
             print(v.line(str(path)))

@@ -132,30 +132,38 @@ def load_intersections(path: str | Path, junction_id: str | None = None) -> list
     return [load_intersection(path)]
 
 
+def lane_graph(path: str | Path):
+    """The lane graph of a Lanelet2, CommonRoad or Argoverse 2 map (netgen.lanegraph.LaneGraph); None for
+    a SUMO network or a map-model JSON."""
+    path = Path(path)
+    name = path.name.lower()
+    if name.endswith((".net.xml", ".net.xml.gz")):
+        return None
+    if name.endswith(".json"):
+        return _av2_graph(path) if _is_av2_archive(path) else None
+    if name.endswith(".osm"):
+        from netgen.lanelet2_map import read_lanelet2
+
+        return read_lanelet2(path).graph
+    if name.endswith((".xml", ".xml.xz")):
+        from netgen.commonroad_map import read_commonroad_map
+
+        return read_commonroad_map(path).graph
+    return None
+
+
 def lane_polygons(path: str | Path, center_xy_m: np.ndarray, radius_m: float) -> list[np.ndarray]:
     """(P, 2) outlines of the map's vehicle lanes within radius_m of a point, for pictures (none for a
     map-model JSON, which keeps no lane surfaces)."""
     path = Path(path)
-    name = path.name.lower()
-    if name.endswith((".net.xml", ".net.xml.gz")):
+    if path.name.lower().endswith((".net.xml", ".net.xml.gz")):
         from netgen.show import road_polygons
         from netgen.sumo_net import lane_shapes
 
         return road_polygons(lane_shapes(path, center_xy_m, radius_m))
-    if name.endswith(".json") and _is_av2_archive(path):
-        graph = _av2_graph(path)
-    elif name.endswith(".osm"):
-        from netgen.lanelet2_map import read_lanelet2
-
-        graph = read_lanelet2(path).graph
-    elif name.endswith((".xml", ".xml.xz")):
-        from netgen.commonroad_map import read_commonroad_map
-
-        graph = read_commonroad_map(path).graph
-    else:
-        return []
+    graph = lane_graph(path) if path.is_file() else None
     out = []
-    for lane in graph.lanes.values():
+    for lane in graph.lanes.values() if graph is not None else ():
         ring = np.concatenate([lane.left_xy_m, lane.right_xy_m[::-1]])
         if np.min(np.linalg.norm(ring - np.asarray(center_xy_m, dtype=float), axis=1)) <= radius_m:
             out.append(ring)

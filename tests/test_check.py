@@ -160,6 +160,32 @@ def test_cli_checks_every_junction_a_catalogue_lists(tmp_path, capsys):
     assert main(["check", str(tmp_path / "catalogue.json"), "--junction", "J"]) == 2
 
 
+def _map_lane(lane_id: str, x0: float, x1: float, y: float, succ=(), pred=()):
+    from netgen.lanegraph import MapLane
+
+    xs = np.array([x0, x1], dtype=float)
+    return MapLane(lane_id, np.stack([xs, [y, y]], 1), np.stack([xs, [y + 1.75] * 2], 1),
+                   np.stack([xs, [y - 1.75] * 2], 1), tuple(succ), tuple(pred))
+
+
+def test_a_source_lane_drawn_onto_another_or_ending_short_is_named_as_the_source_fault():
+    from netgen.check import Violation, source_faults
+    from netgen.lanegraph import LaneGraph
+
+    # "a" runs east into "b" (linked); "over" has no successor and ends 3 m into "back", a lane against it;
+    # "short" ends on no lane; "far" has no successor too, 40 m away from the violations.
+    lanes = [_map_lane("a", -50, 0, 0, succ=("b",)), _map_lane("b", 0, 50, 0, pred=("a",)),
+             _map_lane("over", -50, 13, 10, pred=("x",)), _map_lane("back", 60, 10, 10, succ=("y",), pred=("z",)),
+             _map_lane("short", -50, 0, 30, pred=("x",)), _map_lane("far", -50, -40, -40, pred=("x",))]
+    graph = LaneGraph(lanes={v.lane_id: v for v in lanes})
+    at = lambda *xy: Violation("J", "inside", "e", "", np.array(xy, dtype=float))  # noqa: E731
+    over, short, sound = source_faults(graph, [at((11, 8), (11, 12)), at((1, 28), (1, 32)), at((0, -2), (0, 2))])
+    assert over.source_fault == "lane over has no successor and ends on lane back"
+    assert "source fault: lane over has no successor and ends on lane back" in over.line()
+    assert short.source_fault == "lane short has no successor (the lane after it is missing or cropped off)"
+    assert sound.source_fault == "" and "source fault" not in sound.line()
+
+
 # --- every real map -------------------------------------------------------------------------------
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
@@ -190,6 +216,17 @@ def test_every_real_map_keeps_the_invariants(path):
     inters = load_intersections(path)
     assert inters, path
     assert [v.line(path.name) for v in check_map(inters)] == []
+
+
+@pytest.mark.skipif(not REALDATA.is_dir(), reason=f"real data not present: {REALDATA}")
+def test_the_peach_4_entrance_is_the_source_maps_fault():
+    from netgen.check import source_faults
+    from netgen.load import lane_graph
+
+    path = REALDATA / "commonroad-ngsim" / "USA_Peach-4_1_T-1.xml.xz"
+    (v,) = source_faults(lane_graph(path), check_map(load_intersections(path)))
+    assert (v.invariant, v.element) == ("inside", "e43494")
+    assert v.source_fault == "lane 43620 has no successor and ends on lane 43490"
 
 
 # --- every library junction -----------------------------------------------------------------------
