@@ -257,12 +257,14 @@ body { display: flex; font: 13px/1.4 system-ui, sans-serif; color: #222; }
 table { border-collapse: collapse; }
 td { padding: 1px 6px 1px 0; font-variant-numeric: tabular-nums; }
 .swatch { display: inline-block; width: 12px; height: 12px; border-radius: 2px; vertical-align: -2px; }
-.outline { fill: #eef0f3; stroke: #9aa3ad; stroke-width: 0.3; }
-.lane { fill: none; stroke: #b8bec6; stroke-width: 0.25; }
-.goal { stroke-width: 1.2; stroke-linecap: round; }
+/* strokes in screen pixels, whatever the zoom */
+.outline, .lane, .goal, .vehicle { vector-effect: non-scaling-stroke; }
+.outline { fill: #eef0f3; stroke: #9aa3ad; stroke-width: 1; }
+.lane { fill: none; stroke: #b8bec6; stroke-width: 1; }
+.goal { stroke-width: 4; stroke-linecap: round; }
 .goal-label { font-size: 3.2px; font-weight: 600; paint-order: stroke; stroke: #fff; stroke-width: 0.6px; }
-.vehicle { stroke: #222; stroke-width: 0.25; cursor: pointer; }
-.vehicle.selected { stroke: #000; stroke-width: 0.8; }
+.vehicle { stroke: #222; stroke-width: 1; cursor: pointer; }
+.vehicle.selected { stroke: #000; stroke-width: 3; }
 .vehicle-label { font-size: 2.2px; paint-order: stroke; stroke: #fff; stroke-width: 0.4px; pointer-events: none; }
 #chart text { font-size: 10px; fill: #555; }
 </style>

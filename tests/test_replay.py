@@ -316,18 +316,21 @@ def test_a_headless_browser_plays_the_page_and_draws_each_frame_s_vehicles_where
     drawn = browser.eval(DRAWN)
     assert drawn["frame"] == 0 and [c["id"] for c in drawn["circles"]] == ["car 1"]  # alone at t = 0
 
-    # Play at 8x: the frames advance (the slider with them) until the last, where it stops
+    # Play at 8x: the frames advance (the slider with them) until the last, where it stops, in an eighth of
+    # the recording's 6.3 s (0.8 s; a busy machine's slow drawing skips frames, it does not slow the clock)
     browser.eval('(() => { const s = document.getElementById("speed"); s.value = "8";'
                  ' s.dispatchEvent(new Event("change")); })()')
     browser.click(*_element_centre(browser, "#play"))
-    seen, deadline = [], time.monotonic() + 30.0
-    while time.monotonic() < deadline:
+    seen, start = [], time.monotonic()
+    while time.monotonic() < start + 30.0:
         state = browser.eval(DRAWN)
         seen.append(state["frame"])
         if state["button"] == "Play":
             break
         time.sleep(0.05)
+    played_s = time.monotonic() - start
     assert seen[-1] == len(times) - 1 and len(set(seen)) > 3 and seen == sorted(seen), seen
+    assert played_s < (times[-1] - times[0]) / 2, played_s
 
     # At a given frame, each vehicle with a row at that time is drawn at its recorded position
     long = pq.read_table(scene["pred"]).to_pylist()
