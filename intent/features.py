@@ -37,6 +37,8 @@ LANE_ENTRY_FEATURE = "s_entry_m"
 GOAL_FEATURES = ("x_m", "y_m", "sin_rel_heading", "cos_rel_heading", "dist_m",
                  "dx_mps", "dy_mps", "drel_heading_radps", "ddist_mps")
 _CHUNK_FRAMES = 1024  # bounds the [T, L, S] projection temporaries to a few tens of MB
+# Segments whose squared distance to a point is within this of the smallest are tied: the earliest wins.
+TIE_REL, TIE_ABS_M2 = 1e-9, 1e-12
 
 
 @dataclass(frozen=True)
@@ -150,7 +152,10 @@ def project_to_segments(xy_m: np.ndarray, g: Segments) -> tuple[np.ndarray, np.n
     a, seg = p[..., 0:2], p[..., 2:4]
     rel_c = x[:, None, None, :] - a  # [T, L, 3, 2]
     t_c = np.minimum(np.maximum(np.sum(rel_c * seg, axis=3) / p[..., 4], p[..., 5]), p[..., 6])
-    best = np.argmin(np.sum((rel_c - t_c[..., None] * seg) ** 2, axis=3), axis=2)  # [T, L]
+    dist2_c = np.sum((rel_c - t_c[..., None] * seg) ** 2, axis=3)  # [T, L, 3]
+    # Off the convex side of a vertex both its segments have the vertex as foot: a tie that rounding
+    # would break either way (d and the tangent differ). The earlier segment wins (docs/onnx.md).
+    best = np.argmax(dist2_c <= dist2_c.min(axis=2, keepdims=True) * (1.0 + TIE_REL) + TIE_ABS_M2, axis=2)  # [T, L]
     rows, lines = np.arange(len(x))[:, None], np.arange(g.n_lines)[None, :]
     q, tk = p[rows, lines, best], t_c[rows, lines, best]  # [T, L, 9] the chosen segment, [T, L]
     s_m = q[..., 7] + tk * np.sqrt(q[..., 8])

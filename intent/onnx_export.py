@@ -19,7 +19,8 @@ The same modules and weights as `IntentModel.forward` (intent.model.StepNetwork)
 for one junction (every lane and goal real) so that the graph has no data-dependent shapes. The
 streaming rules (which frame continues which chain, history chunks of `window_steps` started every
 `hop` steps, the oldest live one read out) are those of intent.predictor; the file's metadata carries
-what a consumer needs to follow them.
+what a consumer needs to follow them, and `feature_set_version` (intent.features.FEATURE_SET_VERSION),
+the version of the contract in docs/onnx.md that the features follow (a consumer refuses another).
 """
 
 from __future__ import annotations
@@ -31,7 +32,8 @@ import torch
 
 from netgen.errors import InputError
 from netgen.io import OutputKind, atomic_path, check_output_file
-from intent.features import GOAL_FEATURES, lane_feature_names
+from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, lane_feature_names
+from netgen.intersection import MAP_SCHEMA_VERSION
 from intent.model import IntentModel, StepNetwork
 
 OPSET = 17
@@ -90,7 +92,8 @@ def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = 
     if not StepNetwork.supports(config.model):  # refused before anything is written
         raise InputError(f"model {config.model.name!r}: export needs a GRU, a lane branch and a goal encoder "
                          "(maam, stl, l-gl, gl-l)")
-    meta = {"intent_model": config.model.name, "goal_readout": readout, "hidden": str(config.model.hidden),
+    meta = {"intent_model": config.model.name, "feature_set_version": str(FEATURE_SET_VERSION),
+            "map_schema_version": str(MAP_SCHEMA_VERSION), "goal_readout": readout, "hidden": str(config.model.hidden),
             "lane_features": ",".join(lane_feature_names(config.features)), "goal_features": ",".join(GOAL_FEATURES),
             "model_rate_hz": str(config.features.model_rate_hz), "rate_span_steps": str(config.features.rate_span_steps),
             "window_steps": str(config.train.window_steps), "hop_steps": str(max(1, config.train.window_steps // 2)),
