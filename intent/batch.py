@@ -163,3 +163,30 @@ def history_refs(f: IntersectionFeatures, history_steps: int | None, overlap: bo
             for start in range(hop, len(chain) - steps + hop, hop):
                 refs.append((SequenceRef(f, tr, chain[start:start + steps]), steps - hop))
     return refs
+
+
+def history_segments(f: IntersectionFeatures, history_steps: int, segment_steps: int
+                     ) -> list[tuple[SequenceRef, int]]:
+    """The chains of history_refs cut into segments for IntentModel.forward_history, which runs every
+    live history chunk of a segment at once: (segment, keep) pairs predicting every frame once.
+
+    A segment of `segment_steps` steps starts at a chunk start (a multiple of hop = history_steps // 2)
+    and its predictions count from step `keep` on: 0 for a chain's first, history_steps - hop for the
+    others, whose first steps only build the history their counted chunk needs. So segments overlap
+    by history_steps - hop steps, and `segment_steps - history_steps` must be a multiple of hop.
+    """
+    hop = max(1, history_steps // 2)
+    if segment_steps < history_steps or (segment_steps - history_steps) % hop:
+        raise ValueError(f"segment_steps {segment_steps}: at least history_steps {history_steps}, "
+                         f"and longer by a multiple of {hop}")
+    warm = history_steps - hop  # steps a segment runs before its first counted step
+    advance = segment_steps - warm
+    refs = []
+    for tr in range(f.n_trajectories):
+        a, b = f.traj_start[tr], f.traj_start[tr + 1]
+        for p in range(min(f.lag, b - a)):
+            chain = np.arange(a + p, b, f.lag)
+            refs.append((SequenceRef(f, tr, chain[:segment_steps]), 0))
+            for start in range(advance, len(chain) - warm, advance):
+                refs.append((SequenceRef(f, tr, chain[start:start + segment_steps]), warm))
+    return refs

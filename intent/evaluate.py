@@ -10,6 +10,7 @@ ago the track began, as on a real vehicle whose tracks start anywhere.
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -18,16 +19,20 @@ import pyarrow as pa
 import torch
 
 from netgen.errors import InputError
-from intent.batch import collate, history_refs
+from intent.batch import Batch, collate, history_refs, history_segments
 from intent.data import IntersectionFeatures, frame_columns, load_split, release_pages
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, layout_of, summarize
-from intent.model import goal_log_probs
+from intent.model import IntentModel, Output, goal_log_probs
 from netgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
 
-EVAL_SEQUENCES_PER_BATCH = 1024
-NON_TEMPORAL_CHUNK_STEPS = 32  # model steps per chunk of a model without a GRU: bounds a batch's memory
+# Lanes and goals of a batch's items at one model step: the tensors of a step then stay in a core's
+# cache. Far more (the 1,024 chunks of 41 lanes of the earlier per-chunk batches) spill to memory and
+# cost twice the arithmetic's time; far fewer, the per-operation overhead of some 80 small operations a step.
+EVAL_ROWS_PER_STEP = 2048
+EVAL_SEGMENT_STEPS = 32  # model steps per segment of a chain (at least): each repeats history_steps / 2 of the last
+NON_TEMPORAL_CHUNK_STEPS = 32  # model steps per chunk of a model without a GRU
 
 
 @dataclass(frozen=True, eq=False)
@@ -49,38 +54,62 @@ def predict(model: torch.nn.Module, feats: list[IntersectionFeatures], *, histor
     model.eval()
     out = []
     for f in tqdm(feats, desc="predict", unit="junction", disable=not progress, file=sys.stderr):
-        # A model without a GRU (knn, mlp) scores each step alone: chains cut end to end give the same
-        # predictions as one-step chunks, from far fewer Python objects. Not whole chains: a batch of
-        # them is as long as its longest (a vehicle queued for minutes), over every lane of a big
-        # roundabout, and an MLP evaluation of the multi-node split ran out of 24 GB so.
-        if getattr(model.config, "temporal", True):
-            refs = history_refs(f, history_steps)
-        else:
-            refs = history_refs(f, NON_TEMPORAL_CHUNK_STEPS, overlap=False)
-        refs = sorted(refs, key=lambda rk: len(rk[0].frames))  # little padding
         goal_prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
         lane_prob = np.zeros(f.lane_x.shape[:2], dtype=np.float32)
         unmapped_prob = np.zeros(len(f.lane_x), dtype=np.float32)
         has_lane = has_slot = True
-        for i in range(0, len(refs), EVAL_SEQUENCES_PER_BATCH):
-            chunk = refs[i:i + EVAL_SEQUENCES_PER_BATCH]
-            batch = collate([r for r, _ in chunk])
-            result = model(batch)
+        for batch, frames, counted in _batches(model, f, history_steps):
+            result = _scores(model, batch, history_steps)
             g = goal_log_probs(result, batch, readout).exp().numpy()  # [B, T, G]
             lp = None if result.lane_logp is None else result.lane_logp.exp().numpy()  # [B, T, L]
             um = None if result.unmapped_logp is None else result.unmapped_logp.exp().numpy()  # [B, T]
             has_lane, has_slot = lp is not None, um is not None
-            for b, (r, keep) in enumerate(chunk):
-                goal_prob[r.frames[keep:]] = g[b, keep:len(r.frames)]
-                if lp is not None:
-                    lane_prob[r.frames[keep:]] = lp[b, keep:len(r.frames)]
-                if um is not None:
-                    unmapped_prob[r.frames[keep:]] = um[b, keep:len(r.frames)]
+            goal_prob[frames[counted]] = g[counted]
+            if lp is not None:
+                lane_prob[frames[counted]] = lp[counted]
+            if um is not None:
+                unmapped_prob[frames[counted]] = um[counted]
         release_pages([f])  # a split read through maps holds one intersection's pages at a time
         pred = FramePredictions(f, goal_prob, lane_prob if has_lane else None, unmapped_prob if has_slot else None)
         check_finite(pred)
         out.append(pred)
     return out
+
+
+def _batches(model: torch.nn.Module, f: IntersectionFeatures, history_steps: int
+             ) -> Iterator[tuple[Batch, np.ndarray, np.ndarray]]:
+    """(batch, frames [B, T], counted [B, T]) covering every frame of f once: the frame index of
+    each item's step, and whether its prediction counts there. A batch holds about
+    EVAL_ROWS_PER_STEP lanes and goals a step, so its memory does not grow with f's frames."""
+    if _steps_history(model):
+        hop = max(1, history_steps // 2)
+        segment = max(history_steps, history_steps + hop * -(-(EVAL_SEGMENT_STEPS - history_steps) // hop))
+        refs = history_segments(f, history_steps, segment)
+    else:
+        # A model without a GRU (knn, mlp) scores each step alone: chains cut end to end give the same
+        # predictions as one-step chunks, from far fewer Python objects.
+        refs = history_refs(f, NON_TEMPORAL_CHUNK_STEPS, overlap=False)
+    refs = sorted(refs, key=lambda rk: -len(rk[0].frames))  # longest first (forward_history), little padding
+    per_batch = max(1, EVAL_ROWS_PER_STEP // (f.lane_x.shape[1] + f.goal_x.shape[1]))
+    for i in range(0, len(refs), per_batch):
+        chunk = refs[i:i + per_batch]
+        t = len(chunk[0][0].frames)
+        frames = np.zeros((len(chunk), t), dtype=np.int64)
+        counted = np.zeros((len(chunk), t), dtype=bool)
+        for b, (r, keep) in enumerate(chunk):
+            frames[b, :len(r.frames)] = r.frames
+            counted[b, keep:len(r.frames)] = True
+        # each batch hands the pages of f's maps back: resident memory stays one batch's, not f's
+        yield collate([r for r, _ in chunk], release=True), frames, counted
+
+
+def _steps_history(model: torch.nn.Module) -> bool:
+    """Whether the model runs a GRU through IntentModel.forward_history (not knn, not mlp)."""
+    return isinstance(model, IntentModel) and bool(model.config.temporal)
+
+
+def _scores(model: torch.nn.Module, batch: Batch, history_steps: int) -> Output:
+    return model.forward_history(batch, history_steps) if _steps_history(model) else model(batch)
 
 
 def check_finite(pred: FramePredictions) -> None:

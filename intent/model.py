@@ -172,6 +172,104 @@ class IntentModel(nn.Module):
         return Output(goal_logp=torch.log_softmax(dense_g, dim=-1), lane_logp=lane_logp, unmapped_logp=unmapped_logp,
                       state=last)
 
+    def forward_history(self, batch: Batch, window_steps: int) -> Output:
+        """Scores of every step, each from the history chunk of at most `window_steps` steps that
+        intent.batch.history_refs counts there: what `forward` gives on each chunk, with what
+        overlapping chunks share (element embeddings, GRU input projections, the attentions) computed
+        once per step, and only the GRU recurrence run per live chunk (as the stream does).
+
+        Items must be sorted longest first, each real from step 0 on; padded steps score -inf. A chunk
+        starts every hop = window_steps // 2 steps from step 0, so cut a chain only at such a step."""
+        cfg = self.config
+        if not cfg.temporal:
+            raise ValueError(f"model {cfg.name!r} has no GRU: forward scores every step alone")
+        B, T, L, _ = batch.lane_x.shape
+        G = batch.goal_x.shape[2]
+        steps = batch.time_valid.sum(1)  # [B]
+        if bool((steps[1:] > steps[:-1]).any()) or not torch.equal(
+                batch.time_valid, torch.arange(T, device=steps.device)[None] < steps[:, None]):
+            raise ValueError("forward_history: items must be sorted longest first, each real from step 0 on")
+        running = (steps[None, :] > torch.arange(T, device=steps.device)[:, None]).sum(1).tolist()  # [T] items
+        hop = max(1, window_steps // 2)
+        bg, ig = batch.goal_valid.nonzero(as_tuple=True)  # [N] packed goals, batch-major: an item prefix is a row prefix
+        goal_rows = [0] + batch.goal_valid.sum(1).cumsum(0).tolist()  # [B + 1] packed goals of the first b items
+        goal = None if self.goal_encoder is None else _ChunkHistory(self.goal_encoder, batch.goal_x[bg, :, ig])
+        lane = None
+        if self.lane_encoder is not None:
+            bl, il = batch.lane_valid.nonzero(as_tuple=True)  # [N] packed lanes
+            lane_rows = [0] + batch.lane_valid.sum(1).cumsum(0).tolist()
+            slot = torch.full((B, G), -1, dtype=torch.long, device=bg.device)
+            slot[bg, ig] = torch.arange(len(bg), device=bg.device)
+            lane_goal = slot[bl, batch.lane_goal_index[bl, il]]  # [N] packed goal of each lane
+            lane = _ChunkHistory(self.lane_encoder, batch.lane_x[bl, :, il])
+        goal_logp = batch.goal_x.new_full((B, T, G), float("-inf"))
+        lane_logp = None if lane is None else batch.lane_x.new_full((B, T, L), float("-inf"))
+        unmapped_logp = None if lane is None or self.unmapped_logit is None else batch.lane_x.new_full((B, T), float("-inf"))
+        for t in range(T):
+            b = running[t]
+            # live chunks: one starts every hop steps and lives window_steps; one that counts no step of
+            # this batch is not run (history_refs does not cut it either)
+            starts = [s for s in range(t - t % hop, max(-1, t - window_steps), -hop)
+                      if s == 0 or s + window_steps - hop < T]
+            used = 0 if t < window_steps else ((t - window_steps) // hop + 1) * hop  # Stream._used_chunk
+            n_g = goal_rows[b]
+            parts_g: dict[str, torch.Tensor] = {}
+            if goal is not None:
+                e_g, h_g = goal.step(t, n_g, starts, used)  # [N, E], [N, H]
+                parts_g = {"e_g": e_g, "h_g": h_g}
+            if lane is not None:
+                n_l = lane_rows[b]
+                e_l, h_l = lane.step(t, n_l, starts, used)
+                to_goal = lane_goal[:n_l]
+                parts_l = {"e_l": e_l, "h_l": h_l, **{k: v[to_goal] for k, v in parts_g.items()}}
+                score_l = self.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [N]
+                dense = score_l.new_full((b, L), float("-inf"))
+                dense[bl[:n_l], il[:n_l]] = score_l
+                if self.unmapped_logit is None:
+                    logp = torch.log_softmax(dense, dim=-1)  # [B, L]
+                else:
+                    both = torch.log_softmax(torch.cat([dense, self.unmapped_logit.expand(b, 1)], dim=-1), dim=-1)
+                    logp, unmapped_logp[:b, t] = both[:, :L], both[:, L]
+                lane_logp[:b, t] = logp
+                alpha = logp[bl[:n_l], il[:n_l]].exp()  # [N]
+                parts_g["P"] = h_l.new_zeros(n_g, h_l.shape[-1]).index_add_(0, to_goal, alpha[:, None] * h_l)
+            score_g = self.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1))  # [N]
+            dense_g = score_g.new_full((b, G), float("-inf"))
+            dense_g[bg[:n_g], ig[:n_g]] = score_g
+            goal_logp[:b, t] = torch.log_softmax(dense_g, dim=-1)
+        return Output(goal_logp=goal_logp, lane_logp=lane_logp, unmapped_logp=unmapped_logp)
+
+
+class _ChunkHistory:
+    """One element encoder stepped over a batch for IntentModel.forward_history: the embedding and
+    the GRU's input projection once per step, the recurrence once per live history chunk, in the
+    order of operations of torch's own GRU (the same numbers as `ElementEncoder.forward`)."""
+
+    def __init__(self, enc: ElementEncoder, x: torch.Tensor):
+        self.enc = enc
+        self.x = x.transpose(0, 1).contiguous()  # [T, N, F]
+        self.states: dict[int, torch.Tensor] = {}  # first step of each live chunk -> its GRU state [N, H]
+
+    def step(self, t: int, n: int, starts: list[int], used: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """Step t of the first n rows for the chunks that start at `starts` -> e [N, E], h [N, H] of chunk `used`."""
+        enc, gru = self.enc, self.enc.gru
+        x = (enc.transform(self.x[t, :n]) - enc.mean) / enc.std
+        e = enc.embed(x)
+        gi = nn.functional.linear(e, gru.weight_ih_l0, gru.bias_ih_l0)  # [N, 3H]
+        i_r, i_z, i_n = gi.chunk(3, 1)
+        for s in starts:
+            h = self.states.get(s)
+            if h is None:  # the chunk starts here from a zero state: the hidden projection is its bias
+                h_r, h_z, h_n = gru.bias_hh_l0.chunk(3)
+            else:
+                h = h[:n]
+                h_r, h_z, h_n = nn.functional.linear(h, gru.weight_hh_l0, gru.bias_hh_l0).chunk(3, 1)
+            r, z = (h_r + i_r).sigmoid(), (h_z + i_z).sigmoid()
+            new = (i_n + h_n * r).tanh()
+            self.states[s] = new - new * z if h is None else (h - new) * z + new  # (1 - z) n + z h, as torch does
+        self.states = {s: h for s, h in self.states.items() if s in starts}
+        return e, self.states[used]
+
 
 def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
     """[B, T, G] log-probabilities of the exits as `readout` reads them (ModelConfig.goal_readout).
