@@ -163,23 +163,19 @@ class Browser:
              "--remote-debugging-pipe")
 
     def __init__(self, profile: Path):
-        to_browser_r, self._out = os.pipe()
-        self._in, from_browser_w = os.pipe()
-        # copies above 9, so that placing them on fds 3 and 4 in the child cannot overwrite one another
-        child_r = fcntl.fcntl(to_browser_r, fcntl.F_DUPFD_CLOEXEC, 10)
-        child_w = fcntl.fcntl(from_browser_w, fcntl.F_DUPFD_CLOEXEC, 10)
+        r, self._out = os.pipe()
+        self._in, w = os.pipe()
+        # bash places the two ends on fds 3 and 4 and execs chromium (no preexec_fn: not safe beside threads);
+        # from copies above 9, so that placing one cannot overwrite the other
+        to_browser_r, from_browser_w = (fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, 10) for fd in (r, w))
+        os.close(r)
+        os.close(w)
+        place = f"exec \"$0\" \"$@\" 3<&{to_browser_r} 4>&{from_browser_w} {to_browser_r}<&- {from_browser_w}>&-"
+        self.proc = subprocess.Popen(["bash", "-c", place, str(CHROMIUM), *self.FLAGS, f"--user-data-dir={profile}",
+                                      "about:blank"], pass_fds=(to_browser_r, from_browser_w),
+                                     stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(to_browser_r)
         os.close(from_browser_w)
-
-        def on_fds_3_and_4():
-            os.dup2(child_r, 3)
-            os.dup2(child_w, 4)
-
-        self.proc = subprocess.Popen([str(CHROMIUM), *self.FLAGS, f"--user-data-dir={profile}", "about:blank"],
-                                     preexec_fn=on_fds_3_and_4, close_fds=False, stdin=subprocess.DEVNULL,
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        os.close(child_r)
-        os.close(child_w)
         self._buf, self._id, self.events = b"", 0, []
         target = self.call("Target.createTarget", url="about:blank")["targetId"]
         self.session = self.call("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
@@ -300,6 +296,26 @@ def _to_map_m(drawn: dict, px: float, py: float) -> tuple[float, float]:
     return (px - ox) / scale + vx, -((py - oy) / scale + vy)  # the page draws y_m upward
 
 
+def _show_frame(b: Browser, k: int) -> None:
+    """Move the time slider to frame k as a user does (its input event)."""
+    b.eval(f'(() => {{ const s = document.getElementById("time"); s.value = {k}; s.dispatchEvent(new Event("input")); }})()')
+
+
+def _drawn_where_recorded(b: Browser, tracks: dict[str, np.ndarray], k: int) -> dict:
+    """Show frame k and check that exactly the vehicles with a row at its time are drawn, each at its recorded
+    position; returns what is drawn."""
+    _show_frame(b, k)
+    drawn = b.eval(DRAWN)
+    t_s = np.unique(tracks["timestamp_s"])[k]
+    at = np.flatnonzero(np.abs(tracks["timestamp_s"] - t_s) < 1e-6)
+    assert sorted(c["id"] for c in drawn["circles"]) == sorted(tracks["vehicle_id"][at]), k
+    for c in drawn["circles"]:
+        row = at[tracks["vehicle_id"][at] == c["id"]][0]
+        x_m, y_m = _to_map_m(drawn, c["px"], c["py"])
+        assert (x_m, y_m) == pytest.approx((tracks["x_m"][row], tracks["y_m"][row]), abs=0.02), (k, c)
+    return drawn
+
+
 def _element_centre(b: Browser, selector: str) -> tuple[float, float]:
     return tuple(b.eval(f"(() => {{ const r = document.querySelector({json.dumps(selector)})"
                         ".getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; })()"))
@@ -339,23 +355,15 @@ def test_a_headless_browser_plays_the_page_and_draws_each_frame_s_vehicles_where
         if r["kind"] == "goal":
             by_row.setdefault((r["trajectory_id"], r["timestamp_s"]), {})[r["candidate_id"]] = r["prob"]
     for k in (12, 30, len(times) - 20):
-        browser.eval(f'(() => {{ const s = document.getElementById("time"); s.value = {k};'
-                     ' s.dispatchEvent(new Event("input")); })()')
-        drawn = browser.eval(DRAWN)
-        at = np.flatnonzero(np.abs(tracks["timestamp_s"] - times[k]) < 1e-6)
-        assert sorted(c["id"] for c in drawn["circles"]) == sorted(tracks["vehicle_id"][at]), k
+        drawn = _drawn_where_recorded(browser, tracks, k)
         for c in drawn["circles"]:
-            row = at[tracks["vehicle_id"][at] == c["id"]][0]
-            x_m, y_m = _to_map_m(drawn, c["px"], c["py"])
-            assert (x_m, y_m) == pytest.approx((tracks["x_m"][row], tracks["y_m"][row]), abs=0.02), (k, c)
-            probs = by_row.get((c["id"], tracks["timestamp_s"][row]))
+            probs = by_row.get((c["id"], times[k]))
             top = max(probs, key=probs.get) if probs else None  # coloured as its top exit's goal line is
             assert c["fill"] == (drawn["goals"][top] if top else "#9e9e9e"), (k, c)
     assert len({c["id"] for c in drawn["circles"]}) >= 2
 
     # Clicking a vehicle plots its exit probabilities: one line per exit, a point per predicted frame
-    browser.eval('(() => { const s = document.getElementById("time"); s.value = 30;'
-                 ' s.dispatchEvent(new Event("input")); })()')
+    _show_frame(browser, 30)
     odd = next(c for c in browser.eval(DRAWN)["circles"] if c["id"] == ODD_ID)
     browser.click(odd["px"], odd["py"])
     panel = browser.eval("""(() => ({title: document.getElementById("vehicle-id").textContent,
@@ -368,3 +376,24 @@ def test_a_headless_browser_plays_the_page_and_draws_each_frame_s_vehicles_where
     assert all(n == predicted for _, n in panel["lines"]), panel
     browser.screenshot(tmp_path / "replay.png")
     assert browser.errors() == []
+
+
+REAL = Path(__file__).resolve().parents[1] / ".." / "shared" / "realdata" / "commonroad-ngsim"
+
+
+@pytest.mark.skipif(not CHROMIUM.is_file(), reason=NO_CHROMIUM)
+@pytest.mark.skipif(not REAL.is_dir(), reason="../shared/realdata/commonroad-ngsim is not on this machine")
+def test_a_real_ngsim_scene_replays_its_vehicles_where_they_were(browser, tmp_path):
+    from intent.track_files import read_tracks
+
+    scenario = REAL / "USA_Lanker-1_10_T-1.xml.xz"  # 32 vehicles over 16 frames at 10 Hz
+    page = tmp_path / "lanker.html"
+    assert main(["replay", "--map", str(scenario), "--tracks", str(scenario), "--out", str(page), "--no-progress"]) == 0
+    tracks = read_tracks(scenario)
+    browser.open(page.as_uri())
+    for k in (0, 8, 15):
+        drawn = _drawn_where_recorded(browser, tracks, k)
+        colours = set(drawn["goals"].values())
+        assert all(c["fill"] in colours | {"#9e9e9e"} for c in drawn["circles"])
+        assert sum(c["fill"] in colours for c in drawn["circles"]) >= 5  # most are in the junction's scope
+    assert browser.errors() == [] and browser.requests() == [page.as_uri()]
