@@ -3,8 +3,9 @@
 The page holds everything inline (the data as JSON, the script, the style) and loads nothing else. It
 draws the junction (outline, virtual lanes' centerlines, goal lines named by their exit ids) as SVG in
 map coordinates under one `scale(1,-1)` (north up): each vehicle is a `<circle data-vehicle=ID>` at its
-recorded (x_m, y_m) of the frame shown, filled with the colour of its top exit, its label that exit and
-its probability. Clicking a vehicle plots its exit probabilities over time in the side panel.
+recorded (x_m, y_m) of the frame shown, filled with the colour of its top exit (that exit's goal line's),
+labelled with that exit's probability. Clicking a vehicle plots its exit probabilities over time in the side
+panel.
 """
 
 from __future__ import annotations
@@ -456,7 +457,10 @@ function drawPanel() {
   const t0 = T[v.k[0]], t1 = Math.max(T[v.k[v.k.length - 1]], t0 + 1e-3);
   const inside = T.length && T[frame] >= t0 && T[frame] <= t1;
   cursor.setAttribute("display", inside ? "inline" : "none");
-  if (inside) { const x = L + (W - L - R) * (T[frame] - t0) / (t1 - t0); cursor.setAttribute("x1", x); cursor.setAttribute("x2", x); }
+  if (inside) {
+    const x = L + (W - L - R) * (T[frame] - t0) / (t1 - t0);
+    cursor.setAttribute("x1", x); cursor.setAttribute("x2", x);
+  }
   let text;
   if (j < 0) text = "not in this frame";
   else if (!v.probs[j]) text = "no prediction in this frame (outside the junction's scope, or after its exit)";
@@ -476,7 +480,8 @@ function drawPanel() {
 // Summary and legend
 document.getElementById("title").textContent = DATA.title;
 document.getElementById("summary").textContent =
-  `${V.length} vehicles, ${T.length} frames` + (T.length ? `, ${T[0].toFixed(1)} to ${T[T.length - 1].toFixed(1)} s` : "") +
+  `${V.length} vehicles, ${T.length} frames` +
+  (T.length ? `, ${T[0].toFixed(1)} to ${T[T.length - 1].toFixed(1)} s` : "") +
   (DATA.source ? `; predictions: ${DATA.source}` : "; no predictions");
 const legend = document.getElementById("legend");
 for (const g of [...G, {id: "no prediction", colour: DATA.no_prediction_colour}]) {
@@ -509,7 +514,8 @@ slider.max = Math.max(T.length - 1, 0);
 slider.addEventListener("input", () => { show(Number(slider.value)); simT = T[frame]; });
 labelsBox.addEventListener("change", () => show(frame));
 addEventListener("keydown", e => {
-  if (e.target.tagName === "SELECT") return;
+  const tag = e.target.tagName;  // a focused control keeps its own keys (space on a button clicks it)
+  if (tag === "BUTTON" || tag === "SELECT" || tag === "INPUT" && (e.key !== " " || e.target.type !== "range")) return;
   if (e.key === " ") { e.preventDefault(); playing ? pause() : play(); }
   else if (e.key === "ArrowRight" && frame + 1 < T.length) { show(frame + 1); simT = T[frame]; }
   else if (e.key === "ArrowLeft" && frame > 0) { show(frame - 1); simT = T[frame]; }

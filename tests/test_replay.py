@@ -135,7 +135,8 @@ def test_intent_replay_refuses_bad_input_in_one_line_before_writing(scene, capsy
     cases = [
         (["--out", str(tmp / "scene.png")], "is not written as .png (use .html)"),
         (["--out", str(notes)], "exists and is not a page of intent replay"),
-        (["--predictions", str(scene["csv"]), "--out", str(tmp / "a.html")], "not a predictions file of intent predict"),
+        (["--predictions", str(scene["csv"]), "--out", str(tmp / "a.html")],
+         "not a predictions file of intent predict"),
         (["--predictions", str(scene["pred"]), "--checkpoint", str(tmp / "best.pt"), "--out", str(tmp / "a.html")],
          "give one"),
         (["--map", str(other_map), "--predictions", str(scene["pred"]), "--out", str(tmp / "a.html")],
@@ -276,7 +277,8 @@ def browser():
 # which the test itself maps screen pixels to map metres (preserveAspectRatio xMidYMid meet, y up)
 DRAWN = """(() => {
   const svg = document.getElementById("scene"), box = svg.getBoundingClientRect();
-  const circles = [...document.querySelectorAll("circle[data-vehicle]")].filter(c => c.getAttribute("display") !== "none")
+  const circles = [...document.querySelectorAll("circle[data-vehicle]")]
+    .filter(c => c.getAttribute("display") !== "none")
     .map(c => { const r = c.getBoundingClientRect();
                 return {id: c.dataset.vehicle, px: r.left + r.width / 2, py: r.top + r.height / 2,
                         fill: c.getAttribute("fill")}; });
@@ -298,7 +300,8 @@ def _to_map_m(drawn: dict, px: float, py: float) -> tuple[float, float]:
 
 def _show_frame(b: Browser, k: int) -> None:
     """Move the time slider to frame k as a user does (its input event)."""
-    b.eval(f'(() => {{ const s = document.getElementById("time"); s.value = {k}; s.dispatchEvent(new Event("input")); }})()')
+    b.eval(f'(() => {{ const s = document.getElementById("time"); s.value = {k};'
+           ' s.dispatchEvent(new Event("input")); })()')
 
 
 def _drawn_where_recorded(b: Browser, tracks: dict[str, np.ndarray], k: int) -> dict:
@@ -374,6 +377,12 @@ def test_a_headless_browser_plays_the_page_and_draws_each_frame_s_vehicles_where
     assert panel["title"] == ODD_ID and panel["cursor"] == "inline"
     assert sorted(g for g, _ in panel["lines"]) == ["out0", "out1", "out2", "out3"]
     assert all(n == predicted for _, n in panel["lines"]), panel
+
+    # The arrow keys step one frame (the page has the focus: the vehicle was clicked last)
+    for key, code, frame in (("ArrowRight", 39, 31), ("ArrowRight", 39, 32), ("ArrowLeft", 37, 31)):
+        for kind in ("keyDown", "keyUp"):
+            browser.page("Input.dispatchKeyEvent", type=kind, key=key, code=key, windowsVirtualKeyCode=code)
+        assert browser.eval(DRAWN)["frame"] == frame
     browser.screenshot(tmp_path / "replay.png")
     assert browser.errors() == []
 
