@@ -4,9 +4,11 @@ At every exit a vehicle reaches on the ring it either leaves there or stays on; 
 "leave here" where that exit's probability is above LEAVE_PROB. The diverge point is where that
 exit's connector leaves the ring lane the vehicle is on, found from the virtual lanes alone: two
 paths that share a stretch part where one's centerline leaves the other's (within DIVERGE_TOL_M);
-the one with less of its way left to its goal line is the one that leaves. A parting counts as on
-the ring where lanes from at least two entrances pass it, so a bypass or a lane choice on an
-approach is not an exit on the ring. A vehicle's path is the virtual lane of its exit that its
+the branch that turns outward over the next AHEAD_M (to the right where traffic keeps right and the
+ring turns left) is the one that leaves. A parting counts as on the ring where
+paths from at least two entrances run on it or beside it (within a lane's width, the same way), so a
+bypass or a lane choice on an approach is not an exit on the ring. A path that no other goes on from
+where it leaves (the inner lane at its last exit) leaves where it last runs beside the ring's paths. A vehicle's path is the virtual lane of its exit that its
 positions stay closest to.
 
 Per pass (one exit, one vehicle), leave and stay apart: accuracy by distance before the diverge
@@ -26,12 +28,13 @@ import numpy as np
 
 from intent.features import LANE_FEATURES, JunctionArrays, project_to_lanes
 from netgen.geometry import arc_length_m, wrap_angle
-from netgen.intersection import Intersection
+from netgen.intersection import DrivingSide, Intersection
 
 LEAVE_PROB = 0.5
 DIVERGE_TOL_M = 0.5  # two centerlines within this are one lane
 SAME_DIRECTION_RAD = np.radians(30.0)  # and run the same way (an inbound lane beside an outbound one does not)
 MIN_SHARED_M = 3.0  # a shorter common stretch is a crossing, not a shared lane
+AHEAD_M = 5.0  # how far past a parting each branch's turn is measured
 SETTLED_M = 10.0  # the share of passes right from at least this far before the diverge point
 DIVERGE_DIST_EDGES_M = (0.0, 5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 60.0, np.inf)
 P_FLOOR = 1e-12  # the floor of a probability in an NLL, as intent.metrics.calibration
@@ -64,6 +67,9 @@ def lane_diverges(intersection: Intersection, lane_index: int, j: JunctionArrays
     length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in lanes])
     on = ((np.abs(d_m) < DIVERGE_TOL_M) & (s_m >= -DIVERGE_TOL_M) & (s_m <= length_m[None] + DIVERGE_TOL_M)
           & (np.abs(wrap_angle(heading[:, None] - tangent)) < SAME_DIRECTION_RAD))
+    # a ring lane runs beside (within a lane's width) or on paths from more than one entrance
+    near = ((np.abs(d_m) < 2 * half_width_m(intersection)[None]) & (s_m >= 0) & (s_m <= length_m[None])
+            & (np.abs(wrap_angle(heading[:, None] - tangent)) < SAME_DIRECTION_RAD))
     entrance = np.array([v.entrance_id for v in lanes], dtype=object)
     goal = intersection.lane_goal_index
     out: dict[int, float] = {}
@@ -73,12 +79,36 @@ def lane_diverges(intersection: Intersection, lane_index: int, j: JunctionArrays
         k = _last_parting(on[:, q], s_line)
         if k is None or not d_lane.entry_s_m <= s_line[k] < d_lane.exit_s_m:
             continue
-        if len(set(entrance[on[k]])) < 2:  # an approach or a bypass, not the ring
+        if len(set(entrance[near[k]])) < 2:  # an approach or a bypass, not the ring
             continue
-        left_here = other.exit_s_m - s_m[k, q] < d_lane.exit_s_m - s_line[k]
+        # the branch that leaves turns outward (right where traffic keeps right, the ring turning left)
+        turn_d = _turn_rad(line, s_line, float(s_line[k]))
+        turn_q = _turn_rad(other.centerline_xy_m, None, float(s_m[k, q]))
+        left_here = turn_q < turn_d if intersection.driving_side is DrivingSide.RIGHT else turn_q > turn_d
         g = int(goal[q]) if left_here else int(goal[lane_index])
         out[g] = max(out.get(g, -np.inf), float(s_line[k]))
+    own = int(goal[lane_index])
+    if own not in out:
+        # no path goes on where this one leaves (the inner lane of a ring at its last exit): it leaves where
+        # it last runs beside paths of other exits from more than one entrance
+        inside = (s_line >= d_lane.entry_s_m) & (s_line < d_lane.exit_s_m)
+        other_goal = near & (goal != own)[None]
+        ring = inside & np.array([len(set(entrance[row])) >= 2 for row in other_goal])
+        if ring.any():
+            out[own] = float(s_line[np.flatnonzero(ring)[-1]])
     return out
+
+
+def _turn_rad(line_xy_m: np.ndarray, s_line: np.ndarray | None, at_s_m: float) -> float:
+    """Heading change of a polyline from arc length `at_s_m` to AHEAD_M further on (counterclockwise positive)."""
+    s_line = arc_length_m(line_xy_m) if s_line is None else s_line
+
+    def heading(at: float) -> float:
+        k = int(np.clip(np.searchsorted(s_line, at), 1, len(line_xy_m) - 1))
+        d = line_xy_m[k] - line_xy_m[k - 1]
+        return float(np.arctan2(d[1], d[0]))
+
+    return float(wrap_angle(heading(min(at_s_m + AHEAD_M, float(s_line[-1]))) - heading(at_s_m)))
 
 
 def _last_parting(on: np.ndarray, s_line: np.ndarray) -> int | None:
@@ -108,10 +138,15 @@ def driven_lane(intersection: Intersection, goal_index: int, d_m: np.ndarray, s_
     return best
 
 
+def half_width_m(intersection: Intersection) -> np.ndarray:
+    """(L,) half of each virtual lane's width: its exit's goal line width over the exit's lane count, halved."""
+    return np.array([0.5 * g.width_m / max(1, g.lane_count) for g in intersection.goals])[intersection.lane_goal_index]
+
+
 def current_lanes(intersection: Intersection, d_m: np.ndarray, s_m: np.ndarray) -> np.ndarray:
     """[T, L] the virtual lanes each frame is on: within half the lane's width of its centerline, between
     its ends; where a frame is on none, the nearest lanes (those within DIVERGE_TOL_M of the nearest)."""
-    half_m = np.array([0.5 * g.width_m / max(1, g.lane_count) for g in intersection.goals])[intersection.lane_goal_index]
+    half_m = half_width_m(intersection)
     length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in intersection.lanes])
     between = (s_m >= 0) & (s_m <= length_m[None])
     on = between & (np.abs(d_m) <= half_m[None])
