@@ -77,7 +77,8 @@ def _is_av2_archive(path: Path) -> bool:
     if path.name.startswith(AV2_ARCHIVE_PREFIX):
         return True
     try:
-        head = path.open("rb").read(4096)
+        with path.open("rb") as f:
+            head = f.read(4096)
     except OSError:
         return False
     return b'"lane_segments"' in head and b'"schema_version"' not in head
