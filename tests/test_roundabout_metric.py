@@ -64,7 +64,8 @@ def fork_s_m(k: int, m: int) -> float:
     return APPROACH_M + R_M * _ccw(_phi_in(k), _phi_out(m))
 
 
-def ring(meta: dict | None = None) -> Intersection:
+def ring(meta: dict | None = None, far_goal_line: int | None = None) -> Intersection:
+    """The ring; `far_goal_line`: that arm's exit road runs 100 m and its goal line lies 60 m further out."""
     step = 0.5
     goals, entrances, lanes = [], [], []
     for k in range(ARMS):
@@ -82,11 +83,12 @@ def ring(meta: dict | None = None) -> Intersection:
             sweep = _ccw(_phi_in(k), _phi_out(j))
             a = _phi_in(k) + np.linspace(0.0, sweep, int(R_M * sweep / step) + 1)
             arc = R_M * np.stack([np.cos(a), np.sin(a)], axis=1)
-            t_out = np.arange(T_RING_M + step, 50.0, step)
+            far_m = 60.0 if j == far_goal_line else 0.0
+            t_out = np.arange(T_RING_M + step, 50.0 + 2 * far_m, step)
             out = t_out[:, None] * _u(_theta(j)) - OFFSET_M * _n(_theta(j))
             line = np.concatenate([approach, arc, out])
             lanes.append(VirtualLane(f"in{k}>out{j}", f"out{j}", f"in{k}", f"in{k}_0", f"out{j}_0", (f":ring_{k}_{j}",), line,
-                                     APPROACH_M, APPROACH_M + R_M * sweep + (R_M + 2.0 - T_RING_M)))
+                                     APPROACH_M, APPROACH_M + R_M * sweep + (R_M + 2.0 - T_RING_M) + far_m))
     return Intersection("ring4", "test", ("R0", "R1", "R2", "R3"), ControlType.PRIORITY, DrivingSide.RIGHT,
                         np.zeros(2), (R_M + 2.0) * np.stack([_u(a) for a in np.linspace(0, 2 * np.pi, 33)[:-1]]),
                         tuple(entrances), tuple(goals), tuple(lanes),
@@ -112,6 +114,14 @@ def test_diverge_points_are_where_each_exit_leaves_the_ring():
     assert d[1] == pytest.approx(fork_s_m(2, 1), abs=1.0)
     # the first exit: only its own
     assert sorted(lane_diverges(x, _lane(x, 1, 2))) == [2]
+
+
+def test_the_branch_that_turns_outward_leaves_however_far_its_goal_line():
+    x = ring(far_goal_line=2)
+    # from arm 0 to arm 3 the path passes exit 2 although exit 2's goal line lies further than its own
+    d = lane_diverges(x, _lane(x, 0, 3))
+    assert sorted(d) == [1, 2, 3] and d[2] == pytest.approx(fork_s_m(0, 2), abs=1.0)
+    assert d[3] == pytest.approx(fork_s_m(0, 3), abs=1.0)
 
 
 def test_a_bypass_that_parts_on_the_approach_is_no_exit_on_the_ring():
