@@ -89,7 +89,8 @@ def is_within(path: Path, folder: Path) -> bool:
     return path == folder or path.startswith(folder.rstrip(os.sep) + os.sep)
 
 
-def check_output_file(path: Path, kind: OutputKind, inputs: Iterable[Path | None] = (), option: str = "--out") -> Path:
+def check_output_file(path: Path, kind: OutputKind, inputs: Iterable[Path | None] = (),
+                      option: str = "--out") -> Path:
     """InputError unless `path` may be written: a name of the kind, not a folder, none of `inputs`, where
     nothing is or over a file of ours of the same kind, below a folder that exists or can be made."""
     path = Path(path)

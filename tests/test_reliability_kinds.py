@@ -219,13 +219,13 @@ CASES = {
                    "--no-progress"], [w.data]),
     "intent scale, user folder": lambda w, t: Case(
         "intent", ["scale", "--base", str(w.data), "--extra", str(w.data), "--out", str(d := _user_folder(t / "s")),
-                   "--sizes", "all", "--no-progress"], [d]),
+                   "--sizes", "all", "--epochs", "1", "--no-progress"], [d]),
     "intent scale, its --base": lambda w, t: Case(
         "intent", ["scale", "--base", str(w.data), "--extra", str(w.data), "--out", str(w.data), "--sizes", "all",
-                   "--no-progress"], [w.data]),
+                   "--epochs", "1", "--no-progress"], [w.data]),
     "intent scale, inside its --base": lambda w, t: Case(
         "intent", ["scale", "--base", str(w.data), "--extra", str(w.data), "--out", str(w.data / "scale"),
-                   "--sizes", "all", "--no-progress"], [w.data]),
+                   "--sizes", "all", "--epochs", "1", "--no-progress"], [w.data]),
     "intent robust --json, user file": lambda w, t: Case(
         "intent", ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--json",
                    str(f := _user_file(t / "r.json")), "--no-progress"], [f]),
@@ -315,6 +315,23 @@ def test_a_json_result_is_recognised_by_its_generator_or_its_old_keys(tmp_path):
         assert kind.is_ours(tmp_path / name) is ours, name
 
 
+def test_the_json_results_of_robust_ceiling_and_report_are_known_by_their_shape(tmp_path):
+    """They carry no generator field: a rerun knows them by the keys their writers give them."""
+    from intent.cli import CEILING_JSON, EVAL_JSON, REPORT_JSON, ROBUST_JSON
+    from intent.studies.robustness import summary
+
+    shapes = {
+        ROBUST_JSON: {v: summary({"goal_recall": 0.5}, variant=v, params={}) for v in ("clean", "noise")},
+        CEILING_JSON: {"split": "unseen", "shared_lane_frames": {}, "window_recall_if_every_other_frame_right": 0.9},
+        REPORT_JSON: {"data": "d", "split": "unseen", "models": {}, "real": {}},
+        EVAL_JSON: {"model": "maam", "split": "unseen", "frame_window": "w", "goal_recall": 0.8},  # from before its marker
+    }
+    for k, (kind, data) in enumerate(shapes.items()):
+        path = tmp_path / f"{k}.json"
+        path.write_text(json.dumps(data))
+        assert [other.is_ours(path) for other in shapes] == [other is kind for other in shapes], kind.what
+
+
 def test_only_a_predictions_file_and_an_onnx_export_of_ours_are_replaced(w, tmp_path):
     preds = tmp_path / "p.parquet"
     write_predictions(preds, w.data, [], {"split": "unseen"})
@@ -389,3 +406,8 @@ def test_a_round_trip_remakes_only_its_own_work_folder(w, tmp_path):
     with pytest.raises(InputError, match="holds no round-trip work folder"):
         claim_work_folder(w.osm, mine, [w.osm])
     assert (mine / "sim" / "manifest.json").read_bytes() == USER
+    # a study from before the marker: the work folder of a map its roundtrip.json reports is its own
+    old = _user_folder(tmp_path / "old" / "DR_TEST_FX", "sim/manifest.json")
+    (old.parent / "roundtrip.json").write_text(json.dumps({"config": {}, "maps": [{"map": str(w.osm)}]}))
+    claim_work_folder(w.osm, old, [w.osm])
+    assert not (old / "sim").exists() and (old / WORK_MARKER).is_file()

@@ -234,8 +234,17 @@ def _kept_only(kept: set[str]):
 
 
 def is_work_folder(folder: Path) -> bool:
-    """Whether a folder is a map's round-trip work folder (its WORK_MARKER of intent roundtrip)."""
-    return json_written_by(Path(folder) / WORK_MARKER, GENERATOR)
+    """Whether a folder is a map's round-trip work folder: its WORK_MARKER of intent roundtrip, or (from
+    before that marker) the roundtrip.json beside it reports its map."""
+    folder = Path(folder)
+    if json_written_by(folder / WORK_MARKER, GENERATOR):
+        return True
+    study = folder.parent / RESULT_JSON
+    if not ROUNDTRIP_JSON.is_ours(study):
+        return False
+    reports = json.loads(study.read_text()).get("maps")
+    return isinstance(reports, list) and any(
+        isinstance(r, dict) and Path(str(r.get("map", ""))).name.split(".")[0] == folder.name for r in reports)
 
 
 def is_study(folder: Path) -> bool:
