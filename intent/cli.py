@@ -121,14 +121,13 @@ def _cmd_show(args: argparse.Namespace) -> int:
 def _cmd_predict(args: argparse.Namespace) -> int:
     from intent.export import PREDICTIONS, TRACK_PREDICTIONS_SCHEMA, write_tables
     from intent.predictor import Predictor
-    from intent.track_files import WIDE, predict_file, read_tracks, wide_path, write_wide
-    from netgen.load import load_intersection
+    from intent.track_files import WIDE, load_junction, predict_file, read_tracks, track_source, wide_path, write_wide
 
     wide = wide_path(args.out)
     check_options(args, {"out": PREDICTIONS}, inputs=("map", "tracks", "checkpoint"))
     check_output_file(wide, WIDE, [args.map, args.tracks, args.checkpoint], option="--out (its wide table)")
-    junction = load_intersection(args.map, args.junction)
-    not_read: dict[str, int] = {}  # a CommonRoad scenario's obstacles that are no vehicle tracks
+    junction = load_junction(args.map, args.tracks, args.junction)  # a TAF-BW map about its tracks' origin
+    not_read: dict[str, int] = {}  # a recording's tracks (CommonRoad: obstacles) that are no vehicle tracks
     tracks = read_tracks(args.tracks, not_read)
     predictor = (Predictor.pretrained(threads=args.threads) if args.checkpoint is None
                  else Predictor.from_checkpoint(args.checkpoint, threads=args.threads))
@@ -142,7 +141,8 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     dropped = ", ".join(f"{k} {v}" for k, v in result.skipped.items()) or "none"
     restarted = "".join(f"; restarted: {k} {v}" for k, v in result.resets.items())
     if not_read:
-        restarted += "; obstacles not read: " + ", ".join(f"{k} {v}" for k, v in sorted(not_read.items()))
+        what = "obstacles" if track_source(args.tracks) == "commonroad" else "tracks"
+        restarted += f"; {what} not read: " + ", ".join(f"{k} {v}" for k, v in sorted(not_read.items()))
     print(f"intent predict: {result.wide.num_rows} frames of {vehicles} vehicles at {junction.intersection_id} "
           f"({len(junction.goals)} exits, {len(junction.lanes)} virtual lanes); no prediction: {dropped}{restarted} "
           f"-> {args.out}, {wide}")
@@ -343,8 +343,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--map", type=Path, required=True,
                    help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
     p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
-    p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file, or a CommonRoad scenario "
-                   "(.xml, .xml.xz; its vehicles, e.g. the --map file itself)")
+    p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file, or a real recording read "
+                   "as intent import reads it: a CommonRoad scenario (.xml, .xml.xz; e.g. the --map file itself), an "
+                   "INTERACTION or TAF-BW vehicle_tracks_NNN.csv (with its Lanelet2 --map), an Argoverse 2 sensor log "
+                   "folder or a scenario_*.parquet (with its log_map_archive_*.json --map)")
     p.add_argument("--out", type=Path, required=True, help="predictions Parquet file to write (a row per frame and "
                    "candidate); the wide table (a row per frame) goes beside it, OUT less .parquet plus .wide.parquet")
     p.add_argument("--checkpoint", type=Path, help="best.pt of a run (default: the shipped pretrained model)")

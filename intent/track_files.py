@@ -1,8 +1,11 @@
 """`intent predict`: a file of tracks (CSV or Parquet) through the streaming predictor into predictions Parquet.
 
 Tracks: one row per vehicle and timestamp, columns `vehicle_id, timestamp_s, x_m, y_m` and optionally
-`heading_rad` (where absent, the stream takes it from the motion); or a CommonRoad scenario, whose
-vehicles are read as `intent import commonroad` reads them. Any rate works (10 Hz, 25 Hz):
+`heading_rad` (where absent, the stream takes it from the motion); or a real recording, its vehicles read
+by the importer's own reader: a CommonRoad scenario (`intent import commonroad`), an INTERACTION-layout
+`vehicle_tracks_NNN.csv` (`intent import interaction`; TAF-BW's too, whose map `load_junction` projects
+about the folder's meta_data.csv origin), an Argoverse 2 sensor log (its folder or annotations feather,
+poses composed) or forecasting scenario (`scenario_*.parquet`) (`intent import av2`). Any rate works (10 Hz, 25 Hz):
 the frames are fed in time order, every vehicle of one timestamp in one update, exactly as a vehicle
 would see them. Two tables come out: the long one, the predictions schema of `intent eval
 --predictions` (docs/dataset.md) less the columns only a labelled dataset fills (a row per frame and
@@ -30,6 +33,9 @@ from intent.predictor import Predictor
 TRACK_COLUMNS = ("vehicle_id", "timestamp_s", "x_m", "y_m")
 OPTIONAL_COLUMNS = ("heading_rad",)
 COMMONROAD_SUFFIXES = (".xml", ".xml.xz")  # a CommonRoad scenario: its dynamic obstacles that are vehicles
+# The columns that make a CSV an INTERACTION track file and a Parquet file an Argoverse 2 scenario (the importers')
+INTERACTION_COLUMNS = ("track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "psi_rad")
+AV2_SCENARIO_COLUMNS = ("track_id", "object_type", "timestep", "position_x", "position_y", "heading")
 # A row per frame with a prediction, for a person to read: the vehicle's state and the top exit and lane.
 WIDE_SCHEMA = pa.schema([
     ("vehicle_id", pa.string()),
@@ -44,16 +50,44 @@ WIDE_SCHEMA = pa.schema([
 ])
 
 
-def read_tracks(path: Path, dropped: dict[str, int] | None = None) -> dict[str, np.ndarray]:
-    """The track columns of a CSV or Parquet file, or the vehicles of a CommonRoad scenario, as arrays sorted by
-    time, then vehicle; heading NaN where absent. `dropped` counts a scenario's obstacles not read, by reason."""
+def track_source(path: Path) -> str:
+    """What a --tracks path holds: "commonroad", "interaction", "av2_log", "av2_scenario" or "table" (our columns)."""
     path = Path(path)
-    if not path.is_file():
+    if path.is_dir() or path.suffix.lower() == ".feather":
+        return "av2_log"
+    name = path.name.lower()
+    if name.endswith(COMMONROAD_SUFFIXES):
+        return "commonroad"
+    if name.endswith(".csv") and path.is_file():
+        with path.open("rb") as f:
+            header = f.readline(4096).decode("utf-8", "replace").strip().split(",")
+        if set(INTERACTION_COLUMNS) <= {c.strip().strip('"') for c in header}:
+            return "interaction"
+    if name.endswith(".parquet") and path.is_file():
+        try:
+            names = pq.read_schema(path).names
+        except Exception:  # not Parquet: _table_columns says so in one line
+            return "table"
+        if set(AV2_SCENARIO_COLUMNS) <= set(names):
+            return "av2_scenario"
+    return "table"
+
+
+def read_tracks(path: Path, dropped: dict[str, int] | None = None) -> dict[str, np.ndarray]:
+    """The track columns of a CSV or Parquet file, or the vehicles of a real recording (track_source), as
+    arrays sorted by time, then vehicle; heading NaN where absent. `dropped` counts a recording's tracks
+    (CommonRoad: obstacles) not read, by reason."""
+    path = Path(path)
+    kind = track_source(path)
+    if not path.is_file() and not (kind == "av2_log" and path.is_dir()):
         raise InputError(f"{path}: no such track file")
-    if path.name.lower().endswith(COMMONROAD_SUFFIXES):
-        cols = _commonroad_columns(path, {} if dropped is None else dropped)
-    else:
+    dropped = {} if dropped is None else dropped
+    if kind == "commonroad":
+        cols = _commonroad_columns(path, dropped)
+    elif kind == "table":
         cols = _table_columns(path)
+    else:
+        cols = _importer_columns(path, kind, dropped)
     if not np.all(np.isfinite(cols["timestamp_s"])):
         raise InputError(f"{path}: timestamp_s has empty, NaN or infinite values")
     order = np.lexsort((cols["vehicle_id"], cols["timestamp_s"]))
@@ -110,11 +144,61 @@ def _commonroad_columns(path: Path, dropped: dict[str, int]) -> dict[str, np.nda
     if not tracks:
         reasons = ", ".join(f"{k} {v}" for k, v in sorted(dropped.items())) or "none in the file"
         raise InputError(f"{path}: no vehicle tracks among the dynamic obstacles (not read: {reasons})")
+    return _columns_of(tracks)
+
+
+def _importer_columns(path: Path, kind: str, dropped: dict[str, int]) -> dict[str, np.ndarray]:
+    """The track columns of an INTERACTION track file or an Argoverse 2 log or scenario, read by the importer's
+    reader (its vehicles only, split where frames are missing: `<id>#<piece>`)."""
+    if kind == "interaction":
+        from intent.importers.interaction import read_track_file
+
+        tracks = read_track_file(path, path.parent.name, dropped)
+    elif kind == "av2_scenario":
+        from intent.importers.av2 import Av2Source, read_scenario_tracks
+
+        tracks = read_scenario_tracks(Av2Source(path.stem.removeprefix("scenario_"), "scenario", path, path), dropped)
+    else:
+        from intent.importers.av2 import find_sources, read_sensor_tracks
+
+        log = path if path.is_dir() else path.parent
+        sources = [src for src in find_sources(log) if src.kind == "sensor"
+                   and (path.is_dir() or src.tracks_path.resolve() == path.resolve())]
+        if len(sources) != 1:
+            raise InputError(f"{path}: {len(sources)} Argoverse 2 sensor logs here; give one log folder "
+                             "(city_SE3_egovehicle.feather, annotations*.feather, map/)")
+        tracks = read_sensor_tracks(sources[0], True, dropped)
+    if not tracks:
+        reasons = ", ".join(f"{k} {v}" for k, v in sorted(dropped.items())) or "none in the file"
+        raise InputError(f"{path}: no vehicle tracks (not read: {reasons})")
+    return _columns_of(tracks)
+
+
+def _columns_of(tracks) -> dict[str, np.ndarray]:
+    """The track columns of importer Tracks (intent.importers.tracks.Track)."""
     return {"vehicle_id": np.concatenate([np.full(len(tr.timestamp_s), tr.track_id, dtype=object) for tr in tracks]),
             "timestamp_s": np.concatenate([tr.timestamp_s for tr in tracks]),
             "x_m": np.concatenate([tr.xy_m[:, 0] for tr in tracks]),
             "y_m": np.concatenate([tr.xy_m[:, 1] for tr in tracks]),
             "heading_rad": np.concatenate([tr.heading_rad for tr in tracks])}
+
+
+def load_junction(map_path: Path, tracks_path: Path, junction_id: str | None = None) -> Intersection:
+    """The junction of `map_path` in the frame of the tracks: a Lanelet2 map beside INTERACTION-layout tracks
+    projected as `intent import interaction` projects it (TAF-BW: about meta_data.csv's origin); else
+    netgen.load.load_intersection."""
+    from netgen.load import load_intersection
+
+    map_path, tracks_path = Path(map_path), Path(tracks_path)
+    if not (map_path.name.lower().endswith(".osm") and map_path.is_file() and track_source(tracks_path) == "interaction"):
+        return load_intersection(map_path, junction_id)
+    from intent.importers.interaction import map_projection, track_origin
+    from netgen.lanelet2_map import lanelet2_intersections
+    from netgen.load import _pick  # the one rule for naming one of a map's intersections
+
+    folder = tracks_path.parent
+    projection = map_projection("auto", track_origin(folder, [tracks_path]), folder)
+    return _pick(map_path, lanelet2_intersections(map_path, projection=projection), junction_id)
 
 
 @dataclass(frozen=True)
