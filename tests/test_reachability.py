@@ -1,0 +1,98 @@
+"""netgen.reachability: the exits a vehicle's lane leads to, and those a lane change still reaches, from
+position, heading and the map alone, on a tiny hand-built junction with known answers."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from netgen.geometry import arc_length_m, resample_polyline
+from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.reachability import LANE_CHANGE_M, approach_lanes, reachable_exits
+
+REPO = Path(__file__).resolve().parents[1]
+# One entrance from the west, driving east (+x) to the entry line x = 0, three lanes right to left:
+# in_0 (y = -8.0) turns right only, in_1 (y = -4.8) goes straight only, in_2 (y = -1.6) straight or left.
+LANE_Y_M = {"in_0": -8.0, "in_1": -4.8, "in_2": -1.6}
+GOALS = ("south", "east", "north")
+
+
+def _vlane(from_lane: str, goal: str) -> VirtualLane:
+    y = LANE_Y_M[from_lane]
+    connector = {"south": [(0.0, y), (10.0, y - 10.0), (10.0, y - 40.0)],
+                 "east": [(0.0, y), (20.0, y), (50.0, y)],
+                 "north": [(0.0, y), (15.0, 10.0), (15.0, 40.0)]}[goal]
+    raw = np.array([(-60.0, y)] + connector)
+    exit_s = 60.0 + float(arc_length_m(raw[1:3])[-1])
+    return VirtualLane(lane_id=f"{from_lane}>{goal}", goal_id=goal, entrance_id="west", from_lane_id=from_lane,
+                       to_lane_id=f"{goal}_0", via_ids=(), centerline_xy_m=resample_polyline(raw, 1.0),
+                       entry_s_m=60.0, exit_s_m=exit_s)
+
+
+def three_lane_junction() -> Intersection:
+    goals = tuple(ExitGoal(goal_id=g, road_id=g, line_xy_m=np.zeros((2, 2)), heading_rad=0.0, lane_count=1)
+                  for g in GOALS)
+    entrance = Entrance(entrance_id="west", road_id="west", line_xy_m=np.array([[0.0, -9.6], [0.0, 0.0]]),
+                        heading_rad=0.0, lane_ids=("in_0", "in_1", "in_2"))
+    lanes = (_vlane("in_0", "south"), _vlane("in_1", "east"), _vlane("in_2", "east"), _vlane("in_2", "north"))
+    return Intersection(intersection_id="three_lane", source="test", junction_ids=("j",), control=ControlType.PRIORITY,
+                        driving_side=DrivingSide.RIGHT, center_xy_m=np.zeros(2), outline_xy_m=np.zeros((1, 2)),
+                        entrances=(entrance,), goals=goals, lanes=lanes)
+
+
+def _names(row: np.ndarray) -> set[str]:
+    return {g for g, on in zip(GOALS, row) if on}
+
+
+def test_approach_lanes_group_virtual_lanes_by_incoming_lane_and_count_changes_across_the_road():
+    ap = approach_lanes(three_lane_junction())
+    assert ap.lane_ids == ("in_0", "in_1", "in_2")
+    assert ap.of_virtual_lane.tolist() == [0, 1, 2, 2]
+    assert [_names(r) for r in ap.exits] == [{"south"}, {"east"}, {"east", "north"}]
+    assert ap.changes.tolist() == [[0, 1, 2], [1, 0, 1], [2, 1, 0]]
+
+
+@pytest.mark.parametrize("xy, heading, on_lane, by_change", [
+    ((-10.0, -8.0), 0.0, {"south"}, {"south"}),                         # 10 m left: no lane change
+    ((-10.0, -6.0), 0.0, {"east"}, {"east"}),                           # 1.2 m off in_1, 2.0 m off in_0: in_1 only
+    ((-45.0, -8.0), 0.0, {"south"}, {"south", "east"}),                 # 45 m left: one change, to in_1
+    ((-45.0, -1.6), 0.0, {"east", "north"}, {"east", "north"}),         # in_1 adds nothing new
+    ((-65.0, -8.0), 0.0, {"south"}, {"south", "east", "north"}),        # past the centerline's start: two changes
+    ((1.5, -1.6), 0.0, {"east", "north"}, {"east", "north"}),           # inside, where in_2's connectors still overlap
+    ((15.0, 20.0), np.pi / 2, {"north"}, {"north"}),                    # inside, on the left turn only
+    ((-10.0, -8.0), np.pi, set(), set()),                               # driving the wrong way: no lane holds it
+    ((-10.0, -8.0), np.nan, {"south"}, {"south"}),                      # heading unknown: any direction
+    ((-10.0, 30.0), 0.0, set(), set()),                                 # beyond the scope of every lane
+])
+def test_reachable_exits_on_a_three_lane_approach(xy, heading, on_lane, by_change):
+    on, by = reachable_exits(three_lane_junction(), np.array([xy]), np.array([heading]))
+    assert (_names(on[0]), _names(by[0])) == (on_lane, by_change)
+
+
+def test_reachable_exits_is_per_frame_over_a_batch_and_the_lane_change_distance_is_a_parameter():
+    inter = three_lane_junction()
+    xy = np.array([[-10.0, -8.0], [-45.0, -8.0], [-65.0, -8.0]])
+    on, by = reachable_exits(inter, xy, np.zeros(3))
+    assert on.shape == by.shape == (3, 3) and not (on & ~by).any()  # what the lane leads to is reachable
+    _, by_short = reachable_exits(inter, xy, np.zeros(3), lane_change_m=LANE_CHANGE_M / 3)  # 10 m a change
+    assert [_names(r) for r in by_short] == [{"south", "east"}, {"south", "east", "north"}] + [{"south", "east", "north"}]
+    empty_on, empty_by = reachable_exits(inter, np.zeros((0, 2)), np.zeros(0))
+    assert empty_on.shape == empty_by.shape == (0, 3)
+
+
+def test_every_reader_lists_an_approach_lane_in_its_entrance_next_to_its_neighbours():
+    from netgen.load import load_intersection
+
+    net = REPO / "networks" / "real" / "braunschweig_fokr_38" / "net.net.xml"
+    if not net.exists():
+        pytest.skip(f"{net} absent (the shipped library)")
+    inter = load_intersection(net)
+    ap = approach_lanes(inter)
+    assert (ap.changes >= 0).any(axis=1).all() and set(ap.lane_ids) <= {l for e in inter.entrances for l in e.lane_ids}
+    tail = {v.from_lane_id: v.centerline_xy_m[int(v.entry_s_m) - 1] for v in inter.lanes}  # 1 m before the entry
+    for a, b in zip(*np.nonzero(ap.changes == 1)):
+        gap_m = float(np.linalg.norm(tail[ap.lane_ids[a]] - tail[ap.lane_ids[b]]))
+        assert 2.0 < gap_m < 5.0, (ap.lane_ids[a], ap.lane_ids[b], gap_m)  # one lane width apart
+    assert ap.changes.max() >= 2  # a 5-lane entrance: more than one change apart
