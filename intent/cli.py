@@ -151,13 +151,12 @@ def _cmd_predict(args: argparse.Namespace) -> int:
 
 def _cmd_replay(args: argparse.Namespace) -> int:
     from intent.replay import REPLAY, predictions_from_tables, read_predictions, replay_html, write_replay
-    from intent.track_files import read_tracks
-    from netgen.load import load_intersection
+    from intent.track_files import load_junction, read_tracks
 
     check_options(args, {"out": REPLAY}, inputs=("map", "tracks", "predictions", "checkpoint"))
     if args.predictions is not None and args.checkpoint is not None:
         raise InputError("--predictions reads the predictions from a file, --checkpoint makes them here: give one")
-    junction = load_intersection(args.map, args.junction)
+    junction = load_junction(args.map, args.tracks, args.junction)  # in the tracks' frame, as intent predict reads it
     tracks = read_tracks(args.tracks)
     if args.predictions is not None:
         preds, source = read_predictions(args.predictions, junction), str(args.predictions)
