@@ -190,7 +190,8 @@ def load_junction(map_path: Path, tracks_path: Path, junction_id: str | None = N
     from netgen.load import load_intersection
 
     map_path, tracks_path = Path(map_path), Path(tracks_path)
-    if not (map_path.name.lower().endswith(".osm") and map_path.is_file() and track_source(tracks_path) == "interaction"):
+    lanelet2 = map_path.name.lower().endswith(".osm") and map_path.is_file()
+    if not (lanelet2 and track_source(tracks_path) == "interaction"):
         return load_intersection(map_path, junction_id)
     from intent.importers.interaction import map_projection, track_origin
     from netgen.lanelet2_map import lanelet2_intersections
