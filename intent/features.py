@@ -165,6 +165,139 @@ def project_to_segments(xy_m: np.ndarray, g: Segments) -> tuple[np.ndarray, np.n
     return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
 
 
+# The spatial index of the centerlines (LaneIndex): each lane's real segments in runs of INDEX_RUN_SEGMENTS,
+# every run bounded by the capsule around its chord; a query evaluates the INDEX_RUNS runs nearest by that
+# bound and certifies that no other run can hold a nearer segment (else that lane is searched whole).
+INDEX_RUN_SEGMENTS = 16
+INDEX_RUNS = 2
+
+
+@dataclass(frozen=True, eq=False)
+class LaneIndex:
+    """The segments of Segments grouped per lane into C runs: chord capsules for the bound, and the runs'
+    segments padded to S each ([L, C, S] arrays) for the exact pass. A lane's first and last segments,
+    which extend to infinity, are runs of their own whose chord is that ray."""
+
+    chord_a: np.ndarray  # [L, C, 2] chord start (about Segments.ref)
+    chord_seg: np.ndarray  # [L, C, 2]
+    chord_len2_safe: np.ndarray  # [L, C]
+    chord_lo: np.ndarray  # [L, C] clip range of the chord parameter (rays: -inf or inf)
+    chord_hi: np.ndarray
+    lb_slack_m: np.ndarray  # [L, C] the farthest vertex of the run from its chord; -inf on padding runs
+    ub_slack_m: np.ndarray  # [L, C] the same; inf on padding runs
+    run_seg: np.ndarray  # [L, C, S] index of each segment in its lane; padded with the run's first
+    run_valid: np.ndarray  # [L, C, S] real entries
+    run_cols: tuple[np.ndarray, ...]  # 7 [L, C, S] arrays: Segments.pack64 columns 0..6 of each entry
+
+    @classmethod
+    def of(cls, g: Segments, run_segments: int = INDEX_RUN_SEGMENTS) -> "LaneIndex":
+        pack = g.pack64.reshape(g.n_lines, g.n_seg, 9)
+        runs_per_lane = []
+        for n in g.n_real:
+            inner = list(range(1, n - 1))
+            runs_per_lane.append([[0]] + [inner[i:i + run_segments] for i in range(0, len(inner), run_segments)]
+                                 + ([[n - 1]] if n > 1 else []))
+        c_max = max(len(r) for r in runs_per_lane)
+        shape = (g.n_lines, c_max)
+        chord_a, chord_seg = np.zeros(shape + (2,)), np.zeros(shape + (2,))
+        chord_lo, chord_hi = np.zeros(shape), np.ones(shape)
+        slack = np.full(shape, np.nan)
+        run_seg = np.zeros(shape + (run_segments,), dtype=np.int64)
+        run_valid = np.zeros(shape + (run_segments,), dtype=bool)
+        for lane, runs in enumerate(runs_per_lane):
+            p = pack[lane]
+            for c, segs in enumerate(runs):
+                first, last = segs[0], segs[-1]
+                a, b = p[first, 0:2], p[last, 0:2] + p[last, 2:4]
+                chord_a[lane, c], chord_seg[lane, c] = a, b - a
+                chord_lo[lane, c], chord_hi[lane, c] = (p[first, 5], p[first, 6]) if len(segs) == 1 else (0.0, 1.0)
+                vertices = np.concatenate([p[segs, 0:2], b[None]])
+                slack[lane, c] = 0.0 if len(segs) == 1 else np.max(_point_segment_m(vertices, a, b - a))
+                run_seg[lane, c, :len(segs)], run_seg[lane, c, len(segs):] = segs, first
+                run_valid[lane, c, :len(segs)] = True
+        len2 = np.sum(chord_seg**2, axis=2)
+        real = ~np.isnan(slack)
+        return cls(chord_a, chord_seg, np.where(len2 > 0, len2, 1.0), chord_lo, chord_hi,
+                   np.where(real, slack, -np.inf), np.where(real, slack, np.inf), run_seg, run_valid,
+                   tuple(np.ascontiguousarray(pack[np.arange(g.n_lines)[:, None, None], run_seg, col])
+                         for col in range(7)))
+
+
+def _point_segment_m(xy: np.ndarray, a: np.ndarray, seg: np.ndarray) -> np.ndarray:
+    """[N] distance of N points to the segment from a along seg."""
+    len2 = float(seg @ seg)
+    t = np.clip((xy - a) @ seg / len2, 0.0, 1.0) if len2 > 0 else np.zeros(len(xy))
+    return np.linalg.norm(xy - a - t[:, None] * seg, axis=1)
+
+
+def project_indexed(xy_m: np.ndarray, g: Segments, index: LaneIndex, wanted: np.ndarray | None = None
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """project_to_segments through the spatial index: the same segments and values, three [T, L] arrays,
+    for the (point, lane) pairs `wanted` marks ([T, L] bool; None: all), NaN elsewhere."""
+    x = xy_m - g.ref  # [T, 2]
+    n_t, n_runs = len(x), index.chord_a.shape[1]
+    out = [np.full((n_t, g.n_lines), np.nan) for _ in range(3)]
+    lanes_used = np.arange(g.n_lines) if wanted is None else np.flatnonzero(wanted.any(axis=0))  # [U]
+    if not n_t or not len(lanes_used):
+        return out[0], out[1], out[2]
+    # The bound: every point's distance to the chords of the lanes asked for, as matrix products (float64:
+    # the expansion loses at most about 1e-16 of |x|^2 + |a|^2, which the slack below covers).
+    u = len(lanes_used)
+    ca, cs = index.chord_a[lanes_used].reshape(-1, 2), index.chord_seg[lanes_used].reshape(-1, 2)  # [U*C, 2]
+    x_seg = x @ cs.T - np.sum(ca * cs, axis=1)  # [T, U*C] (x - a) . seg
+    t = np.minimum(np.maximum(x_seg / index.chord_len2_safe[lanes_used].reshape(-1),
+                              index.chord_lo[lanes_used].reshape(-1)), index.chord_hi[lanes_used].reshape(-1))
+    x_sq, a_sq = np.sum(x**2, axis=1)[:, None], np.sum(ca**2, axis=1)
+    dist2 = x_sq - 2.0 * (x @ ca.T) + a_sq + t * (t * np.sum(cs**2, axis=1) - 2.0 * x_seg)
+    err2 = 1e-12 * (x_sq + a_sq + 1.0)
+    lower = (np.sqrt(np.maximum(dist2 - err2, 0.0)).reshape(n_t, u, n_runs)
+             - index.lb_slack_m[lanes_used])  # [T, U, C] no segment of the run is nearer
+    upper = np.min(np.sqrt(dist2 + err2).reshape(n_t, u, n_runs) + index.ub_slack_m[lanes_used], axis=2)  # [T, U]
+    if wanted is None:
+        rows, pos = np.divmod(np.arange(n_t * u), u)
+    else:
+        rows, pos = np.nonzero(wanted[:, lanes_used])
+    lanes = lanes_used[pos]
+    lower, upper = lower[rows, pos], upper[rows, pos]  # [P, C], [P] of the wanted (point, lane) pairs
+    k = min(INDEX_RUNS, n_runs)
+    if k < n_runs:
+        part = np.argpartition(lower, k, axis=1)
+        runs = np.sort(part[:, :k], axis=1)  # [P, K] in lane order: ties go to the earlier segment
+        certain = np.take_along_axis(lower, part[:, k:k + 1], axis=1)[:, 0] > upper
+    else:
+        runs, certain = np.broadcast_to(np.arange(n_runs), (len(rows), n_runs)), np.ones(len(rows), dtype=bool)
+    xp = x[rows]
+    s_m, d_m, heading = _refine_runs(xp, lanes, runs, g, index)
+    if not certain.all():  # more runs than K may hold the nearest segment: every run the bound leaves
+        bad = np.flatnonzero(~certain)
+        m = int(np.max(np.sum(lower[bad] <= upper[bad, None], axis=1)))
+        runs = np.sort(np.argsort(lower[bad], axis=1)[:, :m], axis=1)
+        s_m[bad], d_m[bad], heading[bad] = _refine_runs(xp[bad], lanes[bad], runs, g, index)
+    out[0][rows, lanes], out[1][rows, lanes], out[2][rows, lanes] = s_m, d_m, heading
+    return out[0], out[1], out[2]
+
+
+def _refine_runs(xp: np.ndarray, lanes: np.ndarray, runs: np.ndarray, g: Segments, index: LaneIndex
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """[P] s, d, tangent heading on the nearest segment among `runs` [P, K] of each pair's lane, in the
+    float64 arithmetic and tie rule of project_to_segments (column by column: the same values)."""
+    n = len(xp)
+    ax, ay, sx, sy, len2, lo, hi = (c[lanes[:, None], runs].reshape(n, -1) for c in index.run_cols)  # [P, K*S]
+    rx, ry = xp[:, 0:1] - ax, xp[:, 1:2] - ay
+    t_c = np.minimum(np.maximum((rx * sx + ry * sy) / len2, lo), hi)
+    ex, ey = rx - t_c * sx, ry - t_c * sy
+    dist2_c = ex**2 + ey**2
+    dist2_c[~index.run_valid[lanes[:, None], runs].reshape(n, -1)] = np.inf
+    best = np.argmax(dist2_c <= dist2_c.min(axis=1, keepdims=True) * (1.0 + TIE_REL) + TIE_ABS_M2, axis=1)  # [P]
+    pick = np.arange(n)
+    seg_id = index.run_seg[lanes[:, None], runs].reshape(n, -1)[pick, best]
+    q, tk = g.pack64[lanes * g.n_seg + seg_id], t_c[pick, best]  # [P, 9], [P]
+    s_m = q[..., 7] + tk * np.sqrt(q[..., 8])
+    tangent = q[..., 2:4] / np.sqrt(q[..., 4])[..., None]  # [P, 2]
+    r = xp - q[..., 0:2] - tk[..., None] * q[..., 2:4]
+    d_m = tangent[..., 0] * r[..., 1] - tangent[..., 1] * r[..., 0]
+    return s_m, d_m, np.arctan2(tangent[..., 1], tangent[..., 0])
+
 @dataclass(frozen=True, eq=False)
 class JunctionArrays:
     """An intersection's geometry as the feature code reads it, computed once per junction."""

@@ -25,6 +25,13 @@ frame's prediction is its last (with `exit_goal_id`); later frames of that id ge
 as a new vehicle. A jump no vehicle can make (faster than MAX_SPEED_MPS) resets its history.
 Torch's thread count is process-wide: every update runs on the predictor's `threads` and gives the
 caller's setting back.
+
+Lanes that cannot matter to a vehicle are skipped (`skip_far_lanes`): those of an entrance none of whose
+lanes has it in its scope, and, once it is on one entrance's approach (before the entry, heading along),
+those of every other entrance. A vehicle's lanes only ever shrink, so every lane's GRU state stays exact
+(each lane's GRU runs on its own); a skipped lane gets probability 0 and the attention renormalises over
+the rest. The projection onto the centerlines goes through a spatial index (intent.features.LaneIndex),
+which gives the same segments as projecting onto every segment.
 """
 
 from __future__ import annotations
@@ -44,8 +51,9 @@ from netgen.errors import InputError
 from netgen.geometry import arc_length_m
 from netgen.intersection import Intersection
 from intent.batch import Batch
-from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, goal_state, goal_vectors,
-                             lane_state, lane_vectors, project_to_lanes, state_change_per_s)
+from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, LaneIndex, goal_state,
+                             goal_vectors, lane_state, lane_vectors, project_indexed, project_to_lanes,
+                             state_change_per_s)
 from intent.model import State, StepNetwork, goal_log_probs
 from intent.model_config import PRETRAINED, READOUTS  # PRETRAINED re-exported: intent.predictor.PRETRAINED is public
 
@@ -130,11 +138,12 @@ class _Frame:
     t_s: float
     xy_m: np.ndarray  # [2]
     heading_rad: float
-    lane: np.ndarray  # [L, 3] LANE_STATE
+    lane: np.ndarray  # [L, 3] LANE_STATE, NaN on the lanes not projected at this frame
     goal: np.ndarray  # [G, 4] GOAL_STATE
     step: int  # model steps since the chain began
     chunks: dict[int, tuple]  # first step of each live history chunk -> its GRU states after this frame,
-    # (h_lane [L, H] | None, h_goal [G, H] | None) float32
+    # (h_lane [L', H] | None, h_goal [G, H] | None) float32 over the frame's `lanes`
+    lanes: np.ndarray | None = None  # [L'] the lanes scored at this frame, ascending (None: all)
 
 
 @dataclass
@@ -142,7 +151,7 @@ class _Plan:
     """The history chunks one update steps, as the step network's index inputs (intent.onnx_export)."""
 
     keys: list[tuple[int, int]]  # (frame index, chunk start) of each row of the states out: continuing, then new
-    states: list[tuple]  # the continuing chunks' states before the step: (h_lane [L, H], h_goal [G, H])
+    states: list[tuple]  # the continuing chunks' states before the step: (h_lane [L', H], h_goal [G, H], lanes)
     chunk_vehicle: np.ndarray  # [B] frame index of each continuing chunk
     fresh_vehicle: np.ndarray  # [F] frame index of each chunk that starts here
     readout: np.ndarray  # [V] row of the states out whose prediction counts for each frame
@@ -152,6 +161,7 @@ class _Plan:
 class _Vehicle:
     frames: list[_Frame] = field(default_factory=list)  # the last model step or so, oldest first
     entered: bool = False  # has been inside the junction's outline
+    lanes: np.ndarray | None = None  # [L] bool, the lanes it may still drive (skip_far_lanes); None: all
 
 
 @dataclass(frozen=True, eq=False)
@@ -227,12 +237,15 @@ class Predictor:
     """A trained model and the feature and history settings it was trained with."""
 
     def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch",
-                 threads: int | None = 1):
+                 threads: int | None = 1, skip_far_lanes: bool = True, spatial_index: bool = True):
         """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
         [deploy] extra), the faster: 2 to 4 times on one vehicle (less overhead a call), 1.2 to 1.5 times
         on a hundred (benchmarks/bench_predict.py). `threads`: torch's threads during each update (the
         caller's are given back after; one step is a few small matrices, and more threads only spin on a
-        busy machine); None leaves torch's setting as it is."""
+        busy machine); None leaves torch's setting as it is. `skip_far_lanes`: score only the lanes that can
+        matter to each vehicle (the module docstring; probabilities within 1e-3 of all lanes, the skipped
+        ones 0; needs the step network, i.e. a GRU, a lane branch and a goal encoder). `spatial_index`: project
+        through intent.features.LaneIndex (the same values) rather than onto every segment."""
         from intent.baselines import KNNBaseline
 
         if isinstance(model, KNNBaseline):
@@ -262,21 +275,27 @@ class Predictor:
         self.window_steps = config.train.window_steps
         self.hop = max(1, self.window_steps // 2)
         self.temporal = bool(config.model.temporal)
+        self.skip_far_lanes = bool(skip_far_lanes) and self.step_network is not None
+        self.spatial_index = bool(spatial_index)
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch",
-                        threads: int | None = 1) -> "Predictor":
+                        threads: int | None = 1, skip_far_lanes: bool = True, spatial_index: bool = True
+                        ) -> "Predictor":
         from intent.checkpoint import load_model
 
         model, config, _ = load_model(Path(path))
-        return cls(model, config, goal_readout=goal_readout, backend=backend, threads=threads)
+        return cls(model, config, goal_readout=goal_readout, backend=backend, threads=threads,
+                   skip_far_lanes=skip_far_lanes, spatial_index=spatial_index)
 
     @classmethod
-    def pretrained(cls, *, backend: str = "torch", threads: int | None = 1) -> "Predictor":
+    def pretrained(cls, *, backend: str = "torch", threads: int | None = 1, skip_far_lanes: bool = True,
+                   spatial_index: bool = True) -> "Predictor":
         """The model shipped with the package (intent/models/, see its model card)."""
         if not PRETRAINED.is_file():
             raise PredictionError(f"{PRETRAINED}: the pretrained model is not installed with this package")
-        return cls.from_checkpoint(PRETRAINED, backend=backend, threads=threads)
+        return cls.from_checkpoint(PRETRAINED, backend=backend, threads=threads, skip_far_lanes=skip_far_lanes,
+                                   spatial_index=spatial_index)
 
     def stream(self, junction: Intersection, *, scope_m: float = SCOPE_M, max_gap_s: float = MAX_GAP_S) -> "Stream":
         return Stream(self, junction, scope_m=scope_m, max_gap_s=max_gap_s)
@@ -334,6 +353,12 @@ class Stream:
         self.lane_goal = np.eye(len(junction.goals), dtype=np.float32)[junction.lane_goal_index]  # [L, G] one-hot
         self.lane_goal_t = torch.from_numpy(self.lane_goal)
         self.lane_length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in junction.lanes])  # [L]
+        self.entry_s_m = np.array([v.entry_s_m for v in junction.lanes])  # [L]
+        self.index = LaneIndex.of(self.arrays.segments) if predictor.spatial_index else None
+        entrances = list(dict.fromkeys(v.entrance_id for v in junction.lanes))
+        self.lane_entrance = np.array([entrances.index(v.entrance_id) for v in junction.lanes])  # [L]
+        self.lane_entrance_1hot = np.eye(len(entrances), dtype=np.int64)[self.lane_entrance]  # [L, E]
+        self._lane_goal_of: dict[bytes, tuple[np.ndarray, torch.Tensor]] = {}  # lane subset -> its lane_goal
         self.outline = Outline.of(junction.outline_xy_m)
         self.goal_lines = GoalLines.of(np.stack([g.line_xy_m for g in junction.goals]),
                                        np.array([g.heading_rad for g in junction.goals]))
@@ -380,11 +405,20 @@ class Stream:
 
     def _predict(self, t_s: float, ids: list[str], xy: np.ndarray, heading: np.ndarray) -> dict[str, Prediction]:
         """The predictions of the accepted vehicles of an update in the scope; the others are forgotten."""
-        s_m, d_m, tangent = projected = project_to_lanes(self.arrays, xy, PROJECT_CHUNK)  # [V, L] each
+        allowed = None
+        if self.p.skip_far_lanes:
+            full = np.ones(len(self.lane_ids), dtype=bool)
+            allowed = np.array([full if veh is None or veh.lanes is None else veh.lanes
+                                for veh in map(self.vehicles.get, ids)])  # [V, L]
+        s_m, d_m, tangent = projected = self._project(xy, allowed)  # [V, L] each, NaN off `allowed`
         unknown = np.isnan(heading)
-        if unknown.any():  # a first frame without a heading: the nearest virtual lane's direction
-            heading[unknown] = tangent[unknown, np.abs(d_m[unknown]).argmin(axis=1)]
+        if unknown.any():  # a first frame without a heading (a new vehicle: every lane projected): the nearest
+            heading[unknown] = tangent[unknown, np.abs(d_m[unknown]).argmin(axis=1)]  # virtual lane's direction
         inside = self._in_scope(s_m, d_m)
+        if allowed is not None and not inside.all():  # out of the scope of its own lanes; of another's?
+            again = np.flatnonzero(~inside & ~allowed.all(axis=1))
+            if len(again):
+                inside[again] = self._in_scope(*self._project(xy[again])[:2])
         for vid in np.array(ids, dtype=object)[~inside]:
             self.vehicles.pop(vid, None)
             self._skip("outside_scope")
@@ -392,10 +426,16 @@ class Stream:
         if not ids:
             return {}
         xy, heading = xy[inside], heading[inside]
-        lane = lane_state(self.arrays, xy, heading, tuple(a[inside] for a in projected))  # [V, L, 3]
+        projected = tuple(a[inside] for a in projected)
+        lane = lane_state(self.arrays, xy, heading, projected)  # [V, L, 3]
         goal = goal_state(self.arrays, xy, heading)  # [V, G, 4]
         states, exit_goal = self._life_cycle(ids, xy)
         frames = [self._frame(vid, t_s, xy[i], heading[i], lane[i], goal[i]) for i, vid in enumerate(ids)]
+        if allowed is not None:
+            allowed = self._narrow(allowed[inside], *projected, heading)
+            every = allowed.all(axis=1)
+            for f, row, all_lanes in zip(frames, allowed, every):
+                f.lanes = None if all_lanes else np.flatnonzero(row)
         probs = self._forward(ids, frames)
         out = {}
         for i, (vid, frame, (g, l, u)) in enumerate(zip(ids, frames, probs)):
@@ -409,10 +449,33 @@ class Stream:
                 continue
             veh = self.vehicles.setdefault(vid, _Vehicle())
             veh.entered = states[i] is VehicleState.INSIDE
+            if allowed is not None:
+                veh.lanes = allowed[i]
             veh.frames.append(frame)
             keep = t_s - (self.p.span_steps + STEP_TOLERANCE) * self.p.step_s
             veh.frames = [f for f in veh.frames if f.t_s >= keep]
         return out
+
+    def _project(self, xy: np.ndarray, wanted: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """[V, L] s, d and tangent heading of [V, 2] positions on the lanes `wanted` marks ([V, L]; None: all),
+        NaN on the others (without the spatial index every lane is projected)."""
+        if self.index is None:
+            return project_to_lanes(self.arrays, xy, PROJECT_CHUNK)
+        return project_indexed(xy, self.arrays.segments, self.index, wanted)
+
+    def _narrow(self, allowed: np.ndarray, s_m: np.ndarray, d_m: np.ndarray, tangent: np.ndarray,
+                heading: np.ndarray) -> np.ndarray:
+        """[V, L] the lanes each vehicle may still drive, of its `allowed` [V, L]: those of the one entrance
+        whose approach it is on (in a lane's scope before its entry, heading along it), else of the entrances
+        with a lane it is in the scope of; where that leaves none, `allowed` as it was. From [V, L] projections."""
+        near = (np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m) & (s_m <= self.lane_length_m + self.scope_m)
+        ahead = near & (s_m <= self.entry_s_m) & (np.cos(heading[:, None] - tangent) > 0)
+        on_approach = (ahead @ self.lane_entrance_1hot) > 0  # [V, E]
+        keep = np.where((on_approach.sum(axis=1) == 1)[:, None], on_approach, (near @ self.lane_entrance_1hot) > 0)
+        narrowed = allowed & keep[:, self.lane_entrance]
+        none = ~narrowed.any(axis=1)
+        narrowed[none] = allowed[none]
+        return narrowed
 
     def _in_scope(self, s_m: np.ndarray, d_m: np.ndarray) -> np.ndarray:
         """[V] within scope_m of some virtual lane, between its ends (which reach up- and downstream of the
@@ -435,7 +498,7 @@ class Stream:
     def _after_exit(self, t_s: float, gone: list[tuple[str, np.ndarray]]) -> None:
         """Frames of vehicles that crossed a goal line: no prediction; one that left the scope is forgotten."""
         xy = np.array([p for _, p in gone])
-        s_m, d_m, _ = project_to_lanes(self.arrays, xy, PROJECT_CHUNK)
+        s_m, d_m, _ = self._project(xy)
         for (vid, p), in_scope in zip(gone, self._in_scope(s_m, d_m)):
             if in_scope:
                 self.exited[vid] = (t_s, p)
@@ -533,18 +596,51 @@ class Stream:
                               self.arrays.connector_m if p.entry_s else None).astype(np.float32)  # [V, L, F]
         goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.array([b.goal for b in bases]), dt,
                                                            GOAL_STATE_ANGLES)).astype(np.float32)  # [V, G, F]
-        plan = self._plan(frames)
         run = self._run_model if p.step_network is None else self._run_onnx if p.session is not None else self._run_step
-        goal, lane, slot, h_l, h_g = run(lane_x, goal_x, plan)
-        for f in frames:
-            f.chunks = {}
-        if p.temporal:
-            for r, (i, c) in enumerate(plan.keys):
-                frames[i].chunks[c] = (None if h_l is None else h_l[r], None if h_g is None else h_g[r])
-        if not np.all(np.isfinite(goal)):
-            raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
-        return [(goal[i], None if lane is None else lane[i], None if slot is None else slot[i])
-                for i in range(len(frames))]
+        out: list[tuple] = [()] * len(frames)
+        for rows, lanes in self._groups(frames):  # one batched step per set of lanes scored (one: all of them)
+            group = [frames[i] for i in rows]
+            plan = self._plan(group)
+            lane_goal, lane_goal_t = self._lane_goal_for(lanes)
+            if lanes is None:
+                x_l = lane_x if len(rows) == len(frames) else lane_x[rows]
+            else:
+                x_l = lane_x[rows[:, None], lanes]  # [V', L', F]
+            goal, lane, slot, h_l, h_g = run(x_l, goal_x if lanes is None and len(rows) == len(frames) else goal_x[rows],
+                                             plan, lanes, lane_goal, lane_goal_t)
+            for f in group:
+                f.chunks = {}
+            if p.temporal:
+                for r, (i, c) in enumerate(plan.keys):
+                    group[i].chunks[c] = (None if h_l is None else h_l[r], None if h_g is None else h_g[r], lanes)
+            if not np.all(np.isfinite(goal)):
+                raise PredictionError(f"{self.junction.intersection_id}: the model gave non-finite probabilities")
+            if lane is not None and lanes is not None:  # the skipped lanes' probability is 0
+                full = np.zeros((len(rows), len(self.lane_ids)), dtype=lane.dtype)
+                full[:, lanes] = lane
+                lane = full
+            for k, i in enumerate(rows):
+                out[i] = (goal[k], None if lane is None else lane[k], None if slot is None else slot[k])
+        return out
+
+    def _groups(self, frames: list[_Frame]) -> list[tuple[np.ndarray, np.ndarray | None]]:
+        """The frames' indices per set of lanes scored, with that set ([L'] ascending; None: every lane)."""
+        if all(f.lanes is None for f in frames):
+            return [(np.arange(len(frames)), None)]
+        by_key: dict[bytes | None, list[int]] = {}
+        for i, f in enumerate(frames):
+            by_key.setdefault(None if f.lanes is None else f.lanes.tobytes(), []).append(i)
+        return [(np.array(rows), frames[rows[0]].lanes) for rows in by_key.values()]
+
+    def _lane_goal_for(self, lanes: np.ndarray | None) -> tuple[np.ndarray, torch.Tensor]:
+        """The [L', G] lane -> exit one-hot of a set of lanes, as numpy and torch (kept per set)."""
+        if lanes is None:
+            return self.lane_goal, self.lane_goal_t
+        key = lanes.tobytes()
+        if key not in self._lane_goal_of:
+            sub = np.ascontiguousarray(self.lane_goal[lanes])
+            self._lane_goal_of[key] = (sub, torch.from_numpy(sub))
+        return self._lane_goal_of[key]
 
     def _plan(self, frames: list[_Frame]) -> _Plan:
         """Which history chunks this update steps: those of each frame's chain still live, and one that starts
@@ -564,33 +660,44 @@ class Stream:
         return _Plan(keys, [st for _, _, st in continuing], np.array([i for i, _, _ in continuing], dtype=np.int64),
                      np.array([i for i, _ in fresh], dtype=np.int64), np.array([row[k] for k in used], dtype=np.int64))
 
-    def _states_before(self, plan: _Plan, part: int, n: int) -> np.ndarray:
-        """[B, n, H] the continuing chunks' states of one element kind (0 lanes, 1 goals)."""
+    def _states_before(self, plan: _Plan, part: int, n: int, lanes: np.ndarray | None = None) -> np.ndarray:
+        """[B, n, H] the continuing chunks' states of one element kind (0 lanes, 1 goals); of lanes, those of
+        `lanes` (None: all), which a chunk's lanes always hold (a vehicle's lanes only shrink)."""
         hidden = self.p.config.model.hidden
         if not plan.states:
             return np.zeros((0, n, hidden), dtype=np.float32)
-        return np.array([st[part] for st in plan.states])
+        if part == 1:
+            return np.array([st[1] for st in plan.states])
+        return np.array([st[0] if held is lanes or held is not None and np.array_equal(held, lanes)
+                         else st[0][lanes] if held is None else st[0][np.searchsorted(held, lanes)]
+                         for *st, held in plan.states])
 
-    def _run_step(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
+    def _run_step(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan, lanes: np.ndarray | None,
+                  lane_goal: np.ndarray, lane_goal_t: torch.Tensor) -> tuple:
         """(goal [V, G], lane [V, L] | None, slot [V] | None, h_l [C, L, H] | None, h_g [C, G, H] | None) of
-        the step network (intent.model.StepNetwork) in torch; C = continuing chunks, then new ones."""
-        inputs = (lane_x, goal_x, self._states_before(plan, 0, lane_x.shape[1]),
+        the step network (intent.model.StepNetwork) in torch, over the lanes `lanes` (L of them; None: all);
+        C = continuing chunks, then new ones."""
+        inputs = (lane_x, goal_x, self._states_before(plan, 0, lane_x.shape[1], lanes),
                   self._states_before(plan, 1, goal_x.shape[1]), plan.chunk_vehicle, plan.fresh_vehicle, plan.readout)
         with torch.inference_mode():
-            goal, lane, h_l, h_g, *slot = self.p.step_network(*map(torch.from_numpy, inputs), self.lane_goal_t)
+            goal, lane, h_l, h_g, *slot = self.p.step_network(*map(torch.from_numpy, inputs), lane_goal_t)
         return goal.numpy(), lane.numpy(), slot[0].numpy() if slot else None, h_l.numpy(), h_g.numpy()
 
-    def _run_onnx(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
-        """As _run_step, through the exported step network (intent.onnx_export) in onnxruntime."""
-        feed = {"lane_x": lane_x, "goal_x": goal_x, "h_lane": self._states_before(plan, 0, lane_x.shape[1]),
+    def _run_onnx(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan, lanes: np.ndarray | None,
+                  lane_goal: np.ndarray, lane_goal_t: torch.Tensor) -> tuple:
+        """As _run_step, through the exported step network (intent.onnx_export) in onnxruntime, whose lane axis
+        is dynamic."""
+        feed = {"lane_x": lane_x, "goal_x": goal_x, "h_lane": self._states_before(plan, 0, lane_x.shape[1], lanes),
                 "h_goal": self._states_before(plan, 1, goal_x.shape[1]), "chunk_vehicle": plan.chunk_vehicle,
-                "fresh_vehicle": plan.fresh_vehicle, "readout": plan.readout, "lane_goal": self.lane_goal}
+                "fresh_vehicle": plan.fresh_vehicle, "readout": plan.readout, "lane_goal": lane_goal}
         goal, lane, h_l, h_g, *slot = self.p.session.run(None, feed)
         return goal, lane, slot[0] if slot else None, h_l, h_g
 
-    def _run_model(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan) -> tuple:
+    def _run_model(self, lane_x: np.ndarray, goal_x: np.ndarray, plan: _Plan, lanes: np.ndarray | None,
+                   lane_goal: np.ndarray, lane_goal_t: torch.Tensor) -> tuple:
         """As _run_step, through the model's own forward pass, for the variants the step network does not
-        cover (no GRU, no lane branch or no goal encoder): every chunk is an item of its own."""
+        cover (no GRU, no lane branch or no goal encoder): every chunk is an item of its own, every lane
+        scored (`lanes` is None)."""
         p, rows = self.p, np.concatenate([plan.chunk_vehicle, plan.fresh_vehicle])
         lane_x, goal_x = lane_x[rows][:, None], goal_x[rows][:, None]  # [C, 1, L|G, F]
         c, n_l, n_g = len(rows), lane_x.shape[2], goal_x.shape[2]

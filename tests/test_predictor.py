@@ -24,14 +24,14 @@ pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend: str = "torch",
-               features: FeatureConfig = FeatureConfig()) -> Predictor:
+               features: FeatureConfig = FeatureConfig(), skip_far_lanes: bool = True) -> Predictor:
     config = replace(with_train(resolve(name, None), window_steps=window_steps), features=features)
     torch.manual_seed(seed)
     model = build_model(config.model, lane_feature_names(features))
     for enc in (model.lane_encoder, model.goal_encoder):  # a realistic scale, so that features matter
         if enc is not None:
             enc.std.fill_(10.0)
-    return Predictor(model, config, backend=backend)
+    return Predictor(model, config, backend=backend, skip_far_lanes=skip_far_lanes)
 
 
 NO_ORT = importlib.util.find_spec("onnxruntime") is None
@@ -45,7 +45,7 @@ def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, na
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1, step_s=0.04)
     features = FeatureConfig(lane_entry_s=entry_s)
     f = select_trajectories(load_split(data, "test", features, progress=False)[0], np.array([0, 1, 2]))
-    p = _predictor(name, window_steps, backend=backend, features=features)
+    p = _predictor(name, window_steps, backend=backend, features=features, skip_far_lanes=False)  # every lane
     (expected,) = predict(p.model, [f], history_steps=window_steps, progress=False)
     junction = read_map(data, f.intersection_id)
     col, offsets = sorted_columns(read_frames(data, f.intersection_id))
