@@ -23,6 +23,7 @@ from intent.batch import Batch, collate, history_refs, history_segments
 from intent.data import IntersectionFeatures, frame_columns, load_split, release_pages
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, layout_of, summarize
 from intent.model import IntentModel, Output, goal_log_probs
+from intent.reachability_metrics import unreachable_exit
 from netgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
@@ -180,6 +181,7 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
     layouts = {p.feats.intersection_id: layout_of(read_map(data_dir, p.feats.intersection_id).meta) for p in preds}
     result = summarize(preds, split=split, model=config.model.name, max_time_to_entry_s=max_time_to_entry_s,
                        layouts=layouts)
+    result["unreachable_exit"] = unreachable_exit(data_dir, preds, max_time_to_entry_s=max_time_to_entry_s)
     return {**result, "goal_readout": readout}, preds
 
 

@@ -40,6 +40,7 @@ from __future__ import annotations
 import numpy as np
 
 from intent.features import GOAL_FEATURES
+from intent.reachability_metrics import format_unreachable
 
 HEADLINE_MAX_TIME_TO_ENTRY_S = 3.0
 TURN_DEG = 35.0  # a heading change of at least this from entry to exit is a turn
@@ -358,6 +359,8 @@ def format_summary(r: dict) -> str:
                      + ("" if row["goal_off_lane"] is None else f"  off lane {_fmt(row['goal_off_lane'])}, "
                         f"among its exits {_fmt(row['goal_recall_among_lane_exits'])}"))
     lines.append("")
+    if r.get("unreachable_exit"):  # the lane from position and map, beside by_open_exits' recorded lane
+        lines += format_unreachable(r["unreachable_exit"])
     lines.append(f"calibration of the top-1 probability in the window {'':2s}{'NLL':>7s} {'ECE':>7s} {'mean p':>7s} {'recall':>7s}")
     for name in ("goal", "lane"):
         c = r[f"{name}_calibration"]

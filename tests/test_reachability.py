@@ -96,3 +96,49 @@ def test_every_reader_lists_an_approach_lane_in_its_entrance_next_to_its_neighbo
         gap_m = float(np.linalg.norm(tail[ap.lane_ids[a]] - tail[ap.lane_ids[b]]))
         assert 2.0 < gap_m < 5.0, (ap.lane_ids[a], ap.lane_ids[b], gap_m)  # one lane width apart
     assert ap.changes.max() >= 2  # a 5-lane entrance: more than one change apart
+
+
+def test_the_summary_counts_top1_exits_the_lane_cannot_reach_per_class_of_lane():
+    from intent.reachability_metrics import frame_flags, unreachable_summary
+
+    # three frames on the three-lane approach: in_0 (south only), in_2 (east, north), on no lane
+    on = np.array([[1, 0, 0], [0, 1, 1], [0, 0, 0]], dtype=bool)
+    by = np.array([[1, 1, 0], [1, 1, 1], [0, 0, 0]], dtype=bool)
+    top = np.array([1, 0, 2])  # east from in_0 (one change away), south from in_2 (two away), north on no lane
+    truth = np.array([0, 2, 2])
+    s = unreachable_summary(frame_flags(on, by, top, truth))
+    one, two, more = s["by_lane_exits"]
+    assert (one["frames"], one["top1_unreachable"], one["top1_unreachable_after_lane_changes"]) == (1, 1, 0)
+    assert (two["frames"], two["top1_unreachable"], two["top1_unreachable_after_lane_changes"]) == (1, 1, 0)
+    assert more["frames"] == 0 and more["top1_unreachable_share"] is None
+    assert (s["frames"], s["frames_on_no_lane"], s["on_a_lane"]["top1_unreachable_share"]) == (3, 1, 1.0)
+    assert s["on_a_lane"]["truth_unreachable"] == 0
+
+
+def test_unreachable_exit_of_an_evaluation_reads_the_lane_from_recorded_positions(tmp_path):
+    """Fixture junctions: one lane per entrance, leading to every other arm. A model that always names the
+    entrance's own arm (no virtual lane goes back) is unreachable on every frame; the true exit never is."""
+    from intent.data import load_split
+    from intent.evaluate import FramePredictions
+    from intent.features import FeatureConfig
+    from intent.reachability_metrics import unreachable_exit
+    from intent_fixtures import write_fixture_dataset
+    from simgen.dataset import read_map
+
+    data = write_fixture_dataset(tmp_path / "data", n_per_lane=1)
+    feats = [f for f in load_split(data, "all", FeatureConfig(), progress=False) if f.intersection_id in ("t3a", "x4a")]
+    preds = []
+    for truth_first in (True, False):
+        for f in feats:
+            inter = read_map(data, f.intersection_id)
+            own_arm = np.array([inter.goal_index("out" + v.entrance_id[2:]) for v in inter.lanes])[f.lane_label]
+            pick = np.repeat(f.goal_label, np.diff(f.traj_start)) if truth_first else own_arm
+            prob = np.zeros(f.goal_x.shape[:2], dtype=np.float32)
+            prob[np.arange(len(prob)), pick] = 1.0
+            preds.append(FramePredictions(f, prob, None))
+    right = unreachable_exit(data, preds[:2], max_time_to_entry_s=3.0)
+    wrong = unreachable_exit(data, preds[2:], max_time_to_entry_s=3.0)
+    assert right["frames"] == wrong["frames"] > 0 and right["frames_on_no_lane"] == 0
+    assert right["on_a_lane"]["top1_unreachable"] == 0 and right["on_a_lane"]["truth_unreachable"] == 0
+    assert wrong["on_a_lane"]["top1_unreachable_share"] == 1.0
+    assert [r["exits"] for r in wrong["by_lane_exits"] if r["frames"]] == ["2", "3+"]  # t3a's lanes: 2, x4a's: 3
