@@ -6,6 +6,8 @@ counter-clockwise from +x. P is the number of polyline points, N the number of q
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 
@@ -129,3 +131,19 @@ def offset_polyline(xy_m: np.ndarray, offset_m: float) -> np.ndarray:
     cos_half = np.ones(len(xy_m))
     cos_half[1:-1] = np.clip(np.sum(vert[1:-1] * normals[:-1], axis=1), 0.5, 1.0)
     return xy_m + offset_m * vert / cos_half[:, None]
+
+
+def road_polygons(lane_shapes: Sequence[tuple[np.ndarray, float]]) -> list[np.ndarray]:
+    """Lane centre lines with widths -> (P, 2) outlines of the lane surfaces (flat ends)."""
+    from shapely.geometry import LineString
+
+    polys = []
+    for shape, width_m in lane_shapes:
+        shape = np.asarray(shape, dtype=float)[:, :2]
+        if len(shape) < 2 or arc_length_m(shape)[-1] <= 0:
+            continue
+        area = LineString(shape).buffer(width_m / 2.0, cap_style="flat")
+        for part in getattr(area, "geoms", [area]):
+            if not part.is_empty:
+                polys.append(np.asarray(part.exterior.coords))
+    return polys

@@ -20,6 +20,55 @@ from netgen.safe_read import load_json
 AV2_ARCHIVE_PREFIX = "log_map_archive_"
 
 
+def catalogue_junction(net_path: Path) -> str | None:
+    """The junction a library catalogue (catalogue.json up to three folders above the net) lists for this net."""
+    item = catalogue_item(net_path)
+    return None if item is None or item.get("junction") is None else str(item["junction"])
+
+
+def catalogue_item(net_path: Path) -> dict | None:
+    """The library catalogue's entry for this net, if a catalogue.json up to three folders above lists it."""
+    target = Path(net_path).resolve()
+    for folder in list(target.parents)[:3]:
+        catalogue = folder / "catalogue.json"
+        if not catalogue.is_file():
+            continue
+        try:
+            data = load_json(catalogue, what="a catalogue")
+        except (OSError, InputError):  # unreadable, too large, not UTF-8 or JSON: no catalogue to go by
+            return None
+        items = data.get("intersections", []) if isinstance(data, dict) else data
+        for item in items if isinstance(items, list) else []:
+            if isinstance(item, dict) and "net" in item and (folder / str(item["net"])).resolve() == target:
+                return item
+    return None
+
+
+def pick_junction(net_path: Path, junction_id: str | None) -> str:
+    """The junction to draw: the given one, else the library catalogue's, else the cluster a
+    `netgen synth` junction.json names, else `C`, else the only intersection (a roundabout counts as one)."""
+    from netgen.sumo_net import discover_intersections
+    from netgen.synth_cluster import synth_cluster_junction
+
+    if junction_id is not None:
+        return junction_id
+    listed = catalogue_junction(net_path)
+    if listed is not None:
+        return listed
+    drawn = synth_cluster_junction(net_path)
+    if drawn is not None:
+        return drawn
+    found = discover_intersections(net_path, clusters=True)
+    if "C" in found:
+        return "C"
+    if len(found) == 1:
+        return found[0]
+    if not found:
+        raise InputError(f"{net_path}: no junction where a vehicle has a choice")
+    raise InputError(f"{net_path}: {len(found)} intersections; pick one with --junction "
+                     f"(e.g. {', '.join(found[:5])})")
+
+
 def load_intersection(path: str | Path, junction_id: str | None = None) -> Intersection:
     """The intersection of a map file (InputError naming the file when it has none, or several and no id)."""
     path = Path(path)
@@ -27,7 +76,6 @@ def load_intersection(path: str | Path, junction_id: str | None = None) -> Inter
         raise InputError(f"{path}: no such map file")
     name = path.name.lower()
     if name.endswith((".net.xml", ".net.xml.gz")):
-        from netgen.show import catalogue_item, pick_junction
         from netgen.sumo_net import read_intersection
 
         junction = pick_junction(path, junction_id)
@@ -113,7 +161,6 @@ def load_intersections(path: str | Path, junction_id: str | None = None) -> list
     if not path.is_file():
         raise InputError(f"{path}: no such map file")
     if name.endswith((".net.xml", ".net.xml.gz")):
-        from netgen.show import catalogue_junction
         from netgen.sumo_net import discover_intersections
         from netgen.synth_cluster import synth_cluster_junction
 
@@ -158,7 +205,7 @@ def lane_polygons(path: str | Path, center_xy_m: np.ndarray, radius_m: float) ->
     map-model JSON, which keeps no lane surfaces)."""
     path = Path(path)
     if path.name.lower().endswith((".net.xml", ".net.xml.gz")):
-        from netgen.show import road_polygons
+        from netgen.geometry import road_polygons
         from netgen.sumo_net import lane_shapes
 
         return road_polygons(lane_shapes(path, center_xy_m, radius_m))

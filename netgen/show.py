@@ -21,7 +21,6 @@ from netgen.errors import InputError
 from netgen.geometry import arc_length_m, offset_polyline, point_at_s
 from netgen.intersection import Intersection
 from netgen.io import FIGURE, atomic_path, check_output_file
-from netgen.safe_read import load_json
 
 ROAD_FACE = "#dcdcdc"
 JUNCTION_FACE = "#c9c9c9"
@@ -38,22 +37,6 @@ def goal_colors(count: int) -> list:
 
     cmap = colormaps["tab10" if count <= 10 else "tab20"]
     return [cmap(j % cmap.N) for j in range(count)]
-
-
-def road_polygons(lane_shapes: Sequence[tuple[np.ndarray, float]]) -> list[np.ndarray]:
-    """Lane centre lines with widths -> (P, 2) outlines of the lane surfaces (flat ends)."""
-    from shapely.geometry import LineString
-
-    polys = []
-    for shape, width_m in lane_shapes:
-        shape = np.asarray(shape, dtype=float)[:, :2]
-        if len(shape) < 2 or arc_length_m(shape)[-1] <= 0:
-            continue
-        area = LineString(shape).buffer(width_m / 2.0, cap_style="flat")
-        for part in getattr(area, "geoms", [area]):
-            if not part.is_empty:
-                polys.append(np.asarray(part.exterior.coords))
-    return polys
 
 
 def _slice_by_arc(xy_m: np.ndarray, s_from_m: float, s_to_m: float) -> np.ndarray:
@@ -141,55 +124,6 @@ class ShowConfig:
                                                   "in metres")
     dpi: int = config_field(150, "resolution of a .png in dots per inch")
     width_in: float = config_field(7.0, "figure width in inches")
-
-
-def catalogue_junction(net_path: Path) -> str | None:
-    """The junction a library catalogue (catalogue.json up to three folders above the net) lists for this net."""
-    item = catalogue_item(net_path)
-    return None if item is None or item.get("junction") is None else str(item["junction"])
-
-
-def catalogue_item(net_path: Path) -> dict | None:
-    """The library catalogue's entry for this net, if a catalogue.json up to three folders above lists it."""
-    target = Path(net_path).resolve()
-    for folder in list(target.parents)[:3]:
-        catalogue = folder / "catalogue.json"
-        if not catalogue.is_file():
-            continue
-        try:
-            data = load_json(catalogue, what="a catalogue")
-        except (OSError, InputError):  # unreadable, too large, not UTF-8 or JSON: no catalogue to go by
-            return None
-        items = data.get("intersections", []) if isinstance(data, dict) else data
-        for item in items if isinstance(items, list) else []:
-            if isinstance(item, dict) and "net" in item and (folder / str(item["net"])).resolve() == target:
-                return item
-    return None
-
-
-def pick_junction(net_path: Path, junction_id: str | None) -> str:
-    """The junction to draw: the given one, else the library catalogue's, else the cluster a
-    `netgen synth` junction.json names, else `C`, else the only intersection (a roundabout counts as one)."""
-    from netgen.sumo_net import discover_intersections
-    from netgen.synth_cluster import synth_cluster_junction
-
-    if junction_id is not None:
-        return junction_id
-    listed = catalogue_junction(net_path)
-    if listed is not None:
-        return listed
-    drawn = synth_cluster_junction(net_path)
-    if drawn is not None:
-        return drawn
-    found = discover_intersections(net_path, clusters=True)
-    if "C" in found:
-        return "C"
-    if len(found) == 1:
-        return found[0]
-    if not found:
-        raise InputError(f"{net_path}: no junction where a vehicle has a choice")
-    raise InputError(f"{net_path}: {len(found)} intersections; pick one with --junction "
-                     f"(e.g. {', '.join(found[:5])})")
 
 
 def render(net_path: Path, out_path: Path, junction_id: str | None = None, config: ShowConfig = ShowConfig()) -> Path:

@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
 
-from netgen import safe_read
+import netgen.safe_read as safe_read
 from netgen.errors import InputError
 
 

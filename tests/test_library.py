@@ -21,7 +21,7 @@ from netgen.library import (
     real_entry_id,
     sumo_home,
 )
-from netgen.show import catalogue_junction
+from netgen.load import catalogue_junction
 from netgen.sumo_net import read_intersection
 
 REPO = Path(__file__).resolve().parents[1]

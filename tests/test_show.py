@@ -11,7 +11,8 @@ import pytest
 
 from conftest import build_net
 from netgen.cli import main
-from netgen.show import draw_intersection, goal_colors, road_polygons
+from netgen.geometry import road_polygons
+from netgen.show import draw_intersection, goal_colors
 from netgen.sumo_net import lane_shapes, read_intersection
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
