@@ -66,7 +66,10 @@ class ExitGoal:
 
 @dataclass(frozen=True, eq=False)
 class Entrance:
-    """A road vehicles enter the junction by; `line_xy_m` (2, 2) spans its lanes at the junction."""
+    """A road vehicles enter the junction by; `line_xy_m` (2, 2) spans its lanes at the junction.
+
+    `lane_ids` lists its lanes in order across the road (SUMO by lane index, lane graphs right to left):
+    lanes next to each other in it are lane-change neighbours (netgen.reachability)."""
 
     entrance_id: str
     road_id: str
@@ -83,6 +86,8 @@ class VirtualLane:
     lane and downstream into the exit; the connector itself lies between arc lengths `entry_s_m`
     (where the vehicle enters the junction) and `exit_s_m` (where it crosses the goal line).
     `via_ids` are the source's ids of the connector pieces (SUMO internal lanes, in driving order).
+    `from_lane_id` names the approach lane (the SUMO incoming lane, the lane graph's entrance lane), one
+    of its entrance's `lane_ids`: virtual lanes with the same one share its centerline up to the entry.
     """
 
     lane_id: str
