@@ -127,7 +127,9 @@ def _predictor_rows(junction: Intersection, tracks: Path) -> dict:
     from intent.track_files import read_tracks
 
     cols = read_tracks(tracks)
-    stream = Predictor.pretrained().stream(junction)
+    # every lane scored: skip_far_lanes (the default) drops lanes a vehicle can no longer drive, an
+    # approximation the contract leaves to the consumer (docs/onnx.md)
+    stream = Predictor.pretrained(skip_far_lanes=False).stream(junction)
     out, t = {}, cols["timestamp_s"]
     bounds = np.flatnonzero(np.r_[True, t[1:] != t[:-1], True])
     for a, b in zip(bounds[:-1], bounds[1:]):
@@ -228,3 +230,15 @@ def test_a_vertex_foot_takes_the_earlier_segment_whatever_the_rounding():
                                    atol=1e-6)
         later += int(np.sum(~np.isclose(tangent[:, 0], np.arctan2(before[:, 1], before[:, 0]), atol=1e-9)))
     assert later == 0
+
+
+def test_the_consumer_refuses_a_map_of_another_schema(tmp_path, pretrained_onnx):
+    junction = load_intersection(LIBRARY_JUNCTION)
+    doc = junction.to_dict()
+    doc["schema_version"] = MAP_SCHEMA_VERSION + 1
+    (tmp_path / "junction.json").write_text(json.dumps(doc))
+    _write_tracks(tmp_path / "tracks.csv", junction)
+    run = _run_consumer(tmp_path, pretrained_onnx, tmp_path / "junction.json", tmp_path / "tracks.csv")
+    assert run.returncode == 2
+    assert run.stderr.strip().splitlines() == [
+        f"onnx_consumer: error: map schema_version {MAP_SCHEMA_VERSION + 1}; this consumer reads {MAP_SCHEMA_VERSION}"]
