@@ -348,7 +348,7 @@ def test_a_saved_config_from_before_a_field_reads_as_it_was_trained():
 def test_bad_input_one_line_exit_2(run, data, tmp_path, capsys):
     ckpt = str(run / "best.pt")
     js = tmp_path / "keep.json"
-    js.write_text("untouched")
+    js.write_text('{"generator": "intent eval", "untouched": true}')  # an earlier result: only bad data may stop it
     # another schema version
     other = tmp_path / "v99"
     other.mkdir()
@@ -394,7 +394,7 @@ def test_bad_input_one_line_exit_2(run, data, tmp_path, capsys):
     pq.write_table(table.slice(0, 0), shard_path(empty, "y3t"))
     assert main(["eval", "--data", str(empty), "--checkpoint", ckpt, "--json", str(js), "--no-progress"]) == 2
     assert "no trajectories" in capsys.readouterr().err
-    assert js.read_text() == "untouched"
+    assert js.read_text() == '{"generator": "intent eval", "untouched": true}'
 
 
 def test_cache_dir_keeps_the_dataset_untouched(tmp_path, monkeypatch):
