@@ -45,7 +45,7 @@ from netgen.config import COUNT, NON_NEGATIVE, POSITIVE, SEED, SHARE, Range, Ran
 from netgen.errors import InputError
 from netgen.importer import CutConfig, cut_network, import_network
 from netgen.intersection import Intersection
-from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
+from netgen.io import atomic_write_text, holds_output, json_written_by, output_dir, writer_lock
 from netgen.library import (ARM_GAP_DEG, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, SPLITS, CatalogueEntry,
                             assign_splits, describe, read_catalogue, real_entry_id, stats_table, sumo_home)
 from netgen.options import add_options, long_flag, read_options
@@ -383,18 +383,9 @@ class HarvestReport:
     entries: list[CatalogueEntry]
 
 
-def written_by(path: Path, generator: str) -> bool:
-    """Whether path is a JSON object written by `generator` (a state file such as harvest.json)."""
-    try:
-        data = json.loads(Path(path).read_text())
-    except (OSError, ValueError):
-        return False
-    return isinstance(data, dict) and data.get("generator") == generator
-
-
 def is_harvest(folder: Path) -> bool:
     """Whether folder holds a harvest.json of `netgen harvest`."""
-    return written_by(Path(folder) / HARVEST_JSON, GENERATOR)
+    return json_written_by(Path(folder) / HARVEST_JSON, GENERATOR)
 
 
 def _config_dict(config: HarvestConfig) -> dict:

@@ -26,8 +26,8 @@ from pathlib import Path
 from netgen.config import AT_LEAST_ONE, COUNT, POSITIVE, SEED, SHARE, Range, check_fields, config_field
 from netgen.errors import InputError
 from netgen.harvest import HarvestConfig, catalogue_row, check_split_options, excluded_junctions, harvest, layout_of, \
-    layout_signature, resume_refusal, split_counts, written_by
-from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
+    layout_signature, resume_refusal, split_counts
+from netgen.io import atomic_write_text, holds_output, json_written_by, output_dir, writer_lock
 from netgen.library import (CATALOGUE_CSV, CATALOGUE_JSON, CATALOGUE_SCHEMA_VERSION, CITIES, GENERATOR as SHIPPED,
                             SPLITS, CatalogueEntry, assign_splits, catalogue_csv, sumo_home)
 from netgen.options import long_flag
@@ -97,7 +97,7 @@ class LargeReport:
 
 def is_large_library(folder: Path) -> bool:
     """Whether folder holds a build.json of this command (finished or not)."""
-    return written_by(Path(folder) / BUILD_JSON, GENERATOR)
+    return json_written_by(Path(folder) / BUILD_JSON, GENERATOR)
 
 
 def _config_dict(config: LargeLibraryConfig) -> dict:
