@@ -234,47 +234,53 @@ def project_indexed(xy_m: np.ndarray, g: Segments, index: LaneIndex, wanted: np.
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """project_to_segments through the spatial index: the same segments and values, three [T, L] arrays,
     for the (point, lane) pairs `wanted` marks ([T, L] bool; None: all), NaN elsewhere."""
-    x = xy_m - g.ref  # [T, 2]
-    n_t, n_runs = len(x), index.chord_a.shape[1]
-    out = [np.full((n_t, g.n_lines), np.nan) for _ in range(3)]
-    lanes_used = np.arange(g.n_lines) if wanted is None else np.flatnonzero(wanted.any(axis=0))  # [U]
-    if not n_t or not len(lanes_used):
-        return out[0], out[1], out[2]
-    # The bound: every point's distance to the chords of the lanes asked for, as matrix products (float64:
-    # the expansion loses at most about 1e-16 of |x|^2 + |a|^2, which the slack below covers).
-    u = len(lanes_used)
-    ca, cs = index.chord_a[lanes_used].reshape(-1, 2), index.chord_seg[lanes_used].reshape(-1, 2)  # [U*C, 2]
+    out = [np.full((len(xy_m), g.n_lines), np.nan) for _ in range(3)]
+    if wanted is None:
+        groups = [(np.arange(len(xy_m)), np.arange(g.n_lines))]
+    else:  # points that want the same lanes go together (a stream's vehicles at one entrance)
+        sets, which = np.unique(wanted, axis=0, return_inverse=True)
+        groups = [(np.flatnonzero(which.reshape(-1) == k), np.flatnonzero(row)) for k, row in enumerate(sets)]
+    for rows, lanes in groups:
+        if len(rows) and len(lanes):
+            values = _project_group(xy_m[rows] - g.ref, lanes, g, index)
+            for o, v in zip(out, values):
+                o[rows[:, None], lanes] = v
+    return out[0], out[1], out[2]
+
+
+def _project_group(x: np.ndarray, lanes: np.ndarray, g: Segments, index: LaneIndex
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """[T, U] s, d, tangent heading of T points (about g.ref) on the U lanes `lanes`."""
+    n_t, u, n_runs = len(x), len(lanes), index.chord_a.shape[1]
+    # The bound: the distance to every run's chord, as matrix products (float64: the expansion loses at most
+    # about 1e-16 of |x|^2 + |a|^2, which err2 covers)
+    ca, cs = index.chord_a[lanes].reshape(-1, 2), index.chord_seg[lanes].reshape(-1, 2)  # [U*C, 2]
     x_seg = x @ cs.T - np.sum(ca * cs, axis=1)  # [T, U*C] (x - a) . seg
-    t = np.minimum(np.maximum(x_seg / index.chord_len2_safe[lanes_used].reshape(-1),
-                              index.chord_lo[lanes_used].reshape(-1)), index.chord_hi[lanes_used].reshape(-1))
+    t = np.minimum(np.maximum(x_seg / index.chord_len2_safe[lanes].reshape(-1), index.chord_lo[lanes].reshape(-1)),
+                   index.chord_hi[lanes].reshape(-1))
     x_sq, a_sq = np.sum(x**2, axis=1)[:, None], np.sum(ca**2, axis=1)
     dist2 = x_sq - 2.0 * (x @ ca.T) + a_sq + t * (t * np.sum(cs**2, axis=1) - 2.0 * x_seg)
     err2 = 1e-12 * (x_sq + a_sq + 1.0)
-    lower = (np.sqrt(np.maximum(dist2 - err2, 0.0)).reshape(n_t, u, n_runs)
-             - index.lb_slack_m[lanes_used])  # [T, U, C] no segment of the run is nearer
-    upper = np.min(np.sqrt(dist2 + err2).reshape(n_t, u, n_runs) + index.ub_slack_m[lanes_used], axis=2)  # [T, U]
-    if wanted is None:
-        rows, pos = np.divmod(np.arange(n_t * u), u)
-    else:
-        rows, pos = np.nonzero(wanted[:, lanes_used])
-    lanes = lanes_used[pos]
-    lower, upper = lower[rows, pos], upper[rows, pos]  # [P, C], [P] of the wanted (point, lane) pairs
+    lower = (np.sqrt(np.maximum(dist2 - err2, 0.0)).reshape(n_t * u, n_runs)
+             - np.broadcast_to(index.lb_slack_m[lanes], (n_t, u, n_runs)).reshape(n_t * u, n_runs))  # [P, C]
+    upper = np.min((np.sqrt(dist2 + err2).reshape(n_t, u, n_runs) + index.ub_slack_m[lanes]).reshape(n_t * u, n_runs),
+                   axis=1)  # [P] no point of the lane is farther; P = T * U pairs
+    rows, pair_lanes = np.repeat(np.arange(n_t), u), np.tile(lanes, n_t)
     k = min(INDEX_RUNS, n_runs)
     if k < n_runs:
         part = np.argpartition(lower, k, axis=1)
         runs = np.sort(part[:, :k], axis=1)  # [P, K] in lane order: ties go to the earlier segment
         certain = np.take_along_axis(lower, part[:, k:k + 1], axis=1)[:, 0] > upper
     else:
-        runs, certain = np.broadcast_to(np.arange(n_runs), (len(rows), n_runs)), np.ones(len(rows), dtype=bool)
+        runs, certain = np.broadcast_to(np.arange(n_runs), (n_t * u, n_runs)), np.ones(n_t * u, dtype=bool)
     xp = x[rows]
-    s_m, d_m, heading = _refine_runs(xp, lanes, runs, g, index)
+    s_m, d_m, heading = _refine_runs(xp, pair_lanes, runs, g, index)
     if not certain.all():  # more runs than K may hold the nearest segment: every run the bound leaves
         bad = np.flatnonzero(~certain)
         m = int(np.max(np.sum(lower[bad] <= upper[bad, None], axis=1)))
         runs = np.sort(np.argsort(lower[bad], axis=1)[:, :m], axis=1)
-        s_m[bad], d_m[bad], heading[bad] = _refine_runs(xp[bad], lanes[bad], runs, g, index)
-    out[0][rows, lanes], out[1][rows, lanes], out[2][rows, lanes] = s_m, d_m, heading
-    return out[0], out[1], out[2]
+        s_m[bad], d_m[bad], heading[bad] = _refine_runs(xp[bad], pair_lanes[bad], runs, g, index)
+    return s_m.reshape(n_t, u), d_m.reshape(n_t, u), heading.reshape(n_t, u)
 
 
 def _refine_runs(xp: np.ndarray, lanes: np.ndarray, runs: np.ndarray, g: Segments, index: LaneIndex

@@ -359,6 +359,7 @@ class Stream:
         self.lane_entrance = np.array([entrances.index(v.entrance_id) for v in junction.lanes])  # [L]
         self.lane_entrance_1hot = np.eye(len(entrances), dtype=np.int64)[self.lane_entrance]  # [L, E]
         self._lane_goal_of: dict[bytes, tuple[np.ndarray, torch.Tensor]] = {}  # lane subset -> its lane_goal
+        self._lane_sets: dict[bytes, np.ndarray] = {}  # [L] bool row -> the lanes it marks
         self.outline = Outline.of(junction.outline_xy_m)
         self.goal_lines = GoalLines.of(np.stack([g.line_xy_m for g in junction.goals]),
                                        np.array([g.heading_rad for g in junction.goals]))
@@ -435,7 +436,7 @@ class Stream:
             allowed = self._narrow(allowed[inside], *projected, heading)
             every = allowed.all(axis=1)
             for f, row, all_lanes in zip(frames, allowed, every):
-                f.lanes = None if all_lanes else np.flatnonzero(row)
+                f.lanes = None if all_lanes else self._lane_set(row)
         probs = self._forward(ids, frames)
         out = {}
         for i, (vid, frame, (g, l, u)) in enumerate(zip(ids, frames, probs)):
@@ -631,6 +632,13 @@ class Stream:
         for i, f in enumerate(frames):
             by_key.setdefault(None if f.lanes is None else f.lanes.tobytes(), []).append(i)
         return [(np.array(rows), frames[rows[0]].lanes) for rows in by_key.values()]
+
+    def _lane_set(self, row: np.ndarray) -> np.ndarray:
+        """[L'] the lanes a [L] bool row marks, one array per set (so chunks of one set are told by identity)."""
+        key = row.tobytes()
+        if key not in self._lane_sets:
+            self._lane_sets[key] = np.flatnonzero(row)
+        return self._lane_sets[key]
 
     def _lane_goal_for(self, lanes: np.ndarray | None) -> tuple[np.ndarray, torch.Tensor]:
         """The [L', G] lane -> exit one-hot of a set of lanes, as numpy and torch (kept per set)."""
