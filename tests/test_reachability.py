@@ -82,7 +82,7 @@ def test_reachable_exits_is_per_frame_over_a_batch_and_the_lane_change_distance_
     assert empty_on.shape == empty_by.shape == (0, 3)
 
 
-def test_every_reader_lists_an_approach_lane_in_its_entrance_next_to_its_neighbours():
+def test_a_sumo_entrance_lists_its_approach_lanes_in_order_across_the_road():
     from netgen.load import load_intersection
 
     net = REPO / "networks" / "real" / "braunschweig_fokr_38" / "net.net.xml"
@@ -142,3 +142,23 @@ def test_unreachable_exit_of_an_evaluation_reads_the_lane_from_recorded_position
     assert right["on_a_lane"]["top1_unreachable"] == 0 and right["on_a_lane"]["truth_unreachable"] == 0
     assert wrong["on_a_lane"]["top1_unreachable_share"] == 1.0
     assert [r["exits"] for r in wrong["by_lane_exits"] if r["frames"]] == ["2", "3+"]  # t3a's lanes: 2, x4a's: 3
+
+
+def test_intent_eval_reports_it_and_finds_the_recorded_lane_from_position(tmp_path, capsys):
+    """On the fixture's unseen three-arm junction every approach lane leads to the two other exits: the lane
+    found from position must put every approach frame where the recorded lane (by_open_exits) does."""
+    import json
+
+    from intent.cli import main
+    from intent_fixtures import write_fixture_dataset
+
+    data = write_fixture_dataset(tmp_path / "data", n_per_lane=1)
+    js = tmp_path / "r.json"
+    assert main(["eval", "--data", str(data), "--split", "unseen", "--checkpoint",
+                 str(REPO / "intent" / "models" / "maam_paper.pt"), "--json", str(js), "--no-progress", "--threads", "1"]) == 0
+    r = json.loads(js.read_text())
+    u = r["unreachable_exit"]
+    recorded = {b["exits"]: b["frames"] for b in r["by_open_exits"]}
+    assert {b["exits"]: b["frames"] for b in u["by_lane_exits"]} == {"1": 0, "2": recorded["2"], "3+": 0}
+    assert u["frames_on_no_lane"] == 0 and u["on_a_lane"]["truth_unreachable"] == 0
+    assert "top-1 exit the lane cannot reach" in capsys.readouterr().out
