@@ -36,10 +36,11 @@ SIMGEN_KEYS = ("trajectories", "frames", "curved", "straight", "virtual_lanes", 
                "seed", "dropped", "surplus", "sim_time_s")
 IMPORTED_KEYS = ("trajectories", "frames", "curved", "straight", "goals", "virtual_lanes", "virtual_lanes_driven")
 
-# Bounds on the recorded columns and the map, each some 2 to 40 times what real data reach: a
-# `paper`-sized simgen run (with and without noise), the multi-node library, Argoverse 2 and NGSIM
-# imports all pass (docs/dataset.md#checks-simgen-validate has the figures).
-MAP_MARGIN_M = 300.0  # every position within this of the map's bounding box (lanes reach 250 m upstream)
+# Bounds on the recorded columns and the map, each at least twice the most that real data reached
+# (simgen over the whole shipped library and the multi-node library, a small run with noise; the
+# Argoverse 2 and NGSIM imports; docs/dataset.md#checks-simgen-validate has the figures), but the
+# noise bound: 8 standard deviations, which a frame's noise exceeds with a chance of 1e-14.
+MAP_MARGIN_M = 100.0  # every position within this of the map's bounding box (its lanes run upstream already)
 NOISE_SIGMAS = 8.0  # recorded minus true within this many standard deviations of the run's noise
 UNKNOWN_NOISE_M = 5.0  # noise bound for the recorded-motion rule where the generator does not say
 EXACT_M = 1e-6  # recorded equals true (no noise): within float rounding
