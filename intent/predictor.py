@@ -26,9 +26,10 @@ as a new vehicle. A jump no vehicle can make (faster than MAX_SPEED_MPS) resets 
 Torch's thread count is process-wide: every update runs on the predictor's `threads` and gives the
 caller's setting back.
 
-Lanes that cannot matter to a vehicle are skipped (`skip_far_lanes`): those of an entrance none of whose
-lanes has it in its scope, and, once it is on one entrance's approach (before the entry, heading along),
-those of every other entrance. A vehicle's lanes only ever shrink, so every lane's GRU state stays exact
+With `skip_far_lanes` (off by default: on Argoverse 2 a lane it skipped held up to 0.89 of the full
+computation's probability, benchmarks/ab_predict_skip.py), lanes that cannot matter to a vehicle are
+skipped: once it is on one entrance's approach (in a lane's scope before the entry, heading along) and in
+no other entrance's lane's scope, those of every other entrance. A vehicle's lanes only ever shrink, so every lane's GRU state stays exact
 (each lane's GRU runs on its own); a skipped lane gets probability 0 and the attention renormalises over
 the rest. The projection onto the centerlines goes through a spatial index (intent.features.LaneIndex),
 which gives the same segments as projecting onto every segment.
@@ -237,14 +238,14 @@ class Predictor:
     """A trained model and the feature and history settings it was trained with."""
 
     def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch",
-                 threads: int | None = 1, skip_far_lanes: bool = True, spatial_index: bool = True):
+                 threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool = True):
         """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
         [deploy] extra), the faster: 2 to 4 times on one vehicle (less overhead a call), 1.2 to 1.5 times
         on a hundred (benchmarks/bench_predict.py). `threads`: torch's threads during each update (the
         caller's are given back after; one step is a few small matrices, and more threads only spin on a
         busy machine); None leaves torch's setting as it is. `skip_far_lanes`: score only the lanes that can
         matter to each vehicle (the module docstring; probabilities within 1e-3 of all lanes, the skipped
-        ones 0; needs the step network, i.e. a GRU, a lane branch and a goal encoder). `spatial_index`: project
+        ones 0, not yet on every real map: off by default; needs the step network, i.e. a GRU, a lane branch and a goal encoder). `spatial_index`: project
         through intent.features.LaneIndex (the same values) rather than onto every segment."""
         from intent.baselines import KNNBaseline
 
@@ -280,7 +281,7 @@ class Predictor:
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch",
-                        threads: int | None = 1, skip_far_lanes: bool = True, spatial_index: bool = True
+                        threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool = True
                         ) -> "Predictor":
         from intent.checkpoint import load_model
 
@@ -289,7 +290,7 @@ class Predictor:
                    skip_far_lanes=skip_far_lanes, spatial_index=spatial_index)
 
     @classmethod
-    def pretrained(cls, *, backend: str = "torch", threads: int | None = 1, skip_far_lanes: bool = True,
+    def pretrained(cls, *, backend: str = "torch", threads: int | None = 1, skip_far_lanes: bool = False,
                    spatial_index: bool = True) -> "Predictor":
         """The model shipped with the package (intent/models/, see its model card)."""
         if not PRETRAINED.is_file():
@@ -467,12 +468,15 @@ class Stream:
     def _narrow(self, allowed: np.ndarray, s_m: np.ndarray, d_m: np.ndarray, tangent: np.ndarray,
                 heading: np.ndarray) -> np.ndarray:
         """[V, L] the lanes each vehicle may still drive, of its `allowed` [V, L]: those of the one entrance
-        whose approach it is on (in a lane's scope before its entry, heading along it), else of the entrances
-        with a lane it is in the scope of; where that leaves none, `allowed` as it was. From [V, L] projections."""
+        whose approach it is on (in a lane's scope before its entry, heading along it) where no other
+        entrance's lane has it in scope, else all; where that leaves none, `allowed` as it was. From [V, L] projections."""
         near = (np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m) & (s_m <= self.lane_length_m + self.scope_m)
         ahead = near & (s_m <= self.entry_s_m) & (np.cos(heading[:, None] - tangent) > 0)
         on_approach = (ahead @ self.lane_entrance_1hot) > 0  # [V, E]
-        keep = np.where((on_approach.sum(axis=1) == 1)[:, None], on_approach, (near @ self.lane_entrance_1hot) > 0)
+        near_entrance = (near @ self.lane_entrance_1hot) > 0
+        # one approach, and no other entrance's lane near (real maps' entrances can share a road)
+        matched = (on_approach.sum(axis=1) == 1) & (near_entrance.sum(axis=1) == 1)
+        keep = np.where(matched[:, None], on_approach, True)
         narrowed = allowed & keep[:, self.lane_entrance]
         none = ~narrowed.any(axis=1)
         narrowed[none] = allowed[none]

@@ -38,8 +38,8 @@ def test_a_vehicle_on_one_approach_scores_only_that_entrances_lanes(backend):
     own = {v.lane_id for v in junction.lanes if v.entrance_id == "in0"}
     assert len(own) == 3 and len(junction.lanes) == 12
     track = _drive(junction, "in0_0>out2_0", 20.0, 90.0, step_s=0.1)  # from 40 m before the entry past the goal line
-    fast = Predictor.pretrained(backend=backend).stream(junction)
-    full = Predictor.pretrained(backend=backend, skip_far_lanes=False).stream(junction)
+    fast = Predictor.pretrained(backend=backend, skip_far_lanes=True).stream(junction)
+    full = Predictor.pretrained(backend=backend).stream(junction)
     worst, frames = 0.0, 0
     for t, x, y, h in track:
         a, b = fast.update(t, {"v": (x, y, h)}).get("v"), full.update(t, {"v": (x, y, h)}).get("v")
@@ -55,16 +55,16 @@ def test_a_vehicle_on_one_approach_scores_only_that_entrances_lanes(backend):
     assert frames > 60 and worst <= 1e-3
 
 
-def test_nothing_is_skipped_with_the_switch_off_or_before_a_vehicle_is_on_an_approach():
+def test_nothing_is_skipped_by_default_or_before_a_vehicle_is_on_an_approach():
     junction = make_junction("x3", [0.0, 2.0, 4.0])
-    p = Predictor.pretrained(skip_far_lanes=False) if PRETRAINED.is_file() else None
+    p = Predictor.pretrained() if PRETRAINED.is_file() else None
     if p is None:
         pytest.skip("the pretrained model is not installed")
     stream = p.stream(junction)
     out = stream.update(0.0, {"v": tuple(_drive(junction, "in0_0>out1_0", 30.0, 31.0)[0][1:])})
     assert all(v > 0 for v in out["v"].lanes.values())
     # at the junction's centre every arm's lanes pass within the scope: no entrance is ruled out
-    stream = Predictor.pretrained().stream(junction)
+    stream = Predictor.pretrained(skip_far_lanes=True).stream(junction)
     out = stream.update(0.0, {"c": (0.0, 0.0, 0.0)})
     assert all(v > 0 for v in out["c"].lanes.values())
 
