@@ -66,6 +66,9 @@ class Limits:
     heading_tol_rad: float | None = None
     max_junction_standing_s: float | None = None
     speed_steps: bool = False  # whether speed_mps is held to MAX_ACCEL_MPS2
+    # A real track may end inside the junction on a lane of its goal, cut off by the sensor view; a
+    # simulated one always reaches its goal line.
+    may_end_inside: bool = False
 
 
 def shard_limits(manifest: Manifest) -> Limits:
@@ -73,7 +76,7 @@ def shard_limits(manifest: Manifest) -> Limits:
     `intent import` (it writes the recorded state as the truth); None where the generator is unknown."""
     step = float(manifest.step_length_s)
     if str(manifest.generator).startswith(IMPORTED):
-        return Limits(step, EXACT_M, EXACT_M)
+        return Limits(step, EXACT_M, EXACT_M, may_end_inside=True)
     if manifest.generator != GENERATOR:
         return Limits(step)
     # simgen drops vehicles that stood too long inside the junction; imported real tracks are what
@@ -348,7 +351,7 @@ def check_shard(name: str, iid: str, intersection: Intersection, table: pa.Table
     if info.get("frames") is not None and info["frames"] != len(tid):
         problems.append(f"{name}: {len(tid)} frames, the manifest says {info['frames']}")
     problems += _check_claims(name, intersection, col, starts, info)
-    problems += _check_labels(name, intersection, col, starts, ends)
+    problems += _check_labels(name, intersection, col, starts, ends, limits.may_end_inside)
     problems += _check_motion(name, col, starts)
     problems += _check_recorded(name, intersection, col, starts, limits)
     problems += _check_collisions(name, col)
@@ -384,7 +387,8 @@ def _check_schema(name: str, table: pa.Table) -> list[str]:
     return out
 
 
-def _check_labels(name: str, intersection: Intersection, col: dict, starts, ends) -> list[str]:
+def _check_labels(name: str, intersection: Intersection, col: dict, starts, ends, may_end_inside: bool = False
+                  ) -> list[str]:
     out: list[str] = []
     goals = {g.goal_id: g for g in intersection.goals}
     lanes = {v.lane_id: v for v in intersection.lanes}
@@ -408,9 +412,10 @@ def _check_labels(name: str, intersection: Intersection, col: dict, starts, ends
             if lane.goal_id != goal_id:
                 out.append(f"{name}: trajectory {tid}: lane {lane_id} leads to {lane.goal_id}, not its goal {goal_id}")
                 continue
-        # A real track may end inside the junction on a lane of its goal, cut off by the sensor view.
-        if not np.any(goal_crossings(xy[a:b], goals[goal_id])) and not ends_on_lane(xy[a:b], lanes.get(lane_id)):
-            out.append(f"{name}: trajectory {tid}: never crosses the goal line of {goal_id} (nor ends on its lane inside)")
+        if not np.any(goal_crossings(xy[a:b], goals[goal_id])) and not (
+                may_end_inside and ends_on_lane(xy[a:b], lanes.get(lane_id))):
+            out.append(f"{name}: trajectory {tid}: never crosses the goal line of {goal_id}"
+                       + (" (nor ends on its lane inside)" if may_end_inside else ""))
             continue
         if bool(col["is_curved"][a]) != is_curved(col["heading_true_rad"][a:b]):
             out.append(f"{name}: trajectory {tid}: is_curved={bool(col['is_curved'][a])} disagrees with its headings")

@@ -491,3 +491,27 @@ def test_stats_on_a_missing_shard_is_one_line(simgen_data, tmp_path, capsys):
     data = Path(shutil.copytree(simgen_data, tmp_path / "d"))
     shard_path(data, "x4v").unlink()
     _one_line_exit_2(["stats", str(data)], capsys, f"{shard_path(data, 'x4v')}: shard missing")
+
+
+def test_a_track_cut_off_inside_the_junction_passes_if_recorded_not_if_simulated(simgen_data, imported_data, tmp_path,
+                                                                                  capsys):
+    # A sensor view may end inside the junction; a simulated vehicle is always followed to its goal line.
+    from simgen.label import project_to_polyline
+
+    inter = fixture_junctions()["x4a"][0]
+    lanes = {v.lane_id: v for v in inter.lanes}
+    for source in (simgen_data, imported_data):
+        data = Path(shutil.copytree(source, tmp_path / source.parent.name))
+        table = pq.read_table(shard_path(data, "x4a"))
+        rows = _rows_of_second_trajectory(table.column("trajectory_id").to_numpy())
+        lane = lanes[table.column("lane_label_id")[rows.start].as_py()]
+        xy = np.stack([table.column(c).to_numpy()[rows] for c in ("x_true_m", "y_true_m")], axis=1)
+        s_m, _, _ = project_to_polyline(xy, lane.centerline_xy_m)
+        cut = rows.start + int(np.argmax(s_m > (lane.entry_s_m + lane.exit_s_m) / 2))  # halfway through the junction
+        keep = np.r_[np.arange(cut), np.arange(rows.stop, table.num_rows)]
+        pq.write_table(table.take(pa.array(keep)), shard_path(data, "x4a"))
+        _edit(data, lambda m: m["intersections"]["x4a"].update(frames=len(keep)))
+        if source is simgen_data:
+            _fails(data, capsys, "never crosses the goal line of")
+        else:
+            assert main(["validate", str(data)]) == 0, capsys.readouterr().err
