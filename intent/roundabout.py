@@ -174,6 +174,7 @@ class RoundaboutFrames:
 
     passes: list[Pass]
     frame_pass: np.ndarray  # [M] index into passes of each counted frame (time order within a pass)
+    frame_row: np.ndarray  # [M] its row in the frames given
     frame_dist_m: np.ndarray  # [M] distance before the pass's diverge point, > 0
     frame_ok: np.ndarray  # [M] the leave-or-stay prediction is right
     p_model: np.ndarray  # [N] the model's probability of the true exit, every frame
@@ -195,7 +196,7 @@ def roundabout_frames(intersection: Intersection, xy_m: np.ndarray, goal_prob: n
     truth = np.repeat(goal_label, np.diff(traj_start))
     diverges: dict[int, dict[int, float]] = {}
     length_m = np.array([arc_length_m(v.centerline_xy_m)[-1] for v in intersection.lanes])
-    passes, frame_pass, frame_dist, frame_ok = [], [], [], []
+    passes, frame_pass, frame_row, frame_dist, frame_ok = [], [], [], [], []
     for t, (a, b) in enumerate(zip(traj_start[:-1], traj_start[1:])):
         lane = driven_lane(intersection, int(goal_label[t]), d_m[a:b], s_m[a:b])
         if lane is None:
@@ -211,11 +212,13 @@ def roundabout_frames(intersection: Intersection, xy_m: np.ndarray, goal_prob: n
                 continue
             leave = g == int(goal_label[t])
             frame_pass.append(np.full(len(sel), len(passes)))
+            frame_row.append(a + sel)
             frame_dist.append(dist[sel])
             frame_ok.append((goal_prob[a + sel, g] > LEAVE_PROB) == leave)
             passes.append(Pass(t, g, leave, s_div))
     cat = (lambda parts, dtype: np.concatenate(parts) if parts else np.zeros(0, dtype=dtype))
-    return RoundaboutFrames(passes, cat(frame_pass, np.int64), cat(frame_dist, float), cat(frame_ok, bool),
+    return RoundaboutFrames(passes, cat(frame_pass, np.int64), cat(frame_row, np.int64), cat(frame_dist, float),
+                            cat(frame_ok, bool),
                             goal_prob[rows, truth], reference[rows, truth])
 
 
