@@ -32,7 +32,7 @@ from simgen.stats import lane_exits
 # cache. Far more (the 1,024 chunks of 41 lanes of the earlier per-chunk batches) spill to memory and
 # cost twice the arithmetic's time; far fewer, the per-operation overhead of some 80 small operations a step.
 EVAL_ROWS_PER_STEP = 2048
-EVAL_SEGMENT_STEPS = 32  # model steps per segment of a chain (at least): each repeats history_steps / 2 of the last
+EVAL_SEGMENT_STEPS = 64  # model steps per segment of a chain (at least): each repeats history_steps / 2 of the last
 NON_TEMPORAL_CHUNK_STEPS = 32  # model steps per chunk of a model without a GRU
 
 

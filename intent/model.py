@@ -174,9 +174,9 @@ class IntentModel(nn.Module):
 
     def forward_history(self, batch: Batch, window_steps: int) -> Output:
         """Scores of every step, each from the history chunk of at most `window_steps` steps that
-        intent.batch.history_refs counts there: what `forward` gives on each chunk, with what
-        overlapping chunks share (element embeddings, GRU input projections, the attentions) computed
-        once per step, and only the GRU recurrence run per live chunk (as the stream does).
+        intent.batch.history_refs counts there: what `forward` gives on each chunk (to float rounding),
+        with what overlapping chunks share (embeddings, GRU input projections, attentions) computed
+        once per step and only the GRU recurrence run per live chunk, as the stream does.
 
         Items must be sorted longest first, each real from step 0 on; padded steps score -inf. A chunk
         starts every hop = window_steps // 2 steps from step 0, so cut a chain only at such a step."""
@@ -191,84 +191,165 @@ class IntentModel(nn.Module):
             raise ValueError("forward_history: items must be sorted longest first, each real from step 0 on")
         running = (steps[None, :] > torch.arange(T, device=steps.device)[:, None]).sum(1).tolist()  # [T] items
         hop = max(1, window_steps // 2)
-        bg, ig = batch.goal_valid.nonzero(as_tuple=True)  # [N] packed goals, batch-major: an item prefix is a row prefix
-        goal_rows = [0] + batch.goal_valid.sum(1).cumsum(0).tolist()  # [B + 1] packed goals of the first b items
-        goal = None if self.goal_encoder is None else _ChunkHistory(self.goal_encoder, batch.goal_x[bg, :, ig])
+        # Packed rows are batch-major, so the items still running (a prefix) are a prefix of the rows.
+        goals = _Packed(batch.goal_valid)
+        lanes = _Packed(batch.lane_valid) if self.lane_encoder is not None else None
+        lane_first = _split_first_layer(self.lane_head, cfg.lane_inputs, self._input_dims()) if lanes else {}
+        goal = None if self.goal_encoder is None else _ChunkHistory(self.goal_encoder, goals.of(batch.goal_x))
         lane = None
-        if self.lane_encoder is not None:
-            bl, il = batch.lane_valid.nonzero(as_tuple=True)  # [N] packed lanes
-            lane_rows = [0] + batch.lane_valid.sum(1).cumsum(0).tolist()
-            slot = torch.full((B, G), -1, dtype=torch.long, device=bg.device)
-            slot[bg, ig] = torch.arange(len(bg), device=bg.device)
-            lane_goal = slot[bl, batch.lane_goal_index[bl, il]]  # [N] packed goal of each lane
-            lane = _ChunkHistory(self.lane_encoder, batch.lane_x[bl, :, il])
+        if lanes is not None:
+            slot = torch.full((B, G), -1, dtype=torch.long, device=goals.b.device)
+            slot[goals.b, goals.i] = torch.arange(len(goals.b), device=goals.b.device)
+            lane_goal = slot[lanes.b, batch.lane_goal_index[lanes.b, lanes.i]]  # [N] packed goal of each lane
+            # the lane head's e_l block rides on the lane GRU's input projection (one product)
+            e_block, head_bias = lane_first.pop("e_l", None), lane_first.pop("bias")
+            lane = _ChunkHistory(self.lane_encoder, lanes.of(batch.lane_x), e_block,
+                                 None if e_block is None else head_bias)
         goal_logp = batch.goal_x.new_full((B, T, G), float("-inf"))
         lane_logp = None if lane is None else batch.lane_x.new_full((B, T, L), float("-inf"))
         unmapped_logp = None if lane is None or self.unmapped_logit is None else batch.lane_x.new_full((B, T), float("-inf"))
         for t in range(T):
             b = running[t]
-            # live chunks: one starts every hop steps and lives window_steps; one that counts no step of
-            # this batch is not run (history_refs does not cut it either)
+            # live chunks: one starts every hop steps and lives window_steps steps; one that would count
+            # no step of this batch is not run
             starts = [s for s in range(t - t % hop, max(-1, t - window_steps), -hop)
                       if s == 0 or s + window_steps - hop < T]
             used = 0 if t < window_steps else ((t - window_steps) // hop + 1) * hop  # Stream._used_chunk
-            n_g = goal_rows[b]
+            n_g = goals.rows[b]
             parts_g: dict[str, torch.Tensor] = {}
             if goal is not None:
-                e_g, h_g = goal.step(t, n_g, starts, used)  # [N, E], [N, H]
+                e_g, h_g, _ = goal.step(t, n_g, starts, used)  # [N, E], [N, H]
                 parts_g = {"e_g": e_g, "h_g": h_g}
             if lane is not None:
-                n_l = lane_rows[b]
-                e_l, h_l = lane.step(t, n_l, starts, used)
+                n_l = lanes.rows[b]
+                e_l, h_l, pre = lane.step(t, n_l, starts, used)  # pre [N, U]: bias and e_l block of the lane head
+                pre = head_bias.expand(n_l, -1) if pre is None else pre
                 to_goal = lane_goal[:n_l]
-                parts_l = {"e_l": e_l, "h_l": h_l, **{k: v[to_goal] for k, v in parts_g.items()}}
-                score_l = self.lane_head(torch.cat([parts_l[n] for n in cfg.lane_inputs], dim=-1))  # [N]
-                dense = score_l.new_full((b, L), float("-inf"))
-                dense[bl[:n_l], il[:n_l]] = score_l
-                if self.unmapped_logit is None:
-                    logp = torch.log_softmax(dense, dim=-1)  # [B, L]
-                else:
-                    both = torch.log_softmax(torch.cat([dense, self.unmapped_logit.expand(b, 1)], dim=-1), dim=-1)
-                    logp, unmapped_logp[:b, t] = both[:, :L], both[:, L]
+                parts_l = {"e_l": e_l, "h_l": h_l}
+                for name, w in lane_first.items():  # the goal inputs per goal (G rows), not per lane (L rows)
+                    pre = (torch.addmm(pre, parts_l[name], w) if name in parts_l
+                           else pre + torch.mm(parts_g[name], w).index_select(0, to_goal))
+                score_l = _run(self.lane_head.net[1:], pre)[:, 0]  # [N]
+                logp = lanes.log_softmax(score_l, b, L, self.unmapped_logit)  # [B, L (+ 1)]
+                if self.unmapped_logit is not None:
+                    logp, unmapped_logp[:b, t] = logp[:, :L], logp[:, L]
                 lane_logp[:b, t] = logp
-                alpha = logp[bl[:n_l], il[:n_l]].exp()  # [N]
+                alpha = lanes.gather(logp, n_l).exp()  # [N]
                 parts_g["P"] = h_l.new_zeros(n_g, h_l.shape[-1]).index_add_(0, to_goal, alpha[:, None] * h_l)
             score_g = self.goal_head(torch.cat([parts_g[n] for n in cfg.goal_inputs], dim=-1))  # [N]
-            dense_g = score_g.new_full((b, G), float("-inf"))
-            dense_g[bg[:n_g], ig[:n_g]] = score_g
-            goal_logp[:b, t] = torch.log_softmax(dense_g, dim=-1)
+            goal_logp[:b, t] = goals.log_softmax(score_g, b, G)
         return Output(goal_logp=goal_logp, lane_logp=lane_logp, unmapped_logp=unmapped_logp)
+
+    def _input_dims(self) -> dict[str, int]:
+        dims = {}
+        for enc, (e, h) in ((self.lane_encoder, ("e_l", "h_l")), (self.goal_encoder, ("e_g", "h_g"))):
+            if enc is not None:
+                dims |= {e: enc.embed_dim, h: enc.hidden_dim}
+        return dims
+
+
+def _split_first_layer(head: ScoreHead, inputs: tuple[str, ...], dims: dict[str, int]) -> dict[str, torch.Tensor]:
+    """The first layer of a head on cat(inputs) as one [dim, U] block per input, and its "bias" [U]:
+    the layer is the sum of the blocks' products."""
+    first = head.net[0]
+    blocks = torch.split(first.weight, [dims[n] for n in inputs], dim=1)
+    return {**{n: w.t() for n, w in zip(inputs, blocks)}, "bias": first.bias}
+
+
+def _run(layers: nn.Sequential, x: torch.Tensor) -> torch.Tensor:
+    """layers(x), the ReLUs in place on the fresh output of the layer before them."""
+    for i, layer in enumerate(layers):
+        x = torch.relu_(x) if isinstance(layer, nn.ReLU) and i > 0 else layer(x)
+    return x
+
+
+class _Packed:
+    """The real elements (lanes or goals) of a batch packed batch-major, as IntentModel.forward packs them."""
+
+    def __init__(self, valid: torch.Tensor):
+        self.b, self.i = valid.nonzero(as_tuple=True)  # [N]
+        self.rows = [0] + valid.sum(1).cumsum(0).tolist()  # [B + 1] packed rows of the first b items
+        self.full = bool(valid.all())  # no padding: packed rows are the dense [B, K] row-major
+
+    def of(self, x: torch.Tensor) -> torch.Tensor:
+        """x [B, T, K, F] -> [N, T, F]."""
+        return x[self.b, :, self.i]
+
+    def log_softmax(self, score: torch.Tensor, b: int, k: int, extra: torch.Tensor | None = None) -> torch.Tensor:
+        """score [N] of the first b items' elements -> [b, k (+ 1)] log-softmax across each item's elements
+        (and the constant logit `extra`, last)."""
+        if self.full:
+            dense = score.view(b, k)
+        else:
+            n = self.rows[b]
+            dense = score.new_full((b, k), float("-inf"))
+            dense[self.b[:n], self.i[:n]] = score
+        if extra is not None:
+            dense = torch.cat([dense, extra.expand(b, 1)], dim=-1)
+        return torch.log_softmax(dense, dim=-1)
+
+    def gather(self, dense: torch.Tensor, n: int) -> torch.Tensor:
+        """dense [b, k] -> [N] the first n packed elements' entries."""
+        return dense.reshape(-1) if self.full else dense[self.b[:n], self.i[:n]]
 
 
 class _ChunkHistory:
-    """One element encoder stepped over a batch for IntentModel.forward_history: the embedding and
-    the GRU's input projection once per step, the recurrence once per live history chunk, in the
-    order of operations of torch's own GRU (the same numbers as `ElementEncoder.forward`)."""
+    """One element encoder stepped over a batch for IntentModel.forward_history: the embedding and the
+    GRU's input projection once per step (with a head's block on the embedding, `extra`, in the same
+    product), the recurrence once per live history chunk. The weights are rearranged as _StepEncoder
+    rearranges them (standardisation folded into the first layer, the r and z biases summed)."""
 
-    def __init__(self, enc: ElementEncoder, x: torch.Tensor):
-        self.enc = enc
-        self.x = x.transpose(0, 1).contiguous()  # [T, N, F]
+    def __init__(self, enc: ElementEncoder, x: torch.Tensor, extra: torch.Tensor | None = None,
+                 extra_bias: torch.Tensor | None = None):
+        """x [N, T, F]; extra [E, U] and extra_bias [U], or neither."""
+        self.x = x.transpose(0, 1)  # [T, N, F]
+        self.squash_cols, self.squash_scale = list(enc.squash_cols), enc.squash_scale
+        first = enc.embed[0]
+        self.in_w = first.weight / enc.std  # [U, F]: W (x - mean) / std + b = (W / std) x + b - (W / std) mean
+        self.in_b = first.bias - self.in_w @ enc.mean
+        self.embed_rest = enc.embed[1:]
+        gru, H = enc.gru, enc.gru.hidden_size
+        b_ih, b_hh = gru.bias_ih_l0, gru.bias_hh_l0
+        # tanh(y) = 2 sigmoid(2 y) - 1, at a third of tanh's cost; the n gate's weights are doubled for
+        # it, which is exact in floating point (a power of 2), so the product is 2 y to the bit
+        gate = torch.tensor([1.0, 1.0, 2.0], dtype=b_ih.dtype, device=b_ih.device).repeat_interleave(H)  # [3H]
+        w = [gru.weight_ih_l0 * gate[:, None]]  # [3H, E] gates r, z, n
+        bias = [b_ih[:2 * H] + b_hh[:2 * H], 2.0 * b_ih[2 * H:]]  # r and z add both biases; n keeps b_hn inside r * (.)
+        if extra is not None:
+            w.append(extra.t())
+            bias.append(extra_bias)
+        self.proj_w, self.proj_b = torch.cat(w).t(), torch.cat(bias)  # [E, 3H (+ U)], [3H (+ U)]
+        self.hid_w, self.hid_b_n = (gru.weight_hh_l0 * gate[:, None]).t(), 2.0 * b_hh[2 * H:]  # [H, 3H], [H]
+        self.hidden = H
         self.states: dict[int, torch.Tensor] = {}  # first step of each live chunk -> its GRU state [N, H]
 
-    def step(self, t: int, n: int, starts: list[int], used: int) -> tuple[torch.Tensor, torch.Tensor]:
-        """Step t of the first n rows for the chunks that start at `starts` -> e [N, E], h [N, H] of chunk `used`."""
-        enc, gru = self.enc, self.enc.gru
-        x = (enc.transform(self.x[t, :n]) - enc.mean) / enc.std
-        e = enc.embed(x)
-        gi = nn.functional.linear(e, gru.weight_ih_l0, gru.bias_ih_l0)  # [N, 3H]
-        i_r, i_z, i_n = gi.chunk(3, 1)
+    def step(self, t: int, n: int, starts: list[int], used: int
+             ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+        """Step t of the first n rows for the chunks that start at `starts` -> e [N, E], h [N, H] of
+        chunk `used`, and the `extra` block's product plus its bias [N, U] (None without)."""
+        H = self.hidden
+        x = self.x[t, :n]
+        if self.squash_scale and self.squash_cols:
+            x = x.clone()
+            x[:, self.squash_cols] = signed_log1p(x[:, self.squash_cols], self.squash_scale)
+        e = _run(self.embed_rest, torch.addmm(self.in_b, x, self.in_w.t()))  # [N, E]
+        g = torch.addmm(self.proj_b, e, self.proj_w)  # [N, 3H (+ U)]
+        g_rz, g_n = g[:, :2 * H], g[:, 2 * H:3 * H]
+        states = {}
         for s in starts:
             h = self.states.get(s)
-            if h is None:  # the chunk starts here from a zero state: the hidden projection is its bias
-                h_r, h_z, h_n = gru.bias_hh_l0.chunk(3)
+            if h is None:  # the chunk starts here from a zero state: the hidden projections are their biases
+                r, z = g_rz.sigmoid().split(H, dim=1)
+                new = torch.addcmul(g_n, r, self.hid_b_n).sigmoid_().mul_(2.0).sub_(1.0)  # tanh
+                states[s] = torch.addcmul(new, z, new, value=-1.0)  # (1 - z) n
             else:
                 h = h[:n]
-                h_r, h_z, h_n = nn.functional.linear(h, gru.weight_hh_l0, gru.bias_hh_l0).chunk(3, 1)
-            r, z = (h_r + i_r).sigmoid(), (h_z + i_z).sigmoid()
-            new = (i_n + h_n * r).tanh()
-            self.states[s] = new - new * z if h is None else (h - new) * z + new  # (1 - z) n + z h, as torch does
-        self.states = {s: h for s, h in self.states.items() if s in starts}
-        return e, self.states[used]
+                gh = torch.mm(h, self.hid_w)  # [N, 3H]
+                r, z = gh[:, :2 * H].add_(g_rz).sigmoid_().split(H, dim=1)
+                new = gh[:, 2 * H:].add_(self.hid_b_n).mul_(r).add_(g_n).sigmoid_().mul_(2.0).sub_(1.0)  # tanh
+                states[s] = torch.lerp(new, h, z)  # (1 - z) n + z h
+        self.states = states
+        return e, states[used], g[:, 3 * H:] if g.shape[1] > 3 * H else None
 
 
 def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
