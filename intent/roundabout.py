@@ -337,13 +337,14 @@ def plot_roundabout(r: dict, path: Path, title: str = "") -> None:
 
     from intent.evaluate import _save_figure
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    fig, ax = plt.subplots(figsize=(7.0, 4.8))
     for name, style in (("leave", "o-"), ("stay", "s--")):
         rows = r[name]["by_dist_to_diverge_m"]
         x = np.arange(len(rows))
         y = [np.nan if b["accuracy"] is None else b["accuracy"] for b in rows]
-        ax.plot(x, y, style, label=f"{name} ({r[name]['passes']} passes, right from median "
-                f"{r[name]['median_settled_m'] or 0:.1f} m)")
+        share = r[name][f"share_settled_{SETTLED_M:g}m"]
+        ax.plot(x, y, style, label=f"{name} ({r[name]['passes']} passes): right from a median "
+                f"{r[name]['median_settled_m'] or 0:.1f} m on, {share or 0:.0%} from {SETTLED_M:g} m or more")
     labels = [f"{b['from']:g}-{b['to']:g}" if b["to"] is not None else f"{b['from']:g}+"
               for b in r["leave"]["by_dist_to_diverge_m"]]
     ax.set_xticks(np.arange(len(labels)), labels)
@@ -352,7 +353,7 @@ def plot_roundabout(r: dict, path: Path, title: str = "") -> None:
     ax.set_xlabel("distance before the exit's diverge point [m]")
     ax.set_ylabel("leave-or-stay accuracy (p > 0.5 = leave)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=8)  # below: the lines cross everywhere
     ax.set_title(title or "roundabout exits: leave or stay", fontsize=9)
     fig.tight_layout()
     _save_figure(fig, path)
