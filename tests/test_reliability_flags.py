@@ -242,7 +242,8 @@ def test_report_refuses_a_negative_seed(data, tmp_path, capsys):
 
 
 @pytest.mark.parametrize("command, flag", [("eval", "--json"), ("eval", "--plot"), ("eval", "--calibration-plot"),
-                                           ("eval", "--predictions"), ("robust", "--json")])
+                                           ("eval", "--roundabout-plot"), ("eval", "--predictions"),
+                                           ("robust", "--json")])
 def test_an_unwritable_output_fails_before_the_data_is_read(tmp_path, capsys, command, flag):
     folder = tmp_path / "a_folder"
     folder.mkdir()

@@ -275,3 +275,11 @@ def test_roundabout_plot_without_a_roundabout_is_one_line(tmp_path, capsys):
     assert main(["eval", "--data", str(data), "--checkpoint", str(PRETRAINED), "--roundabout-plot",
                  str(tmp_path / "rb.png"), "--no-progress"]) == 2
     assert "--roundabout-plot" in capsys.readouterr().err and not (tmp_path / "rb.png").exists()
+
+
+def test_roundabout_plot_refuses_a_users_file_before_any_work(tmp_path, capsys):
+    mine = tmp_path / "notes.png"
+    mine.write_text("keep")
+    assert main(["eval", "--data", str(tmp_path / "no_data"), "--checkpoint", str(PRETRAINED), "--roundabout-plot",
+                 str(mine), "--no-progress"]) == 2
+    assert "--roundabout-plot" in capsys.readouterr().err and mine.read_text() == "keep"
