@@ -3,13 +3,13 @@
 At every exit a vehicle reaches on the ring it either leaves there or stays on; the prediction is
 "leave here" where that exit's probability is above LEAVE_PROB. The diverge point is where that
 exit's connector leaves the ring lane the vehicle is on, found from the virtual lanes alone: two
-paths that share a stretch part where one's centerline leaves the other's (within DIVERGE_TOL_M);
-the branch that turns outward over the next AHEAD_M (to the right where traffic keeps right and the
-ring turns left) is the one that leaves. A parting counts as on the ring where
-paths from at least two entrances run on it or beside it (within a lane's width, the same way), so a
-bypass or a lane choice on an approach is not an exit on the ring. A path that no other goes on from
-where it leaves (the inner lane at its last exit) leaves where it last runs beside the ring's paths. A vehicle's path is the virtual lane of its exit that its
-positions stay closest to.
+paths that share a stretch part where one's centerline leaves the other's (by DIVERGE_TOL_M); the
+branch that turns outward over the next AHEAD_M (right where traffic keeps right) is the one that
+leaves. A parting is on the ring where paths from at least two entrances run on it or beside it
+(within a lane's width, the same way), so a bypass or a lane choice on an approach is no exit on
+the ring. A path that no other follows past where it leaves (the inner lane at its last exit)
+leaves where it last runs beside the ring's paths. A vehicle's path is the virtual lane of its exit
+that its positions stay closest to.
 
 Per pass (one exit, one vehicle), leave and stay apart: accuracy by distance before the diverge
 point, and the distance from which the prediction is right and stays right up to it (a pass
@@ -223,7 +223,8 @@ def roundabout_frames(intersection: Intersection, xy_m: np.ndarray, goal_prob: n
 
 
 def settled_m(rf: RoundaboutFrames) -> np.ndarray:
-    """[passes] the distance before the diverge point from which every prediction is right (0: wrong at the last frame)."""
+    """[passes] the distance before the diverge point from which every prediction is right (0: wrong at the
+    last frame)."""
     out = np.zeros(len(rf.passes))
     for i in range(len(rf.passes)):
         sel = rf.frame_pass == i
@@ -304,7 +305,8 @@ def roundabout_result(data_dir: Path, preds, max_time_to_entry_s: float | None) 
         inside.append(f.dist_to_entry_m <= 0)
     if not per_junction:
         return None
-    return {**summarize_roundabouts(per_junction, window), "nll_in_junction": nll_beside_reference(per_junction, inside),
+    return {**summarize_roundabouts(per_junction, window),
+            "nll_in_junction": nll_beside_reference(per_junction, inside),
             "nll_window": "intent eval's window" if max_time_to_entry_s is not None else "every stored frame"}
 
 
@@ -324,7 +326,8 @@ def format_roundabout(r: dict) -> str:
     n = r["nll"]
     if n["frames"]:
         lines.append(f"  exit NLL over {n['frames']} frames: model {n['model']:.3f}, position reference "
-                     f"{n['position_reference']:.3f} (it excludes the true exit on {n['reference_excludes_truth']:.3f})")
+                     f"{n['position_reference']:.3f} (it excludes the true exit on "
+                     f"{n['reference_excludes_truth']:.3f} of them)")
     return "\n".join(lines)
 
 

@@ -65,7 +65,7 @@ def fork_s_m(k: int, m: int) -> float:
 
 
 def ring(meta: dict | None = None, far_goal_line: int | None = None) -> Intersection:
-    """The ring; `far_goal_line`: that arm's exit road runs 100 m and its goal line lies 60 m further out."""
+    """The ring; `far_goal_line`: that arm's exit road runs 120 m further and its goal line lies 60 m further out."""
     step = 0.5
     goals, entrances, lanes = [], [], []
     for k in range(ARMS):
@@ -87,7 +87,8 @@ def ring(meta: dict | None = None, far_goal_line: int | None = None) -> Intersec
             t_out = np.arange(T_RING_M + step, 50.0 + 2 * far_m, step)
             out = t_out[:, None] * _u(_theta(j)) - OFFSET_M * _n(_theta(j))
             line = np.concatenate([approach, arc, out])
-            lanes.append(VirtualLane(f"in{k}>out{j}", f"out{j}", f"in{k}", f"in{k}_0", f"out{j}_0", (f":ring_{k}_{j}",), line,
+            lanes.append(VirtualLane(f"in{k}>out{j}", f"out{j}", f"in{k}", f"in{k}_0", f"out{j}_0",
+                                     (f":ring_{k}_{j}",), line,
                                      APPROACH_M, APPROACH_M + R_M * sweep + (R_M + 2.0 - T_RING_M) + far_m))
     return Intersection("ring4", "test", ("R0", "R1", "R2", "R3"), ControlType.PRIORITY, DrivingSide.RIGHT,
                         np.zeros(2), (R_M + 2.0) * np.stack([_u(a) for a in np.linspace(0, 2 * np.pi, 33)[:-1]]),
@@ -264,7 +265,8 @@ def test_intent_eval_reports_roundabout_exits_and_draws_them(tmp_path, capsys):
     assert (r["leave"]["passes"], r["stay"]["passes"], r["trajectories"]) == (12, 12, 12)
     for name in ("leave", "stay"):
         rows = r[name]["by_dist_to_diverge_m"]
-        assert sum(b["frames"] for b in rows) > 0 and all(b["accuracy"] is None or 0 <= b["accuracy"] <= 1 for b in rows)
+        assert sum(b["frames"] for b in rows) > 0
+        assert all(b["accuracy"] is None or 0 <= b["accuracy"] <= 1 for b in rows)
     assert r["nll"]["frames"] > r["nll_in_junction"]["frames"] > 0
     assert "roundabout exits (1 roundabouts, 12 trajectories)" in capsys.readouterr().out
     assert png.stat().st_size > 10_000
