@@ -52,9 +52,12 @@ def check_options(args: argparse.Namespace, outputs: Sequence[str] | Mapping[str
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from intent.train import train
+    from intent.run_folder import check_run_out
 
     config = resolve(args.model, args.config, args)
+    check_run_out(args.out, args.resume)  # before torch is imported (seconds): a wrong --out is refused at once
+    from intent.train import train
+
     row = train(args.data, args.out, config, resume=args.resume, progress=args.progress)
     print(json.dumps(row))
     return 0
@@ -432,7 +435,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--split", default="unseen", help="unseen (default), seen, train, val, test or all")
     p.add_argument("--checkpoint", type=Path, required=True, help="best.pt or last.pt of a run")
     p.add_argument("--json", type=Path, help="write {variant: result summary} as JSON here")
-    p.add_argument("--work", type=Path, help="keep the derived datasets here (default: a temporary folder)")
+    p.add_argument("--work", type=Path, help="keep the derived datasets here: a folder absent, empty or an "
+                   "earlier --work of intent robust (default: a temporary folder)")
     p.add_argument("--variants", default="clean,10hz,noise,missing-lane", help="comma-separated subset")
     p.add_argument("--seed", type=int, default=0, help="seed of the noise variant")
     p.add_argument("--position-sigma-m", type=float, default=0.3, help="noise: position sigma [m]")

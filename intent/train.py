@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from netgen.errors import InputError
-from netgen.io import atomic_write_text, holds_output, output_dir, writer_lock
+from netgen.io import atomic_write_text, output_dir, writer_lock
 from intent.augment import add_perception_noise, load_tracks
 from intent.baselines import KNNBaseline
 from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
@@ -33,6 +33,7 @@ from intent.evaluate import predict, subset
 from intent.features import lane_feature_names
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
+from intent.run_folder import LOCK_NAME, check_run_out
 from simgen.dataset import read_manifest
 
 
@@ -202,15 +203,10 @@ def train(data_dir: Path | Sequence[Path], out_dir: Path, config: RunConfig, *, 
     `mapped`: read the features through memory maps of the cache (False: all in memory; the same model)."""
     data_dirs = dataset_folders(data_dir)
     out_dir = Path(out_dir)
-    if not (resume or (out_dir / "last.pt").exists() or (out_dir / "best.pt").exists()):
-        # a folder that is not a run is never written into, not even the lock file
-        holds_output(out_dir, _holds_run_config_or_lock, "training run (config.json + last.pt)")
+    check_run_out(out_dir, resume)
     # Held to the end: two runs into one folder would overwrite each other's checkpoints and log.
     with output_dir(out_dir), writer_lock(out_dir / LOCK_NAME, "intent train"):
         return _train(data_dirs, out_dir, config, resume=resume, progress=progress, mapped=mapped)
-
-
-LOCK_NAME = ".intent-train.lock"
 
 
 def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: bool, progress: bool,
@@ -385,20 +381,6 @@ def _recorded_data(out_dir: Path) -> list[str] | None:
         return list(json.loads((out_dir / DATA_RECORD).read_text())["data"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
-
-
-def _holds_run_config_or_lock(out_dir: Path) -> bool:
-    """A run's config.json, or what a run killed before writing it leaves: the lock file alone."""
-    return _holds_run_config(out_dir) or [p.name for p in out_dir.iterdir()] == [LOCK_NAME]
-
-
-def _holds_run_config(out_dir: Path) -> bool:
-    """Whether out_dir holds a run's config.json: a run stopped before its first checkpoint starts over there."""
-    try:
-        data = json.loads((out_dir / "config.json").read_text())
-    except (OSError, ValueError):
-        return False
-    return isinstance(data, dict) and {"model", "train", "features"} <= set(data)
 
 
 def _draw_windows(rng: np.random.Generator, in_zone: np.ndarray, n: int, focus_share: float) -> np.ndarray:

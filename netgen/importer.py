@@ -24,8 +24,8 @@ from netgen.options import add_options, read_options
 from netgen.safe_read import refuse_entities
 from netgen.config import config_field
 from netgen.errors import InputError
-from netgen.io import check_output_folder, output_dir
-from netgen.lanegraph_net import convert_commonroad, convert_lanelet2, is_lanelet2
+from netgen.io import check_output_folder, output_dir, replaced_folder
+from netgen.lanegraph_net import LANE_IDS_NAME, convert_commonroad, convert_lanelet2, is_lanelet2
 from netgen.sumo_net import VEHICLE_CLASS
 # run_netconvert and stable_header are also imported from here (netgen.lanegraph_net).
 from netgen.sumo_cluster import is_cluster_spec
@@ -143,16 +143,54 @@ def _count_junctions(net_path: Path) -> int:
                if elem.tag == "junction" and elem.get("type") not in ("internal", "dead_end"))
 
 
+# What an import writes; a rerun replaces all of them, so that no lane_ids.json of an earlier Lanelet2 map
+# stays beside the network of another map.
+LANE_GRAPH_PREFIXES = ("lanelet2", "commonroad")
+IMPORT_FILES = (NET_NAME, LANE_IDS_NAME,
+                *(f"{p}.{k}.xml" for p in LANE_GRAPH_PREFIXES for k in ("nod", "edg", "con")))
+# Options every import's netconvert header holds: a road map's (OSM, OpenDRIVE), or a lane graph's plain XML.
+IMPORT_MARKS = ("output.street-names", "output.original-names", "remove-edges.isolated")
+LANE_GRAPH_MARKS = ("edge-files", "connection-files", "offset.disable-normalization", "no-turnarounds")
+
+
+def is_import(folder: Path) -> bool:
+    """Whether a folder holds an import of ours: netconvert's header of its net.net.xml holds our options."""
+    try:
+        with open(Path(folder) / NET_NAME, "rb") as f:
+            head = f.read(16384)
+    except OSError:
+        return False
+    if b"netconvert" not in head:
+        return False
+
+    def has(option: str) -> bool:
+        return f"<{option} ".encode() in head
+
+    road_map = (has("osm-files") or has("opendrive-files")) and all(map(has, IMPORT_MARKS))
+    lane_graph = any(f'<node-files value="{p}.nod.xml"/>'.encode() in head for p in LANE_GRAPH_PREFIXES) \
+        and all(map(has, LANE_GRAPH_MARKS))
+    return road_map or lane_graph
+
+
 def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportConfig()) -> Path:
-    """Convert an OSM, OpenDRIVE, Lanelet2 or CommonRoad file into `out_dir/net.net.xml`; returns its path."""
+    """Convert an OSM, OpenDRIVE, Lanelet2 or CommonRoad file into `out_dir/net.net.xml`; returns its path.
+
+    Only an absent or empty folder, or one of an earlier import, is written to (never the source's own);
+    the new import is built beside it and swapped in, so a failure leaves the old one as it was.
+    """
     source = Path(source)
     fmt = source_format(source)
+    check_output_folder(out_dir, is_import, f"import ({NET_NAME} of netgen import)", [source])
+    with replaced_folder(out_dir, IMPORT_FILES) as stage:
+        _import_into(source, fmt, stage, config)
+    return Path(out_dir) / NET_NAME
+
+
+def _import_into(source: Path, fmt: str, out: Path, config: ImportConfig) -> Path:
     if fmt == "commonroad":  # a lanelet network, rebuilt as plain XML like Lanelet2 (netgen.lanegraph_net)
-        with output_dir(out_dir) as out:
-            return convert_commonroad(source, out)
+        return convert_commonroad(source, out)
     if fmt == "osm" and is_lanelet2(source):  # Lanelet2 maps share the .osm suffix but netconvert cannot read them
-        with output_dir(out_dir) as out:
-            return convert_lanelet2(source, out)
+        return convert_lanelet2(source, out)
     tag, _ = root_element(source)
     expected = "osm" if fmt == "osm" else "OpenDRIVE"
     if tag != expected:
@@ -163,8 +201,7 @@ def import_network(source: Path, out_dir: Path, config: ImportConfig = ImportCon
             raise InputError(f"{source}: no road junction for vehicles in the converted network")
         check_loads_in_sumo(tmp_net, source)
 
-    with output_dir(out_dir) as out:
-        return _netconvert_to(out / NET_NAME, import_args(source, fmt, config), source, check)
+    return _netconvert_to(out / NET_NAME, import_args(source, fmt, config), source, check)
 
 
 # --- netgen cut ----------------------------------------------------------------------------------
@@ -304,7 +341,8 @@ def register(subparsers) -> None:
         "signals) and write DIR/net.net.xml. OSM is projected to UTM. A Lanelet2 map (.osm with lanelet relations) "
         "or a CommonRoad scenario's lanelet network is rebuilt as plain XML (one edge per road, one connection per "
         "connector lanelet, lane_ids.json naming each SUMO lane's lanelet) first. The result must load in SUMO; on any "
-        "failure nothing is written. Example: netgen import city.osm --out networks/city",
+        "failure nothing is written. DIR must be absent, empty or an earlier import (whose files the new one "
+        "replaces), never the map's own folder. Example: netgen import city.osm --out networks/city",
         formatter_class=DefaultsHelpFormatter)
     imp.add_argument("source", type=Path, metavar="FILE", help="the OSM, Lanelet2, OpenDRIVE or CommonRoad file")
     imp.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder (gets net.net.xml)")

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
@@ -28,6 +29,7 @@ from netgen.config import config_field
 from netgen.errors import InputError
 from netgen.geometry import offset_polyline, wrap_angle
 from netgen.io import output_dir
+from netgen.safe_read import load_json
 from netgen.sumo_tools import run_netconvert, stable_header
 
 CONTROL_TYPES = ("priority", "traffic_light", "right_before_left", "allway_stop")
@@ -619,6 +621,35 @@ def build_synth_library(count: int, seed: int, out_dir: Path, config: SynthConfi
     with output_dir(out_dir) as out_dir:
         return [build_library_junction(i, out_dir, config)
                 for i in tqdm(range(count), desc="netgen synth", unit="junction", disable=not progress)]
+
+
+# A junction folder's name (synth_<seed>_<i>, roundabout_..., split_...) and the temporary folders beside it
+# (".<name>.<random>", ".<name>.old.<random>") that a killed build leaves.
+_JUNCTION_NAME = r"(synth|roundabout|split)_\d+_\d{3,}"
+_LEFTOVER = re.compile(rf"\.{_JUNCTION_NAME}\..+")
+
+
+def is_synth_junction(folder: Path) -> bool:
+    """Whether a folder is a junction `netgen synth` built: its junction.json names it, its plain XML is ours."""
+    folder = Path(folder)
+    if not re.fullmatch(_JUNCTION_NAME, folder.name) or folder.is_symlink() or not folder.is_dir():
+        return False
+    try:
+        with open(folder / "net.nod.xml", "rb") as f:
+            if not f.read(64).startswith(f"<!-- netgen synth {folder.name}: ".encode()):
+                return False
+        meta = load_json(folder / "junction.json", what="a junction.json")
+    except (OSError, InputError):
+        return False
+    return isinstance(meta, dict) and meta.get("name") == folder.name and \
+        ("synth_version" in meta or "cluster_synth_version" in meta)
+
+
+def is_synth_output(folder: Path) -> bool:
+    """Whether a folder holds nothing but junctions of `netgen synth` (and what a killed build left)."""
+    entries = list(Path(folder).iterdir())
+    return bool(entries) and all(is_synth_junction(e) or _LEFTOVER.fullmatch(e.name) and e.is_dir()
+                                 for e in entries)
 
 
 def _config_dict(config: SynthConfig) -> dict:

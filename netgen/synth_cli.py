@@ -9,7 +9,8 @@ from tqdm import tqdm
 
 from netgen.cli_util import DefaultsHelpFormatter
 from netgen.options import add_options, read_options
-from netgen.synth import SynthConfig, build_synth_library
+from netgen.io import holds_output
+from netgen.synth import SynthConfig, build_synth_library, is_synth_output
 from netgen.synth_cluster import CLUSTER_KINDS, build_cluster_junction
 
 
@@ -23,7 +24,8 @@ def register(subparsers) -> None:
         "Deterministic: the same seed and options give the same bytes, and junction i does not depend on --count. "
         "--kind roundabout or split draws intersections of several nodes instead (OUT/<kind>_<seed>_<index>/): "
         "roundabouts of 3 to 6 skewed arms, 1 or 2 ring lanes, radius 12 to 40 m, with and without bypass lanes; "
-        "staggered node pairs and crossings of divided roads (their arm options are fixed, not the ones below).",
+        "staggered node pairs and crossings of divided roads (their arm options are fixed, not the ones below). "
+        "OUT must be absent, empty or hold only junctions of netgen synth (a rerun replaces those it draws).",
         formatter_class=DefaultsHelpFormatter)
     p.add_argument("--kind", choices=("single", *CLUSTER_KINDS), default="single",
                    help="single-node junctions, roundabouts, or split junctions")
@@ -33,6 +35,8 @@ def register(subparsers) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     config = read_options(args, SynthConfig())
+    # A rerun replaces the junction folders it draws: only a folder of netgen synth junctions is written into.
+    holds_output(config.out, is_synth_output, "junctions of netgen synth")
     if args.kind == "single":
         paths = build_synth_library(config.count, config.seed, config.out, config)
     else:

@@ -17,6 +17,7 @@ from intent.export import PREDICTIONS, write_predictions
 from intent.importers.interaction import import_interaction
 from intent.model_config import PRETRAINED
 from intent.onnx_export import ONNX_MODEL
+from intent.studies.robustness import GENERATOR as ROBUST_GENERATOR, WORK_MARKER as ROBUST_WORK_MARKER
 from intent.studies.roundtrip import WORK_MARKER, claim_work_folder
 from intent_fixtures import write_fixture_dataset
 from lanelet2_fixtures import write_osm, write_scenario
@@ -108,6 +109,34 @@ def _user_folder_in_a_study(w, t: Path) -> Case:
     return Case("intent", ["roundtrip", str(w.osm), "--out", str(study), "--no-progress"], [mine])
 
 
+def _cut_folder(w, path: Path) -> Path:
+    """A folder of `netgen cut`: a SUMO network of ours, but of another command's kind."""
+    assert netgen_main(["cut", str(w.net), "--junction", "C", "--out", str(path), "--radius-m", "80"]) == 0
+    return path
+
+
+def _user_folder_in_robust_work(w, t: Path) -> Case:
+    """A work folder of ours (its marker) where a user's folder stands in a variant's place: not even the
+    variant before it is written."""
+    work = t / "work"
+    _ours_json(work / ROBUST_WORK_MARKER, ROBUST_GENERATOR)
+    _user_folder(work / "noise")
+    return Case("intent", ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--work", str(work),
+                           "--variants", "10hz,noise", "--no-progress"], [work], [work / "10hz"])
+
+
+def _unreadable_av2_logs(folder: Path) -> Path:
+    """A forecasting scenario and map that fail as soon as they are read: a refusal naming --out came first."""
+    _user_file(folder / "s1" / "scenario_s1.parquet")
+    _user_file(folder / "s1" / "log_map_archive_s1.json")
+    return folder
+
+
+def _unreadable_tracks(folder: Path) -> Path:
+    """An INTERACTION track folder of the fixture's scenario whose CSV fails as soon as it is read."""
+    return _user_file(folder / "DR_TEST_Intersection_FX" / "vehicle_tracks_000.csv").parent.parent
+
+
 # Each case: (w, tmp) -> Case. "user": a user's file or folder that is not of the command's kind;
 # "input": one of the command's own inputs (links included).
 CASES = {
@@ -116,6 +145,15 @@ CASES = {
         "netgen", ["synth", "--count", "1", "--out", str(f := _user_file(t / "nets"))], [f]),
     "netgen import, user file": lambda w, t: Case(
         "netgen", ["import", str(w.osm), "--out", str(f := _user_file(t / "imp"))], [f]),
+    "netgen import, user folder with a net.net.xml": lambda w, t: Case(
+        "netgen", ["import", str(w.osm), "--out", str(d := _user_folder(t / "imp", "net.net.xml"))], [d]),
+    "netgen import, a cut's folder": lambda w, t: Case(
+        "netgen", ["import", str(w.osm), "--out", str(d := _cut_folder(w, t / "j"))], [d]),
+    "netgen import, its map's folder": lambda w, t: Case(
+        "netgen", ["import", str(w.osm), "--out", str(w.osm.parent)], [w.osm.parent]),
+    "netgen synth, user folder with a junction's name": lambda w, t: Case(
+        "netgen", ["synth", "--count", "1", "--out", str(d := _user_folder(t / "nets", "synth_0_000/net.net.xml"))],
+        [d]),
     "netgen cut, user folder": lambda w, t: Case(
         "netgen", ["cut", str(w.net), "--junction", "C", "--out", str(d := _user_folder(t / "j", "net.net.xml"))], [d]),
     "netgen cut, its input's folder": lambda w, t: Case(
@@ -202,6 +240,18 @@ CASES = {
                    str(f := _user_file(t / "p.parquet"))], [f]),
     "intent predict, its tracks": lambda w, t: Case(
         "intent", ["predict", "--map", str(w.net), "--tracks", str(w.tracks), "--out", str(w.tracks)], [w.tracks]),
+    "intent replay, user file": lambda w, t: Case(
+        "intent", ["replay", "--map", str(w.net), "--tracks", str(w.tracks), "--out",
+                   str(f := _user_file(t / "scene.html"))], [f]),
+    "intent replay, not a page suffix": lambda w, t: Case(
+        "intent", ["replay", "--map", str(w.net), "--tracks", str(w.tracks), "--out", str(t / "scene.txt")], [],
+        [t / "scene.txt"]),
+    "intent replay, a link to its tracks": lambda w, t: Case(
+        "intent", ["replay", "--map", str(w.net), "--tracks", str(w.tracks), "--out",
+                   str(_link(t / "scene.html", w.tracks))], [w.tracks]),
+    "intent replay, a link to its map": lambda w, t: Case(
+        "intent", ["replay", "--map", str(w.net), "--tracks", str(w.tracks), "--out",
+                   str(_link(t / "scene.html", w.net))], [w.net]),
     "intent export, user .onnx": lambda w, t: Case(
         "intent", ["export", "--checkpoint", str(w.checkpoint), "--out", str(f := _user_file(t / "m.onnx"))], [f]),
     "intent export, user notes.txt": lambda w, t: Case(
@@ -235,6 +285,13 @@ CASES = {
     "intent robust --work, user file": lambda w, t: Case(
         "intent", ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--work",
                    str(f := _user_file(t / "work")), "--no-progress"], [f]),
+    "intent robust --work, user folder": lambda w, t: Case(
+        "intent", ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--work",
+                   str(d := _user_folder(t / "work")), "--variants", "10hz", "--no-progress"], [d]),
+    "intent robust --work, a user's folder in a work folder of ours": lambda w, t: _user_folder_in_robust_work(w, t),
+    "intent robust --work, inside its dataset": lambda w, t: Case(
+        "intent", ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--work", str(w.data / "work"),
+                   "--variants", "10hz", "--no-progress"], [w.data]),
     "intent ceiling --json, user file": lambda w, t: Case(
         "intent", ["ceiling", "--data", str(w.data), "--json", str(f := _user_file(t / "c.json")), "--no-progress"],
         [f]),
@@ -252,6 +309,12 @@ CASES = {
     "intent import interaction, its maps": lambda w, t: Case(
         "intent", ["import", "interaction", "--maps", str(w.maps), "--tracks", str(w.track_dir), "--out",
                    str(w.maps), "--overwrite", "--no-progress"], [w.maps]),
+    "intent import av2, user folder": lambda w, t: Case(
+        "intent", ["import", "av2", "--logs", str(_unreadable_av2_logs(t / "logs")), "--out",
+                   str(d := _user_folder(t / "imp")), "--no-progress"], [d]),
+    "intent import interaction, user folder, its tracks unread": lambda w, t: Case(
+        "intent", ["import", "interaction", "--maps", str(w.maps), "--tracks", str(_unreadable_tracks(t / "tracks")),
+                   "--out", str(d := _user_folder(t / "imp")), "--no-progress"], [d]),
     "intent import commonroad, user folder": lambda w, t: Case(
         "intent", ["import", "commonroad", "--scenarios", str(w.scenario), "--out", str(d := _user_folder(t / "imp")),
                    "--no-progress"], [d]),
@@ -269,6 +332,7 @@ def test_every_writing_command_refuses_a_user_file_and_its_own_input(name, w, tm
     assert MAINS[case.tool](case.argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(f"{case.tool}: error: "), err
+    assert any(str(p) in err[0] for p in [*case.kept, *case.absent]), err  # refused for this, not for another reason
     assert [_bytes(p) for p in case.kept] == before
     assert _bytes(w.root) == inputs  # no input touched, no cache or output left beside them
     assert not any(p.exists() or p.is_symlink() for p in case.absent)
@@ -411,3 +475,60 @@ def test_a_round_trip_remakes_only_its_own_work_folder(w, tmp_path):
     (old.parent / "roundtrip.json").write_text(json.dumps({"config": {}, "maps": [{"map": str(w.osm)}]}))
     claim_work_folder(w.osm, old, [w.osm])
     assert not (old / "sim").exists() and (old / WORK_MARKER).is_file()
+
+
+def test_import_reruns_into_its_own_import_and_leaves_nothing_of_the_last_map(w, tmp_path):
+    out = tmp_path / "net"
+    for _ in range(2):
+        assert netgen_main(["import", str(w.osm), "--out", str(out)]) == 0
+    mine = _user_file(out / "notes.txt")
+    assert netgen_main(["import", str(w.scenario), "--out", str(out)]) == 0  # another map over it
+    assert sorted(p.name for p in out.iterdir()) == ["commonroad.con.xml", "commonroad.edg.xml", "commonroad.nod.xml",
+                                                     "lane_ids.json", "net.net.xml", "notes.txt"]
+    assert mine.read_bytes() == USER
+
+
+def test_synth_reruns_into_its_own_junctions(tmp_path, capsys):
+    out = tmp_path / "nets"
+    for argv in (["synth", "--count", "1"], ["synth", "--count", "1"], ["synth", "--count", "1", "--kind", "split"]):
+        assert netgen_main([*argv, "--out", str(out)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["split_0_000", "synth_0_000"]
+    capsys.readouterr()
+
+
+def test_robust_reruns_into_its_own_work_folder(w, tmp_path, capsys):
+    from intent.studies.robustness import WORK_MARKER as MARKER
+
+    work = tmp_path / "work"
+    argv = ["robust", "--data", str(w.data), "--checkpoint", str(w.checkpoint), "--work", str(work), "--variants",
+            "10hz", "--no-progress"]
+    assert intent_main(argv) == 0
+    assert sorted(p.name for p in work.iterdir()) == ["10hz", "cache", MARKER]
+    (work / MARKER).unlink()  # a work folder from before the marker: known by its derived datasets
+    assert intent_main(argv) == 0
+    assert (work / MARKER).is_file() and (work / "10hz" / "manifest.json").is_file()
+    capsys.readouterr()
+
+
+def test_replay_reruns_into_its_own_page(w, tmp_path, capsys):
+    page = tmp_path / "scene.html"
+    for _ in range(2):
+        assert intent_main(["replay", "--map", str(w.net), "--tracks", str(w.tracks), "--out", str(page)]) == 0
+    from intent.replay import REPLAY
+
+    assert REPLAY.is_ours(page)
+    capsys.readouterr()
+
+
+def test_train_refuses_a_user_folder_before_it_imports_torch(w, tmp_path):
+    """Importing torch takes seconds on a busy machine: a wrong --out is refused before it."""
+    import subprocess
+    import sys
+
+    mine = _user_folder(tmp_path / "run")
+    code = ("import sys; from intent.cli import main; "
+            f"rc = main(['train', '--data', {str(w.data)!r}, '--out', {str(mine)!r}, '--model', 'knn']); "
+            "print(rc, 'torch' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.stdout.split() == ["2", "False"], done.stderr
+    assert "holds no training run" in done.stderr

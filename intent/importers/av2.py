@@ -21,7 +21,7 @@ from intent.importers.config import Av2ImportConfig
 from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds, with_links_both_ways
 from intent.importers.matching import match_all
 from intent.importers.tracks import Track, count, speed_from_positions, split_at_gaps, usable_states, vehicle_class_of
-from intent.importers.writer import write_import
+from intent.importers.writer import check_import_out, write_import
 from netgen.errors import InputError
 from netgen.safe_read import load_json
 from netgen.intersection import Intersection
@@ -234,6 +234,7 @@ def read_scenario_tracks(source: Av2Source, dropped: dict[str, int]) -> list[Tra
 def import_av2(logs_dir: Path, out_dir: Path, cfg: Av2ImportConfig = Av2ImportConfig(), overwrite: bool = False,
                progress: bool = False):
     """Import every log and scenario under logs_dir into one dataset; returns the manifest."""
+    check_import_out(out_dir, overwrite)  # before reading anything: a folder that is not ours is never written
     intersections, matches, dropped, sources = [], [], {}, {}
     for src in tqdm(find_sources(logs_dir), desc="av2 logs", unit="log", file=sys.stderr, disable=None if progress else True):
         graph = read_av2_map(src.map_path)

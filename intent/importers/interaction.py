@@ -24,7 +24,7 @@ from netgen.lanelet2_map import read_lanelet2
 from netgen.lanegraph import build_intersections
 from intent.importers.matching import OUTSIDE_MAP, match_all
 from intent.importers.tracks import Track, count, orient_by_motion, split_at_gaps, usable_states, vehicle_class_of
-from intent.importers.writer import write_import
+from intent.importers.writer import check_import_out, write_import
 from netgen.errors import InputError
 from netgen.projection import Projection, ScaledMercator, TransverseMercator
 from simgen.dataset import run_bounds
@@ -165,6 +165,7 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
     """Import every scenario (map + track folder) into one dataset; returns the manifest."""
     intersections, matches, dropped, sources = [], [], {}, {}
     check_projection(cfg.projection)  # before any file is read
+    check_import_out(out_dir, overwrite)  # so is a folder that is not ours: never written, refused at once
     for scenario, map_path, files in scenario_pairs(maps_dir, tracks_dir):
         folder = files[0].parent
         m = read_lanelet2(map_path, map_projection(cfg.projection, track_origin(folder, files), folder))

@@ -14,12 +14,14 @@ with intent.evaluate.evaluate_checkpoint:
   labels no longer name a lane of the map, so every frame is unlabelled and lane recall is null.
 
 The transformations are pure functions over whole frame arrays; only `write_variant` and
-`run_robustness` read and write files. Derived datasets live in a temporary folder (or --work), and
+`run_robustness` read and write files. Derived datasets live in a temporary folder (or --work, which
+WORK_MARKER makes ours: only an absent or empty folder, or one of ours, is used), and
 their feature cache is kept inside it (INTENT_CACHE_DIR), so nothing outlives the run.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import sys
@@ -35,7 +37,7 @@ import numpy as np
 from netgen.errors import InputError
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
-from netgen.io import output_dir
+from netgen.io import atomic_write_text, check_output_folder, json_written_by, output_dir
 from netgen.config import NON_NEGATIVE, Range, check_fields
 from intent.perception_noise import add_noise
 from simgen.dataset import (SPLIT_ALIASES, Manifest, check_id, frames_table, read_frames, read_manifest, read_map,
@@ -251,13 +253,51 @@ def _missing_lane_transform(inter: Intersection, cols: Columns, start: np.ndarra
     return shards, skipped
 
 
+# A --work folder is ours once it holds this marker; only then are its variant datasets and cache replaced.
+WORK_MARKER = "robust_work.json"
+# What a run writes there: the derived datasets and their features.
+WORK_SUBS = (*(v for v in VARIANTS if v != "clean"), "cache")
+
+
+def _is_variant_dir(path: Path) -> bool:
+    try:
+        return (path / "manifest.json").is_file() and read_manifest(path).generator == GENERATOR
+    except InputError:  # a manifest.json that is not one
+        return False
+
+
+def _check_variant_dir(path: Path) -> None:
+    """InputError unless `path` is absent, an empty folder or a derived dataset of ours."""
+    if path.exists() and (not path.is_dir() or any(path.iterdir()) and not _is_variant_dir(path)):
+        raise InputError(f"{path}: exists and is not a derived dataset of `intent robust`; choose another --work")
+
+
+def is_work_folder(folder: Path) -> bool:
+    """Whether a folder is a --work folder of ours: its WORK_MARKER, or (from before the marker) nothing but
+    derived datasets of ours and their feature cache."""
+    folder = Path(folder)
+    if json_written_by(folder / WORK_MARKER, GENERATOR):
+        return True
+    entries = list(folder.iterdir())
+    variants = [e for e in entries if e.name in WORK_SUBS and e.name != "cache"]
+    return bool(variants) and all(e.name in WORK_SUBS for e in entries) and all(map(_is_variant_dir, variants))
+
+
+def check_work_folder(work_dir: Path, inputs: list[Path | None]) -> None:
+    """InputError unless work_dir is absent, empty or a work folder of ours whose variant folders are ours,
+    and is none of `inputs`, inside one or holding one."""
+    work_dir = Path(work_dir)
+    check_output_folder(work_dir, is_work_folder, f"work folder ({WORK_MARKER} of intent robust)", inputs,
+                        option="--work")
+    for sub in WORK_SUBS:
+        if sub != "cache":
+            _check_variant_dir(work_dir / sub)
+
+
 def _prepare_variant_dir(path: Path) -> None:
     """An empty folder for a derived dataset; a previous one of ours is replaced, anything else refused."""
+    _check_variant_dir(path)
     if path.exists():
-        manifest = path / "manifest.json"
-        if not path.is_dir() or (any(path.iterdir()) and
-                                 not (manifest.is_file() and read_manifest(path).generator == GENERATOR)):
-            raise InputError(f"{path}: exists and is not a derived dataset of `intent robust`; choose another --work")
         shutil.rmtree(path)
     path.mkdir(parents=True)
 
@@ -342,6 +382,8 @@ def run_robustness(data_dir: Path, split: str, checkpoint: Path, *, work_dir: Pa
         raise InputError(f"unknown split {split!r}; choose from {', '.join(SPLIT_ALIASES)}")
     noise.check()
     data_dir = Path(data_dir)
+    if work_dir is not None:  # before anything is read: a folder that is not ours is never written into
+        check_work_folder(work_dir, [data_dir, Path(checkpoint)])
     ids = read_manifest(data_dir).ids_in(split)
     if not ids:
         raise InputError(f"{data_dir}: split {split!r} has no intersections")
@@ -390,6 +432,7 @@ def _work(work_dir: Path | None) -> Iterator[Path]:
             yield Path(tmp)
     else:
         with output_dir(Path(work_dir)) as out:
+            atomic_write_text(out / WORK_MARKER, json.dumps({"generator": GENERATOR}) + "\n")
             yield out
 
 
