@@ -1,7 +1,7 @@
 """Latency of the streaming predictor: microseconds per vehicle per frame, features and network together.
 
     python benchmarks/bench_predict.py [--checkpoint CK] [--vehicles 1,10,100,1000] [--backends torch,onnxruntime]
-                                       [--frames 60] [--repeats 1] [--json OUT]
+                                       [--frames 60] [--repeats 1] [--skip-far-lanes] [--json OUT]
 
 For a 4-arm junction (synth_0_000, 20 virtual lanes) and a 6-arm one (synth_0_004, 42) of the
 shipped library, V vehicles drive along random virtual lanes at 8 to 14 m/s, fed to
@@ -87,6 +87,8 @@ def main() -> None:
     ap.add_argument("--backends", default="torch,onnxruntime", help="comma-separated: torch, onnxruntime")
     ap.add_argument("--frames", type=int, default=60, help="timed frames per count")
     ap.add_argument("--repeats", type=int, default=1, help="runs per count; the figures are their medians")
+    ap.add_argument("--skip-far-lanes", action=argparse.BooleanOptionalAction, default=False,
+                    help="score only the lanes that can matter to each vehicle (Predictor skip_far_lanes)")
     ap.add_argument("--json", type=Path, help="write the figures here")
     args = ap.parse_args()
     torch.set_num_threads(1)
@@ -98,7 +100,7 @@ def main() -> None:
         model = build_model(config.model)
     rows = []
     for backend in (b for b in args.backends.split(",") if b):
-        predictor = Predictor(model, config, backend=backend)
+        predictor = Predictor(model, config, backend=backend, skip_far_lanes=args.skip_far_lanes)
         for name, path in JUNCTIONS.items():
             junction = load_intersection(path)
             for n in (int(v) for v in args.vehicles.split(",") if v):
@@ -112,8 +114,8 @@ def main() -> None:
                       f"(CPU p50 {row['p50_cpu_us_per_vehicle']:8.1f} us) "
                       f"({row['p50_ms_per_update']:.2f} ms per update)", flush=True)
     if args.json is not None:
-        args.json.write_text(json.dumps({"threads": 1, "repeats": args.repeats, "frames": args.frames, "rows": rows},
-                                        indent=1))
+        args.json.write_text(json.dumps({"threads": 1, "repeats": args.repeats, "frames": args.frames,
+                                         "skip_far_lanes": args.skip_far_lanes, "rows": rows}, indent=1))
 
 
 if __name__ == "__main__":

@@ -339,6 +339,25 @@ def _numeric(name: str, values) -> np.ndarray:
     return arr.astype(float)
 
 
+def _entrance_keeps(junction: Intersection, arrays: JunctionArrays, lane_entrance: np.ndarray, scope_m: float
+                    ) -> np.ndarray:
+    """[E, L] the lanes a vehicle matched to each entrance keeps: its own, and every other lane that comes
+    within twice the scope of one of them before both reach their goal lines, heading within 60 degrees
+    (connectors that merge inside the junction, where the model may take one for the other)."""
+    n_l = len(junction.lanes)
+    near = np.eye(n_l, dtype=bool)  # [L, L] lane l passes lane m
+    for l, lane in enumerate(junction.lanes):
+        xy = lane.centerline_xy_m
+        s_l = arc_length_m(xy)
+        q = np.arange(0.0, lane.exit_s_m, 2.0)
+        pts = np.stack([np.interp(q, s_l, xy[:, 0]), np.interp(q, s_l, xy[:, 1])], axis=1)
+        s_m, d_m, tangent = project_to_lanes(arrays, pts)  # [Q, L]
+        along = np.cos(tangent - tangent[:, l:l + 1]) > 0.5
+        near[l] |= np.any((np.abs(d_m) <= scope_m) & (s_m <= arrays.exit_s_m[None] + scope_m) & along, axis=0)
+    own = np.eye(lane_entrance.max() + 1, dtype=bool)[lane_entrance].T  # [E, L]
+    return own | ((own.astype(np.int64) @ near) > 0)
+
+
 class Stream:
     """Frame-by-frame predictions for the vehicles at one junction (see the module docstring)."""
 
@@ -361,6 +380,8 @@ class Stream:
         self.lane_entrance_1hot = np.eye(len(entrances), dtype=np.int64)[self.lane_entrance]  # [L, E]
         self._lane_goal_of: dict[bytes, tuple[np.ndarray, torch.Tensor]] = {}  # lane subset -> its lane_goal
         self._lane_sets: dict[bytes, np.ndarray] = {}  # [L] bool row -> the lanes it marks
+        self.entrance_keeps = (_entrance_keeps(junction, self.arrays, self.lane_entrance, scope_m)
+                               if predictor.skip_far_lanes else None)  # [E, L]
         self.outline = Outline.of(junction.outline_xy_m)
         self.goal_lines = GoalLines.of(np.stack([g.line_xy_m for g in junction.goals]),
                                        np.array([g.heading_rad for g in junction.goals]))
@@ -476,8 +497,8 @@ class Stream:
         near_entrance = (near @ self.lane_entrance_1hot) > 0
         # one approach, and no other entrance's lane near (real maps' entrances can share a road)
         matched = (on_approach.sum(axis=1) == 1) & (near_entrance.sum(axis=1) == 1)
-        keep = np.where(matched[:, None], on_approach, True)
-        narrowed = allowed & keep[:, self.lane_entrance]
+        entrance = on_approach.argmax(axis=1)  # [V] where matched
+        narrowed = allowed & np.where(matched[:, None], self.entrance_keeps[entrance], True)
         none = ~narrowed.any(axis=1)
         narrowed[none] = allowed[none]
         return narrowed
