@@ -353,7 +353,7 @@ def _entrance_keeps(junction: Intersection, arrays: JunctionArrays, lane_entranc
         pts = np.stack([np.interp(q, s_l, xy[:, 0]), np.interp(q, s_l, xy[:, 1])], axis=1)
         s_m, d_m, tangent = project_to_lanes(arrays, pts)  # [Q, L]
         along = np.cos(tangent - tangent[:, l:l + 1]) > 0.5
-        near[l] |= np.any((np.abs(d_m) <= scope_m) & (s_m <= arrays.exit_s_m[None] + scope_m) & along, axis=0)
+        near[l] |= np.any((np.abs(d_m) <= 2 * scope_m) & (s_m <= arrays.exit_s_m[None] + scope_m) & along, axis=0)
     own = np.eye(lane_entrance.max() + 1, dtype=bool)[lane_entrance].T  # [E, L]
     return own | ((own.astype(np.int64) @ near) > 0)
 
