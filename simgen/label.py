@@ -195,15 +195,34 @@ def goal_crossings(xy_m: np.ndarray, goal: ExitGoal, margin_m: float = GOAL_LINE
 
 
 ENDS_ON_LANE_M = 2.5  # how far off its lane a track cut off inside the junction may end (intent import's max_lateral_m)
+ENDS_ON_LANE_HEADING_RAD = np.radians(45.0)  # its mean heading error there (intent import's max_heading_err_deg)
+ENDS_ON_LANE_FRAMES = 5  # the last frames that must lie on the lane
 
 
-def ends_on_lane(xy_m: np.ndarray, lane: VirtualLane | None, max_lateral_m: float = ENDS_ON_LANE_M) -> bool:
-    """Whether a track's last point lies inside the junction on `lane`: between its entry and its goal
-    line, within max_lateral_m of it (a real track cut off by the end of the sensor view)."""
-    if lane is None or not len(xy_m):
-        return False
-    s_m, d_m, _ = project_to_polyline(xy_m[-1:], lane.centerline_xy_m)
-    return bool(lane.entry_s_m <= s_m[0] <= lane.exit_s_m and abs(d_m[0]) <= max_lateral_m)
+def ends_on_lanes(xy_m: np.ndarray, heading_rad: np.ndarray, lanes: list[VirtualLane],
+                  max_lateral_m: float = ENDS_ON_LANE_M, max_heading_err_rad: float = ENDS_ON_LANE_HEADING_RAD,
+                  n_frames: int = ENDS_ON_LANE_FRAMES) -> np.ndarray:
+    """(L,) bool: whether a track (T, 2) ends inside the junction on each lane: its last n_frames points
+    each between the lane's entry and its goal line, their mean |d| and mean heading error within the bounds.
+
+    The one rule for a recorded track cut off before any goal line: intent import keeps it, labelled by
+    the goal these lanes share, and simgen validate accepts it on its labelled lane."""
+    xy_m = np.asarray(xy_m, dtype=float).reshape(-1, 2)
+    if len(xy_m) < n_frames or not lanes:
+        return np.zeros(len(lanes), dtype=bool)
+    xy, heading = xy_m[-n_frames:], np.asarray(heading_rad, dtype=float)[-n_frames:]
+    out = np.zeros(len(lanes), dtype=bool)
+    for k, lane in enumerate(lanes):
+        s_m, d_m, tangent_rad = project_to_polyline(xy, lane.centerline_xy_m)
+        out[k] = bool(np.all((s_m >= lane.entry_s_m) & (s_m <= lane.exit_s_m))
+                      and np.mean(np.abs(d_m)) <= max_lateral_m
+                      and np.mean(np.abs(wrap_angle(heading - tangent_rad))) <= max_heading_err_rad)
+    return out
+
+
+def ends_on_lane(xy_m: np.ndarray, heading_rad: np.ndarray, lane: VirtualLane | None, **bounds) -> bool:
+    """ends_on_lanes for one lane; False for None."""
+    return lane is not None and bool(ends_on_lanes(xy_m, heading_rad, [lane], **bounds)[0])
 
 
 def implausible_steps(time_s: np.ndarray, xy_m: np.ndarray, heading_rad: np.ndarray, speed_mps: np.ndarray

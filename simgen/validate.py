@@ -413,7 +413,7 @@ def _check_labels(name: str, intersection: Intersection, col: dict, starts, ends
                 out.append(f"{name}: trajectory {tid}: lane {lane_id} leads to {lane.goal_id}, not its goal {goal_id}")
                 continue
         if not np.any(goal_crossings(xy[a:b], goals[goal_id])) and not (
-                may_end_inside and ends_on_lane(xy[a:b], lanes.get(lane_id))):
+                may_end_inside and ends_on_lane(xy[a:b], col["heading_true_rad"][a:b], lanes.get(lane_id))):
             out.append(f"{name}: trajectory {tid}: never crosses the goal line of {goal_id}"
                        + (" (nor ends on its lane inside)" if may_end_inside else ""))
             continue

@@ -16,7 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from intent.importers.config import CommonRoadImportConfig
-from intent.importers.matching import match_all
+from intent.importers.matching import DUPLICATE_TRACK, drop_duplicates, match_all
 from intent.importers.tracks import Track, count, speed_from_positions, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import check_import_out, write_import
 from netgen.commonroad_map import commonroad_intersections, parse_scenario, read_commonroad_map
@@ -105,6 +105,9 @@ def import_commonroad(scenarios_dir: Path, out_dir: Path, cfg: CommonRoadImportC
             count(dropped, "no_intersection_in_map", len(tracks))
             continue
         ms, d = match_all(tracks, inters, cfg.match, m.graph)
+        ms, n_same = drop_duplicates(ms)
+        if n_same:
+            count(dropped, DUPLICATE_TRACK, n_same)
         intersections.extend(inters)
         matches.extend(ms)
         for k, v in d.items():

@@ -12,6 +12,7 @@ one line.
 from __future__ import annotations
 
 import sys
+from datetime import datetime, timedelta
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +23,9 @@ from tqdm import tqdm
 from intent.importers.config import InteractionImportConfig
 from netgen.lanelet2_map import read_lanelet2
 from netgen.lanegraph import build_intersections
-from intent.importers.matching import OUTSIDE_MAP, match_all
-from intent.importers.tracks import Track, count, orient_by_motion, split_at_gaps, usable_states, vehicle_class_of
+from intent.importers.matching import DUPLICATE_TRACK, OUTSIDE_MAP, drop_duplicates, match_all
+from intent.importers.tracks import (Track, count, orient_by_motion, split_at_gaps, split_at_implausible_steps,
+                                     usable_states, vehicle_class_of)
 from intent.importers.writer import check_import_out, write_import
 from netgen.errors import InputError
 from netgen.projection import Projection, ScaledMercator, TransverseMercator
@@ -97,6 +99,33 @@ def track_origin(folder: Path, files: list[Path]) -> tuple[float, float] | None:
     return lat, lon
 
 
+def track_start_s(folder: Path, files: list[Path]) -> dict[Path, float]:
+    """Each track file's start [s] after the folder's earliest, per meta_data.csv's date and startTime (TAF-BW
+    cuts one recording into files, each timed from 0); 0 for every file without those columns."""
+    path = Path(folder) / META_FILE
+    if not path.is_file():
+        return {f: 0.0 for f in files}
+    try:
+        table = pacsv.read_csv(path, convert_options=pacsv.ConvertOptions(
+            column_types={c: pa.string() for c in ("id", "date", "startTime")}))
+    except (pa.ArrowInvalid, OSError) as exc:
+        raise InputError(f"{path}: unreadable CSV ({str(exc).splitlines()[0]})") from None
+    if not {"id", "date", "startTime"} <= set(table.column_names):
+        return {f: 0.0 for f in files}
+    rows = table.to_pydict()
+    try:  # H:M:S with fractional seconds, not always two digits each (TAF-BW k729: 11:30:1.698)
+        start = {i: datetime.fromisoformat(d) + timedelta(hours=int(t.split(":")[0]), minutes=int(t.split(":")[1]),
+                                                          seconds=float(t.split(":")[2]))
+                 for i, d, t in zip(rows["id"], rows["date"], rows["startTime"])}
+    except (TypeError, ValueError, IndexError, AttributeError):
+        raise InputError(f"{path}: date/startTime must read as YYYY-MM-DD and H:M:S.sss") from None
+    of_file = {f: start.get(f.stem.removeprefix("vehicle_tracks_")) for f in files}
+    if None in of_file.values():  # track_origin names the file without a row
+        return {f: 0.0 for f in files}
+    first = min(of_file.values())
+    return {f: (t - first).total_seconds() for f, t in of_file.items()}
+
+
 def check_projection(projection: str) -> None:
     if projection not in PROJECTIONS:
         raise InputError(f"--projection: unknown {projection!r}; choose {', '.join(PROJECTIONS)}")
@@ -115,8 +144,8 @@ def map_projection(projection: str, origin: tuple[float, float] | None, where: P
     return projection
 
 
-def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[Track]:
-    """One vehicle_tracks CSV -> tracks sorted by frame; bad tracks are counted in `dropped`."""
+def read_track_file(path: Path, scenario: str, dropped: dict[str, int], start_s: float = 0.0) -> list[Track]:
+    """One vehicle_tracks CSV -> tracks sorted by frame, timed from `start_s`; bad tracks are counted in `dropped`."""
     try:
         table = pacsv.read_csv(path, convert_options=pacsv.ConvertOptions(
             column_types={"agent_type": pa.string(), "track_id": pa.string()}))
@@ -129,7 +158,7 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
         c = {k: table.column(k).to_numpy(zero_copy_only=False) for k in TRACK_COLUMNS}
         frame_f = c["frame_id"].astype(float)  # an empty cell reads as NaN, which int64 cannot hold
         frame = np.where(np.isfinite(frame_f), frame_f, 0).astype(np.int64)
-        t_s = c["timestamp_ms"].astype(float) / 1000.0
+        t_s = start_s + c["timestamp_ms"].astype(float) / 1000.0
         xy = np.stack([c["x"], c["y"]], axis=1).astype(float)
         psi = c["psi_rad"].astype(float)
         speed = np.hypot(c["vx"].astype(float), c["vy"].astype(float))
@@ -155,7 +184,7 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int]) -> list[
             continue
         heading = orient_by_motion(xy[a:b], psi[a:b]) if axes_only else psi[a:b]
         track = Track(f"{scenario}/{path.stem}/{ids[a]}", kind, vehicle_class, t_s[a:b], xy[a:b], heading, speed[a:b])
-        out.extend(split_at_gaps(track, NOMINAL_STEP_S))
+        out.extend(piece for part in split_at_gaps(track, NOMINAL_STEP_S) for piece in split_at_implausible_steps(part))
     return out
 
 
@@ -173,17 +202,24 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
         if not inters:
             raise InputError(f"{map_path}: no intersection found (no lanelets branch to two or more exit roads)")
         lo, hi = m.extent_xy_m[0] - MAP_MARGIN_M, m.extent_xy_m[1] + MAP_MARGIN_M
+        found = []
+        # On one clock, the files of a recording never put two vehicles of different files at one instant.
+        start_s = track_start_s(folder, files)
         for f in tqdm(files, desc=scenario, unit="file", file=sys.stderr, disable=None if progress else True):
-            tracks = read_track_file(f, scenario, dropped)
+            tracks = read_track_file(f, scenario, dropped, start_s[f])
             on_map = [t for t in tracks if np.any(np.all((t.xy_m >= lo) & (t.xy_m <= hi), axis=1))]
             if tracks and not on_map:
                 raise InputError(f"{f}: none of its {len(tracks)} tracks lies on map {map_path.name} "
                                  f"(map x {lo[0]:.0f}..{hi[0]:.0f}, y {lo[1]:.0f}..{hi[1]:.0f}): map and tracks do not match")
             count(dropped, OUTSIDE_MAP, len(tracks) - len(on_map))
             ms, d = match_all(on_map, inters, cfg.match, m.graph)
-            matches.extend(ms)
+            found.extend(ms)
             for k, v in d.items():
                 count(dropped, k, v)
+        # A scenario's files may overlap in time and place (TAF-BW k729): one vehicle under two ids.
+        found, n_same = drop_duplicates(found)
+        matches.extend(found)
+        count(dropped, DUPLICATE_TRACK, n_same)
         intersections.extend(inters)
         sources.update({i.intersection_id: str(map_path) for i in inters})
     dropped = {k: v for k, v in dropped.items() if v}

@@ -24,6 +24,7 @@ from intent.importers.tracks import Track, count
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection, VirtualLane
 from netgen.lanegraph import LaneGraph, lane_index_at, unbranched_upstream
+from simgen.label import ENDS_ON_LANE_FRAMES, close_pairs, ends_on_lanes
 
 # Drop reasons of map matching (manifest `dropped` keys), in the order a track is checked; those of a
 # source's own tracks are in intent.importers.tracks.
@@ -33,6 +34,8 @@ NO_EXIT_CROSSED = "no_exit_crossed"
 STARTS_INSIDE_JUNCTION = "starts_inside_junction"
 NO_LANE_FITS = "no_lane_fits"
 TOO_SHORT = "too_short"
+# The same vehicle under a second track id (overlapping recordings), found after matching (drop_duplicates).
+DUPLICATE_TRACK = "duplicate_track"
 # How bad a failure is, for a track near several junctions: report the one it got furthest at.
 _DEPTH = {NOT_AT_INTERSECTION: 0, NO_EXIT_CROSSED: 1, STARTS_INSIDE_JUNCTION: 2, NO_LANE_FITS: 3, TOO_SHORT: 4}
 # The fast paths below decide what the plain measurements would, with bounds: segments per bounding
@@ -40,7 +43,7 @@ _DEPTH = {NOT_AT_INTERSECTION: 0, NO_EXIT_CROSSED: 1, STARTS_INSIDE_JUNCTION: 2,
 # magnitude), far above float64 rounding and far below any map's scale.
 _BLOCK = 8
 _TOL_M = 1e-9
-DECIDED_FRAMES = 5  # a track ending inside the junction is labelled by the goal these last frames fit
+DECIDED_FRAMES = ENDS_ON_LANE_FRAMES  # a track ending inside the junction is labelled by the goal these last frames fit
 
 
 @dataclass(frozen=True)
@@ -60,8 +63,9 @@ class MatchConfig:
     # Its entry time is taken back along the lane at its first speed (at least 1 m/s).
     keep_started_inside: bool = True
     # A track that ends inside the junction, before any goal line, is kept where its goal is already
-    # decided: its last DECIDED_FRAMES frames, inside the junction, fit (max_lateral_m, max_heading_err_deg)
-    # virtual lanes of one goal only. It is labelled by that goal, its frames kept to its last.
+    # decided: its last frames end on virtual lanes of one goal only (simgen.label.ends_on_lanes, with
+    # that rule's own bounds, as simgen validate applies it). It is labelled by that goal and one of
+    # those lanes, its frames kept to its last (also one first seen inside: it validates the same way).
     keep_ended_inside: bool = True
 
 
@@ -376,13 +380,16 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
     if crossing is not None:
         k_exit, goal_id = crossing
         end = k_exit + 2  # keep the first frame past the goal line
+        ended_on = None
     else:
-        goal_id = decided_goal(track, inter, cfg) if cfg.keep_ended_inside else None
-        if goal_id is None:
+        decided = _decided(track, inter) if cfg.keep_ended_inside else None
+        if decided is None:
             return NO_EXIT_CROSSED
+        goal_id, ended_on = decided
         end = len(track.timestamp_s)
     fits = [(lateral + 2.0 * heading_err, lateral, heading_err, lane, s)
-            for lateral, heading_err, lane, s in _lane_fits(track, end, inter, goal_id)]
+            for lateral, heading_err, lane, s in _lane_fits(track, end, inter, goal_id)
+            if ended_on is None or lane.lane_id in ended_on]  # its label must be a lane it ends on
     fits.sort(key=lambda f: (f[0], f[3].lane_id))
     ok = [f for f in fits if f[1] <= cfg.max_lateral_m and f[2] <= np.radians(cfg.max_heading_err_deg)]
     if not ok:
@@ -415,23 +422,46 @@ def match_track(track: Track, inter: Intersection, cfg: MatchConfig, graph: Lane
                  lateral_error_m=lateral, source_lane_ids=source)
 
 
-def decided_goal(track: Track, inter: Intersection, cfg: MatchConfig) -> str | None:
-    """The goal of a track that crosses no goal line, where its last DECIDED_FRAMES frames lie inside the
-    junction along virtual lanes of exactly one goal (each frame between the lane's entry and exit, mean
-    |d| and heading error within the thresholds); else None."""
-    n = DECIDED_FRAMES
-    if len(track.timestamp_s) < n or not inter.lanes:
-        return None
-    lines, _ = _lane_segments(inter)
-    s, d, tangent = _project(track.xy_m[-n:], lines, np.arange(len(inter.lanes)))  # [n, L] each
-    entry = np.array([v.entry_s_m for v in inter.lanes])
-    exit_ = np.array([v.exit_s_m for v in inter.lanes])
-    inside = np.all((s >= entry) & (s <= exit_), axis=0)
-    lateral = np.mean(np.abs(d), axis=0)
-    heading_err = np.mean(np.abs(wrap_angle(track.heading_rad[-n:, None] - tangent)), axis=0)
-    fits = inside & (lateral <= cfg.max_lateral_m) & (heading_err <= np.radians(cfg.max_heading_err_deg))
-    goals = {inter.lanes[i].goal_id for i in np.flatnonzero(fits)}
-    return goals.pop() if len(goals) == 1 else None
+def decided_goal(track: Track, inter: Intersection) -> str | None:
+    """The goal of a track that crosses no goal line, where it ends inside the junction on virtual lanes
+    of exactly one goal (simgen.label.ends_on_lanes); else None."""
+    decided = _decided(track, inter)
+    return decided[0] if decided else None
+
+
+def _decided(track: Track, inter: Intersection) -> tuple[str, set[str]] | None:
+    """(goal id, ids of the lanes the track ends on) where those lanes lead to one goal; else None."""
+    on = ends_on_lanes(track.xy_m, track.heading_rad, list(inter.lanes))
+    lanes = [inter.lanes[i] for i in np.flatnonzero(on)]
+    goals = {v.goal_id for v in lanes}
+    return (goals.pop(), {v.lane_id for v in lanes}) if len(goals) == 1 else None
+
+
+def drop_duplicates(matches: list[Match]) -> tuple[list[Match], int]:
+    """The matches less each one that another of its intersection, kept, comes within
+    simgen.label.COLLISION_DISTANCE_M of at some instant (one vehicle under two ids: simgen validate's
+    collision check); the longer track is kept (then the lower id). Returns (kept in input order, dropped)."""
+    by_inter: dict[str, list[int]] = {}
+    for k, m in enumerate(matches):
+        by_inter.setdefault(m.intersection_id, []).append(k)
+    gone: set[int] = set()
+    for ix in by_inter.values():
+        frames = [len(matches[k].track.timestamp_s) for k in ix]
+        owner = np.repeat(np.arange(len(ix)), frames)
+        t = np.concatenate([matches[k].track.timestamp_s for k in ix])
+        xy = np.concatenate([matches[k].track.xy_m for k in ix]).reshape(-1, 2)
+        pairs = close_pairs(t, xy[:, 0], xy[:, 1], owner)
+        near: dict[int, set[int]] = {}
+        for i, j in owner[pairs].reshape(-1, 2).tolist():
+            near.setdefault(i, set()).add(j)
+            near.setdefault(j, set()).add(i)
+        kept: set[int] = set()
+        for i in sorted(near, key=lambda i: (-frames[i], matches[ix[i]].track.track_id)):
+            if near[i] & kept:
+                gone.add(ix[i])
+            else:
+                kept.add(i)
+    return [m for k, m in enumerate(matches) if k not in gone], len(gone)
 
 
 def match_all(tracks: list[Track], intersections: list[Intersection], cfg: MatchConfig,

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from netgen.geometry import wrap_angle
+from simgen.label import implausible_steps
 
 # The vehicle classes of the dataset layout (docs/dataset.md), as `simgen run` writes them.
 VEHICLE_CLASSES = ("car", "van", "truck", "bus", "motorcycle")
@@ -54,6 +55,21 @@ def split_at_gaps(track: Track, step_s: float) -> list[Track]:
     return out
 
 
+def split_at_implausible_steps(track: Track) -> list[Track]:
+    """Split a track after every step no vehicle drives (simgen.label.implausible_steps, the rule simgen
+    validate holds a dataset to): a tracker's jump or a heading turned more than 90 deg in a frame breaks
+    the track as a gap does; each piece is matched on its own (TAF-BW: a tracker's first frames, a
+    standing vehicle's heading thrown about)."""
+    jump, flip = implausible_steps(track.timestamp_s, track.xy_m, track.heading_rad, track.speed_mps)
+    cuts = np.flatnonzero(jump | flip) + 1
+    if len(cuts) == 0:
+        return [track]
+    bounds = np.concatenate([[0], cuts, [len(track.timestamp_s)]])
+    return [Track(track_id=f"{track.track_id}~{k}", agent_type=track.agent_type, vehicle_class=track.vehicle_class,
+                  timestamp_s=track.timestamp_s[a:b], xy_m=track.xy_m[a:b], heading_rad=track.heading_rad[a:b],
+                  speed_mps=track.speed_mps[a:b]) for k, (a, b) in enumerate(zip(bounds[:-1], bounds[1:]))]
+
+
 def count(dropped: dict[str, int], reason: str, n: int = 1) -> None:
     """Add n tracks dropped for `reason` to a manifest's `dropped` counts."""
     dropped[reason] = dropped.get(reason, 0) + n
@@ -83,21 +99,23 @@ def usable_states(timestamp_s: np.ndarray, arrays: tuple[np.ndarray, ...], dropp
 
 
 def orient_by_motion(xy_m: np.ndarray, axis_rad: np.ndarray, window: int = 5, min_move_m: float = 1.0) -> np.ndarray:
-    """Headings (T,) from an orientation known only modulo pi (a box axis): turned by pi where it points
-    against the motion, the motion being the displacement over +-`window` frames where that is at least
-    `min_move_m`; a frame standing still takes the choice of the nearest moving one (none: as given)."""
+    """Headings (T,) from an orientation known only modulo pi (a box axis): the axis made continuous
+    (no step turns by pi/2 or more), then turned by pi as a whole where most of its moving frames point
+    against the motion (the displacement over +-`window` frames, where that is at least `min_move_m`);
+    with no moving frame, as given."""
+    axis_rad = np.asarray(axis_rad, dtype=float)
     n = len(axis_rad)
     if n < 2:
-        return np.asarray(axis_rad, dtype=float)
+        return axis_rad
     i = np.arange(n)
     step = xy_m[np.minimum(i + window, n - 1)] - xy_m[np.maximum(i - window, 0)]  # [T, 2]
     moving = np.flatnonzero(np.hypot(step[:, 0], step[:, 1]) >= min_move_m)
     if not len(moving):
-        return np.asarray(axis_rad, dtype=float)
-    against = np.cos(axis_rad - np.arctan2(step[:, 1], step[:, 0])) < 0
-    # The nearest moving frame of each frame (the earlier one on a tie).
-    k = np.clip(np.searchsorted(moving, i), 1, len(moving) - 1) if len(moving) > 1 else np.zeros(n, dtype=int)
-    if len(moving) > 1:
-        k = np.where(np.abs(moving[k - 1] - i) <= np.abs(moving[k] - i), k - 1, k)
-    flip = against[moving[k]]
-    return wrap_angle(axis_rad + np.where(flip, np.pi, 0.0))
+        return axis_rad
+    # A vehicle turns far less than pi/2 in one frame, so the axis's pi ambiguity is one for the whole
+    # track: choosing it frame by frame from a noisy motion flips single frames (TAF-BW k733_2018).
+    # A reversing vehicle keeps its heading so.
+    axis = axis_rad[0] + np.concatenate([[0.0], np.cumsum(wrap_angle(2.0 * np.diff(axis_rad)) / 2.0)])
+    motion = np.arctan2(step[moving, 1], step[moving, 0])
+    against = np.count_nonzero(np.cos(axis[moving] - motion) < 0) > len(moving) / 2
+    return wrap_angle(axis + (np.pi if against else 0.0))
