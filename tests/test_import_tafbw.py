@@ -43,6 +43,52 @@ def test_box_axis_turned_the_way_the_vehicle_moves():
     assert np.allclose(orient_by_motion(still, np.full(8, 1.2)), 1.2)
 
 
+def test_box_axis_keeps_one_way_through_noise_and_reversing():
+    """A car driving east, then backing up 4 m: it faces east throughout (a frame-by-frame choice from the
+    motion turned the backing frames west, a 180 deg flip); an axis that wanders across +-pi/2 (a north-
+    bound car) stays continuous."""
+    x = np.concatenate([np.arange(20) * 0.8, 15.2 - np.arange(1, 11) * 0.4])
+    xy = np.stack([x, np.zeros_like(x)], axis=1)
+    assert np.allclose(orient_by_motion(xy, np.full(len(x), 0.1)), 0.1)
+    north = np.stack([np.zeros(20), np.arange(20) * 0.8], axis=1)
+    axis = np.where(np.arange(20) % 2 == 0, np.pi / 2 - 0.02, -np.pi / 2 + 0.02)  # the same axis, either way
+    heading = orient_by_motion(north, axis)
+    assert np.allclose(np.cos(heading - np.pi / 2), np.cos(0.02), atol=1e-9)
+
+
+def test_track_files_are_timed_from_the_recordings_start(tmp_path):
+    """meta_data.csv's date and startTime (seconds not always two digits) place each file on one clock,
+    from the folder's first; without startTime every file starts at 0."""
+    from intent.importers.interaction import track_start_s
+    files = [tmp_path / f"vehicle_tracks_00{k}.csv" for k in range(3)]
+    (tmp_path / "meta_data.csv").write_text(
+        "id,date,startTime,originLat,originLon\n001,2022-03-16,11:30:1.698,49,8\n"
+        "000,2022-03-16,11:29:59.5,49,8\n002,2022-03-17,00:00:00.000,49,8\n")
+    start = track_start_s(tmp_path, files)
+    assert [start[f] for f in files] == pytest.approx([0.0, 2.198, 45000.5])
+    (tmp_path / "meta_data.csv").write_text("id,originLat,originLon\n000,49,8\n001,49,8\n002,49,8\n")
+    assert set(track_start_s(tmp_path, files).values()) == {0.0}
+
+
+def test_a_track_is_split_after_a_step_no_vehicle_drives():
+    """A tracker's 3 m jump of a car at 5 m/s, and later a heading thrown round by 130 deg: three pieces,
+    each sound; a sound track stays whole."""
+    from intent.importers.tracks import Track, split_at_implausible_steps
+    from simgen.label import implausible_steps
+    t = np.arange(30) * 0.1
+    xy = np.stack([t * 5.0, np.zeros(30)], axis=1)
+    xy[10:, 0] += 3.0
+    heading = np.where(np.arange(30) >= 20, np.radians(130.0), 0.0)
+    track = Track("v", "car", "car", t, xy, heading, np.full(30, 5.0))
+    pieces = split_at_implausible_steps(track)
+    assert [p.track_id for p in pieces] == ["v~0", "v~1", "v~2"]
+    assert [len(p.timestamp_s) for p in pieces] == [10, 10, 10]
+    assert not any(np.any(np.concatenate(implausible_steps(p.timestamp_s, p.xy_m, p.heading_rad, p.speed_mps)))
+                   for p in pieces)
+    whole = Track("w", "car", "car", t, np.stack([t * 5.0, np.zeros(30)], axis=1), np.zeros(30), np.full(30, 5.0))
+    assert split_at_implausible_steps(whole) == [whole]
+
+
 def _lane(lane_id: str, a, b, succ=(), pred=()) -> MapLane:
     a, b = np.asarray(a, float), np.asarray(b, float)
     u = (b - a) / np.linalg.norm(b - a)
