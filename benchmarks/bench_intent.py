@@ -34,6 +34,11 @@ from intent.features import FeatureConfig
 from intent.model import build_model
 from intent.train import intent_loss
 
+try:
+    from intent.train import backward_in_parts
+except ImportError:  # revisions before it ran every batch whole
+    backward_in_parts = None
+
 EVAL_LAG = 5  # frames per model step: 25 Hz frames, the 5 Hz model
 
 
@@ -86,14 +91,18 @@ def synthetic_junction(n_lanes: int, n_goals: int, n_trajectories: int, frames: 
         time_to_entry_s=np.zeros(n, dtype=np.float32), lag=EVAL_LAG)
 
 
-def bench_eval(model, feats: list[IntersectionFeatures], history_steps: int, repeats: int) -> tuple[float, int]:
-    """(best-of-N seconds of predict over feats, frames)."""
-    seconds = []
+def bench_eval(model, feats: list[IntersectionFeatures], history_steps: int, repeats: int
+               ) -> tuple[float, float, int]:
+    """(best-of-N wall seconds of predict over feats, best-of-N CPU seconds of this process, frames).
+    On a machine busy with other work the CPU time is the fairer figure: wall time includes the
+    time the OS gave to other processes."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         predict(model, feats, history_steps=history_steps, progress=False)
-        seconds.append(time.perf_counter() - t0)
-    return min(seconds), sum(len(f.lane_x) for f in feats)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return min(wall), min(cpu), sum(len(f.lane_x) for f in feats)
 
 
 def bench_train_steps(data_dir: Path, name: str, batch_size: int, repeats: int) -> None:
@@ -106,22 +115,26 @@ def bench_train_steps(data_dir: Path, name: str, batch_size: int, repeats: int) 
     model = build_model(config.model).train()
     opt = torch.optim.Adam(model.parameters(), lr=tc.lr)
     rng = np.random.default_rng(0)
-    seconds = []
+    seconds, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         picked = rows[rng.choice(len(rows), min(batch_size, len(rows)), replace=False)]
         refs = [window_ref(feats, r, tc.window_steps, int(rng.integers(feats[r[0]].lag))) for r in picked]
         batch = collate(refs, release=True)
         if config.model.uses_lanes:
             batch = drop_driven_lane(batch, rng.random(len(refs)) < tc.drop_driven_lane_share)
-        loss, _ = intent_loss(model(batch), batch, config)
         opt.zero_grad(set_to_none=True)
-        loss.backward()
+        if backward_in_parts is None:  # an earlier revision on PYTHONPATH: the batch whole
+            loss, _ = intent_loss(model(batch), batch, config)
+            loss.backward()
+        else:
+            backward_in_parts(model, batch, config)
         opt.step()
         seconds.append(time.perf_counter() - t0)
-    best, median = min(seconds), sorted(seconds)[len(seconds) // 2]
+        cpu.append(time.process_time() - c0)
+    best, median, cpu_best = min(seconds), sorted(seconds)[len(seconds) // 2], min(cpu)
     print(f"{name:10s} training steps of {batch_size} windows on {data_dir}: {best:.3f} s (median {median:.3f}), "
-          f"{1 / median:.2f} steps/s")
+          f"{1 / best:.3f} steps/s; CPU {cpu_best:.3f} s, {1 / cpu_best:.3f} steps/s of CPU time")
 
 
 def main() -> None:
@@ -139,6 +152,7 @@ def main() -> None:
     p.add_argument("--eval-trajectories", type=int, default=40, help="trajectories of the synthetic junction evaluated")
     p.add_argument("--eval-frames", type=int, default=250, help="25 Hz frames per trajectory (10 s)")
     p.add_argument("--no-train", action="store_true", help="time evaluation only")
+    p.add_argument("--no-eval", action="store_true", help="time training only")
     args = p.parse_args()
     torch.set_num_threads(args.threads)
     if args.data is not None:
@@ -169,15 +183,18 @@ def main() -> None:
                   f"{1 / best:.2f} steps/s, forward {min(fwd_s):.3f} s, {args.batch / best:.0f} windows/s")
             if args.data is not None:
                 bench_train_steps(args.data, name, args.batch, args.repeats)
+        if args.no_eval:
+            continue
         window = config.train.window_steps
-        seconds, frames = bench_eval(model, [junction], window, args.repeats)
+        wall, cpu, frames = bench_eval(model, [junction], window, args.repeats)
         print(f"{name:10s} predict, {frames} frames of L={args.lanes} G={args.goals} threads={args.threads}: "
-              f"{seconds:.3f} s, {frames / seconds:.0f} frames/s ({1e3 * seconds / frames:.3f} ms a frame)")
+              f"{wall:.3f} s, {frames / wall:.0f} frames/s ({1e3 * wall / frames:.3f} ms a frame); "
+              f"CPU {cpu:.3f} s, {frames / cpu:.0f} frames/s of CPU time")
         if args.data is not None:
             feats = load_split(args.data, args.split, config.features, progress=False)
-            seconds, frames = bench_eval(model, feats, window, args.repeats)
-            print(f"{name:10s} predict, {args.data} {args.split} ({frames} frames): {seconds:.3f} s, "
-                  f"{frames / seconds:.0f} frames/s")
+            wall, cpu, frames = bench_eval(model, feats, window, args.repeats)
+            print(f"{name:10s} predict, {args.data} {args.split} ({frames} frames): {wall:.3f} s, "
+                  f"{frames / wall:.0f} frames/s; CPU {cpu:.3f} s, {frames / cpu:.0f} frames/s of CPU time")
 
 
 if __name__ == "__main__":

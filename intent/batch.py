@@ -88,6 +88,14 @@ def collate(items: list[SequenceRef], *, release: bool = False) -> Batch:
                                                  before_entry)))
 
 
+def split_items(batch: Batch, rows_per_part: int) -> list[Batch]:
+    """The batch as consecutive slices of its items, each of at most rows_per_part lanes and goals
+    (at least one item); a slice keeps the batch's padding."""
+    per_item = int((batch.lane_valid.sum(1) + batch.goal_valid.sum(1)).max())
+    n = max(1, rows_per_part // max(1, per_item))
+    return [Batch(**{f.name: getattr(batch, f.name)[i:i + n] for f in fields(batch)}) for i in range(0, batch.size, n)]
+
+
 def drop_driven_lane(batch: Batch, drop: np.ndarray) -> Batch:
     """The batch with each `drop`-ed item's driven virtual lane removed from its map, as if the map
     lacked that connector: the lane is no longer valid, and its labelled frames become `lane_unmapped`."""

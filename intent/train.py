@@ -25,7 +25,8 @@ from netgen.errors import InputError
 from netgen.io import atomic_write_text, output_dir, writer_lock
 from intent.augment import add_perception_noise, load_tracks
 from intent.baselines import KNNBaseline
-from intent.batch import Batch, collate, drop_driven_lane, training_windows, window_in_zone, window_ref
+from intent.batch import (Batch, collate, drop_driven_lane, split_items, training_windows, window_in_zone,
+                          window_ref)
 from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
 from intent.data import IntersectionFeatures, load_split, release_pages
@@ -37,32 +38,73 @@ from intent.run_folder import LOCK_NAME, check_run_out
 from simgen.dataset import read_manifest
 
 
-def intent_loss(out: Output, batch: Batch, config: RunConfig) -> tuple[torch.Tensor, dict]:
-    """w_lane * CE(lanes) + w_goal * BCE(goals, positive weight); means over real frames/elements."""
+def intent_loss(out: Output, batch: Batch, config: RunConfig, totals: tuple[int, int] | None = None
+                ) -> tuple[torch.Tensor, dict]:
+    """w_lane * CE(lanes) + w_goal * BCE(goals, positive weight); means over real frames/elements.
+
+    `totals`: the (goal, lane) element counts to divide the sums by (default: this batch's own,
+    loss_totals), so that the losses of a batch's parts add up to the whole batch's."""
     tc = config.train
     real = batch.time_valid  # [B, T]
     y = torch.nn.functional.one_hot(batch.goal_label, batch.goal_x.shape[2]).bool()[:, None, :]  # [B, 1, G]
-    goal_frames = real & ~(batch.lane_unmapped & batch.before_entry) if tc.drop_goal_from_entry else real
-    goal_real = goal_frames[:, :, None] & batch.goal_valid[:, None, :]  # [B, T, G]
+    goal_real, labelled = _loss_masks(batch, config, out.unmapped_logp is not None)
     logp = out.goal_logp.clamp_min(-30.0)  # -inf on padding would give NaN gradients
     log_not = torch.log1p(-logp.exp().clamp_max(1.0 - 1e-6))
     bce = -(tc.goal_pos_weight * y * logp + (~y) * log_not)
-    goal_loss = (bce * goal_real).sum() / goal_real.sum().clamp_min(1)  # a mean that stays finite on no frames
+    goal_count = goal_real.sum().clamp_min(1) if totals is None else max(totals[0], 1)
+    goal_loss = (bce * goal_real).sum() / goal_count  # a mean that stays finite on no frames
     parts = {"goal_loss": goal_loss.item()}
     loss = tc.goal_loss_weight * goal_loss
     if out.lane_logp is not None:
-        labelled = real & (batch.lane_label >= 0)  # [B, T]
         nll = -out.lane_logp.gather(2, batch.lane_label.clamp_min(0)[..., None]).squeeze(-1)  # [B, T]
         if out.unmapped_logp is not None:  # frames whose driven lane was removed: the slot is their target
-            unmapped = real & batch.lane_unmapped
-            nll = torch.where(unmapped, -out.unmapped_logp, nll)
-            labelled = labelled | unmapped
+            nll = torch.where(real & batch.lane_unmapped, -out.unmapped_logp, nll)
         if labelled.any():
-            lane_loss = nll[labelled].mean()
+            lane_loss = nll[labelled].mean() if totals is None else nll[labelled].sum() / totals[1]
             parts["lane_loss"] = lane_loss.item()
             if config.model.lane_loss:
                 loss = loss + tc.lane_loss_weight * lane_loss
     return loss, parts
+
+
+def _loss_masks(batch: Batch, config: RunConfig, has_slot: bool) -> tuple[torch.Tensor, torch.Tensor]:
+    """The elements intent_loss averages: goal_real [B, T, G] and the labelled lane frames [B, T]."""
+    real = batch.time_valid  # [B, T]
+    goal_frames = real & ~(batch.lane_unmapped & batch.before_entry) if config.train.drop_goal_from_entry else real
+    labelled = real & (batch.lane_label >= 0)
+    if has_slot:  # frames whose driven lane was removed are labelled with the unmapped slot
+        labelled = labelled | (real & batch.lane_unmapped)
+    return goal_frames[:, :, None] & batch.goal_valid[:, None, :], labelled
+
+
+def loss_totals(batch: Batch, config: RunConfig) -> tuple[int, int]:
+    """The (goal, lane) element counts intent_loss divides by on the whole batch."""
+    goal_real, labelled = _loss_masks(batch, config, config.model.uses_lanes and config.model.unmapped_lane)
+    return int(goal_real.sum()), int(labelled.sum())
+
+
+# Lanes and goals of a batch part run forward and backward at a time: the GRU's tensors of a part then
+# stay in a core's cache. A whole batch of 512 windows of some 40 lanes took 1.5 times as long.
+TRAIN_ROWS_PER_PART = 4096
+
+
+def backward_in_parts(model: IntentModel, batch: Batch, config: RunConfig) -> tuple[float, dict]:
+    """intent_loss of the batch and its gradients (accumulated into the model's), computed over parts
+    of about TRAIN_ROWS_PER_PART lanes and goals: the gradients of the whole batch, to float rounding.
+    A model with batch norm runs whole (its statistics are the whole batch's)."""
+    if config.model.embed_norm:
+        loss, parts = intent_loss(model(batch), batch, config)
+        loss.backward()
+        return loss.item(), parts
+    totals = loss_totals(batch, config)
+    loss_sum, sums = 0.0, {}
+    for part in split_items(batch, TRAIN_ROWS_PER_PART):
+        loss, parts = intent_loss(model(part), part, config, totals)
+        loss.backward()
+        loss_sum += loss.item()
+        for k, v in parts.items():
+            sums[k] = sums.get(k, 0.0) + v
+    return loss_sum, sums
 
 
 NORMALIZATION_FRAMES = 5000  # frames sampled per intersection for the feature statistics
@@ -306,12 +348,11 @@ def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: b
                 batch = add_perception_noise(batch, refs, noisy[sel], tracks, noise_rng,
                                              max_position_sigma_m=tc.noise_max_position_sigma_m,
                                              max_heading_sigma_deg=tc.noise_max_heading_sigma_deg)
-            loss, parts = intent_loss(model(batch), batch, config)
             optimizer.zero_grad(set_to_none=True)
-            loss.backward()
+            loss, parts = backward_in_parts(model, batch, config)
             optimizer.step()
             average.update(model)
-            parts["loss"] = loss.item()
+            parts["loss"] = loss
             for k, v in parts.items():
                 sums[k] = sums.get(k, 0.0) + v
             bar.set_postfix(loss=f"{parts['loss']:.4f}")

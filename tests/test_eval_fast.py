@@ -1,5 +1,6 @@
 """Evaluation shares the history chunks of a chain (IntentModel.forward_history): the probabilities of
-running every chunk alone through the model, in bounded memory."""
+running every chunk alone through the model, in bounded memory. Training runs a batch forward and
+backward in parts (intent.train.backward_in_parts): the whole batch's loss and gradients."""
 
 from __future__ import annotations
 
@@ -11,8 +12,10 @@ import numpy as np
 import pytest
 import torch
 
-from intent import evaluate
-from intent.batch import collate, history_refs, history_segments
+from intent import evaluate, train
+from intent.batch import (collate, drop_driven_lane, history_refs, history_segments, split_items, training_windows,
+                          window_ref)
+from intent.config import resolve
 from intent.data import load_split
 from intent.evaluate import predict
 from intent.features import FeatureConfig
@@ -118,3 +121,31 @@ def test_evaluation_memory_does_not_grow_with_frames(tmp_path, monkeypatch):
         growth_mib[n] = (_peak_kib() - before - outputs // 1024) / 1024
     # the per-chunk evaluation took some 300 MiB at n = 8 (batches of 1,024 chunks of 8 steps of 12 lanes)
     assert growth_mib[8] < growth_mib[1] + 2 and growth_mib[8] < 16, growth_mib
+
+
+@pytest.mark.parametrize("name,changes", [("maam", {}), ("maam", {"unmapped_lane": True}), ("goal-only", {}),
+                                          ("mlp", {})])
+def test_a_batch_in_parts_gives_the_whole_batch_loss_and_gradients(feats, monkeypatch, name, changes):
+    config = resolve(name, None)
+    config = replace(config, model=replace(config.model, **changes))
+    rows = training_windows(feats, 8, 4)
+    batch = collate([window_ref(feats, r, 8, k % 5) for k, r in enumerate(rows[::3])])
+    batch = drop_driven_lane(batch, np.arange(batch.size) % 3 == 0)
+    assert len(split_items(batch, 64)) > 2
+    grads = []
+    for rows_per_part in (0, 64):  # 0: the batch whole, intent_loss as before; 64: parts of 4 items of 16 lanes
+        model = _model(name, **changes).train()
+        if rows_per_part:
+            monkeypatch.setattr(train, "TRAIN_ROWS_PER_PART", rows_per_part)
+            loss, parts = train.backward_in_parts(model, batch, config)
+        else:
+            whole, parts = train.intent_loss(model(batch), batch, config)
+            whole.backward()
+            loss = whole.item()
+        grads.append(({k: p.grad.clone() for k, p in model.named_parameters() if p.grad is not None}, loss, parts))
+    (whole_grads, whole_loss, whole_parts), (part_grads, part_loss, part_parts) = grads
+    assert part_loss == pytest.approx(whole_loss, rel=1e-6)
+    assert part_parts == pytest.approx(whole_parts, rel=1e-6)
+    assert whole_grads.keys() == part_grads.keys()
+    for k, g in whole_grads.items():
+        torch.testing.assert_close(part_grads[k], g, rtol=1e-4, atol=1e-6, msg=k)
