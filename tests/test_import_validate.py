@@ -19,9 +19,18 @@ def _import_taf(out: Path):
     return import_interaction(TAF / "maps", TAF / "recorded_trackfiles", out)
 
 
+# The scenarios whose tracks, cut off inside the junction, once failed validate (the whole set takes 40 s).
+NGSIM_CUT_OFF = ("USA_Lanker-1_10_T-1", "USA_Lanker-1_2_T-1", "USA_Lanker-2_10_T-1", "USA_Lanker-2_11_T-1",
+                 "USA_Lanker-2_25_T-1", "USA_Lanker-2_6_T-1")
+
+
 def _import_ngsim(out: Path):
     from intent.importers.commonroad import import_commonroad
-    return import_commonroad(NGSIM, out)
+    src = out.parent / "ngsim_src"
+    src.mkdir()
+    for name in NGSIM_CUT_OFF:
+        (src / f"{name}.xml.xz").symlink_to((NGSIM / f"{name}.xml.xz").resolve())
+    return import_commonroad(src, out)
 
 
 @pytest.mark.parametrize("source, run", [(TAF, _import_taf), (NGSIM, _import_ngsim)], ids=["taf-bw", "ngsim"])
