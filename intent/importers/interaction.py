@@ -184,7 +184,7 @@ def read_track_file(path: Path, scenario: str, dropped: dict[str, int], start_s:
             continue
         heading = orient_by_motion(xy[a:b], psi[a:b]) if axes_only else psi[a:b]
         track = Track(f"{scenario}/{path.stem}/{ids[a]}", kind, vehicle_class, t_s[a:b], xy[a:b], heading, speed[a:b])
-        out.extend(piece for part in split_at_gaps(track, NOMINAL_STEP_S) for piece in split_at_implausible_steps(part))
+        out.extend(split_at_gaps(track, NOMINAL_STEP_S))
     return out
 
 
@@ -206,7 +206,8 @@ def import_interaction(maps_dir: Path, tracks_dir: Path, out_dir: Path,
         # On one clock, the files of a recording never put two vehicles of different files at one instant.
         start_s = track_start_s(folder, files)
         for f in tqdm(files, desc=scenario, unit="file", file=sys.stderr, disable=None if progress else True):
-            tracks = read_track_file(f, scenario, dropped, start_s[f])
+            # What no vehicle drives breaks a track as a gap does (simgen validate holds the dataset to it).
+            tracks = [p for t in read_track_file(f, scenario, dropped, start_s[f]) for p in split_at_implausible_steps(t)]
             on_map = [t for t in tracks if np.any(np.all((t.xy_m >= lo) & (t.xy_m <= hi), axis=1))]
             if tracks and not on_map:
                 raise InputError(f"{f}: none of its {len(tracks)} tracks lies on map {map_path.name} "
