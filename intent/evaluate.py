@@ -5,6 +5,11 @@ The GRU runs at the model rate: with `lag` frames per model step a trajectory is
 That history is bounded by the training window (`history_steps`, see intent.batch.history_refs):
 the GRU never runs longer than it was trained to, and a prediction does not depend on how long
 ago the track began, as on a real vehicle whose tracks start anywhere.
+
+A model with a GRU runs those chunks through IntentModel.forward_history, a chain segment at a
+time (intent.batch.history_segments): every frame's embeddings and attentions once, the recurrence
+once per live chunk, as the stream shares them. The probabilities are those of each chunk through
+the model's forward on its own (tests/test_eval_fast.py holds them to 1e-6).
 """
 
 from __future__ import annotations
