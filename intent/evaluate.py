@@ -34,8 +34,8 @@ from simgen.dataset import read_map, trajectory_frames
 from simgen.stats import lane_exits
 
 # Lanes and goals of a batch's items at one model step: the tensors of a step then stay in a core's
-# cache. Far more (the 1,024 chunks of 41 lanes of the earlier per-chunk batches) spill to memory and
-# cost twice the arithmetic's time; far fewer, the per-operation overhead of some 80 small operations a step.
+# cache. Far more (the 1,024 chunks of 41 lanes of the earlier per-chunk batches) spill to memory: a
+# GRU step took twice as long a row at 16k rows as at 1k; far fewer pay the overhead of each operation.
 EVAL_ROWS_PER_STEP = 2048
 EVAL_SEGMENT_STEPS = 64  # model steps per segment of a chain (at least): each repeats history_steps / 2 of the last
 NON_TEMPORAL_CHUNK_STEPS = 32  # model steps per chunk of a model without a GRU

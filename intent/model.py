@@ -310,7 +310,7 @@ class _ChunkHistory:
         self.embed_rest = enc.embed[1:]
         gru, H = enc.gru, enc.gru.hidden_size
         b_ih, b_hh = gru.bias_ih_l0, gru.bias_hh_l0
-        # tanh(y) = 2 sigmoid(2 y) - 1, at a third of tanh's cost; the n gate's weights are doubled for
+        # tanh(y) = 2 sigmoid(2 y) - 1, cheaper than torch's tanh on CPU; the n gate's weights are doubled for
         # it, which is exact in floating point (a power of 2), so the product is 2 y to the bit
         gate = torch.tensor([1.0, 1.0, 2.0], dtype=b_ih.dtype, device=b_ih.device).repeat_interleave(H)  # [3H]
         w = [gru.weight_ih_l0 * gate[:, None]]  # [3H, E] gates r, z, n
