@@ -26,13 +26,14 @@ as a new vehicle. A jump no vehicle can make (faster than MAX_SPEED_MPS) resets 
 Torch's thread count is process-wide: every update runs on the predictor's `threads` and gives the
 caller's setting back.
 
-With `skip_far_lanes` (off by default: on Argoverse 2 a lane it skipped held up to 0.89 of the full
+With `skip_far_lanes` (off by default: on TAF-BW a lane it skipped held up to 0.88 of the full
 computation's probability, benchmarks/ab_predict_skip.py), lanes that cannot matter to a vehicle are
 skipped: once it is on one entrance's approach (in a lane's scope before the entry, heading along) and in
-no other entrance's lane's scope, those of every other entrance. A vehicle's lanes only ever shrink, so every lane's GRU state stays exact
+no other entrance's lane's scope, those of every other entrance but the ones that merge with its own
+before the goal line. A vehicle's lanes only ever shrink, so every lane's GRU state stays exact
 (each lane's GRU runs on its own); a skipped lane gets probability 0 and the attention renormalises over
-the rest. The projection onto the centerlines goes through a spatial index (intent.features.LaneIndex),
-which gives the same segments as projecting onto every segment.
+the rest. The projection onto the few lanes left goes through a spatial index
+(intent.features.LaneIndex), which gives the same segments as projecting onto every segment.
 """
 
 from __future__ import annotations
@@ -238,15 +239,16 @@ class Predictor:
     """A trained model and the feature and history settings it was trained with."""
 
     def __init__(self, model: torch.nn.Module, config, *, goal_readout: str | None = None, backend: str = "torch",
-                 threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool = True):
+                 threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool | None = None):
         """`backend`: "torch", or "onnxruntime" (the exported step network, intent.onnx_export; the
         [deploy] extra), the faster: 2 to 4 times on one vehicle (less overhead a call), 1.2 to 1.5 times
         on a hundred (benchmarks/bench_predict.py). `threads`: torch's threads during each update (the
         caller's are given back after; one step is a few small matrices, and more threads only spin on a
         busy machine); None leaves torch's setting as it is. `skip_far_lanes`: score only the lanes that can
-        matter to each vehicle (the module docstring; probabilities within 1e-3 of all lanes, the skipped
-        ones 0, not yet on every real map: off by default; needs the step network, i.e. a GRU, a lane branch and a goal encoder). `spatial_index`: project
-        through intent.features.LaneIndex (the same values) rather than onto every segment."""
+        matter to each vehicle (the module docstring; the skipped ones get 0; the others move by at most
+        1e-3 on Argoverse 2 and NGSIM but not on TAF-BW, hence off by default; needs the step network: a
+        GRU, a lane branch and a goal encoder). `spatial_index`: project through intent.features.LaneIndex
+        (the same values) rather than onto every segment (None: with skip_far_lanes)."""
         from intent.baselines import KNNBaseline
 
         if isinstance(model, KNNBaseline):
@@ -277,11 +279,13 @@ class Predictor:
         self.hop = max(1, self.window_steps // 2)
         self.temporal = bool(config.model.temporal)
         self.skip_far_lanes = bool(skip_far_lanes) and self.step_network is not None
-        self.spatial_index = bool(spatial_index)
+        # The index pays only where few lanes are projected: over every lane, or for one vehicle, its extra numpy
+        # calls cost more than the segments they spare (benchmarks/bench_predict.py, this machine).
+        self.spatial_index = self.skip_far_lanes if spatial_index is None else bool(spatial_index)
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, *, goal_readout: str | None = None, backend: str = "torch",
-                        threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool = True
+                        threads: int | None = 1, skip_far_lanes: bool = False, spatial_index: bool | None = None
                         ) -> "Predictor":
         from intent.checkpoint import load_model
 
@@ -291,7 +295,7 @@ class Predictor:
 
     @classmethod
     def pretrained(cls, *, backend: str = "torch", threads: int | None = 1, skip_far_lanes: bool = False,
-                   spatial_index: bool = True) -> "Predictor":
+                   spatial_index: bool | None = None) -> "Predictor":
         """The model shipped with the package (intent/models/, see its model card)."""
         if not PRETRAINED.is_file():
             raise PredictionError(f"{PRETRAINED}: the pretrained model is not installed with this package")
