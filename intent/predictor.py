@@ -494,7 +494,8 @@ class Stream:
                 heading: np.ndarray) -> np.ndarray:
         """[V, L] the lanes each vehicle may still drive, of its `allowed` [V, L]: those of the one entrance
         whose approach it is on (in a lane's scope before its entry, heading along it) where no other
-        entrance's lane has it in scope, else all; where that leaves none, `allowed` as it was. From [V, L] projections."""
+        entrance's lane has it in scope (and the lanes merging with them: entrance_keeps), else all; where
+        that leaves none, `allowed` as it was. From [V, L] projections."""
         near = (np.abs(d_m) <= self.scope_m) & (s_m >= -self.scope_m) & (s_m <= self.lane_length_m + self.scope_m)
         ahead = near & (s_m <= self.entry_s_m) & (np.cos(heading[:, None] - tangent) > 0)
         on_approach = (ahead @ self.lane_entrance_1hot) > 0  # [V, E]
@@ -636,8 +637,8 @@ class Stream:
                 x_l = lane_x if len(rows) == len(frames) else lane_x[rows]
             else:
                 x_l = lane_x[rows[:, None], lanes]  # [V', L', F]
-            goal, lane, slot, h_l, h_g = run(x_l, goal_x if lanes is None and len(rows) == len(frames) else goal_x[rows],
-                                             plan, lanes, lane_goal, lane_goal_t)
+            x_g = goal_x if lanes is None and len(rows) == len(frames) else goal_x[rows]
+            goal, lane, slot, h_l, h_g = run(x_l, x_g, plan, lanes, lane_goal, lane_goal_t)
             for f in group:
                 f.chunks = {}
             if p.temporal:
