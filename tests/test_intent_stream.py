@@ -259,7 +259,8 @@ def test_training_reads_batches_through_the_maps_and_keeps_no_page_resident(data
     release, collate, save = intent.batch.release_pages, intent.train.collate, intent.train.save_checkpoint
 
     def release_spy(feats):
-        per_junction.append(resident_kb(cache_root(data)))  # what one intersection's windows touched
+        if all(isinstance(f.lane_x, np.memmap) for f in feats):  # not validation's subset, copied into memory
+            per_junction.append(resident_kb(cache_root(data)))  # what one intersection's windows touched
         release(feats)
 
     def collate_spy(refs, **kwargs):
