@@ -194,7 +194,10 @@ def load_json(path: Path, limit_bytes: int | None = None, what: str = "a JSON fi
 def load_toml(path: Path, limit_bytes: int | None = None, what: str = "a config file",
               max_depth: int | None = None) -> dict:
     """A UTF-8 TOML file parsed; InputError if it is missing, too large, not UTF-8, not TOML or nested too deep."""
-    import tomllib  # Python 3.11+; only the config readers need it
+    try:  # only the config readers need it
+        import tomllib
+    except ImportError:  # Python 3.10: the same parser under its first name
+        import tomli as tomllib
 
     path = Path(path)
     max_depth = MAX_NESTING if max_depth is None else max_depth
