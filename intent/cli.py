@@ -72,6 +72,11 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     check_options(args, {"json": EVAL_JSON, "predictions": PREDICTIONS, "plot": FIGURE, "calibration_plot": FIGURE,
                          "roundabout_plot": FIGURE}, inputs=("checkpoint", "data"))  # before the evaluation, not after it
     _distinct_outputs(args, ("json", "predictions", "plot", "calibration_plot", "roundabout_plot"))
+    if args.roundabout_plot is not None:
+        from intent.roundabout import has_roundabout
+
+        if not has_roundabout(args.data):  # before the evaluation, not after it
+            raise InputError(f"--roundabout-plot: {args.data} has no roundabout")
     window = None if args.every_frame else args.max_time_to_entry_s
     result, preds = evaluate_checkpoint(args.data, args.split, args.checkpoint, progress=args.progress,
                                         max_time_to_entry_s=window, threads=args.threads,

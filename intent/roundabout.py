@@ -279,6 +279,14 @@ def nll_beside_reference(per_junction: list[RoundaboutFrames], window: list[np.n
             "reference_excludes_truth": float(np.mean(p_ref == 0)) if len(p_ref) else None}
 
 
+def has_roundabout(data_dir: Path) -> bool:
+    """Whether any intersection of a dataset is a roundabout (read from its maps, before an evaluation)."""
+    from intent.metrics import layout_of
+    from simgen.dataset import read_manifest, read_map
+
+    return any(layout_of(read_map(data_dir, iid).meta) == "roundabout" for iid in read_manifest(data_dir).intersections)
+
+
 def roundabout_result(data_dir: Path, preds, max_time_to_entry_s: float | None) -> dict | None:
     """summarize_roundabouts over the roundabouts among intent eval's predictions (None where there are none):
     the NLL over the eval's window (`nll`) and from the junction entry to the goal line (`nll_in_junction`)."""

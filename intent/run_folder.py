@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+from netgen.errors import InputError
 from netgen.io import holds_output
+from netgen.safe_read import load_json
 
 LOCK_NAME = ".intent-train.lock"
 
@@ -26,7 +27,7 @@ def holds_run_config_or_lock(out_dir: Path) -> bool:
 def holds_run_config(out_dir: Path) -> bool:
     """Whether out_dir holds a run's config.json: a run stopped before its first checkpoint starts over there."""
     try:
-        data = json.loads((Path(out_dir) / "config.json").read_text())
-    except (OSError, ValueError):
+        data = load_json(Path(out_dir) / "config.json")  # bounded, UTF-8, nesting checked
+    except InputError:
         return False
     return isinstance(data, dict) and {"model", "train", "features"} <= set(data)

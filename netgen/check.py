@@ -30,6 +30,7 @@ from shapely.geometry import LineString, Point, Polygon
 
 from netgen.cli_util import DefaultsHelpFormatter
 from netgen.errors import InputError
+from netgen.safe_read import load_json
 from netgen.geometry import arc_length_m, point_at_s, project_to_polyline, wrap_angle
 from netgen.intersection import CLUSTER_JOIN_M, DrivingSide, Intersection
 from netgen.io import atomic_path, output_dir
@@ -299,11 +300,9 @@ def figure_name(intersection_id: str) -> str:
 
 def catalogue_nets(path: Path) -> list[tuple[Path, str]] | None:
     """(net, junction) of every entry of a library catalogue.json; None when the file is not one."""
-    import json
-
     try:
-        data = json.loads(Path(path).read_text())
-    except (OSError, ValueError):
+        data = load_json(Path(path), what="a catalogue")  # bounded, UTF-8, nesting checked
+    except InputError:
         return None
     items = data.get("intersections") if isinstance(data, dict) else None
     if not isinstance(items, list) or not all(isinstance(i, dict) and "net" in i and "junction" in i for i in items):

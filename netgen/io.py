@@ -3,7 +3,6 @@ an output of its own kind, never over one of its inputs or a user's file."""
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import shutil
@@ -15,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from netgen.errors import InputError
+from netgen.safe_read import load_json
 
 
 def plain_permissions(path: Path, mode: int) -> None:
@@ -131,8 +131,8 @@ def json_written_by(path: Path, generator: str, legacy: Callable[[dict], bool] |
     """Whether `path` is a JSON object whose "generator" is `generator`, or (written before that marker)
     one that `legacy` recognises."""
     try:
-        data = json.loads(Path(path).read_text())
-    except (OSError, ValueError):
+        data = load_json(Path(path))  # bounded, UTF-8, nesting checked
+    except InputError:
         return False
     if not isinstance(data, dict):
         return False

@@ -339,3 +339,20 @@ def test_a_broken_junction_json_beside_a_net_is_ignored_and_lane_ids_json_is_one
     (tmp_path / "lane_ids.json").write_text('{"a": ' + "[" * 100_000 + "]" * 100_000 + "}")
     with pytest.raises(InputError, match="lane_ids.json: nested deeper than 64 levels"):
         read_lane_ids(tmp_path)
+
+
+def test_a_deeply_nested_json_is_never_ours_and_netgen_check_of_one_is_one_line(tmp_path, capsys):
+    # The "is this output ours?" readers and netgen check's catalogue reader go through the same bound.
+    from intent.run_folder import holds_run_config
+    from netgen.io import json_written_by
+
+    nested = "[" * 5000 + "]" * 5000
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "config.json").write_text(nested)
+    (tmp_path / "result.json").write_text(nested)
+    (tmp_path / "catalogue.json").write_text(nested)
+    assert not json_written_by(tmp_path / "result.json", "intent eval")
+    assert not holds_run_config(tmp_path / "run")
+    assert netgen_cli.main(["check", str(tmp_path / "catalogue.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nested deeper than" in err[0], err

@@ -275,8 +275,9 @@ def test_intent_eval_reports_roundabout_exits_and_draws_them(tmp_path, capsys):
 def test_roundabout_plot_without_a_roundabout_is_one_line(tmp_path, capsys):
     data = _ring_dataset(tmp_path / "plain", meta={})
     assert main(["eval", "--data", str(data), "--checkpoint", str(PRETRAINED), "--roundabout-plot",
-                 str(tmp_path / "rb.png"), "--no-progress"]) == 2
+                 str(tmp_path / "rb.png"), "--json", str(tmp_path / "r.json"), "--no-progress"]) == 2
     assert "--roundabout-plot" in capsys.readouterr().err and not (tmp_path / "rb.png").exists()
+    assert not (tmp_path / "r.json").exists()  # refused before the evaluation, so nothing else is written either
 
 
 def test_roundabout_plot_refuses_a_users_file_before_any_work(tmp_path, capsys):
