@@ -304,6 +304,14 @@ def _interval(ci) -> str:
     return "-" if ci is None else f"{ci[0]:.3f}-{ci[1]:.3f}"
 
 
+def _group_row(row: dict, name: str, count: str) -> str:
+    """One line of a by-layout or by-turn table: both windows' recall and intervals."""
+    inner = row["inside"]
+    return (f"  {row[name] + ' (' + str(row[count]) + ')':22s} {_fmt(row['goal_recall']):>7s} "
+            f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
+            f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} {_interval(row['goal_recall_in_junction_ci95'])}")
+
+
 def format_summary(r: dict) -> str:
     """A plain-text table of an evaluation result."""
     lines = [f"model {r['model']}  split {r['split']}  intersections {r['intersections']}  "
@@ -325,24 +333,11 @@ def format_summary(r: dict) -> str:
              f"lane {_interval(r.get('lane_recall_in_junction_ci95'))}",
              f"{'every stored frame':24s} {_fmt(r['goal_recall_every_frame']):>7s} "
              f"{_fmt(r['lane_recall_every_frame']):>7s} {r['frames_every_frame']:>9d}", ""]
-    if r.get("by_layout"):
-        lines.append(f"by layout {'':14s} {'goal':>7s} {'lane':>7s} {'frames':>9s}  goal 95 % | inside: goal, lane, 95 %")
-        for row in r["by_layout"]:
-            inner = row["inside"]
-            lines.append(f"  {row['layout'] + ' (' + str(row['intersections']) + ')':22s} {_fmt(row['goal_recall']):>7s} "
-                         f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
-                         f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} "
-                         f"{_interval(row['goal_recall_in_junction_ci95'])}")
-        lines.append("")
-    if r.get("by_turn"):
-        lines.append(f"by turn (trajectories) {'':1s} {'goal':>7s} {'lane':>7s} {'frames':>9s}  goal 95 % | inside: goal, lane, 95 %")
-        for row in r["by_turn"]:
-            inner = row["inside"]
-            lines.append(f"  {row['turn'] + ' (' + str(row['trajectories']) + ')':22s} {_fmt(row['goal_recall']):>7s} "
-                         f"{_fmt(row['lane_recall']):>7s} {row['frames']:>9d}  {_interval(row['goal_recall_ci95'])} | "
-                         f"{_fmt(inner['goal_recall'])} {_fmt(inner['lane_recall'])} "
-                         f"{_interval(row['goal_recall_in_junction_ci95'])}")
-        lines.append("")
+    for key, title, name, count in (("by_layout", "by layout", "layout", "intersections"),
+                                     ("by_turn", "by turn (trajectories)", "turn", "trajectories")):
+        if r.get(key):
+            lines += [f"{title:24s} {'goal':>7s} {'lane':>7s} {'frames':>9s}  goal 95 % | inside: goal, lane, 95 %",
+                      *map(_group_row, r[key], [name] * len(r[key]), [count] * len(r[key])), ""]
     for key, unit in (("by_dist_to_entry_m", "m"), ("by_time_to_entry_s", "s")):
         lines.append(f"{key.replace('_', ' ')} (> 0: before entry)")
         for row in r[key]:

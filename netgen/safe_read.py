@@ -176,19 +176,26 @@ def _check_nesting(path: Path, value: Any, max_depth: int) -> Any:
     return value
 
 
-def load_json(path: Path, limit_bytes: int | None = None, what: str = "a JSON file",
-              max_depth: int | None = None) -> Any:
-    """A UTF-8 JSON file parsed; InputError if it is missing, too large, not UTF-8, not JSON or nested too deep."""
+def _load(path: Path, parse, errors: tuple, kind: str, limit_bytes: int, what: str, max_depth: int | None) -> Any:
+    """`parse` of a bounded UTF-8 file, its `errors` and a RecursionError each one InputError naming the file."""
     path = Path(path)
     max_depth = MAX_NESTING if max_depth is None else max_depth
-    text = _text(path, JSON_LIMIT_BYTES if limit_bytes is None else limit_bytes, what)
+    text = _text(path, limit_bytes, what)
     try:
-        value = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+        value = parse(text)
+    except errors as exc:
+        detail = f"{exc.msg}, line {exc.lineno}" if isinstance(exc, json.JSONDecodeError) else str(exc)
+        raise InputError(f"{path}: not valid {kind} ({detail})") from None
     except RecursionError:
         raise InputError(f"{path}: nested deeper than {max_depth} levels, the limit for a data file") from None
     return _check_nesting(path, value, max_depth)
+
+
+def load_json(path: Path, limit_bytes: int | None = None, what: str = "a JSON file",
+              max_depth: int | None = None) -> Any:
+    """A UTF-8 JSON file parsed; InputError if it is missing, too large, not UTF-8, not JSON or nested too deep."""
+    return _load(path, json.loads, (json.JSONDecodeError,), "JSON",
+                 JSON_LIMIT_BYTES if limit_bytes is None else limit_bytes, what, max_depth)
 
 
 def load_toml(path: Path, limit_bytes: int | None = None, what: str = "a config file",
@@ -199,13 +206,5 @@ def load_toml(path: Path, limit_bytes: int | None = None, what: str = "a config 
     except ImportError:  # Python 3.10: the same parser under its first name
         import tomli as tomllib
 
-    path = Path(path)
-    max_depth = MAX_NESTING if max_depth is None else max_depth
-    text = _text(path, TOML_LIMIT_BYTES if limit_bytes is None else limit_bytes, what)
-    try:
-        value = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc})") from None
-    except RecursionError:
-        raise InputError(f"{path}: nested deeper than {max_depth} levels, the limit for a data file") from None
-    return _check_nesting(path, value, max_depth)
+    return _load(path, tomllib.loads, (tomllib.TOMLDecodeError,), "TOML",
+                 TOML_LIMIT_BYTES if limit_bytes is None else limit_bytes, what, max_depth)
