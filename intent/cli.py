@@ -285,6 +285,13 @@ _READOUT_HELP = ("read the exit probabilities from the goal attention (goal, the
                  "per exit (lanes) or their geometric mean (both); default: the run's --arch-goal-readout")
 
 
+def _add_map_args(p: argparse.ArgumentParser) -> None:
+    """--map and --junction, as predict and replay read a junction (intent.track_files.load_junction)."""
+    p.add_argument("--map", type=Path, required=True, help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, "
+                   "CommonRoad .xml[.xz], an Argoverse 2 log_map_archive_*.json or map-model .json")
+    p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="intent",
@@ -347,9 +354,7 @@ def build_parser() -> argparse.ArgumentParser:
         "exit and virtual lane (the predictions schema of docs/dataset.md) and, beside it, a table of a row a frame: "
         "the vehicle's state (approaching, inside, exited) and its top exit and lane. Vehicles outside the junction's "
         "scope, and after the frame that crosses a goal line, get no prediction.")
-    p.add_argument("--map", type=Path, required=True,
-                   help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
-    p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
+    _add_map_args(p)
     p.add_argument("--tracks", type=Path, required=True, help="CSV or Parquet track file, or a real recording read "
                    "as intent import reads it: a CommonRoad scenario (.xml, .xml.xz; e.g. the --map file itself), an "
                    "INTERACTION or TAF-BW vehicle_tracks_NNN.csv (with its Lanelet2 --map), an Argoverse 2 sensor log "
@@ -367,9 +372,7 @@ def build_parser() -> argparse.ArgumentParser:
         "its outline, virtual lanes and goal lines, each vehicle at its recorded position, coloured by its top exit "
         "with that exit's probability; clicking a vehicle plots its exit probabilities over time. The predictions "
         "are read from a file of intent predict (--predictions) or made here (the pretrained model or --checkpoint).")
-    p.add_argument("--map", type=Path, required=True,
-                   help="the junction's map: SUMO .net.xml[.gz], Lanelet2 .osm, CommonRoad .xml[.xz] or map-model .json")
-    p.add_argument("--junction", help="which intersection of the map (a SUMO node id or the importer's id)")
+    _add_map_args(p)
     p.add_argument("--tracks", type=Path, required=True, help="what intent predict reads: a CSV or Parquet track "
                    "file, or a CommonRoad scenario")
     p.add_argument("--predictions", type=Path, metavar="PARQUET", help="the predictions of intent predict --out on "
