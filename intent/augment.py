@@ -71,7 +71,8 @@ def noisy_features(tracks: Tracks, refs: list[SequenceRef], position_sigma_m: np
     # each chain is its own "trajectory", one point per model step, so the changes are taken at lag span
     lane = lane_features(tracks.intersection, xy, heading, ts, span, start,
                          entry_s=refs[0].feats.lane_entry_s).astype(np.float32)  # [P, L, F]
-    goal = goal_features(tracks.intersection, xy, heading, ts, span, start).astype(np.float32)  # [P, G, F]
+    goal = goal_features(tracks.intersection, xy, heading, ts, span, start,
+                         reachability=refs[0].feats.reachability).astype(np.float32)  # [P, G, F]
     return [(lane[a + p:b], goal[a + p:b]) for a, b, p in zip(start[:-1], start[1:], n_prev)]
 
 

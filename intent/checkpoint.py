@@ -19,7 +19,7 @@ import torch
 from netgen.errors import InputError
 from netgen.io import atomic_path
 from intent.config import RunConfig
-from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, FeatureConfig, lane_feature_names
+from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_feature_names, lane_feature_names
 
 FORMAT = "intent-checkpoint-v1"
 HASH_MARK = b"intent-sha256:"
@@ -85,7 +85,7 @@ def read_checkpoint(path: Path) -> dict:
         raise InputError(f"{path}: not a readable checkpoint ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise InputError(f"{path}: not an intent checkpoint (format {payload.get('format') if isinstance(payload, dict) else None!r})")
-    known = [_feature_names(FeatureConfig(lane_entry_s=e)) for e in (False, True)]
+    known = [_feature_names(FeatureConfig(lane_entry_s=e, reachability=r)) for e in (False, True) for r in (False, True)]
     if payload.get("feature_set_version") != FEATURE_SET_VERSION or payload.get("feature_names") not in known:
         raise InputError(f"{path}: checkpoint of feature set {payload.get('feature_set_version')!r}, "
                          f"this version computes feature set {FEATURE_SET_VERSION}")
@@ -93,7 +93,7 @@ def read_checkpoint(path: Path) -> dict:
 
 
 def _feature_names(config: FeatureConfig) -> dict:
-    return {"lane": list(lane_feature_names(config)), "goal": list(GOAL_FEATURES)}
+    return {"lane": list(lane_feature_names(config)), "goal": list(goal_feature_names(config))}
 
 
 def check_finite_weights(path: Path, state_dict) -> None:
@@ -127,7 +127,7 @@ def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
         if config.model.name == "knn":
             model = KNNBaseline.from_state_dict(config.model, payload["state_dict"])
         else:
-            model = build_model(config.model, lane_feature_names(config.features))
+            model = build_model(config.model, lane_feature_names(config.features), goal_feature_names(config.features))
             model.load_state_dict(payload["state_dict"])
     except (RuntimeError, KeyError) as exc:
         first = str(exc).strip().splitlines()[0]

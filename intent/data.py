@@ -52,6 +52,7 @@ class IntersectionFeatures:
     lag: int  # frames per model step
     rate_span_steps: int = 1  # model steps the change features are taken over (FeatureConfig)
     lane_entry_s: bool = False  # lane_x holds s_entry_m as an 8th feature (FeatureConfig)
+    reachability: bool = False  # goal_x holds the two reachability features (FeatureConfig)
 
     @property
     def n_trajectories(self) -> int:
@@ -176,7 +177,8 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
     if arrays is None:
         # caches of earlier formats (one .npz, or stamped by size and mtime) are recomputed: their stamp
         # cannot tell a rewritten file from the one they were computed from
-        feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s)
+        feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s,
+                                     reachability=config.reachability)
         arrays = {k: getattr(feats, k) for k in _ARRAYS}
         try:
             _write_cache(folder / iid, meta, arrays)
@@ -185,7 +187,7 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
         else:  # read back: even the run that fills the cache holds no more of it in memory than later runs
             arrays = _read_cache(folder / iid, meta, mapped) or arrays
     return IntersectionFeatures(intersection_id=iid, lag=lag, rate_span_steps=config.rate_span_steps,
-                                lane_entry_s=config.lane_entry_s, **arrays)
+                                lane_entry_s=config.lane_entry_s, reachability=config.reachability, **arrays)
 
 
 def _read_cache(path: Path, meta: dict, mapped: bool) -> dict[str, np.ndarray] | None:
@@ -242,7 +244,7 @@ def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...
 
 
 def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1, *,
-                         lane_entry_s: bool = False) -> IntersectionFeatures:
+                         lane_entry_s: bool = False, reachability: bool = False) -> IntersectionFeatures:
     """Read one intersection's map and frames, check them, and compute its features."""
     intersection = read_map(data_dir, iid)
     table = read_frames(data_dir, iid)
@@ -277,7 +279,8 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
         intersection_id=iid,
         lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
                              entry_s=lane_entry_s).astype(np.float32),
-        goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start).astype(np.float32),
+        goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
+                             reachability=reachability).astype(np.float32),
         lane_goal_index=intersection.lane_goal_index,
         traj_start=traj_start,
         trajectory_ids=ids[starts].astype(str),
@@ -289,4 +292,5 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
         lag=lag,
         rate_span_steps=rate_span_steps,
         lane_entry_s=lane_entry_s,
+        reachability=reachability,
     )

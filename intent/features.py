@@ -14,6 +14,11 @@ With `FeatureConfig.lane_entry_s` the lane features gain an 8th, `s_entry_m`: s 
 entry line (negative before the junction). Lanes from one source lane share the upstream but not
 the connector's length, so without it a lane's s alone does not tell how far the entry is.
 
+With `FeatureConfig.reachability` the goal features gain two, 1 or 0 (netgen.reachability): whether
+the lane the vehicle is on leads to that exit, and whether it can after the lane changes the distance
+left to the entry allows. From the position, the heading and the map alone, per frame; an input the
+model learns to weigh, not a mask: real drivers do change lanes late.
+
 Changes are taken over one *model step* of `lag` frames (or `FeatureConfig.rate_span_steps` of
 them) and divided by the elapsed time from the timestamps, so 10 Hz and 25 Hz data give the same
 values (the GRU then steps every `lag` frames, see `model_lag`). The first frames of a trajectory,
@@ -29,6 +34,7 @@ import numpy as np
 from netgen.config import config_field
 from netgen.geometry import wrap_angle
 from netgen.intersection import Intersection
+from netgen.reachability import ReachabilityMap, reachable_from_projection
 from netgen.config import Range, check_fields
 
 FEATURE_SET_VERSION = 1
@@ -36,6 +42,7 @@ LANE_FEATURES = ("s_m", "d_m", "sin_rel_heading", "cos_rel_heading", "ds_mps", "
 LANE_ENTRY_FEATURE = "s_entry_m"
 GOAL_FEATURES = ("x_m", "y_m", "sin_rel_heading", "cos_rel_heading", "dist_m",
                  "dx_mps", "dy_mps", "drel_heading_radps", "ddist_mps")
+GOAL_REACH_FEATURES = ("reach_on_lane", "reach_by_lane_change")
 _CHUNK_FRAMES = 1024  # bounds the [T, L, S] projection temporaries to a few tens of MB
 # Segments whose squared distance to a point is within this of the smallest are tied: the earliest wins.
 TIE_REL, TIE_ABS_M2 = 1e-9, 1e-12
@@ -51,6 +58,8 @@ class FeatureConfig:
     rate_span_steps: int = config_field(1, "model steps the change features are taken over", experimental=True)
     lane_entry_s: bool = config_field(False, "add s from the lane's entry line as an 8th lane feature",
                                       experimental=True)
+    reachability: bool = config_field(False, "add whether the vehicle's lane, and the lane changes left to it, "
+                                      "lead to each exit as two goal features", experimental=True)
 
     def __post_init__(self) -> None:
         check_fields(self, {"model_rate_hz": Range(0.5, 100.0),  # below, a step spans 2 s and more: few in a track
@@ -60,6 +69,11 @@ class FeatureConfig:
 def lane_feature_names(config: FeatureConfig) -> tuple[str, ...]:
     """The lane feature columns a configuration computes, in order."""
     return LANE_FEATURES + ((LANE_ENTRY_FEATURE,) if config.lane_entry_s else ())
+
+
+def goal_feature_names(config: FeatureConfig) -> tuple[str, ...]:
+    """The goal feature columns a configuration computes, in order."""
+    return GOAL_FEATURES + (GOAL_REACH_FEATURES if config.reachability else ())
 
 
 def model_lag(step_length_s: float, config: FeatureConfig) -> int:
@@ -396,13 +410,24 @@ def lane_vectors(state: np.ndarray, change: np.ndarray, connector_m: np.ndarray 
     return out
 
 
-def goal_vectors(state: np.ndarray, change: np.ndarray) -> np.ndarray:
-    """[..., G, 9] GOAL_FEATURES from GOAL_STATE and its per-second change."""
-    out = np.empty(state.shape[:-1] + (len(GOAL_FEATURES),), dtype=np.result_type(state, change))
+def goal_vectors(state: np.ndarray, change: np.ndarray, reach: np.ndarray | None = None) -> np.ndarray:
+    """[..., G, 9] GOAL_FEATURES from GOAL_STATE and its per-second change; [..., G, 11] with the
+    reachability features where `reach` [..., G, 2] (goal_reach) is given."""
+    n = len(GOAL_FEATURES) + (0 if reach is None else len(GOAL_REACH_FEATURES))
+    out = np.empty(state.shape[:-1] + (n,), dtype=np.result_type(state, change))
     out[..., 0:2] = state[..., 0:2]
     out[..., 2], out[..., 3], out[..., 4] = np.sin(state[..., 2]), np.cos(state[..., 2]), state[..., 3]
     out[..., 5:9] = change
+    if reach is not None:
+        out[..., 9:11] = reach
     return out
+
+
+def goal_reach(rm: ReachabilityMap, projected: tuple[np.ndarray, np.ndarray, np.ndarray],
+               heading_rad: np.ndarray) -> np.ndarray:
+    """[T, G, 2] GOAL_REACH_FEATURES (1.0 or 0.0) of T frames from their projection on every lane (project_to_lanes)."""
+    on_lane, by_change = reachable_from_projection(rm, *projected, heading_rad)
+    return np.stack([on_lane, by_change], axis=-1).astype(float)
 
 
 def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, traj_key: np.ndarray,
@@ -440,8 +465,13 @@ def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.
 
 
 def goal_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
-                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None) -> np.ndarray:
-    """Goal interaction features [T, G, 9] (GOAL_FEATURES) of one trajectory (or stacked ones)."""
-    state = goal_state(JunctionArrays.of(intersection), xy_m, heading_rad)
+                  timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None, *,
+                  reachability: bool = False) -> np.ndarray:
+    """Goal interaction features [T, G, 9] (GOAL_FEATURES; 11 with `reachability`) of one trajectory
+    (or stacked ones)."""
+    j = JunctionArrays.of(intersection)
+    state = goal_state(j, xy_m, heading_rad)
     change = _changes_per_s(state, timestamp_s, lag, _trajectory_key(len(xy_m), trajectory_start), GOAL_STATE_ANGLES)
-    return goal_vectors(state, change)
+    reach = (goal_reach(ReachabilityMap.of(intersection), project_to_lanes(j, xy_m), heading_rad)
+             if reachability else None)
+    return goal_vectors(state, change, reach)

@@ -107,7 +107,7 @@ def frame_outcomes(predictions) -> dict[str, np.ndarray]:
         cols["lane_ok"].append(lane_ok)
         cols["lane_labelled"].append(labelled)
         cols["curved"].append(np.repeat(f.is_curved, per_frame))
-        known = f.n_trajectories and f.goal_x.shape[-1] == len(GOAL_FEATURES)  # hand-made features may lack it
+        known = f.n_trajectories and f.goal_x.shape[-1] >= len(GOAL_FEATURES)  # hand-made features may lack it
         turns = turn_classes(trajectory_turns_rad(f.goal_x, f.traj_start, f.goal_label, f.dist_to_entry_m)) \
             if known else np.full(f.n_trajectories, "unknown", dtype=object)
         cols["turn"].append(np.repeat(turns, per_frame))

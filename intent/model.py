@@ -107,13 +107,14 @@ class Output:
 class IntentModel(nn.Module):
     """MAAM and its variants; which inputs feed which attention is set by ModelConfig."""
 
-    def __init__(self, config: ModelConfig, lane_features: tuple[str, ...] = LANE_FEATURES):
+    def __init__(self, config: ModelConfig, lane_features: tuple[str, ...] = LANE_FEATURES,
+                 goal_features: tuple[str, ...] = GOAL_FEATURES):
         super().__init__()
         self.config = config
         lateral = tuple(lane_features.index(n) for n in ("d_m", "dd_mps"))
         self.lane_encoder = (ElementEncoder(len(lane_features), config, (lateral, config.lane_lateral_log_m))
                              if config.uses_lanes else None)
-        self.goal_encoder = ElementEncoder(len(GOAL_FEATURES), config) if config.uses_goal_encoder else None
+        self.goal_encoder = ElementEncoder(len(goal_features), config) if config.uses_goal_encoder else None
         dims = {}
         if self.lane_encoder is not None:
             dims |= {"h_l": self.lane_encoder.hidden_dim, "e_l": self.lane_encoder.embed_dim,
@@ -373,11 +374,13 @@ def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
     return torch.log_softmax(0.5 * (out.goal_logp + lanes), dim=-1)
 
 
-def build_model(config: ModelConfig, lane_features: tuple[str, ...] = LANE_FEATURES) -> IntentModel:
-    """The neural model `config` names, over lane feature columns `lane_features` (lane_feature_names)."""
+def build_model(config: ModelConfig, lane_features: tuple[str, ...] = LANE_FEATURES,
+                goal_features: tuple[str, ...] = GOAL_FEATURES) -> IntentModel:
+    """The neural model `config` names, over lane and goal feature columns (lane_feature_names,
+    goal_feature_names)."""
     if config.name == "knn":
         raise ValueError("knn is not a neural model; see intent.baselines")
-    return IntentModel(config, lane_features)
+    return IntentModel(config, lane_features, goal_features)
 
 
 class StepNetwork(nn.Module):

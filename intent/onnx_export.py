@@ -32,7 +32,7 @@ import torch
 
 from netgen.errors import InputError
 from netgen.io import OutputKind, atomic_path, check_output_file
-from intent.features import FEATURE_SET_VERSION, GOAL_FEATURES, lane_feature_names
+from intent.features import FEATURE_SET_VERSION, goal_feature_names, lane_feature_names
 from netgen.intersection import MAP_SCHEMA_VERSION
 from intent.model import IntentModel, StepNetwork
 
@@ -60,7 +60,7 @@ def export_to(f, model: IntentModel, goal_readout: str) -> list[str]:
     lane_goal = torch.zeros(L, G)
     lane_goal[torch.arange(L), torch.arange(L) % G] = 1.0
     chunk_vehicle, fresh_vehicle = torch.tensor([0, 1, 1]), torch.tensor([0])  # B = 3 continuing chunks, F = 1 new
-    args = (torch.zeros(V, L, len(model.lane_encoder.mean)), torch.zeros(V, G, len(GOAL_FEATURES)), torch.zeros(3, L, H),
+    args = (torch.zeros(V, L, len(model.lane_encoder.mean)), torch.zeros(V, G, len(model.goal_encoder.mean)), torch.zeros(3, L, H),
             torch.zeros(3, G, H), chunk_vehicle, fresh_vehicle, torch.tensor([3, 1]), lane_goal)
     inputs = ["lane_x", "goal_x", "h_lane", "h_goal", "chunk_vehicle", "fresh_vehicle", "readout", "lane_goal"]
     outputs = ["goal_prob", "lane_prob", "h_lane_next", "h_goal_next"] + (
@@ -94,7 +94,7 @@ def export_onnx(checkpoint: Path, out_path: Path, *, goal_readout: str | None = 
                          "(maam, stl, l-gl, gl-l)")
     meta = {"intent_model": config.model.name, "feature_set_version": str(FEATURE_SET_VERSION),
             "map_schema_version": str(MAP_SCHEMA_VERSION), "goal_readout": readout, "hidden": str(config.model.hidden),
-            "lane_features": ",".join(lane_feature_names(config.features)), "goal_features": ",".join(GOAL_FEATURES),
+            "lane_features": ",".join(lane_feature_names(config.features)), "goal_features": ",".join(goal_feature_names(config.features)),
             "model_rate_hz": str(config.features.model_rate_hz), "rate_span_steps": str(config.features.rate_span_steps),
             "window_steps": str(config.train.window_steps), "hop_steps": str(max(1, config.train.window_steps // 2)),
             "intent_config": json.dumps(config.to_dict())}

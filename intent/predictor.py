@@ -52,8 +52,9 @@ import torch
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m
 from netgen.intersection import Intersection
+from netgen.reachability import ReachabilityMap
 from intent.batch import Batch
-from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, LaneIndex, goal_state,
+from intent.features import (GOAL_STATE_ANGLES, LANE_STATE_ANGLES, JunctionArrays, LaneIndex, goal_reach, goal_state,
                              goal_vectors, lane_state, lane_vectors, project_indexed, project_to_lanes,
                              state_change_per_s)
 from intent.model import State, StepNetwork, goal_log_probs
@@ -146,6 +147,7 @@ class _Frame:
     chunks: dict[int, tuple]  # first step of each live history chunk -> its GRU states after this frame,
     # (h_lane [L', H] | None, h_goal [G, H] | None) float32 over the frame's `lanes`
     lanes: np.ndarray | None = None  # [L'] the lanes scored at this frame, ascending (None: all)
+    reach: np.ndarray | None = None  # [G, 2] GOAL_REACH_FEATURES of this frame; None where the model has none
 
 
 @dataclass
@@ -275,6 +277,7 @@ class Predictor:
         self.step_s = 1.0 / config.features.model_rate_hz
         self.span_steps = config.features.rate_span_steps
         self.entry_s = config.features.lane_entry_s
+        self.reachability = config.features.reachability
         self.window_steps = config.train.window_steps
         self.hop = max(1, self.window_steps // 2)
         self.temporal = bool(config.model.temporal)
@@ -371,6 +374,7 @@ class Stream:
         self.p = predictor
         self.junction = junction
         self.arrays = JunctionArrays.of(junction)
+        self.reach_map = ReachabilityMap.of(junction) if predictor.reachability else None
         self.goal_ids = [g.goal_id for g in junction.goals]
         self.lane_ids = [v.lane_id for v in junction.lanes]
         self.lane_goal_index = torch.as_tensor(junction.lane_goal_index, dtype=torch.long)
@@ -458,6 +462,9 @@ class Stream:
         goal = goal_state(self.arrays, xy, heading)  # [V, G, 4]
         states, exit_goal = self._life_cycle(ids, xy)
         frames = [self._frame(vid, t_s, xy[i], heading[i], lane[i], goal[i]) for i, vid in enumerate(ids)]
+        if self.reach_map is not None:  # the one rule of netgen.reachability, on the projection made above
+            for f, r in zip(frames, goal_reach(self.reach_map, projected, heading)):
+                f.reach = r
         if allowed is not None:
             allowed = self._narrow(allowed[inside], *projected, heading)
             every = allowed.all(axis=1)
@@ -626,7 +633,9 @@ class Stream:
                                                            LANE_STATE_ANGLES),
                               self.arrays.connector_m if p.entry_s else None).astype(np.float32)  # [V, L, F]
         goal_x = goal_vectors(goal_now, state_change_per_s(goal_now, np.array([b.goal for b in bases]), dt,
-                                                           GOAL_STATE_ANGLES)).astype(np.float32)  # [V, G, F]
+                                                           GOAL_STATE_ANGLES),
+                              np.array([f.reach for f in frames]) if p.reachability else None
+                              ).astype(np.float32)  # [V, G, F]
         run = self._run_model if p.step_network is None else self._run_onnx if p.session is not None else self._run_step
         out: list[tuple] = [()] * len(frames)
         for rows, lanes in self._groups(frames):  # one batched step per set of lanes scored (one: all of them)

@@ -73,39 +73,67 @@ def project_frames(inter: Intersection, xy_m: np.ndarray) -> tuple[np.ndarray, n
     return s, d, tangent
 
 
+@dataclass(frozen=True, eq=False)
+class ReachabilityMap:
+    """What the rule reads of an intersection, computed once: its lanes' entries and exits, its approach lanes."""
+
+    entry_s_m: np.ndarray  # (L,) arc length of each virtual lane's entry line
+    lane_goal_index: np.ndarray  # (L,) goal of each virtual lane
+    n_goals: int
+    approach: ApproachLanes
+
+    @classmethod
+    def of(cls, inter: Intersection) -> "ReachabilityMap":
+        return cls(np.array([v.entry_s_m for v in inter.lanes], dtype=float).reshape(-1),
+                   np.asarray(inter.lane_goal_index, dtype=np.int64).reshape(-1), len(inter.goals),
+                   approach_lanes(inter))
+
+
 def reachable_exits(inter: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray | None = None,
                     *, lane_change_m: float = LANE_CHANGE_M) -> tuple[np.ndarray, np.ndarray]:
     """(on_lane, by_lane_change), both (N, G) bool, for (N, 2) positions and (N,) headings (NaN or None:
     any direction): the exits the lane each frame is on leads to, and those it can reach after the
     lane changes the distance left allows (module docstring). A row with no exit: no lane within SCOPE_M."""
     xy_m = np.asarray(xy_m, dtype=float).reshape(-1, 2)
-    n, n_goals = len(xy_m), len(inter.goals)
-    on_lane = np.zeros((n, n_goals), dtype=bool)
-    by_change = np.zeros((n, n_goals), dtype=bool)
-    if n == 0 or not inter.lanes:
-        return on_lane, by_change
-    s, d, tangent = project_frames(inter, xy_m)  # [N, L]
+    n = len(xy_m)
     heading = np.full(n, np.nan) if heading_rad is None else np.asarray(heading_rad, dtype=float).reshape(n)
+    if n == 0 or not inter.lanes:
+        empty = np.zeros((n, len(inter.goals)), dtype=bool)
+        return empty, empty.copy()
+    return reachable_from_projection(ReachabilityMap.of(inter), *project_frames(inter, xy_m), heading,
+                                     lane_change_m=lane_change_m)
+
+
+def reachable_from_projection(rm: ReachabilityMap, s_m: np.ndarray, d_m: np.ndarray, tangent_rad: np.ndarray,
+                              heading_rad: np.ndarray, *, lane_change_m: float = LANE_CHANGE_M
+                              ) -> tuple[np.ndarray, np.ndarray]:
+    """reachable_exits from the frames' Frenet projection on every virtual lane (s_m from each lane's
+    start, d_m, tangent heading: three (N, L)), for callers that have it already (the features, the stream)."""
+    s, d, tangent = s_m, d_m, tangent_rad
+    n, n_lanes = s.shape
+    heading = np.asarray(heading_rad, dtype=float).reshape(n)
+    if n == 0 or n_lanes == 0:
+        empty = np.zeros((n, rm.n_goals), dtype=bool)
+        return empty, empty.copy()
     along = ~(np.abs(wrap_angle(tangent - heading[:, None])) > np.pi / 2)  # NaN heading: every lane
     dist = np.where(along & np.isfinite(d), np.abs(d), np.inf)  # [N, L]
     nearest = dist.argmin(axis=1)  # [N]
     rows = np.arange(n)
     in_scope = dist[rows, nearest] <= SCOPE_M
-    holds = (dist <= HALF_LANE_M) | (np.arange(len(inter.lanes))[None] == nearest[:, None])  # [N, L]
+    holds = (dist <= HALF_LANE_M) | (np.arange(n_lanes)[None] == nearest[:, None])  # [N, L]
     holds &= in_scope[:, None]
-    entry_s = np.array([v.entry_s_m for v in inter.lanes])  # [L]
+    entry_s = rm.entry_s_m  # [L]
     left_m = entry_s[nearest] - s[rows, nearest]  # [N] distance left to the entry on the nearest lane
     approaching = in_scope & (left_m > 0)
 
-    lane_goal = inter.lane_goal_index  # [L]
-    on_vlane = np.zeros((n, n_goals), dtype=bool)
-    for i, g in enumerate(lane_goal):
-        on_vlane[:, g] |= holds[:, i]
+    lane_goal = np.zeros((n_lanes, rm.n_goals), dtype=np.int64)  # [L, G] one-hot goal of each lane
+    lane_goal[np.arange(n_lanes), rm.lane_goal_index] = 1
+    on_vlane = holds.astype(np.int64) @ lane_goal > 0  # [N, G]
 
-    ap = approach_lanes(inter)
-    held_ap = np.zeros((n, len(ap.lane_ids)), dtype=bool)  # [N, A]: approach lanes that hold the frame
-    for i, a in enumerate(ap.of_virtual_lane):
-        held_ap[:, a] |= holds[:, i] & (s[:, i] < entry_s[i])
+    ap = rm.approach
+    of_lane = np.zeros((n_lanes, len(ap.lane_ids)), dtype=np.int64)  # [L, A] one-hot approach lane of each lane
+    of_lane[np.arange(n_lanes), ap.of_virtual_lane] = 1
+    held_ap = (holds & (s < entry_s[None])).astype(np.int64) @ of_lane > 0  # [N, A] approach lanes holding it
     allowed = np.floor(np.maximum(left_m, 0.0) / lane_change_m).astype(np.int64)  # [N] lane changes left
     reach_ap = np.zeros_like(held_ap)  # [N, A]
     for k in np.unique(allowed):  # a few values (0, 1, 2 at 60 m): one [A, A] step per value, not per frame

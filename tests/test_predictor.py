@@ -12,7 +12,7 @@ import torch
 from intent.config import resolve, with_train
 from intent.data import load_split
 from intent.evaluate import predict, select_trajectories
-from intent.features import FeatureConfig, lane_feature_names
+from intent.features import FeatureConfig, goal_feature_names, lane_feature_names
 from intent.model import build_model
 from intent.predictor import Predictor, PredictionError
 from netgen.geometry import segments_cross
@@ -27,7 +27,7 @@ def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend
                features: FeatureConfig = FeatureConfig(), skip_far_lanes: bool = True) -> Predictor:
     config = replace(with_train(resolve(name, None), window_steps=window_steps), features=features)
     torch.manual_seed(seed)
-    model = build_model(config.model, lane_feature_names(features))
+    model = build_model(config.model, lane_feature_names(features), goal_feature_names(features))
     for enc in (model.lane_encoder, model.goal_encoder):  # a realistic scale, so that features matter
         if enc is not None:
             enc.std.fill_(10.0)
@@ -37,13 +37,16 @@ def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend
 NO_ORT = importlib.util.find_spec("onnxruntime") is None
 
 
-@pytest.mark.parametrize("name,window_steps,backend,entry_s", [
-    ("maam", 8, "torch", False), ("maam", 3, "torch", False), ("mlp", 8, "torch", False), ("maam", 8, "torch", True),
-    pytest.param("maam", 8, "onnxruntime", True,
+PLAIN, ENTRY_S, REACH = FeatureConfig(), FeatureConfig(lane_entry_s=True), FeatureConfig(reachability=True)
+
+
+@pytest.mark.parametrize("name,window_steps,backend,features", [
+    ("maam", 8, "torch", PLAIN), ("maam", 3, "torch", PLAIN), ("mlp", 8, "torch", PLAIN), ("maam", 8, "torch", ENTRY_S),
+    ("maam", 8, "torch", REACH),
+    pytest.param("maam", 8, "onnxruntime", FeatureConfig(lane_entry_s=True, reachability=True),
                  marks=pytest.mark.skipif(NO_ORT, reason="the [deploy] extra is not installed"))])
-def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps, backend, entry_s):
+def test_stepping_frame_by_frame_gives_the_evaluation_probabilities(tmp_path, name, window_steps, backend, features):
     data = write_fixture_dataset(tmp_path / "data", n_per_lane=1, step_s=0.04)
-    features = FeatureConfig(lane_entry_s=entry_s)
     f = select_trajectories(load_split(data, "test", features, progress=False)[0], np.array([0, 1, 2]))
     p = _predictor(name, window_steps, backend=backend, features=features, skip_far_lanes=False)  # every lane
     (expected,) = predict(p.model, [f], history_steps=window_steps, progress=False)

@@ -82,6 +82,21 @@ def test_reachable_exits_is_per_frame_over_a_batch_and_the_lane_change_distance_
     assert empty_on.shape == empty_by.shape == (0, 3)
 
 
+def test_the_reachability_goal_features_are_the_rule_s_answers_per_frame_after_the_nine_plain_ones():
+    from intent.features import GOAL_FEATURES, GOAL_REACH_FEATURES, FeatureConfig, goal_feature_names, goal_features
+
+    inter = three_lane_junction()
+    xy = np.array([[-45.0, -8.0], [-10.0, -8.0], [15.0, 20.0]])  # one change left, none left, on the left turn
+    heading, ts = np.array([0.0, 0.0, np.pi / 2]), np.arange(3) * 0.2
+    plain = goal_features(inter, xy, heading, ts, 1)
+    reach = goal_features(inter, xy, heading, ts, 1, reachability=True)  # [T, G, 11]
+    assert goal_feature_names(FeatureConfig(reachability=True)) == GOAL_FEATURES + GOAL_REACH_FEATURES
+    assert reach.shape == (3, 3, 11) and np.array_equal(reach[..., :9], plain)
+    # columns: south, east, north
+    assert reach[..., 9].tolist() == [[1, 0, 0], [1, 0, 0], [0, 0, 1]]  # the lane it is on leads there
+    assert reach[..., 10].tolist() == [[1, 1, 0], [1, 0, 0], [0, 0, 1]]  # ... or after the changes left
+
+
 def test_a_sumo_entrance_lists_its_approach_lanes_in_order_across_the_road():
     from netgen.load import load_intersection
 
