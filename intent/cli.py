@@ -33,6 +33,7 @@ ROBUST_JSON = json_result("intent robust", lambda d: bool(d) and all(
 REPORT_JSON = json_result("intent report", has_keys("data", "split", "models", "real"))
 REPORT_MD = OutputKind("table of intent report (report.json beside it)",
                        lambda p: REPORT_JSON.is_ours(p.with_suffix(".json")))
+COMPARE_JSON = json_result("intent compare", has_keys("data", "split", "a", "b", "approach", "inside"))
 CEILING_JSON = json_result("intent ceiling", has_keys("shared_lane_frames", "window_recall_if_every_other_frame_right"))
 
 
@@ -257,6 +258,20 @@ def _cmd_robust(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from intent.studies.paired import compare_checkpoints, format_comparison
+
+    check_options(args)
+    if args.json is not None:  # never over the dataset or a checkpoint it reads
+        check_output_file(args.json, COMPARE_JSON, [args.data, *args.a, *args.b], "--json")
+    result = compare_checkpoints(args.data, args.split, args.a, args.b, progress=args.progress,
+                                 max_time_to_entry_s=args.max_time_to_entry_s)
+    print(format_comparison(result))
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(result, indent=1))
+    return 0
+
+
 def _cmd_ceiling(args: argparse.Namespace) -> int:
     from intent.studies.ceiling import format_ceiling, run_ceiling
 
@@ -457,6 +472,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--goal-readout", choices=READOUTS, help=_READOUT_HELP)
     p.add_argument("--progress", **progress)
     p.set_defaults(func=_cmd_robust)
+
+    p = sub.add_parser(
+        "compare", help="two recipes, several seeds each, on the same frames: recall of each and B - A, paired",
+        description="Each checkpoint predicts the same split; a recipe's recall is the mean over its seeds, in the "
+        "approach window (3 s before the entry to the goal line) and inside the junction. The 95 % intervals, of "
+        "each recipe and of B - A, resample whole trajectories with one draw shared by every run.")
+    p.add_argument("--data", type=Path, required=True, help="dataset folder")
+    p.add_argument("--split", default="unseen", help="unseen (default), seen, train, val, test or all")
+    p.add_argument("--a", type=Path, nargs="+", required=True, metavar="CHECKPOINT", help="recipe A's runs (best.pt)")
+    p.add_argument("--b", type=Path, nargs="+", required=True, metavar="CHECKPOINT", help="recipe B's runs")
+    p.add_argument("--max-time-to-entry-s", type=float, default=HEADLINE_MAX_TIME_TO_ENTRY_S, metavar="S",
+                   help="the approach window's start, seconds before the entry (default %(default)s)")
+    p.add_argument("--json", type=Path, help="write the comparison as JSON here")
+    p.add_argument("--progress", **progress)
+    p.set_defaults(func=_cmd_compare)
 
     p = sub.add_parser(
         "ceiling", help="how much of the exit choice the approach on a shared lane shows, whatever the model",
