@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from collections.abc import Sequence
 
-from netgen import check, harvest, importer, library_cli, multinode_library, show, synth_cli
+from netgen import check, harvest, importer, library_cli, multinode_library, show, strata_library, synth_cli
 from netgen.cli_util import run_cli
 
 
@@ -17,7 +17,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
     # Each module owns its subcommands: register(sub) adds them with func=... defaults.
-    for module in (synth_cli, importer, harvest, show, check, library_cli, multinode_library):
+    for module in (synth_cli, importer, harvest, show, check, library_cli, multinode_library, strata_library):
         module.register(sub)
     return parser
 
