@@ -138,17 +138,15 @@ def av2_log_id(path: Path) -> str:
 
 
 def _av2_graph(path: Path):
-    from intent.importers.av2 import read_av2_map  # the one Argoverse 2 map reader (the importer's)
+    from netgen.av2_map import read_av2_map
 
     return read_av2_map(path)
 
 
 def _av2_intersections(path: Path) -> list[Intersection]:
-    from intent.importers.av2 import Av2Source, av2_intersections
-    from intent.importers.config import Av2ImportConfig
+    from netgen.av2_map import av2_map_intersections, read_av2_map
 
-    source = Av2Source(av2_log_id(path), "map", tracks_path=path, map_path=path)
-    return av2_intersections(source, Av2ImportConfig())
+    return av2_map_intersections(read_av2_map(path), av2_log_id(path))
 
 
 def load_intersections(path: str | Path, junction_id: str | None = None) -> list[Intersection]:

@@ -18,17 +18,16 @@ import pyarrow.parquet as pq
 from tqdm import tqdm
 
 from intent.importers.config import Av2ImportConfig
-from netgen.lanegraph import LaneGraph, MapLane, build_intersections, centerline_from_bounds, with_links_both_ways
+from netgen.av2_map import av2_map_intersections, read_av2_map  # read_av2_map re-exported: the one map reader
+from netgen.lanegraph import LaneGraph
 from intent.importers.matching import match_all
 from intent.importers.tracks import Track, count, speed_from_positions, split_at_gaps, usable_states, vehicle_class_of
 from intent.importers.writer import check_import_out, write_import
 from netgen.errors import InputError
-from netgen.safe_read import load_json
 from netgen.intersection import Intersection
 from simgen.dataset import run_bounds
 
 STEP_S = 0.1  # AV2 annotations and scenarios are at 10 Hz
-DRIVABLE_LANE_TYPES = frozenset({"VEHICLE", "BUS"})
 # Sensor-log cuboid categories (AV2 taxonomy) -> our vehicle class; None: tracked but not a vehicle.
 SENSOR_CATEGORIES: dict[str, str | None] = {
     "REGULAR_VEHICLE": "car", "EGO_VEHICLE": "car", "LARGE_VEHICLE": "truck", "TRUCK": "truck",
@@ -86,71 +85,9 @@ def find_sources(logs_dir: Path) -> list[Av2Source]:
     return out
 
 
-def read_av2_map(path: Path) -> LaneGraph:
-    """A log_map_archive JSON -> lane graph of the lanes cars drive on (connectors = is_intersection)."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such Argoverse 2 map archive")
-    doc = load_json(path, what="a map file")  # bounded, UTF-8, nesting checked
-    segments = doc.get("lane_segments") if isinstance(doc, dict) else None
-    if not isinstance(segments, dict):
-        raise InputError(f"{path}: not an Argoverse 2 map archive (no \"lane_segments\" object of id -> segment)")
-    for k, v in segments.items():
-        if not isinstance(v, dict):
-            raise InputError(f"{path}: lane segment {k} is not an object")
-    keep = {str(k): v for k, v in segments.items()
-            if isinstance(v.get("lane_type"), str) and v["lane_type"] in DRIVABLE_LANE_TYPES}
-    if not keep:
-        raise InputError(f"{path}: no vehicle lane segments")
-    lanes = {k: _lane_of_segment(path, k, v, keep) for k, v in keep.items()}
-    # Log archives often list a link on one side only (A names B as successor, B lists no predecessor);
-    # taken as written, a connector would get a stub entrance beside its real one.
-    return LaneGraph(lanes=with_links_both_ways(lanes))
-
-
-def _polyline(path: Path, lane_id: str, key: str, points) -> np.ndarray:
-    """(P, 2) x/y of a segment's `key` list of {"x", "y"} points; InputError unless >= 2 finite ones."""
-    if not isinstance(points, list) or not all(isinstance(p, dict) for p in points):
-        raise InputError(f"{path}: lane segment {lane_id}: {key} must be a list of {{\"x\", \"y\"}} points")
-    try:
-        xy = np.array([[p["x"], p["y"]] for p in points], dtype=float)
-    except KeyError as exc:
-        raise InputError(f"{path}: lane segment {lane_id}: a point of {key} lacks {exc}") from None
-    except (TypeError, ValueError):
-        raise InputError(f"{path}: lane segment {lane_id}: a point of {key} has a non-numeric x or y") from None
-    if len(xy) < 2 or not np.all(np.isfinite(xy)):
-        raise InputError(f"{path}: lane segment {lane_id}: {key} needs at least two finite points")
-    return xy
-
-
-def _links(path: Path, lane_id: str, key: str, value, keep: dict) -> tuple[str, ...]:
-    if value is None:
-        return ()
-    if not isinstance(value, list) or not all(isinstance(x, (int, str)) for x in value):
-        raise InputError(f"{path}: lane segment {lane_id}: {key} must be a list of lane segment ids")
-    return tuple(str(x) for x in value if str(x) in keep)
-
-
-def _lane_of_segment(path: Path, lane_id: str, v: dict, keep: dict) -> MapLane:
-    for key in ("left_lane_boundary", "right_lane_boundary"):
-        if key not in v:
-            raise InputError(f"{path}: lane segment {lane_id} lacks '{key}'")
-    left = _polyline(path, lane_id, "left_lane_boundary", v["left_lane_boundary"])
-    right = _polyline(path, lane_id, "right_lane_boundary", v["right_lane_boundary"])
-    # Sensor-log archives carry no centerline: interpolate it from the bounds, as av2-api does.
-    center = _polyline(path, lane_id, "centerline", v["centerline"]) if "centerline" in v else \
-        centerline_from_bounds(left, right)
-    if not isinstance(v.get("is_intersection", False), bool):
-        raise InputError(f"{path}: lane segment {lane_id}: is_intersection must be true or false")
-    return MapLane(lane_id=lane_id, centerline_xy_m=center, left_xy_m=left, right_xy_m=right,
-                   successors=_links(path, lane_id, "successors", v.get("successors"), keep),
-                   predecessors=_links(path, lane_id, "predecessors", v.get("predecessors"), keep),
-                   is_connector=bool(v.get("is_intersection")))
-
-
 def av2_intersections(source: Av2Source, cfg: Av2ImportConfig, graph: LaneGraph | None = None) -> list[Intersection]:
     graph = read_av2_map(source.map_path) if graph is None else graph
-    return build_intersections(graph, source=f"av2:{source.log_id}", id_prefix=f"av2_{source.log_id}", cfg=cfg.build)
+    return av2_map_intersections(graph, source.log_id, cfg.build)
 
 
 def _read_columns(path: Path, columns: tuple[str, ...], reader) -> dict[str, np.ndarray]:
