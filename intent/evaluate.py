@@ -28,6 +28,7 @@ from intent.batch import Batch, collate, history_refs, history_segments
 from intent.data import IntersectionFeatures, frame_columns, load_split, release_pages
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, layout_of, summarize
 from intent.model import IntentModel, Output, goal_log_probs
+from intent.threads import use_threads
 from intent.reachability_metrics import unreachable_exit
 from netgen.config import NON_NEGATIVE, check_range
 from simgen.dataset import read_map, trajectory_frames
@@ -176,7 +177,7 @@ def evaluate_checkpoint(data_dir: Path, split: str, checkpoint: Path, *, progres
         replace(config.model, goal_readout=readout)  # ModelConfig's own check: a readout the model can give
     except ValueError as exc:
         raise InputError(f"{checkpoint}: {exc}") from None
-    torch.set_num_threads(threads or config.train.threads)
+    use_threads(threads or config.train.threads)
     feats = load_split(data_dir, split, config.features, progress=progress)
     try:
         preds = predict(model, feats, history_steps=config.train.window_steps, progress=progress, goal_readout=readout)

@@ -35,6 +35,7 @@ from intent.features import goal_feature_names, lane_feature_names
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
 from intent.run_folder import LOCK_NAME, check_run_out
+from intent.threads import use_threads
 from simgen.dataset import read_manifest
 
 
@@ -274,7 +275,7 @@ def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: b
         raise InputError(f"{out_dir}: already holds a run; pass --resume or choose another --out")
 
     tc = config.train
-    torch.set_num_threads(tc.threads)
+    use_threads(tc.threads)
     torch.manual_seed(tc.seed)
     per_dir = _split_per_dir(data_dirs, "train", config, progress, mapped)
     train_feats = _pooled(per_dir)

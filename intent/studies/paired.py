@@ -90,15 +90,14 @@ def _ci(values: np.ndarray) -> list[float]:
 def compare_checkpoints(data_dir: Path, split: str, a: list[Path], b: list[Path], *, progress: bool = True,
                         max_time_to_entry_s: float = HEADLINE_MAX_TIME_TO_ENTRY_S) -> dict:
     """paired_comparison of checkpoints `a` and `b` on one split of one dataset."""
-    import torch
-
     from intent.checkpoint import load_model
     from intent.data import load_split
     from intent.evaluate import predict
+    from intent.threads import use_threads
 
     def frames_of(path: Path) -> RunFrames:
         model, config, _ = load_model(path)
-        torch.set_num_threads(config.train.threads)
+        use_threads(config.train.threads)
         feats = load_split(data_dir, split, config.features, progress=progress)
         return run_frames(predict(model, feats, history_steps=config.train.window_steps, progress=progress))
 
