@@ -54,6 +54,18 @@ def test_a_recipe_against_itself_differs_by_exactly_zero():
     assert r["approach"]["a_ci95"][0] < r["approach"]["a"] < r["approach"]["a_ci95"][1]
 
 
+def test_the_share_of_unreachable_top_exits_counts_frames_on_a_lane_before_the_entry_only():
+    on_a_lane = TRAJ != 3  # trajectory 3 is on no lane of the junction
+    off_a = np.zeros(40, dtype=bool)
+    off_a[(TRAJ == 0)] = True  # A's top exit is one the lane cannot reach on all of trajectory 0
+    a = RunFrames(np.ones(40, dtype=bool), TRAJ, TIME_S, DIST_M, off_a, on_a_lane)
+    b = RunFrames(np.ones(40, dtype=bool), TRAJ, TIME_S, DIST_M, np.zeros(40, dtype=bool), on_a_lane)
+    u = paired_comparison([a], [b])["top1_unreachable_before_entry"]
+    assert (u["frames"], u["trajectories"]) == (9, 3)  # 3 frames within 3 s before the entry, 3 trajectories
+    assert u["a"] == pytest.approx(1 / 3) and u["b"] == 0.0 and u["b_minus_a"] == pytest.approx(-1 / 3)
+    assert "top1_unreachable_before_entry" not in paired_comparison([_run(np.ones(40))], [_run(np.ones(40))])
+
+
 def test_runs_over_different_frames_are_refused():
     other = RunFrames(np.ones(30, dtype=bool), TRAJ[:30], TIME_S[:30], DIST_M[:30])
     with pytest.raises(InputError, match="same frames"):
@@ -79,6 +91,7 @@ def test_intent_compare_scores_runs_of_two_feature_sets_on_one_split(tmp_path, c
     r = json.loads(out.read_text())
     assert r["seeds_a"] == 2 and r["seeds_b"] == 1 and r["approach"]["frames"] > 0
     assert r["approach"]["a"] == pytest.approx(np.mean(r["approach"]["a_seeds"]))
+    assert r["top1_unreachable_before_entry"]["frames"] > 0
     assert "B-A" in capsys.readouterr().out
     # the JSON never replaces what the comparison reads
     assert main(["compare", "--data", str(data), "--split", "test", "--a", str(a[0]), "--b", str(b[0]),
