@@ -263,7 +263,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
 
     check_options(args)
     if args.json is not None:  # never over the dataset or a checkpoint it reads
-        check_output_file(args.json, COMPARE_JSON, [args.data, *args.a, *args.b], "--json")
+        check_output_file(args.json, COMPARE_JSON, [*args.data, *args.a, *args.b], "--json")
     result = compare_checkpoints(args.data, args.split, args.a, args.b, progress=args.progress,
                                  max_time_to_entry_s=args.max_time_to_entry_s)
     print(format_comparison(result))
@@ -478,7 +478,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Each checkpoint predicts the same split; a recipe's recall is the mean over its seeds, in the "
         "approach window (3 s before the entry to the goal line) and inside the junction. The 95 % intervals, of "
         "each recipe and of B - A, resample whole trajectories with one draw shared by every run.")
-    p.add_argument("--data", type=Path, required=True, help="dataset folder")
+    p.add_argument("--data", type=Path, required=True, action="append",
+                   help="dataset folder; repeat it to pool several (each scored on --split)")
     p.add_argument("--split", default="unseen", help="unseen (default), seen, train, val, test or all")
     p.add_argument("--a", type=Path, nargs="+", required=True, metavar="CHECKPOINT", help="recipe A's runs (best.pt)")
     p.add_argument("--b", type=Path, nargs="+", required=True, metavar="CHECKPOINT", help="recipe B's runs")

@@ -93,6 +93,15 @@ def test_intent_compare_scores_runs_of_two_feature_sets_on_one_split(tmp_path, c
     assert r["approach"]["a"] == pytest.approx(np.mean(r["approach"]["a_seeds"]))
     assert r["top1_unreachable_before_entry"]["frames"] > 0
     assert "B-A" in capsys.readouterr().out
+    # two datasets pooled: a second copy of the set doubles the frames and the trajectories, not the recall
+    twin = write_fixture_dataset(tmp_path / "twin", n_per_lane=1)
+    pooled = tmp_path / "pooled.json"
+    assert main(["compare", "--data", str(data), "--data", str(twin), "--split", "test", "--a", *map(str, a),
+                 "--b", *map(str, b), "--json", str(pooled), "--no-progress"]) == 0
+    p = json.loads(pooled.read_text())
+    assert p["approach"]["frames"] == 2 * r["approach"]["frames"]
+    assert p["approach"]["trajectories"] == 2 * r["approach"]["trajectories"]
+    assert p["approach"]["a"] == pytest.approx(r["approach"]["a"])
     # the JSON never replaces what the comparison reads
     assert main(["compare", "--data", str(data), "--split", "test", "--a", str(a[0]), "--b", str(b[0]),
                  "--json", str(a[1])]) == 2

@@ -103,9 +103,9 @@ def _ci(values: np.ndarray) -> list[float]:
     return [float(v) for v in np.percentile(values, [2.5, 97.5])]
 
 
-def compare_checkpoints(data_dir: Path, split: str, a: list[Path], b: list[Path], *, progress: bool = True,
+def compare_checkpoints(data_dirs: list[Path], split: str, a: list[Path], b: list[Path], *, progress: bool = True,
                         max_time_to_entry_s: float = HEADLINE_MAX_TIME_TO_ENTRY_S) -> dict:
-    """paired_comparison of checkpoints `a` and `b` on one split of one dataset."""
+    """paired_comparison of checkpoints `a` and `b` on one split of one dataset, or of several pooled."""
     from intent.checkpoint import load_model
     from intent.data import load_split
     from intent.evaluate import predict
@@ -116,15 +116,18 @@ def compare_checkpoints(data_dir: Path, split: str, a: list[Path], b: list[Path]
     def frames_of(path: Path) -> RunFrames:
         model, config, _ = load_model(path)
         use_threads(config.train.threads)
-        feats = load_split(data_dir, split, config.features, progress=progress)
-        if not on_lane:
-            on_lane.extend(frame_on_lane(data_dir, f) for f in feats)
-        return run_frames(predict(model, feats, history_steps=config.train.window_steps, progress=progress), on_lane)
+        first, preds = not on_lane, []
+        for data_dir in data_dirs:
+            feats = load_split(data_dir, split, config.features, progress=progress)
+            if first:
+                on_lane.extend(frame_on_lane(data_dir, f) for f in feats)
+            preds += predict(model, feats, history_steps=config.train.window_steps, progress=progress)
+        return run_frames(preds, on_lane)
 
     result = paired_comparison([frames_of(p) for p in a], [frames_of(p) for p in b],
                                max_time_to_entry_s=max_time_to_entry_s)
-    return {"data": str(data_dir), "split": split, "a": [str(p) for p in a], "b": [str(p) for p in b],
-            "max_time_to_entry_s": max_time_to_entry_s, **result}
+    return {"data": " + ".join(map(str, data_dirs)), "split": split, "a": [str(p) for p in a],
+            "b": [str(p) for p in b], "max_time_to_entry_s": max_time_to_entry_s, **result}
 
 
 def frame_on_lane(data_dir: Path, f) -> np.ndarray:
