@@ -16,7 +16,8 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
-from netgen.geometry import arc_length_m, dedupe_polyline, polyline_heading_rad, project_to_polyline, resample_polyline, wrap_angle
+from netgen.geometry import (arc_length_m, dedupe_polyline, point_at_s, polyline_heading_rad, project_to_polyline,
+                             resample_polyline, wrap_angle)
 from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
 
 
@@ -216,11 +217,15 @@ class _UnionFind:
 def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: float = 0.0) -> list[list[str]]:
     """Group connector lanes into junctions: linked, sharing an entrance or exit lane, or overlapping.
 
-    With fill_gaps_m > 0, lanes shorter than that with every predecessor and successor a connector are
-    connector pieces too: two junctions that close are one intersection.
+    With fill_gaps_m > 0 (the joining rule), the lanes of every ring are connectors too (`ring_lanes`: a
+    roundabout is one junction, whatever its lanes are called), and lanes shorter than fill_gaps_m with
+    every predecessor and successor a connector are connector pieces: two junctions that close are one
+    intersection, and so is a junction within one queue of a ring.
     """
     lanes = graph.lanes
     connectors = set(connectors)
+    if fill_gaps_m > 0:
+        connectors.update(*ring_lanes(graph))
     changed = fill_gaps_m > 0
     while changed:
         changed = False
@@ -255,6 +260,182 @@ def cluster_connectors(graph: LaneGraph, connectors: set[str], fill_gaps_m: floa
             uf.union(ids[a], ids[b])
     groups = uf.groups()
     return [sorted(set(g) | inner_roads(graph, set(g))) for g in groups] if fill_gaps_m > 0 else groups
+
+
+ON_LANE_M = 0.3           # a lane end this close to another lane's area lies on it (a node of its bound)
+JOIN_HEADING_DEG = 45.0   # ... and drives on from (into) it where their headings there differ by less
+RING_ROUNDNESS = 1.0 / 3.0  # a ring's nearest point to its centre is at least this share of its farthest
+
+
+def flow_joins(graph: LaneGraph, within: set[str] | None = None) -> list[tuple[str, str]]:
+    """(a, b): lanes a vehicle drives from a into b without a link: b has no predecessor and starts on a
+    (a lane added beside a from a node of its bound), or a has no successor and ends on b (a lane that
+    tapers into b), heading the same way there. `within`: only lanes of this set."""
+    lanes = graph.lanes
+    ids = sorted(lanes if within is None else within & set(lanes))
+    if not ids:
+        return []
+    tree = shapely.STRtree([lanes[i].polygon for i in ids])
+    out = set()
+
+    def hosts(lane_id: str, xy_m: np.ndarray, heading_rad: float):
+        for k in tree.query(shapely.Point(xy_m).buffer(ON_LANE_M), predicate="intersects"):
+            host = lanes[ids[k]]
+            if host.lane_id == lane_id or _linked(host, lanes[lane_id]):
+                continue
+            _, _, tangent = project_to_polyline(xy_m[None], host.centerline_xy_m)
+            if abs(wrap_angle(tangent[0] - heading_rad)) < np.radians(JOIN_HEADING_DEG):
+                yield host.lane_id
+
+    for i in ids:
+        line = dedupe_polyline(lanes[i].centerline_xy_m)
+        if len(line) < 2:
+            continue
+        if not lanes[i].predecessors:
+            out.update((h, i) for h in hosts(i, line[0], polyline_heading_rad(line, "start")))
+        if not lanes[i].successors:
+            out.update((i, h) for h in hosts(i, line[-1], polyline_heading_rad(line, "end")))
+    return sorted(out)
+
+
+def _cyclic_components(flow: dict[str, list[str]]) -> list[list[str]]:
+    """The strongly connected components of a lane flow graph that hold a cycle (Tarjan, without recursion)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    out = []
+    for root in sorted(flow):
+        if root in index:
+            continue
+        work = [(root, iter(flow[root]))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            node, it = work[-1]
+            nxt = next(it, None)
+            if nxt is not None:
+                if nxt not in index:
+                    index[nxt] = low[nxt] = len(index)
+                    stack.append(nxt)
+                    on_stack.add(nxt)
+                    work.append((nxt, iter(flow[nxt])))
+                elif nxt in on_stack:
+                    low[node] = min(low[node], index[nxt])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                comp = []
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    comp.append(w)
+                    if w == node:
+                        break
+                if len(comp) > 1 or node in flow[node]:
+                    out.append(sorted(comp))
+    return out
+
+
+def _shortest_cycle(graph: LaneGraph, flow: dict[str, list[str]], start: str, allowed: set[str]) -> list[str] | None:
+    """The shortest cycle of lanes (by length) from `start` back to it through `allowed`, in driving order."""
+    import heapq
+
+    lanes = graph.lanes
+    dist = {start: 0.0}
+    prev: dict[str, str] = {}
+    heap = [(0.0, start)]
+    while heap:
+        d, node = heapq.heappop(heap)
+        if d > dist.get(node, np.inf):
+            continue
+        for nxt in flow[node]:
+            if nxt not in allowed:
+                continue
+            if nxt == start:
+                cycle = [node]
+                while cycle[-1] != start:
+                    cycle.append(prev[cycle[-1]])
+                return cycle[::-1]
+            nd = d + lanes[nxt].length_m
+            if nd < dist.get(nxt, np.inf):
+                dist[nxt], prev[nxt] = nd, node
+                heapq.heappush(heap, (nd, nxt))
+    return None
+
+
+def _winds_round_a_centre(graph: LaneGraph, cycle: list[str], tree: shapely.STRtree, tree_ids: list[str]) -> bool:
+    """Whether a cycle of lanes is a ring: it turns once round, the way a roundabout is driven (to the left
+    in right-hand traffic); its centre lies well inside it (an oval, not the two sides of one road joined
+    by u-turns); and no lane inside it runs against it (an island, not the far half of a two-way street
+    inside a loop round a block)."""
+    lanes = graph.lanes
+    lines = [dedupe_polyline(lanes[i].centerline_xy_m) for i in cycle]
+    if any(len(line) < 2 for line in lines):
+        return False
+    turn_rad = 0.0
+    for k, line in enumerate(lines):
+        heading = np.arctan2(np.diff(line[:, 1]), np.diff(line[:, 0]))
+        after = lines[(k + 1) % len(lines)]
+        turn_rad += float(np.sum(wrap_angle(np.diff(heading)))) + float(
+            wrap_angle(polyline_heading_rad(after, "start") - heading[-1]))
+    sign = 1.0 if graph.driving_side == DrivingSide.RIGHT else -1.0
+    if abs(turn_rad - sign * 2.0 * np.pi) > np.pi / 2.0:
+        return False
+    ring_xy = np.concatenate([resample_polyline(line, 1.0) for line in lines])
+    centre = ring_xy.mean(axis=0)
+    r = np.linalg.norm(ring_xy - centre, axis=1)
+    if r.min() < RING_ROUNDNESS * r.max():
+        return False
+    island = shapely.make_valid(Polygon(ring_xy))
+    ring_line = np.concatenate([ring_xy, ring_xy[:1]])
+    on_ring = set(cycle)
+    for k in tree.query(island, predicate="intersects"):
+        lane_id, lane = tree_ids[k], lanes[tree_ids[k]]
+        if lane_id in on_ring:
+            continue
+        mid = point_at_s(lane.centerline_xy_m, 0.5 * lane.length_m)[0]
+        if not island.contains(shapely.Point(mid)):
+            continue
+        _, _, ring_heading = project_to_polyline(mid[None], ring_line)
+        _, _, lane_heading = project_to_polyline(mid[None], lane.centerline_xy_m)
+        if abs(wrap_angle(lane_heading[0] - ring_heading[0])) > np.pi / 2.0:
+            return False
+    return True
+
+
+def ring_lanes(graph: LaneGraph, within: set[str] | None = None) -> list[set[str]]:
+    """The rings of a lane graph, whatever their lanes are called: lanes whose successor chains close a cycle
+    round a centre (`_winds_round_a_centre`), also where the chains only close across a lane added from, or
+    tapering into, another (`flow_joins`). Rings sharing a lane are one. `within`: only lanes of this set."""
+    lanes = graph.lanes
+    ids = set(lanes) if within is None else within & set(lanes)
+    flow = {i: [s for s in lanes[i].successors if s in ids] for i in sorted(ids)}
+    for a, b in flow_joins(graph, within):
+        flow[a].append(b)
+    found: list[set[str]] = []
+    comps = _cyclic_components(flow)
+    tree_ids = sorted(lanes) if comps else []
+    tree = shapely.STRtree([lanes[i].polygon for i in tree_ids])  # what lies inside a ring
+    for comp in comps:
+        allowed = set(comp)
+        seen: set[str] = set()
+        for start in comp:
+            cycle = _shortest_cycle(graph, flow, start, allowed)
+            if cycle is None or frozenset(cycle) in seen:
+                continue
+            seen.add(frozenset(cycle))
+            if _winds_round_a_centre(graph, cycle, tree, tree_ids):
+                found.append(set(cycle))
+    uf = _UnionFind(range(len(found)))
+    for a in range(len(found)):
+        for b in range(a + 1, len(found)):
+            if found[a] & found[b]:
+                uf.union(a, b)
+    return [set().union(*(found[k] for k in g)) for g in uf.groups()]
 
 
 INNER_ROAD_MAX_M = 100.0  # a longer road that comes back to the same junction is a road of its own (a loop)
@@ -294,6 +475,7 @@ class _Path:
 
 def _paths(graph: LaneGraph, cluster: set[str], max_depth: int = 12) -> list[_Path]:
     lanes = graph.lanes
+    max_depth = max(max_depth, len(cluster))  # once round a ring of many pieces
     entries = sorted({p for c in cluster for p in lanes[c].predecessors if p in lanes and p not in cluster})
     out: list[_Path] = []
 
@@ -476,13 +658,16 @@ def _gap(a: np.ndarray, b: np.ndarray) -> float:
 STUB_LENGTH_M = 1.0
 
 
-def _with_stubs(graph: LaneGraph, connectors: set[str]) -> LaneGraph:
+def _with_stubs(graph: LaneGraph, connectors: set[str], ring: set[str] = frozenset()) -> LaneGraph:
     """Maps cropped around a route (AV2 log maps) lose some connectors' incoming or outgoing lanes: give
-    those connectors a short straight stub lane ("<id>^" before, "<id>$" after) to stand for the cut lane."""
+    those connectors a short straight stub lane ("<id>^" before, "<id>$" after) to stand for the cut lane.
+    A lane of a `ring` added beside another, or tapering into one, is cut off from nothing (`flow_joins`)."""
     lanes = dict(graph.lanes)
+    joins = flow_joins(graph, within=set(connectors) & set(ring)) if ring else []
+    added, tapering = {b for _, b in joins}, {a for a, _ in joins}
     for c in sorted(connectors):
         lane = lanes[c]
-        if not lane.predecessors:
+        if not lane.predecessors and c not in added:
             h = polyline_heading_rad(lane.centerline_xy_m, "start")
             back = -STUB_LENGTH_M * np.array([np.cos(h), np.sin(h)])
             stub = f"{c}^"
@@ -490,7 +675,7 @@ def _with_stubs(graph: LaneGraph, connectors: set[str]) -> LaneGraph:
                                   np.stack([lane.left_xy_m[0] + back, lane.left_xy_m[0]]),
                                   np.stack([lane.right_xy_m[0] + back, lane.right_xy_m[0]]), (c,), (), False, lane.control)
             lane = lanes[c] = replace(lane, predecessors=(stub,))
-        if not lane.successors:
+        if not lane.successors and c not in tapering:
             h = polyline_heading_rad(lane.centerline_xy_m, "end")
             ahead = STUB_LENGTH_M * np.array([np.cos(h), np.sin(h)])
             stub = f"{c}$"
@@ -511,7 +696,7 @@ def build_intersections(graph: LaneGraph, *, source: str, id_prefix: str, cfg: B
     groups = cluster_connectors(graph, connectors, cfg.fill_gaps_m)
     separate = {c: k for k, g in enumerate(cluster_connectors(graph, connectors, 0.0)) for c in g}  # before joining
     if flagged:  # the source's own connectors (AV2 maps are cropped around the route); derived ones are never cut off
-        graph = _with_stubs(graph, {c for g in groups for c in g})
+        graph = _with_stubs(graph, {c for g in groups for c in g}, set().union(*ring_lanes(graph)))
     out: list[Intersection] = []
     for group in groups:
         inter = _build_one(graph, set(group), source=source, intersection_id=f"{id_prefix}_j{len(out)}", cfg=cfg,
@@ -525,33 +710,15 @@ def build_cluster(graph: LaneGraph, cluster: set[str], *, source: str, intersect
                   cfg: BuildConfig = BuildConfig(), parts: int = 1) -> Intersection | None:
     """One intersection from the connector lanes a source names as one junction (or `parts` junctions
     joined; no re-clustering); None when no entrance of it reaches `cfg.min_goals_per_entrance` exits."""
-    return _build_one(_with_stubs(graph, set(cluster)), set(cluster), source=source, intersection_id=intersection_id,
+    ring = set().union(*ring_lanes(graph, within=set(cluster)))
+    return _build_one(_with_stubs(graph, set(cluster), ring), set(cluster), source=source, intersection_id=intersection_id,
                       cfg=cfg, parts=parts)
 
 
 def cluster_kind(graph: LaneGraph, cluster: set[str], parts: int) -> str | None:
-    """"roundabout" where the connectors form a ring (a cycle of successors), "nodes" where the
-    intersection joins `parts` > 1 junctions, else None (one junction): the map model's `meta["cluster"]`."""
-    lanes = graph.lanes
-    state: dict[str, int] = {}  # 1: on the current walk, 2: done
-
-    def cycles_from(start: str) -> bool:
-        stack = [(start, iter(lanes[start].successors))]
-        state[start] = 1
-        while stack:
-            node, it = stack[-1]
-            nxt = next((s for s in it if s in cluster), None)
-            if nxt is None:
-                state[node] = 2
-                stack.pop()
-            elif state.get(nxt) == 1:
-                return True
-            elif nxt not in state:
-                state[nxt] = 1
-                stack.append((nxt, iter(lanes[nxt].successors)))
-        return False
-
-    if any(c not in state and cycles_from(c) for c in sorted(cluster)):
+    """"roundabout" where the cluster's lanes hold a ring (`ring_lanes`), "nodes" where the intersection
+    joins `parts` > 1 junctions, else None (one junction): the map model's `meta["cluster"]`."""
+    if ring_lanes(graph, within=set(cluster)):
         return "roundabout"
     return "nodes" if parts > 1 else None
 

@@ -272,9 +272,12 @@ def _paths_from(graph: LaneGraph, start: str, in_cluster: dict[str, int], max_de
     """Paths start -> (connectors...) -> next road lanelet."""
     lanes = graph.lanes
     out = []
+    sizes: dict[int, int] = {}
+    for k in in_cluster.values():
+        sizes[k] = sizes.get(k, 0) + 1
 
     def walk(path):
-        if len(path) > max_depth:
+        if len(path) > max(max_depth, sizes.get(in_cluster.get(path[-1]), 0) + 1):  # once round a ring of many pieces
             return
         for s in lanes[path[-1]].successors:
             if s in path:

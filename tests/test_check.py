@@ -190,10 +190,6 @@ def test_a_source_lane_drawn_onto_another_or_ending_short_is_named_as_the_source
 
 # What the check finds on the real maps today (the pictures: netgen check MAP --plot-dir DIR).
 REAL_VIOLATIONS = {
-    # The roundabout around (-108, -335) is j0, j1 and j2: its lanelets form no ring of successors (each chain
-    # runs from one arm round to another), so the reader's roundabout rule never sees it.
-    "karlsruhe_mapping_example.osm": "j0's exit x3196075855580673794 leads round the ring into j1: one "
-                                     "roundabout read as several",
     # A fault of the source map: lanelet 43620 (eastbound, after 43610) has no successor and runs 1.5 m past
     # the east mouth onto the westbound entering lanelet 43490.
     **{f"USA_Peach-4_{k}_T-1.xml.xz": "source fault: 43922's entrance e43494 runs 0.8 m into the outline, over "

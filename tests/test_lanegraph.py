@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from netgen.lanegraph import LaneGraph, MapLane, lane_index_at, unbranched_upstream, with_links_both_ways
 
@@ -182,3 +183,154 @@ def test_an_entrance_whose_lanes_end_staggered_is_a_line_where_the_first_ends():
     assert entrance.lane_ids == ("in0", "in1")
     np.testing.assert_allclose(entrance.line_xy_m, [(0.0, -7.0), (0.0, 0.0)], atol=1e-9)
     assert check_intersection(inter) == []
+
+
+# --- rings ---------------------------------------------------------------------------------------
+
+R_M = 15.0  # the ring's centreline radius; arms k = 0..3 leave at 90 k degrees, the ring driven anticlockwise
+
+
+def _at(r_m: float, deg: float, side_m: float = 0.0) -> tuple[float, float]:
+    """The point r_m out along the direction deg, moved side_m anticlockwise across it."""
+    a = np.radians(deg)
+    return (r_m * np.cos(a) - side_m * np.sin(a), r_m * np.sin(a) + side_m * np.cos(a))
+
+
+def _arc(deg0: float, deg1: float, r_m: float = R_M) -> list:
+    return [_at(r_m, d) for d in np.linspace(deg0, deg1, 9)]
+
+
+def _roundabout(tagged_mouths=(0, 1, 2, 3), taper: bool = False, tee_road_m: float | None = None,
+                tee_connectors: bool = False) -> LaneGraph:
+    """A single-lane ring of radius R_M with four two-way arms. At arm k the ring piece p_k runs past the mouth
+    (90 k -/+ 25 deg), the ordinary ring lanelet r_k on to the next arm; the arm's entering lane in_k turns in
+    through connector e_k, the exit connector x_k leaves for out_k. `tagged_mouths`: the arms whose p_k is a
+    connector (the others are ordinary lanelets). `taper`: r_1 runs out into x_2 only, and p_2 has no
+    predecessor: it starts on r_1's inner bound with no width (a lane added from a node of r_1's bound).
+    `tee_road_m`: arm 0 (in_0 now a0, out_0 b0) meets a T junction (a side road north, the arm going on east)
+    whose box begins tee_road_m out from the ring's centreline; a0 and b0 link straight to the ring (e_0 and
+    x_0 part of them), or with `tee_connectors` through e_0 and x_0."""
+    lanes = []
+    for k in range(4):
+        th = 90.0 * k
+        p_pred = () if taper and k == 2 else (f"r{(k - 1) % 4}",)
+        lanes += [_along(f"p{k}", _arc(th - 25, th + 25), succ=(f"r{k}",), pred=p_pred, connector=k in tagged_mouths),
+                  _along(f"r{k}", _arc(th + 25, th + 65), pred=(f"p{k}", f"e{k}"),
+                         succ=(f"x{(k + 1) % 4}",) if taper and k == 1 else (f"p{(k + 1) % 4}", f"x{(k + 1) % 4}"))]
+        far = R_M + 40 if k or tee_road_m is None else R_M + tee_road_m
+        lanes += [_along(f"in{k}", [_at(far, th, 1.75), _at(R_M + 10, th, 1.75)], succ=(f"e{k}",)),
+                  _along(f"e{k}", [_at(R_M + 10, th, 1.75), _at(R_M + 4, th + 12), _at(R_M, th + 25)],
+                         succ=(f"r{k}",), pred=(f"in{k}",), connector=True),
+                  _along(f"x{k}", [_at(R_M, th - 25), _at(R_M + 4, th - 12), _at(R_M + 10, th, -1.75)],
+                         succ=(f"out{k}",), pred=(f"r{(k - 1) % 4}",), connector=True),
+                  _along(f"out{k}", [_at(R_M + 10, th, -1.75), _at(far, th, -1.75)], pred=(f"x{k}",))]
+    if taper:
+        p2 = next(v for v in lanes if v.lane_id == "p2")
+        c = np.array([_at(R_M - 1.75, 150.0), _at(R_M, 165.0), *_arc(175, 205)])
+        p2 = _along("p2", c, succ=p2.successors, connector=p2.is_connector)
+        left, right = p2.left_xy_m.copy(), p2.right_xy_m.copy()
+        left[0] = right[0] = c[0]  # no width where it starts
+        lanes = [v for v in lanes if v.lane_id != "p2"] + [replace(p2, left_xy_m=left, right_xy_m=right)]
+    if tee_road_m is not None:
+        x0 = R_M + tee_road_m  # the T's box: x0 .. x0 + 10, the side road leaving north at x0 + 5
+        by_id = {v.lane_id: v for v in lanes}
+        a0, b0 = by_id.pop("in0"), by_id.pop("out0")
+        if tee_connectors:
+            a0, b0 = replace(a0, lane_id="a0", predecessors=("t1", "t5")), replace(b0, lane_id="b0", successors=("t3", "t4"))
+            by_id["e0"] = replace(by_id["e0"], predecessors=("a0",))
+            by_id["x0"] = replace(by_id["x0"], successors=("b0",))
+        else:
+            e0, x0_ = by_id.pop("e0"), by_id.pop("x0")
+            a0 = _along("a0", [*a0.centerline_xy_m[:-1], *e0.centerline_xy_m], succ=("r0",), pred=("t1", "t5"))
+            b0 = _along("b0", [*x0_.centerline_xy_m, *b0.centerline_xy_m[1:]], succ=("t3", "t4"), pred=("r3",))
+            by_id["r0"] = replace(by_id["r0"], predecessors=("p0", "a0"))
+            by_id["r3"] = replace(by_id["r3"], successors=("p0", "b0"))
+        lanes = [*by_id.values(), a0, b0,
+                 _along("inE", [(x0 + 50, 1.75), (x0 + 10, 1.75)], succ=("t1", "t2")),
+                 _along("outE", [(x0 + 10, -1.75), (x0 + 50, -1.75)], pred=("t3", "t6")),
+                 _along("inN", [(x0 + 3.25, 45), (x0 + 3.25, 5)], succ=("t5", "t6")),
+                 _along("outN", [(x0 + 6.75, 5), (x0 + 6.75, 45)], pred=("t2", "t4")),
+                 _along("t1", [(x0 + 10, 1.75), (x0, 1.75)], succ=("a0",), pred=("inE",), connector=True),
+                 _along("t2", [(x0 + 10, 1.75), (x0 + 7.5, 2.5), (x0 + 6.75, 5)], succ=("outN",), pred=("inE",),
+                        connector=True),
+                 _along("t3", [(x0, -1.75), (x0 + 10, -1.75)], succ=("outE",), pred=("b0",), connector=True),
+                 _along("t4", [(x0, -1.75), (x0 + 5, -1.0), (x0 + 6.75, 5)], succ=("outN",), pred=("b0",),
+                        connector=True),
+                 _along("t5", [(x0 + 3.25, 5), (x0 + 2.5, 2.5), (x0, 1.75)], succ=("a0",), pred=("inN",),
+                        connector=True),
+                 _along("t6", [(x0 + 3.25, 5), (x0 + 5, -1.0), (x0 + 10, -1.75)], succ=("outE",), pred=("inN",),
+                        connector=True)]
+    return LaneGraph(lanes={v.lane_id: replace(v, is_connector=bool(v.is_connector)) for v in lanes})
+
+
+def _one_roundabout(graph: LaneGraph):
+    from netgen.check import check_map
+    from netgen.lanegraph import build_intersections
+
+    inters = build_intersections(graph, source="test", id_prefix="t")
+    assert check_map(inters) == []
+    (inter,) = [i for i in inters if i.meta.get("cluster") == "roundabout"]
+    assert {f"p{k}" for k in range(4)} | {f"r{k}" for k in range(4)} <= set(inter.junction_ids)
+    return inters, inter
+
+
+@pytest.mark.parametrize("tagged_mouths", [(), (1, 2, 3)])
+def test_a_ring_of_ordinary_lanelets_is_one_roundabout(tagged_mouths):
+    # Only the arms' connectors are tagged: the old rule found no junction in the ring (none tagged), or
+    # one of "nodes" with a goal line on the ring (r3, the lanelet past the untagged mouth, was its exit).
+    inters, inter = _one_roundabout(_roundabout(tagged_mouths))
+    assert len(inters) == 1
+    assert sorted(g.goal_id for g in inter.goals) == [f"xout{k}" for k in range(4)]
+    assert sorted(e.entrance_id for e in inter.entrances) == [f"ein{k}" for k in range(4)]
+    assert {(v.from_lane_id, v.to_lane_id) for v in inter.lanes} == {(f"in{a}", f"out{b}") for a in range(4)
+                                                                    for b in range(4)}
+
+
+def test_chains_that_close_a_ring_only_across_a_lane_added_from_a_bound_are_one_roundabout():
+    # r1 runs out into arm 2 only; p2, the ring on past arm 2, has no predecessor: it starts on r1's inner bound.
+    # No successor chain closes: the old rule read the ring as "nodes", with an entrance (a stub) inside it.
+    inters, inter = _one_roundabout(_roundabout(taper=True))
+    assert len(inters) == 1
+    assert sorted(e.entrance_id for e in inter.entrances) == [f"ein{k}" for k in range(4)]
+    assert not any(v.from_lane_id == "p2^" for v in inter.lanes)
+
+
+def test_a_junction_within_one_queue_of_a_ring_is_part_of_it():
+    # Arm 0's lanes a0 and b0 link the ring's ordinary lanelets, straight or through connectors, to a T junction:
+    # 15 m out from the ring's centreline (a0 and b0 17 m long, straight, or 5 m after the connectors), the old
+    # rule read the T on its own with an exit (a0) into the ring, or the T and arm 0's connectors as "nodes"
+    # with exit r0 and entrance r3 on the ring.
+    for tee_connectors in (False, True):
+        inters, inter = _one_roundabout(_roundabout((), tee_road_m=15.0, tee_connectors=tee_connectors))
+        assert len(inters) == 1
+        assert {"a0", "b0", "t1", "t6"} <= set(inter.junction_ids)
+        assert sorted(g.goal_id for g in inter.goals) == ["xout1", "xout2", "xout3", "xoutE", "xoutN"]
+        assert sorted(e.entrance_id for e in inter.entrances) == ["ein1", "ein2", "ein3", "einE", "einN"]
+    # 30 m of road between the T and the ring's connectors is more than a queue (CLUSTER_JOIN_M): two junctions.
+    inters, inter = _one_roundabout(_roundabout((), tee_road_m=40.0, tee_connectors=True))
+    (tee,) = [i for i in inters if i is not inter]
+    assert "ea0" in {e.entrance_id for e in inter.entrances} and "xa0" in {g.goal_id for g in tee.goals}
+
+
+def test_a_loop_round_a_block_or_along_a_divided_road_is_no_ring():
+    from netgen.lanegraph import ring_lanes
+
+    # Two-way streets round a 60 m block, left turns at its corners: the loop of left turns holds the far
+    # half of every street. A divided road 80 m long with a u-turn at either end: a loop round no centre.
+    block = []
+    for k in range(4):  # side k of the square, corner b_k to b_(k+1), driven anticlockwise (d), n into the block
+        a, b = np.array(_at(42.4, 45 + 90 * k)), np.array(_at(42.4, 135 + 90 * k))
+        d = (b - a) / np.linalg.norm(b - a)
+        n = np.array([-d[1], d[0]])
+        block += [_along(f"s{k}", [a + 8 * d - 1.75 * n, b - 8 * d - 1.75 * n], succ=(f"l{k}",), pred=(f"l{(k - 1) % 4}",)),
+                  _along(f"o{k}", [b - 8 * d + 1.75 * n, a + 8 * d + 1.75 * n]),  # the street's other half
+                  _along(f"l{k}", [b - 8 * d - 1.75 * n, b + 1.75 * d - 1.75 * n, b + 8 * n + 1.75 * d],
+                         succ=(f"s{(k + 1) % 4}",), pred=(f"s{k}",), connector=True)]
+    assert ring_lanes(LaneGraph(lanes={v.lane_id: v for v in block})) == []
+    road = [_along("east", [(0, -4), (80, -4)], succ=("u1",), pred=("u0",)),
+            _along("u1", [(80, -4), (86, 0), (80, 4)], succ=("west",), pred=("east",), connector=True),
+            _along("west", [(80, 4), (0, 4)], succ=("u0",), pred=("u1",)),
+            _along("u0", [(0, 4), (-6, 0), (0, -4)], succ=("east",), pred=("west",), connector=True)]
+    assert ring_lanes(LaneGraph(lanes={v.lane_id: v for v in road})) == []
+    ring = _roundabout()
+    assert ring_lanes(ring) == [{f"p{k}" for k in range(4)} | {f"r{k}" for k in range(4)}]
