@@ -75,7 +75,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
     p.add_argument("--preset", default="paper",
                    help=f"one of {', '.join(PRESETS)}: paper = the paper's Table I (default), small = a few junctions "
-                   "for a quick look, calibrated = paper with drivers moved toward real tracks")
+                   "for a quick look, calibrated = paper with drivers moved toward real tracks, multinode = the "
+                   "multi-node dataset (networks/multinode) with drivers riding outward before a ring's exit")
     p.add_argument("--workers", type=int,
                    help="simulations at once (the output does not depend on it): local worker processes "
                    "(default 1), or Ray tasks (default: the cluster's CPUs)")

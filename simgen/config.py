@@ -17,6 +17,7 @@ from netgen.errors import InputError
 from netgen.options import add_options, long_flag, read_options, type_metavar
 
 STEP_LENGTH_S = 0.04  # 25 Hz, as the paper's data
+MULTINODE_TURN_ALIGNMENT_SHARE = 0.8  # not calibrated: we hold no real roundabout tracks
 
 
 
@@ -150,6 +151,11 @@ PRESETS: dict[str, RunConfig] = {
                             traffic=TrafficConfig(flow_per_movement_vph_max=400.0, turn_alignment_share=0.4,
                                                   lateral_offset_share=0.7),
                             noise=NoiseConfig(enabled=True)),
+    # The multi-node dataset (version 4; networks/multinode): its trajectory totals, and drivers that ride on
+    # the outer side of their ring lane before their exit (SUMO's lcTurnAlignmentDistance: a ring's exit is a
+    # right turn, going on round is straight), as a driver about to leave does (docs/results.md, session 28).
+    "multinode": RunConfig(preset="multinode", trajectories_train=1824, trajectories_val=708, trajectories_test=708,
+                           traffic=TrafficConfig(turn_alignment_share=MULTINODE_TURN_ALIGNMENT_SHARE)),
 }
 
 
