@@ -17,8 +17,10 @@ from simgen.dataset import Manifest, holds_dataset, is_curved, frames_table, wri
 # dropped (non_finite_state), the closest approach is measured to the lane lines (a drop reason can move);
 # 0.5: junctions joined by a lane under 20 m are one intersection (netgen.intersection.CLUSTER_JOIN_M);
 # 0.6: a track lost inside the junction on one exit's lanes is kept (simgen.label.ends_on_lanes), tracks are
-# cut after a step no vehicle drives, the lane-graph outline is the connectors' area, TAF-BW's variant read
-IMPORTER_VERSION = "0.6.0"
+# cut after a step no vehicle drives, the lane-graph outline is the connectors' area, TAF-BW's variant read;
+# 0.7: in lane graphs a ring of lanes is one roundabout intersection whatever its lanes are called, with every
+# junction within one queue of it (netgen.lanegraph.ring_lanes)
+IMPORTER_VERSION = "0.7.0"
 # What --overwrite replaces in a dataset folder (the intent feature cache goes with the shards it was
 # computed from); anything else there is carried over into the new dataset.
 DATASET_ENTRIES = ("manifest.json", "maps", "frames", ".intent_cache")
