@@ -51,3 +51,18 @@ def test_netgen_import_reads_lanelet2_maps(tmp_path):
     assert main(["import", str(tmp_path / "fx.osm"), "--out", str(tmp_path / "net")]) == 0
     (junction,) = discover_intersections(tmp_path / "net" / "net.net.xml")
     assert len(read_intersection(tmp_path / "net" / "net.net.xml", junction).goals) == 4
+
+
+def test_a_ring_of_ordinary_lanelets_becomes_one_sumo_junction(tmp_path):
+    # The ring's lanelets are no connectors (test_lanegraph._roundabout): the lane-graph rule still makes the
+    # ring one junction, so SUMO gets one node with a connection from every arm to every other, round the ring.
+    from netgen.lanegraph_net import convert_lane_graph, plain_xml
+    from test_lanegraph import _roundabout
+
+    graph = _roundabout(())
+    assert plain_xml(graph).junctions == 1
+    net = convert_lane_graph(graph, tmp_path / "ring.osm", tmp_path / "net", "ring")
+    (junction,) = discover_intersections(net)
+    inter = read_intersection(net, junction, include_uturns=False)
+    assert sorted(g.goal_id for g in inter.goals) == [f"eout{k}" for k in range(4)]
+    assert len(inter.lanes) == 12
