@@ -31,6 +31,16 @@ MAX_SPEED_MPS = 90.0
 JUMP_SLACK_M = 1.0
 GOAL_LINE_MARGIN_M = 1.0
 TIE_REL, TIE_ABS_M2 = 1e-9, 1e-12  # squared distances this close are a tie (docs/onnx.md)
+# The feature columns this consumer computes (docs/onnx.md, "The features of one frame"), optional ones last.
+LANE_FEATURES = ("s_m", "d_m", "sin_rel_heading", "cos_rel_heading", "ds_mps", "dd_mps", "drel_heading_radps")
+LANE_ENTRY_FEATURE = "s_entry_m"
+GOAL_FEATURES = ("x_m", "y_m", "sin_rel_heading", "cos_rel_heading", "dist_m", "dx_mps", "dy_mps",
+                 "drel_heading_radps", "ddist_mps")
+GOAL_REACH_FEATURES = ("reach_on_lane", "reach_by_lane_change")
+# The reachability rule (docs/onnx.md, "The reachability features").
+HALF_LANE_M = 1.6
+REACH_SCOPE_M = 5.0
+LANE_CHANGE_M = 30.0
 
 
 class ContractError(Exception):
@@ -56,9 +66,24 @@ class Junction:
         self.goal_origin = lines.mean(axis=1)  # [G, 2]
         self.goal_heading = np.array([g["heading_rad"] for g in goals], dtype=float)  # [G]
         self.exit_s = np.array([v["exit_s_m"] for v in lanes], dtype=float)  # [L]
-        self.connector = self.exit_s - np.array([v["entry_s_m"] for v in lanes], dtype=float)
+        self.entry_s = np.array([v["entry_s_m"] for v in lanes], dtype=float)  # [L]
+        self.connector = self.exit_s - self.entry_s
+        goal_of_lane = [self.goal_ids.index(v["goal_id"]) for v in lanes]
         self.lane_goal = np.zeros((len(lanes), len(goals)), dtype=np.float32)  # [L, G]
-        self.lane_goal[np.arange(len(lanes)), [self.goal_ids.index(v["goal_id"]) for v in lanes]] = 1.0
+        self.lane_goal[np.arange(len(lanes)), goal_of_lane] = 1.0
+        # approach lanes (the distinct from_lane_id), the exits each leads to, the lane changes between them
+        approach = list(dict.fromkeys(v["from_lane_id"] for v in lanes))
+        self.lane_approach = np.array([approach.index(v["from_lane_id"]) for v in lanes], dtype=np.int64)  # [L]
+        self.approach_goal = np.zeros((len(approach), len(goals)), dtype=bool)  # [A, G]
+        self.approach_goal[self.lane_approach, goal_of_lane] = True
+        self.lane_changes = np.full((len(approach), len(approach)), np.inf)  # [A, A]; inf: not on one entrance
+        np.fill_diagonal(self.lane_changes, 0.0)
+        for entrance in doc["entrances"]:
+            at = {lane_id: k for k, lane_id in enumerate(entrance["lane_ids"])}
+            for a, lane_a in enumerate(approach):
+                for b, lane_b in enumerate(approach):
+                    if lane_a in at and lane_b in at:
+                        self.lane_changes[a, b] = abs(at[lane_a] - at[lane_b])
         self.centerlines = [np.array(v["centerline_xy_m"], dtype=float) for v in lanes]
         self.length = np.array([np.linalg.norm(np.diff(c, axis=0), axis=1).sum() for c in self.centerlines])
         outline = np.array(doc["outline_xy_m"], dtype=float).reshape(-1, 2)
@@ -128,6 +153,30 @@ class Junction:
         """[V, L, 3]: s from the goal line, d, heading relative to the lane."""
         return np.stack([s - self.exit_s[None], d, wrap(heading[:, None] - tangent)], axis=-1)
 
+    def reachability(self, s, d, tangent, heading):
+        """[V, G, 2] reach_on_lane, reach_by_lane_change (1.0 or 0.0) from the projection on every lane
+        (s from the centerline's start) and the heading (NaN: any direction)."""
+        n_v, n_l = s.shape
+        along = np.isnan(heading)[:, None] | (np.abs(wrap(tangent - heading[:, None])) <= np.pi / 2)
+        dist = np.where(along, np.abs(d), np.inf)  # [V, L]
+        out = np.zeros((n_v, len(self.goal_ids), 2))
+        for i in range(n_v):
+            nearest = int(np.argmin(dist[i]))  # the first of equal ones
+            if not dist[i, nearest] <= REACH_SCOPE_M:
+                continue
+            holds = dist[i] <= HALF_LANE_M
+            holds[nearest] = True
+            left_m = self.entry_s[nearest] - s[i, nearest]
+            if left_m > 0:  # before the entry: the approach lanes holding it, and those lane changes away
+                held = np.unique(self.lane_approach[holds & (s[i] < self.entry_s)])
+                changes_left = math.floor(left_m / LANE_CHANGE_M)
+                reach = (self.lane_changes[held] <= changes_left).any(axis=0)  # [A]
+                out[i, :, 0] = self.approach_goal[held].any(axis=0)
+                out[i, :, 1] = self.approach_goal[reach].any(axis=0)
+            else:  # inside and beyond: the exits of the virtual lanes holding it
+                out[i, :, 0] = out[i, :, 1] = self.lane_goal[holds].any(axis=0)
+        return out
+
     def goal_state(self, xy, heading):
         """[V, G, 4]: x, y in each goal frame, heading relative to the exit, distance to the goal origin."""
         c, si = np.cos(self.goal_heading), np.sin(self.goal_heading)
@@ -144,6 +193,7 @@ class Frame:
     heading: float
     lane: np.ndarray  # [L, 3]
     goal: np.ndarray  # [G, 4]
+    reach: np.ndarray | None  # [G, 2] the reachability features, None where the model has none
     step: int
     chunks: dict  # first step of each live history chunk -> (h_lane [L, H], h_goal [G, H]) after this frame
 
@@ -164,7 +214,15 @@ class Consumer:
         if version != str(FEATURE_SET_VERSION):
             raise ContractError(f"{model_path}: feature_set_version {version!r}; this consumer computes "
                                 f"feature set {FEATURE_SET_VERSION} (docs/onnx.md)")
-        self.entry_s = "s_entry_m" in meta["lane_features"].split(",")
+        lane_columns, goal_columns = (tuple(meta.get(k, "").split(",")) for k in ("lane_features", "goal_features"))
+        if lane_columns not in (LANE_FEATURES, LANE_FEATURES + (LANE_ENTRY_FEATURE,)):
+            raise ContractError(f"{model_path}: lane_features {','.join(lane_columns)!r} are not columns this "
+                                "consumer computes (docs/onnx.md)")
+        if goal_columns not in (GOAL_FEATURES, GOAL_FEATURES + GOAL_REACH_FEATURES):
+            raise ContractError(f"{model_path}: goal_features {','.join(goal_columns)!r} are not columns this "
+                                "consumer computes (docs/onnx.md)")
+        self.entry_s = lane_columns[-1] == LANE_ENTRY_FEATURE
+        self.reach = goal_columns[-1] == GOAL_REACH_FEATURES[-1]
         self.step_s = 1.0 / float(meta["model_rate_hz"])
         self.span = int(meta["rate_span_steps"])
         self.window = int(meta["window_steps"])
@@ -238,6 +296,7 @@ class Consumer:
             return {}
         xy, heading, s, d, tangent = xy[keep], heading[keep], s[keep], d[keep], tangent[keep]
         lane, goal = self.j.lane_state(s, d, tangent, heading), self.j.goal_state(xy, heading)
+        reach = self.j.reachability(s, d, tangent, heading) if self.reach else [None] * len(ids)
         known = [self.vehicles.get(v) for v in ids]
         prev = np.array([xy[i] if v is None else v.frames[-1].xy for i, v in enumerate(known)])
         crossed = self.j.crossed(prev, xy)
@@ -246,8 +305,8 @@ class Consumer:
         frames = []
         for i, vid in enumerate(ids):
             back = self._back(vid, t_s, 1)
-            frames.append(Frame(t_s, xy[i], float(heading[i]), lane[i], goal[i], 0 if back is None else back.step + 1,
-                                {} if back is None else back.chunks))
+            frames.append(Frame(t_s, xy[i], float(heading[i]), lane[i], goal[i], reach[i],
+                                0 if back is None else back.step + 1, {} if back is None else back.chunks))
         goal_p, lane_p = self._step(ids, frames)
         out = {}
         for i, (vid, f) in enumerate(zip(ids, frames)):
@@ -281,7 +340,9 @@ class Consumer:
         goal_cols = [goal_now[..., 0], goal_now[..., 1], np.sin(goal_now[..., 2]), np.cos(goal_now[..., 2]),
                      goal_now[..., 3], *np.moveaxis(d_goal / dt, -1, 0)]
         lane_x = np.stack(lane_cols, axis=-1).astype(np.float32)  # [V, L, 7|8]
-        goal_x = np.stack(goal_cols, axis=-1).astype(np.float32)  # [V, G, 9]
+        if self.reach:  # of this frame alone
+            goal_cols += list(np.moveaxis(np.array([f.reach for f in frames]), -1, 0))
+        goal_x = np.stack(goal_cols, axis=-1).astype(np.float32)  # [V, G, 9|11]
         continuing, fresh = [], []
         for i, f in enumerate(frames):
             continuing += [(i, c, st) for c, st in f.chunks.items() if f.step - c < self.window]

@@ -3,7 +3,10 @@
 One call is one model step (0.2 s) of V vehicles at one junction of L virtual lanes and G exits,
 whose B continuing history chunks (GRU states) go on and F new ones start at this frame:
 
-    inputs   lane_x [V, L, 7], goal_x [V, G, 9]   each vehicle's features of the new frame (intent.features)
+    inputs   lane_x [V, L, 7], goal_x [V, G, 9]   each vehicle's features of the new frame (intent.features),
+                                                  the columns the metadata's lane_features, goal_features
+                                                  list: lane_x [V, L, 8] with s_entry_m, goal_x [V, G, 11]
+                                                  with reach_on_lane, reach_by_lane_change (docs/onnx.md)
              h_lane [B, L, H], h_goal [B, G, H]   the GRU states of the continuing chunks before the step
              chunk_vehicle [B] int64              the vehicle (row of lane_x) of each continuing chunk
              fresh_vehicle [F] int64              the vehicle of each chunk that starts here (state 0)

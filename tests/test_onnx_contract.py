@@ -123,13 +123,11 @@ def _write_tracks(path: Path, junction: Intersection) -> None:
                 w.writerow([vid, repr(t), repr(x), repr(y), "" if h is None else repr(h)])
 
 
-def _predictor_rows(junction: Intersection, tracks: Path) -> dict:
+def _predictor_rows(predictor: Predictor, junction: Intersection, tracks: Path) -> dict:
     from intent.track_files import read_tracks
 
     cols = read_tracks(tracks)
-    # every lane scored: skip_far_lanes (the default) drops lanes a vehicle can no longer drive, an
-    # approximation the contract leaves to the consumer (docs/onnx.md)
-    stream = Predictor.pretrained(skip_far_lanes=False).stream(junction)
+    stream = predictor.stream(junction)
     out, t = {}, cols["timestamp_s"]
     bounds = np.flatnonzero(np.r_[True, t[1:] != t[:-1], True])
     for a, b in zip(bounds[:-1], bounds[1:]):
@@ -153,26 +151,62 @@ def pretrained_onnx(tmp_path_factory) -> Path:
     return out
 
 
+@pytest.fixture(scope="module")
+def reachability_onnx(tmp_path_factory) -> tuple[Path, Path]:
+    """(checkpoint, its ONNX export) of a small randomly initialised maam with the reachability goal features,
+    scaled so that those two move the probabilities well above the contract's tolerance."""
+    import torch
+    from dataclasses import replace
+
+    from intent.checkpoint import save_checkpoint
+    from intent.config import resolve, with_train
+    from intent.features import FeatureConfig, goal_feature_names, lane_feature_names
+    from intent.model import build_model
+    from intent.onnx_export import export_onnx
+
+    features = FeatureConfig(reachability=True)
+    config = replace(with_train(resolve("maam", None), window_steps=8), features=features)
+    torch.manual_seed(0)
+    model = build_model(config.model, lane_feature_names(features), goal_feature_names(features))
+    for enc in (model.lane_encoder, model.goal_encoder):
+        enc.std.fill_(10.0)
+    model.goal_encoder.mean[9:], model.goal_encoder.std[9:] = 0.5, 0.25  # 0 and 1 become -2 and 2
+    folder = tmp_path_factory.mktemp("reach")
+    save_checkpoint(folder / "reach.pt", model, config)
+    meta = export_onnx(folder / "reach.pt", folder / "reach.onnx")
+    assert meta["goal_features"].endswith(",reach_on_lane,reach_by_lane_change")
+    return folder / "reach.pt", folder / "reach.onnx"
+
+
 def _run_consumer(tmp_path: Path, model: Path, map_json: Path, tracks: Path) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-c", GUARD, str(CONSUMER), "--model", str(model), "--map", str(map_json),
                            "--tracks", str(tracks), "--out", str(tmp_path / "consumer.json")],
                           capture_output=True, text=True, cwd=tmp_path, timeout=120)
 
 
+@pytest.mark.parametrize("model", ["pretrained", "reachability"])
 @pytest.mark.parametrize("which", ["library", "real_av2"])
-def test_the_reference_consumer_gives_the_predictors_probabilities(tmp_path, pretrained_onnx, which):
+def test_the_reference_consumer_gives_the_predictors_probabilities(tmp_path, request, which, model):
     junction = (load_intersection(LIBRARY_JUNCTION) if which == "library" else
                 load_intersections(_real_av2_map())[0])
+    # every lane scored: skip_far_lanes drops lanes a vehicle can no longer drive, an approximation the
+    # contract leaves to the consumer (docs/onnx.md)
+    if model == "pretrained":
+        onnx_path = request.getfixturevalue("pretrained_onnx")
+        predictor = Predictor.pretrained(skip_far_lanes=False)
+    else:  # goal_x [V, G, 11]: the consumer reads the columns from the metadata and computes the two
+        checkpoint, onnx_path = request.getfixturevalue("reachability_onnx")
+        predictor = Predictor.from_checkpoint(checkpoint, skip_far_lanes=False)
     map_json = tmp_path / "junction.json"
     junction.save(map_json)
     junction = Intersection.load(map_json)  # the map both sides read, to the JSON's 0.1 mm
     _write_tracks(tmp_path / "tracks.csv", junction)
-    run = _run_consumer(tmp_path, pretrained_onnx, map_json, tmp_path / "tracks.csv")
+    run = _run_consumer(tmp_path, onnx_path, map_json, tmp_path / "tracks.csv")
     assert run.returncode == 0, run.stderr
     got = json.loads((tmp_path / "consumer.json").read_text())
     assert got["goal_ids"] == [g.goal_id for g in junction.goals]
     assert got["lane_ids"] == [v.lane_id for v in junction.lanes]
-    want = _predictor_rows(junction, tmp_path / "tracks.csv")
+    want = _predictor_rows(predictor, junction, tmp_path / "tracks.csv")
     rows = {(p["vehicle_id"], p["timestamp_s"]): p for p in got["predictions"]}
     assert len(want) > 200 and set(rows) == set(want)
     assert {p["state"] for p in rows.values()} == {"approaching", "inside", "exited"}
@@ -242,3 +276,110 @@ def test_the_consumer_refuses_a_map_of_another_schema(tmp_path, pretrained_onnx)
     assert run.returncode == 2
     assert run.stderr.strip().splitlines() == [
         f"onnx_consumer: error: map schema_version {MAP_SCHEMA_VERSION + 1}; this consumer reads {MAP_SCHEMA_VERSION}"]
+
+
+def _consumer_module():
+    """examples/onnx_consumer.py as a module (it imports numpy and onnxruntime only)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("onnx_consumer", CONSUMER)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # where its dataclasses look their module up
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        del sys.modules[spec.name]
+    return module
+
+
+def test_the_consumer_s_reachability_constants_are_the_rule_s():
+    from netgen import reachability
+
+    consumer = _consumer_module()
+    assert (consumer.HALF_LANE_M, consumer.REACH_SCOPE_M, consumer.LANE_CHANGE_M) == (
+        reachability.HALF_LANE_M, reachability.SCOPE_M, reachability.LANE_CHANGE_M)
+    from intent.features import GOAL_FEATURES, GOAL_REACH_FEATURES, LANE_ENTRY_FEATURE, LANE_FEATURES
+
+    assert (consumer.LANE_FEATURES, consumer.LANE_ENTRY_FEATURE) == (LANE_FEATURES, LANE_ENTRY_FEATURE)
+    assert (consumer.GOAL_FEATURES, consumer.GOAL_REACH_FEATURES) == (GOAL_FEATURES, GOAL_REACH_FEATURES)
+
+
+def _dataset_frames(junction: Intersection) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(xy [N, 2], heading [N], dist_to_entry_m [N]) of a fixture dataset's trajectories on every lane of
+    `junction`, from 75 m before the entry (two lane changes left) to past the exit, with three variants:
+    1.6 to 3 m off the centerline (between two lanes, or off the lane), driving the wrong way, heading unknown."""
+    from tests.intent_fixtures import follow_lane
+
+    rng = np.random.default_rng(0)
+    tracks = [follow_lane(lane, rng, 0.5, start_before_entry_m=75.0, noise_m=0.0) for lane in junction.lanes]
+    xy = np.concatenate([f["xy"] for f in tracks])
+    heading, to_entry = (np.concatenate([f[k] for f in tracks]) for k in ("heading", "dist_to_entry"))
+    side = rng.choice([-1.0, 1.0], len(xy)) * rng.uniform(1.6, 3.0, len(xy))
+    off = xy + side[:, None] * np.stack([-np.sin(heading), np.cos(heading)], axis=1)
+    return (np.concatenate([xy, off, xy, xy]), np.concatenate([heading, heading, heading + np.pi,
+                                                               np.full(len(xy), np.nan)]), np.tile(to_entry, 4))
+
+
+@pytest.mark.parametrize("which", ["library", "three_lane"])
+def test_the_consumer_s_reachability_is_the_rule_s_on_a_fixture_dataset(tmp_path, which):
+    """The two reachability features the consumer computes from the map JSON alone (docs/onnx.md) are
+    netgen.reachability.reachable_exits on every frame: before the entry with lane changes left, inside, off
+    every lane."""
+    from netgen.reachability import reachable_exits
+    from tests.test_reachability import three_lane_junction
+
+    junction = load_intersection(LIBRARY_JUNCTION) if which == "library" else three_lane_junction()
+    junction.save(tmp_path / "junction.json")
+    junction = Intersection.load(tmp_path / "junction.json")
+    consumer = _consumer_module()
+    j = consumer.Junction(json.loads((tmp_path / "junction.json").read_text()))
+    xy, heading, to_entry_m = _dataset_frames(junction)
+    got = j.reachability(*j.project(xy), heading)  # [N, G, 2]
+    on_lane, by_change = reachable_exits(junction, xy, heading)
+    assert np.array_equal(got[..., 0], on_lane) and np.array_equal(got[..., 1], by_change)
+    # the cases the rule has: a lane change still open, inside, no lane holding the frame
+    before = to_entry_m > 0
+    assert (by_change & ~on_lane)[before].any() and not (by_change & ~on_lane)[~before].any()
+    assert on_lane[~before].any(axis=1).mean() > 0.5
+    assert (~by_change.any(axis=1)).sum() > 10
+
+
+def _staggered_junction() -> Intersection:
+    """Two narrow approach lanes 2.4 m apart driving east, `a` (y = 0) entering at x = 0 towards exit e1,
+    `b` (y = 2.4) already at x = -10 towards e2: a frame between them can be on both."""
+    from netgen.geometry import resample_polyline
+    from netgen.intersection import ControlType, DrivingSide, Entrance, ExitGoal, VirtualLane
+
+    def lane(name, y_m, goal, entry_x_m):
+        return VirtualLane(lane_id=f"{name}>{goal}", goal_id=goal, entrance_id="west", from_lane_id=name,
+                           to_lane_id=goal, via_ids=(), centerline_xy_m=resample_polyline(
+                               np.array([[-60.0, y_m], [50.0, y_m]]), 1.0),
+                           entry_s_m=60.0 + entry_x_m, exit_s_m=100.0)
+
+    goals = tuple(ExitGoal(goal_id=g, road_id=g, line_xy_m=np.array([[40.0, -2.0], [40.0, 4.0]]), heading_rad=0.0,
+                           lane_count=1) for g in ("e1", "e2"))
+    entrance = Entrance(entrance_id="west", road_id="west", line_xy_m=np.array([[0.0, -1.2], [0.0, 3.6]]),
+                        heading_rad=0.0, lane_ids=("a", "b"))
+    return Intersection(intersection_id="staggered", source="test", junction_ids=("j",),
+                        control=ControlType.PRIORITY, driving_side=DrivingSide.RIGHT, center_xy_m=np.zeros(2),
+                        outline_xy_m=np.zeros((1, 2)), entrances=(entrance,), goals=goals,
+                        lanes=(lane("a", 0.0, "e1", 0.0), lane("b", 2.4, "e2", -10.0)))
+
+
+@pytest.mark.parametrize("xy, on_lane, by_change", [
+    ((-5.0, 1.0), {"e1"}, {"e1"}),               # before a's entry, 5 m left; b holds it but is past its own entry
+    ((-45.0, 1.0), {"e1", "e2"}, {"e1", "e2"}),  # before both entries: both approach lanes hold it
+    ((-45.0, -1.5), {"e1"}, {"e1", "e2"}),       # on a alone, 45 m left: one lane change, to b
+    ((5.0, 1.0), {"e1", "e2"}, {"e1", "e2"}),    # past a's entry: the exits of both lanes holding it
+])
+def test_the_consumer_s_reachability_on_a_staggered_entry(tmp_path, xy, on_lane, by_change):
+    from netgen.reachability import reachable_exits
+
+    _staggered_junction().save(tmp_path / "junction.json")
+    j = _consumer_module().Junction(json.loads((tmp_path / "junction.json").read_text()))
+    point, heading = np.array([xy]), np.zeros(1)
+    got = j.reachability(*j.project(point), heading)[0]  # [G, 2]
+    names = [{g for g, on in zip(("e1", "e2"), column) if on} for column in got.T]
+    assert names == [on_lane, by_change]
+    rule = reachable_exits(Intersection.load(tmp_path / "junction.json"), point, heading)
+    assert np.array_equal(got.T, np.concatenate(rule))
