@@ -19,11 +19,13 @@ from netgen.geometry import (
     arc_length_m,
     dedupe_polyline,
     extend_polyline,
+    point_at_s,
     polyline_heading_rad,
     resample_polyline,
     wrap_angle,
 )
 from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
+from netgen.lanegraph import OUTLINE_CLOSE_M
 from netgen.sumo_cluster import inner_edges, near_clusters, resolve_cluster, roundabout_specs
 from netgen.safe_read import refuse_entities
 from netgen.sumo_xml import check_sumo_net
@@ -313,11 +315,20 @@ def _outer_normal(heading_rad: float, lefthand: bool) -> np.ndarray:
     return -right if lefthand else right
 
 
-def _cross_line(lanes, at: str, lefthand: bool) -> tuple[np.ndarray, float]:
-    """A line across an edge's vehicle lanes at its start or end: (outer boundary, separator), heading."""
+def _cross_line(lanes, at: str, lefthand: bool, shift_m: float = 0.0) -> tuple[np.ndarray, float]:
+    """A line across an edge's vehicle lanes at its start or end (moved `shift_m` along the lanes, towards
+    the other end): (outer boundary, separator), heading."""
     lanes = sorted(lanes, key=lambda l: l.getIndex())
     idx = 0 if at == "start" else -1
-    first, last = _lane_shape(lanes[0]), _lane_shape(lanes[-1])
+
+    def shape(lane):
+        xy = _lane_shape(lane)
+        if shift_m <= 0:
+            return xy
+        length = float(arc_length_m(xy)[-1])
+        return _cut(xy, shift_m, length) if at == "start" else _cut(xy, 0.0, length - shift_m)
+
+    first, last = shape(lanes[0]), shape(lanes[-1])
     h0 = polyline_heading_rad(first, at)
     h1 = polyline_heading_rad(last, at)
     boundary = first[idx] + _outer_normal(h0, lefthand) * lanes[0].getWidth() / 2.0
@@ -343,12 +354,19 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
     if not _has_choice(paths):
         raise InputError(f"{loaded.path}: junction {junction_id!r}: no entrance reaches two exits "
                          "(no choice to predict)")
+    center, area = _footprint(net, cluster, nodes, paths)  # every connector, u-turns or not
     paths = [p for p in paths if include_uturns or not _is_uturn(p)]
     lefthand = loaded.lefthand
-    center, outline = _footprint(net, cluster, nodes)
 
     exit_edges = sorted({p.to_lane.getEdge() for p in paths}, key=lambda e: e.getID())
     entry_edges = sorted({p.from_lane.getEdge() for p in paths}, key=lambda e: e.getID())
+    ahead_m = {e.getID(): _mouth_shift_m(_vehicle_lanes(e), "start", area, lefthand) for e in exit_edges}
+    back_m = {e.getID(): _mouth_shift_m(_vehicle_lanes(e), "end", area, lefthand) for e in entry_edges}
+    moved = [_mouth_piece(_vehicle_lanes(e), at, shift[e.getID()]) for edges, at, shift in
+             ((exit_edges, "start", ahead_m), (entry_edges, "end", back_m)) for e in edges if shift[e.getID()] > 0]
+    if moved:
+        area = _junction_area([area, *moved])
+    outline = np.asarray(area.exterior.coords)[:-1]
 
     def around(xy: np.ndarray) -> float:  # goals and entrances ordered counter-clockwise from east
         d = xy - center
@@ -357,7 +375,7 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
     goals = []
     for edge in exit_edges:
         lanes = _vehicle_lanes(edge)
-        line, heading = _cross_line(lanes, "start", lefthand)
+        line, heading = _cross_line(lanes, "start", lefthand, ahead_m[edge.getID()])
         goals.append(ExitGoal(goal_id=edge.getID(), road_id=edge.getID(), line_xy_m=line,
                               heading_rad=heading, lane_count=len(lanes)))
     goals.sort(key=lambda g: (around(g.origin_xy_m), g.goal_id))
@@ -365,12 +383,13 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
     entrances = []
     for edge in entry_edges:
         lanes = _vehicle_lanes(edge)
-        line, heading = _cross_line(lanes, "end", lefthand)
+        line, heading = _cross_line(lanes, "end", lefthand, back_m[edge.getID()])
         entrances.append(Entrance(entrance_id=edge.getID(), road_id=edge.getID(), line_xy_m=line,
                                   heading_rad=heading, lane_ids=tuple(l.getID() for l in lanes)))
     entrances.sort(key=lambda e: (around(e.line_xy_m.mean(axis=0)), e.entrance_id))
 
-    lanes = [_virtual_lane(p, lane_id) for p, lane_id in zip(paths, _path_ids(paths))]
+    lanes = [_virtual_lane(p, lane_id, back_m[p.from_lane.getEdge().getID()], ahead_m[p.to_lane.getEdge().getID()])
+             for p, lane_id in zip(paths, _path_ids(paths))]
     goal_order = {g.goal_id: j for j, g in enumerate(goals)}
     entrance_order = {e.entrance_id: k for k, e in enumerate(entrances)}
     lanes.sort(key=lambda v: (goal_order[v.goal_id], entrance_order[v.entrance_id], v.lane_id))
@@ -398,17 +417,110 @@ def read_intersection(net_path: Path, junction_id: str, *, intersection_id: str 
     )
 
 
-def _footprint(net, cluster, nodes) -> tuple[np.ndarray, np.ndarray]:
-    """Centre and outline (P, 2): a single node's own; a cluster's, the convex hull of its nodes and inner roads."""
+def _footprint(net, cluster, nodes, paths: list[_Path]):
+    """Centre (2,) and area (a shapely Polygon) of the junction. The area is the one the connectors cover
+    (their internal lanes and, in a cluster, its inner roads), the rule of every reader
+    (netgen.lanegraph.junction_outline): a node's netconvert shape misses connectors that bulge out of
+    it, a cluster's convex hull cuts across its mouths. The centre stays a single node's position, a
+    cluster's hull centroid, so the goals keep their order."""
     if cluster.is_single:
-        node = nodes[0]
-        center = np.asarray(node.getCoord()[:2], dtype=float)
-        return center, (np.asarray(node.getShape(), dtype=float)[:, :2] if node.getShape() else center[None])
-    pts = [np.asarray(n.getShape() or [n.getCoord()], dtype=float)[:, :2] for n in nodes]
-    pts += [_lane_shape(l) for e in inner_edges(net, cluster.node_ids) for l in e.getLanes()]
-    hull = shapely.MultiPoint(np.concatenate(pts)).convex_hull
-    outline = np.asarray(hull.exterior.coords)[:-1] if hull.geom_type == "Polygon" else np.asarray(hull.coords)
-    return np.array([hull.centroid.x, hull.centroid.y]), outline
+        center = np.asarray(nodes[0].getCoord()[:2], dtype=float)
+    else:
+        pts = [np.asarray(n.getShape() or [n.getCoord()], dtype=float)[:, :2] for n in nodes]
+        pts += [_lane_shape(l) for e in inner_edges(net, cluster.node_ids) for l in e.getLanes()]
+        hull = shapely.MultiPoint(np.concatenate(pts)).convex_hull
+        center = np.array([hull.centroid.x, hull.centroid.y])
+    road_areas: dict[str, object] = {}  # each road's lanes, built once
+    pieces = [_connector_polygon(p, k, road_areas) for p in paths for k in range(len(p.via))]
+    pieces = [g for g in pieces if not g.is_empty]
+    if not pieces:  # a network without internal lanes: netconvert's node shape is all it says
+        shape = np.asarray(nodes[0].getShape() or [nodes[0].getCoord()], dtype=float)[:, :2]
+        area = shapely.Polygon(shape).buffer(0) if len(shape) >= 3 else shapely.Polygon()
+        return center, area if area.geom_type == "Polygon" else shapely.Point(center).buffer(0.5)
+    return center, _junction_area(pieces)
+
+
+OUTLINE_SIMPLIFY_M = 0.1  # the round closing's arcs, to a tenth of a metre
+
+
+def _junction_area(pieces: list):
+    """The area the pieces cover, slivers between them narrower than 2 OUTLINE_CLOSE_M filled, holes too
+    (the rule of netgen.lanegraph.junction_outline). The closing is round, not mitred: a mitred one grows
+    a sharp corner where trimmed connectors meet a mouth into a spike metres long onto the road."""
+    area = shapely.union_all(pieces)
+    closed = area.buffer(OUTLINE_CLOSE_M).buffer(-OUTLINE_CLOSE_M)
+    if closed.geom_type != "Polygon" or closed.is_empty:  # pieces that stay apart (islands between slip lanes)
+        closed = area.convex_hull
+    if closed.geom_type != "Polygon":
+        closed = closed.buffer(0.5)
+    return shapely.Polygon(closed.exterior.coords).simplify(OUTLINE_SIMPLIFY_M)
+
+
+def _lane_polygon(shape: np.ndarray, width_m: float):
+    """A lane's area: its shape widened to its width, square at both ends."""
+    if len(shape) < 2:
+        return shapely.Polygon()
+    return shapely.LineString(shape).buffer(width_m / 2.0, cap_style="flat")
+
+
+def _connector_polygon(path: _Path, k: int, road_areas: dict):
+    """The area of the k-th lane a path drives through the junction. SUMO ends an internal lane square to
+    its own last segment, which may meet the road at an angle: the part that lies on the road it joins
+    (up to a metre of a 3 m lane) is road, not junction."""
+    lane = path.via[k]
+    area = _lane_polygon(_lane_shape(lane), lane.getWidth())
+    ends = ([path.from_lane.getEdge()] if k == 0 else []) + ([path.to_lane.getEdge()] if k == len(path.via) - 1 else [])
+    for edge in ends:
+        if edge.getID() not in road_areas:
+            road_areas[edge.getID()] = shapely.union_all([_lane_polygon(_lane_shape(l), l.getWidth())
+                                                          for l in _vehicle_lanes(edge)])
+        area = area.difference(road_areas[edge.getID()])
+    return area
+
+
+# SUMO ends each internal lane square to its own last segment, so connectors reach up to about a metre
+# over the mouths they meet at an angle (half a 3.2 m lane x tan 30 deg): that much is the road's edge.
+MOUTH_SLACK_M = 1.0
+MOUTH_CLEAR_M = 0.25  # a line that has to move goes clear of the connector over it, but for rounding
+MOUTH_STEP_M = 0.25
+MOUTH_SHIFT_MAX_M = 15.0
+
+
+def _mouth_shift_m(lanes, at: str, area, lefthand: bool) -> float:
+    """How far a road's goal line (`at="start"`) moves downstream, or its entrance line (`at="end"`)
+    upstream: 0 unless another movement's connector runs more than MOUTH_SLACK_M over the road's
+    mouth; then the junction begins before it, where the line clears the junction's area."""
+    def runs_into(shift_m: float, core) -> bool:
+        line, _ = _cross_line(lanes, at, lefthand, shift_m)
+        return shapely.LineString(line).intersection(core).length > 0
+
+    if not runs_into(0.0, area.buffer(-MOUTH_SLACK_M)):
+        return 0.0
+    clear = area.buffer(-MOUTH_CLEAR_M)
+    room_m = min(MOUTH_SHIFT_MAX_M, min(float(arc_length_m(_lane_shape(l))[-1]) for l in lanes) - MOUTH_STEP_M)
+    shift = MOUTH_STEP_M
+    while shift < room_m and runs_into(shift, clear):
+        shift += MOUTH_STEP_M
+    return shift
+
+
+def _mouth_piece(lanes, at: str, shift_m: float):
+    """The road between a moved goal or entrance line and the road's end, which becomes junction area."""
+    out = []
+    for lane in lanes:
+        shape = _lane_shape(lane)
+        length = float(arc_length_m(shape)[-1])
+        cut = _cut(shape, 0.0, shift_m) if at == "start" else _cut(shape, length - shift_m, length)
+        out.append(_lane_polygon(cut, lane.getWidth()))
+    return shapely.union_all(out)
+
+
+def _cut(xy_m: np.ndarray, s_from_m: float, s_to_m: float) -> np.ndarray:
+    """The polyline between two arc lengths (clamped to its ends), every vertex between kept."""
+    s = arc_length_m(xy_m)
+    lo, hi = max(s_from_m, 0.0), min(s_to_m, s[-1])
+    inner = xy_m[(s > lo) & (s < hi)]
+    return dedupe_polyline(np.concatenate([point_at_s(xy_m, lo), inner, point_at_s(xy_m, hi)]))
 
 
 def _path_ids(paths: list[_Path]) -> list[str]:
@@ -425,17 +537,19 @@ def _path_ids(paths: list[_Path]) -> list[str]:
     return ids
 
 
-def _virtual_lane(path: _Path, lane_id: str) -> VirtualLane:
+def _virtual_lane(path: _Path, lane_id: str, back_m: float = 0.0, ahead_m: float = 0.0) -> VirtualLane:
+    """The path as one centreline; its entrance line `back_m` before the incoming lane's end, its goal line
+    `ahead_m` after the outgoing lane's start (see _mouth_shift_m)."""
     incoming = _lane_shape(path.from_lane)
     connector = np.concatenate(path.shapes) if path.shapes else np.zeros((0, 2))
     outgoing = _lane_shape(path.to_lane)
     before = _walk(path.from_lane, UPSTREAM_M - arc_length_m(incoming)[-1], upstream=True)
     after = _walk(path.to_lane, DOWNSTREAM_M - arc_length_m(outgoing)[-1], upstream=False)
     raw = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing, after]))
-    entry_s = float(arc_length_m(dedupe_polyline(np.concatenate([before, incoming])))[-1])
+    entry_s = float(arc_length_m(dedupe_polyline(np.concatenate([before, incoming])))[-1]) - back_m
     # The goal line is where the outgoing lane begins: measure the connector on the chained line.
     upto_exit = dedupe_polyline(np.concatenate([before, incoming, connector, outgoing[:1]]))
-    exit_s = float(arc_length_m(upto_exit)[-1])
+    exit_s = float(arc_length_m(upto_exit)[-1]) + ahead_m
     centerline = resample_polyline(raw, CENTERLINE_STEP_M)
     # Where the network ends short of DOWNSTREAM_M, prolong straight so crossing the goal is defined.
     tail = DOWNSTREAM_M - (arc_length_m(centerline)[-1] - exit_s)

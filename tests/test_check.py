@@ -227,17 +227,6 @@ def test_the_peach_4_entrance_is_the_source_maps_fault():
 
 # --- every library junction -----------------------------------------------------------------------
 
-# The SUMO reader's outlines today: a single node's netconvert shape, a cluster's convex hull (sumo_net._footprint).
-LIBRARY_VIOLATIONS = {
-    "catalogue.json": {"synth_0_004", "synth_0_039", "synth_0_088"},  # a connector outside its node's shape
-    "multinode/catalogue.json": {  # the convex hull cuts across the ring's and the inner road's goal lines
-        "roundabout_0_002", "roundabout_0_003", "roundabout_0_004", "roundabout_0_006", "roundabout_0_012",
-        "roundabout_0_016", "roundabout_0_018", "roundabout_0_022", "split_0_000", "split_0_003", "split_0_004",
-        "split_0_005", "split_0_007", "split_0_011", "split_0_013", "split_0_014", "split_0_015", "split_0_016",
-        "split_0_020", "split_0_021", "split_0_023"},
-}
-
-
 LIBRARY_CHUNK = 25  # junctions a test reads (each SUMO net is read with sumolib: about 0.05 s)
 
 
@@ -254,8 +243,9 @@ def _library_chunks() -> list:
 
 
 @pytest.mark.parametrize("catalogue,listed", _library_chunks())
-def test_every_library_junction_is_checked_and_only_the_known_ones_violate(catalogue, listed):
+def test_every_library_junction_keeps_the_invariants(catalogue, listed):
+    # The SUMO reader's outline is the connectors' area (a node's netconvert shape left connectors out, a
+    # cluster's convex hull cut across its mouths): all 193 junctions keep every invariant.
     inters = [i for net, junction_id in listed for i in load_intersections(net, junction_id)]
     assert len(inters) == len(listed)
-    bad = {v.intersection_id for i in inters for v in check_intersection(i)}
-    assert bad == LIBRARY_VIOLATIONS[catalogue] & {i.intersection_id for i in inters}
+    assert [v.line(catalogue) for i in inters for v in check_intersection(i)] == []
