@@ -86,11 +86,12 @@ def test_an_entrance_under_another_movements_connector_begins_before_it():
         assert LineString(entrance.line_xy_m).distance(at_line) < 0.05
     (over,) = [v for v in inter.lanes if v.lane_id == "A2_in_0>A4_out_0"]
     assert not _junction_part(over).intersects(LineString(entrance.line_xy_m))
-    # Every other entrance and goal stays where its road ends or begins.
-    for e in inter.entrances:
-        if e.entrance_id != "A3_in":
-            ends = [np.asarray(lane.getShape(), dtype=float)[-1] for lane in load_net(net).net.getEdge(e.road_id).getLanes()]
-            assert min(LineString(e.line_xy_m).distance(Point(p)) for p in ends) < 0.05
+    # Every other entrance stays where its road ends, every goal where its road begins.
+    edge = load_net(net).net.getEdge
+    for line, road, at in [(e.line_xy_m, e.road_id, -1) for e in inter.entrances if e.entrance_id != "A3_in"] + \
+            [(g.line_xy_m, g.road_id, 0) for g in inter.goals]:
+        ends = [Point(np.asarray(lane.getShape(), dtype=float)[at]) for lane in edge(road).getLanes()]
+        assert min(LineString(line).distance(p) for p in ends) < 0.05, road
     assert check_intersection(inter) == []
 
 
