@@ -16,8 +16,10 @@ import numpy as np
 import pytest
 
 from intent.roundabout import lane_diverges
-from intent.studies.ring_cues import cue_frames, format_cues, ring_lane_index, summarize_cues
+from intent.studies.ring_cues import cue_frames, format_cues, main, ring_lane_index, summarize_cues
 from netgen.geometry import arc_length_m, point_at_s
+from simgen.dataset import Manifest, frames_table, write_manifest, write_shard
+from tests.intent_fixtures import trajectory_columns
 from tests.test_roundabout_metric import APPROACH_M, ARMS, _lane, ring
 
 DRIFT_PER_M = 0.02
@@ -120,3 +122,29 @@ def test_the_table_names_each_bin_and_its_passes():
     rows = [line for line in offset.splitlines() if line.startswith("| ")]
     assert rows[0].startswith("| m before the diverge point | hand: leave | hand: stay |")
     assert rows[1].startswith("| 35-40 | 0.00 (2) | - |") and rows[-1].startswith("| 0-5 | 0.2")
+
+
+def _dataset(data_dir):
+    x = two_lane_ring()
+    cols = trajectory_columns(x, np.random.default_rng(0), 1, 0.04, speed_mps=8.0, start_before_entry_m=30.0,
+                              lateral_m=0.0, noise_m=0.0)
+    write_shard(data_dir, x, frames_table(cols))
+    manifest = Manifest(generator="intent-fixture", generator_version="1", config={}, seed=0, step_length_s=0.04)
+    manifest.intersections[x.intersection_id] = {"split": "test", "trajectories": len(x.lanes),
+                                                 "frames": len(cols["frame"])}
+    write_manifest(data_dir, manifest)
+    return data_dir
+
+
+def test_the_command_prints_a_datasets_passes_at_5_hz(tmp_path, capsys):
+    data = _dataset(tmp_path / "ring")
+    assert main(["--data", str(data), "--frame-step", "5"]) == 0
+    out = capsys.readouterr().out
+    # one trajectory per path: each leaves once; from arm k the paths to k+2 and k+3 pass one and two exits
+    assert out.splitlines()[0] == "ring: 1 roundabouts, 12 trajectories, 12 leave passes, 12 stay passes"
+    offset = out.split("lateral offset toward the outer edge [m]")[1].split("speed [m/s]")[0]
+    assert "| 0-5 | 0.00 (12) | 0.00 (12) |" in offset  # on the centerline, leave and stay
+    speed = out.split("speed [m/s]")[1].split("heading toward")[0]
+    assert "| 20-25 | 8.00 (12) | 8.00 (12) |" in speed
+    assert main(["--data", str(data), "--frame-step", "0"]) == 2
+    assert capsys.readouterr().err.count("\n") == 1

@@ -10,7 +10,7 @@ the last REFERENCE_M before the diverge point (the vehicle's own path bends off 
 Only frames on the ring count (a ring road or a connector leaving one, from `source_lane_id`),
 so simulated data only. Each pass's frames are averaged per distance bin first, then the passes.
 
-    python -m intent.studies.ring_cues --data DATA [--data DATA2] [--split SPLIT]
+    python -m intent.studies.ring_cues --data DATA [--data DATA2] [--split SPLIT] [--frame-step 5]
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ import numpy as np
 from intent.features import JunctionArrays, project_to_lanes
 from intent.metrics import layout_of
 from intent.roundabout import DIVERGE_TOL_M, SAME_DIRECTION_RAD, driven_lane, half_width_m, roundabout_frames
+from netgen.config import AT_LEAST_ONE, check_range
 from netgen.errors import InputError
 from netgen.geometry import arc_length_m, wrap_angle
 from netgen.intersection import DrivingSide, Intersection
@@ -159,8 +160,10 @@ def summarize_cues(frames: list[CueFrames], edges_m: Sequence[float] = CUE_EDGES
     return out
 
 
-def dataset_cues(data_dir: Path, split: str = "all") -> tuple[dict, dict]:
-    """summarize_cues over the roundabouts of a dataset (one split or all), and counts of what it read."""
+def dataset_cues(data_dir: Path, split: str = "all", frame_step: int = 1) -> tuple[dict, dict]:
+    """summarize_cues over the roundabouts of a dataset (one split or all), every `frame_step`-th frame of each
+    trajectory, and counts of what it read."""
+    check_range("--frame-step", frame_step, AT_LEAST_ONE)
     manifest = read_manifest(data_dir)
     frames, n_traj = [], 0
     for iid in manifest.ids_in(split):
@@ -168,6 +171,8 @@ def dataset_cues(data_dir: Path, split: str = "all") -> tuple[dict, dict]:
         if layout_of(intersection.meta) != "roundabout":
             continue
         cols, start = sorted_columns(read_frames(data_dir, iid, COLUMNS))
+        kept = np.flatnonzero(cols["frame"] % frame_step == 0)  # frame 0 of every trajectory stays
+        cols, start = {k: v[kept] for k, v in cols.items()}, np.searchsorted(kept, start)
         if len(start) < 2:
             continue
         goal_of = {g.goal_id: k for k, g in enumerate(intersection.goals)}
@@ -222,10 +227,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m intent.studies.ring_cues", description=__doc__.split("\n\n")[0])
     parser.add_argument("--data", type=Path, action="append", required=True,
                         help="a simulated dataset (repeat to print several side by side)")
+    parser.add_argument("--frame-step", type=int, default=1,
+                        help="every this many frames of a trajectory (5: 5 Hz of simgen's 25 Hz; default: all)")
     parser.add_argument("--split", choices=tuple(SPLIT_ALIASES), default="all", help="which split (default: all)")
 
     def run(args: argparse.Namespace) -> int:
-        results = [(d.name, *dataset_cues(d, args.split)) for d in args.data]
+        results = [(d.name, *dataset_cues(d, args.split, args.frame_step)) for d in args.data]
         print(format_cues(results))
         return 0
 
