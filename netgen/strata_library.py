@@ -40,7 +40,7 @@ class StrataLibraryConfig:
     out: Path = config_field(Path("networks/strata"), "library folder (catalogue.json and one folder per junction)")
     seed: int = config_field(0, "seed of the drawn junctions and of the split")
     long_dual_crossings: int = config_field(16, "divided-road crossings whose inner roads are 20 to 60 m long")
-    large_signalised: int = config_field(16, "traffic-light junctions whose straight and left connectors are 60 to 90 m")
+    large_signalised: int = config_field(16, "traffic-light junctions, straight and left connectors 60 to 90 m long")
     close_exits: int = config_field(16, "junctions with two exits a few metres apart (a slip road, or a fork)")
     train: int = config_field(24, "intersections in the training split")
     val: int = config_field(12, "intersections in the validation split")

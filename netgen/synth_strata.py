@@ -30,7 +30,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import shapely
 from shapely.geometry import LineString
 
 from netgen.errors import InputError
@@ -172,8 +171,8 @@ def draw_long_dual_crossing(rng: np.random.Generator, name: str) -> StrataSpec:
 # --- large_signalised (pure) -----------------------------------------------------------------------
 
 
-def _arm_specs(rng: np.random.Generator, angles_deg: np.ndarray, lanes_in, lanes_out, width_m: float,
-               speed_mps: float) -> tuple[ArmSpec, ...]:
+def _arm_specs(angles_deg: np.ndarray, lanes_in, lanes_out, width_m: float, speed_mps: float) -> tuple[ArmSpec, ...]:
+    """netgen.synth's arms for its turn layout (only angles and lane counts matter to it)."""
     return tuple(ArmSpec(f"A{k}", k, round(float(angles_deg[k]), 2), 200.0, int(lanes_in[k]), int(lanes_out[k]),
                          width_m, speed_mps, 2) for k in range(len(angles_deg)))
 
@@ -191,7 +190,7 @@ def draw_large_signalised(rng: np.random.Generator, name: str) -> StrataSpec:
     medians = np.where(rng.random(n_arms) < 0.5, rng.uniform(2.0, 6.0, size=n_arms), 0.0)
     setback = rng.uniform(36.0, 45.0, size=n_arms)
     lengths = rng.uniform(*ARM_LENGTH_M, size=n_arms)
-    arms = _arm_specs(rng, angles, lanes_in, lanes_out, width, speed)
+    arms = _arm_specs(angles, lanes_in, lanes_out, width, speed)
     # Turn lanes: contiguous blocks right to left, some shared (netgen.synth's rule), no U-turns.
     turns, _ = _draw_turn_layout(rng, arms, SynthConfig(p_uturn=0.0, p_shared=0.4))
     nodes = [PlainNode("C", (0.0, 0.0), "traffic_light")]
@@ -278,13 +277,12 @@ def draw_close_exits(rng: np.random.Generator, name: str) -> StrataSpec:
             branch_end = f_xy + (lengths[m] - f_m) * _unit(h - bend)
             nodes.append(PlainNode(f"A{m}f", _pt(branch_end), "dead_end"))
             cluster.append("F")
-            edges += [PlainEdge(out_id, "C", "F", 2, _line(half * r, f_xy), speed, prio, width),
-                      PlainEdge(f"A{m}_out1", "F", f"A{m}o", 1, _line(f_xy + 0.5 * width * (-r), far + half * r),
-                                speed, prio, width),
-                      PlainEdge(f"A{m}_out2", "F", f"A{m}f", 1, _line(f_xy + 0.5 * width * r, branch_end), speed,
-                                prio, width)]
-            # The left lane runs on, the right lane forks off: each branch from its own lane.
-            connections += [PlainConnection(out_id, f"A{m}_out1", 1, 0), PlainConnection(out_id, f"A{m}_out2", 0, 0)]
+            # One lane to the fork, which leads on to both branches: on an inner road of 10 to 15 m, paths that
+            # changed lanes between two lanes each leading to one branch stalled (and jumped) in SUMO.
+            edges += [PlainEdge(out_id, "C", "F", 1, _line(half * r, f_xy), speed, prio, width),
+                      PlainEdge(f"A{m}_out1", "F", f"A{m}o", 1, _line(f_xy, far + half * r), speed, prio, width),
+                      PlainEdge(f"A{m}_out2", "F", f"A{m}f", 1, _line(f_xy, branch_end), speed, prio, width)]
+            connections += [PlainConnection(out_id, f"A{m}_out1", 0, 0), PlainConnection(out_id, f"A{m}_out2", 0, 0)]
             params.update(fork_at_m=round(f_m, 2), fork_deg=round(math.degrees(bend), 1))
         else:
             if half:
@@ -340,7 +338,8 @@ def draw_strata_spec(rng: np.random.Generator, layout: str, name: str) -> Strata
 def plain_xml(spec: StrataSpec) -> dict[str, str]:
     """The plain-XML sources of a spec: file name -> text (nodes, edges, and connections where drawn)."""
     head = f"<!-- netgen strata {spec.name}: {spec.layout}, nodes {spec.junction_spec} -->\n"
-    nodes = [f'    <node id="{n.node_id}" x="{n.xy_m[0]:.2f}" y="{n.xy_m[1]:.2f}" type="{n.type}"/>' for n in spec.nodes]
+    nodes = [f'    <node id="{n.node_id}" x="{n.xy_m[0]:.2f}" y="{n.xy_m[1]:.2f}" type="{n.type}"/>'
+             for n in spec.nodes]
     edges = [f'    <edge id="{e.edge_id}" from="{e.from_id}" to="{e.to_id}" numLanes="{e.lanes}" '
              f'speed="{e.speed_mps:.2f}" priority="{e.priority}" width="{e.lane_width_m:.2f}" spreadType="{e.spread}" '
              f'shape="{" ".join(f"{x:.2f},{y:.2f}" for x, y in e.shape_xy_m)}"/>' for e in spec.edges]

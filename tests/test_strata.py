@@ -90,7 +90,8 @@ def test_a_large_signalised_junction_has_straight_and_left_connectors_of_60_to_9
     right = [v.connector_m for v in it.lanes if turns[v.lane_id] <= -45.0]
     assert long and right and all(60.0 <= x <= 90.0 for x in long)
     # Wide arms: 2 to 4 lanes in, 2 to 3 out, the stop lines set back 36 to 45 m from the centre.
-    assert all(2 <= n <= 4 for n in meta["params"]["lanes_in"]) and all(36 <= s <= 45 for s in meta["params"]["setback_m"])
+    params = meta["params"]
+    assert all(2 <= n <= 4 for n in params["lanes_in"]) and all(36 <= s <= 45 for s in params["setback_m"])
     _passes_netgen_check(folder, "C", capsys)
 
 
@@ -112,6 +113,21 @@ def test_close_exits_have_two_goal_lines_within_a_few_metres(name, variant, tmp_
         via_slip = [v for v in it.lanes if v.goal_id == "slip_out"]
         assert via_slip and all("slip_0" in v.via_ids for v in via_slip)
     _passes_netgen_check(folder, meta["junction"], capsys)
+
+
+def test_the_road_to_a_fork_is_one_lane_that_leads_on_to_both_branches(tmp_path):
+    # Two lanes there, each leading to one branch, left paths that change lanes on 10 to 15 m of road:
+    # SUMO's vehicles stalled and jumped there (slip_0_005: 11 of 13 paths driven, 17 tracks dropped).
+    import sumolib
+    from simgen.demand import changes_lanes_inside
+
+    folder, meta = _built(tmp_path, "slip_0_012")
+    j = meta["params"]["to_arm"]
+    to_fork = sumolib.net.readNet(str(folder / "net.net.xml")).getEdge(f"A{j}_out")
+    assert to_fork.getToNode().getID() == "F" and to_fork.getLaneNumber() == 1
+    assert {c.getTo().getID() for c in to_fork.getLanes()[0].getOutgoing()} == {f"A{j}_out1", f"A{j}_out2"}
+    it = read_intersection(folder / "net.net.xml", meta["junction"])
+    assert not [v.lane_id for v in it.lanes if changes_lanes_inside(v.via_ids)]
 
 
 def test_the_shipped_catalogue_lists_what_is_on_disk():

@@ -53,33 +53,32 @@
     <location netOffset="0.00,0.00" convBoundary="-137.76,-169.47,178.79,174.62" origBoundary="-137.76,-169.47,178.79,174.62" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="6.18" length="9.06" width="3.16" shape="6.07,10.98 5.07,9.81 4.04,9.00 2.99,8.56 1.91,8.48 0.80,8.77 -0.33,9.41 -1.49,10.43"/>
+        <lane id=":C_0_0" index="0" speed="6.35" length="9.63" width="3.16" shape="4.61,8.98 3.49,7.65 2.37,6.71 1.24,6.17 0.09,6.00 -1.06,6.23 -2.22,6.84 -3.39,7.84"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="9.46" length="18.32" width="3.16" shape="6.07,10.98 4.02,7.90 2.53,5.07 1.61,2.47 1.25,0.12 1.45,-2.01 2.21,-3.89 3.54,-5.53"/>
+        <lane id=":C_1_0" index="0" speed="8.90" length="16.10" width="3.16" shape="4.61,8.98 2.95,6.44 1.79,4.05 1.13,1.82 0.98,-0.25 1.33,-2.17 2.18,-3.93 3.54,-5.53"/>
     </edge>
     <edge id=":C_2" function="internal">
-        <lane id=":C_2_0" index="0" speed="7.50" length="11.16" width="3.16" shape="7.89,-0.95 6.95,0.17 6.35,1.39 6.11,2.72 6.21,4.15 6.67,5.70 7.47,7.35 8.62,9.11"/>
+        <lane id=":C_2_0" index="0" speed="6.81" length="9.03" width="3.16" shape="7.89,-0.95 6.92,0.12 6.23,1.22 5.84,2.35 5.74,3.50 5.92,4.68 6.40,5.88 7.16,7.11"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="13.21" length="14.84" width="3.16" shape="7.89,-0.95 5.96,1.00 4.59,2.61 3.58,4.00 2.68,5.34 1.69,6.76 0.37,8.41 -1.49,10.43"/>
-        <lane id=":C_3_1" index="1" speed="13.21" length="14.84" width="3.16" shape="5.72,-3.24 3.77,-1.28 2.39,0.34 1.37,1.74 0.46,3.09 -0.54,4.52 -1.87,6.18 -3.75,8.21"/>
+        <lane id=":C_3_0" index="0" speed="13.21" length="14.37" width="3.16" shape="5.72,-3.24 3.76,-1.26 2.25,0.49 1.05,2.07 0.03,3.54 -0.96,4.95 -2.05,6.36 -3.39,7.84"/>
     </edge>
-    <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="13.21" length="15.10" width="3.16" shape="-10.40,1.68 -8.37,-0.27 -6.71,-1.65 -5.27,-2.69 -3.90,-3.60 -2.44,-4.61 -0.73,-5.95 1.37,-7.83"/>
-        <lane id=":C_5_1" index="1" speed="13.21" length="15.10" width="3.16" shape="-8.14,3.90 -6.13,1.96 -4.48,0.59 -3.05,-0.44 -1.69,-1.34 -0.24,-2.34 1.46,-3.67 3.54,-5.53"/>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="13.21" length="14.59" width="3.16" shape="-10.03,1.31 -8.07,-0.57 -6.46,-1.90 -5.07,-2.89 -3.73,-3.76 -2.32,-4.73 -0.66,-6.01 1.37,-7.83"/>
+        <lane id=":C_4_1" index="1" speed="13.21" length="14.59" width="3.16" shape="-7.78,3.53 -5.83,1.66 -4.23,0.34 -2.85,-0.64 -1.52,-1.50 -0.12,-2.46 1.52,-3.73 3.54,-5.53"/>
+    </edge>
+    <edge id=":C_6" function="internal">
+        <lane id=":C_6_0" index="0" speed="8.51" length="7.32" width="3.16" shape="-7.78,3.53 -5.75,1.84 -3.68,0.89 -1.58,0.67 -1.30,0.73"/>
     </edge>
     <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="9.02" length="7.51" width="3.16" shape="-8.14,3.90 -5.98,2.15 -3.75,1.24 -1.43,1.15"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="9.02" length="13.11" width="3.16" shape="-1.43,1.15 0.97,1.90 3.44,3.47 5.99,5.88 8.62,9.11"/>
+        <lane id=":C_7_0" index="0" speed="8.51" length="10.88" width="3.16" shape="-1.30,0.73 0.56,1.18 2.72,2.42 4.93,4.40 7.16,7.11"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="13.21" length="3.53" width="3.16" shape="-11.84,20.97 -12.30,21.44 -12.65,21.81 -12.91,22.12 -13.13,22.44 -13.33,22.80 -13.56,23.25 -13.83,23.84"/>
+        <lane id=":F_0_0" index="0" speed="13.21" length="12.22" width="3.16" shape="-10.97,15.57 -12.27,17.05 -13.24,18.46 -13.97,19.87 -14.57,21.30 -15.13,22.83 -15.75,24.48 -16.52,26.33"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="13.21" length="1.79" width="3.16" shape="-14.10,18.76 -14.61,17.04"/>
+        <lane id=":F_1_0" index="0" speed="13.21" length="12.20" width="3.16" shape="-10.97,15.57 -19.52,24.27"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
@@ -91,75 +90,71 @@
         <lane id="A0_out_1" index="1" speed="13.21" length="239.97" width="3.16" shape="3.54,-5.53 177.70,-170.62"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
-        <lane id="A1_in_0" index="0" speed="13.21" length="200.30" width="3.16" shape="124.34,172.63 6.07,10.98"/>
+        <lane id="A1_in_0" index="0" speed="13.21" length="202.78" width="3.16" shape="124.34,172.63 4.61,8.98"/>
     </edge>
     <edge id="A1_out" from="C" to="A1" priority="2">
-        <lane id="A1_out_0" index="0" speed="13.21" length="200.30" width="3.16" shape="8.62,9.11 126.90,170.77"/>
+        <lane id="A1_out_0" index="0" speed="13.21" length="202.78" width="3.16" shape="7.16,7.11 126.90,170.77"/>
     </edge>
     <edge id="A2_in" from="A2i" to="C" priority="3" shape="-137.76,138.15 -1.07,-1.05">
-        <lane id="A2_in_0" index="0" speed="13.21" length="186.60" width="3.16" shape="-141.14,134.83 -10.40,1.68"/>
-        <lane id="A2_in_1" index="1" speed="13.21" length="186.60" width="3.16" shape="-138.89,137.04 -8.14,3.90"/>
+        <lane id="A2_in_0" index="0" speed="13.21" length="187.12" width="3.16" shape="-141.14,134.83 -10.03,1.31"/>
+        <lane id="A2_in_1" index="1" speed="13.21" length="187.12" width="3.16" shape="-138.89,137.04 -7.78,3.53"/>
     </edge>
     <edge id="A2_out" from="C" to="F" priority="3" shape="1.07,1.05 -13.54,15.93">
-        <lane id="A2_out_0" index="0" speed="13.21" length="14.77" width="3.16" shape="-1.49,10.43 -11.84,20.97"/>
-        <lane id="A2_out_1" index="1" speed="13.21" length="14.77" width="3.16" shape="-3.75,8.21 -14.10,18.76"/>
+        <lane id="A2_out_0" index="0" speed="13.21" length="10.83" width="3.16" shape="-3.39,7.84 -10.97,15.57"/>
     </edge>
-    <edge id="A2_out1" from="F" to="A2o" priority="3" shape="-14.67,14.83 -135.62,140.25">
-        <lane id="A2_out1_0" index="0" speed="13.21" length="172.69" width="3.16" shape="-14.61,17.04 -134.48,141.35"/>
+    <edge id="A2_out1" from="F" to="A2o" priority="3">
+        <lane id="A2_out1_0" index="0" speed="13.21" length="164.10" width="3.16" shape="-19.52,24.27 -134.49,141.36"/>
     </edge>
-    <edge id="A2_out2" from="F" to="A2f" priority="3" shape="-12.42,17.04 -85.49,174.62">
-        <lane id="A2_out2_0" index="0" speed="13.21" length="166.93" width="3.16" shape="-13.83,23.84 -84.06,175.28"/>
+    <edge id="A2_out2" from="F" to="A2f" priority="3">
+        <lane id="A2_out2_0" index="0" speed="13.21" length="163.54" width="3.16" shape="-16.52,26.33 -84.05,175.27"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="42" state="rrGGGGGg"/>
-        <phase duration="3"  state="rrGyyyyy"/>
-        <phase duration="42" state="GGGrrrrr"/>
-        <phase duration="3"  state="yyGrrrrr"/>
+        <phase duration="42" state="rrGGGGg"/>
+        <phase duration="3"  state="rrGyyyy"/>
+        <phase duration="42" state="GGGrrrr"/>
+        <phase duration="3"  state="yyGrrrr"/>
     </tlLogic>
 
     <junction id="A0" type="dead_end" x="178.79" y="-169.47" incLanes="A0_out_0 A0_out_1" intLanes="" shape="178.79,-169.47 174.44,-174.06 178.79,-169.47"/>
     <junction id="A1" type="dead_end" x="125.62" y="171.70" incLanes="A1_out_0" intLanes="" shape="125.62,171.70 128.17,169.83 125.62,171.70"/>
-    <junction id="A2f" type="dead_end" x="-85.49" y="174.62" incLanes="A2_out2_0" intLanes="" shape="-82.62,175.95 -85.49,174.62"/>
+    <junction id="A2f" type="dead_end" x="-85.49" y="174.62" incLanes="A2_out2_0" intLanes="" shape="-82.61,175.92 -85.49,174.62"/>
     <junction id="A2i" type="dead_end" x="-137.76" y="138.15" incLanes="" intLanes="" shape="-137.76,138.15 -142.27,133.72"/>
-    <junction id="A2o" type="dead_end" x="-135.62" y="140.25" incLanes="A2_out1_0" intLanes="" shape="-133.35,142.44 -135.62,140.25"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A1_in_0 A0_in_0 A0_in_1 A2_in_0 A2_in_1" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_3_1 :C_5_0 :C_5_1 :C_8_0" shape="4.80,11.91 9.90,8.18 8.10,4.97 7.76,3.57 7.79,2.31 8.20,1.18 8.98,0.20 0.28,-8.97 -11.53,0.58 -0.37,11.53 1.45,10.31 2.33,10.20 3.17,10.43 4.00,11.00">
-        <request index="0" response="00011000" foes="00011000" cont="0"/>
-        <request index="1" response="11111000" foes="11111000" cont="0"/>
-        <request index="2" response="00000000" foes="10000000" cont="0"/>
-        <request index="3" response="00000000" foes="10000011" cont="0"/>
-        <request index="4" response="00000000" foes="10000011" cont="0"/>
-        <request index="5" response="00000000" foes="00000010" cont="0"/>
-        <request index="6" response="00000000" foes="00000010" cont="0"/>
-        <request index="7" response="00011100" foes="00011110" cont="1"/>
+    <junction id="A2o" type="dead_end" x="-135.62" y="140.25" incLanes="A2_out1_0" intLanes="" shape="-133.37,142.46 -135.62,140.25"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A1_in_0 A0_in_0 A0_in_1 A2_in_0 A2_in_1" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_7_0" shape="3.34,9.91 8.44,6.18 7.45,4.08 7.39,3.07 7.63,2.09 8.16,1.13 8.98,0.20 0.28,-8.97 -11.16,0.21 -2.26,8.95 -0.39,7.79 0.54,7.76 1.47,8.11 2.40,8.82">
+        <request index="0" response="0001000" foes="0001000" cont="0"/>
+        <request index="1" response="1111000" foes="1111000" cont="0"/>
+        <request index="2" response="0000000" foes="1000000" cont="0"/>
+        <request index="3" response="0000000" foes="1000011" cont="0"/>
+        <request index="4" response="0000000" foes="0000010" cont="0"/>
+        <request index="5" response="0000000" foes="0000010" cont="0"/>
+        <request index="6" response="0001100" foes="0001110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="-13.54" y="15.93" incLanes="A2_out_0 A2_out_1" intLanes=":F_0_0 :F_1_0" shape="-10.72,22.08 -15.23,17.65 -15.74,15.94 -13.47,18.14 -13.21,18.22 -13.40,18.86 -13.81,19.90 -14.43,21.34 -15.27,23.18 -12.40,24.51 -11.92,23.52 -11.71,23.18 -11.48,22.88 -11.16,22.53">
+    <junction id="F" type="priority" x="-13.54" y="15.93" incLanes="A2_out_0" intLanes=":F_0_0 :F_1_0" shape="-9.84,16.67 -12.10,14.46 -20.64,23.16 -18.39,25.38 -17.96,25.67 -15.08,26.98 -14.14,24.67 -13.56,22.88 -13.08,21.40 -12.47,20.01 -11.47,18.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_8_0" type="internal" x="-1.43" y="1.15" incLanes=":C_7_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_3_1"/>
+    <junction id=":C_7_0" type="internal" x="-1.30" y="0.73" incLanes=":C_6_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_2_0 :C_3_0"/>
 
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_2_0" tl="C" linkIndex="2" dir="r" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="s" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_3_1" tl="C" linkIndex="4" dir="s" state="O"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="s" state="O"/>
     <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
     <connection from="A1_in" to="A0_out" fromLane="0" toLane="1" via=":C_1_0" tl="C" linkIndex="1" dir="l" state="o"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="1" toLane="0" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="s" state="O"/>
+    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_4_1" tl="C" linkIndex="5" dir="s" state="O"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="0" via=":C_6_0" tl="C" linkIndex="6" dir="l" state="o"/>
     <connection from="A2_out" to="A2_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A2_out" to="A2_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A2_out" to="A2_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
 
     <connection from=":C_0" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C_2" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_3" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_5" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_5" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_7" to="A1_out" fromLane="0" toLane="0" via=":C_8_0" dir="l" state="m"/>
-    <connection from=":C_8" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_4" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_4" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_6" to="A1_out" fromLane="0" toLane="0" via=":C_7_0" dir="l" state="m"/>
+    <connection from=":C_7" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":F_0" to="A2_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A2_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

@@ -56,51 +56,50 @@
         <lane id=":C_0_0" index="0" speed="6.10" length="9.24" width="3.32" shape="2.81,10.00 1.61,8.94 0.45,8.28 -0.66,8.01 -1.73,8.13 -2.75,8.65 -3.73,9.55 -4.67,10.85"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="13.58" length="19.00" width="3.32" shape="2.81,10.00 -11.15,-3.05"/>
-        <lane id=":C_1_1" index="1" speed="13.58" length="19.00" width="3.32" shape="5.19,7.68 -8.63,-5.21"/>
+        <lane id=":C_1_0" index="0" speed="13.58" length="19.07" width="3.32" shape="2.81,10.00 0.26,7.22 -1.80,4.67 -3.46,2.35 -4.86,0.23 -6.10,-1.72 -7.32,-3.53 -8.63,-5.21"/>
+    </edge>
+    <edge id=":C_2" function="internal">
+        <lane id=":C_2_0" index="0" speed="10.50" length="21.47" width="3.32" shape="5.19,7.68 3.41,5.45 2.28,3.02 1.78,0.42 1.93,-2.38 2.71,-5.36 4.13,-8.52 6.20,-11.87"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="10.50" length="21.47" width="3.32" shape="5.19,7.68 3.41,5.45 2.28,3.02 1.78,0.42 1.93,-2.38 2.71,-5.36 4.13,-8.52 6.20,-11.87"/>
+        <lane id=":C_3_0" index="0" speed="8.68" length="14.40" width="3.32" shape="8.93,-9.99 7.76,-8.00 7.03,-6.06 6.73,-4.15 6.88,-2.29 7.46,-0.47 8.48,1.30 9.94,3.04"/>
     </edge>
     <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="8.68" length="14.40" width="3.32" shape="8.93,-9.99 7.76,-8.00 7.03,-6.06 6.73,-4.15 6.88,-2.29 7.46,-0.47 8.48,1.30 9.94,3.04"/>
+        <lane id=":C_4_0" index="0" speed="13.58" length="24.88" width="3.32" shape="8.93,-9.99 -4.67,10.85"/>
     </edge>
     <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="13.58" length="24.88" width="3.32" shape="8.93,-9.99 -4.67,10.85"/>
-    </edge>
-    <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="9.06" length="6.23" width="3.32" shape="8.93,-9.99 6.20,-6.46 4.92,-5.23"/>
-    </edge>
-    <edge id=":C_14" function="internal">
-        <lane id=":C_14_0" index="0" speed="9.06" length="15.82" width="3.32" shape="4.92,-5.23 3.55,-3.89 0.97,-2.26 -1.54,-1.58 -3.98,-1.84 -6.34,-3.05 -8.63,-5.21"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="6.09" length="9.25" width="3.32" shape="-1.31,-11.49 -0.17,-10.35 0.94,-9.61 2.03,-9.27 3.10,-9.32 4.16,-9.78 5.19,-10.63 6.20,-11.87"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="13.58" length="18.48" width="3.32" shape="-1.31,-11.49 9.94,3.04"/>
-        <lane id=":C_8_1" index="1" speed="13.58" length="18.48" width="3.32" shape="-3.83,-9.32 7.56,5.36"/>
-    </edge>
-    <edge id=":C_10" function="internal">
-        <lane id=":C_10_0" index="0" speed="11.17" length="21.73" width="3.32" shape="-3.83,-9.32 -2.21,-7.00 -1.16,-4.49 -0.70,-1.79 -0.82,1.09 -1.52,4.16 -2.81,7.41 -4.67,10.85"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="8.92" length="13.57" width="3.32" shape="-7.50,9.13 -6.89,7.75 -6.65,6.24 -6.79,4.62 -7.31,2.88 -8.21,1.03 -9.49,-0.95 -11.15,-3.05"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="13.58" length="25.08" width="3.32" shape="-7.50,9.13 6.20,-11.87"/>
+        <lane id=":C_5_0" index="0" speed="9.06" length="6.23" width="3.32" shape="8.93,-9.99 6.20,-6.46 4.92,-5.23"/>
     </edge>
     <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="8.45" length="6.63" width="3.32" shape="-7.50,9.13 -5.43,6.16 -3.34,4.00"/>
+        <lane id=":C_13_0" index="0" speed="9.06" length="15.82" width="3.32" shape="4.92,-5.23 3.55,-3.89 0.97,-2.26 -1.54,-1.58 -3.98,-1.84 -6.34,-3.05 -8.63,-5.21"/>
     </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="8.45" length="12.32" width="3.32" shape="-3.34,4.00 -1.21,2.65 0.94,2.11 3.12,2.38 5.33,3.47 7.56,5.36"/>
+    <edge id=":C_6" function="internal">
+        <lane id=":C_6_0" index="0" speed="6.09" length="9.25" width="3.32" shape="-1.31,-11.49 -0.17,-10.35 0.94,-9.61 2.03,-9.27 3.10,-9.32 4.16,-9.78 5.19,-10.63 6.20,-11.87"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="13.58" length="18.48" width="3.32" shape="-1.31,-11.49 9.94,3.04"/>
+        <lane id=":C_7_1" index="1" speed="13.58" length="18.48" width="3.32" shape="-3.83,-9.32 7.56,5.36"/>
+    </edge>
+    <edge id=":C_9" function="internal">
+        <lane id=":C_9_0" index="0" speed="11.17" length="21.73" width="3.32" shape="-3.83,-9.32 -2.21,-7.00 -1.16,-4.49 -0.70,-1.79 -0.82,1.09 -1.52,4.16 -2.81,7.41 -4.67,10.85"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="9.51" length="15.54" width="3.32" shape="-7.50,9.13 -6.39,6.97 -5.70,4.85 -5.44,2.77 -5.60,0.72 -6.19,-1.29 -7.20,-3.27 -8.63,-5.21"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="13.58" length="25.08" width="3.32" shape="-7.50,9.13 6.20,-11.87"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="8.45" length="6.63" width="3.32" shape="-7.50,9.13 -5.43,6.16 -3.34,4.00"/>
+    </edge>
+    <edge id=":C_14" function="internal">
+        <lane id=":C_14_0" index="0" speed="8.45" length="12.32" width="3.32" shape="-3.34,4.00 -1.21,2.65 0.94,2.11 3.12,2.38 5.33,3.47 7.56,5.36"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="13.58" length="3.59" width="3.32" shape="-20.28,-13.70 -20.72,-14.20 -21.06,-14.58 -21.36,-14.87 -21.66,-15.12 -22.01,-15.35 -22.46,-15.61 -23.04,-15.93"/>
+        <lane id=":F_0_0" index="0" speed="13.58" length="12.19" width="3.32" shape="-14.90,-12.52 -16.26,-13.94 -17.60,-15.01 -18.94,-15.84 -20.33,-16.52 -21.81,-17.18 -23.43,-17.89 -25.21,-18.79"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="13.58" length="1.81" width="3.32" shape="-17.76,-15.86 -16.02,-16.35"/>
+        <lane id=":F_1_0" index="0" speed="13.58" length="12.17" width="3.32" shape="-14.90,-12.52 -22.82,-21.76"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
@@ -114,14 +113,13 @@
         <lane id="A1_in_1" index="1" speed="13.58" length="198.19" width="3.32" shape="-132.85,-159.77 -3.83,-9.32"/>
     </edge>
     <edge id="A1_out" from="C" to="F" priority="2" shape="-1.14,0.98 -15.02,-15.21">
-        <lane id="A1_out_0" index="0" speed="13.58" length="14.03" width="3.32" shape="-11.15,-3.05 -20.28,-13.70"/>
-        <lane id="A1_out_1" index="1" speed="13.58" length="14.03" width="3.32" shape="-8.63,-5.21 -17.76,-15.86"/>
+        <lane id="A1_out_0" index="0" speed="13.58" length="9.63" width="3.32" shape="-8.63,-5.21 -14.90,-12.52"/>
     </edge>
-    <edge id="A1_out1" from="F" to="A1o" priority="2" shape="-13.76,-16.29 -136.39,-156.74">
-        <lane id="A1_out1_0" index="0" speed="13.58" length="184.92" width="3.32" shape="-16.02,-16.35 -137.64,-155.65"/>
+    <edge id="A1_out1" from="F" to="A1o" priority="2">
+        <lane id="A1_out1_0" index="0" speed="13.58" length="176.39" width="3.32" shape="-22.82,-21.76 -137.65,-155.66"/>
     </edge>
-    <edge id="A1_out2" from="F" to="A1f" priority="2" shape="-16.28,-14.13 -179.38,-103.23">
-        <lane id="A1_out2_0" index="0" speed="13.58" length="179.06" width="3.32" shape="-23.04,-15.93 -180.18,-101.77"/>
+    <edge id="A1_out2" from="F" to="A1f" priority="2">
+        <lane id="A1_out2_0" index="0" speed="13.58" length="175.77" width="3.32" shape="-25.21,-18.79 -180.16,-101.77"/>
     </edge>
     <edge id="A2_in" from="A2" to="C" priority="3">
         <lane id="A2_in_0" index="0" speed="13.58" length="171.84" width="3.32" shape="106.70,-151.31 8.93,-9.99"/>
@@ -139,68 +137,65 @@
     </edge>
 
     <junction id="A0" type="dead_end" x="-103.24" y="169.48" incLanes="A0_out_0" intLanes="" shape="-103.24,169.48 -100.40,171.21 -103.24,169.48"/>
-    <junction id="A1f" type="dead_end" x="-179.38" y="-103.23" incLanes="A1_out2_0" intLanes="" shape="-180.97,-100.32 -179.38,-103.23"/>
+    <junction id="A1f" type="dead_end" x="-179.38" y="-103.23" incLanes="A1_out2_0" intLanes="" shape="-180.95,-100.30 -179.38,-103.23"/>
     <junction id="A1i" type="dead_end" x="-134.11" y="-158.69" incLanes="" intLanes="" shape="-134.11,-158.69 -129.07,-163.01"/>
-    <junction id="A1o" type="dead_end" x="-136.39" y="-156.74" incLanes="A1_out1_0" intLanes="" shape="-138.89,-154.56 -136.39,-156.74"/>
+    <junction id="A1o" type="dead_end" x="-136.39" y="-156.74" incLanes="A1_out1_0" intLanes="" shape="-138.91,-154.58 -136.39,-156.74"/>
     <junction id="A2" type="dead_end" x="105.33" y="-152.25" incLanes="A2_out_0" intLanes="" shape="105.33,-152.25 102.60,-154.14 105.33,-152.25"/>
     <junction id="A3" type="dead_end" x="141.75" y="144.99" incLanes="A3_out_0 A3_out_1" intLanes="" shape="141.75,144.99 146.50,140.35 141.75,144.99"/>
-    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A3_in_0 A3_in_1 A2_in_0 A1_in_0 A1_in_1 A0_in_0" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_14_0 :C_7_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0 :C_15_0" shape="1.63,11.16 11.12,1.88 9.74,0.18 8.85,-1.57 8.46,-3.36 8.57,-5.21 9.18,-7.10 10.29,-9.04 4.83,-12.82 3.28,-11.33 2.47,-11.11 1.65,-11.24 0.81,-11.73 -0.05,-12.57 -12.41,-1.97 -10.74,0.16 -9.50,2.12 -8.70,3.91 -8.33,5.53 -8.41,6.98 -8.92,8.26 -3.25,11.72 -1.78,10.14 -0.99,9.87 -0.16,9.95 0.71,10.38">
-        <request index="0"  response="00000000100000" foes="00010000100000" cont="0"/>
-        <request index="1"  response="11100001100000" foes="11110001100000" cont="0"/>
-        <request index="2"  response="11100001100000" foes="11110001100000" cont="0"/>
-        <request index="3"  response="11001111100000" foes="11001111100000" cont="0"/>
-        <request index="4"  response="00000000000000" foes="00001100000000" cont="0"/>
-        <request index="5"  response="00000000000000" foes="10011100001111" cont="0"/>
-        <request index="6"  response="01000000000000" foes="01011100001110" cont="1"/>
-        <request index="7"  response="01000000000000" foes="01000000001000" cont="0"/>
-        <request index="8"  response="11000001110000" foes="11000001111000" cont="0"/>
-        <request index="9"  response="11000001110000" foes="11000001111000" cont="0"/>
-        <request index="10" response="11000001100111" foes="11000001100111" cont="0"/>
-        <request index="11" response="00000000000000" foes="00000000000110" cont="0"/>
-        <request index="12" response="00000000000000" foes="00011111001110" cont="0"/>
-        <request index="13" response="00000000100000" foes="00011100101110" cont="1"/>
+    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A3_in_0 A3_in_1 A2_in_0 A1_in_0 A1_in_1 A0_in_0" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_13_0 :C_6_0 :C_7_0 :C_7_1 :C_9_0 :C_10_0 :C_11_0 :C_14_0" shape="1.63,11.16 11.12,1.88 9.74,0.18 8.85,-1.57 8.46,-3.36 8.57,-5.21 9.18,-7.10 10.29,-9.04 4.83,-12.82 3.28,-11.33 2.47,-11.11 1.65,-11.24 0.81,-11.73 -0.05,-12.57 -9.89,-4.13 -8.48,-2.17 -7.57,-0.17 -7.16,1.87 -7.25,3.96 -7.83,6.09 -8.92,8.26 -3.25,11.72 -1.78,10.14 -0.99,9.87 -0.16,9.95 0.71,10.38">
+        <request index="0"  response="0000000010000" foes="0001000010000" cont="0"/>
+        <request index="1"  response="1110000110000" foes="1111000110000" cont="0"/>
+        <request index="2"  response="1100111110000" foes="1100111110000" cont="0"/>
+        <request index="3"  response="0000000000000" foes="0000110000000" cont="0"/>
+        <request index="4"  response="0000000000000" foes="1001110000111" cont="0"/>
+        <request index="5"  response="0110000000000" foes="0111110000110" cont="1"/>
+        <request index="6"  response="0100000000000" foes="0100000000100" cont="0"/>
+        <request index="7"  response="1100000111000" foes="1100000111100" cont="0"/>
+        <request index="8"  response="1100000111000" foes="1100000111100" cont="0"/>
+        <request index="9"  response="1100000110011" foes="1100000110011" cont="0"/>
+        <request index="10" response="0000000000000" foes="0000000100010" cont="0"/>
+        <request index="11" response="0000000000000" foes="0001111100110" cont="0"/>
+        <request index="12" response="0000000010000" foes="0001110010110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="-15.02" y="-15.21" incLanes="A1_out_0 A1_out_1" intLanes=":F_0_0 :F_1_0" shape="-21.54,-12.62 -16.50,-16.94 -14.77,-17.45 -17.27,-15.26 -17.38,-15.00 -18.02,-15.23 -19.04,-15.70 -20.45,-16.42 -22.24,-17.39 -23.84,-14.47 -22.88,-13.93 -22.56,-13.70 -22.28,-13.44 -21.96,-13.09">
+    <junction id="F" type="priority" x="-15.02" y="-15.21" incLanes="A1_out_0" intLanes=":F_0_0 :F_1_0" shape="-16.16,-11.44 -13.64,-13.60 -21.56,-22.84 -24.08,-20.68 -24.43,-20.25 -26.00,-17.32 -23.77,-16.25 -22.03,-15.56 -20.58,-15.00 -19.25,-14.30 -17.83,-13.20">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_14_0" type="internal" x="4.92" y="-5.23" incLanes=":C_6_0 A0_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0"/>
-    <junction id=":C_15_0" type="internal" x="-3.34" y="4.00" incLanes=":C_13_0 A2_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_8_0 :C_8_1 :C_10_0"/>
+    <junction id=":C_13_0" type="internal" x="4.92" y="-5.23" incLanes=":C_5_0 A0_in_0" intLanes=":C_1_0 :C_2_0 :C_7_0 :C_7_1 :C_9_0 :C_10_0 :C_11_0"/>
+    <junction id=":C_14_0" type="internal" x="-3.34" y="4.00" incLanes=":C_12_0 A2_in_0" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_7_0 :C_7_1 :C_9_0"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_11_0" dir="r" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_12_0" dir="s" state="M"/>
-    <connection from="A0_in" to="A3_out" fromLane="0" toLane="1" via=":C_13_0" dir="l" state="m"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_7_0" dir="r" state="m"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" dir="s" state="m"/>
-    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_8_1" dir="s" state="m"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="0" via=":C_10_0" dir="l" state="m"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_10_0" dir="r" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_11_0" dir="s" state="M"/>
+    <connection from="A0_in" to="A3_out" fromLane="0" toLane="1" via=":C_12_0" dir="l" state="m"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_6_0" dir="r" state="m"/>
+    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_7_0" dir="s" state="m"/>
+    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_7_1" dir="s" state="m"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="0" via=":C_9_0" dir="l" state="m"/>
     <connection from="A1_out" to="A1_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A1_out" to="A1_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_4_0" dir="r" state="M"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_5_0" dir="s" state="M"/>
-    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_6_0" dir="l" state="m"/>
+    <connection from="A1_out" to="A1_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_3_0" dir="r" state="M"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_4_0" dir="s" state="M"/>
+    <connection from="A2_in" to="A1_out" fromLane="0" toLane="0" via=":C_5_0" dir="l" state="m"/>
     <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_0_0" dir="r" state="m"/>
     <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_1_0" dir="s" state="m"/>
-    <connection from="A3_in" to="A1_out" fromLane="1" toLane="1" via=":C_1_1" dir="s" state="m"/>
-    <connection from="A3_in" to="A2_out" fromLane="1" toLane="0" via=":C_3_0" dir="l" state="m"/>
+    <connection from="A3_in" to="A2_out" fromLane="1" toLane="0" via=":C_2_0" dir="l" state="m"/>
 
     <connection from=":C_0" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_1" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_4" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_5" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_6" to="A1_out" fromLane="0" toLane="1" via=":C_14_0" dir="l" state="m"/>
-    <connection from=":C_14" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_7" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_8" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_10" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_11" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_12" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_13" to="A3_out" fromLane="0" toLane="1" via=":C_15_0" dir="l" state="m"/>
-    <connection from=":C_15" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_3" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_4" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_5" to="A1_out" fromLane="0" toLane="0" via=":C_13_0" dir="l" state="m"/>
+    <connection from=":C_13" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_6" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_7" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_7" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_9" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_10" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_11" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_12" to="A3_out" fromLane="0" toLane="1" via=":C_14_0" dir="l" state="m"/>
+    <connection from=":C_14" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":F_0" to="A1_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A1_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

@@ -60,54 +60,53 @@
         <lane id=":C_1_1" index="1" speed="12.53" length="20.51" width="3.14" shape="2.29,10.53 0.56,7.21 -0.64,4.56 -1.51,2.30 -2.24,0.18 -3.04,-2.11 -4.10,-4.83 -5.63,-8.25"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="10.05" length="9.11" width="3.14" shape="2.29,10.53 1.04,7.66 0.53,4.87 0.73,2.18 0.88,1.76"/>
-    </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="10.05" length="12.58" width="3.14" shape="0.88,1.76 1.67,-0.41 3.32,-2.91 5.71,-5.32 8.81,-7.64"/>
-    </edge>
-    <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="7.69" length="12.28" width="3.14" shape="10.53,-5.01 9.41,-4.05 8.66,-2.89 8.27,-1.51 8.26,0.07 8.61,1.86 9.33,3.86 10.41,6.07"/>
-    </edge>
-    <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="12.53" length="23.65" width="3.14" shape="10.53,-5.01 8.64,-3.58 6.55,-1.71 4.22,0.46 1.63,2.83 -1.26,5.27 -4.47,7.66 -8.03,9.87"/>
-        <lane id=":C_5_1" index="1" speed="12.53" length="23.65" width="3.14" shape="10.53,-5.01 -9.56,7.13"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="8.86" length="8.65" width="3.14" shape="10.53,-5.01 7.46,-3.28 4.65,-2.29 2.51,-2.07"/>
-    </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="8.86" length="10.87" width="3.14" shape="2.51,-2.07 2.09,-2.02 -0.22,-2.49 -2.28,-3.68 -4.08,-5.60 -5.63,-8.25"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="6.82" length="11.09" width="3.14" shape="0.04,-10.94 1.02,-9.18 2.09,-7.85 3.25,-6.95 4.50,-6.48 5.85,-6.44 7.29,-6.82 8.81,-7.64"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="12.53" length="20.04" width="3.14" shape="0.04,-10.94 1.71,-7.62 3.12,-5.15 4.40,-3.21 5.66,-1.45 7.00,0.46 8.55,2.85 10.41,6.07"/>
-        <lane id=":C_9_1" index="1" speed="12.53" length="20.04" width="3.14" shape="-2.80,-9.59 -1.12,-6.26 0.30,-3.77 1.60,-1.80 2.87,-0.01 4.23,1.92 5.79,4.34 7.66,7.58"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="9.71" length="4.77" width="3.14" shape="-2.80,-9.59 -1.75,-6.74 -1.51,-5.03"/>
-    </edge>
-    <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" speed="9.71" length="15.55" width="3.14" shape="-1.51,-5.03 -1.37,-4.05 -1.67,-1.50 -2.63,0.89 -4.27,3.12 -6.58,5.20 -9.56,7.13"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="7.18" length="10.66" width="3.14" shape="-12.61,1.64 -10.94,0.58 -9.63,-0.53 -8.68,-1.70 -8.09,-2.92 -7.86,-4.20 -7.99,-5.53 -8.47,-6.91"/>
-    </edge>
-    <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="12.53" length="23.38" width="3.14" shape="-12.61,1.64 -8.90,-0.26 -5.28,-1.85 -1.83,-3.19 1.37,-4.37 4.26,-5.45 6.77,-6.52 8.81,-7.64"/>
+        <lane id=":C_3_0" index="0" speed="9.91" length="11.26" width="3.14" shape="2.29,10.53 1.03,7.66 0.47,4.91 0.61,2.26 1.45,-0.27"/>
     </edge>
     <edge id=":C_14" function="internal">
-        <lane id=":C_14_0" index="0" speed="9.76" length="5.10" width="3.14" shape="-11.08,4.39 -7.52,2.67 -6.43,2.34"/>
+        <lane id=":C_14_0" index="0" speed="9.91" length="9.75" width="3.14" shape="1.45,-0.27 2.99,-2.70 5.23,-5.01 8.16,-7.21"/>
     </edge>
-    <edge id=":C_18" function="internal">
-        <lane id=":C_18_0" index="0" speed="9.76" length="16.63" width="3.14" shape="-6.43,2.34 -4.25,1.68 -1.27,1.42 1.41,1.88 3.79,3.05 5.87,4.96 7.66,7.58"/>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="8.15" length="13.91" width="3.14" shape="9.88,-4.58 8.23,-3.28 7.02,-1.84 6.26,-0.25 5.95,1.49 6.07,3.37 6.64,5.40 7.66,7.58"/>
+    </edge>
+    <edge id=":C_5" function="internal">
+        <lane id=":C_5_0" index="0" speed="12.53" length="22.88" width="3.14" shape="9.88,-4.58 8.03,-3.17 6.03,-1.37 3.82,0.72 1.37,3.00 -1.39,5.35 -4.50,7.68 -8.03,9.87"/>
+        <lane id=":C_5_1" index="1" speed="12.53" length="22.88" width="3.14" shape="9.88,-4.58 -9.56,7.13"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="8.73" length="8.04" width="3.14" shape="9.88,-4.58 6.98,-2.97 4.31,-2.07 2.41,-1.93"/>
+    </edge>
+    <edge id=":C_15" function="internal">
+        <lane id=":C_15_0" index="0" speed="8.73" length="10.86" width="3.14" shape="2.41,-1.93 1.87,-1.89 -0.34,-2.41 -2.33,-3.65 -4.10,-5.59 -5.63,-8.25"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="6.65" length="10.51" width="3.14" shape="0.04,-10.94 1.01,-9.17 2.04,-7.81 3.13,-6.87 4.29,-6.34 5.52,-6.22 6.81,-6.51 8.16,-7.21"/>
+    </edge>
+    <edge id=":C_9" function="internal">
+        <lane id=":C_9_0" index="0" speed="12.53" length="20.02" width="3.14" shape="0.04,-10.94 7.66,7.58"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="9.71" length="4.77" width="3.14" shape="-2.80,-9.59 -1.75,-6.74 -1.51,-5.03"/>
+    </edge>
+    <edge id=":C_16" function="internal">
+        <lane id=":C_16_0" index="0" speed="9.71" length="15.55" width="3.14" shape="-1.51,-5.03 -1.37,-4.05 -1.67,-1.50 -2.63,0.89 -4.27,3.12 -6.58,5.20 -9.56,7.13"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="7.18" length="10.66" width="3.14" shape="-12.61,1.64 -10.94,0.58 -9.63,-0.53 -8.68,-1.70 -8.09,-2.92 -7.86,-4.20 -7.99,-5.53 -8.47,-6.91"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="12.53" length="22.62" width="3.14" shape="-12.61,1.64 -8.93,-0.24 -5.41,-1.76 -2.09,-3.02 0.98,-4.11 3.74,-5.11 6.15,-6.11 8.16,-7.21"/>
+    </edge>
+    <edge id=":C_13" function="internal">
+        <lane id=":C_13_0" index="0" speed="9.76" length="5.12" width="3.14" shape="-11.08,4.39 -7.52,2.67 -6.40,2.34"/>
+    </edge>
+    <edge id=":C_17" function="internal">
+        <lane id=":C_17_0" index="0" speed="9.76" length="16.61" width="3.14" shape="-6.40,2.34 -4.25,1.68 -1.27,1.42 1.41,1.88 3.79,3.05 5.87,4.96 7.66,7.58"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="9.00" length="3.81" width="3.14" shape="15.22,14.83 15.56,15.44 15.85,15.91 16.11,16.27 16.40,16.57 16.76,16.84 17.21,17.14 17.81,17.50"/>
+        <lane id=":F_0_0" index="0" speed="12.53" length="9.10" width="3.14" shape="11.19,14.01 12.06,15.41 12.87,16.37 13.68,17.03 14.57,17.51 15.59,17.96 16.82,18.51 18.31,19.30"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="12.53" length="1.98" width="3.14" shape="12.47,16.34 11.70,18.16"/>
+        <lane id=":F_1_0" index="0" speed="12.53" length="9.08" width="3.14" shape="11.19,14.01 15.57,21.98"/>
     </edge>
 
     <edge id="A0_in" from="A0i" to="C" priority="3" shape="95.55,177.13 -1.31,0.72">
@@ -115,14 +114,13 @@
         <lane id="A0_in_1" index="1" speed="12.53" length="190.92" width="3.14" shape="94.17,177.89 2.29,10.53"/>
     </edge>
     <edge id="A0_out" from="C" to="F" priority="3" shape="1.31,-0.72 10.96,16.85">
-        <lane id="A0_out_0" index="0" speed="12.53" length="9.99" width="3.14" shape="10.41,6.07 15.22,14.83"/>
-        <lane id="A0_out_1" index="1" speed="12.53" length="9.99" width="3.14" shape="7.66,7.58 12.47,16.34"/>
+        <lane id="A0_out_0" index="0" speed="12.53" length="7.34" width="3.14" shape="7.66,7.58 11.19,14.01"/>
     </edge>
-    <edge id="A0_out1" from="F" to="A0o" priority="3" shape="9.59,17.61 98.18,175.69">
-        <lane id="A0_out1_0" index="0" speed="12.53" length="179.70" width="3.14" shape="11.70,18.16 99.55,174.92"/>
+    <edge id="A0_out1" from="F" to="A0o" priority="3">
+        <lane id="A0_out1_0" index="0" speed="12.53" length="174.50" width="3.14" shape="15.57,21.98 99.56,174.93"/>
     </edge>
-    <edge id="A0_out2" from="F" to="A0f" priority="3" shape="12.34,16.09 167.64,107.88">
-        <lane id="A0_out2_0" index="0" speed="12.53" length="174.97" width="3.14" shape="17.81,17.50 168.44,106.53"/>
+    <edge id="A0_out2" from="F" to="A0f" priority="3">
+        <lane id="A0_out2_0" index="0" speed="12.53" length="173.62" width="3.14" shape="18.31,19.30 168.43,106.52"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
         <lane id="A1_in_0" index="0" speed="12.53" length="165.08" width="3.14" shape="-156.78,82.06 -12.61,1.64"/>
@@ -141,67 +139,67 @@
         <lane id="A2_out_1" index="1" speed="12.53" length="224.08" width="3.14" shape="-5.63,-8.25 -101.33,-210.87"/>
     </edge>
     <edge id="A3_in" from="A3" to="C" priority="2">
-        <lane id="A3_in_0" index="0" speed="12.53" length="230.59" width="3.14" shape="203.55,-131.17 10.53,-5.01"/>
+        <lane id="A3_in_0" index="0" speed="12.53" length="231.37" width="3.14" shape="203.55,-131.17 9.88,-4.58"/>
     </edge>
     <edge id="A3_out" from="C" to="A3" priority="2">
-        <lane id="A3_out_0" index="0" speed="12.53" length="230.59" width="3.14" shape="8.81,-7.64 201.83,-133.79"/>
+        <lane id="A3_out_0" index="0" speed="12.53" length="231.37" width="3.14" shape="8.16,-7.21 201.83,-133.79"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="38" state="GGGgrrrrGGGgrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrr"/>
-        <phase duration="37" state="rrrrGGGgrrrrGGg"/>
-        <phase duration="3"  state="rrrryyygrrrryyg"/>
-        <phase duration="6"  state="rrrrrrrGrrrrrrG"/>
-        <phase duration="3"  state="rrrrrrryrrrrrry"/>
+        <phase duration="33" state="GGGgrrrrGGgrrr"/>
+        <phase duration="3"  state="yyygrrrryygrrr"/>
+        <phase duration="6"  state="rrrGrrrrrrGrrr"/>
+        <phase duration="3"  state="rrryrrrrrryrrr"/>
+        <phase duration="33" state="rrrrGGGgrrrGGg"/>
+        <phase duration="3"  state="rrrryyygrrryyg"/>
+        <phase duration="6"  state="rrrrrrrGrrrrrG"/>
+        <phase duration="3"  state="rrrrrrryrrrrry"/>
     </tlLogic>
 
-    <junction id="A0f" type="dead_end" x="167.64" y="107.88" incLanes="A0_out2_0" intLanes="" shape="169.24,105.18 167.64,107.88"/>
+    <junction id="A0f" type="dead_end" x="167.64" y="107.88" incLanes="A0_out2_0" intLanes="" shape="169.22,105.16 167.64,107.88"/>
     <junction id="A0i" type="dead_end" x="95.55" y="177.13" incLanes="" intLanes="" shape="95.55,177.13 90.05,180.15"/>
-    <junction id="A0o" type="dead_end" x="98.18" y="175.69" incLanes="A0_out1_0" intLanes="" shape="100.92,174.15 98.18,175.69"/>
+    <junction id="A0o" type="dead_end" x="98.18" y="175.69" incLanes="A0_out1_0" intLanes="" shape="100.93,174.18 98.18,175.69"/>
     <junction id="A1" type="dead_end" x="-154.49" y="86.17" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-154.49,86.17 -151.43,91.65 -154.49,86.17"/>
     <junction id="A2" type="dead_end" x="-99.91" y="-211.54" incLanes="A2_out_0 A2_out_1" intLanes="" shape="-99.91,-211.54 -105.59,-208.86 -99.91,-211.54"/>
     <junction id="A3" type="dead_end" x="202.69" y="-132.48" incLanes="A3_out_0" intLanes="" shape="202.69,-132.48 200.97,-135.11 202.69,-132.48"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A3_in_0 A2_in_0 A2_in_1 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_15_0 :C_4_0 :C_5_0 :C_5_1 :C_16_0 :C_8_0 :C_9_0 :C_9_1 :C_17_0 :C_12_0 :C_13_0 :C_18_0" shape="-1.84,12.80 11.79,5.31 10.74,3.17 10.08,1.28 9.82,-0.35 9.95,-1.72 10.47,-2.84 11.39,-3.69 7.96,-8.95 5.46,-8.08 4.33,-8.31 3.29,-8.97 2.34,-10.07 1.46,-11.61 -9.89,-6.24 -9.52,-3.91 -9.91,-2.81 -10.68,-1.74 -11.84,-0.71 -13.38,0.27 -7.26,11.24 -5.11,10.55 -4.16,10.66 -3.30,11.07 -2.53,11.78">
-        <request index="0"  response="000000000000000" foes="000000001100000" cont="0"/>
-        <request index="1"  response="100000000000000" foes="111100011100000" cont="0"/>
-        <request index="2"  response="100000010000000" foes="111100011100000" cont="0"/>
-        <request index="3"  response="100011110000000" foes="110011111100000" cont="1"/>
-        <request index="4"  response="000011000000000" foes="000011000000000" cont="0"/>
-        <request index="5"  response="000111000001111" foes="100111000001111" cont="0"/>
-        <request index="6"  response="000111000001111" foes="100111000001111" cont="0"/>
-        <request index="7"  response="010111000001110" foes="010111000001110" cont="1"/>
-        <request index="8"  response="000000000000000" foes="010000000001000" cont="0"/>
-        <request index="9"  response="000000010000000" foes="110000011111000" cont="0"/>
-        <request index="10" response="100000010000000" foes="110000011111000" cont="0"/>
-        <request index="11" response="100000010000110" foes="110000011100110" cont="1"/>
-        <request index="12" response="000000000000110" foes="000000000000110" cont="0"/>
-        <request index="13" response="000111100001110" foes="000111110001110" cont="0"/>
-        <request index="14" response="000111001101110" foes="000111001101110" cont="1"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A3_in_0 A2_in_0 A2_in_1 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_14_0 :C_4_0 :C_5_0 :C_5_1 :C_15_0 :C_8_0 :C_9_0 :C_16_0 :C_11_0 :C_12_0 :C_17_0" shape="-1.84,12.80 9.04,6.82 8.08,4.71 7.61,2.77 7.65,1.00 8.18,-0.60 9.21,-2.02 10.74,-3.27 7.30,-8.52 5.16,-7.89 4.17,-8.20 3.22,-8.92 2.32,-10.06 1.46,-11.61 -9.89,-6.24 -9.52,-3.91 -9.91,-2.81 -10.68,-1.74 -11.84,-0.71 -13.38,0.27 -7.26,11.24 -5.11,10.55 -4.16,10.66 -3.30,11.07 -2.53,11.78">
+        <request index="0"  response="00000000000000" foes="00000001100000" cont="0"/>
+        <request index="1"  response="10000000000000" foes="11110011100000" cont="0"/>
+        <request index="2"  response="10000010000000" foes="11110011100000" cont="0"/>
+        <request index="3"  response="10001110000000" foes="11001111100000" cont="1"/>
+        <request index="4"  response="00001000000000" foes="10001000000000" cont="0"/>
+        <request index="5"  response="00011000001111" foes="10011000001111" cont="0"/>
+        <request index="6"  response="00011000001111" foes="10011000001111" cont="0"/>
+        <request index="7"  response="01011000001110" foes="01011000001110" cont="1"/>
+        <request index="8"  response="00000000000000" foes="01000000001000" cont="0"/>
+        <request index="9"  response="10000010000000" foes="11000011111000" cont="0"/>
+        <request index="10" response="10000010000110" foes="11000011100110" cont="1"/>
+        <request index="11" response="00000000000110" foes="00000000000110" cont="0"/>
+        <request index="12" response="00011100001110" foes="00011110001110" cont="0"/>
+        <request index="13" response="00011001111110" foes="00011001111110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="10.96" y="16.85" incLanes="A0_out_0 A0_out_1" intLanes=":F_0_0 :F_1_0" shape="10.33,18.93 13.07,17.40 13.18,16.98 13.69,17.11 14.50,17.46 15.61,18.04 17.01,18.85 18.61,16.15 17.69,15.57 17.40,15.31 17.15,15.01 16.90,14.61 16.60,14.07 11.09,17.10">
+    <junction id="F" type="priority" x="10.96" y="16.85" incLanes="A0_out_0" intLanes=":F_0_0 :F_1_0" shape="14.19,22.73 16.94,21.22 17.52,20.66 19.09,17.94 16.29,16.62 15.26,16.17 14.35,15.59 13.48,14.69 12.57,13.26 9.82,14.77">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_15_0" type="internal" x="0.88" y="1.76" incLanes=":C_3_0 A2_in_0 A2_in_1" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_14_0"/>
-    <junction id=":C_16_0" type="internal" x="2.51" y="-2.07" incLanes=":C_7_0 A1_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0"/>
-    <junction id=":C_17_0" type="internal" x="-1.51" y="-5.03" incLanes=":C_11_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_14_0"/>
-    <junction id=":C_18_0" type="internal" x="-6.43" y="2.34" incLanes=":C_14_0 A3_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0"/>
+    <junction id=":C_14_0" type="internal" x="1.45" y="-0.27" incLanes=":C_3_0 A2_in_0" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_12_0 :C_13_0"/>
+    <junction id=":C_15_0" type="internal" x="2.41" y="-1.93" incLanes=":C_7_0 A1_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_10_0 :C_11_0 :C_12_0"/>
+    <junction id=":C_16_0" type="internal" x="-1.51" y="-5.03" incLanes=":C_10_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_12_0 :C_13_0"/>
+    <junction id=":C_17_0" type="internal" x="-6.40" y="2.34" incLanes=":C_13_0 A3_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_10_0"/>
 
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="O"/>
     <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
     <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="O"/>
     <connection from="A0_in" to="A3_out" fromLane="1" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
     <connection from="A0_out" to="A0_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A0_out" to="A0_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_14_0" tl="C" linkIndex="14" dir="l" state="o"/>
+    <connection from="A0_out" to="A0_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_11_0" tl="C" linkIndex="11" dir="r" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="s" state="o"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="l" state="o"/>
     <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="O"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_10_0" tl="C" linkIndex="10" dir="l" state="o"/>
     <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
     <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
     <connection from="A3_in" to="A1_out" fromLane="0" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
@@ -210,22 +208,21 @@
     <connection from=":C_0" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_1" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A3_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
-    <connection from=":C_15" to="A3_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_3" to="A3_out" fromLane="0" toLane="0" via=":C_14_0" dir="l" state="m"/>
+    <connection from=":C_14" to="A3_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":C_4" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_5" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_5" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_7" to="A2_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
-    <connection from=":C_16" to="A2_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_7" to="A2_out" fromLane="0" toLane="1" via=":C_15_0" dir="l" state="m"/>
+    <connection from=":C_15" to="A2_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_9" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_9" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_11" to="A1_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
-    <connection from=":C_17" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_12" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_13" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_14" to="A0_out" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
-    <connection from=":C_18" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_10" to="A1_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
+    <connection from=":C_16" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_11" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_12" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_13" to="A0_out" fromLane="0" toLane="0" via=":C_17_0" dir="l" state="m"/>
+    <connection from=":C_17" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":F_0" to="A0_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A0_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

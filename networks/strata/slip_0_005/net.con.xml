@@ -1,5 +1,5 @@
 <!-- netgen strata slip_0_005: close_exits, nodes C,F -->
 <connections>
-    <connection from="A2_out" to="A2_out1" fromLane="1" toLane="0"/>
+    <connection from="A2_out" to="A2_out1" fromLane="0" toLane="0"/>
     <connection from="A2_out" to="A2_out2" fromLane="0" toLane="0"/>
 </connections>

@@ -53,34 +53,32 @@
     <location netOffset="0.00,0.00" convBoundary="-208.88,-159.44,164.84,202.59" origBoundary="-208.88,-159.44,164.84,202.59" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="7.04" length="9.85" width="3.40" shape="5.51,9.55 4.27,8.92 3.04,8.62 1.82,8.65 0.61,9.00 -0.59,9.68 -1.78,10.68 -2.96,12.02"/>
+        <lane id=":C_0_0" index="0" speed="6.61" length="8.57" width="3.40" shape="5.51,9.55 4.29,8.90 3.12,8.52 1.99,8.43 0.91,8.61 -0.12,9.07 -1.10,9.81 -2.03,10.83"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="13.91" length="24.24" width="3.40" shape="5.51,9.55 2.12,7.43 -0.87,5.58 -3.61,3.86 -6.21,2.11 -8.80,0.19 -11.50,-2.04 -14.42,-4.73"/>
-        <lane id=":C_1_1" index="1" speed="13.91" length="24.24" width="3.40" shape="7.33,6.68 3.98,4.58 1.06,2.80 -1.58,1.15 -4.06,-0.50 -6.55,-2.34 -9.17,-4.51 -12.07,-7.18"/>
+        <lane id=":C_1_0" index="0" speed="13.91" length="23.87" width="3.40" shape="7.33,6.68 3.79,4.40 0.43,2.19 -2.71,0.06 -5.58,-1.96 -8.12,-3.86 -10.30,-5.60 -12.07,-7.18"/>
     </edge>
-    <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="13.91" length="22.78" width="3.40" shape="-7.63,-11.79 -5.91,-10.27 -3.84,-8.69 -1.45,-7.01 1.25,-5.23 4.23,-3.32 7.48,-1.27 10.98,0.94"/>
-        <lane id=":C_3_1" index="1" speed="13.91" length="22.78" width="3.40" shape="-7.63,-11.79 -6.01,-10.11 -4.20,-8.12 -2.17,-5.88 0.14,-3.49 2.77,-1.02 5.76,1.44 9.16,3.81"/>
+    <edge id=":C_2" function="internal">
+        <lane id=":C_2_0" index="0" speed="13.91" length="22.78" width="3.40" shape="-7.63,-11.79 -5.91,-10.27 -3.84,-8.69 -1.45,-7.01 1.25,-5.23 4.23,-3.32 7.48,-1.27 10.98,0.94"/>
+        <lane id=":C_2_1" index="1" speed="13.91" length="22.78" width="3.40" shape="-7.63,-11.79 -6.01,-10.11 -4.20,-8.12 -2.17,-5.88 0.14,-3.49 2.77,-1.02 5.76,1.44 9.16,3.81"/>
+    </edge>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="10.50" length="11.10" width="3.40" shape="-7.63,-11.79 -4.91,-8.81 -2.96,-5.85 -1.78,-2.90 -1.73,-2.56"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="10.50" length="12.11" width="3.40" shape="-1.73,-2.56 -1.36,0.03 -1.71,2.94 -2.82,5.85 -4.70,8.73"/>
     </edge>
     <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="10.76" length="11.22" width="3.40" shape="-7.63,-11.79 -4.93,-8.79 -3.04,-5.75 -1.95,-2.69 -1.92,-2.34"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="10.76" length="13.21" width="3.40" shape="-1.92,-2.34 -1.66,0.41 -2.18,3.55 -3.51,6.71 -5.64,9.91"/>
+        <lane id=":C_5_0" index="0" speed="8.07" length="13.28" width="3.40" shape="-10.05,4.53 -9.02,2.93 -8.43,1.30 -8.28,-0.34 -8.57,-2.02 -9.29,-3.71 -10.46,-5.44 -12.07,-7.18"/>
     </edge>
     <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="7.73" length="12.11" width="3.40" shape="-10.98,5.71 -10.27,4.50 -9.96,3.20 -10.05,1.81 -10.54,0.32 -11.44,-1.27 -12.73,-2.95 -14.42,-4.73"/>
-        <lane id=":C_6_1" index="1" speed="9.10" length="17.17" width="3.40" shape="-8.31,7.81 -7.14,5.92 -6.54,3.95 -6.51,1.89 -7.04,-0.25 -8.15,-2.48 -9.82,-4.79 -12.07,-7.18"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="9.80" length="20.07" width="3.40" shape="-8.31,7.81 -6.01,5.26 -3.65,3.37 -1.22,2.14 1.28,1.57 3.84,1.66 6.46,2.40 9.16,3.81"/>
+        <lane id=":C_6_0" index="0" speed="9.50" length="18.80" width="3.40" shape="-7.38,6.63 -5.33,4.39 -3.17,2.77 -0.92,1.76 1.45,1.35 3.91,1.56 6.48,2.38 9.16,3.81"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="12.74" length="3.64" width="3.40" shape="-22.89,-12.89 -23.38,-13.36 -23.77,-13.71 -24.10,-13.97 -24.43,-14.19 -24.82,-14.38 -25.29,-14.59 -25.92,-14.84"/>
+        <lane id=":F_0_0" index="0" speed="13.91" length="11.82" width="3.40" shape="-17.55,-12.46 -19.02,-13.73 -20.41,-14.63 -21.77,-15.27 -23.16,-15.75 -24.65,-16.19 -26.29,-16.68 -28.16,-17.34"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="13.91" length="1.75" width="3.40" shape="-20.53,-15.34 -19.04,-16.23"/>
+        <lane id=":F_1_0" index="0" speed="13.91" length="11.80" width="3.40" shape="-17.55,-12.46 -26.05,-20.65"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
@@ -92,79 +90,72 @@
         <lane id="A0_out_1" index="1" speed="13.91" length="185.59" width="3.40" shape="9.16,3.81 165.75,103.42"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
-        <lane id="A1_in_0" index="0" speed="13.91" length="246.47" width="3.40" shape="-163.36,199.44 -10.98,5.71"/>
-        <lane id="A1_in_1" index="1" speed="13.91" length="246.47" width="3.40" shape="-160.69,201.54 -8.31,7.81"/>
+        <lane id="A1_in_0" index="0" speed="13.91" length="247.98" width="3.40" shape="-163.36,199.44 -10.05,4.53"/>
+        <lane id="A1_in_1" index="1" speed="13.91" length="247.98" width="3.40" shape="-160.69,201.54 -7.38,6.63"/>
     </edge>
     <edge id="A1_out" from="C" to="A1" priority="2">
-        <lane id="A1_out_0" index="0" speed="13.91" length="246.47" width="3.40" shape="-2.96,12.02 -155.34,205.74"/>
-        <lane id="A1_out_1" index="1" speed="13.91" length="246.47" width="3.40" shape="-5.64,9.91 -158.01,203.64"/>
+        <lane id="A1_out_0" index="0" speed="13.91" length="247.98" width="3.40" shape="-2.03,10.83 -155.34,205.74"/>
+        <lane id="A1_out_1" index="1" speed="13.91" length="247.98" width="3.40" shape="-4.70,8.73 -158.01,203.64"/>
     </edge>
     <edge id="A2_in" from="A2i" to="C" priority="3" shape="-163.37,-159.44 1.04,-1.08">
         <lane id="A2_in_0" index="0" speed="13.91" length="214.60" width="3.40" shape="-162.19,-160.66 -7.63,-11.79"/>
     </edge>
     <edge id="A2_out" from="C" to="F" priority="3" shape="-1.04,1.08 -17.94,-15.20">
-        <lane id="A2_out_0" index="0" speed="13.91" length="11.76" width="3.40" shape="-14.42,-4.73 -22.89,-12.89"/>
-        <lane id="A2_out_1" index="1" speed="13.91" length="11.76" width="3.40" shape="-12.07,-7.18 -20.53,-15.34"/>
+        <lane id="A2_out_0" index="0" speed="13.91" length="7.61" width="3.40" shape="-12.07,-7.18 -17.55,-12.46"/>
     </edge>
-    <edge id="A2_out1" from="F" to="A2o" priority="3" shape="-16.76,-16.42 -165.45,-157.28">
-        <lane id="A2_out1_0" index="0" speed="13.91" length="203.29" width="3.40" shape="-19.04,-16.23 -166.62,-156.05"/>
+    <edge id="A2_out1" from="F" to="A2o" priority="3">
+        <lane id="A2_out1_0" index="0" speed="13.91" length="195.19" width="3.40" shape="-26.05,-20.65 -166.63,-156.06"/>
     </edge>
-    <edge id="A2_out2" from="F" to="A2f" priority="3" shape="-19.12,-13.97 -208.88,-89.29">
-        <lane id="A2_out2_0" index="0" speed="13.91" length="197.52" width="3.40" shape="-25.92,-14.84 -209.51,-87.71"/>
+    <edge id="A2_out2" from="F" to="A2f" priority="3">
+        <lane id="A2_out2_0" index="0" speed="13.91" length="194.51" width="3.40" shape="-28.16,-17.34 -209.49,-87.71"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGGGgrrr"/>
-        <phase duration="3"  state="Gyyyyyrrr"/>
-        <phase duration="42" state="GrrrrrGGG"/>
-        <phase duration="3"  state="Grrrrryyy"/>
+        <phase duration="42" state="GGGGgrr"/>
+        <phase duration="3"  state="Gyyyyrr"/>
+        <phase duration="42" state="GrrrrGG"/>
+        <phase duration="3"  state="Grrrryy"/>
     </tlLogic>
 
     <junction id="A0" type="dead_end" x="164.84" y="104.85" incLanes="A0_out_0 A0_out_1" intLanes="" shape="164.84,104.85 168.49,99.11 164.84,104.85"/>
     <junction id="A1" type="dead_end" x="-159.35" y="202.59" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-159.35,202.59 -154.01,206.79 -159.35,202.59"/>
-    <junction id="A2f" type="dead_end" x="-208.88" y="-89.29" incLanes="A2_out2_0" intLanes="" shape="-210.13,-86.13 -208.88,-89.29"/>
+    <junction id="A2f" type="dead_end" x="-208.88" y="-89.29" incLanes="A2_out2_0" intLanes="" shape="-210.11,-86.12 -208.88,-89.29"/>
     <junction id="A2i" type="dead_end" x="-163.37" y="-159.44" incLanes="" intLanes="" shape="-163.37,-159.44 -161.01,-161.89"/>
-    <junction id="A2o" type="dead_end" x="-165.45" y="-157.28" incLanes="A2_out1_0" intLanes="" shape="-167.79,-154.81 -165.45,-157.28"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A2_in_0 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_3_0 :C_3_1 :C_9_0 :C_6_0 :C_6_1 :C_8_0" shape="4.59,10.98 11.89,-0.49 7.84,-2.96 4.75,-4.68 2.21,-6.10 -0.22,-7.67 -2.96,-9.82 -6.45,-13.01 -15.60,-3.51 -13.98,-1.80 -12.78,-0.23 -12.02,1.20 -11.69,2.49 -11.79,3.64 -12.32,4.66 -1.63,13.07 0.47,11.05 1.51,10.53 2.55,10.35 3.57,10.50">
-        <request index="0" response="000000000" foes="000000000" cont="0"/>
-        <request index="1" response="000000000" foes="111100000" cont="0"/>
-        <request index="2" response="000000000" foes="111100000" cont="0"/>
-        <request index="3" response="000000000" foes="100000000" cont="0"/>
-        <request index="4" response="000000000" foes="100000000" cont="0"/>
-        <request index="5" response="000000110" foes="100000110" cont="1"/>
-        <request index="6" response="000000110" foes="000000110" cont="0"/>
-        <request index="7" response="000000110" foes="000000110" cont="0"/>
-        <request index="8" response="000111110" foes="000111110" cont="0"/>
+    <junction id="A2o" type="dead_end" x="-165.45" y="-157.28" incLanes="A2_out1_0" intLanes="" shape="-167.81,-154.83 -165.45,-157.28"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A2_in_0 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_2_1 :C_7_0 :C_5_0 :C_6_0" shape="4.59,10.98 11.89,-0.49 7.84,-2.96 4.75,-4.68 2.21,-6.10 -0.22,-7.67 -2.96,-9.82 -6.45,-13.01 -13.25,-5.96 -11.73,-4.28 -10.69,-2.65 -10.14,-1.06 -10.07,0.50 -10.49,2.01 -11.39,3.48 -0.70,11.88 0.89,10.52 1.75,10.24 2.65,10.22 3.60,10.47">
+        <request index="0" response="0000000" foes="0000000" cont="0"/>
+        <request index="1" response="0000000" foes="1110000" cont="0"/>
+        <request index="2" response="0000000" foes="1000000" cont="0"/>
+        <request index="3" response="0000000" foes="1000000" cont="0"/>
+        <request index="4" response="0000010" foes="1000010" cont="1"/>
+        <request index="5" response="0000010" foes="0000010" cont="0"/>
+        <request index="6" response="0011110" foes="0011110" cont="0"/>
     </junction>
-    <junction id="F" type="priority" x="-17.94" y="-15.20" incLanes="A2_out_0 A2_out_1" intLanes=":F_0_0 :F_1_0" shape="-24.07,-11.67 -19.36,-16.56 -17.87,-17.47 -20.20,-15.00 -20.29,-14.70 -20.93,-14.84 -21.98,-15.17 -23.44,-15.70 -25.29,-16.42 -26.55,-13.26 -25.53,-12.83 -25.19,-12.64 -24.88,-12.41 -24.53,-12.10">
+    <junction id="F" type="priority" x="-17.94" y="-15.20" incLanes="A2_out_0" intLanes=":F_0_0 :F_1_0" shape="-18.73,-11.24 -16.37,-13.69 -24.87,-21.87 -27.23,-19.43 -27.55,-18.93 -28.78,-15.76 -26.52,-15.00 -24.77,-14.55 -23.31,-14.18 -21.95,-13.66 -20.49,-12.76">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_9_0" type="internal" x="-1.92" y="-2.34" incLanes=":C_5_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_1_1 :C_8_0"/>
+    <junction id=":C_7_0" type="internal" x="-1.73" y="-2.56" incLanes=":C_4_0 A0_in_1" intLanes=":C_1_0 :C_6_0"/>
 
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="O"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_6_0" tl="C" linkIndex="6" dir="r" state="o"/>
-    <connection from="A1_in" to="A2_out" fromLane="1" toLane="1" via=":C_6_1" tl="C" linkIndex="7" dir="r" state="o"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_8_0" tl="C" linkIndex="8" dir="l" state="o"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="1" via=":C_3_1" tl="C" linkIndex="4" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_5_0" tl="C" linkIndex="5" dir="l" state="o"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="r" state="o"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_6_0" tl="C" linkIndex="6" dir="l" state="o"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_2_0" tl="C" linkIndex="2" dir="s" state="O"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="1" via=":C_2_1" tl="C" linkIndex="3" dir="s" state="O"/>
+    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_4_0" tl="C" linkIndex="4" dir="l" state="o"/>
     <connection from="A2_out" to="A2_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A2_out" to="A2_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A2_out" to="A2_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
 
     <connection from=":C_0" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_1" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_3" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_5" to="A1_out" fromLane="0" toLane="1" via=":C_9_0" dir="l" state="m"/>
-    <connection from=":C_9" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_6" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_6" to="A2_out" fromLane="1" toLane="1" dir="r" state="M"/>
-    <connection from=":C_8" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_2" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_2" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_4" to="A1_out" fromLane="0" toLane="1" via=":C_7_0" dir="l" state="m"/>
+    <connection from=":C_7" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_5" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_6" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":F_0" to="A2_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A2_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

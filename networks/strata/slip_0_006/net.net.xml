@@ -53,33 +53,32 @@
     <location netOffset="0.00,0.00" convBoundary="-194.69,-156.34,213.93,105.66" origBoundary="-194.69,-156.34,213.93,105.66" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="15.95" length="17.02" width="3.54" shape="5.98,4.70 -10.98,7.22"/>
-        <lane id=":C_0_1" index="1" speed="15.95" length="17.02" width="3.54" shape="5.61,1.18 -11.11,3.69"/>
+        <lane id=":C_0_0" index="0" speed="15.95" length="17.18" width="3.54" shape="5.98,4.70 2.62,4.92 -0.25,4.86 -2.75,4.62 -4.96,4.29 -7.02,3.97 -9.04,3.73 -11.11,3.69"/>
+    </edge>
+    <edge id=":C_1" function="internal">
+        <lane id=":C_1_0" index="0" speed="10.78" length="3.95" width="3.54" shape="5.61,1.18 3.70,1.07 1.80,0.34"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="10.78" length="16.26" width="3.54" shape="1.80,0.34 -0.09,-1.01 -1.97,-2.99 -3.84,-5.60 -5.70,-8.83 -7.55,-12.68"/>
     </edge>
     <edge id=":C_2" function="internal">
-        <lane id=":C_2_0" index="0" speed="10.78" length="3.95" width="3.54" shape="5.61,1.18 3.70,1.07 1.80,0.34"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="10.78" length="16.26" width="3.54" shape="1.80,0.34 -0.09,-1.01 -1.97,-2.99 -3.84,-5.60 -5.70,-8.83 -7.55,-12.68"/>
+        <lane id=":C_2_0" index="0" speed="8.80" length="13.18" width="3.54" shape="-4.32,-14.11 -3.17,-11.79 -1.97,-9.84 -0.72,-8.28 0.59,-7.10 1.95,-6.30 3.38,-5.89 4.85,-5.86"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="8.80" length="13.18" width="3.54" shape="-4.32,-14.11 -3.17,-11.79 -1.97,-9.84 -0.72,-8.28 0.59,-7.10 1.95,-6.30 3.38,-5.89 4.85,-5.86"/>
+        <lane id=":C_3_0" index="0" speed="9.15" length="24.21" width="3.54" shape="-4.32,-14.11 -2.58,-9.52 -1.75,-5.61 -1.82,-2.39 -2.79,0.15 -4.66,2.01 -7.43,3.19 -11.11,3.69"/>
     </edge>
     <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="9.15" length="24.21" width="3.54" shape="-4.32,-14.11 -2.58,-9.52 -1.75,-5.61 -1.82,-2.39 -2.79,0.15 -4.66,2.01 -7.43,3.19 -11.11,3.69"/>
+        <lane id=":C_4_0" index="0" speed="6.00" length="9.55" width="3.54" shape="-11.48,-6.39 -9.78,-6.58 -8.47,-7.00 -7.52,-7.67 -6.96,-8.56 -6.78,-9.70 -6.98,-11.07 -7.55,-12.68"/>
     </edge>
     <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="6.00" length="9.55" width="3.54" shape="-11.48,-6.39 -9.78,-6.58 -8.47,-7.00 -7.52,-7.67 -6.96,-8.56 -6.78,-9.70 -6.98,-11.07 -7.55,-12.68"/>
-    </edge>
-    <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="15.95" length="16.47" width="3.54" shape="-11.48,-6.39 4.85,-5.86"/>
-        <lane id=":C_6_1" index="1" speed="15.95" length="16.47" width="3.54" shape="-11.35,-2.85 5.23,-2.34"/>
+        <lane id=":C_5_0" index="0" speed="15.95" length="16.47" width="3.54" shape="-11.48,-6.39 4.85,-5.86"/>
+        <lane id=":C_5_1" index="1" speed="15.95" length="16.47" width="3.54" shape="-11.35,-2.85 5.23,-2.34"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="8.45" length="4.01" width="3.54" shape="-21.07,7.60 -21.81,7.63 -22.38,7.68 -22.85,7.77 -23.26,7.91 -23.68,8.13 -24.16,8.45 -24.76,8.88"/>
+        <lane id=":F_0_0" index="0" speed="12.45" length="9.27" width="3.54" shape="-18.57,3.96 -20.23,4.12 -21.45,4.43 -22.40,4.91 -23.22,5.54 -24.06,6.33 -25.07,7.26 -26.41,8.33"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="15.95" length="2.29" width="3.54" shape="-21.20,4.06 -22.74,2.36"/>
+        <lane id=":F_1_0" index="0" speed="15.95" length="9.26" width="3.54" shape="-18.57,3.96 -27.82,4.31"/>
     </edge>
 
     <edge id="A0_in" from="A0i" to="C" priority="3" shape="-194.69,5.73 -0.06,-1.50">
@@ -87,14 +86,13 @@
         <lane id="A0_in_1" index="1" speed="15.95" length="183.53" width="3.54" shape="-194.76,3.96 -11.35,-2.85"/>
     </edge>
     <edge id="A0_out" from="C" to="F" priority="3" shape="0.06,1.50 -21.23,2.29">
-        <lane id="A0_out_0" index="0" speed="15.95" length="10.10" width="3.54" shape="-10.98,7.22 -21.07,7.60"/>
-        <lane id="A0_out_1" index="1" speed="15.95" length="10.10" width="3.54" shape="-11.11,3.69 -21.20,4.06"/>
+        <lane id="A0_out_0" index="0" speed="15.95" length="7.46" width="3.54" shape="-11.11,3.69 -18.57,3.96"/>
     </edge>
-    <edge id="A0_out1" from="F" to="A0o" priority="3" shape="-21.29,0.52 -194.58,8.73">
-        <lane id="A0_out1_0" index="0" speed="15.95" length="171.95" width="3.54" shape="-22.74,2.36 -194.50,10.50"/>
+    <edge id="A0_out1" from="F" to="A0o" priority="3">
+        <lane id="A0_out1_0" index="0" speed="15.95" length="166.81" width="3.54" shape="-27.82,4.31 -194.51,10.50"/>
     </edge>
-    <edge id="A0_out2" from="F" to="A0f" priority="3" shape="-21.16,4.06 -160.54,105.66">
-        <lane id="A0_out2_0" index="0" speed="15.95" length="166.73" width="3.54" shape="-24.76,8.88 -159.50,107.09"/>
+    <edge id="A0_out2" from="F" to="A0f" priority="3">
+        <lane id="A0_out2_0" index="0" speed="15.95" length="165.71" width="3.54" shape="-26.41,8.33 -159.49,107.08"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
         <lane id="A1_in_0" index="0" speed="15.95" length="156.34" width="3.54" shape="-67.64,-157.06 -4.32,-14.11"/>
@@ -111,48 +109,45 @@
         <lane id="A2_out_1" index="1" speed="15.95" length="209.71" width="3.54" shape="5.23,-2.34 213.74,-24.69"/>
     </edge>
 
-    <junction id="A0f" type="dead_end" x="-160.54" y="105.66" incLanes="A0_out2_0" intLanes="" shape="-158.45,108.52 -160.54,105.66"/>
+    <junction id="A0f" type="dead_end" x="-160.54" y="105.66" incLanes="A0_out2_0" intLanes="" shape="-158.43,108.50 -160.54,105.66"/>
     <junction id="A0i" type="dead_end" x="-194.69" y="5.73" incLanes="" intLanes="" shape="-194.69,5.73 -194.95,-1.35"/>
-    <junction id="A0o" type="dead_end" x="-194.58" y="8.73" incLanes="A0_out1_0" intLanes="" shape="-194.41,12.27 -194.58,8.73"/>
+    <junction id="A0o" type="dead_end" x="-194.58" y="8.73" incLanes="A0_out1_0" intLanes="" shape="-194.45,12.27 -194.58,8.73"/>
     <junction id="A1" type="dead_end" x="-69.26" y="-156.34" incLanes="A1_out_0" intLanes="" shape="-69.26,-156.34 -72.50,-154.91 -69.26,-156.34"/>
     <junction id="A2" type="dead_end" x="213.93" y="-22.93" incLanes="A2_out_0 A2_out_1" intLanes="" shape="213.93,-22.93 213.18,-29.97 213.93,-22.93"/>
-    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A2_in_0 A2_in_1 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_0_1 :C_8_0 :C_3_0 :C_4_0 :C_5_0 :C_6_0 :C_6_1" shape="6.17,6.46 4.66,-7.62 2.08,-8.23 0.83,-9.21 -0.38,-10.64 -1.55,-12.51 -2.70,-14.83 -9.17,-11.96 -8.72,-9.92 -8.96,-9.18 -9.51,-8.65 -10.37,-8.31 -11.55,-8.16 -10.91,8.99 -7.25,8.76 -4.56,8.40 -2.35,7.95 -0.16,7.45 2.52,6.94">
-        <request index="0" response="00000000" foes="00010000" cont="0"/>
-        <request index="1" response="00000000" foes="00010000" cont="0"/>
-        <request index="2" response="11100000" foes="11110000" cont="1"/>
-        <request index="3" response="11000000" foes="11000000" cont="0"/>
-        <request index="4" response="11000111" foes="11000111" cont="0"/>
-        <request index="5" response="00000000" foes="00000100" cont="0"/>
-        <request index="6" response="00000000" foes="00011100" cont="0"/>
-        <request index="7" response="00000000" foes="00011100" cont="0"/>
+    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A2_in_0 A2_in_1 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_7_0 :C_2_0 :C_3_0 :C_4_0 :C_5_0 :C_5_1" shape="6.17,6.46 4.66,-7.62 2.08,-8.23 0.83,-9.21 -0.38,-10.64 -1.55,-12.51 -2.70,-14.83 -9.17,-11.96 -8.72,-9.92 -8.96,-9.18 -9.51,-8.65 -10.37,-8.31 -11.55,-8.16 -11.04,5.45 -7.37,5.48 -4.66,5.78 -2.42,6.18 -0.19,6.54 2.52,6.68">
+        <request index="0" response="0000000" foes="0001000" cont="0"/>
+        <request index="1" response="1110000" foes="1111000" cont="1"/>
+        <request index="2" response="1100000" foes="1100000" cont="0"/>
+        <request index="3" response="1100011" foes="1100011" cont="0"/>
+        <request index="4" response="0000000" foes="0000010" cont="0"/>
+        <request index="5" response="0000000" foes="0001110" cont="0"/>
+        <request index="6" response="0000000" foes="0001110" cont="0"/>
     </junction>
-    <junction id="F" type="priority" x="-21.23" y="2.29" incLanes="A0_out_0 A0_out_1" intLanes=":F_0_0 :F_1_0" shape="-21.01,9.37 -21.27,2.29 -22.82,0.59 -22.66,4.13 -22.34,4.47 -22.69,4.92 -23.39,5.57 -24.43,6.41 -25.80,7.45 -23.72,10.31 -22.82,9.70 -22.47,9.54 -22.09,9.45 -21.63,9.40">
+    <junction id="F" type="priority" x="-21.23" y="2.29" incLanes="A0_out_0" intLanes=":F_0_0 :F_1_0" shape="-18.50,5.73 -18.63,2.19 -27.89,2.54 -27.75,6.07 -27.06,6.14 -26.93,6.26 -26.96,6.42 -27.13,6.64 -27.46,6.91 -25.35,9.76 -23.04,7.69 -22.22,6.91 -21.33,6.31 -20.17,5.92">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_8_0" type="internal" x="1.80" y="0.34" incLanes=":C_2_0 A0_in_0 A0_in_1" intLanes=":C_4_0 :C_5_0 :C_6_0 :C_6_1"/>
+    <junction id=":C_7_0" type="internal" x="1.80" y="0.34" incLanes=":C_1_0 A0_in_0 A0_in_1" intLanes=":C_3_0 :C_4_0 :C_5_0 :C_5_1"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_5_0" dir="r" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_6_0" dir="s" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_6_1" dir="s" state="M"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_4_0" dir="r" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_5_0" dir="s" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_5_1" dir="s" state="M"/>
     <connection from="A0_out" to="A0_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A0_out" to="A0_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_3_0" dir="r" state="m"/>
-    <connection from="A1_in" to="A0_out" fromLane="0" toLane="1" via=":C_4_0" dir="l" state="m"/>
+    <connection from="A0_out" to="A0_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_2_0" dir="r" state="m"/>
+    <connection from="A1_in" to="A0_out" fromLane="0" toLane="0" via=":C_3_0" dir="l" state="m"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_0_0" dir="s" state="M"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_0_1" dir="s" state="M"/>
-    <connection from="A2_in" to="A1_out" fromLane="1" toLane="0" via=":C_2_0" dir="l" state="m"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="0" via=":C_1_0" dir="l" state="m"/>
 
     <connection from=":C_0" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_0" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_2" to="A1_out" fromLane="0" toLane="0" via=":C_8_0" dir="l" state="m"/>
-    <connection from=":C_8" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_4" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_5" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_6" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_6" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_1" to="A1_out" fromLane="0" toLane="0" via=":C_7_0" dir="l" state="m"/>
+    <connection from=":C_7" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_2" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_3" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_4" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_5" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_5" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":F_0" to="A0_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A0_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

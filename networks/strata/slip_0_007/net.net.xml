@@ -53,61 +53,60 @@
     <location netOffset="0.00,0.00" convBoundary="-168.65,-207.36,148.52,199.59" origBoundary="-168.65,-207.36,148.52,199.59" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="6.47" length="9.19" width="3.17" shape="7.27,10.79 5.97,10.04 4.74,9.62 3.57,9.53 2.46,9.78 1.41,10.35 0.43,11.26 -0.49,12.51"/>
+        <lane id=":C_0_0" index="0" speed="6.50" length="9.30" width="3.17" shape="4.66,8.99 3.36,8.24 2.12,7.83 0.94,7.75 -0.18,8.01 -1.24,8.61 -2.23,9.54 -3.17,10.82"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="13.83" length="24.01" width="3.17" shape="7.27,10.79 4.01,8.56 1.18,6.67 -1.41,5.00 -3.95,3.44 -6.61,1.88 -9.57,0.20 -13.03,-1.70"/>
-        <lane id=":C_1_1" index="1" speed="13.83" length="24.01" width="3.17" shape="9.07,8.18 5.80,5.94 2.92,4.02 0.28,2.32 -2.32,0.72 -5.03,-0.87 -8.04,-2.57 -11.51,-4.49"/>
+        <lane id=":C_1_0" index="0" speed="13.83" length="20.85" width="3.17" shape="4.66,8.99 1.55,6.86 -0.91,5.22 -3.00,3.91 -4.98,2.73 -7.13,1.52 -9.72,0.10 -13.03,-1.70"/>
+        <lane id=":C_1_1" index="1" speed="13.83" length="20.85" width="3.17" shape="6.46,6.38 3.33,4.24 0.83,2.58 -1.31,1.23 -3.35,0.02 -5.55,-1.23 -8.18,-2.67 -11.51,-4.49"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="10.08" length="5.40" width="3.17" shape="9.07,8.18 6.23,5.93 5.03,4.61"/>
-    </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="10.08" length="15.73" width="3.17" shape="5.03,4.61 4.07,3.57 2.59,1.10 1.79,-1.48 1.67,-4.18 2.24,-6.98 3.48,-9.90"/>
-    </edge>
-    <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="8.37" length="14.26" width="3.17" shape="6.28,-8.41 5.75,-6.93 5.69,-5.40 6.12,-3.83 7.04,-2.20 8.43,-0.53 10.31,1.19 12.67,2.96"/>
-    </edge>
-    <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="13.83" length="21.77" width="3.17" shape="6.28,-8.41 5.44,-6.30 4.84,-3.81 4.31,-0.99 3.67,2.11 2.77,5.43 1.44,8.92 -0.49,12.51"/>
-        <lane id=":C_5_1" index="1" speed="13.83" length="21.77" width="3.17" shape="6.28,-8.41 -3.17,10.82"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="9.56" length="8.60" width="3.17" shape="6.28,-8.41 4.54,-5.74 2.53,-3.77 0.25,-2.51"/>
-    </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="9.56" length="12.28" width="3.17" shape="0.25,-2.51 -2.29,-1.95 -5.10,-2.09 -8.17,-2.94 -11.51,-4.49"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="7.75" length="13.35" width="3.17" shape="-8.47,-10.05 -5.94,-8.80 -3.69,-7.96 -1.71,-7.53 -0.00,-7.51 1.43,-7.89 2.59,-8.69 3.48,-9.90"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="13.83" length="24.67" width="3.17" shape="-8.47,-10.05 -4.97,-8.12 -1.88,-6.37 0.94,-4.70 3.65,-3.03 6.41,-1.27 9.36,0.70 12.67,2.96"/>
-        <lane id=":C_9_1" index="1" speed="13.83" length="24.67" width="3.17" shape="-9.99,-7.27 -6.50,-5.34 -3.46,-3.62 -0.69,-1.99 1.97,-0.36 4.67,1.38 7.58,3.32 10.87,5.57"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="9.70" length="6.20" width="3.17" shape="-9.99,-7.27 -6.53,-5.08 -4.95,-3.69"/>
-    </edge>
-    <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" speed="9.70" length="16.19" width="3.17" shape="-4.95,-3.69 -3.90,-2.77 -2.10,-0.32 -1.13,2.27 -0.98,4.98 -1.66,7.83 -3.17,10.82"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="6.38" length="9.06" width="3.17" shape="-11.07,5.83 -10.37,4.50 -9.99,3.26 -9.95,2.09 -10.23,1.02 -10.83,0.02 -11.77,-0.88 -13.03,-1.70"/>
-    </edge>
-    <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="13.83" length="21.53" width="3.17" shape="-11.07,5.83 -8.71,2.53 -6.27,-0.21 -3.85,-2.52 -1.55,-4.52 0.50,-6.33 2.22,-8.08 3.48,-9.90"/>
+        <lane id=":C_3_0" index="0" speed="9.45" length="4.22" width="3.17" shape="6.46,6.38 4.31,4.60 3.41,3.49"/>
     </edge>
     <edge id=":C_14" function="internal">
-        <lane id=":C_14_0" index="0" speed="9.76" length="8.74" width="3.17" shape="-8.39,7.53 -6.36,4.88 -4.09,3.03 -1.81,2.06"/>
+        <lane id=":C_14_0" index="0" speed="9.45" length="14.26" width="3.17" shape="3.41,3.49 2.74,2.65 1.74,0.51 1.31,-1.82 1.46,-4.32 2.19,-7.02 3.48,-9.90"/>
     </edge>
-    <edge id=":C_18" function="internal">
-        <lane id=":C_18_0" index="0" speed="9.76" length="13.58" width="3.17" shape="-1.81,2.06 -1.57,1.96 1.18,1.68 4.17,2.19 7.40,3.48 10.87,5.57"/>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="7.55" length="11.43" width="3.17" shape="6.28,-8.41 5.69,-6.97 5.48,-5.55 5.64,-4.16 6.18,-2.79 7.10,-1.45 8.39,-0.14 10.05,1.15"/>
+    </edge>
+    <edge id=":C_5" function="internal">
+        <lane id=":C_5_0" index="0" speed="13.83" length="21.42" width="3.17" shape="6.28,-8.41 -3.17,10.82"/>
+    </edge>
+    <edge id=":C_6" function="internal">
+        <lane id=":C_6_0" index="0" speed="9.56" length="8.60" width="3.17" shape="6.28,-8.41 4.54,-5.74 2.53,-3.77 0.25,-2.51"/>
+    </edge>
+    <edge id=":C_15" function="internal">
+        <lane id=":C_15_0" index="0" speed="9.56" length="12.28" width="3.17" shape="0.25,-2.51 -2.29,-1.95 -5.10,-2.09 -8.17,-2.94 -11.51,-4.49"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="7.75" length="13.35" width="3.17" shape="-8.47,-10.05 -5.94,-8.80 -3.69,-7.96 -1.71,-7.53 -0.00,-7.51 1.43,-7.89 2.59,-8.69 3.48,-9.90"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="13.83" length="21.50" width="3.17" shape="-8.47,-10.05 -5.11,-8.22 -2.40,-6.72 -0.09,-5.41 2.07,-4.13 4.32,-2.71 6.90,-1.00 10.05,1.15"/>
+        <lane id=":C_8_1" index="1" speed="13.83" length="21.50" width="3.17" shape="-9.99,-7.27 -6.65,-5.44 -3.97,-3.97 -1.72,-2.70 0.38,-1.45 2.57,-0.06 5.11,1.62 8.26,3.77"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="9.70" length="5.99" width="3.17" shape="-9.99,-7.27 -6.53,-5.08 -5.11,-3.83"/>
+    </edge>
+    <edge id=":C_16" function="internal">
+        <lane id=":C_16_0" index="0" speed="9.70" length="16.40" width="3.17" shape="-5.11,-3.83 -3.90,-2.77 -2.10,-0.32 -1.13,2.27 -0.98,4.98 -1.66,7.83 -3.17,10.82"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="6.38" length="9.06" width="3.17" shape="-11.07,5.83 -10.37,4.50 -9.99,3.26 -9.95,2.09 -10.23,1.02 -10.83,0.02 -11.77,-0.88 -13.03,-1.70"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="13.83" length="21.53" width="3.17" shape="-11.07,5.83 -8.71,2.53 -6.27,-0.21 -3.85,-2.52 -1.55,-4.52 0.50,-6.33 2.22,-8.08 3.48,-9.90"/>
+    </edge>
+    <edge id=":C_13" function="internal">
+        <lane id=":C_13_0" index="0" speed="9.21" length="9.30" width="3.17" shape="-8.39,7.53 -6.41,4.85 -4.30,2.88 -2.05,1.63 -1.56,1.52"/>
+    </edge>
+    <edge id=":C_17" function="internal">
+        <lane id=":C_17_0" index="0" speed="9.21" length="10.44" width="3.17" shape="-1.56,1.52 0.32,1.10 2.83,1.27 5.48,2.16 8.26,3.77"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="13.83" length="3.53" width="3.17" shape="-7.08,22.96 -7.43,23.52 -7.69,23.95 -7.88,24.32 -8.02,24.67 -8.15,25.06 -8.27,25.55 -8.42,26.19"/>
+        <lane id=":F_0_0" index="0" speed="13.83" length="12.27" width="3.17" shape="-7.38,17.49 -8.34,19.22 -8.99,20.81 -9.41,22.35 -9.69,23.89 -9.92,25.51 -10.17,27.27 -10.54,29.23"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="13.83" length="1.80" width="3.17" shape="-9.76,21.27 -10.62,19.69"/>
+        <lane id=":F_1_0" index="0" speed="13.83" length="12.25" width="3.17" shape="-7.38,17.49 -13.91,27.86"/>
     </edge>
 
     <edge id="A0_in" from="A0i" to="C" priority="3" shape="-111.20,173.62 -1.27,-0.80">
@@ -115,14 +114,13 @@
         <lane id="A0_in_1" index="1" speed="13.83" length="195.33" width="3.17" shape="-112.54,172.77 -8.39,7.53"/>
     </edge>
     <edge id="A0_out" from="C" to="F" priority="3" shape="1.27,0.80 -9.82,18.39">
-        <lane id="A0_out_0" index="0" speed="13.83" length="12.36" width="3.17" shape="-0.49,12.51 -7.08,22.96"/>
-        <lane id="A0_out_1" index="1" speed="13.83" length="12.36" width="3.17" shape="-3.17,10.82 -9.76,21.27"/>
+        <lane id="A0_out_0" index="0" speed="13.83" length="7.89" width="3.17" shape="-3.17,10.82 -7.38,17.49"/>
     </edge>
-    <edge id="A0_out1" from="F" to="A0o" priority="3" shape="-11.16,17.55 -108.66,175.22">
-        <lane id="A0_out1_0" index="0" speed="13.83" length="183.85" width="3.17" shape="-10.62,19.69 -107.31,176.05"/>
+    <edge id="A0_out1" from="F" to="A0o" priority="3">
+        <lane id="A0_out1_0" index="0" speed="13.83" length="175.19" width="3.17" shape="-13.91,27.86 -107.32,176.07"/>
     </edge>
-    <edge id="A0_out2" from="F" to="A0f" priority="3" shape="-8.48,19.24 -48.94,199.59">
-        <lane id="A0_out2_0" index="0" speed="13.83" length="178.06" width="3.17" shape="-8.42,26.19 -47.39,199.94"/>
+    <edge id="A0_out2" from="F" to="A0f" priority="3">
+        <lane id="A0_out2_0" index="0" speed="13.83" length="174.62" width="3.17" shape="-10.54,29.23 -47.39,199.92"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
         <lane id="A1_in_0" index="0" speed="13.83" length="179.96" width="3.17" shape="-166.37,-96.38 -8.47,-10.05"/>
@@ -139,69 +137,67 @@
         <lane id="A2_out_0" index="0" speed="13.83" length="224.64" width="3.17" shape="3.48,-9.90 109.20,-208.11"/>
     </edge>
     <edge id="A3_in" from="A3" to="C" priority="2">
-        <lane id="A3_in_0" index="0" speed="13.83" length="168.27" width="3.17" shape="145.82,106.28 7.27,10.79"/>
-        <lane id="A3_in_1" index="1" speed="13.83" length="168.27" width="3.17" shape="147.62,103.67 9.07,8.18"/>
+        <lane id="A3_in_0" index="0" speed="13.83" length="171.44" width="3.17" shape="145.82,106.28 4.66,8.99"/>
+        <lane id="A3_in_1" index="1" speed="13.83" length="171.44" width="3.17" shape="147.62,103.67 6.46,6.38"/>
     </edge>
     <edge id="A3_out" from="C" to="A3" priority="2">
-        <lane id="A3_out_0" index="0" speed="13.83" length="168.27" width="3.17" shape="12.67,2.96 151.22,98.44"/>
-        <lane id="A3_out_1" index="1" speed="13.83" length="168.27" width="3.17" shape="10.87,5.57 149.42,101.05"/>
+        <lane id="A3_out_0" index="0" speed="13.83" length="171.44" width="3.17" shape="10.05,1.15 151.22,98.44"/>
+        <lane id="A3_out_1" index="1" speed="13.83" length="171.44" width="3.17" shape="8.26,3.77 149.42,101.05"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="38" state="rrrrGGGgrrrrGGg"/>
-        <phase duration="3"  state="rrrryyygrrrryyg"/>
-        <phase duration="6"  state="rrrrrrrGrrrrrrG"/>
-        <phase duration="3"  state="rrrrrrryrrrrrry"/>
-        <phase duration="37" state="GGGgrrrrGGGgrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrr"/>
+        <phase duration="38" state="rrrrGGgrrrrGGg"/>
+        <phase duration="3"  state="rrrryygrrrryyg"/>
+        <phase duration="6"  state="rrrrrrGrrrrrrG"/>
+        <phase duration="3"  state="rrrrrryrrrrrry"/>
+        <phase duration="37" state="GGGgrrrGGGgrrr"/>
+        <phase duration="3"  state="yyyyrrryyyyrrr"/>
     </tlLogic>
 
-    <junction id="A0f" type="dead_end" x="-48.94" y="199.59" incLanes="A0_out2_0" intLanes="" shape="-45.85,200.28 -48.94,199.59"/>
+    <junction id="A0f" type="dead_end" x="-48.94" y="199.59" incLanes="A0_out2_0" intLanes="" shape="-45.84,200.26 -48.94,199.59"/>
     <junction id="A0i" type="dead_end" x="-111.20" y="173.62" incLanes="" intLanes="" shape="-111.20,173.62 -116.56,170.24"/>
-    <junction id="A0o" type="dead_end" x="-108.66" y="175.22" incLanes="A0_out1_0" intLanes="" shape="-105.96,176.89 -108.66,175.22"/>
+    <junction id="A0o" type="dead_end" x="-108.66" y="175.22" incLanes="A0_out1_0" intLanes="" shape="-105.98,176.91 -108.66,175.22"/>
     <junction id="A1" type="dead_end" x="-168.65" y="-92.21" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-168.65,-92.21 -171.69,-86.65 -168.65,-92.21"/>
     <junction id="A2" type="dead_end" x="110.60" y="-207.36" incLanes="A2_out_0" intLanes="" shape="110.60,-207.36 107.80,-208.85 110.60,-207.36"/>
     <junction id="A3" type="dead_end" x="148.52" y="102.36" incLanes="A3_out_0 A3_out_1" intLanes="" shape="148.52,102.36 152.12,97.14 148.52,102.36"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A3_in_0 A3_in_1 A2_in_0 A1_in_0 A1_in_1 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_15_0 :C_4_0 :C_5_0 :C_5_1 :C_16_0 :C_8_0 :C_9_0 :C_9_1 :C_17_0 :C_12_0 :C_13_0 :C_18_0" shape="6.37,12.09 13.57,1.65 11.20,-0.13 9.39,-1.82 8.13,-3.41 7.42,-4.92 7.27,-6.34 7.68,-7.66 2.08,-10.64 0.16,-9.16 -1.30,-9.08 -3.10,-9.43 -5.24,-10.22 -7.71,-11.44 -13.79,-0.31 -12.08,1.13 -11.69,1.97 -11.62,2.90 -11.86,3.90 -12.41,4.99 0.85,13.35 2.45,11.64 3.34,11.27 4.29,11.22 5.30,11.50">
-        <request index="0"  response="000000001100000" foes="000000001100000" cont="0"/>
-        <request index="1"  response="111000011100000" foes="111100011100000" cont="0"/>
-        <request index="2"  response="111000011100000" foes="111100011100000" cont="0"/>
-        <request index="3"  response="110011111100000" foes="110011111100000" cont="1"/>
-        <request index="4"  response="000000000000000" foes="000011000000000" cont="0"/>
-        <request index="5"  response="000000000001000" foes="100111000001111" cont="0"/>
-        <request index="6"  response="000100000001000" foes="100111000001111" cont="0"/>
-        <request index="7"  response="010100000001000" foes="010111000001110" cont="1"/>
-        <request index="8"  response="010000000000000" foes="010000000001000" cont="0"/>
-        <request index="9"  response="110000011110000" foes="110000011111000" cont="0"/>
-        <request index="10" response="110000011110000" foes="110000011111000" cont="0"/>
-        <request index="11" response="110000011100110" foes="110000011100110" cont="1"/>
-        <request index="12" response="000000000000000" foes="000000000000110" cont="0"/>
-        <request index="13" response="000100000001000" foes="000111110001110" cont="0"/>
-        <request index="14" response="000100001101000" foes="000111001101110" cont="1"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A3_in_0 A3_in_1 A2_in_0 A1_in_0 A1_in_1 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_14_0 :C_4_0 :C_5_0 :C_15_0 :C_7_0 :C_8_0 :C_8_1 :C_16_0 :C_11_0 :C_12_0 :C_17_0" shape="3.76,10.29 10.95,-0.15 8.22,-2.62 7.47,-3.86 7.13,-5.12 7.20,-6.39 7.68,-7.66 2.08,-10.64 0.16,-9.16 -1.30,-9.08 -3.10,-9.43 -5.24,-10.22 -7.71,-11.44 -13.79,-0.31 -12.08,1.13 -11.69,1.97 -11.62,2.90 -11.86,3.90 -12.41,4.99 -1.83,11.66 -0.19,9.89 0.71,9.50 1.67,9.43 2.69,9.70">
+        <request index="0"  response="00000000100000" foes="00010000100000" cont="0"/>
+        <request index="1"  response="11100001100000" foes="11110001100000" cont="0"/>
+        <request index="2"  response="11100001100000" foes="11110001100000" cont="0"/>
+        <request index="3"  response="11001111100000" foes="11001111100000" cont="1"/>
+        <request index="4"  response="00000000000000" foes="00001100000000" cont="0"/>
+        <request index="5"  response="00010000001000" foes="10011100001111" cont="0"/>
+        <request index="6"  response="01010000001000" foes="01011100001110" cont="1"/>
+        <request index="7"  response="01000000000000" foes="01000000001000" cont="0"/>
+        <request index="8"  response="11000001110000" foes="11000001111000" cont="0"/>
+        <request index="9"  response="11000001110000" foes="11000001111000" cont="0"/>
+        <request index="10" response="11000001100111" foes="11000001100111" cont="1"/>
+        <request index="11" response="00000000000000" foes="00000000000110" cont="0"/>
+        <request index="12" response="00010000001000" foes="00011111001110" cont="0"/>
+        <request index="13" response="00010000101000" foes="00011100101110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="-9.82" y="18.39" incLanes="A0_out_0 A0_out_1" intLanes=":F_0_0 :F_1_0" shape="-5.74,23.81 -11.10,20.43 -11.97,18.85 -9.27,20.52 -9.00,20.55 -9.05,21.21 -9.23,22.32 -9.53,23.86 -9.96,25.85 -6.87,26.54 -6.61,25.47 -6.48,25.10 -6.31,24.75 -6.08,24.34">
+    <junction id="F" type="priority" x="-9.82" y="18.39" incLanes="A0_out_0" intLanes=":F_0_0 :F_1_0" shape="-6.04,18.34 -8.72,16.65 -15.25,27.01 -12.57,28.70 -12.09,28.90 -8.99,29.57 -8.56,27.11 -8.37,25.23 -8.22,23.67 -7.91,22.17 -7.25,20.48">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_15_0" type="internal" x="5.03" y="4.61" incLanes=":C_3_0 A1_in_0 A1_in_1" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_14_0"/>
-    <junction id=":C_16_0" type="internal" x="0.25" y="-2.51" incLanes=":C_7_0 A0_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0"/>
-    <junction id=":C_17_0" type="internal" x="-4.95" y="-3.69" incLanes=":C_11_0 A3_in_0 A3_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_14_0"/>
-    <junction id=":C_18_0" type="internal" x="-1.81" y="2.06" incLanes=":C_14_0 A2_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0"/>
+    <junction id=":C_14_0" type="internal" x="3.41" y="3.49" incLanes=":C_3_0 A1_in_0 A1_in_1" intLanes=":C_5_0 :C_6_0 :C_7_0 :C_8_0 :C_8_1 :C_12_0 :C_13_0"/>
+    <junction id=":C_15_0" type="internal" x="0.25" y="-2.51" incLanes=":C_6_0 A0_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0"/>
+    <junction id=":C_16_0" type="internal" x="-5.11" y="-3.83" incLanes=":C_10_0 A3_in_0 A3_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_6_0 :C_12_0 :C_13_0"/>
+    <junction id=":C_17_0" type="internal" x="-1.56" y="1.52" incLanes=":C_13_0 A2_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_8_0 :C_8_1 :C_10_0"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="O"/>
-    <connection from="A0_in" to="A3_out" fromLane="1" toLane="1" via=":C_14_0" tl="C" linkIndex="14" dir="l" state="o"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_11_0" tl="C" linkIndex="11" dir="r" state="O"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="s" state="O"/>
+    <connection from="A0_in" to="A3_out" fromLane="1" toLane="1" via=":C_13_0" tl="C" linkIndex="13" dir="l" state="o"/>
     <connection from="A0_out" to="A0_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A0_out" to="A0_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="o"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="A0_out" to="A0_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_7_0" tl="C" linkIndex="7" dir="r" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="s" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_8_1" tl="C" linkIndex="9" dir="s" state="o"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="0" via=":C_10_0" tl="C" linkIndex="10" dir="l" state="o"/>
     <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="O"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_6_0" tl="C" linkIndex="6" dir="l" state="o"/>
     <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
     <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="o"/>
     <connection from="A3_in" to="A1_out" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="o"/>
@@ -210,22 +206,21 @@
     <connection from=":C_0" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_1" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
-    <connection from=":C_15" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" via=":C_14_0" dir="l" state="m"/>
+    <connection from=":C_14" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":C_4" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_5" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_5" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_7" to="A1_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
-    <connection from=":C_16" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_8" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_9" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_9" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_11" to="A0_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
-    <connection from=":C_17" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_12" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_13" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_14" to="A3_out" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
-    <connection from=":C_18" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_6" to="A1_out" fromLane="0" toLane="1" via=":C_15_0" dir="l" state="m"/>
+    <connection from=":C_15" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_7" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_8" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_10" to="A0_out" fromLane="0" toLane="0" via=":C_16_0" dir="l" state="m"/>
+    <connection from=":C_16" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_11" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_12" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_13" to="A3_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
+    <connection from=":C_17" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":F_0" to="A0_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A0_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

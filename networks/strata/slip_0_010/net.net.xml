@@ -53,62 +53,61 @@
     <location netOffset="0.00,0.00" convBoundary="-242.76,-181.81,202.91,166.25" origBoundary="-242.76,-181.81,202.91,166.25" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="7.17" length="10.62" width="3.03" shape="7.71,8.51 6.12,7.93 4.64,7.70 3.26,7.80 1.99,8.24 0.83,9.03 -0.23,10.16 -1.18,11.63"/>
+        <lane id=":C_0_0" index="0" speed="6.88" length="9.70" width="3.03" shape="7.71,8.51 6.13,7.91 4.68,7.61 3.36,7.62 2.17,7.92 1.10,8.52 0.17,9.43 -0.64,10.63"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="13.96" length="22.53" width="3.03" shape="7.71,8.51 4.14,6.95 1.11,5.69 -1.57,4.58 -4.09,3.43 -6.64,2.09 -9.40,0.38 -12.56,-1.86"/>
-        <lane id=":C_1_1" index="1" speed="13.96" length="22.53" width="3.03" shape="8.97,5.75 5.43,4.21 2.48,3.00 -0.09,1.95 -2.49,0.88 -4.93,-0.40 -7.61,-2.06 -10.74,-4.29"/>
+        <lane id=":C_1_0" index="0" speed="13.96" length="22.54" width="3.03" shape="7.71,8.51 4.04,6.65 0.77,4.68 -2.11,2.68 -4.67,0.70 -6.93,-1.16 -8.94,-2.85 -10.74,-4.29"/>
     </edge>
-    <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="9.32" length="4.79" width="3.03" shape="8.97,5.75 6.17,4.16 5.01,3.11"/>
-    </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="9.32" length="16.08" width="3.03" shape="5.01,3.11 4.10,2.27 2.76,0.08 2.15,-2.40 2.27,-5.19 3.13,-8.27 4.71,-11.65"/>
-    </edge>
-    <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="6.77" length="10.51" width="3.03" shape="10.02,-8.71 9.15,-6.91 8.64,-5.28 8.49,-3.83 8.70,-2.55 9.27,-1.44 10.20,-0.51 11.48,0.24"/>
-    </edge>
-    <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="13.96" length="23.23" width="3.03" shape="10.02,-8.71 -1.18,11.63"/>
-        <lane id=":C_5_1" index="1" speed="13.96" length="23.23" width="3.03" shape="7.36,-10.18 -3.84,10.17"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="9.47" length="5.59" width="3.03" shape="7.36,-10.18 5.13,-6.69 4.16,-5.62"/>
-    </edge>
-    <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" speed="9.47" length="16.92" width="3.03" shape="4.16,-5.62 2.78,-4.08 0.31,-2.36 -2.28,-1.52 -4.98,-1.56 -7.80,-2.48 -10.74,-4.29"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="6.18" length="8.94" width="3.03" shape="-5.31,-11.54 -4.03,-10.72 -2.83,-10.26 -1.71,-10.14 -0.65,-10.36 0.33,-10.94 1.23,-11.85 2.06,-13.11"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="13.96" length="20.93" width="3.03" shape="-5.31,-11.54 -2.34,-9.21 -0.07,-7.30 1.79,-5.69 3.57,-4.25 5.58,-2.86 8.11,-1.40 11.48,0.24"/>
-        <lane id=":C_9_1" index="1" speed="13.96" length="20.93" width="3.03" shape="-7.13,-9.11 -4.12,-6.77 -1.78,-4.81 0.20,-3.13 2.10,-1.62 4.21,-0.17 6.82,1.34 10.23,3.00"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="10.33" length="9.52" width="3.03" shape="-7.13,-9.11 -4.66,-6.92 -2.85,-4.53 -1.72,-1.97 -1.65,-1.55"/>
-    </edge>
-    <edge id=":C_18" function="internal">
-        <lane id=":C_18_0" index="0" speed="10.33" length="12.22" width="3.03" shape="-1.65,-1.55 -1.25,0.79 -1.44,3.73 -2.31,6.86 -3.84,10.17"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="7.41" length="10.77" width="3.03" shape="-9.15,7.26 -8.60,5.94 -8.39,4.62 -8.53,3.31 -9.02,2.00 -9.85,0.71 -11.03,-0.58 -12.56,-1.86"/>
-    </edge>
-    <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="13.96" length="23.25" width="3.03" shape="-9.15,7.26 2.06,-13.11"/>
-        <lane id=":C_13_1" index="1" speed="13.96" length="23.25" width="3.03" shape="-6.50,8.72 4.71,-11.65"/>
+    <edge id=":C_2" function="internal">
+        <lane id=":C_2_0" index="0" speed="9.32" length="4.79" width="3.03" shape="8.97,5.75 6.17,4.16 5.01,3.11"/>
     </edge>
     <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="9.63" length="4.72" width="3.03" shape="-6.50,8.72 -4.72,5.99 -3.72,4.92"/>
+        <lane id=":C_15_0" index="0" speed="9.32" length="16.08" width="3.03" shape="5.01,3.11 4.10,2.27 2.76,0.08 2.15,-2.40 2.27,-5.19 3.13,-8.27 4.71,-11.65"/>
     </edge>
-    <edge id=":C_19" function="internal">
-        <lane id=":C_19_0" index="0" speed="9.63" length="15.20" width="3.03" shape="-3.72,4.92 -2.75,3.89 -0.56,2.44 1.83,1.62 4.42,1.44 7.22,1.90 10.23,3.00"/>
+    <edge id=":C_3" function="internal">
+        <lane id=":C_3_0" index="0" speed="6.77" length="10.51" width="3.03" shape="10.02,-8.71 9.15,-6.91 8.64,-5.28 8.49,-3.83 8.70,-2.55 9.27,-1.44 10.20,-0.51 11.48,0.24"/>
+    </edge>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="13.96" length="22.09" width="3.03" shape="10.02,-8.71 -0.64,10.63"/>
+        <lane id=":C_4_1" index="1" speed="13.96" length="22.09" width="3.03" shape="7.36,-10.18 -3.29,9.18"/>
+    </edge>
+    <edge id=":C_6" function="internal">
+        <lane id=":C_6_0" index="0" speed="9.47" length="5.59" width="3.03" shape="7.36,-10.18 5.13,-6.69 4.16,-5.61"/>
+    </edge>
+    <edge id=":C_16" function="internal">
+        <lane id=":C_16_0" index="0" speed="9.47" length="16.92" width="3.03" shape="4.16,-5.61 2.78,-4.08 0.31,-2.36 -2.28,-1.52 -4.98,-1.56 -7.80,-2.48 -10.74,-4.29"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="6.18" length="8.94" width="3.03" shape="-5.31,-11.54 -4.03,-10.72 -2.83,-10.26 -1.71,-10.14 -0.65,-10.36 0.33,-10.94 1.23,-11.85 2.06,-13.11"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="13.96" length="20.93" width="3.03" shape="-5.31,-11.54 -2.34,-9.21 -0.07,-7.30 1.79,-5.69 3.57,-4.25 5.58,-2.86 8.11,-1.40 11.48,0.24"/>
+        <lane id=":C_8_1" index="1" speed="13.96" length="20.93" width="3.03" shape="-7.13,-9.11 -4.12,-6.77 -1.78,-4.81 0.20,-3.13 2.10,-1.62 4.21,-0.17 6.82,1.34 10.23,3.00"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="10.11" length="11.30" width="3.03" shape="-7.13,-9.11 -4.65,-6.94 -2.81,-4.62 -1.62,-2.15 -1.15,0.10"/>
+    </edge>
+    <edge id=":C_17" function="internal">
+        <lane id=":C_17_0" index="0" speed="10.11" length="9.48" width="3.03" shape="-1.15,0.10 -1.07,0.46 -1.17,3.22 -1.91,6.13 -3.29,9.18"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="7.79" length="11.98" width="3.03" shape="-8.61,6.27 -7.80,4.50 -7.37,2.82 -7.30,1.22 -7.61,-0.29 -8.28,-1.71 -9.33,-3.04 -10.74,-4.29"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="13.96" length="22.12" width="3.03" shape="-8.61,6.27 2.06,-13.11"/>
+        <lane id=":C_12_1" index="1" speed="13.96" length="22.12" width="3.03" shape="-5.95,7.73 4.71,-11.65"/>
+    </edge>
+    <edge id=":C_14" function="internal">
+        <lane id=":C_14_0" index="0" speed="9.42" length="4.29" width="3.03" shape="-5.95,7.73 -4.32,5.26 -3.39,4.31"/>
+    </edge>
+    <edge id=":C_18" function="internal">
+        <lane id=":C_18_0" index="0" speed="9.42" length="14.71" width="3.03" shape="-3.39,4.31 -2.47,3.39 -0.39,2.11 1.93,1.44 4.47,1.36 7.23,1.88 10.23,3.00"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="8.92" length="3.78" width="3.03" shape="-21.84,-8.82 -22.40,-9.23 -22.85,-9.54 -23.24,-9.76 -23.62,-9.91 -24.05,-10.01 -24.59,-10.09 -25.28,-10.17"/>
+        <lane id=":F_0_0" index="0" speed="13.33" length="8.88" width="3.03" shape="-17.99,-9.72 -19.32,-10.62 -20.43,-11.15 -21.41,-11.40 -22.40,-11.48 -23.49,-11.47 -24.80,-11.47 -26.44,-11.57"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="13.96" length="1.99" width="3.03" shape="-20.02,-11.24 -20.16,-13.23"/>
+        <lane id=":F_1_0" index="0" speed="13.96" length="8.86" width="3.03" shape="-17.99,-9.72 -25.09,-15.04"/>
     </edge>
 
     <edge id="A0_in" from="A0i" to="C" priority="3" shape="-197.14,-149.65 0.90,-1.20">
@@ -116,14 +115,13 @@
         <lane id="A0_in_1" index="1" speed="13.96" length="236.33" width="3.03" shape="-196.23,-150.86 -7.13,-9.11"/>
     </edge>
     <edge id="A0_out" from="C" to="F" priority="3" shape="-0.90,1.20 -18.96,-12.34">
-        <lane id="A0_out_0" index="0" speed="13.96" length="11.60" width="3.03" shape="-12.56,-1.86 -21.84,-8.82"/>
-        <lane id="A0_out_1" index="1" speed="13.96" length="11.60" width="3.03" shape="-10.74,-4.29 -20.02,-11.24"/>
+        <lane id="A0_out_0" index="0" speed="13.96" length="9.06" width="3.03" shape="-10.74,-4.29 -17.99,-9.72"/>
     </edge>
-    <edge id="A0_out1" from="F" to="A0o" priority="3" shape="-18.05,-13.55 -198.94,-147.24">
-        <lane id="A0_out1_0" index="0" speed="13.96" length="223.42" width="3.03" shape="-20.16,-13.23 -199.84,-146.02"/>
+    <edge id="A0_out1" from="F" to="A0o" priority="3">
+        <lane id="A0_out1_0" index="0" speed="13.96" length="218.40" width="3.03" shape="-25.09,-15.04 -199.85,-146.03"/>
     </edge>
-    <edge id="A0_out2" from="F" to="A0f" priority="3" shape="-19.87,-11.12 -242.76,-34.83">
-        <lane id="A0_out2_0" index="0" speed="13.96" length="218.87" width="3.03" shape="-25.28,-10.17 -242.92,-33.32"/>
+    <edge id="A0_out2" from="F" to="A0f" priority="3">
+        <lane id="A0_out2_0" index="0" speed="13.96" length="217.56" width="3.03" shape="-26.44,-11.57 -242.91,-33.32"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
         <lane id="A1_in_0" index="0" speed="13.96" length="195.30" width="3.03" shape="104.56,-179.61 10.02,-8.71"/>
@@ -142,94 +140,93 @@
         <lane id="A2_out_1" index="1" speed="13.96" length="212.46" width="3.03" shape="10.23,3.00 203.54,91.14"/>
     </edge>
     <edge id="A3_in" from="A3" to="C" priority="2">
-        <lane id="A3_in_0" index="0" speed="13.96" length="178.73" width="3.03" shape="-94.93,164.07 -9.15,7.26"/>
-        <lane id="A3_in_1" index="1" speed="13.96" length="178.73" width="3.03" shape="-92.27,165.52 -6.50,8.72"/>
+        <lane id="A3_in_0" index="0" speed="13.96" length="179.86" width="3.03" shape="-94.93,164.07 -8.61,6.27"/>
+        <lane id="A3_in_1" index="1" speed="13.96" length="179.86" width="3.03" shape="-92.27,165.52 -5.95,7.73"/>
     </edge>
     <edge id="A3_out" from="C" to="A3" priority="2">
-        <lane id="A3_out_0" index="0" speed="13.96" length="178.73" width="3.03" shape="-1.18,11.63 -86.95,168.43"/>
-        <lane id="A3_out_1" index="1" speed="13.96" length="178.73" width="3.03" shape="-3.84,10.17 -89.61,166.98"/>
+        <lane id="A3_out_0" index="0" speed="13.96" length="179.86" width="3.03" shape="-0.64,10.63 -86.95,168.43"/>
+        <lane id="A3_out_1" index="1" speed="13.96" length="179.86" width="3.03" shape="-3.29,9.18 -89.61,166.98"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
-        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
-        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
+        <phase duration="38" state="GGgrrrrGGGgrrrr"/>
+        <phase duration="3"  state="yygrrrryyygrrrr"/>
+        <phase duration="6"  state="rrGrrrrrrrGrrrr"/>
+        <phase duration="3"  state="rryrrrrrrryrrrr"/>
+        <phase duration="37" state="rrrGGGgrrrrGGGg"/>
+        <phase duration="3"  state="rrryyyyrrrryyyy"/>
     </tlLogic>
 
-    <junction id="A0f" type="dead_end" x="-242.76" y="-34.83" incLanes="A0_out2_0" intLanes="" shape="-243.08,-31.82 -242.76,-34.83"/>
+    <junction id="A0f" type="dead_end" x="-242.76" y="-34.83" incLanes="A0_out2_0" intLanes="" shape="-243.06,-31.82 -242.76,-34.83"/>
     <junction id="A0i" type="dead_end" x="-197.14" y="-149.65" incLanes="" intLanes="" shape="-197.14,-149.65 -193.51,-154.50"/>
-    <junction id="A0o" type="dead_end" x="-198.94" y="-147.24" incLanes="A0_out1_0" intLanes="" shape="-200.74,-144.80 -198.94,-147.24"/>
+    <junction id="A0o" type="dead_end" x="-198.94" y="-147.24" incLanes="A0_out1_0" intLanes="" shape="-200.76,-144.82 -198.94,-147.24"/>
     <junction id="A1" type="dead_end" x="100.58" y="-181.81" incLanes="A1_out_0 A1_out_1" intLanes="" shape="100.58,-181.81 95.28,-184.74 100.58,-181.81"/>
     <junction id="A2" type="dead_end" x="202.91" y="92.52" incLanes="A2_out_0 A2_out_1" intLanes="" shape="202.91,92.52 205.42,87.01 202.91,92.52"/>
     <junction id="A3" type="dead_end" x="-90.94" y="166.25" incLanes="A3_out_0 A3_out_1" intLanes="" shape="-90.94,166.25 -85.62,169.16 -90.94,166.25"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A2_in_0 A2_in_1 A1_in_0 A1_in_1 A0_in_0 A0_in_1 A3_in_0 A3_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_16_0 :C_4_0 :C_5_0 :C_5_1 :C_17_0 :C_8_0 :C_9_0 :C_9_1 :C_18_0 :C_12_0 :C_13_0 :C_13_1 :C_19_0" shape="7.08,9.89 12.11,-1.14 10.41,-2.64 10.10,-3.68 10.15,-4.92 10.57,-6.35 11.34,-7.98 0.74,-13.85 -0.70,-12.17 -1.52,-11.82 -2.41,-11.80 -3.37,-12.11 -4.40,-12.75 -13.47,-0.65 -10.96,1.78 -10.27,2.99 -9.96,4.18 -10.03,5.36 -10.48,6.54 0.15,12.35 2.01,10.08 3.11,9.49 4.33,9.26 5.65,9.39">
-        <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
-        <request index="1"  response="1000000000000000" foes="1111100011100000" cont="0"/>
-        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
-        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
-        <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
-        <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
-        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
-        <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
-        <request index="9"  response="0000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
-        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
-        <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
-        <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
-        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A2_in_0 A2_in_1 A1_in_0 A1_in_1 A0_in_0 A0_in_1 A3_in_0 A3_in_1" intLanes=":C_0_0 :C_1_0 :C_15_0 :C_3_0 :C_4_0 :C_4_1 :C_16_0 :C_7_0 :C_8_0 :C_8_1 :C_17_0 :C_11_0 :C_12_0 :C_12_1 :C_18_0" shape="7.08,9.89 12.11,-1.14 10.41,-2.64 10.10,-3.68 10.15,-4.92 10.57,-6.35 11.34,-7.98 0.74,-13.85 -0.70,-12.17 -1.52,-11.82 -2.41,-11.80 -3.37,-12.11 -4.40,-12.75 -11.65,-3.07 -9.44,-0.60 -8.95,0.79 -8.87,2.27 -9.20,3.86 -9.94,5.54 0.69,11.36 2.26,9.64 3.25,9.24 4.39,9.15 5.66,9.36">
+        <request index="0"  response="000000000000000" foes="000000000110000" cont="0"/>
+        <request index="1"  response="100000001000000" foes="111110001110000" cont="0"/>
+        <request index="2"  response="100001101000000" foes="111001101110000" cont="1"/>
+        <request index="3"  response="000001100000000" foes="000001100000000" cont="0"/>
+        <request index="4"  response="000011100000111" foes="100011100000111" cont="0"/>
+        <request index="5"  response="000011100000111" foes="100011100000111" cont="0"/>
+        <request index="6"  response="011111100000110" foes="011111100000110" cont="1"/>
+        <request index="7"  response="000000000000000" foes="011000000000000" cont="0"/>
+        <request index="8"  response="000000001000000" foes="111000001111100" cont="0"/>
+        <request index="9"  response="100000001000000" foes="111000001111100" cont="0"/>
+        <request index="10" response="100000001000010" foes="111000001110010" cont="1"/>
+        <request index="11" response="000000000000010" foes="000000001000010" cont="0"/>
+        <request index="12" response="000011110000110" foes="000011111000110" cont="0"/>
+        <request index="13" response="000011110000110" foes="000011111000110" cont="0"/>
+        <request index="14" response="000011100110110" foes="000011100110110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="-18.96" y="-12.34" incLanes="A0_out_0 A0_out_1" intLanes=":F_0_0 :F_1_0" shape="-22.75,-7.61 -19.11,-12.46 -19.26,-14.45 -21.06,-12.01 -20.98,-11.58 -21.48,-11.48 -22.33,-11.47 -23.55,-11.53 -25.12,-11.68 -25.44,-8.67 -24.36,-8.52 -23.99,-8.40 -23.64,-8.23 -23.25,-7.98">
+    <junction id="F" type="priority" x="-18.96" y="-12.34" incLanes="A0_out_0" intLanes=":F_0_0 :F_1_0" shape="-18.90,-8.51 -17.08,-10.93 -24.18,-16.25 -25.99,-13.83 -26.29,-13.08 -26.59,-10.06 -23.56,-10.01 -22.46,-10.02 -21.42,-9.87 -20.29,-9.41">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_16_0" type="internal" x="5.01" y="3.11" incLanes=":C_3_0 A0_in_0 A0_in_1" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_13_1 :C_15_0"/>
-    <junction id=":C_17_0" type="internal" x="4.16" y="-5.62" incLanes=":C_7_0 A3_in_0 A3_in_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0 :C_13_1"/>
-    <junction id=":C_18_0" type="internal" x="-1.65" y="-1.55" incLanes=":C_11_0 A2_in_0 A2_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_13_1 :C_15_0"/>
-    <junction id=":C_19_0" type="internal" x="-3.72" y="4.92" incLanes=":C_15_0 A1_in_0 A1_in_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0"/>
+    <junction id=":C_15_0" type="internal" x="5.01" y="3.11" incLanes=":C_2_0 A0_in_0 A0_in_1" intLanes=":C_4_0 :C_4_1 :C_6_0 :C_7_0 :C_8_0 :C_8_1 :C_12_0 :C_12_1 :C_14_0"/>
+    <junction id=":C_16_0" type="internal" x="4.16" y="-5.61" incLanes=":C_6_0 A3_in_0 A3_in_1" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0 :C_12_1"/>
+    <junction id=":C_17_0" type="internal" x="-1.15" y="0.10" incLanes=":C_10_0 A2_in_0" intLanes=":C_0_0 :C_1_0 :C_4_0 :C_4_1 :C_6_0 :C_12_0 :C_12_1 :C_14_0"/>
+    <junction id=":C_18_0" type="internal" x="-3.39" y="4.31" incLanes=":C_14_0 A1_in_0 A1_in_1" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_8_1 :C_10_0"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="O"/>
-    <connection from="A0_in" to="A3_out" fromLane="1" toLane="1" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_7_0" tl="C" linkIndex="7" dir="r" state="O"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="s" state="O"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_8_1" tl="C" linkIndex="9" dir="s" state="O"/>
+    <connection from="A0_in" to="A3_out" fromLane="1" toLane="1" via=":C_10_0" tl="C" linkIndex="10" dir="l" state="o"/>
     <connection from="A0_out" to="A0_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A0_out" to="A0_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="A0_out" to="A0_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="r" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="s" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="1" toLane="1" via=":C_4_1" tl="C" linkIndex="5" dir="s" state="o"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="0" via=":C_6_0" tl="C" linkIndex="6" dir="l" state="o"/>
     <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="O"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
-    <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
-    <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
-    <connection from="A3_in" to="A1_out" fromLane="1" toLane="1" via=":C_13_1" tl="C" linkIndex="14" dir="s" state="o"/>
-    <connection from="A3_in" to="A2_out" fromLane="1" toLane="1" via=":C_15_0" tl="C" linkIndex="15" dir="l" state="o"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_2_0" tl="C" linkIndex="2" dir="l" state="o"/>
+    <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_11_0" tl="C" linkIndex="11" dir="r" state="o"/>
+    <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="s" state="o"/>
+    <connection from="A3_in" to="A1_out" fromLane="1" toLane="1" via=":C_12_1" tl="C" linkIndex="13" dir="s" state="o"/>
+    <connection from="A3_in" to="A2_out" fromLane="1" toLane="1" via=":C_14_0" tl="C" linkIndex="14" dir="l" state="o"/>
 
     <connection from=":C_0" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_1" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A1_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
-    <connection from=":C_16" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_4" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_5" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_5" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_7" to="A0_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
-    <connection from=":C_17" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_8" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_9" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_9" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_11" to="A3_out" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
-    <connection from=":C_18" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_12" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_13" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_13" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_15" to="A2_out" fromLane="0" toLane="1" via=":C_19_0" dir="l" state="m"/>
-    <connection from=":C_19" to="A2_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_2" to="A1_out" fromLane="0" toLane="1" via=":C_15_0" dir="l" state="m"/>
+    <connection from=":C_15" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_4" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_4" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_6" to="A0_out" fromLane="0" toLane="0" via=":C_16_0" dir="l" state="m"/>
+    <connection from=":C_16" to="A0_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_7" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_8" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_8" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_10" to="A3_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
+    <connection from=":C_17" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_11" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_12" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_12" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_14" to="A2_out" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
+    <connection from=":C_18" to="A2_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":F_0" to="A0_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A0_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

@@ -53,54 +53,53 @@
     <location netOffset="0.00,0.00" convBoundary="-97.48,-181.13,218.92,217.96" origBoundary="-97.48,-181.13,218.92,217.96" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="14.94" length="19.93" width="3.08" shape="2.98,9.01 1.83,7.19 0.42,5.44 -1.22,3.62 -3.04,1.60 -4.97,-0.76 -6.98,-3.58 -9.02,-7.01"/>
-        <lane id=":C_0_1" index="1" speed="14.94" length="19.93" width="3.08" shape="2.98,9.01 -6.31,-8.47"/>
+        <lane id=":C_0_0" index="0" speed="14.94" length="16.80" width="3.08" shape="2.98,9.01 1.88,7.27 0.58,5.75 -0.87,4.28 -2.44,2.71 -4.10,0.87 -5.80,-1.39 -7.52,-4.23"/>
+        <lane id=":C_0_1" index="1" speed="14.94" length="16.80" width="3.08" shape="2.98,9.01 -4.81,-5.69"/>
     </edge>
     <edge id=":C_2" function="internal">
-        <lane id=":C_2_0" index="0" speed="8.32" length="5.03" width="3.08" shape="2.98,9.01 1.62,5.94 1.20,4.32"/>
+        <lane id=":C_2_0" index="0" speed="8.43" length="4.89" width="3.08" shape="2.98,9.01 1.63,5.93 1.27,4.44"/>
     </edge>
     <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="8.32" length="12.98" width="3.08" shape="1.20,4.32 0.92,3.22 0.89,0.84 1.53,-1.19 2.83,-2.87 4.81,-4.21 7.45,-5.20"/>
+        <lane id=":C_7_0" index="0" speed="8.43" length="13.64" width="3.08" shape="1.27,4.44 0.97,3.20 1.01,0.80 1.75,-1.25 3.18,-2.97 5.31,-4.35 8.13,-5.39"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="6.15" length="9.31" width="3.08" shape="9.06,0.67 7.50,1.22 6.30,1.92 5.46,2.76 4.98,3.74 4.86,4.88 5.11,6.16 5.71,7.58"/>
+        <lane id=":C_3_0" index="0" speed="6.31" length="9.87" width="3.08" shape="9.74,0.48 8.00,1.08 6.65,1.82 5.68,2.70 5.11,3.71 4.92,4.86 5.12,6.15 5.71,7.58"/>
     </edge>
     <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="10.16" length="19.50" width="3.08" shape="9.06,0.67 6.52,1.09 4.09,0.94 1.78,0.21 -0.42,-1.09 -2.50,-2.97 -4.46,-5.43 -6.31,-8.47"/>
+        <lane id=":C_4_0" index="0" speed="9.60" length="17.32" width="3.08" shape="9.74,0.48 7.05,1.01 4.56,1.07 2.28,0.66 0.20,-0.22 -1.68,-1.57 -3.35,-3.39 -4.81,-5.69"/>
     </edge>
     <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="7.05" length="8.96" width="3.08" shape="-0.88,-11.39 -0.12,-10.20 0.74,-9.25 1.71,-8.55 2.78,-8.09 3.96,-7.87 5.25,-7.90 6.63,-8.17"/>
+        <lane id=":C_5_0" index="0" speed="7.05" length="8.96" width="3.08" shape="0.61,-8.61 1.37,-7.41 2.24,-6.47 3.21,-5.76 4.28,-5.30 5.46,-5.09 6.74,-5.12 8.13,-5.39"/>
     </edge>
     <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="14.94" length="19.83" width="3.08" shape="-3.60,-9.93 5.71,7.58"/>
+        <lane id=":C_6_0" index="0" speed="14.94" length="16.67" width="3.08" shape="-2.10,-7.15 5.71,7.58"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="8.27" length="3.87" width="3.08" shape="21.36,-12.21 22.04,-12.41 22.57,-12.58 22.99,-12.77 23.34,-12.99 23.69,-13.29 24.07,-13.70 24.54,-14.23"/>
+        <lane id=":F_0_0" index="0" speed="11.90" length="8.45" width="3.08" shape="19.96,-8.64 21.40,-9.12 22.43,-9.65 23.18,-10.26 23.79,-10.98 24.38,-11.84 25.09,-12.87 26.05,-14.10"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="14.94" length="2.26" width="3.08" shape="22.17,-9.24 24.18,-8.21"/>
+        <lane id=":F_1_0" index="0" speed="14.94" length="8.46" width="3.08" shape="19.96,-8.64 28.11,-10.88"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
-        <lane id="A0_in_0" index="0" speed="14.94" length="195.25" width="3.08" shape="-93.41,-183.32 -0.88,-11.39"/>
-        <lane id="A0_in_1" index="1" speed="14.94" length="195.25" width="3.08" shape="-96.12,-181.86 -3.60,-9.93"/>
+        <lane id="A0_in_0" index="0" speed="14.94" length="198.41" width="3.08" shape="-93.41,-183.32 0.61,-8.61"/>
+        <lane id="A0_in_1" index="1" speed="14.94" length="198.41" width="3.08" shape="-96.12,-181.86 -2.10,-7.15"/>
     </edge>
     <edge id="A0_out" from="C" to="A0" priority="3">
-        <lane id="A0_out_0" index="0" speed="14.94" length="195.25" width="3.08" shape="-9.02,-7.01 -101.55,-178.94"/>
-        <lane id="A0_out_1" index="1" speed="14.94" length="195.25" width="3.08" shape="-6.31,-8.47 -98.84,-180.40"/>
+        <lane id="A0_out_0" index="0" speed="14.94" length="198.41" width="3.08" shape="-7.52,-4.23 -101.55,-178.94"/>
+        <lane id="A0_out_1" index="1" speed="14.94" length="198.41" width="3.08" shape="-4.81,-5.69 -98.84,-180.40"/>
     </edge>
     <edge id="A1_in" from="A1i" to="C" priority="2" shape="218.92,-58.58 0.40,1.45">
-        <lane id="A1_in_0" index="0" speed="14.94" length="218.06" width="3.08" shape="219.33,-57.10 9.06,0.67"/>
+        <lane id="A1_in_0" index="0" speed="14.94" length="217.35" width="3.08" shape="219.33,-57.10 9.74,0.48"/>
     </edge>
     <edge id="A1_out" from="C" to="F" priority="2" shape="-0.40,-1.45 22.73,-7.80">
-        <lane id="A1_out_0" index="0" speed="14.94" length="15.27" width="3.08" shape="6.63,-8.17 21.36,-12.21"/>
-        <lane id="A1_out_1" index="1" speed="14.94" length="15.27" width="3.08" shape="7.45,-5.20 22.17,-9.24"/>
+        <lane id="A1_out_0" index="0" speed="14.94" length="12.26" width="3.08" shape="8.13,-5.39 19.96,-8.64"/>
     </edge>
-    <edge id="A1_out1" from="F" to="A1o" priority="2" shape="23.13,-6.31 218.13,-61.48">
-        <lane id="A1_out1_0" index="0" speed="14.94" length="201.12" width="3.08" shape="24.18,-8.21 217.71,-62.96"/>
+    <edge id="A1_out1" from="F" to="A1o" priority="2">
+        <lane id="A1_out1_0" index="0" speed="14.94" length="196.64" width="3.08" shape="28.11,-10.88 217.72,-62.96"/>
     </edge>
-    <edge id="A1_out2" from="F" to="A1f" priority="2" shape="22.32,-9.28 153.72,-162.40">
-        <lane id="A1_out2_0" index="0" speed="14.94" length="196.57" width="3.08" shape="24.54,-14.23 152.55,-163.40"/>
+    <edge id="A1_out2" from="F" to="A1f" priority="2">
+        <lane id="A1_out2_0" index="0" speed="14.94" length="195.67" width="3.08" shape="26.05,-14.10 152.55,-163.40"/>
     </edge>
     <edge id="A2_in" from="A2" to="C" priority="3">
         <lane id="A2_in_0" index="0" speed="14.94" length="236.69" width="3.08" shape="112.82,218.67 2.98,9.01"/>
@@ -110,40 +109,40 @@
     </edge>
 
     <junction id="A0" type="dead_end" x="-97.48" y="-181.13" incLanes="A0_out_0 A0_out_1" intLanes="" shape="-97.48,-181.13 -102.90,-178.21 -97.48,-181.13"/>
-    <junction id="A1f" type="dead_end" x="153.72" y="-162.40" incLanes="A1_out2_0" intLanes="" shape="151.38,-164.41 153.72,-162.40"/>
+    <junction id="A1f" type="dead_end" x="153.72" y="-162.40" incLanes="A1_out2_0" intLanes="" shape="151.37,-164.39 153.72,-162.40"/>
     <junction id="A1i" type="dead_end" x="218.92" y="-58.58" incLanes="" intLanes="" shape="218.92,-58.58 219.74,-55.61"/>
-    <junction id="A1o" type="dead_end" x="218.13" y="-61.48" incLanes="A1_out1_0" intLanes="" shape="217.29,-64.44 218.13,-61.48"/>
+    <junction id="A1o" type="dead_end" x="218.13" y="-61.48" incLanes="A1_out1_0" intLanes="" shape="217.31,-64.45 218.13,-61.48"/>
     <junction id="A2" type="dead_end" x="114.18" y="217.96" incLanes="A2_out_0" intLanes="" shape="114.18,217.96 116.91,216.53 114.18,217.96"/>
-    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A2_in_0 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_0_1 :C_7_0 :C_3_0 :C_4_0 :C_5_0 :C_6_0" shape="1.62,9.72 7.07,6.86 6.51,4.77 6.74,3.91 7.31,3.20 8.22,2.61 9.47,2.15 6.23,-9.66 3.87,-9.46 2.86,-9.74 1.95,-10.28 1.16,-11.07 0.47,-12.12 -10.38,-6.28 -8.16,-2.65 -6.19,-0.19 -4.34,1.70 -2.50,3.59 -0.55,6.07">
+    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A2_in_0 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_0_1 :C_7_0 :C_3_0 :C_4_0 :C_5_0 :C_6_0" shape="1.62,9.72 7.07,6.86 6.59,4.75 6.91,3.87 7.62,3.11 8.69,2.48 10.15,1.97 7.72,-6.87 5.37,-6.68 4.36,-6.96 3.45,-7.50 2.66,-8.29 1.97,-9.34 -8.88,-3.50 -6.98,-0.46 -5.25,1.57 -3.60,3.10 -1.96,4.62 -0.24,6.66">
         <request index="0" response="0000000" foes="0010000" cont="0"/>
         <request index="1" response="0000000" foes="0010000" cont="0"/>
-        <request index="2" response="1000000" foes="1010000" cont="1"/>
+        <request index="2" response="1100000" foes="1110000" cont="1"/>
         <request index="3" response="1000000" foes="1000000" cont="0"/>
         <request index="4" response="1000111" foes="1000111" cont="0"/>
-        <request index="5" response="0000000" foes="0000000" cont="0"/>
+        <request index="5" response="0000000" foes="0000100" cont="0"/>
         <request index="6" response="0000000" foes="0011100" cont="0"/>
     </junction>
-    <junction id="F" type="priority" x="22.73" y="-7.80" incLanes="A1_out_0 A1_out_1" intLanes=":F_0_0 :F_1_0" shape="24.60,-6.73 23.77,-9.69 23.34,-9.90 23.53,-10.37 23.99,-11.08 24.71,-12.03 25.71,-13.23 23.37,-15.23 22.63,-14.44 22.33,-14.20 21.98,-14.02 21.54,-13.87 20.95,-13.70 22.58,-7.76">
+    <junction id="F" type="priority" x="22.73" y="-7.80" incLanes="A1_out_0" intLanes=":F_0_0 :F_1_0" shape="28.52,-9.39 27.70,-12.36 27.01,-12.27 26.86,-12.35 26.85,-12.52 26.97,-12.77 27.23,-13.11 24.88,-15.10 23.23,-12.79 22.65,-11.93 21.97,-11.22 21.00,-10.63 19.55,-10.12 20.36,-7.15">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_7_0" type="internal" x="1.20" y="4.32" incLanes=":C_2_0 A0_in_1" intLanes=":C_4_0 :C_6_0"/>
+    <junction id=":C_7_0" type="internal" x="1.27" y="4.44" incLanes=":C_2_0 A0_in_0 A0_in_1" intLanes=":C_4_0 :C_5_0 :C_6_0"/>
 
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_5_0" dir="r" state="M"/>
     <connection from="A0_in" to="A2_out" fromLane="1" toLane="0" via=":C_6_0" dir="s" state="M"/>
     <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_3_0" dir="r" state="m"/>
     <connection from="A1_in" to="A0_out" fromLane="0" toLane="1" via=":C_4_0" dir="l" state="m"/>
     <connection from="A1_out" to="A1_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A1_out" to="A1_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A1_out" to="A1_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_0_0" dir="s" state="M"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="1" via=":C_0_1" dir="s" state="M"/>
-    <connection from="A2_in" to="A1_out" fromLane="0" toLane="1" via=":C_2_0" dir="l" state="m"/>
+    <connection from="A2_in" to="A1_out" fromLane="0" toLane="0" via=":C_2_0" dir="l" state="m"/>
 
     <connection from=":C_0" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_0" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_2" to="A1_out" fromLane="0" toLane="1" via=":C_7_0" dir="l" state="m"/>
-    <connection from=":C_7" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_2" to="A1_out" fromLane="0" toLane="0" via=":C_7_0" dir="l" state="m"/>
+    <connection from=":C_7" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":C_3" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_4" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":C_5" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>

@@ -53,55 +53,54 @@
     <location netOffset="0.00,0.00" convBoundary="-240.88,-177.38,259.40,185.78" origBoundary="-240.88,-177.38,259.40,185.78" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="7.27" length="11.24" width="3.23" shape="0.76,13.21 0.02,11.18 -0.84,9.53 -1.82,8.25 -2.92,7.35 -4.15,6.83 -5.50,6.68 -6.97,6.91"/>
+        <lane id=":C_0_0" index="0" speed="7.04" length="10.48" width="3.23" shape="0.50,12.37 -0.17,10.56 -0.97,9.10 -1.90,7.98 -2.97,7.20 -4.17,6.76 -5.51,6.66 -6.97,6.91"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="12.79" length="23.39" width="3.23" shape="0.76,13.21 0.13,10.68 -0.49,7.40 -1.10,3.67 -1.66,-0.22 -2.16,-3.97 -2.58,-7.29 -2.91,-9.88"/>
+        <lane id=":C_1_0" index="0" speed="12.79" length="22.52" width="3.23" shape="0.50,12.37 -0.11,9.89 -0.70,6.73 -1.25,3.16 -1.76,-0.55 -2.21,-4.14 -2.60,-7.34 -2.91,-9.88"/>
     </edge>
     <edge id=":C_2" function="internal">
-        <lane id=":C_2_0" index="0" speed="9.54" length="24.80" width="3.23" shape="0.76,13.21 -0.07,9.29 0.01,5.96 0.99,3.20 2.87,1.02 5.66,-0.57 9.35,-1.59 13.95,-2.03"/>
+        <lane id=":C_2_0" index="0" speed="8.94" length="21.61" width="3.23" shape="0.50,12.37 -0.33,8.68 -0.40,5.54 0.29,2.95 1.73,0.90 3.93,-0.59 6.89,-1.54 10.61,-1.93"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="6.04" length="9.16" width="3.23" shape="14.15,4.42 12.56,4.59 11.30,4.99 10.36,5.62 9.74,6.48 9.44,7.57 9.47,8.90 9.81,10.45"/>
+        <lane id=":C_3_0" index="0" speed="6.04" length="9.16" width="3.23" shape="10.80,4.52 9.22,4.69 7.95,5.09 7.01,5.72 6.39,6.58 6.10,7.67 6.12,9.00 6.47,10.55"/>
     </edge>
     <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="12.79" length="21.73" width="3.23" shape="14.15,4.42 10.34,4.52 7.28,4.59 4.68,4.70 2.24,4.93 -0.31,5.32 -3.29,5.96 -6.97,6.91"/>
-        <lane id=":C_4_1" index="1" speed="12.79" length="21.73" width="3.23" shape="14.05,1.19 10.20,1.30 7.03,1.38 4.29,1.52 1.69,1.77 -1.01,2.18 -4.09,2.84 -7.82,3.79"/>
+        <lane id=":C_4_0" index="0" speed="12.79" length="18.39" width="3.23" shape="10.80,4.52 7.45,4.62 4.87,4.70 2.77,4.84 0.83,5.07 -1.23,5.46 -3.73,6.05 -6.97,6.91"/>
+        <lane id=":C_4_1" index="1" speed="12.79" length="18.39" width="3.23" shape="10.70,1.29 7.21,1.39 4.52,1.48 2.33,1.63 0.32,1.87 -1.84,2.28 -4.44,2.90 -7.82,3.79"/>
     </edge>
     <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" speed="10.35" length="6.57" width="3.23" shape="14.05,1.19 9.92,1.08 7.52,0.68"/>
-    </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="10.35" length="16.04" width="3.23" shape="7.52,0.68 6.35,0.48 3.36,-0.61 0.94,-2.19 -0.92,-4.27 -2.20,-6.83 -2.91,-9.88"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="8.70" length="15.66" width="3.23" shape="0.29,-10.29 0.74,-8.86 1.69,-7.67 3.13,-6.72 5.07,-6.00 7.50,-5.52 10.43,-5.27 13.85,-5.26"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="12.79" length="22.77" width="3.23" shape="0.29,-10.29 0.87,-8.09 1.95,-5.69 3.39,-3.06 5.05,-0.17 6.77,3.02 8.40,6.55 9.81,10.45"/>
-        <lane id=":C_8_1" index="1" speed="12.79" length="22.77" width="3.23" shape="0.29,-10.29 0.70,-8.03 1.34,-5.50 2.18,-2.69 3.17,0.40 4.29,3.78 5.49,7.44 6.72,11.39"/>
-    </edge>
-    <edge id=":C_10" function="internal">
-        <lane id=":C_10_0" index="0" speed="9.44" length="18.07" width="3.23" shape="0.29,-10.29 0.49,-7.19 0.24,-4.46 -0.47,-2.08 -1.63,-0.07 -3.24,1.58 -5.30,2.86 -7.82,3.79"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="7.48" length="11.00" width="3.23" shape="-9.50,-2.45 -7.58,-3.08 -5.99,-3.86 -4.72,-4.78 -3.78,-5.84 -3.16,-7.05 -2.87,-8.39 -2.91,-9.88"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="12.79" length="23.23" width="3.23" shape="-9.50,-2.45 -5.70,-3.41 -2.40,-4.10 0.59,-4.56 3.50,-4.85 6.54,-5.03 9.92,-5.15 13.85,-5.26"/>
-        <lane id=":C_12_1" index="1" speed="12.79" length="23.23" width="3.23" shape="-8.66,0.67 -4.89,-0.29 -1.71,-0.96 1.14,-1.40 3.89,-1.67 6.79,-1.82 10.06,-1.93 13.95,-2.03"/>
+        <lane id=":C_6_0" index="0" speed="9.71" length="5.15" width="3.23" shape="10.70,1.29 7.46,1.16 5.60,0.74"/>
     </edge>
     <edge id=":C_14" function="internal">
-        <lane id=":C_14_0" index="0" speed="9.79" length="4.65" width="3.23" shape="-8.66,0.67 -5.60,0.15 -4.06,0.24"/>
+        <lane id=":C_14_0" index="0" speed="9.71" length="14.60" width="3.23" shape="5.60,0.74 4.65,0.53 2.27,-0.58 0.32,-2.18 -1.19,-4.26 -2.27,-6.82 -2.91,-9.88"/>
     </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="9.79" length="16.61" width="3.23" shape="-4.06,0.24 -2.83,0.31 -0.35,1.15 1.85,2.69 3.76,4.90 5.39,7.81 6.72,11.39"/>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="7.86" length="12.61" width="3.23" shape="0.29,-10.29 0.67,-8.86 1.41,-7.66 2.51,-6.70 3.97,-5.97 5.79,-5.47 7.97,-5.20 10.51,-5.16"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="12.79" length="21.76" width="3.23" shape="0.29,-10.29 0.76,-7.83 1.54,-4.83 2.54,-1.51 3.63,1.90 4.72,5.20 5.70,8.15 6.47,10.55"/>
+    </edge>
+    <edge id=":C_9" function="internal">
+        <lane id=":C_9_0" index="0" speed="9.44" length="18.07" width="3.23" shape="0.29,-10.29 0.49,-7.19 0.24,-4.46 -0.47,-2.08 -1.63,-0.07 -3.24,1.58 -5.30,2.86 -7.82,3.79"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="7.48" length="11.00" width="3.23" shape="-9.50,-2.45 -7.58,-3.08 -5.99,-3.86 -4.72,-4.78 -3.78,-5.84 -3.16,-7.05 -2.87,-8.39 -2.91,-9.88"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="12.79" length="19.91" width="3.23" shape="-9.50,-2.45 -5.88,-3.41 -3.06,-4.08 -0.72,-4.52 1.48,-4.79 3.86,-4.95 6.76,-5.05 10.51,-5.16"/>
+        <lane id=":C_11_1" index="1" speed="12.79" length="19.91" width="3.23" shape="-8.66,0.67 -5.15,-0.26 -2.44,-0.91 -0.20,-1.33 1.90,-1.59 4.18,-1.73 6.97,-1.83 10.61,-1.93"/>
+    </edge>
+    <edge id=":C_13" function="internal">
+        <lane id=":C_13_0" index="0" speed="9.63" length="4.68" width="3.23" shape="-8.66,0.67 -5.61,0.13 -4.03,0.19"/>
+    </edge>
+    <edge id=":C_15" function="internal">
+        <lane id=":C_15_0" index="0" speed="9.63" length="15.84" width="3.23" shape="-4.03,0.19 -2.85,0.24 -0.39,1.00 1.77,2.41 3.63,4.48 5.20,7.19 6.47,10.55"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="9.38" length="3.79" width="3.23" shape="13.20,21.59 13.41,22.26 13.59,22.78 13.77,23.18 13.99,23.54 14.27,23.88 14.64,24.28 15.14,24.76"/>
+        <lane id=":F_0_0" index="0" speed="12.79" length="9.54" width="3.23" shape="9.27,19.77 9.85,21.40 10.47,22.56 11.16,23.41 11.96,24.11 12.90,24.81 14.01,25.66 15.34,26.82"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="12.79" length="1.88" width="3.23" shape="10.11,22.53 8.87,23.95"/>
+        <lane id=":F_1_0" index="0" speed="12.79" length="9.51" width="3.23" shape="9.27,19.77 12.04,28.87"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
@@ -119,66 +118,63 @@
         <lane id="A1_out_0" index="0" speed="12.79" length="168.70" width="3.23" shape="-2.91,-9.88 -24.63,-177.17"/>
     </edge>
     <edge id="A2_in" from="A2" to="C" priority="3">
-        <lane id="A2_in_0" index="0" speed="12.79" length="245.51" width="3.23" shape="259.55,-2.95 14.15,4.42"/>
-        <lane id="A2_in_1" index="1" speed="12.79" length="245.51" width="3.23" shape="259.45,-6.18 14.05,1.19"/>
+        <lane id="A2_in_0" index="0" speed="12.79" length="248.86" width="3.23" shape="259.55,-2.95 10.80,4.52"/>
+        <lane id="A2_in_1" index="1" speed="12.79" length="248.86" width="3.23" shape="259.45,-6.18 10.70,1.29"/>
     </edge>
     <edge id="A2_out" from="C" to="A2" priority="3">
-        <lane id="A2_out_0" index="0" speed="12.79" length="245.51" width="3.23" shape="13.85,-5.26 259.25,-12.63"/>
-        <lane id="A2_out_1" index="1" speed="12.79" length="245.51" width="3.23" shape="13.95,-2.03 259.35,-9.40"/>
+        <lane id="A2_out_0" index="0" speed="12.79" length="248.86" width="3.23" shape="10.51,-5.16 259.25,-12.63"/>
+        <lane id="A2_out_1" index="1" speed="12.79" length="248.86" width="3.23" shape="10.61,-1.93 259.35,-9.40"/>
     </edge>
     <edge id="A3_in" from="A3i" to="C" priority="2" shape="54.97,185.78 -1.44,0.44">
-        <lane id="A3_in_0" index="0" speed="12.79" length="180.88" width="3.23" shape="53.42,186.25 0.76,13.21"/>
+        <lane id="A3_in_0" index="0" speed="12.79" length="181.76" width="3.23" shape="53.42,186.25 0.50,12.37"/>
     </edge>
     <edge id="A3_out" from="C" to="F" priority="2" shape="1.44,-0.44 8.41,22.50">
-        <lane id="A3_out_0" index="0" speed="12.79" length="11.64" width="3.23" shape="9.81,10.45 13.20,21.59"/>
-        <lane id="A3_out_1" index="1" speed="12.79" length="11.64" width="3.23" shape="6.72,11.39 10.11,22.53"/>
+        <lane id="A3_out_0" index="0" speed="12.79" length="9.64" width="3.23" shape="6.47,10.55 9.27,19.77"/>
     </edge>
-    <edge id="A3_out1" from="F" to="A3o" priority="2" shape="6.87,22.97 57.84,184.91">
-        <lane id="A3_out1_0" index="0" speed="12.79" length="168.24" width="3.23" shape="8.87,23.95 59.38,184.43"/>
+    <edge id="A3_out1" from="F" to="A3o" priority="2">
+        <lane id="A3_out1_0" index="0" speed="12.79" length="162.61" width="3.23" shape="12.04,28.87 59.39,184.44"/>
     </edge>
-    <edge id="A3_out2" from="F" to="A3f" priority="2" shape="9.96,22.03 131.92,138.98">
-        <lane id="A3_out2_0" index="0" speed="12.79" length="163.34" width="3.23" shape="15.14,24.76 133.04,137.81"/>
+    <edge id="A3_out2" from="F" to="A3f" priority="2">
+        <lane id="A3_out2_0" index="0" speed="12.79" length="161.76" width="3.23" shape="15.34,26.82 133.03,137.81"/>
     </edge>
 
     <junction id="A0" type="dead_end" x="-240.88" y="65.15" incLanes="A0_out_0 A0_out_1" intLanes="" shape="-240.88,65.15 -239.19,71.39 -240.88,65.15"/>
     <junction id="A1" type="dead_end" x="-23.03" y="-177.38" incLanes="A1_out_0" intLanes="" shape="-23.03,-177.38 -26.23,-176.96 -23.03,-177.38"/>
     <junction id="A2" type="dead_end" x="259.40" y="-7.79" incLanes="A2_out_0 A2_out_1" intLanes="" shape="259.40,-7.79 259.21,-14.25 259.40,-7.79"/>
-    <junction id="A3f" type="dead_end" x="131.92" y="138.98" incLanes="A3_out2_0" intLanes="" shape="134.16,136.65 131.92,138.98"/>
+    <junction id="A3f" type="dead_end" x="131.92" y="138.98" incLanes="A3_out2_0" intLanes="" shape="134.14,136.63 131.92,138.98"/>
     <junction id="A3i" type="dead_end" x="54.97" y="185.78" incLanes="" intLanes="" shape="54.97,185.78 51.88,186.72"/>
-    <junction id="A3o" type="dead_end" x="57.84" y="184.91" incLanes="A3_out1_0" intLanes="" shape="60.92,183.94 57.84,184.91"/>
-    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A3_in_0 A2_in_0 A2_in_1 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_15_0 :C_7_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0 :C_12_1 :C_16_0" shape="-0.79,13.67 11.36,9.98 11.16,7.84 11.49,7.08 12.10,6.53 13.00,6.18 14.19,6.04 13.81,-6.88 10.31,-6.88 7.42,-7.13 5.13,-7.61 3.45,-8.34 2.37,-9.30 1.89,-10.50 -4.51,-9.67 -4.88,-7.24 -5.60,-6.23 -6.68,-5.35 -8.13,-4.61 -9.93,-4.01 -6.55,8.46 -4.20,8.58 -3.18,9.24 -2.27,10.32 -1.48,11.79">
-        <request index="0"  response="000000000110000" foes="000000000110000" cont="0"/>
-        <request index="1"  response="111100001110000" foes="111110001110000" cont="0"/>
-        <request index="2"  response="111001101110000" foes="111001101110000" cont="0"/>
-        <request index="3"  response="000000000000000" foes="000001100000000" cont="0"/>
-        <request index="4"  response="000000000000000" foes="100011100000111" cont="0"/>
-        <request index="5"  response="000000000000000" foes="100011100000111" cont="0"/>
-        <request index="6"  response="011100000000000" foes="011111100000110" cont="1"/>
-        <request index="7"  response="011000000000000" foes="011000000000000" cont="0"/>
-        <request index="8"  response="111000001111000" foes="111000001111100" cont="0"/>
-        <request index="9"  response="111000001111000" foes="111000001111100" cont="0"/>
-        <request index="10" response="111000001110010" foes="111000001110010" cont="0"/>
-        <request index="11" response="000000000000000" foes="000000001000010" cont="0"/>
-        <request index="12" response="000000000000000" foes="000011111000110" cont="0"/>
-        <request index="13" response="000000000000000" foes="000011111000110" cont="0"/>
-        <request index="14" response="000000000110000" foes="000011100110110" cont="1"/>
+    <junction id="A3o" type="dead_end" x="57.84" y="184.91" incLanes="A3_out1_0" intLanes="" shape="60.93,183.97 57.84,184.91"/>
+    <junction id="C" type="priority" x="0.00" y="0.00" incLanes="A3_in_0 A2_in_0 A2_in_1 A1_in_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_14_0 :C_7_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_11_1 :C_15_0" shape="-1.04,12.84 8.01,10.08 7.81,7.94 8.14,7.18 8.76,6.63 9.66,6.28 10.85,6.14 10.46,-6.78 7.99,-6.81 5.93,-7.08 4.29,-7.59 3.07,-8.33 2.27,-9.30 1.89,-10.50 -4.51,-9.67 -4.88,-7.24 -5.60,-6.23 -6.68,-5.35 -8.13,-4.61 -9.93,-4.01 -6.55,8.46 -4.22,8.49 -3.25,9.04 -2.39,9.94 -1.65,11.21">
+        <request index="0"  response="00000000110000" foes="00000000110000" cont="0"/>
+        <request index="1"  response="11110001110000" foes="11111001110000" cont="0"/>
+        <request index="2"  response="11100101110000" foes="11100101110000" cont="0"/>
+        <request index="3"  response="00000000000000" foes="10000100000000" cont="0"/>
+        <request index="4"  response="00000000000000" foes="10001100000111" cont="0"/>
+        <request index="5"  response="00000000000000" foes="10001100000111" cont="0"/>
+        <request index="6"  response="01110000000000" foes="01111100000110" cont="1"/>
+        <request index="7"  response="01100000000000" foes="01100000000000" cont="0"/>
+        <request index="8"  response="11100001111000" foes="11100001111100" cont="0"/>
+        <request index="9"  response="11100001110010" foes="11100001110010" cont="0"/>
+        <request index="10" response="00000000000000" foes="00000001000010" cont="0"/>
+        <request index="11" response="00000000000000" foes="00001111000110" cont="0"/>
+        <request index="12" response="00000000000000" foes="00001111000110" cont="0"/>
+        <request index="13" response="00000000111000" foes="00001100111110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="8.41" y="22.50" incLanes="A3_out_0 A3_out_1" intLanes=":F_0_0 :F_1_0" shape="7.33,24.43 10.41,23.46 10.61,23.10 11.09,23.36 11.82,23.92 12.80,24.78 14.03,25.93 16.26,23.60 15.50,22.82 15.27,22.51 15.09,22.16 14.93,21.72 14.74,21.13 8.56,23.00">
+    <junction id="F" type="priority" x="8.41" y="22.50" incLanes="A3_out_0" intLanes=":F_0_0 :F_1_0" shape="10.49,29.34 13.58,28.40 14.24,28.00 16.45,25.65 13.89,23.61 12.94,22.91 12.14,22.11 11.45,20.98 10.81,19.30 7.72,20.24">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_15_0" type="internal" x="7.52" y="0.68" incLanes=":C_6_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0 :C_12_1"/>
-    <junction id=":C_16_0" type="internal" x="-4.06" y="0.24" incLanes=":C_14_0 A2_in_0 A2_in_1" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_8_1 :C_10_0"/>
+    <junction id=":C_14_0" type="internal" x="5.60" y="0.74" incLanes=":C_6_0 A0_in_0 A0_in_1" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_11_1"/>
+    <junction id=":C_15_0" type="internal" x="-4.03" y="0.19" incLanes=":C_13_0 A2_in_0 A2_in_1" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_9_0"/>
 
-    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_11_0" dir="r" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_12_0" dir="s" state="M"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_12_1" dir="s" state="M"/>
-    <connection from="A0_in" to="A3_out" fromLane="1" toLane="1" via=":C_14_0" dir="l" state="m"/>
+    <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_10_0" dir="r" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_11_0" dir="s" state="M"/>
+    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_11_1" dir="s" state="M"/>
+    <connection from="A0_in" to="A3_out" fromLane="1" toLane="0" via=":C_13_0" dir="l" state="m"/>
     <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_7_0" dir="r" state="m"/>
     <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" dir="s" state="m"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="1" via=":C_8_1" dir="s" state="m"/>
-    <connection from="A1_in" to="A0_out" fromLane="0" toLane="1" via=":C_10_0" dir="l" state="m"/>
+    <connection from="A1_in" to="A0_out" fromLane="0" toLane="1" via=":C_9_0" dir="l" state="m"/>
     <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_3_0" dir="r" state="M"/>
     <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_4_0" dir="s" state="M"/>
     <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_4_1" dir="s" state="M"/>
@@ -187,7 +183,7 @@
     <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_1_0" dir="s" state="m"/>
     <connection from="A3_in" to="A2_out" fromLane="0" toLane="1" via=":C_2_0" dir="l" state="m"/>
     <connection from="A3_out" to="A3_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A3_out" to="A3_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A3_out" to="A3_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
 
     <connection from=":C_0" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -195,17 +191,16 @@
     <connection from=":C_3" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_4" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_4" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_6" to="A1_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
-    <connection from=":C_15" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_6" to="A1_out" fromLane="0" toLane="0" via=":C_14_0" dir="l" state="m"/>
+    <connection from=":C_14" to="A1_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":C_7" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_8" to="A3_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_10" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_11" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_12" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_12" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_14" to="A3_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
-    <connection from=":C_16" to="A3_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_9" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_10" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_11" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_11" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_13" to="A3_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
+    <connection from=":C_15" to="A3_out" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":F_0" to="A3_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A3_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 

@@ -53,61 +53,60 @@
     <location netOffset="0.00,0.00" convBoundary="-176.40,-156.72,134.71,199.83" origBoundary="-176.40,-156.72,134.71,199.83" projParameter="!"/>
 
     <edge id=":C_0" function="internal">
-        <lane id=":C_0_0" index="0" speed="7.48" length="11.97" width="3.07" shape="1.73,10.81 0.76,9.70 -0.39,8.97 -1.73,8.62 -3.26,8.65 -4.98,9.06 -6.88,9.85 -8.96,11.02"/>
+        <lane id=":C_0_0" index="0" speed="6.64" length="9.25" width="3.07" shape="1.73,10.81 0.82,9.66 -0.17,8.83 -1.24,8.31 -2.38,8.10 -3.61,8.21 -4.90,8.62 -6.28,9.35"/>
     </edge>
     <edge id=":C_1" function="internal">
-        <lane id=":C_1_0" index="0" speed="14.62" length="21.43" width="3.07" shape="1.73,10.81 -0.47,7.73 -2.39,5.44 -4.17,3.64 -5.98,2.07 -7.97,0.44 -10.29,-1.52 -13.09,-4.08"/>
-        <lane id=":C_1_1" index="1" speed="14.62" length="21.43" width="3.07" shape="4.28,9.09 2.05,5.99 0.07,3.62 -1.79,1.73 -3.69,0.05 -5.76,-1.67 -8.14,-3.71 -10.96,-6.30"/>
+        <lane id=":C_1_0" index="0" speed="14.62" length="20.57" width="3.07" shape="1.73,10.81 -0.51,7.46 -2.49,4.50 -4.25,1.89 -5.87,-0.40 -7.39,-2.42 -8.88,-4.19 -10.40,-5.76"/>
     </edge>
-    <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" speed="10.96" length="4.62" width="3.07" shape="4.28,9.09 2.80,6.45 2.30,4.94"/>
-    </edge>
-    <edge id=":C_15" function="internal">
-        <lane id=":C_15_0" index="0" speed="10.96" length="16.47" width="3.07" shape="2.30,4.94 1.91,3.76 1.61,1.04 1.89,-1.74 2.75,-4.56 4.20,-7.42 6.23,-10.33"/>
-    </edge>
-    <edge id=":C_4" function="internal">
-        <lane id=":C_4_0" index="0" speed="9.37" length="15.22" width="3.07" shape="8.63,-8.42 7.49,-6.67 6.76,-4.84 6.45,-2.91 6.56,-0.90 7.08,1.20 8.01,3.38 9.37,5.66"/>
-    </edge>
-    <edge id=":C_5" function="internal">
-        <lane id=":C_5_0" index="0" speed="14.62" length="26.02" width="3.07" shape="8.63,-8.42 7.13,-6.39 5.27,-3.78 3.07,-0.79 0.55,2.38 -2.31,5.54 -5.48,8.49 -8.96,11.02"/>
-        <lane id=":C_5_1" index="1" speed="14.62" length="26.02" width="3.07" shape="8.63,-8.42 7.04,-6.53 4.95,-4.30 2.43,-1.82 -0.44,0.80 -3.61,3.45 -7.02,6.03 -10.59,8.42"/>
-    </edge>
-    <edge id=":C_7" function="internal">
-        <lane id=":C_7_0" index="0" speed="9.73" length="10.75" width="3.07" shape="8.63,-8.42 5.93,-5.47 3.19,-3.40 0.42,-2.22 0.12,-2.18"/>
-    </edge>
-    <edge id=":C_16" function="internal">
-        <lane id=":C_16_0" index="0" speed="9.73" length="12.34" width="3.07" shape="0.12,-2.18 -2.38,-1.91 -5.21,-2.49 -8.07,-3.96 -10.96,-6.30"/>
-    </edge>
-    <edge id=":C_8" function="internal">
-        <lane id=":C_8_0" index="0" speed="7.36" length="12.73" width="3.07" shape="-4.64,-12.90 -2.62,-11.13 -0.76,-9.82 0.95,-8.99 2.50,-8.62 3.90,-8.72 5.14,-9.29 6.23,-10.33"/>
-    </edge>
-    <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" speed="14.62" length="23.00" width="3.07" shape="-4.64,-12.90 -1.88,-10.13 0.32,-7.65 2.14,-5.30 3.78,-2.95 5.41,-0.44 7.21,2.38 9.37,5.66"/>
-        <lane id=":C_9_1" index="1" speed="14.62" length="23.00" width="3.07" shape="-6.76,-10.68 -4.03,-7.94 -1.89,-5.53 -0.15,-3.28 1.40,-1.04 2.95,1.38 4.69,4.13 6.82,7.37"/>
-    </edge>
-    <edge id=":C_11" function="internal">
-        <lane id=":C_11_0" index="0" speed="9.40" length="9.82" width="3.07" shape="-6.76,-10.68 -4.26,-7.81 -2.76,-4.99 -2.29,-2.22"/>
-    </edge>
-    <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" speed="9.40" length="14.02" width="3.07" shape="-2.29,-2.22 -2.84,0.51 -4.40,3.19 -6.99,5.83 -10.59,8.42"/>
-    </edge>
-    <edge id=":C_12" function="internal">
-        <lane id=":C_12_0" index="0" speed="6.00" length="9.00" width="3.07" shape="-13.84,3.21 -12.58,2.29 -11.71,1.32 -11.22,0.32 -11.11,-0.72 -11.39,-1.80 -12.05,-2.92 -13.09,-4.08"/>
-    </edge>
-    <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" speed="14.62" length="24.29" width="3.07" shape="-13.84,3.21 -10.22,1.00 -6.70,-1.10 -3.36,-3.11 -0.30,-5.02 2.37,-6.86 4.58,-8.62 6.23,-10.33"/>
+    <edge id=":C_2" function="internal">
+        <lane id=":C_2_0" index="0" speed="10.96" length="4.68" width="3.07" shape="4.28,9.09 2.80,6.45 2.28,4.88"/>
     </edge>
     <edge id=":C_14" function="internal">
-        <lane id=":C_14_0" index="0" speed="9.87" length="4.95" width="3.07" shape="-12.21,5.82 -8.73,3.91 -7.81,3.57"/>
+        <lane id=":C_14_0" index="0" speed="10.96" length="16.41" width="3.07" shape="2.28,4.88 1.91,3.76 1.61,1.04 1.89,-1.74 2.75,-4.56 4.20,-7.42 6.23,-10.33"/>
     </edge>
-    <edge id=":C_18" function="internal">
-        <lane id=":C_18_0" index="0" speed="9.87" length="16.65" width="3.07" shape="-7.81,3.57 -5.49,2.72 -2.52,2.23 0.20,2.45 2.67,3.39 4.87,5.03 6.82,7.37"/>
+    <edge id=":C_3" function="internal">
+        <lane id=":C_3_0" index="0" speed="9.37" length="15.22" width="3.07" shape="8.63,-8.42 7.49,-6.67 6.76,-4.84 6.45,-2.91 6.56,-0.90 7.08,1.20 8.01,3.38 9.37,5.66"/>
+    </edge>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="14.62" length="22.98" width="3.07" shape="8.63,-8.42 7.27,-6.48 5.80,-4.11 4.13,-1.45 2.18,1.36 -0.15,4.19 -2.94,6.90 -6.28,9.35"/>
+        <lane id=":C_4_1" index="1" speed="14.62" length="22.98" width="3.07" shape="8.63,-8.42 7.18,-6.63 5.48,-4.63 3.49,-2.48 1.19,-0.22 -1.46,2.11 -4.48,4.44 -7.90,6.74"/>
+    </edge>
+    <edge id=":C_6" function="internal">
+        <lane id=":C_6_0" index="0" speed="9.61" length="11.11" width="3.07" shape="8.63,-8.42 5.94,-5.46 3.24,-3.36 0.53,-2.12 -0.17,-2.02"/>
+    </edge>
+    <edge id=":C_15" function="internal">
+        <lane id=":C_15_0" index="0" speed="9.61" length="11.38" width="3.07" shape="-0.17,-2.02 -2.19,-1.74 -4.92,-2.22 -7.66,-3.56 -10.40,-5.76"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="7.17" length="12.05" width="3.07" shape="-4.08,-12.36 -2.21,-10.73 -0.47,-9.55 1.13,-8.81 2.60,-8.52 3.94,-8.68 5.15,-9.28 6.23,-10.33"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="14.62" length="22.24" width="3.07" shape="-4.08,-12.36 -1.35,-9.62 0.77,-7.21 2.49,-4.97 4.00,-2.74 5.52,-0.33 7.24,2.41 9.37,5.66"/>
+        <lane id=":C_8_1" index="1" speed="14.62" length="22.24" width="3.07" shape="-6.20,-10.14 -3.50,-7.43 -1.44,-5.10 0.20,-2.96 1.62,-0.82 3.06,1.49 4.72,4.16 6.82,7.37"/>
+    </edge>
+    <edge id=":C_10" function="internal">
+        <lane id=":C_10_0" index="0" speed="8.82" length="11.76" width="3.07" shape="-6.20,-10.14 -3.79,-7.45 -2.26,-4.85 -1.62,-2.35 -1.86,0.06 -1.91,0.17"/>
+    </edge>
+    <edge id=":C_16" function="internal">
+        <lane id=":C_16_0" index="0" speed="8.82" length="9.07" width="3.07" shape="-1.91,0.17 -2.99,2.38 -5.00,4.61 -7.90,6.74"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="6.00" length="9.00" width="3.07" shape="-11.15,1.53 -9.90,0.61 -9.02,-0.35 -8.53,-1.36 -8.43,-2.40 -8.70,-3.48 -9.36,-4.60 -10.40,-5.76"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="14.62" length="21.13" width="3.07" shape="-11.15,1.53 -7.68,-0.58 -4.54,-2.45 -1.73,-4.12 0.75,-5.68 2.91,-7.19 4.73,-8.72 6.23,-10.33"/>
+    </edge>
+    <edge id=":C_13" function="internal">
+        <lane id=":C_13_0" index="0" speed="9.27" length="4.13" width="3.07" shape="-9.53,4.14 -6.75,2.68 -5.80,2.38"/>
+    </edge>
+    <edge id=":C_17" function="internal">
+        <lane id=":C_17_0" index="0" speed="9.27" length="14.81" width="3.07" shape="-5.80,2.38 -4.12,1.86 -1.64,1.68 0.70,2.15 2.88,3.25 4.93,4.99 6.82,7.37"/>
     </edge>
     <edge id=":F_0" function="internal">
-        <lane id=":F_0_0" index="0" speed="13.57" length="3.55" width="3.07" shape="-20.17,-10.87 -20.65,-11.33 -21.02,-11.67 -21.35,-11.93 -21.67,-12.14 -22.04,-12.33 -22.50,-12.54 -23.11,-12.79"/>
+        <lane id=":F_0_0" index="0" speed="14.62" length="11.33" width="3.07" shape="-15.18,-10.35 -16.64,-11.60 -17.96,-12.49 -19.22,-13.10 -20.51,-13.57 -21.89,-13.99 -23.46,-14.49 -25.29,-15.16"/>
     </edge>
     <edge id=":F_1" function="internal">
-        <lane id=":F_1_0" index="0" speed="14.62" length="1.56" width="3.07" shape="-18.05,-13.09 -16.73,-13.94"/>
+        <lane id=":F_1_0" index="0" speed="14.62" length="11.31" width="3.07" shape="-15.18,-10.35 -23.35,-18.17"/>
     </edge>
 
     <edge id="A0_in" from="A0" to="C" priority="3">
@@ -119,26 +118,25 @@
         <lane id="A0_out_1" index="1" speed="14.62" length="231.07" width="3.07" shape="6.82,7.37 135.98,198.97"/>
     </edge>
     <edge id="A1_in" from="A1" to="C" priority="2">
-        <lane id="A1_in_0" index="0" speed="14.62" length="182.07" width="3.07" shape="-168.29,99.62 -13.84,3.21"/>
-        <lane id="A1_in_1" index="1" speed="14.62" length="182.07" width="3.07" shape="-166.66,102.23 -12.21,5.82"/>
+        <lane id="A1_in_0" index="0" speed="14.62" length="185.24" width="3.07" shape="-168.29,99.62 -11.15,1.53"/>
+        <lane id="A1_in_1" index="1" speed="14.62" length="185.24" width="3.07" shape="-166.66,102.23 -9.53,4.14"/>
     </edge>
     <edge id="A1_out" from="C" to="A1" priority="2">
-        <lane id="A1_out_0" index="0" speed="14.62" length="182.07" width="3.07" shape="-8.96,11.02 -163.41,107.44"/>
-        <lane id="A1_out_1" index="1" speed="14.62" length="182.07" width="3.07" shape="-10.59,8.42 -165.04,104.83"/>
+        <lane id="A1_out_0" index="0" speed="14.62" length="185.24" width="3.07" shape="-6.28,9.35 -163.41,107.44"/>
+        <lane id="A1_out_1" index="1" speed="14.62" length="185.24" width="3.07" shape="-7.90,6.74 -165.04,104.83"/>
     </edge>
     <edge id="A2_in" from="A2i" to="C" priority="3" shape="-138.83,-135.09 1.04,-1.08">
-        <lane id="A2_in_0" index="0" speed="14.62" length="181.43" width="3.07" shape="-135.64,-138.42 -4.64,-12.90"/>
-        <lane id="A2_in_1" index="1" speed="14.62" length="181.43" width="3.07" shape="-137.77,-136.20 -6.76,-10.68"/>
+        <lane id="A2_in_0" index="0" speed="14.62" length="182.21" width="3.07" shape="-135.64,-138.42 -4.08,-12.36"/>
+        <lane id="A2_in_1" index="1" speed="14.62" length="182.21" width="3.07" shape="-137.77,-136.20 -6.20,-10.14"/>
     </edge>
     <edge id="A2_out" from="C" to="F" priority="3" shape="-1.04,1.08 -15.63,-12.90">
-        <lane id="A2_out_0" index="0" speed="14.62" length="9.81" width="3.07" shape="-13.09,-4.08 -20.17,-10.87"/>
-        <lane id="A2_out_1" index="1" speed="14.62" length="9.81" width="3.07" shape="-10.96,-6.30 -18.05,-13.09"/>
+        <lane id="A2_out_0" index="0" speed="14.62" length="6.63" width="3.07" shape="-10.40,-5.76 -15.18,-10.35"/>
     </edge>
-    <edge id="A2_out1" from="F" to="A2o" priority="3" shape="-14.57,-14.01 -140.91,-132.93">
-        <lane id="A2_out1_0" index="0" speed="14.62" length="171.98" width="3.07" shape="-16.73,-13.94 -141.96,-131.81"/>
+    <edge id="A2_out1" from="F" to="A2o" priority="3">
+        <lane id="A2_out1_0" index="0" speed="14.62" length="164.28" width="3.07" shape="-23.35,-18.17 -141.97,-131.82"/>
     </edge>
-    <edge id="A2_out2" from="F" to="A2f" priority="3" shape="-16.69,-11.79 -176.40,-78.12">
-        <lane id="A2_out2_0" index="0" speed="14.62" length="166.62" width="3.07" shape="-23.11,-12.79 -176.99,-76.70"/>
+    <edge id="A2_out2" from="F" to="A2f" priority="3">
+        <lane id="A2_out2_0" index="0" speed="14.62" length="163.69" width="3.07" shape="-25.29,-15.16 -176.98,-76.70"/>
     </edge>
     <edge id="A3_in" from="A3" to="C" priority="2">
         <lane id="A3_in_0" index="0" speed="14.62" length="188.00" width="3.07" shape="125.39,-155.77 8.63,-8.42"/>
@@ -148,84 +146,83 @@
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
-        <phase duration="38" state="GGGgrrrrGGGgrrr"/>
-        <phase duration="3"  state="yyyyrrrryyyyrrr"/>
-        <phase duration="37" state="rrrrGGGgrrrrGGg"/>
-        <phase duration="3"  state="rrrryyygrrrryyg"/>
-        <phase duration="6"  state="rrrrrrrGrrrrrrG"/>
-        <phase duration="3"  state="rrrrrrryrrrrrry"/>
+        <phase duration="33" state="GGgrrrrGGGgrrr"/>
+        <phase duration="3"  state="yygrrrryyygrrr"/>
+        <phase duration="6"  state="rrGrrrrrrrGrrr"/>
+        <phase duration="3"  state="rryrrrrrrryrrr"/>
+        <phase duration="33" state="rrrGGGgrrrrGGg"/>
+        <phase duration="3"  state="rrryyygrrrryyg"/>
+        <phase duration="6"  state="rrrrrrGrrrrrrG"/>
+        <phase duration="3"  state="rrrrrryrrrrrry"/>
     </tlLogic>
 
     <junction id="A0" type="dead_end" x="134.71" y="199.83" incLanes="A0_out_0 A0_out_1" intLanes="" shape="134.71,199.83 139.80,196.40 134.71,199.83"/>
     <junction id="A1" type="dead_end" x="-165.85" y="103.53" incLanes="A1_out_0 A1_out_1" intLanes="" shape="-165.85,103.53 -162.60,108.74 -165.85,103.53"/>
-    <junction id="A2f" type="dead_end" x="-176.40" y="-78.12" incLanes="A2_out2_0" intLanes="" shape="-177.58,-75.28 -176.40,-78.12"/>
+    <junction id="A2f" type="dead_end" x="-176.40" y="-78.12" incLanes="A2_out2_0" intLanes="" shape="-177.55,-75.28 -176.40,-78.12"/>
     <junction id="A2i" type="dead_end" x="-138.83" y="-135.09" incLanes="" intLanes="" shape="-138.83,-135.09 -134.58,-139.52"/>
-    <junction id="A2o" type="dead_end" x="-140.91" y="-132.93" incLanes="A2_out1_0" intLanes="" shape="-143.01,-130.69 -140.91,-132.93"/>
+    <junction id="A2o" type="dead_end" x="-140.91" y="-132.93" incLanes="A2_out1_0" intLanes="" shape="-143.03,-130.71 -140.91,-132.93"/>
     <junction id="A3" type="dead_end" x="124.19" y="-156.72" incLanes="A3_out_0" intLanes="" shape="124.19,-156.72 121.78,-158.63 124.19,-156.72"/>
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A3_in_0 A2_in_0 A2_in_1 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_15_0 :C_4_0 :C_5_0 :C_5_1 :C_16_0 :C_8_0 :C_9_0 :C_9_1 :C_17_0 :C_12_0 :C_13_0 :C_18_0" shape="0.46,11.66 10.64,4.80 9.27,2.47 8.40,0.25 8.02,-1.86 8.13,-3.84 8.74,-5.71 9.84,-7.47 5.02,-11.28 2.96,-10.19 1.63,-10.40 0.10,-11.10 -1.64,-12.30 -3.58,-14.01 -14.15,-2.98 -12.92,-1.20 -12.83,-0.37 -13.09,0.42 -13.70,1.18 -14.65,1.91 -8.15,12.33 -6.14,11.20 -4.36,10.48 -2.81,10.17 -1.49,10.26 -0.40,10.76">
-        <request index="0"  response="000000000000000" foes="000000001100000" cont="0"/>
-        <request index="1"  response="100000000000000" foes="111100011100000" cont="0"/>
-        <request index="2"  response="100000010000000" foes="111100011100000" cont="0"/>
-        <request index="3"  response="100011110000000" foes="110011111100000" cont="1"/>
-        <request index="4"  response="000011000000000" foes="000011000000000" cont="0"/>
-        <request index="5"  response="000111000001111" foes="100111000001111" cont="0"/>
-        <request index="6"  response="000111000001111" foes="100111000001111" cont="0"/>
-        <request index="7"  response="010111000001110" foes="010111000001110" cont="1"/>
-        <request index="8"  response="000000000000000" foes="010000000001000" cont="0"/>
-        <request index="9"  response="000000010000000" foes="110000011111000" cont="0"/>
-        <request index="10" response="100000010000000" foes="110000011111000" cont="0"/>
-        <request index="11" response="100000010000110" foes="110000011100110" cont="1"/>
-        <request index="12" response="000000000000110" foes="000000000000110" cont="0"/>
-        <request index="13" response="000111100001110" foes="000111110001110" cont="0"/>
-        <request index="14" response="000111001101110" foes="000111001101110" cont="1"/>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="A0_in_0 A0_in_1 A3_in_0 A2_in_0 A2_in_1 A1_in_0 A1_in_1" intLanes=":C_0_0 :C_1_0 :C_14_0 :C_3_0 :C_4_0 :C_4_1 :C_15_0 :C_7_0 :C_8_0 :C_8_1 :C_16_0 :C_11_0 :C_12_0 :C_17_0" shape="0.46,11.66 10.64,4.80 9.27,2.47 8.40,0.25 8.02,-1.86 8.13,-3.84 8.74,-5.71 9.84,-7.47 5.02,-11.28 3.03,-10.13 1.77,-10.26 0.35,-10.86 -1.25,-11.93 -3.02,-13.47 -11.46,-4.65 -10.23,-2.88 -10.14,-2.05 -10.40,-1.25 -11.01,-0.49 -11.97,0.23 -5.46,10.65 -3.17,9.74 -2.14,9.75 -1.19,10.08 -0.33,10.71">
+        <request index="0"  response="00000000000000" foes="00000000110000" cont="0"/>
+        <request index="1"  response="10000001000000" foes="11110001110000" cont="0"/>
+        <request index="2"  response="10001111000000" foes="11001111110000" cont="1"/>
+        <request index="3"  response="00001100000000" foes="00001100000000" cont="0"/>
+        <request index="4"  response="00011100000111" foes="10011100000111" cont="0"/>
+        <request index="5"  response="00011100000111" foes="10011100000111" cont="0"/>
+        <request index="6"  response="01111100000110" foes="01111100000110" cont="1"/>
+        <request index="7"  response="00000000000000" foes="01000000000100" cont="0"/>
+        <request index="8"  response="00000001000000" foes="11000001111100" cont="0"/>
+        <request index="9"  response="10000001000000" foes="11000001111100" cont="0"/>
+        <request index="10" response="10000001000010" foes="11000001110010" cont="1"/>
+        <request index="11" response="00000000000010" foes="00000001000010" cont="0"/>
+        <request index="12" response="00011110000110" foes="00011111000110" cont="0"/>
+        <request index="13" response="00011100110110" foes="00011100110110" cont="1"/>
     </junction>
-    <junction id="F" type="priority" x="-15.63" y="-12.90" incLanes="A2_out_0 A2_out_1" intLanes=":F_0_0 :F_1_0" shape="-21.23,-9.76 -16.98,-14.20 -15.68,-15.05 -17.78,-12.82 -17.82,-12.52 -18.42,-12.65 -19.40,-12.98 -20.77,-13.50 -22.52,-14.21 -23.70,-11.38 -22.69,-10.93 -22.35,-10.74 -22.04,-10.51 -21.69,-10.20">
+    <junction id="F" type="priority" x="-15.63" y="-12.90" incLanes="A2_out_0" intLanes=":F_0_0 :F_1_0" shape="-16.25,-9.24 -14.12,-11.46 -22.29,-19.28 -24.41,-17.06 -24.72,-16.59 -25.87,-13.74 -23.71,-12.97 -22.04,-12.50 -20.65,-12.12 -19.35,-11.60 -17.95,-10.71">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":C_15_0" type="internal" x="2.30" y="4.94" incLanes=":C_3_0 A2_in_0 A2_in_1" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_14_0"/>
-    <junction id=":C_16_0" type="internal" x="0.12" y="-2.18" incLanes=":C_7_0 A1_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0"/>
-    <junction id=":C_17_0" type="internal" x="-2.29" y="-2.22" incLanes=":C_11_0 A0_in_0 A0_in_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_14_0"/>
-    <junction id=":C_18_0" type="internal" x="-7.81" y="3.57" incLanes=":C_14_0 A3_in_0" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0"/>
+    <junction id=":C_14_0" type="internal" x="2.28" y="4.88" incLanes=":C_2_0 A2_in_0 A2_in_1" intLanes=":C_4_0 :C_4_1 :C_6_0 :C_7_0 :C_8_0 :C_8_1 :C_12_0 :C_13_0"/>
+    <junction id=":C_15_0" type="internal" x="-0.17" y="-2.02" incLanes=":C_6_0 A1_in_0" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_8_1 :C_10_0 :C_11_0 :C_12_0"/>
+    <junction id=":C_16_0" type="internal" x="-1.91" y="0.17" incLanes=":C_10_0 A0_in_0" intLanes=":C_0_0 :C_1_0 :C_4_0 :C_4_1 :C_6_0 :C_12_0 :C_13_0"/>
+    <junction id=":C_17_0" type="internal" x="-5.80" y="2.38" incLanes=":C_13_0 A3_in_0" intLanes=":C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_8_1 :C_10_0"/>
 
     <connection from="A0_in" to="A1_out" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="O"/>
     <connection from="A0_in" to="A2_out" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
-    <connection from="A0_in" to="A2_out" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="O"/>
-    <connection from="A0_in" to="A3_out" fromLane="1" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
-    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
-    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
-    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_14_0" tl="C" linkIndex="14" dir="l" state="o"/>
-    <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="O"/>
-    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="O"/>
-    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="A0_in" to="A3_out" fromLane="1" toLane="0" via=":C_2_0" tl="C" linkIndex="2" dir="l" state="o"/>
+    <connection from="A1_in" to="A2_out" fromLane="0" toLane="0" via=":C_11_0" tl="C" linkIndex="11" dir="r" state="o"/>
+    <connection from="A1_in" to="A3_out" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="s" state="o"/>
+    <connection from="A1_in" to="A0_out" fromLane="1" toLane="1" via=":C_13_0" tl="C" linkIndex="13" dir="l" state="o"/>
+    <connection from="A2_in" to="A3_out" fromLane="0" toLane="0" via=":C_7_0" tl="C" linkIndex="7" dir="r" state="O"/>
+    <connection from="A2_in" to="A0_out" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="s" state="O"/>
+    <connection from="A2_in" to="A0_out" fromLane="1" toLane="1" via=":C_8_1" tl="C" linkIndex="9" dir="s" state="O"/>
+    <connection from="A2_in" to="A1_out" fromLane="1" toLane="1" via=":C_10_0" tl="C" linkIndex="10" dir="l" state="o"/>
     <connection from="A2_out" to="A2_out2" fromLane="0" toLane="0" via=":F_0_0" dir="R" state="M"/>
-    <connection from="A2_out" to="A2_out1" fromLane="1" toLane="0" via=":F_1_0" dir="s" state="M"/>
-    <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
-    <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
-    <connection from="A3_in" to="A1_out" fromLane="0" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
-    <connection from="A3_in" to="A2_out" fromLane="0" toLane="1" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="A2_out" to="A2_out1" fromLane="0" toLane="0" via=":F_1_0" dir="s" state="M"/>
+    <connection from="A3_in" to="A0_out" fromLane="0" toLane="0" via=":C_3_0" tl="C" linkIndex="3" dir="r" state="o"/>
+    <connection from="A3_in" to="A1_out" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="s" state="o"/>
+    <connection from="A3_in" to="A1_out" fromLane="0" toLane="1" via=":C_4_1" tl="C" linkIndex="5" dir="s" state="o"/>
+    <connection from="A3_in" to="A2_out" fromLane="0" toLane="0" via=":C_6_0" tl="C" linkIndex="6" dir="l" state="o"/>
 
     <connection from=":C_0" to="A1_out" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":C_1" to="A2_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_1" to="A2_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_3" to="A3_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
-    <connection from=":C_15" to="A3_out" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":C_4" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_5" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_5" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_7" to="A2_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
-    <connection from=":C_16" to="A2_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_8" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_9" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_9" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
-    <connection from=":C_11" to="A1_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
-    <connection from=":C_17" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":C_12" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":C_13" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":C_14" to="A0_out" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
-    <connection from=":C_18" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_2" to="A3_out" fromLane="0" toLane="0" via=":C_14_0" dir="l" state="m"/>
+    <connection from=":C_14" to="A3_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_3" to="A0_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_4" to="A1_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_4" to="A1_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_6" to="A2_out" fromLane="0" toLane="0" via=":C_15_0" dir="l" state="m"/>
+    <connection from=":C_15" to="A2_out" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":C_7" to="A3_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_8" to="A0_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_8" to="A0_out" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_10" to="A1_out" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
+    <connection from=":C_16" to="A1_out" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_11" to="A2_out" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_12" to="A3_out" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_13" to="A0_out" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
+    <connection from=":C_17" to="A0_out" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":F_0" to="A2_out2" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":F_1" to="A2_out1" fromLane="0" toLane="0" dir="s" state="M"/>
 
