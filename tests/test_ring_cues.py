@@ -121,7 +121,7 @@ def test_the_table_names_each_bin_and_its_passes():
     offset = text.split("lateral offset toward the outer edge [m]")[1].split("speed [m/s]")[0]
     rows = [line for line in offset.splitlines() if line.startswith("| ")]
     assert rows[0].startswith("| m before the diverge point | hand: leave | hand: stay |")
-    assert rows[1].startswith("| 35-40 | 0.00 (2) | - |") and rows[-1].startswith("| 0-5 | 0.2")
+    assert rows[1].startswith("| 35-40 | 0.00 ± 0.00 (2) | - |") and rows[-1].startswith("| 0-5 | 0.2")
 
 
 def _dataset(data_dir):
@@ -143,8 +143,8 @@ def test_the_command_prints_a_datasets_passes_at_5_hz(tmp_path, capsys):
     # one trajectory per path: each leaves once; from arm k the paths to k+2 and k+3 pass one and two exits
     assert out.splitlines()[0] == "ring: 1 roundabouts, 12 trajectories, 12 leave passes, 12 stay passes"
     offset = out.split("lateral offset toward the outer edge [m]")[1].split("speed [m/s]")[0]
-    assert "| 0-5 | 0.00 (12) | 0.00 (12) |" in offset  # on the centerline, leave and stay
+    assert "| 0-5 | 0.00 ± 0.00 (12) | 0.00 ± 0.00 (12) |" in offset  # on the centerline, leave and stay
     speed = out.split("speed [m/s]")[1].split("heading toward")[0]
-    assert "| 20-25 | 8.00 (12) | 8.00 (12) |" in speed
+    assert "| 20-25 | 8.00 ± 0.00 (12) | 8.00 ± 0.00 (12) |" in speed
     assert main(["--data", str(data), "--frame-step", "0"]) == 2
     assert capsys.readouterr().err.count("\n") == 1

@@ -194,13 +194,14 @@ _CUE_TITLES = {"outer_offset_m": "lateral offset toward the outer edge [m]", "sp
 
 
 def format_cues(results: list[tuple[str, dict, dict]]) -> str:
-    """Markdown tables, one per cue: rows the distance bins, per dataset leave and stay (mean, passes)."""
+    """Markdown tables, one per cue: rows the distance bins, per dataset leave and stay (mean ± standard error,
+    passes)."""
     lines = []
     for name, _, counts in results:
         lines.append(f"{name}: {counts['roundabouts']} roundabouts, {counts['trajectories']} trajectories, "
                      f"{counts['leave']} leave passes, {counts['stay']} stay passes")
     for cue in CUES:
-        lines += ["", f"{_CUE_TITLES[cue]}: mean over passes (passes)", ""]
+        lines += ["", f"{_CUE_TITLES[cue]}: mean over passes ± its standard error (passes)", ""]
         head = ["m before the diverge point"] + [f"{n}: {k}" for n, _, _ in results for k in ("leave", "stay")]
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         bins = results[0][1]["leave"][cue]
@@ -213,7 +214,8 @@ def format_cues(results: list[tuple[str, dict, dict]]) -> str:
                         cells.append("-")
                     else:
                         mean = round(x["mean"], _DIGITS[cue]) + 0.0  # no "-0.00"
-                        cells.append(f"{mean:.{_DIGITS[cue]}f} ({x['passes']})")
+                        sem = "" if x["sem"] is None else f" ± {x['sem']:.{_DIGITS[cue]}f}"
+                        cells.append(f"{mean:.{_DIGITS[cue]}f}{sem} ({x['passes']})")
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
