@@ -67,7 +67,7 @@ def draw_intersection(ax, intersection: Intersection, road_polygons: Sequence[np
     outline = intersection.outline_xy_m.reshape(-1, 2)
     cluster = "cluster" in intersection.meta
     if len(outline) >= 3:
-        # A cluster's outline is its convex hull: under the roads, so that a ring or inner road shows.
+        # A cluster's outline covers its ring and inner roads: under the roads, so that they show.
         ax.add_patch(Polygon(outline, closed=True, facecolor=JUNCTION_FACE, edgecolor="#555555",
                              linewidth=0.8, zorder=-1 if cluster else 1))
 
