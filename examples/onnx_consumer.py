@@ -4,7 +4,8 @@
 
 It reads a map-model JSON (netgen/schema/intersection.schema.json), the exported step network and a
 CSV of `vehicle_id,timestamp_s,x_m,y_m[,heading_rad]`, streams the frames in time order as
-`intent.predictor.Stream` does, and writes every prediction as JSON. A C++ or ROS port follows the
+`intent.predictor.Stream` does, computing the feature columns the model's metadata lists (the reachability
+features among them where it lists them), and writes every prediction as JSON. A C++ or ROS port follows the
 same steps; the project's tests hold this file to the Predictor (tests/test_onnx_contract.py).
 """
 
@@ -156,7 +157,7 @@ class Junction:
     def reachability(self, s, d, tangent, heading):
         """[V, G, 2] reach_on_lane, reach_by_lane_change (1.0 or 0.0) from the projection on every lane
         (s from the centerline's start) and the heading (NaN: any direction)."""
-        n_v, n_l = s.shape
+        n_v = len(s)
         along = np.isnan(heading)[:, None] | (np.abs(wrap(tangent - heading[:, None])) <= np.pi / 2)
         dist = np.where(along, np.abs(d), np.inf)  # [V, L]
         out = np.zeros((n_v, len(self.goal_ids), 2))

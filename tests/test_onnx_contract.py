@@ -238,6 +238,28 @@ def test_the_consumer_refuses_a_model_of_another_feature_set(tmp_path, pretraine
     assert not (tmp_path / "consumer.json").exists()
 
 
+@pytest.mark.parametrize("key, columns", [
+    ("goal_features", "x_m,y_m,sin_rel_heading,cos_rel_heading,dist_m,dx_mps,dy_mps,drel_heading_radps,ddist_mps,"
+                      "reach_on_lane"),
+    ("lane_features", "s_m,d_m,sin_rel_heading,cos_rel_heading,ds_mps,dd_mps,drel_heading_radps,s_exit_m")],
+    ids=["one_reach_column", "unknown_lane_column"])
+def test_the_consumer_refuses_feature_columns_it_does_not_compute(tmp_path, pretrained_onnx, key, columns):
+    import onnx
+
+    proto = onnx.load(str(pretrained_onnx))
+    (prop,) = [p for p in proto.metadata_props if p.key == key]
+    prop.value = columns
+    onnx.save(proto, str(tmp_path / "other.onnx"))
+    junction = load_intersection(LIBRARY_JUNCTION)
+    junction.save(tmp_path / "junction.json")
+    _write_tracks(tmp_path / "tracks.csv", junction)
+    run = _run_consumer(tmp_path, tmp_path / "other.onnx", tmp_path / "junction.json", tmp_path / "tracks.csv")
+    assert run.returncode == 2
+    assert run.stderr.strip().splitlines() == [
+        f"onnx_consumer: error: {tmp_path / 'other.onnx'}: {key} {columns!r} are not columns this consumer "
+        "computes (docs/onnx.md)"]
+    assert not (tmp_path / "consumer.json").exists()
+
 
 def test_a_vertex_foot_takes_the_earlier_segment_whatever_the_rounding():
     """Off the convex side of a centerline's vertex both its segments are nearest (a tie): the earlier one
