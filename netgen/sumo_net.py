@@ -25,7 +25,7 @@ from netgen.geometry import (
     wrap_angle,
 )
 from netgen.intersection import CLUSTER_JOIN_M, ControlType, DrivingSide, Entrance, ExitGoal, Intersection, VirtualLane
-from netgen.lanegraph import OUTLINE_CLOSE_M
+from netgen.lanegraph import INNER_ROAD_MAX_M, OUTLINE_CLOSE_M
 from netgen.sumo_cluster import inner_edges, near_clusters, resolve_cluster, roundabout_specs
 from netgen.safe_read import refuse_entities
 from netgen.sumo_xml import check_sumo_net
@@ -130,7 +130,8 @@ def discover_intersections(net_path: Path, *, clusters: bool = False) -> list[st
 
     Plain node ids by default. With `clusters`, the rule of `CLUSTER_JOIN_M` applies: each
     `<roundabout>` is one spec (`roundabout:NODE`), nodes joined by roads shorter than
-    CLUSTER_JOIN_M are one (`A,B,...`), and their nodes are not listed on their own.
+    CLUSTER_JOIN_M are one (`A,B,...`) with the pass-through nodes of the roads between them
+    (`pass_through_nodes`), and their nodes are not listed on their own.
     """
     loaded = load_net(net_path)
     clustered: set[str] = set()
@@ -141,8 +142,9 @@ def discover_intersections(net_path: Path, *, clusters: bool = False) -> list[st
             clustered |= set(resolve_cluster(loaded.net, spec, str(loaded.path)).node_ids)
         for group in near_clusters(loaded.net, CLUSTER_JOIN_M):
             if not clustered & set(group):
-                specs.append(",".join(group))
-                clustered |= set(group)
+                grown = set(group) | pass_through_nodes(loaded.net, set(group))
+                specs.append(",".join(sorted(grown)))
+                clustered |= grown
         for spec in specs:
             nodes = resolve_cluster(loaded.net, spec, str(loaded.path)).node_ids
             if _has_choice(_cluster_paths(loaded.net, nodes, include_uturns=False)):
@@ -154,6 +156,45 @@ def discover_intersections(net_path: Path, *, clusters: bool = False) -> list[st
         if any(len(exits) >= 2 for exits in reach.values()):
             found.append(node.getID())
     return sorted(found)
+
+
+def _car_road(edge) -> bool:
+    return edge.getFunction() == "" and any(lane.allows("passenger") for lane in edge.getLanes())
+
+
+def pass_through_nodes(net, group: set[str], max_m: float = INNER_ROAD_MAX_M) -> set[str]:
+    """The nodes outside `group` on car roads that run from it back into it within `max_m` and lead nowhere
+    else (no side road or driveway): such a road is an inner road whatever its length (lanegraph.inner_roads).
+
+    Node by node rather than lane by lane: a two-way road's nodes neighbour the chain in both directions."""
+    def neighbours(node) -> dict[str, float]:
+        near: dict[str, float] = {}
+        for e in node.getOutgoing() + node.getIncoming():
+            if _car_road(e):
+                other = e.getToNode() if e.getFromNode() is node else e.getFromNode()
+                near[other.getID()] = min(near.get(other.getID(), np.inf), e.getLength())
+        return near
+
+    out: set[str] = set()
+    for start in sorted(group):
+        for edge in sorted(net.getNode(start).getOutgoing(), key=lambda e: e.getID()):
+            if not _car_road(edge) or edge.getToNode().getID() in group | out:
+                continue
+            chain, length_m = [edge.getToNode()], edge.getLength()
+            while length_m <= max_m and chain[-1].getType() not in ("internal", "dead_end"):
+                near = neighbours(chain[-1])
+                ahead = set(near) - group - {n.getID() for n in chain}
+                if not ahead:
+                    # The road must lead back into the junction, not only come from it.
+                    if any(_car_road(e) and e.getToNode().getID() in group for e in chain[-1].getOutgoing()):
+                        out.update(n.getID() for n in chain)
+                    break
+                if len(ahead) > 1:
+                    break
+                nxt = ahead.pop()
+                length_m += near[nxt]
+                chain.append(net.getNode(nxt))
+    return out
 
 
 @dataclass(frozen=True, eq=False)
