@@ -163,37 +163,40 @@ def _car_road(edge) -> bool:
 
 
 def pass_through_nodes(net, group: set[str], max_m: float = INNER_ROAD_MAX_M) -> set[str]:
-    """The nodes outside `group` on car roads that run from it back into it within `max_m` and lead nowhere
-    else (no side road or driveway): such a road is an inner road whatever its length (lanegraph.inner_roads).
-
-    Node by node rather than lane by lane: a two-way road's nodes neighbour the chain in both directions."""
-    def neighbours(node) -> dict[str, float]:
+    """The nodes outside `group` on car roads that run from one of its nodes to another within `max_m` and lead
+    nowhere else (no side road or driveway): such a road is an inner road whatever its length, the rule of
+    lanegraph.inner_roads read node by node (a two-way road's nodes neighbour each other both ways)."""
+    def ends(node, outgoing: bool) -> dict[str, float]:
+        edges = node.getOutgoing() if outgoing else node.getIncoming()
         near: dict[str, float] = {}
-        for e in node.getOutgoing() + node.getIncoming():
+        for e in edges:
             if _car_road(e):
-                other = e.getToNode() if e.getFromNode() is node else e.getFromNode()
-                near[other.getID()] = min(near.get(other.getID(), np.inf), e.getLength())
+                other = (e.getToNode() if outgoing else e.getFromNode()).getID()
+                near[other] = min(near.get(other, np.inf), e.getLength())
         return near
 
     out: set[str] = set()
     for start in sorted(group):
-        for edge in sorted(net.getNode(start).getOutgoing(), key=lambda e: e.getID()):
-            if not _car_road(edge) or edge.getToNode().getID() in group | out:
-                continue
-            chain, length_m = [edge.getToNode()], edge.getLength()
-            while length_m <= max_m and chain[-1].getType() not in ("internal", "dead_end"):
-                near = neighbours(chain[-1])
-                ahead = set(near) - group - {n.getID() for n in chain}
+        for first, length_m in sorted(ends(net.getNode(start), outgoing=True).items()):
+            chain = [first]
+            while first not in group | out and length_m <= max_m:
+                node = net.getNode(chain[-1])
+                if node.getType() in ("internal", "dead_end"):
+                    break
+                succ = ends(node, outgoing=True)
+                if set(ends(node, outgoing=False)) - group - set(chain) - set(succ):
+                    break  # a side road or driveway joins here
+                ahead = set(succ) - group - set(chain)
                 if not ahead:
-                    # The road must lead back into the junction, not only come from it.
-                    if any(_car_road(e) and e.getToNode().getID() in group for e in chain[-1].getOutgoing()):
-                        out.update(n.getID() for n in chain)
+                    # Back into another of the crossings: a dead-end street that turns round is no inner road.
+                    if set(succ) & (group - {start}):
+                        out.update(chain)
                     break
                 if len(ahead) > 1:
                     break
                 nxt = ahead.pop()
-                length_m += near[nxt]
-                chain.append(net.getNode(nxt))
+                length_m += succ[nxt]
+                chain.append(nxt)
     return out
 
 

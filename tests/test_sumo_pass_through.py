@@ -31,6 +31,10 @@ EDGES = "\n".join(f'<edge id="{i}" from="{a}" to="{b}" numLanes="1" speed="13.9"
 # The same with a driveway leaving P: the U-turn road leads somewhere else, so it is a road of its own.
 DRIVEWAY_NODES = NODES + '<node id="D" x="80" y="0" type="dead_end"/>'
 DRIVEWAY_EDGES = EDGES + '\n<edge id="drive" from="P" to="D" numLanes="1" speed="13.9"/>'
+# A two-way street off N that ends in a turning place at T: it leads back only into N, the way it came.
+SPUR_NODES = NODES + '<node id="T" x="-40" y="60" type="priority"/>'
+SPUR_EDGES = EDGES + ('\n<edge id="spur_in" from="T" to="N" numLanes="1" speed="13.9"/>'
+                      '\n<edge id="spur_out" from="N" to="T" numLanes="1" speed="13.9"/>')
 
 
 @pytest.fixture(scope="module")
@@ -52,6 +56,12 @@ def test_a_driveway_off_the_road_keeps_it_a_road_of_its_own(tmp_path):
     net = build_net(tmp_path, "drive", DRIVEWAY_NODES, DRIVEWAY_EDGES)
     assert pass_through_nodes(load_net(net).net, {"N", "S"}) == set()
     assert "N,S" in discover_intersections(net, clusters=True)
+
+
+def test_a_street_that_turns_round_is_no_inner_road(tmp_path):
+    net = build_net(tmp_path, "spur", SPUR_NODES, SPUR_EDGES)
+    assert load_net(net).net.getNode("T").getType() != "dead_end"
+    assert pass_through_nodes(load_net(net).net, {"N", "S"}) == {"P"}
 
 
 def test_harvest_cuts_the_crossing_as_one_intersection(net, tmp_path):
