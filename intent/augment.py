@@ -21,7 +21,7 @@ from netgen.intersection import Intersection
 from simgen.dataset import read_map
 from intent.batch import Batch, SequenceRef
 from intent.data import IntersectionFeatures, frame_columns
-from intent.features import goal_features, lane_features
+from intent.features import trajectory_features
 from intent.perception_noise import add_noise
 
 
@@ -69,10 +69,9 @@ def noisy_features(tracks: Tracks, refs: list[SequenceRef], position_sigma_m: np
                             heading_sigma_rad=np.asarray(heading_sigma_rad)[owner])
     ts = tracks.timestamp_s[points]
     # each chain is its own "trajectory", one point per model step, so the changes are taken at lag span
-    lane = lane_features(tracks.intersection, xy, heading, ts, span, start,
-                         entry_s=refs[0].feats.lane_entry_s).astype(np.float32)  # [P, L, F]
-    goal = goal_features(tracks.intersection, xy, heading, ts, span, start,
-                         reachability=refs[0].feats.reachability).astype(np.float32)  # [P, G, F]
+    lane, goal = trajectory_features(tracks.intersection, xy, heading, ts, span, start,
+                                     entry_s=refs[0].feats.lane_entry_s, reachability=refs[0].feats.reachability)
+    lane, goal = lane.astype(np.float32), goal.astype(np.float32)  # [P, L, F], [P, G, F]
     return [(lane[a + p:b], goal[a + p:b]) for a, b, p in zip(start[:-1], start[1:], n_prev)]
 
 

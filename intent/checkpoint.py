@@ -127,7 +127,7 @@ def load_model(path: Path) -> tuple[torch.nn.Module, RunConfig, dict]:
         if config.model.name == "knn":
             model = KNNBaseline.from_state_dict(config.model, payload["state_dict"])
         else:
-            model = build_model(config.model, lane_feature_names(config.features), goal_feature_names(config.features))
+            model = build_model(config.model, config.features)
             model.load_state_dict(payload["state_dict"])
     except (RuntimeError, KeyError) as exc:
         first = str(exc).strip().splitlines()[0]

@@ -130,13 +130,15 @@ class RunConfig:
     def from_saved(cls, data: dict) -> "RunConfig":
         """The config a checkpoint was trained with, also where it predates a field."""
         sections = _sections(data)
-        return cls.from_dict({**sections, "train": {**BEFORE_FIELD_EXISTED, **sections["train"]}})
+        return cls.from_dict({**sections, "train": {**BEFORE_FIELD_EXISTED, **sections["train"]},
+                              "features": {**FEATURES_BEFORE_FIELD_EXISTED, **sections["features"]}})
 
 
 # A saved config without one of these fields was trained before it existed, i.e. with this value,
 # not with today's default.
 BEFORE_FIELD_EXISTED = {"drop_driven_lane_share": 0.0, "drop_goal_from_entry": False, "noise_share": 0.0,
                         "ema_decay": 0.0}
+FEATURES_BEFORE_FIELD_EXISTED = {"reachability": False}
 
 
 _SECTIONS = {"model": (ModelConfig, "arch-"), "features": (FeatureConfig, "feat-"), "train": (TrainConfig, "")}

@@ -29,7 +29,7 @@ import numpy as np
 from netgen.errors import InputError
 from netgen.io import plain_permissions
 from simgen.dataset import map_path, read_frames, read_manifest, read_map, shard_path, sorted_columns
-from intent.features import FEATURE_SET_VERSION, FeatureConfig, goal_features, lane_features, model_lag
+from intent.features import FEATURE_SET_VERSION, FeatureConfig, model_lag, trajectory_features
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,10 +77,13 @@ _PER_TRAJECTORY = ("trajectory_ids", "goal_label", "is_curved")
 STAMP = "stamp.json"  # beside the .npy files of one intersection: what they were computed from
 
 
+KEY_BASE = {"model_rate_hz": 5.0, "rate_span_steps": 1, "lane_entry_s": False, "reachability": False}
+
+
 def feature_key(config: FeatureConfig) -> str:
-    # a field added after the first caches enters the key only when set, so those caches stay valid
-    default = asdict(FeatureConfig())
-    items = {k: v for k, v in asdict(config).items() if k == "model_rate_hz" or v != default[k]}
+    # a field added after the first caches enters the key only where it differs from what those caches
+    # were computed with (KEY_BASE, not today's default), so they stay valid and are never read as another's
+    items = {k: v for k, v in asdict(config).items() if k == "model_rate_hz" or v != KEY_BASE[k]}
     return f"v{FEATURE_SET_VERSION}-" + "-".join(f"{k}{v}" for k, v in sorted(items.items()))
 
 
@@ -177,8 +180,7 @@ def _cached(data_dir: Path, iid: str, config: FeatureConfig, lag: int, mapped: b
     if arrays is None:
         # caches of earlier formats (one .npz, or stamped by size and mtime) are recomputed: their stamp
         # cannot tell a rewritten file from the one they were computed from
-        feats = compute_intersection(data_dir, iid, lag, config.rate_span_steps, lane_entry_s=config.lane_entry_s,
-                                     reachability=config.reachability)
+        feats = compute_intersection(data_dir, iid, lag, config)
         arrays = {k: getattr(feats, k) for k in _ARRAYS}
         try:
             _write_cache(folder / iid, meta, arrays)
@@ -243,9 +245,10 @@ def frame_columns(data_dir: Path, f: IntersectionFeatures, names: tuple[str, ...
     return col
 
 
-def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: int = 1, *,
-                         lane_entry_s: bool = False, reachability: bool = False) -> IntersectionFeatures:
-    """Read one intersection's map and frames, check them, and compute its features."""
+def compute_intersection(data_dir: Path, iid: str, lag: int, config: FeatureConfig = FeatureConfig()
+                         ) -> IntersectionFeatures:
+    """Read one intersection's map and frames, check them, and compute the features `config` names."""
+    rate_span_steps, lane_entry_s, reachability = config.rate_span_steps, config.lane_entry_s, config.reachability
     intersection = read_map(data_dir, iid)
     table = read_frames(data_dir, iid)
     shard = shard_path(data_dir, iid)
@@ -275,12 +278,12 @@ def compute_intersection(data_dir: Path, iid: str, lag: int, rate_span_steps: in
     # lanes missing from the map (e.g. a deleted centerline) count as unlabelled frames
     lane_label = np.array([lane_order.get(v, -1) if v is not None else -1 for v in col["lane_label_id"]],
                           dtype=np.int64)
+    lane_x, goal_x = trajectory_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
+                                         entry_s=lane_entry_s, reachability=reachability)
     return IntersectionFeatures(
         intersection_id=iid,
-        lane_x=lane_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
-                             entry_s=lane_entry_s).astype(np.float32),
-        goal_x=goal_features(intersection, xy, heading, ts, lag * rate_span_steps, traj_start,
-                             reachability=reachability).astype(np.float32),
+        lane_x=lane_x.astype(np.float32),
+        goal_x=goal_x.astype(np.float32),
         lane_goal_index=intersection.lane_goal_index,
         traj_start=traj_start,
         trajectory_ids=ids[starts].astype(str),

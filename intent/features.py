@@ -14,10 +14,11 @@ With `FeatureConfig.lane_entry_s` the lane features gain an 8th, `s_entry_m`: s 
 entry line (negative before the junction). Lanes from one source lane share the upstream but not
 the connector's length, so without it a lane's s alone does not tell how far the entry is.
 
-With `FeatureConfig.reachability` the goal features gain two, 1 or 0 (netgen.reachability): whether
-the lane the vehicle is on leads to that exit, and whether it can after the lane changes the distance
-left to the entry allows. From the position, the heading and the map alone, per frame; an input the
-model learns to weigh, not a mask: real drivers do change lanes late.
+With `FeatureConfig.reachability` (the default) the goal features gain two, 1 or 0
+(netgen.reachability): whether the lane the vehicle is on leads to that exit, and whether it can
+after the lane changes the distance left to the entry allows. From the position, the heading and the
+map alone, per frame; an input the model learns to weigh, not a mask: real drivers do change lanes
+late. Without them (checkpoints trained before them, `reachability = false`) there are nine.
 
 Changes are taken over one *model step* of `lag` frames (or `FeatureConfig.rate_span_steps` of
 them) and divided by the elapsed time from the timestamps, so 10 Hz and 25 Hz data give the same
@@ -58,8 +59,8 @@ class FeatureConfig:
     rate_span_steps: int = config_field(1, "model steps the change features are taken over", experimental=True)
     lane_entry_s: bool = config_field(False, "add s from the lane's entry line as an 8th lane feature",
                                       experimental=True)
-    reachability: bool = config_field(False, "add whether the vehicle's lane, and the lane changes left to it, "
-                                      "lead to each exit as two goal features", experimental=True)
+    reachability: bool = config_field(True, "two goal features: whether the vehicle's lane, and the lane changes "
+                                      "the distance left allows, lead to each exit (netgen.reachability)")
 
     def __post_init__(self) -> None:
         check_fields(self, {"model_rate_hz": Range(0.5, 100.0),  # below, a step spans 2 s and more: few in a track
@@ -449,6 +450,21 @@ def _trajectory_key(n: int, trajectory_start: np.ndarray | None) -> np.ndarray:
     key = np.zeros(n, dtype=np.int64)
     key[np.asarray(trajectory_start)[1:-1]] = 1
     return np.cumsum(key)
+
+
+def trajectory_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,
+                        timestamp_s: np.ndarray, lag: int, trajectory_start: np.ndarray | None = None, *,
+                        entry_s: bool = False, reachability: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(lane_features, goal_features) of one trajectory (or stacked ones) from one projection on the lanes."""
+    j = JunctionArrays.of(intersection)
+    projected = project_to_lanes(j, xy_m)
+    key = _trajectory_key(len(xy_m), trajectory_start)
+    lane = lane_state(j, xy_m, heading_rad, projected)
+    lane_x = lane_vectors(lane, _changes_per_s(lane, timestamp_s, lag, key, LANE_STATE_ANGLES),
+                          j.connector_m if entry_s else None)
+    goal = goal_state(j, xy_m, heading_rad)
+    reach = goal_reach(ReachabilityMap.of(intersection), projected, heading_rad) if reachability else None
+    return lane_x, goal_vectors(goal, _changes_per_s(goal, timestamp_s, lag, key, GOAL_STATE_ANGLES), reach)
 
 
 def lane_features(intersection: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray,

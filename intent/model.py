@@ -22,7 +22,7 @@ from torch import nn
 
 from intent.batch import Batch
 from intent.model_config import ModelConfig
-from intent.features import GOAL_FEATURES, LANE_FEATURES
+from intent.features import GOAL_FEATURES, LANE_FEATURES, FeatureConfig, goal_feature_names, lane_feature_names
 
 
 def mlp(in_dim: int, units: tuple[int, ...], norm: bool, out_dim: int | None = None) -> nn.Sequential:
@@ -374,13 +374,11 @@ def goal_log_probs(out: Output, batch: Batch, readout: str) -> torch.Tensor:
     return torch.log_softmax(0.5 * (out.goal_logp + lanes), dim=-1)
 
 
-def build_model(config: ModelConfig, lane_features: tuple[str, ...] = LANE_FEATURES,
-                goal_features: tuple[str, ...] = GOAL_FEATURES) -> IntentModel:
-    """The neural model `config` names, over lane and goal feature columns (lane_feature_names,
-    goal_feature_names)."""
+def build_model(config: ModelConfig, features: FeatureConfig = FeatureConfig()) -> IntentModel:
+    """The neural model `config` names, over the feature columns `features` computes."""
     if config.name == "knn":
         raise ValueError("knn is not a neural model; see intent.baselines")
-    return IntentModel(config, lane_features, goal_features)
+    return IntentModel(config, lane_feature_names(features), goal_feature_names(features))
 
 
 class StepNetwork(nn.Module):

@@ -31,7 +31,6 @@ from intent.checkpoint import read_checkpoint, save_checkpoint
 from intent.config import RunConfig
 from intent.data import IntersectionFeatures, load_split, release_pages
 from intent.evaluate import predict, subset
-from intent.features import goal_feature_names, lane_feature_names
 from intent.metrics import HEADLINE_MAX_TIME_TO_ENTRY_S, summarize
 from intent.model import IntentModel, Output, build_model
 from intent.run_folder import LOCK_NAME, check_run_out
@@ -297,7 +296,7 @@ def _train(data_dirs: list[Path], out_dir: Path, config: RunConfig, *, resume: b
         atomic_write_text(log_path, json.dumps(row) + "\n")
         return row
 
-    model = build_model(config.model, lane_feature_names(config.features), goal_feature_names(config.features))
+    model = build_model(config.model, config.features)
     _normalization(model, train_feats, tc.seed)
     optimizer = torch.optim.Adam(model.parameters(), lr=tc.lr)
     scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=tc.lr_decay_every, gamma=tc.lr_decay)

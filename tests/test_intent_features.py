@@ -118,7 +118,9 @@ def test_a_longer_rate_span_averages_position_noise_out():
 def test_rate_span_steps_reach_the_cached_features(tmp_path):
     data = write_fixture_dataset(tmp_path, n_per_lane=1)
     one, three = (load_split(data, "unseen", FeatureConfig(rate_span_steps=k), progress=False)[0] for k in (1, 3))
-    assert feature_key(FeatureConfig()) == "v1-model_rate_hz5.0"  # caches from before the field stay valid
+    # caches from before a field stay valid under their key, and are never read as another feature set's
+    assert feature_key(FeatureConfig(reachability=False)) == "v1-model_rate_hz5.0"
+    assert feature_key(FeatureConfig()) == "v1-model_rate_hz5.0-reachabilityTrue"
     assert feature_key(FeatureConfig(rate_span_steps=3)) != feature_key(FeatureConfig())
     assert three.rate_span_steps == 3 and one.rate_span_steps == 1
     lag, start = one.lag, one.traj_start[0]

@@ -160,14 +160,14 @@ def reachability_onnx(tmp_path_factory) -> tuple[Path, Path]:
 
     from intent.checkpoint import save_checkpoint
     from intent.config import resolve, with_train
-    from intent.features import FeatureConfig, goal_feature_names, lane_feature_names
+    from intent.features import FeatureConfig
     from intent.model import build_model
     from intent.onnx_export import export_onnx
 
     features = FeatureConfig(reachability=True)
     config = replace(with_train(resolve("maam", None), window_steps=8), features=features)
     torch.manual_seed(0)
-    model = build_model(config.model, lane_feature_names(features), goal_feature_names(features))
+    model = build_model(config.model, features)
     for enc in (model.lane_encoder, model.goal_encoder):
         enc.std.fill_(10.0)
     model.goal_encoder.mean[9:], model.goal_encoder.std[9:] = 0.5, 0.25  # 0 and 1 become -2 and 2

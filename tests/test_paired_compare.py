@@ -13,7 +13,7 @@ import torch
 from intent.checkpoint import save_checkpoint
 from intent.cli import main
 from intent.config import resolve, with_train
-from intent.features import FeatureConfig, goal_feature_names, lane_feature_names
+from intent.features import FeatureConfig
 from intent.model import build_model
 from intent.studies.paired import RunFrames, paired_comparison
 from netgen.errors import InputError
@@ -75,7 +75,7 @@ def test_runs_over_different_frames_are_refused():
 def _checkpoint(path, features: FeatureConfig, seed: int):
     config = replace(with_train(resolve("maam", None), window_steps=4, threads=1), features=features)
     torch.manual_seed(seed)
-    save_checkpoint(path, build_model(config.model, lane_feature_names(features), goal_feature_names(features)),
+    save_checkpoint(path, build_model(config.model, features),
                     config, epoch=1)
     return path
 

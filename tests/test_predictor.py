@@ -12,7 +12,7 @@ import torch
 from intent.config import resolve, with_train
 from intent.data import load_split
 from intent.evaluate import predict, select_trajectories
-from intent.features import FeatureConfig, goal_feature_names, lane_feature_names
+from intent.features import FeatureConfig
 from intent.model import build_model
 from intent.predictor import Predictor, PredictionError
 from netgen.geometry import segments_cross
@@ -27,7 +27,7 @@ def _predictor(name: str = "maam", window_steps: int = 8, seed: int = 0, backend
                features: FeatureConfig = FeatureConfig(), skip_far_lanes: bool = True) -> Predictor:
     config = replace(with_train(resolve(name, None), window_steps=window_steps), features=features)
     torch.manual_seed(seed)
-    model = build_model(config.model, lane_feature_names(features), goal_feature_names(features))
+    model = build_model(config.model, features)
     for enc in (model.lane_encoder, model.goal_encoder):  # a realistic scale, so that features matter
         if enc is not None:
             enc.std.fill_(10.0)

@@ -8,7 +8,6 @@ import pytest
 import torch
 
 from intent.config import resolve, with_train
-from intent.features import lane_feature_names
 from intent.model import build_model
 from intent.predictor import MAX_SPEED_MPS, GoalLines, Outline, PredictionError, Predictor
 from netgen.geometry import point_at_s
@@ -24,7 +23,7 @@ STRAIGHT = JUNCTION.lanes[JUNCTION.lane_index("in0_0>out2_0")]
 def _predictor(**kwargs) -> Predictor:
     config = with_train(resolve("maam", None), window_steps=8)
     torch.manual_seed(0)
-    return Predictor(build_model(config.model, lane_feature_names(config.features)), config, **kwargs)
+    return Predictor(build_model(config.model, config.features), config, **kwargs)
 
 
 def _on(lane, s_m: float, lateral_m: float = 0.0) -> tuple[float, float, float]:
