@@ -68,3 +68,18 @@ def test_a_checkpoint_saved_before_the_hash_still_loads(small_checkpoint, tmp_pa
 def test_torch_load_reads_a_hashed_checkpoint_as_any_other(small_checkpoint):
     # the hash is the zip's comment: plain torch.load (and any zip reader) sees the same payload
     assert torch.load(small_checkpoint, weights_only=True).keys() == read_checkpoint(small_checkpoint).keys()
+
+
+def test_a_checkpoint_trained_before_the_reachability_features_loads_with_nine_goal_features(tmp_path):
+    from intent.features import FeatureConfig, GOAL_FEATURES
+
+    config = resolve("maam", None)
+    config = replace(config, model=replace(config.model, embed_units=(8,), hidden=8, head_units=(8,)),
+                     features=FeatureConfig(reachability=False))
+    save_checkpoint(tmp_path / "nine.pt", build_model(config.model, config.features), config, epoch=1)
+    payload = torch.load(tmp_path / "nine.pt", weights_only=True)
+    del payload["config"]["features"]["reachability"]  # as saved before the field existed
+    torch.save(payload, tmp_path / "old.pt")
+    model, loaded, _ = load_model(tmp_path / "old.pt")
+    assert loaded.features.reachability is False and FeatureConfig().reachability is True
+    assert len(model.goal_encoder.mean) == len(GOAL_FEATURES)
