@@ -17,9 +17,9 @@ from simgen.cli import main as simgen_main
 
 NETWORKS = Path(__file__).resolve().parents[1] / "networks"
 UNSEEN = ("synth_0_074", "synth_0_079")  # two junctions of the library's test split: never trained on
-# sha256 over the state dict (names, dtypes, shapes, bytes) of the model as trained (the file shipped
-# before checkpoints carried a content hash, sha256 41482bc4...): saving it again with the hash kept it.
-TRAINED_WEIGHTS_SHA256 = "7c9715498a665291fe3b02c2d4d0320ac147474260bde918194febf630b96600"
+# sha256 over the state dict (names, dtypes, shapes, bytes) of the model as trained: session 28's
+# reachability run, seed 1 (runs/reach_s1/best.pt through scripts/ship_pretrained.py; the model card).
+TRAINED_WEIGHTS_SHA256 = "5822687e099c55012d447aef59752a2f793161a163d4265a780fe271f4ca4011"
 
 
 @pytest.mark.slow
@@ -57,4 +57,4 @@ def test_the_pretrained_model_carries_its_content_hash_and_the_weights_it_was_tr
     assert saved_hash_matches(PRETRAINED.read_bytes()) is True
     payload = torch.load(PRETRAINED, map_location="cpu", weights_only=True)
     assert _weights_sha256(payload["state_dict"]) == TRAINED_WEIGHTS_SHA256
-    assert payload["epoch"] == 23
+    assert payload["epoch"] == 50
