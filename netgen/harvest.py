@@ -6,7 +6,8 @@
     DIR/source/             the converted network, where the source is OSM, OpenDRIVE, Lanelet2 or CommonRoad
 
 Every node a car road touches is found (dead ends too); with `clusters`, a roundabout or nodes joined
-by car roads shorter than 20 m are one intersection (`netgen.sumo_net.discover_intersections`). Each is kept or dropped for one reason, tested in this order:
+by car roads shorter than 20 m, with the nodes on a road that runs only between them, are one intersection
+(`netgen.sumo_net.discover_intersections`). Each is kept or dropped for one reason, tested in this order:
 
 - `too_small`: fewer than three roads meet there (a bend, a node along a road, a pedestrian crossing)
   or fewer than `min_exits` exit roads;
