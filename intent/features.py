@@ -428,7 +428,9 @@ def goal_reach(rm: ReachabilityMap, projected: tuple[np.ndarray, np.ndarray, np.
                heading_rad: np.ndarray) -> np.ndarray:
     """[T, G, 2] GOAL_REACH_FEATURES (1.0 or 0.0) of T frames from their projection on every lane (project_to_lanes)."""
     on_lane, by_change = reachable_from_projection(rm, *projected, heading_rad)
-    return np.stack([on_lane, by_change], axis=-1).astype(float)
+    out = np.empty(on_lane.shape + (2,))  # filled, not stacked: a stream calls it for a few points
+    out[..., 0], out[..., 1] = on_lane, by_change
+    return out
 
 
 def _changes_per_s(values: np.ndarray, timestamp_s: np.ndarray, lag: int, traj_key: np.ndarray,

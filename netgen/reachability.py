@@ -75,18 +75,28 @@ def project_frames(inter: Intersection, xy_m: np.ndarray) -> tuple[np.ndarray, n
 
 @dataclass(frozen=True, eq=False)
 class ReachabilityMap:
-    """What the rule reads of an intersection, computed once: its lanes' entries and exits, its approach lanes."""
+    """What the rule reads of an intersection, computed once (a stream calls the rule every update)."""
 
     entry_s_m: np.ndarray  # (L,) arc length of each virtual lane's entry line
-    lane_goal_index: np.ndarray  # (L,) goal of each virtual lane
     n_goals: int
     approach: ApproachLanes
+    lane_goal: np.ndarray  # (L, G) 1.0 where virtual lane l leads to goal g
+    lane_approach: np.ndarray  # (L, A) 1.0 where virtual lane l is the downstream part of approach lane a
+    approach_exits: np.ndarray  # (A, G) ApproachLanes.exits as 1.0 / 0.0
+    within: tuple[np.ndarray, ...]  # (A, A) for k = 0, 1, ...: 1.0 where b is at most k lane changes from a
 
     @classmethod
     def of(cls, inter: Intersection) -> "ReachabilityMap":
-        return cls(np.array([v.entry_s_m for v in inter.lanes], dtype=float).reshape(-1),
-                   np.asarray(inter.lane_goal_index, dtype=np.int64).reshape(-1), len(inter.goals),
-                   approach_lanes(inter))
+        ap = approach_lanes(inter)
+        n_lanes, n_goals = len(inter.lanes), len(inter.goals)
+        lane_goal = np.zeros((n_lanes, n_goals))
+        lane_goal[np.arange(n_lanes), np.asarray(inter.lane_goal_index, dtype=np.int64).reshape(-1)] = 1.0
+        lane_approach = np.zeros((n_lanes, len(ap.lane_ids)))
+        lane_approach[np.arange(n_lanes), ap.of_virtual_lane] = 1.0
+        most = int(ap.changes.max()) if ap.changes.size else 0
+        within = tuple(((ap.changes >= 0) & (ap.changes <= k)).astype(float) for k in range(most + 1))
+        return cls(np.array([v.entry_s_m for v in inter.lanes], dtype=float).reshape(-1), n_goals, ap,
+                   lane_goal, lane_approach, ap.exits.astype(float), within)
 
 
 def reachable_exits(inter: Intersection, xy_m: np.ndarray, heading_rad: np.ndarray | None = None,
@@ -120,28 +130,26 @@ def reachable_from_projection(rm: ReachabilityMap, s_m: np.ndarray, d_m: np.ndar
     nearest = dist.argmin(axis=1)  # [N]
     rows = np.arange(n)
     in_scope = dist[rows, nearest] <= SCOPE_M
-    holds = (dist <= HALF_LANE_M) | (np.arange(n_lanes)[None] == nearest[:, None])  # [N, L]
+    holds = dist <= HALF_LANE_M  # [N, L]
+    holds[rows, nearest] = True
     holds &= in_scope[:, None]
     entry_s = rm.entry_s_m  # [L]
     left_m = entry_s[nearest] - s[rows, nearest]  # [N] distance left to the entry on the nearest lane
     approaching = in_scope & (left_m > 0)
 
-    lane_goal = np.zeros((n_lanes, rm.n_goals), dtype=np.int64)  # [L, G] one-hot goal of each lane
-    lane_goal[np.arange(n_lanes), rm.lane_goal_index] = 1
-    on_vlane = holds.astype(np.int64) @ lane_goal > 0  # [N, G]
-
-    ap = rm.approach
-    of_lane = np.zeros((n_lanes, len(ap.lane_ids)), dtype=np.int64)  # [L, A] one-hot approach lane of each lane
-    of_lane[np.arange(n_lanes), ap.of_virtual_lane] = 1
-    held_ap = (holds & (s < entry_s[None])).astype(np.int64) @ of_lane > 0  # [N, A] approach lanes holding it
-    allowed = np.floor(np.maximum(left_m, 0.0) / lane_change_m).astype(np.int64)  # [N] lane changes left
-    reach_ap = np.zeros_like(held_ap)  # [N, A]
-    for k in np.unique(allowed):  # a few values (0, 1, 2 at 60 m): one [A, A] step per value, not per frame
-        sel = allowed == k
-        within = ((ap.changes >= 0) & (ap.changes <= k)).astype(np.int64)  # [A, A]
-        reach_ap[sel] = held_ap[sel].astype(np.int64) @ within > 0
-    on_ap = held_ap.astype(np.int64) @ ap.exits.astype(np.int64) > 0  # [N, G]
-    by_ap = reach_ap.astype(np.int64) @ ap.exits.astype(np.int64) > 0
+    on_vlane = holds @ rm.lane_goal > 0  # [N, G] (bool @ float: a count)
+    held_ap = (holds & (s < entry_s[None])) @ rm.lane_approach > 0  # [N, A] approach lanes holding it
+    # lane changes left; more than the widest entrance has are as many as it has
+    allowed = np.minimum(np.floor(np.maximum(left_m, 0.0) / lane_change_m), len(rm.within) - 1).astype(np.int64)
+    if n == 1:  # a stream's one vehicle: no grouping
+        reach_ap = held_ap @ rm.within[allowed[0]] > 0
+    else:
+        reach_ap = np.zeros_like(held_ap)  # [N, A]
+        for k in np.unique(allowed):  # a few values (0, 1, 2 at 60 m): one [A, A] step per value, not per frame
+            sel = allowed == k
+            reach_ap[sel] = held_ap[sel] @ rm.within[k] > 0
+    on_ap = held_ap @ rm.approach_exits > 0  # [N, G]
+    by_ap = reach_ap @ rm.approach_exits > 0
 
     on_lane = np.where(approaching[:, None], on_ap, on_vlane)
     by_change = np.where(approaching[:, None], by_ap, on_vlane)
