@@ -46,7 +46,8 @@ def test_candidate_lanes_are_the_first_lane_from_each_lane_to_each_exit():
 def test_model_inputs_are_each_candidates_lane_and_goal_features_over_the_history(tmp_path):
     data = write_fixture_dataset(tmp_path / "d", n_per_lane=2, speed_of=lambda lane: 10.0)
     rows = load_rows(data, "test", history_s=1.6, max_time_to_entry_s=3.0, inputs=MODEL_INPUTS, progress=False)
-    assert rows.x.shape[1] == 5 * 7 + 5 * 9 + 1  # lane and goal features now and 4 steps back, open exits
+    # lane and goal features (reachability's two included) now and 4 steps back, open exits
+    assert rows.x.shape[1] == 5 * 7 + 5 * 11 + 1
     ds_now = rows.x[:, 4]  # the speed along the candidate's lane, from positions with 0.1 m of noise
     assert abs(np.median(ds_now) - 10.0) < 0.1
     goal_x_now = rows.x[:, 35:37]
