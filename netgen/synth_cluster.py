@@ -344,27 +344,30 @@ def cluster_problems(net_path: Path, spec: ClusterSpec) -> list[str]:
     return [] if exits == arms else [f"exits {sorted(exits)} are not the drawn arms {sorted(arms)}"]
 
 
-def build_cluster_junction(kind: str, index: int, out_dir: Path, config: SynthConfig) -> Path:
-    """Cluster junction `index` of `kind` and config.seed, built into out_dir/<name>/ via a temp dir."""
-    name = cluster_junction_name(kind, config.seed, index)
-    rng = junction_rng(config.seed, _STREAM_OFFSET[kind] + index)
+def build_drawn_junction(out_dir: Path, name: str, draw, problems, *, tries: int, failure: str,
+                         connections=lambda net, spec: None, plain=None) -> Path:
+    """Draw a spec (`draw()`) until its net built with netconvert has no `problems(net, spec)`, and write it
+    into out_dir/<name>/ via a temporary folder. `plain(spec)`: its plain XML files (default plain_xml);
+    `connections(net, spec)`: a net.con.xml to build it again with, or None. InputError naming `failure`
+    after `tries` draws."""
+    plain = plain or plain_xml
     last = ""
     with output_dir(out_dir) as out_dir:
-        for _ in range(20):
-            spec = draw_cluster_spec(rng, kind, name)
+        for _ in range(tries):
+            spec = draw()
             final = out_dir / name
             tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
             try:
-                for fname, text in plain_xml(spec).items():
+                for fname, text in plain(spec).items():
                     (tmp / fname).write_text(text)
                 net = build_net(tmp, subject=final)
-                connections = ring_connections_xml(net, spec)
-                if connections is not None:
-                    (tmp / "net.con.xml").write_text(connections)
+                extra = connections(net, spec)
+                if extra is not None:
+                    (tmp / "net.con.xml").write_text(extra)
                     net = build_net(tmp, subject=final)
-                problems = cluster_problems(net, spec)
-                if problems:
-                    last = problems[0]
+                found = problems(net, spec)
+                if found:
+                    last = found[0]
                     continue
                 (tmp / "junction.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
                 if final.exists():
@@ -374,7 +377,16 @@ def build_cluster_junction(kind: str, index: int, out_dir: Path, config: SynthCo
             finally:
                 if tmp.exists():
                     shutil.rmtree(tmp)
-    raise InputError(f"{Path(out_dir) / name}: no draw built as one intersection in 20 tries (last: {last})")
+    raise InputError(f"{Path(out_dir) / name}: {failure} in {tries} tries (last: {last})")
+
+
+def build_cluster_junction(kind: str, index: int, out_dir: Path, config: SynthConfig) -> Path:
+    """Cluster junction `index` of `kind` and config.seed, built into out_dir/<name>/ via a temp dir."""
+    name = cluster_junction_name(kind, config.seed, index)
+    rng = junction_rng(config.seed, _STREAM_OFFSET[kind] + index)
+    return build_drawn_junction(out_dir, name, lambda: draw_cluster_spec(rng, kind, name), cluster_problems,
+                                tries=20, failure="no draw built as one intersection",
+                                connections=ring_connections_xml)
 
 
 def synth_cluster_junction(net_path: Path) -> str | None:

@@ -20,11 +20,7 @@ intersection is the whole cluster: `junction.json` names its nodes, as the multi
 
 from __future__ import annotations
 
-import json
 import math
-import os
-import shutil
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,9 +30,9 @@ from shapely.geometry import LineString
 
 from netgen.errors import InputError
 from netgen.intersection import Intersection
-from netgen.io import output_dir
-from netgen.synth import ArmSpec, SynthConfig, _draw_turn_layout, build_net, junction_rng
-from netgen.synth_cluster import ARM_LENGTH_M, ClusterSpec, PlainEdge, PlainNode, _line, _pt, _unit, cluster_problems
+from netgen.synth import ArmSpec, SynthConfig, _draw_turn_layout, junction_rng
+from netgen.synth_cluster import (ARM_LENGTH_M, ClusterSpec, PlainEdge, PlainNode, _line, _pt, _unit,
+                                  build_drawn_junction, cluster_problems)
 
 STRATA_LAYOUTS = ("long_dual_crossing", "large_signalised", "close_exits")
 STRATA_SYNTH_VERSION = 1
@@ -406,27 +402,6 @@ def build_strata_junction(layout: str, index: int, out_dir: Path, seed: int) -> 
     """Junction `index` of `layout` and `seed`, built into out_dir/<name>/ via a temporary folder."""
     name = strata_junction_name(layout, seed, index)
     rng = junction_rng(seed, _STREAM_OFFSET[layout] + index)
-    last = ""
-    with output_dir(out_dir) as out_dir:
-        for _ in range(MAX_DRAWS):
-            spec = draw_strata_spec(rng, layout, name)
-            final = out_dir / name
-            tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
-            try:
-                for fname, text in plain_xml(spec).items():
-                    (tmp / fname).write_text(text)
-                net = build_net(tmp, subject=final)
-                problems = strata_problems(net, spec)
-                if problems:
-                    last = problems[0]
-                    continue
-                (tmp / "junction.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
-                if final.exists():
-                    shutil.rmtree(final)
-                os.replace(tmp, final)
-                return final
-            finally:
-                if tmp.exists():
-                    shutil.rmtree(tmp)
-    raise InputError(f"{Path(out_dir) / name}: no draw had the {layout} class's property in {MAX_DRAWS} tries "
-                     f"(last: {last})")
+    return build_drawn_junction(out_dir, name, lambda: draw_strata_spec(rng, layout, name), strata_problems,
+                                tries=MAX_DRAWS, failure=f"no draw had the {layout} class's property",
+                                plain=plain_xml)
